@@ -1,6 +1,6 @@
 """AND/OR graphs of assembly plans: storage and generation (seed section II)."""
 
-from hyperarc.andor.generate import generate
+from hyperarc.andor.generate import Expander, Splits, expand, generate
 from hyperarc.andor.graph import AndOrGraph, Hyperarc
 
-__all__ = ["AndOrGraph", "Hyperarc", "generate"]
+__all__ = ["AndOrGraph", "Expander", "Hyperarc", "Splits", "expand", "generate"]

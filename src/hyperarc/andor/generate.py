@@ -19,6 +19,7 @@ enumerated: the complement of a closed set along d is the moving set along -d.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -289,6 +290,64 @@ def _merge_directions(
     return owner[first], moving[first], np.bitwise_or.reduceat(bits, first)
 
 
+@dataclass(frozen=True, eq=False)
+class Splits:
+    """The feasible splits of a batch of nodes: one row per hyperarc.
+
+    `owner` is the index of each row's node in the batch given to `expand`; `parent`, `base`
+    and `moving` are masks (``parent = base | moving``, `base` holds the parent's lowest part)
+    and `directions` the bits of the directions along which `moving` leaves `base`. Rows of
+    one node are contiguous and in the order of the batch.
+    """
+
+    owner: np.ndarray
+    parent: np.ndarray
+    base: np.ndarray
+    moving: np.ndarray
+    directions: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.owner)
+
+
+class Expander:
+    """Splits batches of nodes through a fixed set of checkers (one wave of `generate`).
+
+    Building it once resolves the checkers, their pruning and the decision order; calling it
+    on a batch of node masks returns their feasible `Splits`. For callers that expand nodes
+    one batch at a time (best-first searches) instead of generating the whole graph.
+    """
+
+    def __init__(self, assembly: Assembly, checkers: Sequence[SplitChecker] | None = None) -> None:
+        self.assembly = assembly
+        self.checkers = tuple(checkers) if checkers is not None else default_checkers(assembly)
+        self.chain = CheckerChain(self.checkers)
+        self.pruning = combined_pruning(assembly, self.checkers)
+        self.dtype = mask_dtype(assembly.n_parts)
+
+    def __call__(self, nodes: np.ndarray | Sequence[int]) -> Splits:
+        if not isinstance(nodes, np.ndarray) or nodes.dtype != self.dtype:
+            nodes = as_masks([int(m) for m in nodes], self.assembly.n_parts)
+        owner, moving, dirs = separable_splits(self.assembly, nodes, self.pruning)
+        parent = nodes[owner]
+        base = parent ^ moving
+        dirs = self.chain.admit(self.assembly, SplitBatch(parent, base, moving, dirs))
+        keep = dirs != 0
+        return Splits(owner[keep], parent[keep], base[keep], moving[keep], dirs[keep])
+
+
+def expand(
+    assembly: Assembly,
+    nodes: np.ndarray | Sequence[int],
+    checkers: Sequence[SplitChecker] | None = None,
+) -> Splits:
+    """The feasible splits of each node in `nodes` (masks), as `generate` finds them.
+
+    `checkers` as in `generate`. To expand many batches, build one `Expander` and call it.
+    """
+    return Expander(assembly, checkers)(nodes)
+
+
 def generate(
     assembly: Assembly,
     checkers: Sequence[SplitChecker] | None = None,
@@ -305,9 +364,7 @@ def generate(
     """
     n = assembly.n_parts
     dtype = mask_dtype(n)
-    chosen = tuple(checkers) if checkers is not None else default_checkers(assembly)
-    chain = CheckerChain(chosen)
-    pruning = combined_pruning(assembly, chosen)
+    expander = Expander(assembly, checkers)
     seen = as_masks([assembly.product], n)
     frontier = seen
     arc_parent: list[np.ndarray] = []
@@ -323,21 +380,16 @@ def generate(
         found: list[np.ndarray] = []
         for start in range(0, len(splittable), CHUNK_NODES):
             chunk = splittable[start : start + CHUNK_NODES]
-            owner, moving, dirs = separable_splits(assembly, chunk, pruning)
-            parent = chunk[owner]
-            base = parent ^ moving
-            dirs = chain.admit(assembly, SplitBatch(parent, base, moving, dirs))
-            keep = dirs != 0
-            parent, base, moving, dirs = parent[keep], base[keep], moving[keep], dirs[keep]
-            arc_parent.append(parent)
-            arc_moving.append(moving)
-            arc_dirs.append(dirs)
-            n_arcs += len(parent)
+            splits = expander(chunk)
+            arc_parent.append(splits.parent)
+            arc_moving.append(splits.moving)
+            arc_dirs.append(splits.directions)
+            n_arcs += len(splits)
             if dense is not None:
-                dense[base.astype(np.int64)] = True
-                dense[moving.astype(np.int64)] = True
+                dense[splits.base.astype(np.int64)] = True
+                dense[splits.moving.astype(np.int64)] = True
             else:
-                found.append(_unique(_concat([base, moving], dtype)))
+                found.append(_unique(_concat([splits.base, splits.moving], dtype)))
             expanded += len(chunk)
             if progress is not None:
                 progress(expanded, len(seen) + sum(len(f) for f in found), n_arcs)
