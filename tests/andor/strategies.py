@@ -5,28 +5,26 @@ from __future__ import annotations
 from hypothesis import strategies as st
 
 AXES = ["+x", "-x", "+y", "-y", "+z", "-z"]
-OPPOSITE = {"+x": "-x", "-x": "+x", "+y": "-y", "-y": "+y", "+z": "-z", "-z": "+z"}
 
 
 @st.composite
 def assembly_documents(draw, min_parts: int = 2, max_parts: int = 8) -> dict:
     """A random but valid assembly document.
 
-    Contacts get random `free` lists; declared blocking never contradicts a `free` list;
+    Contacts get random `free` lists; declared blocking may also block a locally free
+    direction (the global stage then restricts the local one);
     some attachments are permanent; the stability mode and the all-in-contact flag vary.
     """
     n = draw(st.integers(min_parts, max_parts))
     # Sometimes two declared diagonal directions besides the axes (with their opposites).
     extra = draw(st.booleans())
     axes = AXES + (["+d", "-d", "+e", "-e"] if extra else [])
-    opposite = {**OPPOSITE, "+d": "-d", "-d": "+d", "+e": "-e", "-e": "+e"}
     parts = [f"p{k}" for k in range(n)]
     pairs = [(i, j) for i in range(n) for j in range(i + 1, n)]
     chosen = (
         draw(st.lists(st.sampled_from(pairs), unique=True, max_size=len(pairs))) if pairs else []
     )
     contacts = []
-    free_of: dict[tuple[int, int], set[str]] = {}
     for i, j in chosen:
         if draw(st.booleans()):
             i, j = j, i
@@ -35,14 +33,12 @@ def assembly_documents(draw, min_parts: int = 2, max_parts: int = 8) -> dict:
         else:
             free = draw(st.lists(st.sampled_from(axes), unique=True, min_size=0, max_size=4))
             contacts.append({"parts": [parts[i], parts[j]], "free": free})
-            free_of[(i, j)] = set(free)
-            free_of[(j, i)] = {opposite[d] for d in free}
     blocking: dict[str, dict[str, list[str]]] = {}
     for _ in range(draw(st.integers(0, 3 * n))):
         d = draw(st.sampled_from(axes))
         i = draw(st.integers(0, n - 1))
         j = draw(st.integers(0, n - 1))
-        if i == j or d in free_of.get((i, j), set()):
+        if i == j:
             continue
         hits = blocking.setdefault(d, {}).setdefault(parts[i], [])
         if parts[j] not in hits:

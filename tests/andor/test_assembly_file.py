@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import pytest
 
+from hyperarc.andor import generate
 from hyperarc.errors import InputError
+from hyperarc.plans.counting import count_solution_trees
 from hyperarc.readwrite import assembly_from_document, read_assembly
 
 BASE = {"parts": ["F", "P", "M", "A", "B"]}
@@ -31,6 +33,39 @@ def test_issue_example_form_is_accepted() -> None:
     assert assembly.hits[d.index("+z")][A] >> F & 1
     assert assembly.hits[d.index("-z")][F] >> A & 1
     assert not assembly.hits[d.index("-z")][A] >> F & 1
+
+
+def test_blocking_along_a_locally_free_direction_restricts_it_further() -> None:
+    """A part in a C-shaped clamp: free upward at its contact, blocked by the upper arm.
+
+    Seed section II checks separability in two stages, local then global; the file states
+    both and the planner applies both.
+    """
+    trapped = assembly_from_document(
+        {
+            "parts": ["A", "B"],
+            "contacts": [{"parts": ["A", "B"], "free": ["+z"]}],
+            "blocking": {"+z": {"A": ["B"]}},
+        },
+        source="clamp.yaml",
+    )
+    graph = generate(trapped)
+    assert graph.n_hyperarcs == 0  # +z was the only local way out and the arm blocks it
+    assert count_solution_trees(graph) == 0
+    # With a side opening as well, the plan slides A out along +x only.
+    open_side = assembly_from_document(
+        {
+            "parts": ["A", "B"],
+            "contacts": [{"parts": ["A", "B"], "free": ["+z", "+x"]}],
+            "blocking": {"+z": {"A": ["B"]}},
+        }
+    )
+    graph = generate(open_side)
+    assert count_solution_trees(graph) == 1
+    (arc,) = graph.hyperarcs()
+    # base holds A (the lowest part); B moves, along the opposite of A's way out.
+    assert open_side.names(arc.base) == frozenset({"A"})
+    assert arc.directions == ("-x",)
 
 
 def test_declared_directions_are_closed_under_negation() -> None:
@@ -67,15 +102,6 @@ def test_attachment_defaults_by_kind() -> None:
         ({**BASE, "directions": {"d": [2, 0, 0]}}, "directions.d", "same vector as direction '+x'"),
         ({**BASE, "blocking": {"+q": {"F": ["P"]}}}, "blocking.+q", "unknown direction"),
         ({**BASE, "blocking": {"+x": {"F": ["F"]}}}, "blocking.+x.F[0]", "cannot hit itself"),
-        (
-            {
-                **BASE,
-                "contacts": [{"parts": ["P", "F"], "free": ["+z"]}],
-                "blocking": {"+z": {"P": ["F"]}},
-            },
-            "contacts[0]",
-            "free to leave 'F' along +z, but blocking says it hits it",
-        ),
         (
             {**BASE, "attachments": [{"parts": ["F", "P"], "kind": "tape"}]},
             "attachments[0].releasable",

@@ -191,7 +191,13 @@ def assembly_from_document(document: Any, source: str | None = None) -> Assembly
 
 
 def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembly:
-    """Resolve names, complete blocking by symmetry and check for contradictions."""
+    """Resolve names and complete blocking by symmetry.
+
+    Local freedom (a contact's `free`) and global blocking are the seed's two stages of
+    separability (section II, 3a and 3b), not rival statements: a part in a C-shaped clamp is
+    free upward at its contact and still hits the clamp's upper arm, so blocking along a
+    locally free direction only restricts the motion further.
+    """
     index: dict[str, int] = {}
     for k, name in enumerate(spec.parts):
         if name in index:
@@ -220,7 +226,6 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
     contacts: list[Contact] = []
     seen_pairs: dict[frozenset[int], int] = {}
     local_pairs: list[tuple[int, int, int]] = []
-    free_of: dict[tuple[int, int], tuple[frozenset[int], str]] = {}
     for k, entry in enumerate(spec.contacts):
         place = f"contacts[{k}]"
         names, free = (entry.parts, entry.free) if isinstance(entry, ContactSpec) else (entry, None)
@@ -239,7 +244,6 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
         free_set: frozenset[int] | None = None
         if free is not None:
             free_set = frozenset(direction(d, f"{place}.free[{j}]") for j, d in enumerate(free))
-            free_of[(a, b)] = (free_set, place)
             for d in range(len(directions)):
                 if d not in free_set:
                     local_pairs.append((d, a, b))
@@ -259,17 +263,6 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
                     )
                 declared_pairs.append((d, i, j))
     declared = complete_hits(len(spec.parts), directions, declared_pairs)
-
-    # A contact's free direction contradicts a declaration that blocks that very motion.
-    for (a, b), (free_set, place) in free_of.items():
-        for d in free_set:
-            if declared[d][a] >> b & 1:
-                raise InputError(
-                    source,
-                    place,
-                    f"'{spec.parts[a]}' is free to leave '{spec.parts[b]}' along "
-                    f"{directions.directions[d].name}, but blocking says it hits it there",
-                )
 
     attachments: list[Attachment] = []
     for k, entry in enumerate(spec.attachments):
