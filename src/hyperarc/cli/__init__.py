@@ -12,7 +12,14 @@ import sys
 from typer import Abort
 from typer._click.exceptions import ClickException, NoArgsIsHelpError, UsageError
 
-from hyperarc.cli import assembly, feeder, peg, repair, simulate  # noqa: F401  (register commands)
+from hyperarc.cli import (  # noqa: F401  (register commands)
+    assembly,
+    batch,
+    feeder,
+    peg,
+    repair,
+    simulate,
+)
 from hyperarc.cli.app import app
 from hyperarc.errors import HyperarcError
 

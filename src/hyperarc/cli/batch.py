@@ -1,0 +1,99 @@
+"""CLI command `batch`: plan many products on Dask and write one table row per product."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from hyperarc.cli.app import app
+from hyperarc.errors import InputError
+
+SchedulerOpt = Annotated[
+    str | None,
+    typer.Option("--scheduler", help="Address of a running Dask scheduler (tcp://HOST:PORT)."),
+]
+WorkersOpt = Annotated[
+    int | None,
+    typer.Option("--workers", help="Workers of the local Dask cluster (default: one per core)."),
+]
+
+
+@contextmanager
+def progress_bar(description: str) -> Iterator[Callable[[int, int], None]]:
+    """A rich progress bar on an interactive stderr; a no-op callback otherwise."""
+    if not sys.stderr.isatty():
+        yield lambda done, total: None
+        return
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
+
+    with Progress(
+        "{task.description}",
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=Console(stderr=True),
+        transient=True,
+    ) as bar:
+        task = bar.add_task(description, total=None)
+        yield lambda done, total: bar.update(task, completed=done, total=total)
+
+
+def check_workers(workers: int | None) -> None:
+    if workers is not None and workers < 1:
+        raise InputError("--workers", None, f"expected a positive number, got {workers}")
+
+
+@app.command("batch")
+def batch_command(
+    paths: Annotated[
+        list[Path],
+        typer.Argument(
+            help="Products: assembly files, blocking-graph folders, or folders of them."
+        ),
+    ],
+    out: Annotated[Path, typer.Option("--out", help="Results table (.parquet).")],
+    scheduler: SchedulerOpt = None,
+    workers: WorkersOpt = None,
+    csv: Annotated[
+        bool, typer.Option("--csv", help="Also write the table as CSV beside it (same name, .csv).")
+    ] = False,
+    max_nodes: Annotated[
+        int | None,
+        typer.Option("--max-nodes", help="A product past this many nodes becomes an error row."),
+    ] = None,
+) -> None:
+    """Plan many products on Dask: one row per product (counts, time, peak memory, error)."""
+    from hyperarc.batch import plan_batch, write_results
+    from hyperarc.parallel import check_scheduler_address
+
+    check_workers(workers)
+    if scheduler is not None:
+        try:
+            check_scheduler_address(scheduler)
+        except InputError as exc:
+            raise InputError("--scheduler", None, exc.message) from None
+        if workers is not None:
+            raise InputError("--workers", None, "only applies without --scheduler")
+    if max_nodes is not None and max_nodes < 1:
+        raise InputError("--max-nodes", None, f"expected a positive number, got {max_nodes}")
+    if out.suffix.lower() != ".parquet":
+        raise InputError(str(out), None, "expected a .parquet file name")
+    if not out.parent.is_dir():
+        raise InputError(str(out), None, f"output folder '{out.parent}' does not exist")
+    with progress_bar("planning") as progress:
+        result = plan_batch(
+            paths, scheduler=scheduler, workers=workers, max_nodes=max_nodes, progress=progress
+        )
+    written = [out, out.with_suffix(".csv")] if csv else [out]
+    for target in written:
+        write_results(result, target)
+    typer.echo(
+        f"{len(result.rows)} products ({result.failed} failed) on {result.workers} "
+        f"workers; wrote {', '.join(map(str, written))}"
+    )

@@ -1,0 +1,178 @@
+"""`hyperarc batch`: many products on Dask, one row each, bad files as rows with their error."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytest.importorskip("distributed", reason="the dask extra is not installed")
+pytest.importorskip("pyarrow", reason="the dask extra is not installed")
+
+from hyperarc.batch import (
+    COLUMNS,
+    plan_batch,
+    product_paths,
+    read_results,
+    write_results,
+)
+from hyperarc.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def chain_document(n: int) -> dict:
+    """n discs in a tube (as `hyperarc.synthetic.chain`): Catalan(n-1) solution trees."""
+    parts = [f"d{k}" for k in range(n)]
+    return {
+        "name": f"chain-{n}",
+        "parts": parts,
+        "contacts": [[parts[k], parts[k + 1]] for k in range(n - 1)],
+        "blocking": {"+x": {parts[k]: parts[k + 1 :] for k in range(n - 1)}},
+    }
+
+
+def star_document(n: int) -> dict:
+    """A hub with n-1 satellites that each leave along their own axis: (n-1)! trees."""
+    axes = ["+x", "-x", "+y", "-y", "+z", "-z"]
+    satellites = [f"s{k}" for k in range(1, n)]
+    return {
+        "name": f"star-{n}",
+        "parts": ["hub", *satellites],
+        "contacts": [
+            {"parts": [s, "hub"], "free": [axes[k % len(axes)]]} for k, s in enumerate(satellites)
+        ],
+    }
+
+
+@pytest.fixture(scope="module")
+def family(tmp_path_factory) -> Path:
+    """20 generated products (10 chains, 10 stars) and 2 bad files, in one folder."""
+    folder = tmp_path_factory.mktemp("family")
+    for n in range(2, 12):
+        (folder / f"chain_{n:02d}.yaml").write_text(yaml.safe_dump(chain_document(n)))
+        (folder / f"star_{n:02d}.yaml").write_text(yaml.safe_dump(star_document(n)))
+    bad = chain_document(3)
+    bad["contacts"].append(["d0", "nobody"])
+    (folder / "bad_unknown_part.yaml").write_text(yaml.safe_dump(bad))
+    (folder / "bad_syntax.yaml").write_text("parts: [a, b\ncontacts: {")
+    return folder
+
+
+@pytest.fixture(scope="module")
+def sequential(family):
+    return plan_batch([family], workers=0)
+
+
+def test_rows_follow_the_products_in_name_order(family, sequential):
+    paths = [Path(row.path).name for row in sequential.rows]
+    assert paths == sorted(p.name for p in family.iterdir())
+    assert len(paths) == 22
+
+
+def test_counts_match_the_closed_forms(sequential):
+    rows = {Path(r.path).stem: r for r in sequential.rows}
+    for n in range(2, 12):
+        chain = rows[f"chain_{n:02d}"]
+        assert chain.error is None
+        assert chain.nodes == n * (n + 1) // 2
+        assert chain.hyperarcs == math.comb(n + 1, 3)
+        assert int(chain.solution_trees) == math.comb(2 * (n - 1), n - 1) // n  # Catalan(n-1)
+        star = rows[f"star_{n:02d}"]
+        assert star.error is None
+        assert int(star.solution_trees) == math.factorial(n - 1)
+        assert star.seconds > 0 and star.peak_memory_bytes > 0
+
+
+def test_a_bad_file_is_a_row_with_its_one_line_error(sequential):
+    rows = {Path(r.path).stem: r for r in sequential.rows}
+    unknown = rows["bad_unknown_part"]
+    assert unknown.nodes is None and unknown.solution_trees is None
+    assert "bad_unknown_part.yaml" in unknown.error and "nobody" in unknown.error
+    assert "\n" not in unknown.error
+    assert "bad_syntax.yaml" in rows["bad_syntax"].error
+    assert sequential.failed == 2
+
+
+def test_two_worker_local_cluster_equals_the_sequential_batch(family, sequential):
+    seen = []
+    parallel = plan_batch([family], workers=2, progress=lambda done, total: seen.append(done))
+    assert parallel.workers == 2
+    assert [r.outcome() for r in parallel.rows] == [r.outcome() for r in sequential.rows]
+    assert sorted(seen) == list(range(1, 23))
+
+
+def test_parquet_and_csv_round_trip(tmp_path, sequential):
+    for name in ("results.parquet", "results.csv"):
+        write_results(sequential, tmp_path / name)
+        back = read_results(tmp_path / name)
+        assert [r.outcome() for r in back] == [r.outcome() for r in sequential.rows]
+
+
+def test_a_missing_path_is_a_row_too(tmp_path):
+    result = plan_batch(
+        [tmp_path / "nothing.yaml", ROOT / "examples" / "four_part.yaml"], workers=0
+    )
+    assert "no such file" in result.rows[0].error
+    assert result.rows[1].error is None and result.rows[1].parts == 4
+
+
+def test_blocking_graph_folders_are_products():
+    paths = product_paths([ROOT / "examples"])
+    assert ROOT / "examples" / "bourjault_pen" in paths
+    assert ROOT / "examples" / "four_part.yaml" in paths
+
+
+def test_cli_on_an_existing_scheduler_writes_parquet_and_csv(family, sequential, tmp_path, capsys):
+    import distributed
+    import pyarrow.parquet as pq
+
+    out = tmp_path / "results.parquet"
+    # A running cluster on the loopback interface, reached over TCP like a remote one.
+    with (
+        distributed.LocalCluster(
+            n_workers=1,
+            processes=False,
+            protocol="tcp",
+            scheduler_kwargs={"host": "127.0.0.1"},
+            dashboard_address=None,
+        ) as cluster,
+        pytest.raises(SystemExit) as stop,
+    ):
+        main(
+            [
+                "batch",
+                str(family),
+                "--out",
+                str(out),
+                "--csv",
+                "--scheduler",
+                cluster.scheduler_address,
+            ]
+        )
+    assert stop.value.code == 0
+    assert "22 products (2 failed)" in capsys.readouterr().out
+    table = pq.read_table(out)
+    assert tuple(table.column_names) == COLUMNS
+    assert [r.outcome() for r in read_results(out)] == [r.outcome() for r in sequential.rows]
+    assert (tmp_path / "results.csv").is_file()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--out", "x.csv"], "expected a .parquet file name"),
+        (["--out", "x.parquet", "--workers", "0"], "--workers: expected a positive number"),
+        (["--out", "x.parquet", "--scheduler", "localhost"], "--scheduler: expected an address"),
+    ],
+)
+def test_bad_options_are_one_line_errors(tmp_path, capsys, args, message, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(SystemExit) as stop:
+        main(["batch", str(ROOT / "examples" / "four_part.yaml"), *args])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1
+    assert not list(tmp_path.iterdir())
