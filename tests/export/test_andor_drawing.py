@@ -11,9 +11,9 @@ import pytest
 from hyperarc.andor import AndOrGraph
 from hyperarc.drawing import andor
 from hyperarc.drawing.andor import draw_graph
+from hyperarc.drawing.andor_dot import HIGHLIGHT
 from hyperarc.errors import InputError, MissingTool
 from hyperarc.plans.trees import solution_trees
-from hyperarc.readwrite.graph_export import HIGHLIGHT
 
 needs_dot = pytest.mark.skipif(shutil.which("dot") is None, reason="needs the Graphviz dot program")
 SVG = "{http://www.w3.org/2000/svg}"

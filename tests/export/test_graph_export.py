@@ -17,8 +17,8 @@ from hypothesis import strategies as st
 
 from hyperarc.andor import AndOrGraph, generate
 from hyperarc.errors import InputError
-from hyperarc.readwrite import assembly_from_document, graph_export
-from hyperarc.readwrite.graph_export import write_graph
+from hyperarc.export import write_graph
+from hyperarc.readwrite import assembly_from_document, graph_export, text_records
 
 AXES = ("+x", "-x", "+y", "-y", "+z", "-z")
 COUNTS = {"solution_trees": 4, "sequences": 10, "huge": 3**90}
@@ -286,9 +286,9 @@ def test_records_match_python_formatting(values: list[int], texts: list[str], da
     codes = data.draw(
         st.lists(st.integers(0, len(texts) - 1), min_size=len(values), max_size=len(values))
     )
-    table = graph_export.TextTable(texts)
+    table = text_records.TextTable(texts)
     column = np.asarray(values, dtype=np.int64)
-    got = graph_export.records(
+    got = text_records.records(
         len(values), ["<", column, "|", (np.asarray(codes), table), "ü>", column]
     )
     assert got.decode("utf-8") == "".join(
@@ -297,9 +297,9 @@ def test_records_match_python_formatting(values: list[int], texts: list[str], da
 
 
 def test_records_split_wide_chunks(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.setattr(graph_export, "MATRIX_BYTES", 64)
+    monkeypatch.setattr(text_records, "MATRIX_BYTES", 64)
     column = np.arange(1000, dtype=np.int64) * 7919
-    got = graph_export.records(len(column), [column, ",", column, "\n"])
+    got = text_records.records(len(column), [column, ",", column, "\n"])
     assert got.decode() == "".join(f"{v},{v}\n" for v in column.tolist())
 
 

@@ -105,6 +105,18 @@ class AndOrGraph:
         releases = self.assembly.releases(base, moving)
         return Hyperarc(arc, parent, base, moving, directions, releases)
 
+    def arc_releases(self, start: int = 0, stop: int | None = None) -> np.ndarray:
+        """``out[a, k]``: hyperarc ``start + a`` releases attachment k (seed precondition 1).
+
+        The vectorised form of ``hyperarc(arc).releases`` for a range of hyperarcs (both
+        come from `Assembly.release_matrix`), for writers that stream millions of them.
+        """
+        stop = self.n_hyperarcs if stop is None else stop
+        masks = self.node_masks
+        base = masks[self.arc_base[start:stop]]
+        moving = masks[self.arc_moving[start:stop]]
+        return self.assembly.release_matrix(base, moving)
+
     def hyperarcs(self) -> Iterator[Hyperarc]:
         for arc in range(self.n_hyperarcs):
             yield self.hyperarc(arc)

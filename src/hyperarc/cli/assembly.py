@@ -13,6 +13,7 @@ import typer
 from hyperarc.cli.app import app
 from hyperarc.cli.common import build_graph, open_product, print_json
 from hyperarc.errors import InputError
+from hyperarc.export import GRAPH_SUFFIXES
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
 
@@ -41,7 +42,7 @@ def graph_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Generate the complete AND/OR graph and print its size and plan counts."""
-    if out is not None and out.suffix.lower() not in {".json", ".graphml", ".dot"}:
+    if out is not None and out.suffix.lower() not in GRAPH_SUFFIXES:
         raise InputError(str(out), None, "expected a .json, .graphml or .dot file name")
     assembly = open_product(file, contacts)
     start = time.perf_counter()
@@ -60,7 +61,7 @@ def graph_command(
         "seconds": round(seconds, 3),
     }
     if out is not None:
-        from hyperarc.readwrite.graph_export import write_graph
+        from hyperarc.export import write_graph
 
         write_graph(graph, out, counts={"solution_trees": trees, "sequences": sequences})
     if as_json:

@@ -2,9 +2,9 @@
 
 A box per subassembly labelled by its parts, the product on top and one rank per
 subassembly size; each hyperarc is a 2-connector drawn as a stem from its parent to a small
-junction dot, from which the two arrows to its successors leave together. The DOT text is
-the one `hyperarc.readwrite.graph_export` writes for ``--out graph.dot``, so a graph too large
-to draw here can be exported and rendered by hand with the same look.
+junction dot, from which the two arrows to its successors leave together. The styled DOT
+text comes from `hyperarc.drawing.andor_dot`, which also writes it for ``--out graph.dot``,
+so a graph too large to draw here can be exported and rendered by hand with the same look.
 """
 
 from __future__ import annotations
@@ -17,9 +17,9 @@ from pathlib import Path
 import graphviz
 
 from hyperarc.andor.graph import AndOrGraph
+from hyperarc.drawing.andor_dot import dot_text
 from hyperarc.errors import HyperarcError, InputError, MissingTool
 from hyperarc.plans.trees import SolutionTree
-from hyperarc.readwrite.graph_export import dot_text
 from hyperarc.readwrite.output import write_with
 
 DRAWING_FORMATS = {".svg": "svg", ".png": "png", ".pdf": "pdf"}

@@ -14,8 +14,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import overload
+
+import numpy as np
 
 from hyperarc.model.directions import AXES, DirectionSet
+from hyperarc.model.masks import mask_scalar
 
 STABILITY_MODES = ("contacts", "attachments", "none")
 
@@ -72,6 +76,26 @@ def bits(mask: int) -> Iterator[int]:
 
 def popcount(mask: int) -> int:
     return mask.bit_count()
+
+
+@overload
+def cuts(attachment: int, first: int, second: int) -> bool: ...
+@overload
+def cuts(attachment: int | np.uint64, first: np.ndarray, second: np.ndarray) -> np.ndarray: ...
+def cuts(attachment, first, second):  # type: ignore[no-untyped-def]
+    """Whether splitting ``first | second`` releases the attachment with mask `attachment`.
+
+    It joins parts on both sides and all its parts are in the parent (a split of a smaller
+    subassembly finds it released already). The operators work alike on Python integers and
+    on mask arrays, so the scalar and the vectorised checks are this one expression.
+
+    >>> cuts(0b011, 0b001, 0b110), cuts(0b011, 0b010, 0b100), cuts(0b101, 0b001, 0b010)
+    (True, False, False)
+    """
+    parent = first | second
+    return (
+        ((attachment & first) != 0) & ((attachment & second) != 0) & ((attachment & ~parent) == 0)
+    )
 
 
 @dataclass(frozen=True)
@@ -163,18 +187,28 @@ class Assembly:
         return tuple(tuple(local[d][i] | declared[d][i] for i in range(n)) for d in range(nd))
 
     def releases(self, first: int, second: int) -> tuple[Attachment, ...]:
-        """Attachments that a split of ``first | second`` cuts.
+        """Attachments that a split of ``first | second`` cuts (seed precondition 1).
 
         An attachment of three or more parts is released by the first split that separates
         any of its parts, the one whose parent still holds all of them; later splits of its
         parts find it undone already.
+
+        >>> a = Assembly(("A", "B"), attachments=(Attachment((0, 1), "bolt", True),))
+        >>> [r.kind for r in a.releases(0b01, 0b10)]
+        ['bolt']
         """
-        parent = first | second
-        return tuple(
-            a
-            for a in self.attachments
-            if a.mask & first and a.mask & second and a.mask & ~parent == 0
-        )
+        return tuple(a for a in self.attachments if cuts(a.mask, first, second))
+
+    def release_matrix(self, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+        """``out[s, k]``: split ``first[s] | second[s]`` cuts attachment k (as `releases`).
+
+        `first` and `second` are mask arrays (`hyperarc.model.masks`); one column per
+        attachment, so a graph's hyperarcs are classified without a Python loop over them.
+        """
+        out = np.empty((len(first), len(self.attachments)), dtype=bool)
+        for k, attachment in enumerate(self.attachments):
+            out[:, k] = cuts(mask_scalar(attachment.mask, first.dtype), first, second)
+        return out
 
     def __str__(self) -> str:
         label = f"{self.name}: " if self.name else ""

@@ -1,0 +1,187 @@
+"""The styled Graphviz DOT text of an AND/OR graph (seed Figs. 1 and 4).
+
+This is the look of the AND/OR pictures: `hyperarc.drawing.andor.draw_graph` renders this
+text with ``dot``, and `write_dot` stores it for graphs too large to render here
+(``hyperarc graph FILE --out x.dot``, then ``dot -Tsvg``). Like the JSON and GraphML
+writers it streams: the hyperarcs come in chunks from `ArcTables` and become text through
+`hyperarc.readwrite.text_records`, so a graph of millions of hyperarcs is written without a
+Python string per hyperarc.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Collection, Iterator, Mapping
+from typing import Any
+
+import numpy as np
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import InputError
+from hyperarc.readwrite.graph_export import ArcTables, json_counts, release_text, write_chunks
+from hyperarc.readwrite.text_records import Rendered, TextTable, records
+
+# Colours of the picture; a highlighted solution tree is drawn in HIGHLIGHT.
+INK = "#333333"
+HIGHLIGHT = "#c0392b"
+
+
+def dot_escape(text: str) -> str:
+    """`text` escaped for the inside of a DOT double-quoted string."""
+    return text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+
+
+def dot_quote(text: str) -> str:
+    """A DOT double-quoted string."""
+    return '"' + dot_escape(text) + '"'
+
+
+def dot_chunks(
+    graph: AndOrGraph,
+    *,
+    counts: Mapping[str, Any] | None = None,
+    highlight_arcs: Collection[int] = (),
+    graph_attributes: Mapping[str, str] | None = None,
+) -> Iterator[bytes]:
+    """Graphviz text of the AND/OR graph drawn in the manner of the seed's Figs. 1 and 4.
+
+    A box per subassembly labelled by its parts, one rank per subassembly size with the
+    product on top, dead ends dashed. Each hyperarc (a 2-connector) is a small junction dot
+    just below its parent: a stem from the parent to the dot, and the two arrows to the
+    successors leaving the dot together. Its tooltip says which part leaves along which
+    directions and which attachments are released. Hyperarcs in `highlight_arcs`, and the
+    nodes they join, are drawn in bold colour.
+    """
+    a = graph.assembly
+    lit = np.zeros(graph.n_hyperarcs, dtype=np.int64)
+    lit[np.asarray(sorted({int(h) for h in highlight_arcs}), dtype=np.int64)] = 1
+    lit_nodes: set[int] = set()
+    for arc in np.flatnonzero(lit).tolist():
+        lit_nodes.update(
+            (int(graph.arc_parent[arc]), int(graph.arc_base[arc]), int(graph.arc_moving[arc]))
+        )
+    attrs = {
+        "rankdir": "TB",
+        "nodesep": "0.25",
+        "ranksep": "0.35",
+        "fontname": "Helvetica",
+        "labelloc": "t",
+        "label": a.name,
+    }
+    attrs.update(graph_attributes or {})
+    head = [f"digraph {dot_quote(a.name or 'andor')} {{"]
+    if counts:
+        head.append("  // counts: " + json.dumps(json_counts(counts)))
+    head.append("  graph [" + ", ".join(f"{k}={dot_quote(v)}" for k, v in attrs.items()) + "];")
+    head.append(
+        f'  node [shape=box, style=rounded, fontname="Helvetica", fontsize=12, '
+        f'height=0.3, margin="0.08,0.03", color="{INK}", fontcolor="{INK}"];'
+    )
+    head.append(f'  edge [arrowsize=0.6, color="{INK}"];')
+    head.append("  // subassemblies, one rank per size, the product on top")
+
+    dead = set(graph.dead_ends.tolist())
+    sizes = graph.node_sizes.tolist()
+    start = 0
+    while start < graph.n_nodes:  # nodes come in decreasing size: ranks are runs
+        stop = start
+        while stop < graph.n_nodes and sizes[stop] == sizes[start]:
+            stop += 1
+        members = []
+        for i in range(start, stop):
+            extra = []
+            if i in dead:
+                extra.append('style="rounded,dashed"')
+            if i in lit_nodes:
+                extra.append(f'color="{HIGHLIGHT}", penwidth=2.5, fontcolor="{HIGHLIGHT}"')
+            attr = ", ".join([f"label={dot_quote(graph.node_name(i))}", *extra])
+            members.append(f"n{i} [{attr}];")
+        head.append("  { rank=same; " + " ".join(members) + " }")
+        start = stop
+    head.append("  // hyperarcs: junction h<a> below its parent, arrows to base and moving")
+    head.append(f'  node [shape=point, width=0.07, height=0.07, label="", color="{INK}"];')
+    yield ("\n".join(head) + "\n").encode("utf-8")
+
+    names = TextTable([dot_escape(graph.node_name(i)) for i in range(graph.n_nodes)])
+    tables = ArcTables(graph)
+    along = Rendered(tables.directions, lambda d: dot_escape(" along " + " ".join(d)) if d else "")
+    release = Rendered(
+        tables.releases,
+        lambda r: dot_escape("; release " + release_text(graph, r)) if r else "",
+    )
+    bold = f'color="{HIGHLIGHT}", penwidth=2.5'
+    junction_style = TextTable(["", f', color="{HIGHLIGHT}", width=0.1, height=0.1'])
+    stem_style = TextTable(["", ", " + bold])
+    arrow_style = TextTable(["", f" [{bold}]"])
+    # The heavy stem keeps each junction just below its parent, so the two arrows of a
+    # hyperarc leave the parent together as in the seed's figures.
+    for chunk in tables.chunks():
+        h, style = chunk.ids, lit[chunk.start : chunk.start + len(chunk)]
+        yield records(
+            len(chunk),
+            [
+                "  h",
+                h,
+                ' [tooltip="',
+                (chunk.parent, names),
+                ": ",
+                (chunk.moving, names),
+                " leaves ",
+                (chunk.base, names),
+                (chunk.direction, along.refresh()),
+                (chunk.release, release.refresh()),
+                '"',
+                (style, junction_style),
+                "];\n  n",
+                chunk.parent,
+                " -> h",
+                h,
+                " [dir=none, weight=4",
+                (style, stem_style),
+                "];\n  h",
+                h,
+                " -> n",
+                chunk.base,
+                (style, arrow_style),
+                ";\n  h",
+                h,
+                " -> n",
+                chunk.moving,
+                (style, arrow_style),
+                ";\n",
+            ],
+        )
+    yield b"}\n"
+
+
+def dot_text(graph: AndOrGraph, **options: Any) -> str:
+    """The whole DOT text of `graph` (see `dot_chunks` for the options)."""
+    return b"".join(dot_chunks(graph, **options)).decode("utf-8")
+
+
+def write_dot(
+    graph: AndOrGraph,
+    path: str | os.PathLike[str],
+    *,
+    counts: Mapping[str, Any] | None = None,
+    highlight_arcs: Collection[int] = (),
+) -> None:
+    """Write the DOT text of `graph` to `path` (a ``.dot`` name), atomically.
+
+    `counts` are kept in a comment line; `highlight_arcs` as in `dot_chunks`.
+
+    >>> import tempfile, pathlib
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "chain.dot"
+    >>> write_dot(generate(chain(3)), out)
+    >>> out.read_text().startswith('digraph "chain-3"')
+    True
+    """
+    if not str(path).lower().endswith(".dot"):
+        raise InputError(str(path), None, "expected a .dot file name")
+    write_chunks(path, lambda: dot_chunks(graph, counts=counts, highlight_arcs=highlight_arcs))
+
+
+__all__ = ["HIGHLIGHT", "INK", "dot_chunks", "dot_escape", "dot_quote", "dot_text", "write_dot"]

@@ -1,0 +1,57 @@
+"""Writing an AND/OR graph to a file whose suffix names the format.
+
+The data formats (``.json``, ``.graphml``) are written by `hyperarc.readwrite.graph_export`,
+the styled Graphviz text (``.dot``) by `hyperarc.drawing.andor_dot`; this module sits above
+both and only picks one. A new graph format adds its chunk writer to `GRAPH_FORMATS`.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.drawing.andor_dot import dot_chunks
+from hyperarc.errors import InputError
+from hyperarc.readwrite.graph_export import graphml_chunks, json_chunks, write_chunks
+
+ChunkWriter = Callable[[AndOrGraph, Mapping[str, Any] | None], Iterator[bytes]]
+
+GRAPH_FORMATS: dict[str, ChunkWriter] = {
+    ".json": json_chunks,
+    ".graphml": graphml_chunks,
+    ".dot": lambda graph, counts: dot_chunks(graph, counts=counts),
+}
+GRAPH_SUFFIXES = tuple(GRAPH_FORMATS)
+
+
+def write_graph(
+    graph: AndOrGraph, path: str | os.PathLike[str], *, counts: Mapping[str, Any] | None = None
+) -> None:
+    """Export `graph` to `path` as JSON, GraphML or DOT, chosen by the suffix.
+
+    `counts` (such as ``{"solution_trees": 4, "sequences": 10}``) is stored with the graph.
+    Raises `InputError` for any other suffix; the file appears only once complete.
+
+    >>> import json, tempfile, pathlib
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "chain.json"
+    >>> write_graph(generate(chain(3)), out, counts={"solution_trees": 2})
+    >>> document = json.loads(out.read_text())
+    >>> len(document["nodes"]), len(document["hyperarcs"]), document["counts"]
+    (6, 4, {'solution_trees': 2})
+    """
+    chunks = GRAPH_FORMATS.get(Path(path).suffix.lower())
+    if chunks is None:
+        raise InputError(
+            str(path),
+            None,
+            f"expected a {', '.join(GRAPH_SUFFIXES[:-1])} or {GRAPH_SUFFIXES[-1]} file name",
+        )
+    write_chunks(path, lambda: chunks(graph, counts))
+
+
+__all__ = ["GRAPH_FORMATS", "GRAPH_SUFFIXES", "ChunkWriter", "write_graph"]
