@@ -29,9 +29,9 @@ from typing import Any
 
 import numpy as np
 import shapely
-import yaml
 
 from hyperarc.errors import InputError
+from hyperarc.readwrite.reader import excerpt, read_document
 
 
 @dataclass(frozen=True)
@@ -133,8 +133,7 @@ def _point(value: Any, source: str, place: str) -> tuple[float, float]:
 
 
 def _short(value: Any) -> str:
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
+    return excerpt(value)
 
 
 def part_from_vertices(
@@ -209,20 +208,7 @@ def load_part(path: str | Path) -> Part:
     """Read a part file (YAML or JSON; see the module docstring)."""
     path = Path(path)
     source = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError as exc:
-        raise InputError(source, None, "no such file") from exc
-    except OSError as exc:
-        raise InputError(source, None, f"cannot read: {exc.strerror}") from exc
-    try:
-        doc = yaml.safe_load(text)
-    except RecursionError as exc:
-        raise InputError(source, None, "not valid YAML/JSON: nested too deeply") from exc
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark is not None else None
-        raise InputError(source, where, "not valid YAML/JSON") from exc
+    doc = read_document(path)  # regular file, size limit, UTF-8, no aliases, text keys
     if not isinstance(doc, dict):
         raise InputError(source, None, "expected a mapping with 'vertices'")
     if "vertices" not in doc:

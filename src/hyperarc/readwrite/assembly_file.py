@@ -21,12 +21,10 @@ Every error names the file, the place in the document and what was expected.
 
 from __future__ import annotations
 
-import json
 import re
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 from hyperarc.errors import InputError
@@ -39,6 +37,7 @@ from hyperarc.model.assembly import (
     complete_hits,
 )
 from hyperarc.model.directions import make_direction_set
+from hyperarc.readwrite.reader import read_document
 
 PART_NAME = re.compile(r"^[A-Za-z0-9_.:#\-]+$")
 
@@ -134,41 +133,9 @@ def _place(loc: tuple[Any, ...]) -> str:
     return out or "document"
 
 
-# The parsers recurse per nesting level; a pathological file would otherwise end in a traceback.
-_TOO_DEEP = "nested too deeply to read (expected an assembly document)"
-
-
 def load_document(path: str | Path) -> Any:
-    """Parse a YAML or JSON file, turning syntax errors into one-line `InputError`s."""
-    path = Path(path)
-    source = str(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise InputError(source, None, "no such file") from None
-    except IsADirectoryError:
-        raise InputError(source, None, "expected a file, found a folder") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(source, None, f"cannot read: {exc}") from None
-    if path.suffix.lower() == ".json":
-        try:
-            return json.loads(text)
-        except RecursionError:
-            raise InputError(source, None, _TOO_DEEP) from None
-        except json.JSONDecodeError as exc:
-            raise InputError(
-                source, f"line {exc.lineno} column {exc.colno}", f"malformed JSON: {exc.msg}"
-            ) from None
-    try:
-        return yaml.safe_load(text)
-    except RecursionError:
-        raise InputError(source, None, _TOO_DEEP) from None
-    except yaml.MarkedYAMLError as exc:
-        mark = exc.problem_mark
-        where = f"line {mark.line + 1} column {mark.column + 1}" if mark else None
-        raise InputError(source, where, f"malformed YAML: {exc.problem}") from None
-    except yaml.YAMLError as exc:
-        raise InputError(source, None, f"malformed YAML: {exc}") from None
+    """Parse a YAML or JSON file through the one checked reader (`readwrite.reader`)."""
+    return read_document(path)
 
 
 def read_assembly(path: str | Path) -> Assembly:

@@ -1,0 +1,367 @@
+"""The one entry through which hyperarc reads every input file.
+
+A hostile or broken file must end in one `InputError` line, never in a traceback, a hang or
+an exhausted machine. Every reader of the package goes through here, so each defence holds
+for all of them at once:
+
+- only a **regular file** is read (not a folder, device, pipe or socket: ``/dev/zero`` would
+  never end), and at most `input_size_limit` bytes of it (16 MiB by default; set
+  ``HYPERARC_MAX_INPUT_BYTES`` or pass ``max_bytes``);
+- the bytes must be **UTF-8** (a leading byte-order mark is allowed);
+- YAML is read **without aliases** (``*name``): an alias repeats a subtree without its size
+  showing in the file, so a kilobyte can expand to gigabytes when validated. Duplicate keys
+  are refused in YAML and JSON (the last one would silently win);
+- the parsed **document is checked** once: mapping keys are text, text holds no lone
+  surrogate (it could not be written back out as UTF-8), numbers are finite and integers have
+  at most `MAX_INTEGER_DIGITS` digits (which also keeps clear of Python's 4300-digit limit
+  on converting text to integers), nesting is at most `MAX_DEPTH` levels, and only mappings,
+  lists, text, numbers, booleans and null occur;
+- error messages quote the input only through `excerpt`, a short bounded rendering.
+
+Public API: `read_input_bytes`, `read_input_text`, `read_document`, `parse_document`,
+`input_size_limit`, `excerpt`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import stat
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from hyperarc.errors import InputError
+
+#: Environment variable that sets the largest input file, in bytes.
+MAX_INPUT_BYTES_VARIABLE = "HYPERARC_MAX_INPUT_BYTES"
+#: The default largest input file: far above any real product or part file (kilobytes).
+DEFAULT_MAX_INPUT_BYTES = 16 * 1024 * 1024
+#: Integers in documents have at most this many digits (ids, counts and coordinates need few).
+MAX_INTEGER_DIGITS = 30
+#: Mappings and lists nest at most this deep.
+MAX_DEPTH = 64
+
+_LARGEST_INTEGER = 10**MAX_INTEGER_DIGITS
+
+
+def input_size_limit(max_bytes: int | None = None) -> int:
+    """The largest input file in bytes: `max_bytes`, else ``$HYPERARC_MAX_INPUT_BYTES``, else
+    `DEFAULT_MAX_INPUT_BYTES`."""
+    if max_bytes is not None:
+        if isinstance(max_bytes, bool) or not isinstance(max_bytes, int) or max_bytes < 1:
+            raise ValueError(f"max_bytes: expected a positive integer, got {excerpt(max_bytes)}")
+        return max_bytes
+    text = os.environ.get(MAX_INPUT_BYTES_VARIABLE)
+    if text is None or not text.strip():
+        return DEFAULT_MAX_INPUT_BYTES
+    text = text.strip()
+    if not (text.isascii() and text.isdigit() and len(text) <= 18 and int(text) > 0):
+        raise InputError(
+            MAX_INPUT_BYTES_VARIABLE,
+            None,
+            f"expected a positive number of bytes, got {excerpt(text)}",
+        )
+    return int(text)
+
+
+def read_input_bytes(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> bytes:
+    """The bytes of the regular file `path`, refusing anything else or anything too large."""
+    limit = input_size_limit(max_bytes)
+    source = str(path)
+    try:
+        # O_NONBLOCK: opening a pipe must not wait for a writer before we can refuse it.
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
+    except FileNotFoundError:
+        raise InputError(source, None, "no such file") from None
+    except IsADirectoryError:
+        raise InputError(source, None, "expected a file, found a folder") from None
+    except OSError as exc:
+        raise InputError(source, None, f"cannot read: {_reason(exc)}") from None
+    try:
+        info = os.fstat(fd)
+        if stat.S_ISDIR(info.st_mode):
+            raise InputError(source, None, "expected a file, found a folder")
+        if not stat.S_ISREG(info.st_mode):
+            raise InputError(source, None, "expected a regular file (not a device, pipe or socket)")
+        if info.st_size > limit:
+            raise InputError(source, None, _too_large(info.st_size, limit))
+        os.set_blocking(fd, True)
+        chunks: list[bytes] = []
+        size = 0
+        while size <= limit:  # the file may grow while we read it
+            chunk = os.read(fd, min(1 << 20, limit + 1 - size))
+            if not chunk:
+                break
+            chunks.append(chunk)
+            size += len(chunk)
+        if size > limit:
+            raise InputError(source, None, _too_large(size, limit))
+        return b"".join(chunks)
+    except OSError as exc:
+        raise InputError(source, None, f"cannot read: {_reason(exc)}") from None
+    finally:
+        os.close(fd)
+
+
+def read_input_text(path: str | os.PathLike[str], *, max_bytes: int | None = None) -> str:
+    """The UTF-8 text of the regular file `path` (see `read_input_bytes`)."""
+    data = read_input_bytes(path, max_bytes=max_bytes)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise InputError(
+            str(path),
+            f"line {line}",
+            f"not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start})",
+        ) from None
+
+
+def read_document(
+    path: str | os.PathLike[str], *, max_bytes: int | None = None, json_only: bool | None = None
+) -> Any:
+    """Read and check a YAML or JSON document (JSON by a ``.json`` suffix, else YAML).
+
+    `json_only` forces the format either way. Returns plain Python data: dicts with text keys,
+    lists, text, finite numbers, booleans and None.
+    """
+    text = read_input_text(path, max_bytes=max_bytes)
+    if json_only is None:
+        json_only = Path(path).suffix.lower() == ".json"
+    return parse_document(text, str(path), json_only=json_only)
+
+
+def parse_document(text: str, source: str | None = None, *, json_only: bool = False) -> Any:
+    """Parse YAML (or, with `json_only`, JSON) text and check it as `read_document` does."""
+    document = _parse_json(text, source) if json_only else _parse_yaml(text, source)
+    check_document(document, source)
+    return document
+
+
+# ----------------------------------------------------------------------------- JSON
+
+
+class _Refused(ValueError):
+    """A JSON hook's refusal (carries the message for the one-line error)."""
+
+
+def _json_integer(text: str) -> int:
+    digits = len(text.lstrip("-"))
+    if digits > MAX_INTEGER_DIGITS:
+        raise _Refused(f"a {digits}-digit integer (expected at most {MAX_INTEGER_DIGITS} digits)")
+    return int(text)
+
+
+def _json_constant(name: str) -> float:
+    raise _Refused(f"{name} is not a number (expected finite numbers)")
+
+
+def _json_object(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in pairs:
+        if key in out:
+            raise _Refused(f"key {excerpt(key)} appears twice in one object")
+        out[key] = value
+    return out
+
+
+def _parse_json(text: str, source: str | None) -> Any:
+    try:
+        return json.loads(
+            text,
+            parse_int=_json_integer,
+            parse_constant=_json_constant,
+            object_pairs_hook=_json_object,
+        )
+    except RecursionError:
+        raise InputError(source, None, _TOO_DEEP) from None
+    except json.JSONDecodeError as exc:
+        raise InputError(
+            source, f"line {exc.lineno} column {exc.colno}", f"malformed JSON: {exc.msg}"
+        ) from None
+    except _Refused as exc:
+        raise InputError(source, None, f"malformed JSON: {exc}") from None
+
+
+# ----------------------------------------------------------------------------- YAML
+
+_TOO_DEEP = f"nested too deeply to read (expected at most {MAX_DEPTH} levels)"
+
+
+class _Refusal(yaml.constructor.ConstructorError):
+    """Well-formed YAML that hyperarc refuses to read (an alias, a duplicate key, ...)."""
+
+
+class _SafeLoader(yaml.SafeLoader):
+    """PyYAML's safe loader without aliases, duplicate keys, dates or unbounded integers."""
+
+    def compose_node(self, parent: Any, index: Any) -> Any:
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise _Refusal(
+                None,
+                None,
+                f"YAML aliases (*{str(event.anchor)[:30]}) are not allowed; write the value out",
+                event.start_mark,
+            )
+        return super().compose_node(parent, index)
+
+    def construct_mapping(self, node: Any, deep: bool = False) -> dict[Any, Any]:
+        if isinstance(node, yaml.MappingNode):
+            self.flatten_mapping(node)  # merge keys (<<) only ever refer to aliases: refused
+            seen: set[Any] = set()
+            for key_node, _ in node.value:
+                key = self.construct_object(key_node, deep=deep)
+                try:
+                    duplicate = key in seen
+                    seen.add(key)
+                except TypeError:  # an unhashable key; the base class explains it
+                    continue
+                if duplicate:
+                    raise _Refusal(
+                        None, None, f"key {excerpt(key)} appears twice", key_node.start_mark
+                    )
+        return super().construct_mapping(node, deep=deep)
+
+    def construct_yaml_int(self, node: Any) -> int:
+        digits = sum(c.isdigit() for c in str(node.value))
+        if digits > MAX_INTEGER_DIGITS:
+            raise _Refusal(
+                None,
+                None,
+                f"a {digits}-digit integer (expected at most {MAX_INTEGER_DIGITS} digits)",
+                node.start_mark,
+            )
+        return super().construct_yaml_int(node)
+
+
+_SafeLoader.add_constructor("tag:yaml.org,2002:int", _SafeLoader.construct_yaml_int)
+# An unquoted 2024-01-31 stays text: a date object would only fail later, further from the file.
+_SafeLoader.add_constructor("tag:yaml.org,2002:timestamp", yaml.SafeLoader.construct_yaml_str)
+
+
+def _parse_yaml(text: str, source: str | None) -> Any:
+    try:
+        return yaml.load(text, Loader=_SafeLoader)  # a safe loader subclass
+    except RecursionError:
+        raise InputError(source, None, _TOO_DEEP) from None
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        where = f"line {mark.line + 1} column {mark.column + 1}" if mark else None
+        problem = _one_line(exc.problem or exc.context or "unreadable")
+        if not isinstance(exc, _Refusal):
+            problem = f"malformed YAML: {problem}"
+        raise InputError(source, where, problem) from None
+    except yaml.YAMLError as exc:
+        raise InputError(source, None, f"malformed YAML: {_one_line(str(exc))}") from None
+
+
+# ------------------------------------------------------------------- document checks
+
+_SCALARS = (str, int, float, bool, type(None))
+
+
+def check_document(document: Any, source: str | None = None) -> None:
+    """Raise `InputError` at the first place where `document` is not plain, bounded data."""
+    stack: list[tuple[Any, str, int]] = [(document, "", 0)]
+    while stack:
+        value, place, depth = stack.pop()
+        if depth > MAX_DEPTH:
+            raise InputError(source, place or None, _TOO_DEEP)
+        if isinstance(value, dict):
+            items = list(value.items())
+            for key, item in reversed(items):
+                if not isinstance(key, str):
+                    raise InputError(
+                        source,
+                        place or None,
+                        f"key {excerpt(key)}: expected text (quote it in YAML)",
+                    )
+                _check_text(key, source, place or None, "key")
+                stack.append((item, f"{place}.{key}" if place else key, depth + 1))
+        elif isinstance(value, list):
+            for k in range(len(value) - 1, -1, -1):
+                stack.append((value[k], f"{place}[{k}]", depth + 1))
+        elif isinstance(value, str):
+            _check_text(value, source, place or None, "text")
+        elif isinstance(value, bool) or value is None:
+            continue
+        elif isinstance(value, int):
+            if not -_LARGEST_INTEGER < value < _LARGEST_INTEGER:
+                raise InputError(
+                    source,
+                    place or None,
+                    f"integer too large (expected at most {MAX_INTEGER_DIGITS} digits)",
+                )
+        elif isinstance(value, float):
+            if not math.isfinite(value):
+                raise InputError(
+                    source, place or None, f"expected a finite number, got {excerpt(value)}"
+                )
+        else:
+            raise InputError(
+                source,
+                place or None,
+                f"expected a mapping, list, text, number, boolean or null, "
+                f"got {type(value).__name__}",
+            )
+
+
+def _check_text(text: str, source: str | None, place: str | None, what: str) -> None:
+    for k, char in enumerate(text):
+        if "\ud800" <= char <= "\udfff":
+            raise InputError(
+                source,
+                place,
+                f"{what} {excerpt(text)} holds a lone surrogate at position {k} "
+                "(expected valid Unicode)",
+            )
+
+
+# ---------------------------------------------------------------------------- helpers
+
+
+def excerpt(value: Any, limit: int = 60) -> str:
+    """A short, bounded rendering of `value` for an error message (never the whole input).
+
+    Containers are described by size, long text and long numbers are cut, and control
+    characters and surrogates are shown escaped, so the excerpt is itself one safe line.
+    """
+    if isinstance(value, str):
+        shown = value if len(value) <= limit else value[: max(limit - 3, 1)]
+        text = shown.encode("unicode_escape", "backslashreplace").decode("ascii")
+        text = text.replace("'", "\\'")
+        return f"'{text}'" + ("..." if len(shown) < len(value) else "")
+    if isinstance(value, bool) or value is None:
+        return repr(value)
+    if isinstance(value, int):
+        if value.bit_length() > 3 * limit:
+            return f"an integer of about {int(value.bit_length() * 0.30103)} digits"
+        text = str(value)
+        return text if len(text) <= limit else text[: limit - 3] + "..."
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, dict):
+        return f"a mapping of {len(value)} keys"
+    if isinstance(value, list | tuple):
+        return f"a list of {len(value)} items"
+    return f"a {type(value).__name__}"
+
+
+def _too_large(size: int, limit: int) -> str:
+    return (
+        f"larger than the input limit of {limit} bytes (got at least {size}; "
+        f"raise it with {MAX_INPUT_BYTES_VARIABLE})"
+    )
+
+
+def _reason(exc: OSError) -> str:
+    return (exc.strerror or type(exc).__name__).lower()
+
+
+def _one_line(text: str) -> str:
+    line = " ".join(str(text).split())
+    return line if len(line) <= 200 else line[:197] + "..."
