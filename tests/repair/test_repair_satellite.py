@@ -194,12 +194,12 @@ def test_direction_change_cost(satellite: AndOrGraph) -> None:
 @pytest.mark.parametrize(
     ("replace", "spares", "flag", "fragment"),
     [
-        ("Q", None, "--replace", "'Q' is not a part"),
-        ("", None, "--replace", "got nothing"),
-        ("M,,P", None, "--replace", "empty part name"),
-        ("F,P,M,A,B", None, "--replace", "whole product"),
-        ("M", "Z", "--spares", "'Z' is not a part"),
-        ("M", "", "--spares", "got nothing"),
+        ("Q", None, "replace", "'Q' is not a part"),
+        ("", None, "replace", "got nothing"),
+        ("M,,P", None, "replace", "empty part name"),
+        ("F,P,M,A,B", None, "replace", "whole product"),
+        ("M", "Z", "spares", "'Z' is not a part"),
+        ("M", "", "spares", "got nothing"),
     ],
 )
 def test_bad_names(
@@ -207,7 +207,8 @@ def test_bad_names(
 ) -> None:
     with pytest.raises(InputError) as caught:
         repair_problem(satellite, replace, spares)
-    assert caught.value.source == flag
+    assert caught.value.parameter == flag
+    assert str(caught.value).startswith(f"{flag}: ")  # the parameter, never a CLI flag
     assert fragment in str(caught.value)
     assert "\n" not in str(caught.value)
 

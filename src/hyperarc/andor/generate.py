@@ -404,7 +404,8 @@ def generate(
         if max_nodes is not None and len(seen) > max_nodes:
             raise LimitExceeded(
                 f"generation stopped: more than {max_nodes} nodes found "
-                f"({expanded} expanded, {n_arcs} hyperarcs so far); raise --max-nodes"
+                f"({expanded} expanded, {n_arcs} hyperarcs so far); raise {{max_nodes}}",
+                parameters=("max_nodes",),
             )
     return _build_graph(assembly, seen, arc_parent, arc_moving, arc_dirs, dtype)
 

@@ -21,6 +21,7 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
     simulate,
 )
 from hyperarc.cli.app import app
+from hyperarc.cli.common import flag_of
 from hyperarc.errors import HyperarcError
 
 EXIT_BAD_INPUT = 2
@@ -35,7 +36,7 @@ def main(argv: list[str] | None = None) -> None:
     try:
         result = app(args=argv, prog_name="hyperarc", standalone_mode=False)
     except HyperarcError as error:
-        _fail(str(error), EXIT_BAD_INPUT)
+        _fail(error.describe(flag_of), EXIT_BAD_INPUT)
     except NoArgsIsHelpError as error:
         # `hyperarc` or a group without a command: show the help, as Typer would.
         print(error.ctx.get_help() if error.ctx else str(error), file=sys.stderr)

@@ -14,6 +14,15 @@ from hyperarc.readwrite import read_blocking_graphs, read_product
 from hyperarc.readwrite.assembly_file import load_document
 
 
+def flag_of(parameter: str) -> str:
+    """The command-line flag of a library parameter: ``max_nodes`` -> ``--max-nodes``.
+
+    Library errors name parameters (`hyperarc.errors`); the CLI prints them as its flags,
+    which are named after the parameters.
+    """
+    return "--" + parameter.replace("_", "-")
+
+
 def load_contacts(path: Path) -> list[tuple[str, str]]:
     """A contact graph for blocking-graph folders: a YAML/JSON list of part-name pairs."""
     document = load_document(path)

@@ -18,7 +18,7 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
-from hyperarc.cli.common import build_graph, open_product
+from hyperarc.cli.common import build_graph, flag_of, open_product
 from hyperarc.errors import InputError, LimitExceeded
 from hyperarc.plans.trees import format_tree, parse_tree
 from hyperarc.repair import (
@@ -172,7 +172,9 @@ def repair(
 
     fixed = None
     if disassembly is not None:
-        fixed = check_disassembly(problem, parse_tree(graph, disassembly, "--disassembly"))
+        fixed = check_disassembly(
+            problem, parse_tree(graph, disassembly, "--disassembly"), "--disassembly"
+        )
 
     # The exact count may outgrow the memory guard on big products; the listing is lazy and
     # still works then, so the count is reported as unknown (null) rather than failing.
@@ -194,7 +196,7 @@ def repair(
         try:
             cases = reassembly_cases(problem, max_states)
         except LimitExceeded as exc:
-            cases, count_note = None, str(exc)
+            cases, count_note = None, exc.describe(flag_of)
     count = None if cases is None else sum(case.sequences for case in cases)
     listed: list[tuple[RepairSequence, float]] = []
     best_exact: bool | None = None

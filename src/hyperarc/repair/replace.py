@@ -56,7 +56,8 @@ def check_states(states: int, max_states: int | None) -> None:
         raise LimitExceeded(
             f"stopped after {max_states} partial states: the disassembly trees of this product "
             "keep too many different sets of subassemblies to count or optimise exactly "
-            "(raise --max-states, or list sequences with --limit)"
+            "(raise {max_states}, or list sequences with {limit})",
+            parameters=("max_states", "limit"),
         )
 
 
@@ -175,21 +176,31 @@ class RepairProblem:
 
 
 def _part_list(
-    assembly: Assembly, text: str | Iterable[str], flag: str, *, allow_empty: bool = False
+    assembly: Assembly, text: str | Iterable[str], parameter: str, *, allow_empty: bool = False
 ) -> int:
     names = [n.strip() for n in text.split(",")] if isinstance(text, str) else list(text)
     if not names or names == [""]:
         if allow_empty:
             return 0
-        raise InputError(flag, None, "expected a comma-separated list of part names, got nothing")
+        raise InputError(
+            None,
+            None,
+            "expected a comma-separated list of part names, got nothing",
+            parameter=parameter,
+        )
     known = ", ".join(assembly.parts[:8]) + (", ..." if assembly.n_parts > 8 else "")
     mask = 0
     for k, name in enumerate(names):
         if not name:
-            raise InputError(flag, f"item {k + 1}", "empty part name in the list")
+            raise InputError(
+                None, f"item {k + 1}", "empty part name in the list", parameter=parameter
+            )
         if name not in assembly.part_index:
             raise InputError(
-                flag, None, f"'{name}' is not a part of the product (expected one of {known})"
+                None,
+                None,
+                f"'{name}' is not a part of the product (expected one of {known})",
+                parameter=parameter,
             )
         mask |= 1 << assembly.part_index[name]
     return mask
@@ -202,18 +213,19 @@ def repair_problem(
 ) -> RepairProblem:
     """Validate target and spare part names (a comma-separated string or a list of names).
 
-    Raises `InputError` naming ``--replace`` or ``--spares`` for an empty list, an empty or
-    unknown name, or targets that make up the whole product.
+    Raises `InputError` naming the parameter `replace` or `spares` for an empty list, an
+    empty or unknown name, or targets that make up the whole product.
     """
     assembly = graph.assembly
-    targets = _part_list(assembly, replace, "--replace")
+    targets = _part_list(assembly, replace, "replace")
     if targets == assembly.product:
         raise InputError(
-            "--replace",
+            None,
             None,
             "the targets make up the whole product; expected a proper subset of its parts",
+            parameter="replace",
         )
-    spare_mask = 0 if spares is None else _part_list(assembly, spares, "--spares")
+    spare_mask = 0 if spares is None else _part_list(assembly, spares, "spares")
     return RepairProblem(graph, targets, spare_mask)
 
 
@@ -287,22 +299,31 @@ def _replace_part(problem: RepairProblem, fixed: SolutionTree | None) -> Iterato
 
 
 def check_disassembly(
-    problem: RepairProblem, tree: SolutionTree, source: str | None = "--disassembly"
+    problem: RepairProblem, tree: SolutionTree, source: str | None = None
 ) -> SolutionTree:
     """Check that `tree` (e.g. read with `parse_tree`) is a disassembly tree of the problem:
-    from the product, never splitting a terminal, every tip a terminal. Raises `InputError`."""
+    from the product, never splitting a terminal, every tip a terminal. Raises `InputError`
+    naming `source` (where the tree came from) or else the parameter `tree`."""
     assembly, mode = problem.assembly, problem.disassembly_mode
+    parameter = None if source else "tree"
     if tree.node != assembly.product:
-        raise InputError(source, None, "expected a tree from the whole product")
+        raise InputError(
+            source, None, "expected a tree from the whole product", parameter=parameter
+        )
 
     def walk(t: SolutionTree) -> None:
         name = assembly.node_name(t.node)
         if t.arc is None and not mode.is_terminal(t.node):
             raise InputError(
-                source, name, "a tip still holds a target with parts that have no spares"
+                source,
+                name,
+                "a tip still holds a target with parts that have no spares",
+                parameter=parameter,
             )
         if t.arc is not None and mode.is_terminal(t.node):
-            raise InputError(source, name, "a disassembly stops at this terminal node")
+            raise InputError(
+                source, name, "a disassembly stops at this terminal node", parameter=parameter
+            )
         for child in t.children:
             walk(child)
 
