@@ -5,7 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 
 from hyperarc.andor import generate
-from hyperarc.feasibility import PredicateChecker, default_checkers
+from hyperarc.feasibility import (
+    PredicateChecker,
+    PruningChecker,
+    SplitChecker,
+    StabilityCheck,
+    default_checkers,
+)
 from hyperarc.plans.counting import count_solution_trees
 from hyperarc.readwrite import read_product
 from hyperarc.synthetic import chain
@@ -21,8 +27,7 @@ def test_a_user_predicate_narrows_the_graph() -> None:
         calls.append((base, moving, direction))
         return direction != "-x"
 
-    checkers = (*default_checkers(assembly), PredicateChecker(no_motion_along_minus_x))
-    graph = generate(assembly, checkers=checkers)
+    graph = generate(assembly, checkers=[PredicateChecker(no_motion_along_minus_x)])
     assert calls, "the predicate was never asked"
     assert all(isinstance(b, frozenset) and isinstance(m, frozenset) for b, m, _ in calls)
     names = {graph.node_name(i) for i in range(graph.n_nodes)}
@@ -34,8 +39,36 @@ def test_a_user_predicate_narrows_the_graph() -> None:
 
 def test_without_checkers_only_separability_remains() -> None:
     assembly = chain(5)  # discs in a row: only runs of discs are connected
-    loose = generate(assembly, checkers=[])
+    loose = generate(assembly, checkers=[], replace_defaults=True)
     strict = generate(assembly)
     assert strict.hyperarc_set() < loose.hyperarc_set()
     # Without the stability checker, any set of discs may lift off sideways.
     assert loose.n_nodes == 2**5 - 1
+
+
+def test_user_checkers_add_to_the_defaults() -> None:
+    # chain(5): the default stability check keeps only runs of discs; a permissive predicate
+    # added to it must not bring the disconnected subsets back.
+    assembly = chain(5)
+    anything = PredicateChecker(lambda assembly, base, moving, direction: True)
+    assert (
+        generate(assembly, checkers=[anything]).hyperarc_set() == generate(assembly).hyperarc_set()
+    )
+    alone = generate(assembly, checkers=[anything], replace_defaults=True)
+    assert (
+        alone.hyperarc_set()
+        == generate(assembly, checkers=[], replace_defaults=True).hyperarc_set()
+    )
+    explicit = generate(assembly, checkers=default_checkers(assembly), replace_defaults=True)
+    assert explicit.hyperarc_set() == generate(assembly).hyperarc_set()
+
+
+def test_a_checker_must_follow_the_protocol() -> None:
+    import pytest
+
+    with pytest.raises(TypeError, match="not a SplitChecker"):
+        generate(chain(3), checkers=[lambda *args: True])  # a bare function is not a checker
+    assert isinstance(StabilityCheck(), SplitChecker) and isinstance(
+        StabilityCheck(), PruningChecker
+    )
+    assert not isinstance(PredicateChecker(lambda *a: True), PruningChecker)

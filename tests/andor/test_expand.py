@@ -52,6 +52,8 @@ def test_owner_indexes_the_batch_and_rows_of_a_node_are_contiguous() -> None:
 
 def test_checkers_narrow_what_expand_returns() -> None:
     assembly = chain(5)
-    loose = expand(assembly, [assembly.product], checkers=[StabilityCheck("none")])
+    loose = expand(
+        assembly, [assembly.product], checkers=[StabilityCheck("none")], replace_defaults=True
+    )
     strict = expand(assembly, [assembly.product])
     assert _rows(strict) < _rows(loose)

@@ -31,7 +31,7 @@ from hyperarc.feasibility.checkers import (
     SplitBatch,
     SplitChecker,
     combined_pruning,
-    default_checkers,
+    resolve_checkers,
 )
 from hyperarc.model.assembly import Assembly, bits
 from hyperarc.model.masks import (
@@ -318,9 +318,15 @@ class Expander:
     one batch at a time (best-first searches) instead of generating the whole graph.
     """
 
-    def __init__(self, assembly: Assembly, checkers: Sequence[SplitChecker] | None = None) -> None:
+    def __init__(
+        self,
+        assembly: Assembly,
+        checkers: Sequence[SplitChecker] | None = None,
+        *,
+        replace_defaults: bool = False,
+    ) -> None:
         self.assembly = assembly
-        self.checkers = tuple(checkers) if checkers is not None else default_checkers(assembly)
+        self.checkers = resolve_checkers(assembly, checkers, replace_defaults=replace_defaults)
         self.chain = CheckerChain(self.checkers)
         self.pruning = combined_pruning(assembly, self.checkers)
         self.dtype = mask_dtype(assembly.n_parts)
@@ -340,31 +346,36 @@ def expand(
     assembly: Assembly,
     nodes: np.ndarray | Sequence[int],
     checkers: Sequence[SplitChecker] | None = None,
+    *,
+    replace_defaults: bool = False,
 ) -> Splits:
     """The feasible splits of each node in `nodes` (masks), as `generate` finds them.
 
-    `checkers` as in `generate`. To expand many batches, build one `Expander` and call it.
+    `checkers` and `replace_defaults` as in `generate`. To expand many batches, build one
+    `Expander` and call it.
     """
-    return Expander(assembly, checkers)(nodes)
+    return Expander(assembly, checkers, replace_defaults=replace_defaults)(nodes)
 
 
 def generate(
     assembly: Assembly,
     checkers: Sequence[SplitChecker] | None = None,
     *,
+    replace_defaults: bool = False,
     max_nodes: int | None = None,
     progress: ProgressCallback | None = None,
 ) -> AndOrGraph:
     """The complete AND/OR graph of `assembly` (seed section II).
 
-    `checkers` are the preconditions applied to every separable split (default: the
-    assembly's attachments and stability rules; see `hyperarc.feasibility`). `max_nodes`
+    Every separable split is tested by the assembly's attachment and stability rules and
+    then by `checkers` (preconditions of your own, see `hyperarc.feasibility`); with
+    `replace_defaults`, `checkers` are the only preconditions. `max_nodes`
     stops the search with `LimitExceeded` once more nodes than that have been found; it is
     checked after each wave of expansion, so one wave may run past it.
     """
     n = assembly.n_parts
     dtype = mask_dtype(n)
-    expander = Expander(assembly, checkers)
+    expander = Expander(assembly, checkers, replace_defaults=replace_defaults)
     seen = as_masks([assembly.product], n)
     frontier = seen
     arc_parent: list[np.ndarray] = []

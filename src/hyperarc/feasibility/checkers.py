@@ -57,12 +57,30 @@ class Pruning:
 
 @runtime_checkable
 class SplitChecker(Protocol):
-    """One precondition on splits."""
+    """One precondition on splits: the extension contract of the generator.
+
+    A checker has a `name` and `admit`, which returns per split of a batch the direction
+    bits it still accepts (a subset of ``batch.directions``; 0 rejects the split). It may
+    also offer necessary conditions the enumeration applies early: see `PruningChecker`.
+    """
 
     name: str
 
     def admit(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         """Direction bits still feasible for each split of `batch` (0 = infeasible)."""
+        ...
+
+
+@runtime_checkable
+class PruningChecker(SplitChecker, Protocol):
+    """A checker that also states necessary conditions (`Pruning`) for the enumeration.
+
+    The generator then never builds the splits that violate them; `admit` must still reject
+    every such split, so a pruning is a speed-up and never changes the graph.
+    """
+
+    def pruning(self, assembly: Assembly) -> Pruning:
+        """The conditions every split this checker admits satisfies."""
         ...
 
 
@@ -218,10 +236,9 @@ def combined_pruning(assembly: Assembly, checkers: Sequence[SplitChecker]) -> Pr
     graphs: list[tuple[int, ...]] = []
     never_cut: list[int] = []
     for checker in checkers:
-        offer = getattr(checker, "pruning", None)
-        if offer is None:
+        if not isinstance(checker, PruningChecker):
             continue
-        hint = offer(assembly)
+        hint = checker.pruning(assembly)
         graphs.extend(g for g in hint.connected_through if g not in graphs)
         never_cut.extend(hint.never_cut)
     return Pruning(tuple(graphs), tuple(never_cut))
@@ -232,15 +249,43 @@ def default_checkers(assembly: Assembly) -> tuple[SplitChecker, ...]:
     return (AttachmentCheck(), StabilityCheck(assembly.stability, assembly.unstable))
 
 
+def resolve_checkers(
+    assembly: Assembly,
+    checkers: Sequence[SplitChecker] | None = None,
+    *,
+    replace_defaults: bool = False,
+) -> tuple[SplitChecker, ...]:
+    """The checkers a generation applies: the defaults, then `checkers`.
+
+    The caller's checkers are added to `default_checkers` (the attachment and stability
+    rules the assembly asks for), so a user predicate narrows the usual graph; with
+    `replace_defaults` they are the only ones (an empty list leaves separability alone).
+
+    >>> from hyperarc.synthetic import chain
+    >>> always = PredicateChecker(lambda assembly, base, moving, direction: True)
+    >>> [c.name for c in resolve_checkers(chain(3), [always])]
+    ['attachments', 'stability', 'predicate']
+    >>> [c.name for c in resolve_checkers(chain(3), [always], replace_defaults=True)]
+    ['predicate']
+    """
+    own = tuple(checkers or ())
+    for checker in own:
+        if not isinstance(checker, SplitChecker):
+            raise TypeError(f"{checker!r} is not a SplitChecker (it needs `name` and `admit`)")
+    return own if replace_defaults else (*default_checkers(assembly), *own)
+
+
 __all__ = [
     "AttachmentCheck",
     "CheckerChain",
     "PredicateChecker",
     "Pruning",
+    "PruningChecker",
     "RelationalSeparability",
     "SplitBatch",
     "SplitChecker",
     "StabilityCheck",
     "combined_pruning",
     "default_checkers",
+    "resolve_checkers",
 ]
