@@ -17,8 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from hyperarc.manipulation.feeder import NoDesign, design_feeder
-from hyperarc.manipulation.polygon import load_part, part_from_vertices
+from hyperarc.manipulation.fences.feeder import NoDesign, design_feeder
+from hyperarc.manipulation.geometry import part_from_vertices
+from hyperarc.readwrite.part_file import load_part
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -9,9 +9,9 @@ import pytest
 
 from hyperarc.configmap import CircleSet
 from hyperarc.errors import InputError
-from hyperarc.manipulation.feeder import NoDesign, check_fence_length, design_feeder
 from hyperarc.manipulation.fences import Conveyor, feeder_layout
-from hyperarc.manipulation.polygon import load_part
+from hyperarc.manipulation.fences.feeder import NoDesign, check_fence_length, design_feeder
+from hyperarc.readwrite.part_file import load_part
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "parts"
 MINE = ["rectangle.yaml", "l_bracket.yaml", "pinwheel.yaml", "irregular20.yaml"]

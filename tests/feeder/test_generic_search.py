@@ -5,7 +5,7 @@ from pathlib import Path
 
 from hyperarc.configmap import CircleSet, CodeSetState, MapOperation, breadth_first_plan, set_key
 from hyperarc.manipulation.fences import Conveyor, Fence, fence_family
-from hyperarc.manipulation.polygon import load_part
+from hyperarc.readwrite.part_file import load_part
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "parts"
 

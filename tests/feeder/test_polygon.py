@@ -6,7 +6,8 @@ from pathlib import Path
 import pytest
 
 from hyperarc.errors import InputError
-from hyperarc.manipulation.polygon import load_part, part_from_vertices
+from hyperarc.manipulation.geometry import part_from_vertices
+from hyperarc.readwrite.part_file import load_part
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "parts"
 MINE = ["rectangle.yaml", "l_bracket.yaml", "pinwheel.yaml", "irregular20.yaml"]

@@ -6,15 +6,13 @@ import numpy as np
 import pytest
 
 from hyperarc.manipulation.fences import Conveyor, Fence, fence_family, fence_lean
-from hyperarc.manipulation.polygon import part_from_vertices
-from hyperarc.manipulation.pushing import (
+from hyperarc.manipulation.fences.pushing import (
     contact_vertex,
     moment_arm,
     push_function,
-    radius_function,
     rotation_rate_bounds,
-    turned,
 )
+from hyperarc.manipulation.geometry import part_from_vertices, radius_function, turned
 
 W, H = 4.0, 2.0
 RECT = part_from_vertices([[0, 0], [W, 0], [W, H], [0, H]])

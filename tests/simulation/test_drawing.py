@@ -9,7 +9,7 @@ import pytest
 from hyperarc.drawing.feeder import draw_feeder, simulate_feeder_paths
 from hyperarc.errors import InputError
 from hyperarc.manipulation.fences import Conveyor, Fence
-from hyperarc.manipulation.polygon import load_part
+from hyperarc.readwrite.part_file import load_part
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "parts"
 

@@ -6,17 +6,11 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from hyperarc.manipulation.polygon import part_from_vertices
-from hyperarc.manipulation.simulate import (
-    part_geometry,
-    push_parts,
-    random_supports,
-    single_support,
-    solve_fence_twists,
-    solve_twists,
-    uniform_support,
-)
-from hyperarc.manipulation.verify import DEFAULT_TOLERANCE
+from hyperarc.manipulation.fences.push import push_parts
+from hyperarc.manipulation.fences.supports import random_supports, single_support, uniform_support
+from hyperarc.manipulation.fences.twists import solve_fence_twists, solve_twists
+from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE
+from hyperarc.manipulation.geometry import part_from_vertices
 
 RECTANGLE = part_from_vertices([[0, 0], [4, 0], [4, 2], [0, 2]], name="rect")
 L_SHAPE = part_from_vertices([[0, 0], [4, 0], [4, 1.5], [1, 1.5], [1, 3], [0, 3]], name="L")
@@ -69,7 +63,7 @@ def test_symmetric_support_pushed_through_the_centre_of_mass_translates():
 
 
 def test_a_push_through_the_centre_of_mass_does_not_turn_the_part():
-    geometry = part_geometry(RECTANGLE)
+    geometry = RECTANGLE
     support = uniform_support(geometry)
     # theta = 0, push along +y: the bottom edge is flush and the centre of mass projects into it.
     result = push_parts(geometry, support, 0.0, math.pi / 2, distance=5.0)
@@ -79,7 +73,7 @@ def test_a_push_through_the_centre_of_mass_does_not_turn_the_part():
 def test_sense_of_rotation_follows_the_moment_whatever_the_support():
     # Mason: with a frictionless pusher the part turns with the moment of the push about the
     # centre of mass, for every support distribution.
-    geometry = part_geometry(RECTANGLE)
+    geometry = RECTANGLE
     supports = random_supports(geometry, 300, np.random.default_rng(3))
     # Turned by 0.3 and pushed along +y, the lowest corner is (-2, -1) turned, at x = -1.61:
     # left of the centre of mass, so the push turns the part clockwise, back towards 0.
@@ -91,15 +85,18 @@ def test_sense_of_rotation_follows_the_moment_whatever_the_support():
 
 def test_rates_obey_the_peshkin_sanderson_slow_bound():
     # |d theta / ds| >= d / (a^2 + d^2): the centre of rotation lies no farther than the tip line.
-    geometry = part_geometry(L_SHAPE)
+    geometry = L_SHAPE
     supports = random_supports(geometry, 2000, np.random.default_rng(11))
     a = geometry.radius
     rng = np.random.default_rng(12)
     phi = rng.uniform(0, 2 * math.pi, 2000)
     c, s = np.cos(phi), np.sin(phi)
-    hull_y = s[:, None] * geometry.hull[None, :, 0] + c[:, None] * geometry.hull[None, :, 1]
+    hull_y = (
+        s[:, None] * geometry.hull_about_com[None, :, 0]
+        + c[:, None] * geometry.hull_about_com[None, :, 1]
+    )
     vertex = np.argmin(hull_y, axis=1)
-    h = geometry.hull[vertex]
+    h = geometry.hull_about_com[vertex]
     contact = np.stack([c * h[:, 0] - s * h[:, 1], s * h[:, 0] + c * h[:, 1]], axis=1)
     pts = supports.points
     rotated = np.stack(
@@ -119,7 +116,7 @@ def test_rates_obey_the_peshkin_sanderson_slow_bound():
 def test_rectangle_on_a_long_fence_ends_with_an_edge_flush():
     # Hand derivation: the corners of a 4 x 2 rectangle lie atan(1/2) off its long axis, so the
     # long edge ends flush iff the push comes within 90 - 26.57 = 63.43 deg of its normal.
-    geometry = part_geometry(RECTANGLE)
+    geometry = RECTANGLE
     rng = np.random.default_rng(5)
     supports = random_supports(geometry, 200, rng)
     theta = rng.uniform(0, 2 * math.pi, 200)
@@ -140,7 +137,7 @@ def test_rectangle_on_a_long_fence_ends_with_an_edge_flush():
 
 
 def test_outcome_depends_only_on_theta_minus_psi():
-    geometry = part_geometry(L_SHAPE)
+    geometry = L_SHAPE
     supports = random_supports(geometry, 100, np.random.default_rng(8))
     theta = np.random.default_rng(9).uniform(0, 2 * math.pi, 100)
     first = push_parts(geometry, supports, theta, 0.4, distance=3.0)
@@ -150,7 +147,7 @@ def test_outcome_depends_only_on_theta_minus_psi():
 
 
 def test_halving_the_step_does_not_move_the_outcome():
-    geometry = part_geometry(L_SHAPE)
+    geometry = L_SHAPE
     supports = random_supports(geometry, 150, np.random.default_rng(3))
     theta = np.random.default_rng(4).uniform(0, 2 * math.pi, 150)
     psi, belt = 0.7, 0.7 + math.pi + 0.6
@@ -179,7 +176,7 @@ def test_halving_the_step_does_not_move_the_outcome():
 
 
 def test_a_longer_fence_turns_the_part_at_least_as_far():
-    geometry = part_geometry(RECTANGLE)
+    geometry = RECTANGLE
     supports = random_supports(geometry, 150, np.random.default_rng(21))
     theta = np.random.default_rng(22).uniform(0, 2 * math.pi, 150)
     psi, belt = 2.0, 2.0 + math.pi - 0.5
@@ -194,7 +191,7 @@ def test_a_longer_fence_turns_the_part_at_least_as_far():
 
 
 def test_the_part_leaves_the_fence_at_its_end():
-    geometry = part_geometry(RECTANGLE)
+    geometry = RECTANGLE
     support = uniform_support(geometry)
     result = push_parts(
         geometry, support, 0.3, 2.0, fence_length=6.0, belt_angle=2.0 + math.pi - 0.5, record=True
@@ -208,14 +205,14 @@ def test_the_part_leaves_the_fence_at_its_end():
 def test_random_supports_lie_in_the_footprint_and_balance_on_the_centre_of_mass():
     import shapely
 
-    geometry = part_geometry(L_SHAPE)
+    geometry = L_SHAPE
     supports = random_supports(geometry, 500, np.random.default_rng(1))
     np.testing.assert_allclose(supports.pressures.sum(axis=1), 1.0)
     centroid = np.einsum("sk,skd->sd", supports.pressures, supports.points)
     assert np.abs(centroid).max() < 1e-9
     used = supports.pressures > 0
     world = supports.points[used] + geometry.center_of_mass
-    outline = shapely.Polygon(geometry.outline).buffer(1e-9)
+    outline = shapely.Polygon(geometry.vertices).buffer(1e-9)
     assert shapely.contains_xy(outline, world[:, 0], world[:, 1]).all()
 
 
@@ -260,7 +257,7 @@ def test_frictional_fence_contact_obeys_coulomb_and_balances(mu, slide, sigma):
 
 
 def test_fence_friction_zero_is_the_frictionless_push():
-    geometry = part_geometry(L_SHAPE)
+    geometry = L_SHAPE
     supports = random_supports(geometry, 60, np.random.default_rng(30))
     theta = np.random.default_rng(31).uniform(0, 2 * math.pi, 60)
     kwargs = {"fence_length": 4.0, "belt_angle": 0.7 + math.pi + 0.6}

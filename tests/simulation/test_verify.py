@@ -7,11 +7,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from hyperarc.manipulation.feeder import design_feeder
 from hyperarc.manipulation.fences import Conveyor, Fence, shortest_useful_length, single_fence_map
-from hyperarc.manipulation.polygon import load_part
-from hyperarc.manipulation.pushing import RotationBounds
-from hyperarc.manipulation.verify import arc_excess, check_feeder, check_fence
+from hyperarc.manipulation.fences.feeder import design_feeder
+from hyperarc.manipulation.fences.pushing import RotationBounds
+from hyperarc.manipulation.fences.verify import arc_excess, check_feeder, check_fence
+from hyperarc.readwrite.part_file import load_part
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "parts"
 PARTS = ["rectangle", "l_bracket", "pinwheel", "irregular20"]

@@ -10,9 +10,16 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hyperarc.cli.peg import load_grasped_part
-from hyperarc.manipulation import squeeze as sq
-from hyperarc.manipulation.goldberg import goldberg_plan
+from hyperarc.errors import InputError
+from hyperarc.manipulation import grasp as sq
+from hyperarc.manipulation.geometry import (
+    convex_hull,
+    diameter_function,
+    part_from_vertices,
+    radius_function,
+)
+from hyperarc.manipulation.grasp import goldberg_plan
+from hyperarc.readwrite.part_file import load_part
 
 PARTS = sorted((Path(__file__).parents[2] / "examples" / "parts").glob("*.yaml"))
 DENSE = np.linspace(0.0, 2 * math.pi, 361)[:-1] + 1.234e-4  # off any symmetric boundary
@@ -25,7 +32,7 @@ def test_there_are_example_parts() -> None:
 @pytest.mark.parametrize("action", sq.ACTIONS)
 @pytest.mark.parametrize("path", PARTS, ids=[p.stem for p in PARTS])
 def test_search_plan_length_equals_goldberg(path: Path, action: str) -> None:
-    part = load_grasped_part(path)
+    part = load_part(path)
     reference = goldberg_plan(sq.action_function(part, action))
     assert reference is not None
     assert sq.orienting_plan(part, action).length == reference.length
@@ -34,7 +41,7 @@ def test_search_plan_length_equals_goldberg(path: Path, action: str) -> None:
 @pytest.mark.parametrize("action", sq.ACTIONS)
 @pytest.mark.parametrize("path", PARTS, ids=[p.stem for p in PARTS])
 def test_plans_simulated_from_dense_orientations_end_as_promised(path: Path, action: str) -> None:
-    part = load_grasped_part(path)
+    part = load_part(path)
     plan = sq.orienting_plan(part, action)
     final = sq.simulate_plan(part, plan, DENSE)
     assert sq.orientation_error(final, plan.final_orientation, plan.period).max() < 1e-6
@@ -49,7 +56,7 @@ def test_plans_simulated_from_dense_orientations_end_as_promised(path: Path, act
 
 def test_rectangle_diameter_maxima_are_the_diagonals() -> None:
     a, b = 3.0, 1.0
-    part = sq.GraspedPart.from_outline([[0, 0], [a, 0], [a, b], [0, b]])
+    part = part_from_vertices([[0, 0], [a, 0], [a, b], [0, b]])
     f = sq.squeeze_function(part)
     assert f.period == pytest.approx(math.pi)
     diagonal = math.atan2(b, a)
@@ -57,19 +64,19 @@ def test_rectangle_diameter_maxima_are_the_diagonals() -> None:
     assert sorted(f.boundaries) == pytest.approx(sorted([diagonal, math.pi - diagonal]))
     # the wide step ends with the long sides against the jaws (width b)
     wide = max(range(f.size), key=lambda k: f.widths()[k])
-    assert sq.diameter_function(part, f.values[wide])[0] == pytest.approx(b)
+    assert diameter_function(part, f.values[wide]) == pytest.approx(b)
     assert sq.orienting_plan(part, "squeeze").length == 2
 
 
 def test_square_is_oriented_by_one_squeeze_up_to_its_symmetry() -> None:
-    part = sq.GraspedPart.from_outline([[0, 0], [1, 0], [1, 1], [0, 1]])
+    part = part_from_vertices([[0, 0], [1, 0], [1, 1], [0, 1]])
     plan = sq.orienting_plan(part, "squeeze")
     assert plan.period == pytest.approx(math.pi / 2)
     assert plan.length == 1
 
 
 def test_push_grasp_breaks_the_squeeze_ambiguity_of_an_asymmetric_part() -> None:
-    part = load_grasped_part(PARTS[0] if PARTS[0].name.startswith("squeeze_") else
+    part = load_part(PARTS[0] if PARTS[0].name.startswith("squeeze_") else
                              next(p for p in PARTS if p.name.startswith("squeeze_")))  # fmt: skip
     assert sq.squeeze_function(part).period == pytest.approx(math.pi)
     assert sq.push_grasp_function(part).period == pytest.approx(2 * math.pi)
@@ -80,7 +87,7 @@ def test_step_function_agrees_with_the_descent_of_the_mechanics(action: str) -> 
     rng = np.random.default_rng(7)
     angles = np.sort(rng.uniform(0, 2 * math.pi, 14))
     radii = 1.0 + rng.uniform(0, 0.6, 14)
-    part = sq.GraspedPart.from_outline(np.c_[radii * np.cos(angles), radii * np.sin(angles)])
+    part = part_from_vertices(np.c_[radii * np.cos(angles), radii * np.sin(angles)].tolist())
     f = sq.action_function(part, action)
     simulated = sq.simulate_action(part, action, DENSE)
     predicted = np.array([f(t) for t in DENSE])
@@ -100,9 +107,9 @@ def test_step_function_agrees_with_the_descent_of_the_mechanics(action: str) -> 
 )
 def test_search_equals_goldberg_on_random_convex_parts(points, action) -> None:
     try:
-        part = sq.GraspedPart.from_outline(sq.convex_hull(np.array(points)))
+        part = part_from_vertices(convex_hull(np.array(points)).tolist())
         f = sq.action_function(part, action)
-    except ValueError:
+    except (ValueError, InputError):
         return  # degenerate hull (collinear or a push stable exactly at a squeeze maximum)
     if min(f.widths()) < 1e-6:
         return  # near-degenerate steps: both methods are within the angle tolerance
@@ -112,26 +119,26 @@ def test_search_equals_goldberg_on_random_convex_parts(points, action) -> None:
 
 
 def test_diameter_has_period_pi_and_radius_period_two_pi() -> None:
-    part = sq.GraspedPart.from_outline([[0, 0], [4, 0], [1, 2.5]])
+    part = part_from_vertices([[0, 0], [4, 0], [1, 2.5]])
     t = np.linspace(0, 2 * math.pi, 50)
-    assert np.allclose(sq.diameter_function(part, t), sq.diameter_function(part, t + math.pi))
-    assert not np.allclose(sq.radius_function(part, t), sq.radius_function(part, t + math.pi))
+    assert np.allclose(diameter_function(part, t), diameter_function(part, t + math.pi))
+    assert not np.allclose(radius_function(part, t), radius_function(part, t + math.pi))
     # the diameter is the sum of the radii of opposite jaws
-    opposite = sq.radius_function(part, t) + sq.radius_function(part, t + math.pi)
-    assert np.allclose(sq.diameter_function(part, t), opposite)
+    opposite = radius_function(part, t) + radius_function(part, t + math.pi)
+    assert np.allclose(diameter_function(part, t), opposite)
 
 
 @pytest.mark.parametrize("action", sq.ACTIONS)
 def test_one_candidate_rotation_stands_for_its_whole_group(action: str) -> None:
     """Grouping: any rotation gives the code set of the candidate between the same criticals."""
-    part = load_grasped_part(next(p for p in PARTS if p.stem == "squeeze_house"))
+    part = load_part(next(p for p in PARTS if p.stem == "squeeze_house"))
     f = sq.action_function(part, action)
     candidates = sorted(sq.candidate_rotations(f))
     crit = sorted({(v - b) % f.period for v in f.values for b in f.boundaries})
     rng = np.random.default_rng(5)
     states = frozenset(range(f.size))
     for beta in rng.uniform(0, f.period, 200):
-        if min(abs(sq._circular_difference(beta, c, f.period)) for c in crit) < 1e-7:
+        if min(abs(sq.circular_difference(beta, c, f.period)) for c in crit) < 1e-7:
             continue
         # the candidate lying between the same two critical rotations
         above = [c for c in crit if c > beta]

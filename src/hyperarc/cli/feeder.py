@@ -17,10 +17,11 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.errors import InputError
-from hyperarc.manipulation.feeder import FeederDesign, check_fence_length, design_feeder
 from hyperarc.manipulation.fences import Conveyor, Fence, fence_family
-from hyperarc.manipulation.polygon import Part, load_part
+from hyperarc.manipulation.fences.feeder import FeederDesign, check_fence_length, design_feeder
+from hyperarc.manipulation.geometry import Part
 from hyperarc.readwrite.output import ensure_directory
+from hyperarc.readwrite.part_file import load_part
 
 _CONVEYOR_FLAGS = {
     "friction_angle": "--friction-angle",

@@ -18,9 +18,11 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.errors import InputError
+from hyperarc.manipulation import grasp as sq
 from hyperarc.manipulation import peg as pegmod
-from hyperarc.manipulation import squeeze as sq
+from hyperarc.manipulation.geometry import Part
 from hyperarc.readwrite.output import ensure_directory, write_with
+from hyperarc.readwrite.part_file import load_part
 
 _FLAG_OF_FIELD = {
     "width": "--width",
@@ -171,48 +173,8 @@ class OrientBy(StrEnum):
     fence = "fence"
 
 
-def load_grasped_part(path: Path) -> sq.GraspedPart:
-    """Read a part file (``vertices``, optional ``center_of_mass``) for squeezes and pushes.
-
-    Uses the feeder's planar part reader when it is available (same validation as `feeder`),
-    otherwise a minimal reader of the same format.
-    """
-    try:
-        from hyperarc.manipulation import polygon  # the feeder engineer's part type
-    except ImportError:  # pragma: no cover - only before the feeder module exists
-        polygon = None  # type: ignore[assignment]
-    loader = getattr(polygon, "load_part", None) if polygon is not None else None
-    if loader is not None:
-        part = loader(path)
-        return sq.GraspedPart.from_part(part)
-    import yaml
-
-    source = str(path)
-    try:
-        doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise InputError(source, None, f"cannot read the file: {exc.strerror}") from exc
-    except yaml.YAMLError as exc:
-        raise InputError(source, None, f"not valid YAML: {exc}") from exc
-    if not isinstance(doc, dict) or "vertices" not in doc:
-        raise InputError(source, "vertices", "expected a list of [x, y] points")
-    vertices = doc["vertices"]
-    if not isinstance(vertices, list) or len(vertices) < 3:
-        raise InputError(source, "vertices", "expected at least three [x, y] points")
-    for k, v in enumerate(vertices):
-        if not (isinstance(v, list) and len(v) == 2 and all(isinstance(c, int | float) for c in v)):
-            raise InputError(source, f"vertices[{k}]", "expected a point [x, y]")
-    com = doc.get("center_of_mass")
-    try:
-        return sq.GraspedPart.from_outline(vertices, com)
-    except ValueError as exc:
-        raise InputError(source, "vertices", str(exc)) from exc
-
-
-def orient_report(part: sq.GraspedPart, by: str, plan: sq.OrientingPlan) -> dict[str, Any]:
-    from hyperarc.manipulation.goldberg import goldberg_plan
-
-    reference = goldberg_plan(sq.action_function(part, by))
+def orient_report(part: Part, by: str, plan: sq.OrientingPlan) -> dict[str, Any]:
+    reference = sq.goldberg_plan(sq.action_function(part, by))
     angles, total = [], 0.0
     for r in plan.rotations:
         total = (total + r) % (2 * math.pi)
@@ -242,7 +204,7 @@ def orient_command(
     if by is OrientBy.fence:
         _orient_by_fence(part_file, as_json, draw)
         return
-    part = load_grasped_part(part_file)
+    part = load_part(part_file)
     folder = ensure_directory(draw) if draw is not None else None
     try:
         plan = sq.orienting_plan(part, by.value)

@@ -1,7 +1,7 @@
 """CLI: `hyperarc simulate` — verify a fence map and a feeder design by simulation.
 
 Designs the feeder as `hyperarc feeder` does (same defaults), then runs the Monte Carlo checks of
-`hyperarc.manipulation.verify`: one fence (the design's first, or ``--push-angle``) on random
+`hyperarc.manipulation.fences.verify`: one fence (the design's first, or ``--push-angle``) on random
 inputs and supports, and the whole feeder. Exit status 0 when every sample lies inside its
 predicted band, 1 when some do not (the report names them), 2 for bad input.
 """
@@ -25,10 +25,15 @@ from hyperarc.cli.feeder import (
     push_angle_option,
 )
 from hyperarc.errors import InputError
-from hyperarc.manipulation.feeder import NoDesign, check_fence_length, design_feeder
 from hyperarc.manipulation.fences import Conveyor, Fence
-from hyperarc.manipulation.polygon import load_part
-from hyperarc.manipulation.verify import DEFAULT_TOLERANCE, Containment, check_feeder, check_fence
+from hyperarc.manipulation.fences.feeder import NoDesign, check_fence_length, design_feeder
+from hyperarc.manipulation.fences.verify import (
+    DEFAULT_TOLERANCE,
+    Containment,
+    check_feeder,
+    check_fence,
+)
+from hyperarc.readwrite.part_file import load_part
 
 MAX_SAMPLES = 1_000_000
 

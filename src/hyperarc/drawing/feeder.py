@@ -2,7 +2,8 @@
 
 `draw_feeder` draws the belt (its direction arrowed), each fence placed by
 `hyperarc.manipulation.fences.feeder_layout` with its number, side and push angle, and the
-outlines of parts simulated through the feeder (`hyperarc.manipulation.simulate.push_parts`)
+outlines of parts simulated through the feeder
+(`hyperarc.manipulation.fences.push.simulate_feeder_paths`)
 from a few initial orientations, one colour per initial orientation; the final band is stated
 in the title. The picture goes through `write_with`, so a failure leaves no partial file.
 
@@ -27,76 +28,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from hyperarc.manipulation.fences import Conveyor, Fence, feeder_layout, fence_normal, fence_tangent
-from hyperarc.manipulation.polygon import Part
-from hyperarc.manipulation.simulate import (
-    SupportBatch,
-    part_geometry,
-    push_parts,
-    uniform_support,
-)
+from hyperarc.manipulation.fences.conveyor import Conveyor, Fence, feeder_layout, fence_normal
+from hyperarc.manipulation.fences.push import simulate_feeder_paths
+from hyperarc.manipulation.fences.supports import SupportBatch
+from hyperarc.manipulation.geometry import Part
 from hyperarc.readwrite.output import write_with
 
 _COLOURS = ("#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2")
-
-
-def simulate_feeder_paths(
-    part: Part,
-    fences: Sequence[Fence],
-    conveyor: Conveyor,
-    initial_orientations: Sequence[float],
-    supports: SupportBatch | None = None,
-    outlines_per_fence: int = 5,
-) -> list[list[tuple[float, np.ndarray]]]:
-    """World poses ``(theta, centre of mass)`` of each simulated part, a few per fence.
-
-    Each part meets each fence with its contact at the fence's upstream end (the fences
-    module's contact model) and leaves past the downstream end; the belt carries it to the next.
-    """
-    geometry = part_geometry(part)
-    count = len(initial_orientations)
-    if supports is None:
-        supports = uniform_support(geometry)
-    if len(supports) == 1 and count > 1:
-        supports = SupportBatch(
-            np.repeat(supports.points, count, axis=0), np.repeat(supports.pressures, count, axis=0)
-        )
-    segments = feeder_layout(part, fences, conveyor)
-    theta = np.asarray(initial_orientations, dtype=float)
-    poses: list[list[tuple[float, np.ndarray]]] = [[] for _ in range(count)]
-    belt = conveyor.belt_direction()
-    for seg in segments:
-        fence = seg.fence
-        upstream = np.asarray(seg.upstream)
-        tangent = fence_tangent(conveyor, fence.push_angle)
-        normal = fence_normal(fence.push_angle)
-        # An ideal fence (length None) ignores the belt angle.
-        result = push_parts(
-            geometry,
-            supports,
-            theta,
-            fence.push_angle,
-            fence_length=fence.length,
-            belt_angle=conveyor.belt_angle,
-            record=True,
-        )
-        trace = result.trace
-        assert trace is not None
-        steps = trace.orientation.shape[0]
-        picks = np.unique(np.linspace(0, steps - 1, max(2, outlines_per_fence)).round().astype(int))
-        for s in range(count):
-            for t in picks:
-                along = trace.along[t, s]
-                if fence.length is None:
-                    along = min(along, 12.0 * part.radius)  # ideal fences are drawn finite
-                centre = upstream + along * tangent + trace.height[t, s] * normal
-                poses[s].append((float(trace.orientation[t, s]), centre))
-        theta = result.orientation
-    # The belt carries each part on a little past the last fence.
-    for s in range(count):
-        last_theta, last_centre = poses[s][-1]
-        poses[s].append((last_theta, last_centre + 3.0 * part.radius * belt))
-    return poses
 
 
 def draw_feeder(

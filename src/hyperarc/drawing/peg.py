@@ -21,8 +21,9 @@ import numpy as np
 from matplotlib.patches import Polygon as PolygonPatch
 from matplotlib.patches import Rectangle, Wedge
 
+from hyperarc.manipulation import grasp as sq
 from hyperarc.manipulation import peg as pegmod
-from hyperarc.manipulation import squeeze as sq
+from hyperarc.manipulation.geometry import Part, diameter_function, radius_function
 
 COLOURS = {
     pegmod.MISSED_LEFT: "#1f77b4",
@@ -133,13 +134,13 @@ def draw_map(
     plt.close(fig)
 
 
-def draw_squeeze_plan(part: sq.GraspedPart, plan: sq.OrientingPlan, path: str | Path) -> None:
+def draw_squeeze_plan(part: Part, plan: sq.OrientingPlan, path: str | Path) -> None:
     """Diameter/radius functions, the action's step function and the plan's code sets."""
     f = sq.action_function(part, plan.action)
     theta = np.linspace(0, 2 * math.pi, 1441)
     fig, axes = plt.subplots(3, 1, figsize=(7, 7.5))
-    axes[0].plot(theta, sq.diameter_function(part, theta), label="diameter d")
-    axes[0].plot(theta, sq.radius_function(part, theta), label="radius r")
+    axes[0].plot(theta, diameter_function(part, theta), label="diameter d")
+    axes[0].plot(theta, radius_function(part, theta), label="radius r")
     axes[0].legend(fontsize=8)
     axes[0].set_title(f"{plan.action}: {plan.length} action(s)", fontsize=10)
     values = [f(t) % (2 * math.pi) for t in theta]

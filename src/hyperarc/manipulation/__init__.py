@@ -1,17 +1,24 @@
-"""Manipulation mechanics behind the configuration maps (seed section V).
+"""Sensorless manipulation planned with configuration maps (seed section V).
 
-Fence feeders (issue 4):
+One part type and three applications, each importing only `geometry` and `hyperarc.configmap`:
 
-`hyperarc.manipulation.polygon`
-    ``Part`` and ``load_part``: a simple polygon with its centre of mass, hull and symmetry.
-`hyperarc.manipulation.pushing`
-    Radius function, ideal push function (``push_function``), Peshkin & Sanderson rotation-rate
-    bounds (``rotation_rate_bounds``) and their tabulation (``RotationBounds``).
+`hyperarc.manipulation.geometry`
+    ``Part`` (a simple polygon, its centre of mass, hull and symmetry; `part_from_vertices`),
+    and the hull functions the mechanics share: ``radius_function``, ``diameter_function``,
+    ``turned``, ``convex_hull``, ``drop_collinear``, ``TWO_PI``. Part files are read by
+    `hyperarc.readwrite.part_file.load_part`.
 `hyperarc.manipulation.fences`
-    The conveyor model (``Conveyor``, ``Fence``, ``feeder_layout``) and one fence's
-    configuration map (``FenceMap``, ``FenceFamily``, ``single_fence_map``).
-`hyperarc.manipulation.feeder`
-    ``design_feeder``: the shortest alternating fence sequence by configuration-map search.
+    Fence feeders on a conveyor (Figs. 10-12): the conveyor and its fences, push functions and
+    rotation-rate bounds, one fence's map, the feeder design search, the quasi-static simulator
+    (supports, twists, push integration) and its Monte Carlo verification.
+`hyperarc.manipulation.peg`
+    Peg insertion (Figs. 8-9): compliant motion, the peg maps, insertion-strategy search.
+`hyperarc.manipulation.grasp`
+    Parallel-jaw squeezes and push-grasps (Goldberg 1993): step functions, plan search, Goldberg's
+    reference algorithm, and the mechanics without step functions.
 
-Other modules here (the simulator, peg insertion, squeezes) document themselves.
+A new manipulation primitive goes into the application it serves (or a new subpackage beside
+them): its mechanics as functions of a `Part`, its map as a `hyperarc.configmap` type
+(``SymbolicMap``, ``FenceMap``-like objects with ``code_image`` / ``band_set``), and its plans
+through `hyperarc.configmap.search.breadth_first_plan` (docs/ARCHITECTURE.md).
 """

@@ -2,7 +2,7 @@
 
 K. Y. Goldberg, "Orienting polygonal parts without sensors", Algorithmica 10 (1993) 201-225.
 Given a monotone step function on the circle (a squeeze or push-grasp function, see
-`hyperarc.manipulation.squeeze`), his greedy algorithm builds a chain of ever wider intervals
+`hyperarc.manipulation.grasp.squeeze`), his greedy algorithm builds a chain of ever wider intervals
 ``Theta_1, Theta_2, ...``: ``Theta_1`` is the widest step; ``Theta_{j+1}`` is the widest interval
 whose image under the function is narrower than ``Theta_j``. Once an interval as wide as the
 period is reached, the number of intervals is the length of the shortest plan, and running the
@@ -12,7 +12,7 @@ interval down the chain, and ``Theta_1`` collapses it to one orientation.
 This module deliberately shares nothing with the search engine (`hyperarc.configmap.search`) so
 that the tests can compare the two: it works on interval widths, never on sets of states.
 
-Conventions are those of `squeeze.py`: steps are open intervals between consecutive boundaries;
+Conventions are those of `steps.py`: steps are open intervals between consecutive boundaries;
 an interval ``(u_k, u_{l+1})`` covering the steps k..l has the image ``[m_k, m_l]``; a closed arc of
 orientations fits an open interval only with a margin of at least ``2 * ANGLE_TOLERANCE`` (a
 touching orientation might fall either way).
@@ -22,7 +22,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from hyperarc.manipulation.squeeze import ANGLE_TOLERANCE, StepFunction
+from hyperarc.manipulation.grasp.steps import ANGLE_TOLERANCE, StepFunction
 
 _MARGIN = 2.0 * ANGLE_TOLERANCE
 

@@ -43,17 +43,16 @@ import numpy as np
 from hyperarc.configmap.bounding import CircleSet
 from hyperarc.configmap.search import SearchResult, breadth_first_plan, set_key
 from hyperarc.errors import HyperarcError, InputError
-from hyperarc.manipulation.fences import (
+from hyperarc.manipulation.fences.conveyor import (
     SIDES,
     Conveyor,
     Fence,
-    FenceFamily,
-    FenceMap,
-    fence_family,
+    Side,
     shortest_useful_length,
 )
-from hyperarc.manipulation.polygon import Part
-from hyperarc.manipulation.pushing import RotationBounds
+from hyperarc.manipulation.fences.fence_map import FenceFamily, FenceMap, fence_family
+from hyperarc.manipulation.fences.pushing import RotationBounds
+from hyperarc.manipulation.geometry import Part
 
 
 class NoDesign(HyperarcError):
@@ -66,7 +65,7 @@ class FeederState:
 
     orientations: CircleSet
     codes: frozenset[str]
-    last_side: str | None
+    last_side: Side | None
 
     def __str__(self) -> str:
         return "{" + ",".join(sorted(self.codes)) + "}" if self.codes else "all"
@@ -219,7 +218,7 @@ def design_feeder(
     def code_key(s: FeederState) -> Any:
         return (s.codes, s.last_side) if s.codes else key(s)
 
-    def side_options(state: FeederState, side: str, skey: Any) -> list[tuple[float, FenceChoice]]:
+    def side_options(state: FeederState, side: Side, skey: Any) -> list[tuple[float, FenceChoice]]:
         family = families[side]
         labels = family.edge_labels()
         psi = family.push_angles

@@ -12,9 +12,10 @@ only on ``theta - psi`` (issue 4).
 
 Radius function and ideal push (Mason; Goldberg 1993; Peshkin & Sanderson 1988)
 ------------------------------------------------------------------------------
-``r(alpha) = -min_i x_i(alpha)``, the distance from the centre of mass to the fence, where
-``x_i(alpha)`` are the hull vertices turned by ``alpha``. While vertex ``c`` touches the fence
-(force ``+x`` through ``c``, frictionless contact), the moment about the centre of mass is
+``r(alpha) = -min_i x_i(alpha)`` (`hyperarc.manipulation.geometry.radius_function`), the
+distance from the centre of mass to the fence, where ``x_i(alpha)`` are the hull vertices
+turned by ``alpha``. While vertex ``c`` touches the fence (force ``+x`` through ``c``,
+frictionless contact), the moment about the centre of mass is
 ``-c_y``, so the part turns with ``sign(d alpha) = -sign(c_y) = -sign(r'(alpha))``: it descends
 the radius function, and stops when an edge lies flush with the fence with the centre of mass
 projecting inside it (a *stable* edge). The turning sense flips (repelling, *unstable*
@@ -69,24 +70,7 @@ from functools import cached_property
 
 import numpy as np
 
-from hyperarc.manipulation.polygon import Part
-
-TWO_PI = 2.0 * math.pi
-_EPS = 1e-12
-
-
-def turned(points: np.ndarray, alpha: np.ndarray | float) -> np.ndarray:
-    """Points ``(n, 2)`` turned counter-clockwise by each ``alpha``: shape ``(..., n, 2)``."""
-    alpha = np.asarray(alpha, dtype=float)[..., None]
-    c, s = np.cos(alpha), np.sin(alpha)
-    x, y = points[:, 0], points[:, 1]
-    return np.stack([c * x - s * y, s * x + c * y], axis=-1)
-
-
-def radius_function(part: Part, alpha: np.ndarray | float) -> np.ndarray:
-    """``r(alpha)``: distance from the centre of mass to a fence pushing along ``+x``."""
-    pts = turned(part.hull_about_com, alpha)
-    return -np.min(pts[..., 0], axis=-1)
+from hyperarc.manipulation.geometry import TWO_PI, Part, turned
 
 
 def contact_vertex(part: Part, alpha: np.ndarray | float) -> np.ndarray:

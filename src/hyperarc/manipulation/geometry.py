@@ -1,22 +1,23 @@
-"""Planar parts: a simple polygon and its centre of mass (seed V, Figs. 10-12).
+"""The planar part every manipulation application shares (seed V, Figs. 10-12).
 
-A part file is YAML (or JSON)::
-
-    name: L-bracket            # optional
-    vertices: [[0, 0], [4, 0], [4, 1], [1, 1], [1, 3], [0, 3]]
-    center_of_mass: [1.2, 0.9] # optional; default the area centroid of the polygon
-
-``vertices`` is any simple polygon (either orientation, not self-intersecting, positive area,
-no repeated vertex). The pushing mechanics use only the **convex hull** and the **centre of
-mass**; the centre of mass must lie strictly inside the hull (otherwise the part could not rest
-on the belt).
+One part type for fences, squeezes and push-grasps: `Part`, a simple polygon with its centre of
+mass, built and checked by `part_from_vertices` (the part-file reader,
+`hyperarc.readwrite.part_file.load_part`, calls it). ``vertices`` is any simple polygon
+(either orientation, not self-intersecting, positive area, no repeated vertex). The mechanics
+use only the **convex hull** and the **centre of mass**; the centre of mass must lie strictly
+inside the hull (otherwise the part could not rest on the belt).
 
 Conventions (issue 4): a part's orientation ``theta`` is the counter-clockwise rotation of its
 file coordinates about its centre of mass.
 
+The functions of the hull that the mechanics share live here too, each written once:
+`radius_function` (distance from the centre of mass to a jaw or fence pushing along ``+x``;
+Mason 1986, Goldberg 1993), `diameter_function` (the jaw distance of a squeeze), `turned`
+(rotation of points), `convex_hull` and `drop_collinear`, and ``TWO_PI``.
+
 Public API: `Part` (frozen; ``vertices``, ``center_of_mass``, ``hull``, ``hull_about_com``,
-``radius``, ``area``, ``symmetry_order``, ``period``, ``outline_at(theta, position)``),
-`part_from_vertices` and `load_part` (both raise `hyperarc.errors.InputError` for bad input).
+``radius``, ``area``, ``symmetry_order``, ``period``, ``outline_at(theta, position)``) and
+`part_from_vertices` (raises `hyperarc.errors.InputError` for bad input).
 """
 
 from __future__ import annotations
@@ -24,14 +25,26 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 import shapely
 
+from hyperarc.configmap.bounding import TWO_PI
 from hyperarc.errors import InputError
-from hyperarc.readwrite.reader import excerpt, read_document
+from hyperarc.readwrite.reader import excerpt
+
+__all__ = [
+    "MAX_COORDINATE",
+    "TWO_PI",
+    "Part",
+    "convex_hull",
+    "diameter_function",
+    "drop_collinear",
+    "part_from_vertices",
+    "radius_function",
+    "turned",
+]
 
 
 @dataclass(frozen=True)
@@ -49,12 +62,7 @@ class Part:
     @cached_property
     def hull(self) -> np.ndarray:
         """Convex-hull vertices in file coordinates, counter-clockwise, no collinear vertex."""
-        ring = np.asarray(
-            shapely.get_coordinates(shapely.Polygon(self.vertices).convex_hull.exterior)
-        )[:-1]
-        if not shapely.LinearRing(ring).is_ccw:
-            ring = ring[::-1]
-        return _drop_collinear(ring)
+        return convex_hull(np.asarray(self.vertices, dtype=float))
 
     @cached_property
     def hull_about_com(self) -> np.ndarray:
@@ -103,7 +111,19 @@ class Part:
         return rel @ np.array([[c, s], [-s, c]]) + np.asarray(position)
 
 
-def _drop_collinear(ring: np.ndarray) -> np.ndarray:
+def convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise convex-hull vertices of ``points`` ``(n, 2)``, no collinear vertex."""
+    hull = shapely.MultiPoint(np.asarray(points, dtype=float)).convex_hull
+    if not isinstance(hull, shapely.Polygon):
+        raise ValueError("the points are collinear: their hull has no area")
+    ring = np.asarray(shapely.get_coordinates(hull.exterior))[:-1]
+    if not shapely.LinearRing(ring).is_ccw:
+        ring = ring[::-1]
+    return drop_collinear(ring)
+
+
+def drop_collinear(ring: np.ndarray) -> np.ndarray:
+    """The vertices of a closed ring ``(n, 2)`` where it turns (relative tolerance 1e-12)."""
     before = np.roll(ring, 1, axis=0)
     after = np.roll(ring, -1, axis=0)
     cross = (ring[:, 0] - before[:, 0]) * (after[:, 1] - ring[:, 1]) - (
@@ -111,6 +131,32 @@ def _drop_collinear(ring: np.ndarray) -> np.ndarray:
     ) * (after[:, 0] - ring[:, 0])
     scale = max(float(np.ptp(ring[:, 0])), float(np.ptp(ring[:, 1])), 1e-300)
     return ring[np.abs(cross) > 1e-12 * scale * scale]
+
+
+def turned(points: np.ndarray, alpha: np.ndarray | float) -> np.ndarray:
+    """Points ``(n, 2)`` turned counter-clockwise by each ``alpha``: shape ``(..., n, 2)``."""
+    alpha = np.asarray(alpha, dtype=float)[..., None]
+    c, s = np.cos(alpha), np.sin(alpha)
+    x, y = points[:, 0], points[:, 1]
+    return np.stack([c * x - s * y, s * x + c * y], axis=-1)
+
+
+def radius_function(part: Part, alpha: np.ndarray | float) -> np.ndarray:
+    """``r(alpha)``: distance from the centre of mass to a jaw or fence pushing along ``+x``.
+
+    The part turned by ``alpha`` touches the pusher with its lowest-``x`` hull vertex, so
+    ``r = -min_i x_i(alpha)`` (Mason 1986; Goldberg 1993). A pushed part turns downhill on it.
+    """
+    return -np.min(turned(part.hull_about_com, alpha)[..., 0], axis=-1)
+
+
+def diameter_function(part: Part, alpha: np.ndarray | float) -> np.ndarray:
+    """``d(alpha)``: the distance between two parallel jaws closing along ``x`` on the part.
+
+    The width of the turned hull along ``x`` (Goldberg 1993): ``r(alpha) + r(alpha + pi)``.
+    """
+    x = turned(part.hull_about_com, alpha)[..., 0]
+    return np.max(x, axis=-1) - np.min(x, axis=-1)
 
 
 #: Coordinates beyond this overflow the geometry (areas, cross products) in floating point.
@@ -202,23 +248,3 @@ def _first_crossing(pts: list[tuple[float, float]]) -> str:
             if edges[i].intersects(edges[j]):
                 return f"vertices[{i}]..vertices[{(i + 1) % n}]"
     return "vertices"
-
-
-def load_part(path: str | Path) -> Part:
-    """Read a part file (YAML or JSON; see the module docstring)."""
-    path = Path(path)
-    source = str(path)
-    doc = read_document(path)  # regular file, size limit, UTF-8, no aliases, text keys
-    if not isinstance(doc, dict):
-        raise InputError(source, None, "expected a mapping with 'vertices'")
-    if "vertices" not in doc:
-        raise InputError(source, "vertices", "missing (expected a list of points [[x, y], ...])")
-    unknown = set(doc) - {"vertices", "center_of_mass", "name", "description"}
-    if unknown:
-        raise InputError(
-            source, sorted(unknown)[0], "unknown field (expected vertices, center_of_mass, name)"
-        )
-    name = doc.get("name", path.stem)
-    if not isinstance(name, str):
-        raise InputError(source, "name", "expected a string")
-    return part_from_vertices(doc["vertices"], doc.get("center_of_mass"), name=name, source=source)

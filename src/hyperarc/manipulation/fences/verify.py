@@ -2,8 +2,9 @@
 
 The configuration maps of `hyperarc.manipulation.fences` promise, from rotation-rate bounds
 (Peshkin & Sanderson 1988), a band of output orientations for every input orientation and every
-support distribution; a feeder design (`hyperarc.manipulation.feeder`) promises one final band.
-Here both promises are put to the quasi-static simulator of `hyperarc.manipulation.simulate`:
+support distribution; a feeder design (`hyperarc.manipulation.fences.feeder`) promises one final
+band.
+Here both promises are put to the quasi-static simulator of `hyperarc.manipulation.fences.push`:
 
 * **one fence** — random input orientations (uniform on the circle) and random support
   distributions (`random_supports`: a few points anywhere in the footprint with random
@@ -28,15 +29,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
-from hyperarc.manipulation.feeder import FeederDesign
-from hyperarc.manipulation.fences import Conveyor, Fence, single_fence_map
-from hyperarc.manipulation.polygon import Part
-from hyperarc.manipulation.simulate import (
-    SupportBatch,
-    part_geometry,
-    push_parts,
-    random_supports,
-)
+from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
+from hyperarc.manipulation.fences.feeder import FeederDesign
+from hyperarc.manipulation.fences.fence_map import single_fence_map
+from hyperarc.manipulation.fences.push import push_parts
+from hyperarc.manipulation.fences.supports import SupportBatch, random_supports
+from hyperarc.manipulation.geometry import Part
 
 DEFAULT_TOLERANCE = 2e-3
 
@@ -164,12 +162,11 @@ def check_fence(
     """
     conveyor = conveyor or Conveyor()
     rng = np.random.default_rng(seed)
-    geometry = part_geometry(part)
-    supports = random_supports(geometry, samples, rng)
+    supports = random_supports(part, samples, rng)
     theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples)
     fmap = single_fence_map(part, fence, conveyor, cells)
     bands = np.array([fmap.band(float(t)) for t in theta0]).reshape(-1, 2)
-    outcome = _push_one(geometry, supports, theta0, fence, conveyor, step, fence_friction)
+    outcome = _push_one(part, supports, theta0, fence, conveyor, step, fence_friction)
     excess = arc_excess(outcome, bands[:, 0], bands[:, 1], part.period)
     bad = np.flatnonzero(excess > tolerance)
     return Containment(
@@ -186,7 +183,7 @@ def check_fence(
 
 
 def _push_one(
-    geometry,
+    part: Part,
     supports: SupportBatch,
     theta: np.ndarray,
     fence: Fence,
@@ -196,7 +193,7 @@ def _push_one(
 ) -> np.ndarray:
     # An ideal fence (length None) ignores the belt angle.
     result = push_parts(
-        geometry,
+        part,
         supports,
         theta,
         fence.push_angle,
@@ -233,8 +230,7 @@ def check_feeder(
     """
     part = design.part
     rng = np.random.default_rng(seed)
-    geometry = part_geometry(part)
-    supports = random_supports(geometry, samples, rng)
+    supports = random_supports(part, samples, rng)
     theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples) if thetas is None else thetas
     period = part.period
     first = design.fences[0]
@@ -248,7 +244,7 @@ def check_feeder(
     misses: list[Miss] = []
     failed = np.zeros(samples, dtype=bool)
     for stage, fence in enumerate(design.fences, start=1):
-        theta = _push_one(geometry, supports, theta, fence, design.conveyor, step, fence_friction)
+        theta = _push_one(part, supports, theta, fence, design.conveyor, step, fence_friction)
         expected = design.states[stage]
         excess = set_excess(theta, expected, period)
         if stage == len(design.fences):

@@ -1,0 +1,229 @@
+"""Fences over a conveyor belt: the conveyor model and the fences placed on it (seed V, Fig. 12).
+
+The conveyor model
+------------------
+* **Belt.** The belt moves in the world direction ``belt_angle`` (radians; default 0, i.e.
+  ``+x``) and carries the part without turning it. All orientations are in the belt frame,
+  which is the world frame translated; the part's orientation ``theta`` is the CCW turn of its
+  file coordinates about its centre of mass.
+* **Fence.** A straight, fixed segment of length ``length`` over the belt. In the belt frame it
+  moves against the belt and pushes the part along its normal: the **push angle** ``psi`` is that
+  normal (pointing at the part). ``delta = wrap(psi - (belt_angle + pi))`` is the angle between
+  the push and the reversed belt direction; a fence must face the oncoming belt
+  (``|delta| < 90 deg``) and must not be square to it (``delta != 0``), or the part never slides
+  off. The belt slides the part along the fence by ``|tan delta|`` per unit push, towards the
+  fence's **downstream end**; the fence's unit tangent towards that end is `fence_tangent`.
+* **Side.** ``delta > 0`` pushes parts towards the right of the belt (looking downstream): such a
+  fence is attached to the **left** edge; ``delta < 0`` is a **right** fence. Fences alternate
+  sides, each taking the part off the previous one's downstream end (`feeder_layout`).
+* **Friction.** With ``friction_angle = 0`` the fence contact is frictionless (force along
+  ``psi``). A fence friction angle ``phi = atan(mu)`` restricts the usable fences — the part
+  slides along the fence only if ``|delta| > phi`` (outside the Coulomb cone); the push-angle
+  limits are ``max(min_fence_angle, phi + 0.5 deg) <= |delta| <= max_fence_angle`` — and, the
+  part sliding throughout (assumed, as in the simulator), leans the contact force back towards
+  the fence's upstream end by ``phi`` (`fence_lean`), which the maps model (rate bounds in
+  `hyperarc.manipulation.fences.pushing`). A left and a right fence lean opposite ways, so a
+  `FenceFamily` holds fences of one lean (one side).
+
+* **Contact and push distance.** The part's contact point enters a fence at its upstream end
+  and the part leaves when the contact point passes the downstream end (this is what
+  `hyperarc.manipulation.fences.push.push_parts` does with ``entry=0``). ``length`` is therefore the
+  contact length. The push distance ``D`` (the fence's advance along ``psi`` relative to the
+  belt) while in contact satisfies ``(|tan delta| - tan phi) D = length - drift - offset``: the
+  leaning force drives the part upstream by ``tan phi`` per unit push, and beyond that the part's
+  own slide along the fence is at most ``a (cos phi + sin phi + 2 sin phi tan phi)`` per radian
+  turned (``a`` per radian without friction: the centre of rotation lies within ``a`` of the
+  centre of mass along the force, because the belt friction must balance it; ``a`` = the part's
+  radius), and the contact point's offset from the centre of mass moves by at most ``2 a`` (plus
+  ``a`` of entry slack). So ``D in [max(0, length - m) / r, (length + m) / r]`` with
+  ``r = |tan delta| - tan phi`` and ``m = 3 a + drift_per_radian * max_turn``
+  (`push_distance_bounds`). ``length=None`` is the ideal,
+  infinitely long fence (``D = inf``: the push function).
+
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Literal, get_args
+
+import numpy as np
+
+from hyperarc.errors import InputError
+from hyperarc.manipulation.geometry import TWO_PI, Part
+
+#: The belt edge a fence is attached to.
+Side = Literal["left", "right"]
+SIDES: tuple[Side, ...] = get_args(Side)
+
+
+def wrap_pi(x: float) -> float:
+    """An angle reduced into ``[-pi, pi)``."""
+    return (x + math.pi) % TWO_PI - math.pi
+
+
+def fence_delta(push_angle: float, belt_angle: float) -> float:
+    """``delta``: the angle from the reversed belt direction to the push direction.
+
+    ``delta = wrap(psi - (belt_angle + pi))``; ``|delta| < 90 deg`` means the fence faces the
+    oncoming belt, and the belt slides the part along it by ``|tan delta|`` per unit push.
+    """
+    return wrap_pi(push_angle - (belt_angle + math.pi))
+
+
+@dataclass(frozen=True)
+class Conveyor:
+    """Belt direction and the limits on usable fences (angles in radians)."""
+
+    belt_angle: float = 0.0
+    friction_angle: float = 0.0
+    min_fence_angle: float = math.radians(10.0)
+    max_fence_angle: float = math.radians(75.0)
+
+    @property
+    def delta_limits(self) -> tuple[float, float]:
+        """``(low, high)`` bounds on ``|delta|`` so that the part slides along the fence."""
+        low = max(self.min_fence_angle, self.friction_angle + math.radians(0.5))
+        return low, self.max_fence_angle
+
+    def check(self, names: dict[str, str] | None = None) -> None:
+        """Raise `InputError` for impossible limits; ``names`` maps fields to CLI flags."""
+        names = names or {}
+
+        def fail(fieldname: str, message: str) -> None:
+            raise InputError(
+                names.get(fieldname, "conveyor"), None if fieldname in names else fieldname, message
+            )
+
+        if not 0.0 <= self.friction_angle < math.pi / 2:
+            fail("friction_angle", "the fence friction angle must be in [0, 90) degrees")
+        if not 0.0 < self.min_fence_angle < math.pi / 2:
+            fail("min_fence_angle", "the smallest fence angle must be in (0, 90) degrees")
+        if not 0.0 < self.max_fence_angle < math.pi / 2:
+            fail("max_fence_angle", "the largest fence angle must be in (0, 90) degrees")
+        low, high = self.delta_limits
+        if not low < high:
+            fail(
+                "max_fence_angle",
+                f"impossible angle limits: fences need {math.degrees(low):.3g} deg <= |delta| "
+                f"<= {math.degrees(high):.3g} deg "
+                f"(friction angle {math.degrees(self.friction_angle):.3g} deg)",
+            )
+
+    def delta(self, push_angle: float) -> float:
+        """Angle from the reversed belt direction to the push direction, in ``(-pi, pi]``."""
+        return fence_delta(push_angle, self.belt_angle)
+
+    def side(self, push_angle: float) -> Side:
+        return "left" if self.delta(push_angle) > 0 else "right"
+
+    def push_angle(self, side: Side, fence_angle: float) -> float:
+        """The push angle of a fence on ``side`` at ``|delta| = fence_angle``, in ``[0, 2 pi)``."""
+        sign = 1.0 if side == "left" else -1.0
+        return (self.belt_angle + math.pi + sign * fence_angle) % TWO_PI
+
+    def usable(self, push_angle: float) -> bool:
+        low, high = self.delta_limits
+        return low - 1e-12 <= abs(self.delta(push_angle)) <= high + 1e-12
+
+    def slide_rate(self, push_angle: float) -> float:
+        """Belt-driven slide along the fence per unit push distance, ``|tan delta|``."""
+        return abs(math.tan(self.delta(push_angle)))
+
+    def belt_direction(self) -> np.ndarray:
+        return np.array([math.cos(self.belt_angle), math.sin(self.belt_angle)])
+
+
+@dataclass(frozen=True)
+class Fence:
+    """One fence: push angle (radians, belt frame), side, contact length (``None``: ideal)."""
+
+    push_angle: float
+    side: Side
+    length: float | None
+
+    def as_dict(self) -> dict[str, object]:
+        return {
+            "push_angle": self.push_angle,
+            "push_angle_deg": math.degrees(self.push_angle),
+            "side": self.side,
+            "length": self.length,
+        }
+
+
+def fence_normal(push_angle: float) -> np.ndarray:
+    return np.array([math.cos(push_angle), math.sin(push_angle)])
+
+
+def fence_tangent(conveyor: Conveyor, push_angle: float) -> np.ndarray:
+    """Unit vector along the fence towards its downstream end (where parts slide off)."""
+    n = fence_normal(push_angle)
+    t = np.array([-n[1], n[0]])
+    return t if float(t @ conveyor.belt_direction()) > 0 else -t
+
+
+def fence_lean(conveyor: Conveyor, push_angle: float) -> float:
+    """Angle from the push direction to the contact force of a sliding frictional fence.
+
+    The part slides towards the fence's downstream end, so friction leans the force back,
+    towards the upstream end, by the friction angle (0 for a frictionless fence).
+    """
+    if conveyor.friction_angle == 0:
+        return 0.0
+    t = fence_tangent(conveyor, push_angle)
+    # Downstream tangent in the push frame (push along +x): its y-component's sign.
+    ty = -math.sin(push_angle) * t[0] + math.cos(push_angle) * t[1]
+    return -math.copysign(conveyor.friction_angle, ty)
+
+
+def _drift_per_turn(part: Part, friction_angle: float) -> float:
+    """Bound on the part's own slide along the fence per radian turned (module docstring)."""
+    c, s = math.cos(friction_angle), math.sin(friction_angle)
+    return part.radius * (c + s + 2.0 * s * math.tan(friction_angle))
+
+
+def push_distance_bounds(
+    part: Part, fence: Fence, conveyor: Conveyor, max_turn: float
+) -> tuple[float, float]:
+    """``(D_lo, D_hi)``: the push distances the fence can apply (see the module docstring)."""
+    if fence.length is None:
+        return math.inf, math.inf
+    slack = 3.0 * part.radius + _drift_per_turn(part, conveyor.friction_angle) * max_turn
+    rate = conveyor.slide_rate(fence.push_angle) - math.tan(conveyor.friction_angle)
+    return max(0.0, fence.length - slack) / rate, (fence.length + slack) / rate
+
+
+def shortest_useful_length(part: Part, max_turn: float, friction_angle: float = 0.0) -> float:
+    """Below this contact length the slow bound cannot promise any turn at all (D_lo = 0)."""
+    return 3.0 * part.radius + _drift_per_turn(part, friction_angle) * max_turn
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A fence placed in the world: its upstream and downstream ends."""
+
+    fence: Fence
+    upstream: tuple[float, float]
+    downstream: tuple[float, float]
+
+
+def feeder_layout(
+    part: Part, fences: Sequence[Fence], conveyor: Conveyor, start: tuple[float, float] = (0.0, 0.0)
+) -> tuple[Segment, ...]:
+    """Place a fence sequence on the belt (world frame; ideal fences drawn 12 radii long).
+
+    The first fence's upstream end is at ``start``; each next fence's upstream end lies
+    ``3 a`` downstream (along the belt) of the previous downstream end, so the part, carried
+    on by the belt, meets it near its upstream end.
+    """
+    a = part.radius
+    out = []
+    p = np.asarray(start, dtype=float)
+    for f in fences:
+        length = f.length if f.length is not None else 12.0 * a
+        q = p + length * fence_tangent(conveyor, f.push_angle)
+        out.append(Segment(f, (float(p[0]), float(p[1])), (float(q[0]), float(q[1]))))
+        p = q + 3.0 * a * conveyor.belt_direction()
+    return tuple(out)

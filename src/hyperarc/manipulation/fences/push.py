@@ -1,0 +1,414 @@
+"""Quasi-static simulation of a planar part pushed by a fence over a conveyor belt.
+
+Used to check, by Monte Carlo, the configuration maps that the rotation-rate bounds predict
+(seed section V, Figs. 10-12; the bounds are Peshkin & Sanderson's).
+
+Model and assumptions
+---------------------
+* The part is rigid; its mechanics use the convex hull of its outline and its centre of mass.
+  Its orientation ``theta`` is the counter-clockwise rotation of its file coordinates about the
+  centre of mass (the issue's convention).
+* The part rests on the belt at a finite set of support points ``r_i`` (in the part frame, relative
+  to the centre of mass) with pressures ``p_i >= 0`` summing to one. The pressures' centroid is the
+  centre of mass (moment balance of gravity on a flat belt). Belt friction is Coulomb with one
+  coefficient everywhere, so its value scales every force alike and drops out of the motion.
+* Quasi-static: inertia is neglected, so the wrench of the fence balances the wrench of belt
+  friction at every instant. By Mason's minimum-power principle (Mason 1986; Peshkin & Sanderson
+  1988) the part's twist ``t = (v, omega)`` relative to the belt minimises the frictional power
+  ``P(t) = sum_i p_i |v + omega k x r_i|`` among the twists compatible with the contact; with a
+  single contact point ``c`` and a contact force along the unit vector ``f`` this is
+  ``min P(t) subject to f . (v + omega k x c) = 1``, whose solution is the normal of the limit
+  surface (Goyal, Ruina & Papadopoulos 1991) at the fence's wrench. ``P`` is convex and smooth
+  except at the twists whose centre of rotation is a support point; the solver tests those
+  "sticking" twists exactly (a subgradient test) and finds the smooth minimum by damped Newton.
+* Fence: a straight segment fixed over the belt. Its push angle ``psi`` is the direction, in the
+  belt frame, in which it pushes the part (its normal, pointing at the part). The contact is
+  frictionless by default, so the force is along the normal; with ``fence_friction = mu`` the
+  contact force lies in the Coulomb cone: on its edge, leaning against the contact's sliding,
+  when the contact slides along the fence, inside it when the contact sticks
+  (`solve_fence_twists`). A flush part must slide (``slides_along_fence``).
+* Contact: a single hull vertex (the one lowest along the push direction) or, once an edge comes
+  flush, that edge. A flush edge is stable iff the line through the centre of mass along the
+  fence's force (the push direction; leaning back by the friction angle with fence friction)
+  meets the edge, independent of the support; a stable part then translates without rotating;
+  an unstable flush edge is passed through.
+* Push distance ``s`` is the advance of the fence, along its normal, relative to the belt. The
+  orientation is integrated over ``s`` by the midpoint rule with the contact switches located
+  exactly; ``step`` (push distance per step) must be small against the part's size, and the
+  tests check that halving it does not move the result.
+* Finite fence: the belt slides the part along the fence at ``|tan delta|`` per unit push, where
+  ``delta`` is the angle between the push direction and the reversed belt direction, plus the
+  part's own sliding. The part leaves when its contact point (for a flush edge: the projection of
+  the centre of mass, the point past which it would tip off) passes the downstream end of the
+  fence; what happens while it tips over the end is neglected and the belt carries it on with the
+  orientation it had.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from hyperarc.manipulation.fences.conveyor import (
+    Conveyor,
+    Fence,
+    feeder_layout,
+    fence_delta,
+    fence_normal,
+    fence_tangent,
+)
+from hyperarc.manipulation.fences.supports import SupportBatch, uniform_support
+from hyperarc.manipulation.fences.twists import solve_fence_twists, solve_twists
+from hyperarc.manipulation.geometry import TWO_PI, Part
+
+
+@dataclass(frozen=True)
+class PushTrace:
+    """Recorded states of a batch during a push (for drawings): one row per step.
+
+    ``orientation[t, s]`` is the part's orientation ``theta``; ``along[t, s]`` the centre of
+    mass's coordinate along the fence, downstream positive, from the fence's upstream end;
+    ``height[t, s]`` its distance from the fence line.
+    """
+
+    orientation: np.ndarray
+    along: np.ndarray
+    height: np.ndarray
+
+
+@dataclass(frozen=True)
+class PushResult:
+    """Outcome of pushing a batch of parts (one entry per sample).
+
+    ``orientation`` is the final ``theta`` in ``[0, 2 pi)``; ``distance`` the push distance
+    travelled while in contact (without ``record`` and without a push-distance limit, only up to
+    the moment a stable edge came flush: nothing turns after that); ``flush`` whether a stable
+    edge came flush against the fence; ``released`` whether the part leaves past the fence's
+    end (rather than reaching the push-distance limit); ``trace`` the recorded states when asked
+    for; ``sticking`` (with fence friction) whether the contact stuck to the fence at some step.
+    """
+
+    orientation: np.ndarray
+    distance: np.ndarray
+    flush: np.ndarray
+    released: np.ndarray
+    trace: PushTrace | None = None
+    sticking: np.ndarray | None = None
+
+
+def default_step(part: Part) -> float:
+    """A push-distance step small enough for converged orientations (checked by the tests)."""
+    return 0.02 * part.radius
+
+
+def fence_slide_rate(push_angle: float, belt_angle: float) -> tuple[float, float]:
+    """Belt-driven slide along the fence per unit push, and the sense of the slide.
+
+    Returns ``(|tan delta|, sigma)`` where ``delta`` is the angle between the push direction
+    and the reversed belt direction, and ``sigma = +1`` if the downstream end of the fence lies
+    towards the fence frame's +x (the push direction being +y). Raises `ValueError` if the fence
+    does not push against the belt (``|delta| >= 90 deg``).
+    """
+    delta = fence_delta(push_angle, belt_angle)
+    if abs(delta) >= math.pi / 2 - 1e-9:
+        raise ValueError("the fence must face the oncoming belt (push angle within 90 deg of it)")
+    if abs(delta) < 1e-6:
+        raise ValueError("a fence square to the belt never lets the part slide off its end")
+    # Belt direction in the fence frame (rotate the world by pi/2 - psi): the downstream sense
+    # of the fence is the sign of its x-component.
+    turn = math.pi / 2 - push_angle
+    bx = math.cos(belt_angle + turn)
+    sigma = 1.0 if bx >= 0 else -1.0
+    return abs(math.tan(delta)), sigma
+
+
+def slides_along_fence(push_angle: float, belt_angle: float, fence_friction: float) -> bool:
+    """Whether the belt makes the part slide along the fence (outside the Coulomb cone)."""
+    delta = fence_delta(push_angle, belt_angle)
+    return abs(delta) > math.atan(fence_friction) and abs(delta) < math.pi / 2
+
+
+def push_parts(
+    part: Part,
+    supports: SupportBatch,
+    theta0: object,
+    push_angle: float,
+    *,
+    distance: float = math.inf,
+    fence_length: float | None = None,
+    belt_angle: float | None = None,
+    entry: float = 0.0,
+    fence_friction: float = 0.0,
+    step: float | None = None,
+    record: bool = False,
+) -> PushResult:
+    """Push every sample of a batch with one fence and return the outcomes.
+
+    Two ways to end a push (both may be given; the first reached ends it): ``distance``, a push
+    distance (the fence's advance along its normal relative to the belt; ``inf`` with an
+    infinitely long fence pushes until an edge is flush), and ``fence_length`` with
+    ``belt_angle`` (the belt's direction of motion), a fence segment that the part enters with
+    its contact at ``entry`` (distance downstream of the fence's upstream end) and leaves past
+    its downstream end. ``theta0`` is one orientation per sample (or one for all).
+    """
+    count = len(supports)
+    theta = np.broadcast_to(np.asarray(theta0, dtype=float), (count,)).copy()
+    if step is None:
+        step = default_step(part)
+    if fence_length is not None:
+        if belt_angle is None:
+            raise ValueError("a finite fence needs the belt's direction")
+        slide, sigma = fence_slide_rate(push_angle, belt_angle)
+        if fence_friction > 0 and not slides_along_fence(push_angle, belt_angle, fence_friction):
+            raise ValueError("the part would not slide: the fence is too square to the belt")
+    else:
+        slide, sigma = 0.0, 1.0
+    rho = part.radius
+    hull = part.hull_about_com
+    points = supports.points / rho
+    pressures = supports.pressures
+    # Friction at a sliding contact leans the force back against the downstream slide.
+    tilt = -fence_friction * sigma
+    phi = theta - push_angle + math.pi / 2
+    limit = np.full(count, float(distance))
+    pushed = np.zeros(count)
+    flush = np.zeros(count, dtype=bool)
+    released = np.zeros(count, dtype=bool)
+    sticking = np.zeros(count, dtype=bool)
+    active = np.ones(count, dtype=bool)
+    contact = _lowest_vertex(hull, phi)
+    along = entry - sigma * _rotate_x(hull[contact], phi)  # centre of mass along the fence
+    warm = np.zeros((count, 2))
+    traces: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    if not math.isfinite(distance):
+        # Guards only: an infinite fence ends the push once flush (a hull always finds a stable
+        # edge); a finite one once the part has slid past its end.
+        guard = 400.0 * rho if fence_length is None else 4.0 * (fence_length + rho) / slide
+        limit[:] = guard
+    max_steps = 4 * int(np.max(limit) / step) + 10_000
+    steps_done = 0
+
+    def rates(
+        idx: np.ndarray, angle: np.ndarray, vertex: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        rotated = _rotate(points[idx], angle)
+        c = _rotate(hull[vertex] / rho, angle)
+        if fence_friction > 0:
+            tw, stuck = solve_fence_twists(
+                rotated,
+                pressures[idx],
+                c,
+                friction=fence_friction,
+                slide=slide,
+                sigma=sigma,
+                initial=warm[idx],
+            )
+            sticking[idx[stuck]] = True
+        else:
+            tw = solve_twists(rotated, pressures[idx], c, initial=warm[idx])
+        warm[idx, 0] = tw.vx
+        warm[idx, 1] = tw.omega * 1.0
+        return tw.omega / rho, tw.vx
+
+    while active.any():
+        if record:
+            traces.append((phi.copy(), along.copy(), _height(hull, phi)))
+        steps_done += 1
+        if steps_done > max_steps:
+            break
+        idx = np.flatnonzero(active)
+        h = np.minimum(step, limit[idx] - pushed[idx])
+        p0 = phi[idx]
+        v0 = contact[idx]
+        omega = np.zeros(len(idx))
+        # A flush part translates along the fence's force direction (no turn, no sliding
+        # friction moment): relative to the belt, (tilt, 1) per unit push.
+        vx = np.full(len(idx), tilt)
+        turning = ~flush[idx]
+        if turning.any():
+            ti = idx[turning]
+            w0, _ = rates(ti, p0[turning], v0[turning])
+            mid = p0[turning] + 0.5 * h[turning] * w0
+            w1, vx1 = rates(ti, mid, v0[turning])
+            omega[turning] = w1
+            vx[turning] = vx1
+        new_phi = p0 + h * omega
+        new_contact = v0.copy()
+        fraction = np.ones(len(idx))
+        # The next contact switch: the edge from the contact vertex to one of its neighbours
+        # comes flush; take the nearer tie angle ahead (the edge behind lies about pi away), so
+        # a step never jumps over a short edge.
+        forward = omega > 0
+        best_gap = np.full(len(idx), np.inf)
+        best_next = v0.copy()
+        count_h = len(hull)
+        for offset in (1, -1):
+            nb = (v0 + offset) % count_h
+            d = hull[nb] - hull[v0]
+            tie = np.arctan2(-d[:, 1], d[:, 0])
+            gap = np.where(forward, np.mod(tie - p0, math.pi), np.mod(p0 - tie, math.pi))
+            closer = gap < best_gap
+            best_gap = np.where(closer, gap, best_gap)
+            best_next = np.where(closer, nb, best_next)
+        span = new_phi - p0
+        event = turning & (omega != 0) & (best_gap <= np.abs(span))
+        if event.any():
+            e = np.flatnonzero(event)
+            a = hull[v0[e]]
+            b = hull[best_next[e]]
+            gap = np.where(forward[e], best_gap[e], -best_gap[e])
+            f = np.clip(gap / span[e], 0.0, 1.0)
+            phi_e = p0[e] + gap
+            xa = _rotate_x(a, phi_e)
+            xb = _rotate_x(b, phi_e)
+            # Stable iff the fence's resultant through the centre of mass (along the force
+            # direction, leaning by the fence friction) meets the edge between its ends.
+            ya = np.sin(phi_e) * a[:, 0] + np.cos(phi_e) * a[:, 1]
+            foot = tilt * ya
+            stable = (np.minimum(xa, xb) < foot) & (np.maximum(xa, xb) > foot)
+            # Stop at the flush angle; a stable edge stays, an unstable one is stepped past.
+            nudge = np.where(forward[e], 1e-9, -1e-9)
+            new_phi[e] = np.where(stable, phi_e, phi_e + nudge)
+            new_contact[e] = np.where(stable, v0[e], best_next[e])
+            fraction[e] = np.where(stable, 1.0, f)
+            flush[idx[e[stable]]] = True
+        ds = h * fraction
+        new_along = along[idx] + ds * (slide + sigma * vx)
+        if fence_length is not None:
+            was_flush = ~turning
+            old_tip = np.where(was_flush, along[idx], along[idx] + sigma * _rotate_x(hull[v0], p0))
+            # The contact of the step's start followed to its end (or to the contact switch).
+            same_tip = np.where(
+                was_flush, new_along, new_along + sigma * _rotate_x(hull[v0], new_phi)
+            )
+            changed = (new_contact != v0) | (flush[idx] & turning)
+            new_tip = np.where(
+                flush[idx], new_along, new_along + sigma * _rotate_x(hull[new_contact], new_phi)
+            )
+            passed = same_tip > fence_length
+            # A switch onto a vertex (or edge) already past the end also ends the contact.
+            late = ~passed & changed & (new_tip > fence_length)
+            if passed.any():
+                o = np.flatnonzero(passed)
+                # Interpolate the release inside the step (the contact moves almost linearly).
+                width = same_tip[o] - old_tip[o]
+                g = np.clip((fence_length - old_tip[o]) / np.where(width > 0, width, 1.0), 0.0, 1.0)
+                g = np.where(width > 0, g, 0.0)
+                new_phi[o] = p0[o] + g * (new_phi[o] - p0[o])
+                new_along[o] = along[idx[o]] + g * (new_along[o] - along[idx[o]])
+                ds[o] = ds[o] * g
+                flush[idx[o]] = was_flush[o] | (flush[idx[o]] & (g >= 1.0))
+            ended = passed | late
+            released[idx[ended]] = True
+            active[idx[ended]] = False
+        phi[idx] = new_phi
+        contact[idx] = new_contact
+        along[idx] = new_along
+        pushed[idx] += ds
+        finished = pushed[idx] >= limit[idx] - 1e-12
+        if not math.isfinite(distance) and not record:
+            # A stable flush edge stays flush (frictionless fence): the orientation is final,
+            # and sliding on to the fence's end changes nothing but the position.
+            done = flush[idx]
+            released[idx[done & (fence_length is not None)]] = True
+            finished |= done
+        active[idx[finished]] = False
+    if record:
+        traces.append((phi.copy(), along.copy(), _height(hull, phi)))
+    theta_out = np.mod(phi + push_angle - math.pi / 2, TWO_PI)
+    trace = None
+    if record:
+        trace = PushTrace(
+            orientation=np.mod(np.array([t[0] for t in traces]) + push_angle - math.pi / 2, TWO_PI),
+            along=np.array([t[1] for t in traces]),
+            height=np.array([t[2] for t in traces]),
+        )
+    return PushResult(theta_out, pushed, flush, released, trace, sticking)
+
+
+def simulate_feeder_paths(
+    part: Part,
+    fences: Sequence[Fence],
+    conveyor: Conveyor,
+    initial_orientations: Sequence[float],
+    supports: SupportBatch | None = None,
+    outlines_per_fence: int = 5,
+) -> list[list[tuple[float, np.ndarray]]]:
+    """World poses ``(theta, centre of mass)`` of each simulated part, a few per fence.
+
+    Each part meets each fence with its contact at the fence's upstream end (the fences
+    module's contact model) and leaves past the downstream end; the belt carries it to the next.
+    """
+    count = len(initial_orientations)
+    if supports is None:
+        supports = uniform_support(part)
+    if len(supports) == 1 and count > 1:
+        supports = SupportBatch(
+            np.repeat(supports.points, count, axis=0), np.repeat(supports.pressures, count, axis=0)
+        )
+    segments = feeder_layout(part, fences, conveyor)
+    theta = np.asarray(initial_orientations, dtype=float)
+    poses: list[list[tuple[float, np.ndarray]]] = [[] for _ in range(count)]
+    belt = conveyor.belt_direction()
+    for seg in segments:
+        fence = seg.fence
+        upstream = np.asarray(seg.upstream)
+        tangent = fence_tangent(conveyor, fence.push_angle)
+        normal = fence_normal(fence.push_angle)
+        # An ideal fence (length None) ignores the belt angle.
+        result = push_parts(
+            part,
+            supports,
+            theta,
+            fence.push_angle,
+            fence_length=fence.length,
+            belt_angle=conveyor.belt_angle,
+            record=True,
+        )
+        trace = result.trace
+        assert trace is not None
+        steps = trace.orientation.shape[0]
+        picks = np.unique(np.linspace(0, steps - 1, max(2, outlines_per_fence)).round().astype(int))
+        for s in range(count):
+            for t in picks:
+                along = trace.along[t, s]
+                if fence.length is None:
+                    along = min(along, 12.0 * part.radius)  # ideal fences are drawn finite
+                centre = upstream + along * tangent + trace.height[t, s] * normal
+                poses[s].append((float(trace.orientation[t, s]), centre))
+        theta = result.orientation
+    # The belt carries each part on a little past the last fence.
+    for s in range(count):
+        last_theta, last_centre = poses[s][-1]
+        poses[s].append((last_theta, last_centre + 3.0 * part.radius * belt))
+    return poses
+
+
+def _rotate(points: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotate points ``(S, ..., 2)`` counter-clockwise by one angle per sample ``(S,)``."""
+    c = np.cos(angle)
+    s = np.sin(angle)
+    shape = (len(angle),) + (1,) * (points.ndim - 2)
+    c = c.reshape(shape)
+    s = s.reshape(shape)
+    x = points[..., 0]
+    y = points[..., 1]
+    return np.stack([c * x - s * y, s * x + c * y], axis=-1)
+
+
+def _rotate_x(points: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    return np.cos(angle) * points[..., 0] - np.sin(angle) * points[..., 1]
+
+
+def _lowest_vertex(hull: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Index of the hull vertex lowest along +y after rotating the part by `angle`."""
+    y = np.sin(angle)[:, None] * hull[None, :, 0] + np.cos(angle)[:, None] * hull[None, :, 1]
+    return np.argmin(y, axis=1)
+
+
+def _height(hull: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    y = np.sin(angle)[:, None] * hull[None, :, 0] + np.cos(angle)[:, None] * hull[None, :, 1]
+    return -y.min(axis=1)

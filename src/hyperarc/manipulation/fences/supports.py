@@ -1,0 +1,158 @@
+"""Support distributions: where and how hard a part presses on the belt (the simulator's input).
+
+The simulator (`hyperarc.manipulation.fences.push`) models the part resting on the belt at a
+finite set of support points ``r_i`` (part frame, relative to the centre of mass) with pressures
+``p_i >= 0`` summing to one, whose centroid is the centre of mass (moment balance of gravity on a
+flat belt). A `SupportBatch` holds one such distribution per Monte Carlo sample; the builders
+here draw random ones inside the part's footprint (the polygon, not its hull), a uniform one,
+or take one given.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+
+from hyperarc.manipulation.geometry import Part
+
+
+def _footprint(part: Part) -> tuple[np.ndarray, np.ndarray]:
+    """The outline ``(n, 2)`` (file coordinates) and the centre of mass as arrays."""
+    return np.asarray(part.vertices, dtype=float), np.asarray(part.center_of_mass, dtype=float)
+
+
+@dataclass(frozen=True)
+class SupportBatch:
+    """Support distributions for a batch of samples.
+
+    ``points[s, i]`` is support point ``i`` of sample ``s`` in the part frame relative to the
+    centre of mass; ``pressures[s, i] >= 0`` sum to one per sample, and their centroid is the
+    centre of mass.
+    """
+
+    points: np.ndarray
+    pressures: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.points.shape[0])
+
+    def take(self, index: np.ndarray | slice) -> SupportBatch:
+        """The samples at `index`."""
+        return SupportBatch(self.points[index], self.pressures[index])
+
+
+def single_support(points: object, pressures: object | None = None) -> SupportBatch:
+    """One support distribution (relative to the centre of mass) as a batch of one.
+
+    The pressures are normalised; their centroid must be the origin (the centre of mass).
+    """
+    pts = np.asarray(points, dtype=float).reshape(1, -1, 2)
+    if pressures is None:
+        press = np.ones(pts.shape[1])
+    else:
+        press = np.asarray(pressures, dtype=float).reshape(-1)
+    press = (press / press.sum()).reshape(1, -1)
+    centroid = np.einsum("sk,skd->sd", press, pts)
+    if np.abs(centroid).max() > 1e-9 * max(1.0, float(np.abs(pts).max())):
+        raise ValueError("the pressures' centroid must be the centre of mass (the origin)")
+    return SupportBatch(pts, press)
+
+
+def random_supports(
+    part: Part,
+    count: int,
+    rng: np.random.Generator,
+    *,
+    max_points: int = 8,
+) -> SupportBatch:
+    """Random support distributions within the part's footprint, centred on its centre of mass.
+
+    Each sample draws 1 to ``max_points`` points uniformly in the outline with exponentially
+    distributed pressures, then adds one balancing point on the ray from the centre of mass away
+    from their centroid, as far out as the outline allows (at a random fraction of that reach),
+    so that the pressures' centroid is the centre of mass. Few points and far balancing points
+    make concentrated, extreme distributions, which is what a bound check needs.
+    """
+    corners, com = _footprint(part)
+    outline = shapely.Polygon(corners)
+    if not shapely.contains_xy(outline, com[0], com[1]):
+        raise ValueError("the centre of mass lies outside the footprint: no support can carry it")
+    k = max_points
+    lo = corners.min(axis=0)
+    hi = corners.max(axis=0)
+    points = np.empty((count, k, 2))
+    filled = np.zeros((count, k), dtype=bool)
+    # Rejection sampling in the bounding box, vectorised over all missing points at once.
+    while not filled.all():
+        missing = ~filled
+        trial = rng.uniform(lo, hi, size=(int(missing.sum()), 2))
+        inside = shapely.contains_xy(outline, trial[:, 0], trial[:, 1])
+        slots = np.argwhere(missing)[inside]
+        points[slots[:, 0], slots[:, 1]] = trial[inside]
+        filled[slots[:, 0], slots[:, 1]] = True
+    points -= com
+    used = rng.integers(1, k + 1, size=count)
+    weights = rng.exponential(size=(count, k)) * (np.arange(k)[None, :] < used[:, None])
+    return _balanced(part, outline, points, weights, rng.uniform(0.05, 1.0, size=count))
+
+
+def uniform_support(part: Part, resolution: int = 16) -> SupportBatch:
+    """A uniform pressure over the footprint (grid points inside it), as a batch of one.
+
+    When the centre of mass is not the grid's centroid (an explicit ``center_of_mass``), one
+    balancing point is added as in `random_supports`.
+    """
+    corners, com = _footprint(part)
+    outline = shapely.Polygon(corners)
+    lo = corners.min(axis=0)
+    hi = corners.max(axis=0)
+    xs = lo[0] + (np.arange(resolution) + 0.5) * (hi[0] - lo[0]) / resolution
+    ys = lo[1] + (np.arange(resolution) + 0.5) * (hi[1] - lo[1]) / resolution
+    gx, gy = np.meshgrid(xs, ys)
+    inside = shapely.contains_xy(outline, gx.ravel(), gy.ravel())
+    points = np.stack([gx.ravel()[inside], gy.ravel()[inside]], axis=1) - com
+    weights = np.ones((1, len(points)))
+    return _balanced(part, outline, points[None], weights, np.ones(1))
+
+
+def _balanced(
+    part: Part,
+    outline: shapely.Polygon,
+    points: np.ndarray,
+    weights: np.ndarray,
+    reach_fraction: np.ndarray,
+) -> SupportBatch:
+    """Add one point per sample that moves the pressures' centroid onto the centre of mass."""
+    com = np.asarray(part.center_of_mass, dtype=float)
+    total = weights.sum(axis=1)
+    centroid = np.einsum("sk,skd->sd", weights, points) / total[:, None]
+    offset = -centroid  # the balancing point goes this way from the centre of mass
+    length = np.hypot(offset[:, 0], offset[:, 1])
+    direction = offset / np.maximum(length, 1e-300)[:, None]
+    reach = _ray_reach(outline, com, direction, part.radius)
+    distance = reach * reach_fraction
+    # weight w_b at distance d balances: total * length = w_b * d
+    balance_weight = np.where(length > 0, total * length / np.maximum(distance, 1e-300), 0.0)
+    balance_point = direction * distance[:, None]
+    all_points = np.concatenate([points, balance_point[:, None, :]], axis=1)
+    all_weights = np.concatenate([weights, balance_weight[:, None]], axis=1)
+    all_weights /= all_weights.sum(axis=1, keepdims=True)
+    # Remove the rounding residue of the centroid (a shift far below the footprint's size).
+    residue = np.einsum("sk,skd->sd", all_weights, all_points)
+    all_points -= residue[:, None, :]
+    return SupportBatch(all_points, all_weights)
+
+
+def _ray_reach(
+    outline: shapely.Polygon, com: np.ndarray, direction: np.ndarray, radius: float
+) -> np.ndarray:
+    """Distance from the centre of mass along each direction that stays inside the outline."""
+    # March outwards on a fine ladder; the first outside point ends the reach.
+    fractions = np.linspace(0.0, 1.0, 129)[1:]
+    xy = com + direction[:, None, :] * (radius * fractions)[None, :, None]
+    inside = shapely.contains_xy(outline, xy[..., 0], xy[..., 1])
+    first_out = np.where(inside.all(axis=1), len(fractions), np.argmin(inside, axis=1))
+    reach_fraction = np.where(first_out > 0, fractions[np.maximum(first_out - 1, 0)], 0.0)
+    return np.maximum(reach_fraction * radius, 1e-6 * radius)

@@ -1,0 +1,270 @@
+"""Instantaneous motion of a pushed part: the minimum-power twist at one fence contact.
+
+Quasi-static (inertia neglected): the fence's wrench balances belt friction at every instant. By
+Mason's minimum-power principle (Mason 1986; Peshkin & Sanderson 1988) the part's twist
+``t = (v, omega)`` relative to the belt minimises the frictional power
+``P(t) = sum_i p_i |v + omega k x r_i|`` over the support distribution
+(`hyperarc.manipulation.fences.supports`) among the twists compatible with the contact — the
+normal of the limit surface (Goyal, Ruina & Papadopoulos 1991) at the fence's wrench. The model
+is set out in `hyperarc.manipulation.fences.push`, which integrates these twists over a push.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Twists:
+    """Twists of a batch of parts relative to the belt, in the fence frame, per unit push.
+
+    The fence frame has the push direction as +y; ``vx, vy`` is the velocity of the centre of
+    mass and ``omega`` the counter-clockwise rotation rate, all per unit of push distance (the
+    contact point's velocity along the push direction is one).
+    """
+
+    vx: np.ndarray
+    vy: np.ndarray
+    omega: np.ndarray
+
+
+def solve_twists(
+    points: np.ndarray,
+    pressures: np.ndarray,
+    contact: np.ndarray,
+    *,
+    tilt: np.ndarray | float = 0.0,
+    initial: np.ndarray | None = None,
+    iterations: int = 40,
+) -> Twists:
+    """Minimum-power twist of each part for a push at one contact point (Mason 1986).
+
+    ``points`` ``(S, K, 2)`` and ``contact`` ``(S, 2)`` are in the fence frame relative to the
+    centre of mass; the force acts at the contact along ``f = (tilt, 1) / |(tilt, 1)|`` (tilt 0:
+    frictionless fence). Minimises ``P = sum_i p_i |u_i|`` over ``x = (vx, omega)`` after
+    eliminating ``vy`` by ``f . v_contact = const``; lengths should be of order one.
+    ``initial`` ``(S, 2)`` warm-starts ``x`` (a previous step's answer).
+
+    Each iteration tries a Newton step and, where it does not decrease ``P``, falls back on the
+    majorise-minimise (iteratively reweighted least squares) step, which always does: Newton
+    converges fast at a smooth minimum, the fallback makes steady progress near the cone-like
+    kinks of ``P``. A final exact subgradient test snaps samples whose minimum is a rotation
+    about a support point.
+    """
+    count = pressures.shape[0]
+    k = np.broadcast_to(np.asarray(tilt, dtype=float), (count,))[:, None]
+    cx = contact[:, 0][:, None]
+    cy = contact[:, 1][:, None]
+    # u_i = A_i x + (0, 1) with A_i = [[1, alpha_i], [-k, beta_i]]: the velocity of support
+    # point i, scaled so that the force direction's component of the contact velocity is fixed.
+    alpha = -points[..., 1]
+    beta = points[..., 0] - cx + k * cy
+    x = np.zeros((count, 2)) if initial is None else np.array(initial, dtype=float)
+    floor = 1e-100
+
+    def velocities(xv: np.ndarray, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
+        vx = xv[:, 0][:, None]
+        w = xv[:, 1][:, None]
+        return vx + alpha[rows] * w, 1.0 - k[rows] * vx + beta[rows] * w
+
+    def power(xv: np.ndarray, rows: np.ndarray | slice) -> np.ndarray:
+        ux, uy = velocities(xv, rows)
+        return np.einsum("sk,sk->s", pressures[rows], np.hypot(ux, uy))
+
+    def kink(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Rotation about the support point nearest to x, and whether it is the minimum."""
+        ux, uy = velocities(x[rows], rows)
+        j = np.argmin(np.hypot(ux, uy), axis=1)
+        local = np.arange(len(rows))
+        aj = alpha[rows, j]
+        bj = beta[rows, j]
+        kj = k[rows, 0]
+        det_j = bj + kj * aj
+        ok = np.abs(det_j) > 1e-12
+        w = np.where(ok, -1.0 / np.where(ok, det_j, 1.0), 0.0)
+        xj = np.stack([-aj * w, w], axis=1)
+        ux, uy = velocities(xj, rows)
+        norm = np.hypot(ux, uy)
+        norm[local, j] = np.inf  # point j leaves the smooth part of the gradient
+        ex = ux / np.maximum(norm, floor)
+        ey = uy / np.maximum(norm, floor)
+        pr = pressures[rows]
+        gx = np.einsum("sk,sk->s", pr, ex - k[rows] * ey)
+        gw = np.einsum("sk,sk->s", pr, alpha[rows] * ex + beta[rows] * ey)
+        # Sticking iff A_j^T y = -g has a solution with |y| <= p_j (A_j^T = [[1, -k], [a_j, b_j]]).
+        y2 = (-gw + aj * gx) / np.where(ok, det_j, 1.0)
+        y1 = -gx + kj * y2
+        pj = pr[local, j]
+        stuck = ok & (pj > 0) & (np.hypot(y1, y2) <= pj * (1.0 + 1e-9))
+        return xj, stuck
+
+    damping = np.array([1.0, 0.5, 0.2, 0.05])
+    active = np.ones(count, dtype=bool)
+    stuck_any = np.zeros(count, dtype=bool)
+
+    def snap(rows: np.ndarray) -> None:
+        xj, stuck = kink(rows)
+        x[rows[stuck]] = xj[stuck]
+        active[rows[stuck]] = False
+        stuck_any[rows[stuck]] = True
+
+    if initial is not None:
+        snap(np.arange(count))  # a part pivoting on a support point mostly keeps pivoting on it
+    current = power(x, slice(None))
+    for iteration in range(iterations):
+        idx = np.flatnonzero(active)
+        if len(idx) == 0:
+            break
+        xa = x[idx]
+        pa = pressures[idx]
+        al = alpha[idx]
+        be = beta[idx]
+        ka = k[idx]
+        ux, uy = velocities(xa, idx)
+        n = np.maximum(np.hypot(ux, uy), floor)
+        ex = ux / n
+        ey = uy / n
+        q = pa / n
+        gx = np.einsum("sk,sk->s", pa, ex - ka * ey)
+        gw = np.einsum("sk,sk->s", pa, al * ex + be * ey)
+        # Newton: Hessian sum q_i z_i z_i^T, z_i = A_i^T (perpendicular of u_i / |u_i|).
+        zx = -ey - ka * ex
+        zw = -al * ey + be * ex
+        hxx = np.einsum("sk,sk->s", q, zx * zx)
+        hxw = np.einsum("sk,sk->s", q, zx * zw)
+        hww = np.einsum("sk,sk->s", q, zw * zw)
+        det = hxx * hww - hxw * hxw
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            newton = xa - np.stack(
+                [(hww * gx - hxw * gw) / det, (-hxw * gx + hxx * gw) / det], axis=1
+            )
+        newton = np.where(np.isfinite(newton), newton, xa)
+        # Damped Newton steps too: near a kink the quadratic model holds only very close by.
+        step = newton - xa
+        # Majorise-minimise: minimise sum q_i |A_i x + (0, 1)|^2 / 2, a 2 x 2 linear system.
+        mxx = np.einsum("sk,sk->s", q, 1.0 + ka * ka)
+        mxw = np.einsum("sk,sk->s", q, al - ka * be)
+        mww = np.einsum("sk,sk->s", q, al * al + be * be)
+        rx = np.einsum("sk,sk->s", q, ka)  # right-hand side -A^T b with b = (0, 1)
+        rw = -np.einsum("sk,sk->s", q, be)
+        mdet = mxx * mww - mxw * mxw
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            mm = np.stack([(mww * rx - mxw * rw) / mdet, (-mxw * rx + mxx * rw) / mdet], axis=1)
+        mm = np.where(np.isfinite(mm), mm, xa)
+        candidates = np.concatenate(
+            [xa[:, None, :] + damping[None, :, None] * step[:, None, :], mm[:, None, :]], axis=1
+        )
+        cx_ = candidates[..., 0][..., None]
+        cw_ = candidates[..., 1][..., None]
+        tx = cx_ + al[:, None, :] * cw_
+        ty = 1.0 - ka[:, None, :] * cx_ + be[:, None, :] * cw_
+        trial_power = np.einsum("sk,sck->sc", pa, np.hypot(tx, ty))
+        best = np.argmin(trial_power, axis=1)
+        local = np.arange(len(idx))
+        take_newton = best == 0
+        new_x = candidates[local, best]
+        new_power = trial_power[local, best]
+        improved = new_power < current[idx]
+        new_x = np.where(improved[:, None], new_x, xa)
+        new_power = np.where(improved, new_power, current[idx])
+        x[idx] = new_x
+        gain = (current[idx] - new_power) / np.maximum(current[idx], floor)
+        current[idx] = new_power
+        # Newton steps converge quadratically; a tiny gain means done.
+        active[idx[(gain < 1e-13) | (take_newton & (gain < 1e-9))]] = False
+        if iteration in (2, 6, 12, 24):
+            snap(np.flatnonzero(active))
+
+    # The minimum may be a kink (rotation about a support point): test the nearest one exactly.
+    snap(np.flatnonzero(~stuck_any))
+
+    kj = k[:, 0]
+    vx = x[:, 0]
+    omega = x[:, 1]
+    vy = 1.0 - kj * vx - omega * (contact[:, 0] - kj * contact[:, 1])
+    # Rescale so that the contact point advances one unit along the push direction (+y).
+    vcy = vy + omega * contact[:, 0]
+    return Twists(vx / vcy, vy / vcy, omega / vcy)
+
+
+def solve_fence_twists(
+    points: np.ndarray,
+    pressures: np.ndarray,
+    contact: np.ndarray,
+    *,
+    friction: float,
+    slide: float,
+    sigma: float,
+    initial: np.ndarray | None = None,
+) -> tuple[Twists, np.ndarray]:
+    """Minimum-power twists at a fence contact with Coulomb friction ``friction`` (mu).
+
+    Fence frame as in `solve_twists`; per unit push the belt drives the contact point along the
+    fence by ``slide`` towards ``sigma`` (+1: +x). Three contact modes, exactly one consistent:
+    sliding downstream (force leaning by ``atan(mu)`` upstream), sliding upstream (leaning the
+    other way), or sticking, where the contact point moves with the fence and only the rotation
+    rate is free (minimum power over it, a convex problem in one unknown, by bisection on the
+    sign of the derivative). Returns the twists and whether each sample sticks.
+    """
+    count = pressures.shape[0]
+
+    def consistent(tw: Twists, rows: np.ndarray | slice, tilt: float, downstream: bool):
+        # The contact must slide the way the force leans against, and the fence must push
+        # (f . v_contact > 0 with the contact's normal velocity scaled to one).
+        vcx = tw.vx - tw.omega * contact[rows, 1]
+        moving = slide + sigma * vcx
+        pushes = 1.0 + tilt * vcx > 0
+        return pushes & (moving > 0 if downstream else moving < 0)
+
+    down = solve_twists(points, pressures, contact, tilt=-friction * sigma, initial=initial)
+    vx, vy, omega = down.vx.copy(), down.vy.copy(), down.omega.copy()
+    stuck = np.zeros(count, dtype=bool)
+    rest = np.flatnonzero(~consistent(down, slice(None), -friction * sigma, True))
+    if len(rest):
+        up = solve_twists(
+            points[rest],
+            pressures[rest],
+            contact[rest],
+            tilt=friction * sigma,
+            initial=None if initial is None else initial[rest],
+        )
+        ok = consistent(up, rest, friction * sigma, False)
+        good = rest[ok]
+        vx[good], vy[good], omega[good] = up.vx[ok], up.vy[ok], up.omega[ok]
+        rest = rest[~ok]
+    if len(rest):
+        stuck[rest] = True
+        # The contact point moves with the fence: relative to the belt (-sigma slide, 1).
+        vcx = -sigma * slide
+        rel = points[rest] - contact[rest][:, None, :]
+        bx = -rel[..., 1]  # J (r_i - c)
+        by = rel[..., 0]
+        pr = pressures[rest]
+
+        def slope(w: np.ndarray) -> np.ndarray:
+            ux = vcx + w[:, None] * bx
+            uy = 1.0 + w[:, None] * by
+            n = np.maximum(np.hypot(ux, uy), 1e-300)
+            return np.einsum("sk,sk->s", pr, (ux * bx + uy * by) / n)
+
+        lo = np.full(len(rest), -1.0)
+        hi = np.full(len(rest), 1.0)
+        for _ in range(60):  # widen until the minimum is bracketed
+            grow = slope(lo) > 0
+            lo[grow] *= 2.0
+            grow_hi = slope(hi) < 0
+            hi[grow_hi] *= 2.0
+            if not (grow.any() or grow_hi.any()):
+                break
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            up_side = slope(mid) > 0
+            hi = np.where(up_side, mid, hi)
+            lo = np.where(up_side, lo, mid)
+        w = 0.5 * (lo + hi)
+        omega[rest] = w
+        vx[rest] = vcx + w * contact[rest, 1]
+        vy[rest] = 1.0 - w * contact[rest, 0]
+    return Twists(vx, vy, omega), stuck

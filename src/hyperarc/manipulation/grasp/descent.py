@@ -1,0 +1,77 @@
+"""Squeezes and push-grasps simulated from the mechanics, not the step functions (Goldberg 1993).
+
+A squeezed part turns downhill on the diameter function, a pushed one downhill on the radius
+function (Mason 1986), both `hyperarc.manipulation.geometry`; `simulate_plan` runs a plan of
+`hyperarc.manipulation.grasp.plans` through these descents, the check the tests make of every
+plan.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from hyperarc.manipulation.geometry import Part, diameter_function, radius_function
+from hyperarc.manipulation.grasp.plans import OrientingPlan
+
+
+def _descend(
+    evaluate: Callable[[np.ndarray], np.ndarray], theta: np.ndarray, finest: float = 1e-10
+) -> np.ndarray:
+    """Quasi-static rotation downhill on `evaluate` until a local minimum, for many orientations.
+
+    The part keeps turning the way the function decreases (the jaws close, the potential falls).
+    Steps start small against any step of the function (1e-3 rad) so that a move never jumps a
+    local maximum, and shrink tenfold whenever the next one would not go downhill; the way down
+    is looked up again at each refinement (a step may have passed a minimum).
+    """
+    theta = np.asarray(theta, dtype=float).copy()
+    value = evaluate(theta)
+    direction = np.zeros_like(theta)
+    step = 1e-3
+    # first probe: small against the steps, large enough to see a function that falls away
+    # only quadratically (a degenerate equilibrium with zero slope)
+    probe = 1e-6
+    active = np.arange(theta.size)
+    while step >= finest and active.size:
+        t, v = theta[active], value[active]
+        ahead, behind = evaluate(t + probe), evaluate(t - probe)
+        probe = step
+        d = np.where(ahead < v, 1.0, np.where(behind < v, -1.0, direction[active]))
+        moving = np.arange(t.size)
+        for _ in range(int(4 * math.pi / step) + 2):
+            trial = t[moving] + d[moving] * step
+            trial_value = evaluate(trial)
+            better = trial_value < v[moving] - 1e-15
+            if not better.any():
+                break
+            # a sample that cannot move at this step size stays put until the next refinement
+            moving = moving[better]
+            t[moving], v[moving] = trial[better], trial_value[better]
+        theta[active], value[active], direction[active] = t, v, d
+        step /= 10.0
+    return theta
+
+
+def simulate_action(part: Part, action: str, theta: np.ndarray) -> np.ndarray:
+    """Orientations after one squeeze or push-grasp, from the mechanics (no step function)."""
+    if action == "push-grasp":
+        theta = _descend(lambda t: radius_function(part, t), theta)
+    elif action != "squeeze":
+        raise ValueError(f"unknown action {action!r}")
+    return _descend(lambda t: diameter_function(part, t), theta)
+
+
+def simulate_plan(part: Part, plan: OrientingPlan, theta: np.ndarray) -> np.ndarray:
+    """Final orientations (relative to the last gripper pose) of a plan run from `theta`."""
+    theta = np.asarray(theta, dtype=float)
+    for rotation in plan.rotations:
+        theta = simulate_action(part, plan.action, theta - rotation)
+    return theta
+
+
+def orientation_error(theta: np.ndarray, target: float, period: float) -> np.ndarray:
+    """Distance of each orientation to `target` modulo `period` (the plan's symmetry)."""
+    return np.abs((np.asarray(theta) - target + period / 2.0) % period - period / 2.0)

@@ -1,0 +1,116 @@
+"""Sensorless orienting plans from squeeze and push-grasp step functions (Goldberg 1993; seed V).
+
+The planning search is the seed paper's (section V): a tree of operations whose nodes are code
+sets of stable orientations relative to the gripper, pruned and grouped, run by the same engine
+as the fence feeder (`hyperarc.configmap.search.breadth_first_plan`). A plan is a list of gripper
+rotations: before action ``i`` the gripper turns by ``beta_i`` (counter-clockwise, relative to
+its previous pose; ``beta_1 = 0``), so the part's orientation relative to the gripper becomes
+``theta - beta_i``, then the action is applied.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from hyperarc.configmap.search import breadth_first_plan
+from hyperarc.manipulation.geometry import Part
+from hyperarc.manipulation.grasp.steps import (
+    ANGLE_TOLERANCE,
+    StepFunction,
+    push_grasp_function,
+    squeeze_function,
+)
+
+ACTIONS = ("squeeze", "push-grasp")
+
+
+def action_function(part: Part, action: str) -> StepFunction:
+    """The step function of an action family: "squeeze" or "push-grasp"."""
+    if action == "squeeze":
+        return squeeze_function(part)
+    if action == "push-grasp":
+        return push_grasp_function(part)
+    raise ValueError(f"unknown action {action!r} (expected one of {', '.join(ACTIONS)})")
+
+
+def transition(f: StepFunction, states: frozenset[int], rotation: float) -> frozenset[int]:
+    """Code set after turning the gripper by `rotation` and acting: the seed's product rule.
+
+    `states` are indices of stable orientations (``f.values``) relative to the gripper; each
+    lands in the step(s) containing ``value - rotation``, whose stable orientations form the new
+    code set.
+    """
+    out: set[int] = set()
+    for i in states:
+        out |= f.steps_of(f.values[i] - rotation)
+    return frozenset(out)
+
+
+def candidate_rotations(f: StepFunction) -> tuple[float, ...]:
+    """One gripper rotation per combinatorially distinct action (the seed's grouping of arcs).
+
+    The outcome of a rotation only changes where some stable orientation crosses a step
+    boundary, i.e. at ``values[i] - boundaries[k]``; the middle of each interval between these
+    critical rotations stands for the whole interval.
+    """
+    crit = sorted({(v - b) % f.period for v in f.values for b in f.boundaries})
+    merged: list[float] = []
+    for c in crit:
+        if not merged or c - merged[-1] > ANGLE_TOLERANCE:
+            merged.append(c)
+    if merged and f.period - merged[-1] + merged[0] <= ANGLE_TOLERANCE:
+        merged.pop()
+    mids = [
+        0.5 * (merged[k] + (merged[k + 1] if k + 1 < len(merged) else merged[0] + f.period))
+        for k in range(len(merged))
+    ]
+    return tuple(m % f.period for m in mids)
+
+
+@dataclass(frozen=True)
+class OrientingPlan:
+    """A sensorless plan: gripper rotations before each action and the promised orientation."""
+
+    action: str
+    rotations: tuple[float, ...]
+    final_orientation: float
+    period: float
+    code_sets: tuple[frozenset[int], ...]
+
+    @property
+    def length(self) -> int:
+        return len(self.rotations)
+
+
+def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) -> OrientingPlan:
+    """Shortest plan that orients the part up to symmetry, by the configuration-map search.
+
+    The root is "any orientation"; the first action maps it onto every stable orientation (all
+    codes). Each arc is one candidate rotation (one per group of equivalent rotations); a node is
+    the code set of stable orientations reached; nodes already reached at a shorter depth are
+    pruned; the goal is a single code. Raises ``ValueError`` when no plan exists within
+    `max_length` actions.
+    """
+    f = action_function(part, action)
+    everything = frozenset(range(f.size))
+    if f.size == 1:
+        return OrientingPlan(action, (0.0,), f.values[0] % f.period, f.period, (everything,))
+    # the root stands for "any orientation": after the first action every code is possible
+    result = breadth_first_plan(
+        start=everything,
+        operations=candidate_rotations(f),
+        apply=lambda rotation, codes: transition(f, codes, rotation),
+        goal=lambda codes: len(codes) == 1,
+        max_depth=max_length - 1,
+        record_pruned=False,
+    )
+    if result.plan is None:
+        raise ValueError(
+            f"no {action} plan of at most {max_length} actions orients this part ({result.reason})"
+        )
+    sequence = result.plan
+    code_sets = tuple(node.state for node in result.path()[1:])
+    (final,) = code_sets[-1]
+    return OrientingPlan(
+        action, (0.0, *sequence), f.values[final] % f.period, f.period, (everything, *code_sets)
+    )

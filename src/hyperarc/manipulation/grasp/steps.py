@@ -1,0 +1,263 @@
+"""Step functions of parallel-jaw squeezes and push-grasps of a polygonal part (Goldberg 1993).
+
+Sources: K. Y. Goldberg, "Orienting polygonal parts without sensors", Algorithmica 10 (1993)
+201-225 (diameter function, squeeze function, push-grasp); M. T. Mason, "Mechanics and planning
+of manipulator pushing operations", IJRR 5(3) 1986 (the radius function decides the sense in
+which a pushed part turns). The planning search is the seed paper's (section V): a tree of
+operations whose nodes are code sets of bands, pruned and grouped, run by the same engine as the
+fence feeder.
+
+Model and conventions
+---------------------
+* The mechanics use the part's convex hull and centre of mass. ``theta`` is the part's
+  orientation relative to the gripper: the counter-clockwise rotation of its file coordinates
+  about the centre of mass, seen in the gripper frame. The jaws are parallel to the gripper's
+  y axis and close along its x axis.
+* Diameter function ``d(theta)``: the distance between the jaws when both touch the part, i.e.
+  the width of the rotated hull along x. It has period pi. A frictionless squeeze turns the part
+  downhill on ``d`` until a local minimum (an edge flush with a jaw); the squeeze function
+  ``s(theta)`` maps each orientation to the minimum it reaches. ``s`` is a monotone step
+  function: the steps are the open intervals between consecutive local maxima of ``d``.
+* Radius function ``r(theta)``: the distance from the centre of mass to a single pushing jaw that
+  moves along +x and touches the part's leftmost point. A pushed part turns downhill on ``r``
+  (Mason 1986) to a stable edge; the push function ``p(theta)`` is its step function (period
+  2 pi). A push-grasp is a push by one jaw followed by a squeeze: ``g = s o p``, again a monotone
+  step function (Goldberg 1993, section on pushing).
+* At a step boundary (an unstable equilibrium) the outcome is taken to be either neighbouring
+  stable orientation: the maps are conservative.
+* Orientation "up to symmetry": a step function is reduced to its smallest period ``T`` (for a
+  squeeze at most pi, because the two jaws are alike; for a push-grasp at most 2 pi, less if the
+  hull and centre of mass have rotational symmetry). A plan orients the part when its final set of
+  possible orientations is a single stable orientation modulo ``T``.
+* A plan is a list of gripper rotations: before action ``i`` the gripper turns by ``beta_i``
+  (counter-clockwise, relative to its previous pose; ``beta_1 = 0``), so the part's orientation
+  relative to the gripper becomes ``theta - beta_i``, then the action is applied.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from hyperarc.manipulation.geometry import TWO_PI, Part
+
+# Two angles closer than this are one angle: it absorbs floating-point noise in the extrema and
+# makes every comparison with a step boundary conservative (touching counts as crossing).
+ANGLE_TOLERANCE = 1e-9
+
+
+@dataclass(frozen=True)
+class StepFunction:
+    """A monotone step function on the circle of circumference `period`.
+
+    ``boundaries[k] < boundaries[k+1]`` lie in ``[0, period)``; step ``k`` is the open interval
+    ``(boundaries[k], boundaries[k+1])`` (the last one wraps to ``boundaries[0] + period``) and
+    maps to ``values[k]``, an angle inside it. A one-step function has ``boundaries == (b,)``.
+    """
+
+    period: float
+    boundaries: tuple[float, ...]
+    values: tuple[float, ...]
+
+    @property
+    def size(self) -> int:
+        return len(self.boundaries)
+
+    def upper(self, k: int) -> float:
+        """Right end of step k (unwrapped)."""
+        n = self.size
+        return self.boundaries[(k + 1) % n] + (self.period if k + 1 >= n else 0.0)
+
+    def widths(self) -> tuple[float, ...]:
+        return tuple(self.upper(k) - self.boundaries[k] for k in range(self.size))
+
+    def steps_of(self, theta: float) -> frozenset[int]:
+        """Steps an orientation may fall into: two at (or within tolerance of) a boundary."""
+        t = (theta - self.boundaries[0]) % self.period + self.boundaries[0]
+        b = np.asarray(self.boundaries)
+        k = int(np.searchsorted(b, t, side="right") - 1) % self.size
+        found = {k}
+        if abs(circular_difference(t, self.boundaries[k], self.period)) <= ANGLE_TOLERANCE:
+            found.add((k - 1) % self.size)
+        nxt = (k + 1) % self.size
+        if abs(circular_difference(self.boundaries[nxt], t, self.period)) <= ANGLE_TOLERANCE:
+            found.add(nxt)
+        return frozenset(found)
+
+    def __call__(self, theta: float) -> float:
+        """The stable orientation reached from `theta` (lowest step index on a boundary)."""
+        k = min(self.steps_of(theta))
+        shift = math.floor((theta - self.boundaries[0]) / self.period) * self.period
+        return self.values[k] + shift
+
+
+def circular_difference(a: float, b: float, period: float) -> float:
+    """a - b reduced into [-period/2, period/2)."""
+    return (a - b + period / 2.0) % period - period / 2.0
+
+
+def _reduce_period(boundaries: list[float], values: list[float], period: float) -> StepFunction:
+    """Smallest period T = period / j under which the steps repeat (the part's symmetry)."""
+    n = len(boundaries)
+    for j in range(n, 1, -1):
+        if n % j:
+            continue
+        shift_steps, shift = n // j, period / j
+        if all(
+            abs(
+                circular_difference(
+                    boundaries[(k + shift_steps) % n], boundaries[k] + shift, period
+                )
+            )
+            < 1e-7
+            and abs(circular_difference(values[(k + shift_steps) % n], values[k] + shift, period))
+            < 1e-7
+            for k in range(n)
+        ):
+            return _normalised(boundaries[:shift_steps], values[:shift_steps], shift)
+    return _normalised(boundaries, values, period)
+
+
+def _normalised(
+    boundaries: Sequence[float], values: Sequence[float], period: float
+) -> StepFunction:
+    """Boundaries reduced into [0, period) and sorted; values unwrapped to a monotone sequence.
+
+    A squeeze or push step holds its own value; a push-grasp step need not (the squeeze after
+    the push may carry the part out of it), so only monotonicity is required: going once round
+    the circle the values advance by exactly one period.
+    """
+    pairs = sorted(((b % period, v) for b, v in zip(boundaries, values, strict=True)))
+    bs = [b for b, _ in pairs]
+    first = pairs[0][1]
+    vs = [bs[0] + (first - bs[0]) % period]
+    for _, v in pairs[1:]:
+        step = (v - vs[-1]) % period
+        if step > period - ANGLE_TOLERANCE:
+            step = 0.0  # equal values up to noise
+        vs.append(vs[-1] + step)
+    if len(vs) > 1 and vs[-1] - vs[0] >= period - ANGLE_TOLERANCE:
+        raise ValueError("the step function is not monotone")
+    return StepFunction(period, tuple(bs), tuple(vs))
+
+
+def _support_vector(part: Part, kind: str, inside: float) -> np.ndarray:
+    """Vector w whose rotated x-coordinate is the function on the piece containing `inside`.
+
+    Diameter: rightmost minus leftmost hull vertex; radius: minus the leftmost vertex.
+    """
+    v = part.hull_about_com
+    x = v[:, 0] * math.cos(inside) - v[:, 1] * math.sin(inside)
+    left = v[int(np.argmin(x))]
+    return v[int(np.argmax(x))] - left if kind == "diameter" else -left
+
+
+def _piecewise_sinusoid_extrema(part: Part, kind: str) -> tuple[list[float], list[float]]:
+    """Local minima and maxima over [0, 2 pi) of the diameter or radius function, exactly.
+
+    The breakpoints are the orientations with a hull edge parallel to the jaws; between them the
+    function is the x-coordinate of one rotated vector w, ``w_x cos t - w_y sin t``. Kinks are
+    always upward (support functions are convex in that sense), so minima sit at breakpoints and
+    maxima at the interior peaks of the sinusoids (or, degenerately, at a kink with zero slopes).
+    """
+    v = part.hull_about_com
+    edges = np.roll(v, -1, axis=0) - v
+    edge_angles = np.arctan2(edges[:, 1], edges[:, 0])
+    raw = np.sort(
+        np.concatenate(
+            [(math.pi / 2 - edge_angles) % TWO_PI, (-math.pi / 2 - edge_angles) % TWO_PI]
+        )
+    )
+    merged = [float(raw[0])]
+    for b in raw[1:]:  # parallel edges give one breakpoint
+        if b - merged[-1] > ANGLE_TOLERANCE:
+            merged.append(float(b))
+    if len(merged) > 1 and TWO_PI - merged[-1] + merged[0] <= ANGLE_TOLERANCE:
+        merged.pop()
+    breaks = np.array(merged)
+    ends = np.append(breaks[1:], breaks[0] + TWO_PI)
+
+    def slope(w: np.ndarray, t: float) -> float:
+        return float(-w[0] * math.sin(t) - w[1] * math.cos(t))
+
+    minima: list[float] = []
+    maxima: list[float] = []
+    for j in range(len(breaks)):
+        lo, hi = float(breaks[j]), float(ends[j])
+        w = _support_vector(part, kind, 0.5 * (lo + hi))
+        # w_x cos t - w_y sin t = |w| cos(t + atan2(w_y, w_x)) peaks at t = -atan2(w_y, w_x)
+        peak = lo + (-math.atan2(w[1], w[0]) - lo) % TWO_PI
+        if lo + ANGLE_TOLERANCE < peak < hi - ANGLE_TOLERANCE:
+            maxima.append(peak % TWO_PI)
+        w_prev = _support_vector(part, kind, 0.5 * (float(breaks[j - 1]) + float(ends[j - 1])))
+        scale = max(float(np.hypot(*w)), 1e-12)
+        left, right = slope(w_prev, lo) / scale, slope(w, lo) / scale
+        # a zero slope at a piece's end means the sinusoid falls away from the kink on that side
+        rising_into = left >= -1e-10
+        rising_out = right > 1e-10
+        if not rising_into and rising_out:
+            minima.append(lo % TWO_PI)
+        elif rising_into and not rising_out:
+            maxima.append(lo % TWO_PI)
+    return sorted(minima), sorted(maxima)
+
+
+def step_function_of(part: Part, kind: str) -> StepFunction:
+    """Step function of the descent on the diameter or radius function, reduced by symmetry."""
+    minima, maxima = _piecewise_sinusoid_extrema(part, kind)
+    if len(minima) != len(maxima) or not minima:
+        raise ValueError("the extrema of the function do not alternate")
+    # step k: between maxima[k] and maxima[k+1], holding exactly one minimum
+    values: list[float] = []
+    n = len(maxima)
+    for k in range(n):
+        lo = maxima[k]
+        hi = maxima[(k + 1) % n] + (TWO_PI if k + 1 == n else 0.0)
+        inside = [m + s for m in minima for s in (0.0, TWO_PI) if lo < m + s < hi]
+        if len(inside) != 1:
+            raise ValueError("a step of the function does not hold exactly one minimum")
+        values.append(inside[0])
+    return _reduce_period(list(maxima), values, TWO_PI)
+
+
+def squeeze_function(part: Part) -> StepFunction:
+    """Squeeze function s(theta) of a frictionless parallel-jaw squeeze (Goldberg 1993)."""
+    return step_function_of(part, "diameter")
+
+
+def push_step_function(part: Part) -> StepFunction:
+    """Push function p(theta) of a single jaw pushing along +x (radius function, Mason 1986)."""
+    return step_function_of(part, "radius")
+
+
+def _unfold(f: StepFunction, period: float) -> StepFunction:
+    """The same function listed over a longer period (a multiple of its own)."""
+    copies = round(period / f.period)
+    bs = [b + i * f.period for i in range(copies) for b in f.boundaries]
+    vs = [v + i * f.period for i in range(copies) for v in f.values]
+    return StepFunction(period, tuple(bs), tuple(vs))
+
+
+def push_grasp_function(part: Part) -> StepFunction:
+    """Push-grasp function g = s o p: push with one jaw, then close the other (Goldberg 1993)."""
+    push = _unfold(push_step_function(part), TWO_PI)
+    squeeze = _unfold(squeeze_function(part), TWO_PI)
+    outcomes = []
+    for value in push.values:
+        steps = squeeze.steps_of(value)
+        if len(steps) != 1:
+            raise ValueError("a stable push orientation is an unstable squeeze orientation")
+        outcomes.append(squeeze(value) % TWO_PI)
+    # merge neighbouring push steps with the same outcome into one push-grasp step
+    n = push.size
+    keep = [
+        k
+        for k in range(n)
+        if abs(circular_difference(outcomes[k], outcomes[k - 1], TWO_PI)) > ANGLE_TOLERANCE
+    ]
+    if not keep:  # every push ends in the same squeeze orientation
+        return _normalised([push.boundaries[0]], [outcomes[0]], TWO_PI)
+    return _reduce_period([push.boundaries[k] for k in keep], [outcomes[k] for k in keep], TWO_PI)

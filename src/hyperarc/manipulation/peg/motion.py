@@ -1,0 +1,344 @@
+"""Two-dimensional peg insertion as a configuration map (seed section V, Figs. 8 and 9).
+
+Model
+-----
+* Geometry (seed Fig. 8). A rectangular peg of width ``w`` above a flat surface ``z = 0`` with a
+  hole of width ``W > w``, depth ``D`` and optional 45-degree chamfers of size ``h`` on both edges.
+  The workspace ends at two vertical walls. We work in configuration space: the peg is the point
+  at the middle of its bottom face, and the obstacles grow by the peg's half-width (Lozano-Perez's
+  configuration space). The C-space boundary is the polyline: left wall ``x = -L``, surface
+  ``z = 0`` for ``|x| >= c + h``, chamfers down to ``(+-c, -h)``, hole walls ``x = +-c`` and bottom
+  ``z = -D``, where ``c = (W - w) / 2`` is the clearance.
+* Motion (seed: "a compliant move ... and directional uncertainty represented by the velocity
+  cone"). The peg starts at height ``z0`` above position ``x0`` (the map's variable) and is
+  commanded along the direction ``phi`` (angle from straight down, positive toward +x). The actual
+  velocity direction lies anywhere in the cone ``[phi - delta, phi + delta]``; within one
+  execution it is one fixed (unknown) direction ``v``.
+* Contact: the generalized damper of Mason (1981, "Compliance and force control for computer
+  controlled manipulators") as used by Lozano-Perez, Mason & Taylor (1984, "Automatic synthesis of
+  fine-motion strategies for robots"): in free space the peg moves along ``v``; against a surface
+  with inward normal ``n`` it sticks when ``-v`` lies inside the friction cone (half-angle
+  ``atan(mu)`` about ``n``), otherwise it slides along the surface in the direction of ``v``'s
+  tangential part; at the end of a surface it either leaves it (free flight again) or continues on
+  the next one; it stops where it sticks, in a concave corner, or against a wall. The peg stops
+  "inserted" when it comes to rest inside the hole (``|x| <= c``, below the surface), otherwise
+  "missed-left" or "missed-right" by the side of the hole where it rests.
+* The set of final positions from ``x0`` is the forward projection of the start point under the
+  velocity cone (Erdmann 1986, "Using backprojections for fine motion planning", and LMT 1984). It
+  is computed by simulating the cone's directions: a dense sample plus every critical direction
+  (sight lines through the vertices of the C-space boundary from the start point and between
+  vertices, and the directions where a surface's friction cone or tangent is crossed), each taken
+  just on both sides. Between two neighbouring samples with the same contact sequence the final
+  position varies continuously, so the run is one interval; a change of contact sequence starts a
+  new interval.
+
+The maps built on these executions are `hyperarc.manipulation.peg.maps`; the search for
+insertion strategies is `hyperarc.manipulation.peg.plans`.
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+INSERTED = "inserted"
+MISSED_LEFT = "missed-left"
+MISSED_RIGHT = "missed-right"
+LABELS = (MISSED_LEFT, INSERTED, MISSED_RIGHT)
+
+_EPS = 1e-12
+WALL_TOP = 1e6
+# The contact and bisection tolerances are absolute (1e-12, 1e-9): features below this size
+# (clearance, hole wall below the chamfer, start height) fall inside them and a peg can
+# miss every surface.
+_MIN_FEATURE = 1e-6
+
+
+@dataclass(frozen=True)
+class PegSetup:
+    """Peg, hole and workspace (lengths in one unit, the peg width by default 1)."""
+
+    peg_width: float = 1.0
+    hole_width: float = 1.5
+    hole_depth: float = 1.0
+    chamfer: float = 0.25
+    mu: float = 0.3
+    half_span: float = 3.0  # the walls stand at x = +-half_span (configuration space)
+
+    @property
+    def clearance(self) -> float:
+        """c = (W - w) / 2: how far the peg's centre may stray from the hole's axis inside it."""
+        return (self.hole_width - self.peg_width) / 2.0
+
+    def problems(self) -> list[tuple[str, str]]:
+        """(field, what is wrong) for every invalid parameter; empty when the setup is valid."""
+        found = []
+        if not self.peg_width > 0:
+            found.append(("width", "the peg width must be positive"))
+        if not self.hole_width > self.peg_width:
+            found.append(("hole", "the hole must be wider than the peg"))
+        elif not self.clearance >= _MIN_FEATURE:
+            found.append(
+                ("hole", f"the hole must be at least {2 * _MIN_FEATURE:g} wider than the peg")
+            )
+        if not self.hole_depth > 0:
+            found.append(("depth", "the hole depth must be positive"))
+        if not 0 <= self.chamfer < self.hole_depth:
+            found.append(("chamfer", "the chamfer must be in [0, hole depth)"))
+        elif not self.hole_depth - self.chamfer >= _MIN_FEATURE:
+            found.append(
+                ("chamfer", f"the chamfer must end at least {_MIN_FEATURE:g} above the hole bottom")
+            )
+        if not self.mu >= 0:
+            found.append(("mu", "the friction coefficient must be >= 0"))
+        if not self.half_span > self.clearance + self.chamfer:
+            found.append(("span", "the workspace must be wider than the hole"))
+        elif not self.half_span <= WALL_TOP:
+            # the contact tolerances are absolute: far wider workspaces lose the band ends
+            found.append(("span", f"the workspace half-width must be at most {WALL_TOP:g}"))
+        return found
+
+    def boundary(self) -> np.ndarray:
+        """Vertices of the C-space boundary polyline, left wall top to right wall top."""
+        c, h, d, span = self.clearance, self.chamfer, self.hole_depth, self.half_span
+        pts = [(-span, WALL_TOP), (-span, 0.0), (-(c + h), 0.0), (-c, -h), (-c, -d)]
+        pts += [(c, -d), (c, -h), (c + h, 0.0), (span, 0.0), (span, WALL_TOP)]
+        out: list[tuple[float, float]] = []
+        for p in pts:  # a zero chamfer makes two vertices coincide
+            if not out or math.dist(out[-1], p) > 1e-12:
+                out.append(p)
+        return np.array(out)
+
+
+@dataclass(frozen=True)
+class CompliantMove:
+    """One compliant move: commanded direction, velocity-cone half-angle, start height (radians)."""
+
+    direction: float = 0.0
+    cone: float = math.radians(10.0)
+    start_height: float = 1.5
+
+    def problems(self) -> list[tuple[str, str]]:
+        found = []
+        if not 0 <= self.cone < math.pi / 2:
+            found.append(("cone", "the cone half-angle must be in [0, 90) degrees"))
+        if not abs(self.direction) + self.cone < math.pi / 2:
+            found.append(("direction", "every direction of the cone must point downwards"))
+        if not self.start_height >= _MIN_FEATURE:
+            found.append(
+                ("height", f"the start height must be at least {_MIN_FEATURE:g} above the surface")
+            )
+        elif not self.start_height < WALL_TOP:
+            # a start above the walls' top would fly out of the closed workspace
+            found.append(("height", f"the start height must be below {WALL_TOP:g}"))
+        return found
+
+    def label(self) -> str:
+        return f"move({math.degrees(self.direction):+.1f} deg, z0={self.start_height:g})"
+
+
+@dataclass(frozen=True)
+class Rest:
+    """Where one execution (one direction of the cone) comes to rest."""
+
+    x: float
+    z: float
+    label: str
+    contacts: tuple[tuple[str, int], ...]  # the contact sequence: (event, edge or vertex index)
+    path: tuple[tuple[float, float], ...] = field(default=(), compare=False)
+
+
+@dataclass(frozen=True)
+class _Geometry:
+    """The C-space boundary as plain floats: vertices, unit tangents, normals into free space."""
+
+    vertices: tuple[tuple[float, float], ...]
+    tangents: tuple[tuple[float, float], ...]
+    normals: tuple[tuple[float, float], ...]
+
+
+@functools.lru_cache(maxsize=256)
+def boundary_geometry(setup: PegSetup) -> _Geometry:
+    """The C-space boundary of a setup as vertices, unit tangents and inward normals."""
+    poly = [tuple(map(float, p)) for p in setup.boundary()]
+    tangents, normals = [], []
+    for (ax, az), (bx, bz) in itertools.pairwise(poly):
+        length = math.hypot(bx - ax, bz - az)
+        tx, tz = (bx - ax) / length, (bz - az) / length
+        tangents.append((tx, tz))
+        normals.append((-tz, tx))
+    return _Geometry(tuple(poly), tuple(tangents), tuple(normals))  # type: ignore[arg-type]
+
+
+def _concave(g: _Geometry, vertex: int) -> bool:
+    """Whether the boundary turns toward free space at `vertex` (a corner that traps the peg)."""
+    (ax, az), (bx, bz) = g.tangents[vertex - 1], g.tangents[vertex]
+    return ax * bz - az * bx > 1e-12
+
+
+def _outcome_label(setup: PegSetup, x: float, z: float) -> str:
+    if abs(x) <= setup.clearance + 1e-12 and z < -1e-12:
+        return INSERTED
+    return MISSED_LEFT if x < 0 else MISSED_RIGHT
+
+
+def simulate_direction(
+    setup: PegSetup, x0: float, start_height: float, theta: float, keep_path: bool = False
+) -> Rest:
+    """Compliant motion of the peg from ``(x0, z0)`` with actual velocity direction `theta`."""
+    g = boundary_geometry(setup)
+    poly, tangents, normals = g.vertices, g.tangents, g.normals
+    vx, vz = math.sin(theta), -math.cos(theta)
+    friction = setup.mu
+    n_edges = len(tangents)
+
+    def vn(e: int) -> float:
+        return vx * normals[e][0] + vz * normals[e][1]
+
+    def vt(e: int) -> float:
+        return vx * tangents[e][0] + vz * tangents[e][1]
+
+    def sticks(e: int) -> bool:
+        return abs(vt(e)) <= friction * (-vn(e)) + 1e-12
+
+    def fly(px: float, pz: float, from_vertex: bool) -> tuple[float, float, int, float]:
+        best_t, best_edge, best_s = math.inf, -1, 0.0
+        for e in range(n_edges):
+            (ax, az), (bx, bz) = poly[e], poly[e + 1]
+            dx, dz = bx - ax, bz - az
+            den = -vx * dz + vz * dx
+            if abs(den) < _EPS:
+                continue  # moving parallel to this edge
+            rx, rz = ax - px, az - pz
+            t = (-rx * dz + rz * dx) / den
+            s = (vx * rz - vz * rx) / den
+            if t <= 1e-12 or s < -1e-12 or s > 1 + 1e-12 or (from_vertex and t < 1e-9):
+                continue
+            if t < best_t - 1e-12 or (abs(t - best_t) <= 1e-12 and vn(e) < vn(best_edge)):
+                best_t, best_edge, best_s = t, e, s
+        if best_edge < 0:
+            raise RuntimeError("the peg left the workspace")
+        return px + best_t * vx, pz + best_t * vz, best_edge, best_s
+
+    # a start on (or past) a wall is a peg resting against it
+    px = min(max(float(x0), -setup.half_span + 1e-9), setup.half_span - 1e-9)
+    pz = float(start_height)
+    path = [(px, pz)]
+    events: list[tuple[str, int]] = []
+    from_vertex = False
+    state = "fly"
+    edge = -1
+    for _ in range(200):
+        if state == "fly":
+            px, pz, edge, s = fly(px, pz, from_vertex)
+            path.append((px, pz))
+            events.append(("hit", edge))
+            from_vertex = False
+            if s <= 1e-12 or s >= 1 - 1e-12:  # landed on a vertex: which surface takes the load?
+                vertex = edge if s <= 1e-12 else edge + 1
+                pressed = [e for e in (vertex - 1, vertex) if 0 <= e < n_edges and vn(e) < -1e-12]
+                if not pressed:
+                    from_vertex = True
+                    continue  # grazing a convex vertex: fly on
+                if len(pressed) == 2 and _concave(g, vertex):
+                    events.append(("corner", vertex))
+                    break
+                # on a convex tip the surface that opposes the motion most takes the load
+                edge = min(pressed, key=vn)
+            state = "contact"
+        if state == "contact":
+            if sticks(edge):
+                events.append(("stick", edge))
+                break
+            forward = vt(edge) > 0
+            vertex = edge + 1 if forward else edge
+            px, pz = poly[vertex]
+            path.append((px, pz))
+            events.append(("slide", edge))
+            nxt = edge + 1 if forward else edge - 1
+            if not 0 <= nxt < n_edges:
+                raise RuntimeError("the peg slid off the workspace")
+            if vn(nxt) > 1e-12:
+                events.append(("leave", vertex))
+                state = "fly"
+                from_vertex = True
+                continue
+            along = vt(nxt)
+            away = along > 0 if forward else along < 0
+            if sticks(nxt) or not away:
+                events.append(("corner", vertex))
+                break
+            edge = nxt
+    else:
+        raise RuntimeError("compliant motion did not come to rest")
+    return Rest(
+        px, pz, _outcome_label(setup, px, pz), tuple(events), tuple(path) if keep_path else ()
+    )
+
+
+@functools.lru_cache(maxsize=4096)
+def _fixed_critical_directions(setup: PegSetup) -> tuple[float, ...]:
+    """Critical directions that do not depend on the start: vertex to vertex, friction cones."""
+    g = boundary_geometry(setup)
+    finite = [p for p in g.vertices if abs(p[1]) < WALL_TOP / 2]
+    dirs = [
+        math.atan2(qx - px, pz - qz)
+        for i, (px, pz) in enumerate(finite)
+        for j, (qx, qz) in enumerate(finite)
+        if i != j and pz > qz
+    ]
+    friction_angle = math.atan(setup.mu)
+    for nx, nz in g.normals:
+        inward = math.atan2(-nx, nz)  # the direction of -n
+        dirs += [inward + o for o in (-friction_angle, friction_angle, -math.pi / 2, math.pi / 2)]
+    return tuple(dirs)
+
+
+def critical_directions(setup: PegSetup, x0: float, start_height: float) -> list[float]:
+    """Directions where the contact sequence can change (see the module docstring)."""
+    g = boundary_geometry(setup)
+    sight = [
+        math.atan2(px - x0, start_height - pz) for px, pz in g.vertices if abs(pz) < WALL_TOP / 2
+    ]
+    return sight + list(_fixed_critical_directions(setup))
+
+
+@dataclass(frozen=True)
+class FinalSet:
+    """The set of final positions from one start: disjoint intervals of final x with labels."""
+
+    intervals: tuple[tuple[float, float, str], ...]
+
+    @property
+    def labels(self) -> frozenset[str]:
+        return frozenset(label for _, _, label in self.intervals)
+
+
+def final_positions(setup: PegSetup, move: CompliantMove, x0: float, samples: int = 17) -> FinalSet:
+    """Forward projection of ``(x0, z0)`` under the velocity cone: the final x positions."""
+    lo, hi = move.direction - move.cone, move.direction + move.cone
+    thetas = set(np.linspace(lo, hi, samples).tolist())
+    for d in critical_directions(setup, x0, move.start_height):
+        for side in (-1e-9, 1e-9):
+            t = d + side
+            if lo < t < hi:
+                thetas.add(t)
+    rests = [simulate_direction(setup, x0, move.start_height, t) for t in sorted(thetas)]
+    runs: list[list[float | str | tuple]] = []
+    for rest in rests:
+        if runs and runs[-1][3] == rest.contacts and runs[-1][2] == rest.label:
+            runs[-1][0] = min(runs[-1][0], rest.x)  # type: ignore[type-var]
+            runs[-1][1] = max(runs[-1][1], rest.x)  # type: ignore[type-var]
+        else:
+            runs.append([rest.x, rest.x, rest.label, rest.contacts])
+    merged: list[tuple[float, float, str]] = []
+    for a, b, label, _ in sorted(runs, key=lambda r: (r[2], r[0])):  # type: ignore[arg-type, return-value]
+        if merged and merged[-1][2] == label and a <= merged[-1][1] + 1e-6:
+            merged[-1] = (merged[-1][0], max(merged[-1][1], b), label)  # type: ignore[type-var]
+        else:
+            merged.append((a, b, label))  # type: ignore[arg-type]
+    return FinalSet(tuple(sorted(merged)))

@@ -1,0 +1,191 @@
+"""Band structure over parameters, and the search for peg-insertion strategies (seed V).
+
+`sweep` and `structure_change` follow how a move's map changes with one parameter;
+`plan_insertion` runs the configuration-map search (`hyperarc.configmap.search`) over candidate
+moves for the shortest sequence that inserts from every start.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from hyperarc.configmap.search import breadth_first_plan
+from hyperarc.manipulation.peg.maps import (
+    PegMap,
+    peg_map,
+    rectangular_product,
+    sequel_map,
+)
+from hyperarc.manipulation.peg.motion import (
+    INSERTED,
+    MISSED_LEFT,
+    MISSED_RIGHT,
+    CompliantMove,
+    PegSetup,
+)
+
+# --------------------------------------------------------------------------------------------
+# Band structure over parameters, and the search for insertion strategies
+# --------------------------------------------------------------------------------------------
+
+DEFAULT_STRUCTURE = (
+    MISSED_LEFT,
+    f"{MISSED_LEFT}+{INSERTED}",
+    INSERTED,
+    f"{INSERTED}+{MISSED_RIGHT}",
+    MISSED_RIGHT,
+)
+
+
+def band_counts(symbolic: PegMap) -> tuple[int, int]:
+    """(number of input bands, number of output bands)."""
+    return len(symbolic.input_bands), len(symbolic.output_bands)
+
+
+def sweep(
+    setup: PegSetup, move: CompliantMove, parameter: str, values: Sequence[float], grid: int = 61
+) -> list[tuple[float, int, int, tuple[str, ...]]]:
+    """Band structure while one parameter varies: (value, inputs, outputs, structure) rows.
+
+    `parameter` is a field of `PegSetup` or `CompliantMove` (angles in radians).
+    """
+    rows = []
+    for value in values:
+        symbolic = peg_map(*_with(setup, move, parameter, value), grid=grid)
+        rows.append((value, *band_counts(symbolic), symbolic.structure()))
+    return rows
+
+
+@dataclass(frozen=True)
+class InsertionPlan:
+    """A sequence of compliant moves, the x0 range it inserts from, and its product map."""
+
+    moves: tuple[CompliantMove, ...]
+    inserted_from: tuple[tuple[float, float], ...]
+    product: PegMap
+
+    @property
+    def covered(self) -> float:
+        return sum(b - a for a, b in self.inserted_from)
+
+
+def sequence_map(
+    setup: PegSetup, moves: Sequence[CompliantMove], maps: dict | None = None
+) -> PegMap:
+    """Product of the first move's map and the later moves' sequel maps."""
+    cache = {} if maps is None else maps
+
+    def of(move: CompliantMove) -> PegMap:
+        if move not in cache:
+            cache[move] = peg_map(setup, move)
+        return cache[move]
+
+    product = of(moves[0])
+    for move in moves[1:]:
+        product = rectangular_product(product, sequel_map(setup, of(move)))
+    return product
+
+
+def inserted_range(product: PegMap) -> tuple[tuple[float, float], ...]:
+    """The x0 intervals from which the sequence is guaranteed to insert."""
+    return tuple((b.low, b.high) for b in product.input_bands if b.outputs == frozenset({INSERTED}))
+
+
+def plan_insertion(
+    setup: PegSetup, candidates: Sequence[CompliantMove], max_moves: int = 3
+) -> InsertionPlan:
+    """Shortest sequence of candidate moves inserting from the widest range of x0.
+
+    First the configuration-map search (BFS over code sets, pruned and grouped) for a sequence
+    that inserts from every x0; if none exists within `max_moves`, the single move or pair with
+    the widest guaranteed range.
+    """
+    maps = {m: peg_map(setup, m) for m in candidates}
+    sequels = {m: sequel_map(setup, maps[m]) for m in candidates}
+    span = setup.half_span
+    # a node is the set of output bands (intervals with labels) the peg may be in
+    start = frozenset({(-span, span, "start")})
+
+    def apply(move: CompliantMove, node: frozenset) -> frozenset:
+        table = maps[move] if any(lab == "start" for *_, lab in node) else sequels[move]
+        out = set()
+        for lo, hi, _ in node:
+            out |= {(round(b.low, 9), round(b.high, 9), b.label) for b in table.image(lo, hi)}
+        return frozenset(out)
+
+    result = breadth_first_plan(
+        start=start,
+        operations=list(candidates),
+        apply=apply,
+        goal=lambda node: all(lab == INSERTED for *_, lab in node),
+        max_depth=max_moves,
+        record_pruned=False,
+    )
+    found = result.plan
+    if found is not None:
+        moves = tuple(found)
+        product = sequence_map(setup, moves, dict(maps))
+        return InsertionPlan(moves, inserted_range(product), product)
+    best: InsertionPlan | None = None
+    sequences: list[tuple[CompliantMove, ...]] = [(m,) for m in candidates]
+    sequences += [(a, b) for a in candidates for b in candidates] if max_moves >= 2 else []
+    for seq in sequences:
+        product = sequence_map(setup, seq, dict(maps))
+        plan = InsertionPlan(seq, inserted_range(product), product)
+        if best is None or plan.covered > best.covered + 1e-9:
+            best = plan
+    assert best is not None
+    return best
+
+
+def candidate_moves(
+    directions_deg: Sequence[float], heights: Sequence[float], cone: float
+) -> list[CompliantMove]:
+    """The move parameters the search may choose from (directions in degrees)."""
+    return [
+        CompliantMove(math.radians(d), cone, h)
+        for d in directions_deg
+        for h in heights
+        if abs(math.radians(d)) + cone < math.pi / 2
+    ]
+
+
+def _with(setup: PegSetup, move: CompliantMove, parameter: str, value: float):
+    if parameter in PegSetup.__dataclass_fields__:
+        return PegSetup(**{**setup.__dict__, parameter: value}), move
+    if parameter in CompliantMove.__dataclass_fields__:
+        return setup, CompliantMove(**{**move.__dict__, parameter: value})
+    raise ValueError(f"unknown parameter {parameter!r}")
+
+
+def structure_change(
+    setup: PegSetup,
+    move: CompliantMove,
+    parameter: str,
+    inside: float,
+    outside: float,
+    tolerance: float = 1e-4,
+    grid: int = 61,
+) -> float:
+    """Where, between `inside` and `outside`, the band structure stops being the one at `inside`.
+
+    Bisection on one parameter; the structure at `outside` must differ from the one at `inside`.
+    """
+    target = peg_map(*_with(setup, move, parameter, inside), grid=grid).structure()
+    if peg_map(*_with(setup, move, parameter, outside), grid=grid).structure() == target:
+        raise ValueError("the band structure is the same at both ends")
+    while abs(outside - inside) > tolerance:
+        mid = 0.5 * (inside + outside)
+        if peg_map(*_with(setup, move, parameter, mid), grid=grid).structure() == target:
+            inside = mid
+        else:
+            outside = mid
+    return 0.5 * (inside + outside)
+
+
+def short_structure(structure: Sequence[str]) -> str:
+    """Band structure in letters: L missed-left, I inserted, R missed-right (e.g. L|LI|I|IR|R)."""
+    letter = {MISSED_LEFT: "L", INSERTED: "I", MISSED_RIGHT: "R"}
+    return "|".join("".join(letter[p] for p in code.split("+")) for code in structure)
