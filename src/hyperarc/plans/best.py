@@ -1,0 +1,457 @@
+"""The cheapest plan and the k cheapest plans of a complete AND/OR graph (seed section II).
+
+Costs come from `hyperarc.plans.costs`: each hyperarc has a weight and, when the cost has a
+direction-change weight, an operation whose direction differs from that of the operation that
+produced its subassembly pays it once more. The search runs over *items* ``(node, e)``: the
+node and the direction index e of the operation that produced it (``e = |D|`` for none, at
+the product or when directions do not matter). An item's options are ``(hyperarc, d)`` for
+each direction d of the hyperarc, leading to the items ``(base, d)`` and ``(moving, d)``.
+
+* `best_plan`: one pass of dynamic programming over the nodes in storage order (decreasing
+  size, so every hyperarc's successors are done before its parent), vectorised per level.
+* `best_plans`: the k cheapest distinct plans in order, by the lazy k-best enumeration of
+  Huang and Chiang ("Better k-best parsing", 2005, algorithm 3) over the same hypergraph of
+  items: each item keeps its derivations found so far and a heap of candidates; the j-th
+  best of an item is only computed when a parent asks for it, so k plans cost about
+  O(|hyperarcs| + k * depth * log) after the dynamic programme, not an enumeration of trees.
+
+Ties are broken deterministically: lower cost, then lower hyperarc index, then lower
+direction index, then (k-best) lower sub-ranks.
+
+A `Goal` says which nodes are tips: by default single parts; for replanning, the
+subassemblies on hand (and the loose parts), a node that would have to cut a piece on hand
+being dead.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+from math import comb
+
+import numpy as np
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.model.assembly import Assembly
+from hyperarc.model.masks import mask_scalar, popcounts
+from hyperarc.plans.costs import PlanCost
+from hyperarc.plans.trees import SolutionTree
+
+TIP, OPEN, DEAD = 1, 0, -1
+
+
+@dataclass(frozen=True)
+class Goal:
+    """The tips of the plans searched for.
+
+    `on_hand`: masks of subassemblies already built (replanning); every other part is a
+    loose single part. A node that holds part but not all of a piece on hand is dead.
+    """
+
+    on_hand: frozenset[int] = frozenset()
+
+    def status(self, nodes: np.ndarray) -> np.ndarray:
+        """TIP, OPEN or DEAD for each node mask."""
+        sizes = popcounts(nodes)
+        out = np.where(sizes <= 1, TIP, OPEN).astype(np.int8)
+        for piece in self.on_hand:
+            p = mask_scalar(piece, nodes.dtype)
+            common = nodes & p
+            out[nodes == p] = TIP
+            out[(common != 0) & (common != p)] = DEAD
+        return out
+
+
+@dataclass(frozen=True)
+class PlanNode:
+    """A node of a plan: its parts and, unless a tip, the split made there.
+
+    `direction` is the direction index used (moving leaves base along it); `weight` the
+    hyperarc's weight and `charge` the direction-change weight paid at this operation.
+    `arc` is the hyperarc's index in the graph the plan came from (None for AO*, which has no
+    complete graph).
+    """
+
+    mask: int
+    base: PlanNode | None = None
+    moving: PlanNode | None = None
+    direction: int | None = None
+    weight: float = 0.0
+    charge: float = 0.0
+    arc: int | None = None
+
+    @property
+    def is_tip(self) -> bool:
+        return self.base is None
+
+    def operations(self) -> Iterator[PlanNode]:
+        """The non-tip nodes in pre-order (each disassembly operation before its sub-plans)."""
+        if self.base is None or self.moving is None:
+            return
+        yield self
+        yield from self.base.operations()
+        yield from self.moving.operations()
+
+    @property
+    def cost(self) -> float:
+        return sum(op.weight + op.charge for op in self.operations())
+
+    @property
+    def n_operations(self) -> int:
+        return sum(1 for _ in self.operations())
+
+    def sequences(self) -> int:
+        """Linear sequences of the plan: its sub-plans' sequences, interleaved freely."""
+        if self.base is None or self.moving is None:
+            return 1
+        a, b = self.base.n_operations, self.moving.n_operations
+        return self.base.sequences() * self.moving.sequences() * comb(a + b, a)
+
+    def tips(self) -> Iterator[int]:
+        if self.base is None or self.moving is None:
+            yield self.mask
+            return
+        yield from self.base.tips()
+        yield from self.moving.tips()
+
+    def key(self) -> tuple[tuple[int, int], ...]:
+        """The plan's operations as (parent, moving) masks: equal keys, equal trees."""
+        return tuple(sorted((op.mask, op.moving.mask) for op in self.operations()))  # type: ignore[union-attr]
+
+    def solution_tree(self) -> SolutionTree:
+        """The plan as a `SolutionTree` of the graph it came from (needs `arc`)."""
+        if self.base is None or self.moving is None:
+            return SolutionTree(self.mask)
+        if self.arc is None:
+            raise ValueError("a plan without hyperarc indices has no SolutionTree")
+        return SolutionTree(
+            self.mask, self.arc, (self.base.solution_tree(), self.moving.solution_tree())
+        )
+
+
+@dataclass(frozen=True)
+class Plan:
+    """A complete plan with its cost (`root.cost` up to rounding: this one is the search's)."""
+
+    cost: float
+    root: PlanNode
+
+    @property
+    def n_operations(self) -> int:
+        return self.root.n_operations
+
+    def sequences(self) -> int:
+        return self.root.sequences()
+
+
+def format_plan(assembly: Assembly, node: PlanNode) -> str:
+    """The seed's solution-tree list ``(FPMAB FPMA|B (FPMA ...) (B))``."""
+    name = assembly.node_name(node.mask)
+    if node.base is None or node.moving is None:
+        return f"({name})"
+    task = f"{assembly.node_name(node.base.mask)}|{assembly.node_name(node.moving.mask)}"
+    return f"({name} {task} {format_plan(assembly, node.base)} {format_plan(assembly, node.moving)})"
+
+
+def operation_rows(assembly: Assembly, plan: Plan) -> list[dict[str, object]]:
+    """Per operation (pre-order): task, direction, weight, direction charge."""
+    names = assembly.directions.names
+    rows: list[dict[str, object]] = []
+    for op in plan.root.operations():
+        assert op.base is not None and op.moving is not None
+        rows.append(
+            {
+                "task": f"{assembly.node_name(op.base.mask)}|{assembly.node_name(op.moving.mask)}",
+                "direction": None if op.direction is None else names[op.direction],
+                "weight": op.weight,
+                "direction_change": op.charge,
+            }
+        )
+    return rows
+
+
+# ------------------------------------------------------------------ the hypergraph of items
+def _bits_of(word: int) -> list[int]:
+    return [k for k in range(word.bit_length()) if word >> k & 1]
+
+
+class _Items:
+    """The hypergraph of items over a complete graph: weights, states and tips."""
+
+    def __init__(self, graph: AndOrGraph, cost: PlanCost, goal: Goal) -> None:
+        self.graph = graph
+        self.cost = cost
+        self.weights = np.asarray(cost.arc_weights(graph), dtype=np.float64)
+        if len(self.weights) and (
+            not np.all(np.isfinite(self.weights)) or self.weights.min() < 0
+        ):
+            raise ValueError(f"cost '{cost.name}' gave a weight that is negative or not finite")
+        self.change = float(cost.direction_change)
+        self.n_dirs = len(graph.assembly.directions)
+        self.tracks = self.change != 0.0
+        self.states = self.n_dirs + 1 if self.tracks else 1
+        self.none = self.states - 1  # the state "no operation before"
+        self.status = goal.status(graph.node_masks)
+
+    def charge(self, d: int, e: int) -> float:
+        return self.change if self.tracks and e != self.none and d != e else 0.0
+
+    def options(self, arc: int) -> list[int]:
+        """Direction indices of `arc` that count (all if directions are tracked, else the
+        first, which only names the motion)."""
+        ds = _bits_of(int(self.graph.arc_directions[arc]))
+        return ds if self.tracks else ds[:1]
+
+    def tail_state(self, d: int) -> int:
+        return d if self.tracks else 0
+
+
+def _lowest_direction(words: np.ndarray) -> np.ndarray:
+    """Index of the lowest set bit of each direction word (-1 for none)."""
+    low = words & (~words + np.uint64(1))
+    out = np.full(len(words), -1, dtype=np.int64)
+    nz = low != 0
+    out[nz] = np.log2(low[nz].astype(np.float64)).astype(np.int64)
+    return out
+
+
+def _levels(sizes: np.ndarray) -> list[tuple[int, int]]:
+    """(first, end) node ranges of equal size, smallest size first."""
+    cuts = np.flatnonzero(np.diff(sizes)) + 1
+    bounds = np.concatenate([[0], cuts, [len(sizes)]])
+    return [(int(bounds[k]), int(bounds[k + 1])) for k in range(len(bounds) - 2, -1, -1)]
+
+
+def _segment_first_min(vals: np.ndarray, starts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per contiguous segment (given by start offsets), the min and the first index of it."""
+    mins = np.minimum.reduceat(vals, starts)
+    lengths = np.diff(np.append(starts, len(vals)))
+    hit = np.flatnonzero(vals == np.repeat(mins, lengths))
+    first = hit[np.searchsorted(hit, starts)]
+    return mins, first
+
+
+def cost_table(items: _Items) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``best[node, e]`` and its choice ``(arc[node, e], d[node, e])`` (-1 at tips/dead)."""
+    graph = items.graph
+    n, s = graph.n_nodes, items.states
+    best = np.full((n, s), math.inf)
+    best[items.status == TIP] = 0.0
+    arc_of = np.full((n, s), -1, dtype=np.int64)
+    dir_of = np.full((n, s), -1, dtype=np.int64)
+    offsets = graph.arc_offsets
+    w = items.weights
+    for lo, hi in _levels(graph.node_sizes):
+        a0, a1 = int(offsets[lo]), int(offsets[hi])
+        if a0 == a1:
+            continue
+        parents = graph.arc_parent[a0:a1]
+        take = np.flatnonzero(items.status[parents] == OPEN)
+        if not len(take):
+            continue
+        base, moving = graph.arc_base[a0:a1], graph.arc_moving[a0:a1]
+        dirs = graph.arc_directions[a0:a1]
+        # Arcs are grouped by parent: one segment per open node with hyperarcs.
+        kept = parents[take]
+        seg_starts = np.flatnonzero(np.r_[True, kept[1:] != kept[:-1]])
+        nodes = kept[seg_starts]
+        if not items.tracks:
+            vals = w[a0 + take] + best[base[take], 0] + best[moving[take], 0]
+            mins, first = _segment_first_min(vals, seg_starts)
+            arcs = a0 + take[first]
+            best[nodes, 0] = mins
+            arc_of[nodes, 0] = arcs
+            dir_of[nodes, 0] = _lowest_direction(graph.arc_directions[arcs])
+            continue
+        nd = items.n_dirs
+        per_dir = np.full((len(nodes), nd), math.inf)
+        per_arc = np.full((len(nodes), nd), -1, dtype=np.int64)
+        for d in range(nd):
+            bit = np.uint64(1 << d)
+            allowed = (dirs[take] & bit) != 0
+            if not allowed.any():
+                continue
+            vals = np.where(
+                allowed, w[a0 + take] + best[base[take], d] + best[moving[take], d], math.inf
+            )
+            mins, first = _segment_first_min(vals, seg_starts)
+            per_dir[:, d] = mins
+            per_arc[:, d] = np.where(np.isfinite(mins), a0 + take[first], -1)
+        big = np.iinfo(np.int64).max
+        for e in range(items.states):
+            charged = per_dir + (0.0 if e == items.none else items.change)
+            if e != items.none:
+                charged[:, e] = per_dir[:, e]
+            low = charged.min(axis=1)
+            tie_key = np.where(
+                (charged == low[:, None]) & (per_arc >= 0), per_arc * nd + np.arange(nd), big
+            )
+            pick = tie_key.argmin(axis=1)
+            ok = np.isfinite(low)
+            best[nodes, e] = low
+            arc_of[nodes[ok], e] = per_arc[ok, pick[ok]]
+            dir_of[nodes[ok], e] = pick[ok]
+    return best, arc_of, dir_of
+
+
+def _rebuild(items: _Items, table: tuple[np.ndarray, np.ndarray, np.ndarray], node: int, e: int) -> PlanNode:
+    best, arc_of, dir_of = table
+    graph = items.graph
+    mask = graph.node_mask(node)
+    arc = int(arc_of[node, e])
+    if items.status[node] == TIP or arc < 0:
+        return PlanNode(mask)
+    d = int(dir_of[node, e])
+    tail = items.tail_state(d)
+    return PlanNode(
+        mask,
+        _rebuild(items, table, int(graph.arc_base[arc]), tail),
+        _rebuild(items, table, int(graph.arc_moving[arc]), tail),
+        d if d >= 0 else None,
+        float(items.weights[arc]),
+        items.charge(d, e),
+        arc,
+    )
+
+
+def best_plan(graph: AndOrGraph, cost: PlanCost, goal: Goal | None = None) -> Plan | None:
+    """The cheapest plan of the product under `cost` (None if the product has no plan)."""
+    items = _Items(graph, cost, goal or Goal())
+    if graph.n_nodes == 0:
+        return None
+    table = cost_table(items)
+    root_state = items.none
+    total = float(table[0][0, root_state])
+    if not math.isfinite(total):
+        return None
+    return Plan(total, _rebuild(items, table, 0, root_state))
+
+
+# ------------------------------------------------------------------ k best (lazy)
+Derivation = tuple[float, int, int, int, int]  # cost, arc, direction, rank of base, of moving
+
+
+class _KBest:
+    """Huang & Chiang's algorithm 3 over the items of a complete graph."""
+
+    def __init__(self, items: _Items) -> None:
+        self.items = items
+        self.table = cost_table(items)
+        self.found: dict[tuple[int, int], list[Derivation]] = {}
+        self.heaps: dict[tuple[int, int], list[Derivation]] = {}
+        self.pushed: dict[tuple[int, int], set[tuple[int, int, int, int]]] = {}
+
+    def _start(self, item: tuple[int, int]) -> None:
+        node, e = item
+        items, graph = self.items, self.items.graph
+        self.found[item] = []
+        if items.status[node] == TIP:
+            self.found[item] = [(0.0, -1, -1, 0, 0)]
+            self.heaps[item] = []
+            return
+        heap: list[Derivation] = []
+        best = self.table[0]
+        if items.status[node] == OPEN:
+            for arc in graph.arcs_of(node):
+                b, m = int(graph.arc_base[arc]), int(graph.arc_moving[arc])
+                for d in items.options(arc):
+                    t = items.tail_state(d)
+                    value = items.weights[arc] + items.charge(d, e) + best[b, t] + best[m, t]
+                    if math.isfinite(value):
+                        heap.append((float(value), arc, d, 0, 0))
+        heapq.heapify(heap)
+        self.heaps[item] = heap
+        self.pushed[item] = {(h[1], h[2], 0, 0) for h in heap}
+
+    def kth(self, item: tuple[int, int], k: int) -> bool:
+        """Make sure the item's k-th best (0-based) is known; False if it has fewer."""
+        if item not in self.found:
+            self._start(item)
+        found, heap = self.found[item], self.heaps[item]
+        while len(found) <= k:
+            if found and found[-1][1] >= 0:
+                self._next(item, found[-1])
+            if not heap:
+                return False
+            found.append(heapq.heappop(heap))
+        return True
+
+    def _tails(self, arc: int, d: int) -> tuple[tuple[int, int], tuple[int, int]]:
+        graph, t = self.items.graph, self.items.tail_state(d)
+        return (int(graph.arc_base[arc]), t), (int(graph.arc_moving[arc]), t)
+
+    def _next(self, item: tuple[int, int], derivation: Derivation) -> None:
+        _, arc, d, jb, jm = derivation
+        tb, tm = self._tails(arc, d)
+        for nb, nm in ((jb + 1, jm), (jb, jm + 1)):
+            if (arc, d, nb, nm) in self.pushed[item]:
+                continue
+            if not (self.kth(tb, nb) and self.kth(tm, nm)):
+                continue
+            self.pushed[item].add((arc, d, nb, nm))
+            value = (
+                self.items.weights[arc]
+                + self.items.charge(d, item[1])
+                + self.found[tb][nb][0]
+                + self.found[tm][nm][0]
+            )
+            heapq.heappush(self.heaps[item], (float(value), arc, d, nb, nm))
+
+    def plan(self, item: tuple[int, int], rank: int) -> PlanNode:
+        cost, arc, d, jb, jm = self.found[item][rank]
+        graph = self.items.graph
+        mask = graph.node_mask(item[0])
+        if arc < 0:
+            return PlanNode(mask)
+        tb, tm = self._tails(arc, d)
+        self.kth(tb, jb)
+        self.kth(tm, jm)
+        return PlanNode(
+            mask,
+            self.plan(tb, jb),
+            self.plan(tm, jm),
+            d,
+            float(self.items.weights[arc]),
+            self.items.charge(d, item[1]),
+            arc,
+        )
+
+
+def iter_best_plans(
+    graph: AndOrGraph, cost: PlanCost, goal: Goal | None = None
+) -> Iterator[Plan]:
+    """Plans cheapest first, distinct, lazily (Huang & Chiang 2005, algorithm 3)."""
+    items = _Items(graph, cost, goal or Goal())
+    if graph.n_nodes == 0:
+        return
+    search = _KBest(items)
+    root = (0, items.none)
+    seen: set[tuple[tuple[int, int], ...]] = set()
+    rank = 0
+    while search.kth(root, rank):
+        cost_value = search.found[root][rank][0]
+        node = search.plan(root, rank)
+        rank += 1
+        if items.tracks:
+            # Direction choices make several derivations of one tree; the first is its cost.
+            key = node.key()
+            if key in seen:
+                continue
+            seen.add(key)
+        yield Plan(cost_value, node)
+
+
+def best_plans(
+    graph: AndOrGraph, cost: PlanCost, k: int, goal: Goal | None = None
+) -> list[Plan]:
+    """The `k` cheapest distinct plans, cheapest first (fewer if the product has fewer)."""
+    out: list[Plan] = []
+    if k <= 0:
+        return out
+    for plan in iter_best_plans(graph, cost, goal):
+        out.append(plan)
+        if len(out) == k:
+            break
+    return out

@@ -1,0 +1,485 @@
+"""One cost model for every command that chooses a plan (seed section II).
+
+Seed section II proposes "the assignment of weights to hyperarcs using criteria of a)
+operation complexity, and b) subassembly degrees of freedom, or parts entropy", and a generic
+search such as AO* over the AND/OR graph for the cheapest plan. A cost here is an object with
+
+* a `name`;
+* `split_weights(assembly, batch)`: one non-negative weight per split of a `SplitBatch`,
+  computed on the batch's mask arrays (no Python call per split), and `arc_weights(graph)` for
+  every hyperarc of a complete graph (the shear mold's three million arcs in a fraction of a
+  second);
+* `lower_bound(assembly, nodes)`: per node, a number that no complete disassembly of the node
+  undercuts (the admissible heuristic of AO*); `exact_bound` says when it is the true optimum;
+* `direction_change`: a weight charged when an operation's direction differs from the
+  direction of the operation that produced its subassembly (see below).
+
+A plan's cost is the sum of its hyperarcs' weights plus `direction_change` times the number of
+changes of direction. A change is counted between an operation and the one that made the
+subassembly it splits, i.e. along every branch of the plan's tree: this is the "operation
+before" in every linear order of the plan, which keeps the cost a property of the plan
+(the repair search, which has one fixed order of steps, counts it between consecutive steps;
+see `hyperarc.repair.costs`). Directions are those along which the moving side leaves the
+base; an operation with several directions takes the cheapest.
+
+`COSTS` maps names to factories; `register_cost` adds a user's own, `resolve_cost` turns a
+user's ``--cost`` text (a name, ``name:key=value,...``, or a weights file) into a cost.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import InputError
+from hyperarc.feasibility.checkers import SplitBatch
+from hyperarc.model.assembly import Assembly
+from hyperarc.model.masks import mask_scalar, popcounts
+
+
+@runtime_checkable
+class PlanCost(Protocol):
+    """What a search needs from a cost (see the module docstring)."""
+
+    name: str
+    direction_change: float
+    exact_bound: bool
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        """float64 weight >= 0 of each split of `batch`."""
+        ...
+
+    def arc_weights(self, graph: AndOrGraph) -> np.ndarray:
+        """float64 weight of every hyperarc of `graph`."""
+        ...
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        """float64 admissible lower bound of the cost of disassembling each node completely."""
+        ...
+
+
+def graph_batch(graph: AndOrGraph) -> SplitBatch:
+    """All hyperarcs of `graph` as one `SplitBatch` of masks."""
+    m = graph.node_masks
+    return SplitBatch(
+        m[graph.arc_parent], m[graph.arc_base], m[graph.arc_moving], graph.arc_directions
+    )
+
+
+def _has(masks: np.ndarray, mask: int) -> np.ndarray:
+    """Whether each mask shares a part with `mask`."""
+    return (masks & mask_scalar(mask, masks.dtype)) != 0
+
+
+def _holds(masks: np.ndarray, mask: int) -> np.ndarray:
+    """Whether each mask holds all parts of `mask`."""
+    m = mask_scalar(mask, masks.dtype)
+    return (masks & m) == m
+
+
+def attachments_cut(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+    """Releasable attachments each split releases (`Assembly.releases`, vectorised)."""
+    count = np.zeros(len(batch), dtype=np.float64)
+    for attachment in assembly.attachments:
+        if not attachment.releasable:
+            continue
+        m = attachment.mask
+        count += _has(batch.base, m) & _has(batch.moving, m) & _holds(batch.parent, m)
+    return count
+
+
+def contacts_broken(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+    """Contacts (liaison-graph edges) between the two sides of each split."""
+    if assembly.all_in_contact:
+        return (popcounts(batch.base) * popcounts(batch.moving)).astype(np.float64)
+    count = np.zeros(len(batch), dtype=np.float64)
+    for part, neighbours in enumerate(assembly.contact_neighbours):
+        if not neighbours:
+            continue
+        moves = _has(batch.moving, 1 << part)
+        if moves.any():
+            rows = np.flatnonzero(moves)
+            count[rows] += popcounts(batch.base[rows] & mask_scalar(neighbours, batch.base.dtype))
+    return count
+
+
+def _pairs_inside(per_part: tuple[int, ...], nodes: np.ndarray) -> np.ndarray:
+    """Per node, the number of unordered pairs {i, j} inside it with j in per_part[i]."""
+    twice = np.zeros(len(nodes), dtype=np.float64)
+    for part, neighbours in enumerate(per_part):
+        if neighbours:
+            rows = np.flatnonzero(_has(nodes, 1 << part))
+            twice[rows] += popcounts(nodes[rows] & mask_scalar(neighbours, nodes.dtype))
+    return twice / 2
+
+
+def contacts_inside(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+    """Contacts with both parts in each node (each is broken exactly once by a complete
+    disassembly of the node)."""
+    if assembly.all_in_contact:
+        k = popcounts(nodes).astype(np.float64)
+        return k * (k - 1) / 2
+    return _pairs_inside(assembly.contact_neighbours, nodes)
+
+
+def attachments_inside(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+    """Releasable attachments whose parts all lie in each node (each is released exactly once
+    by a complete disassembly of the node, by the split whose parent still holds it)."""
+    count = np.zeros(len(nodes), dtype=np.float64)
+    for attachment in assembly.attachments:
+        if attachment.releasable:
+            count += _holds(nodes, attachment.mask)
+    return count
+
+
+def operations_inside(nodes: np.ndarray) -> np.ndarray:
+    """|node| - 1: the operations of every complete disassembly of the node."""
+    return np.maximum(popcounts(nodes) - 1, 0).astype(np.float64)
+
+
+class _Base:
+    """Shared plumbing: `arc_weights` through `split_weights`, a zero bound, no directions."""
+
+    name = "cost"
+    direction_change = 0.0
+    exact_bound = False
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        raise NotImplementedError
+
+    def arc_weights(self, graph: AndOrGraph) -> np.ndarray:
+        return self.split_weights(graph.assembly, graph_batch(graph))
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        return np.zeros(len(nodes), dtype=np.float64)
+
+
+@dataclass(frozen=True)
+class Operations(_Base):
+    """Every operation costs 1: the cheapest plan has the fewest operations (all complete
+    plans of a product of n parts have n - 1, so this ranks repair and replanning)."""
+
+    name: str = "operations"
+    direction_change: float = 0.0
+    exact_bound: bool = True
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        return np.ones(len(batch), dtype=np.float64)
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        return operations_inside(nodes)
+
+
+@dataclass(frozen=True)
+class Attachments(_Base):
+    """Fasteners released: each releasable attachment counts once at the split that undoes it.
+
+    A complete plan releases every attachment of the product exactly once, so all complete
+    plans tie; the cost separates repair sequences and replanning, which stop early.
+    """
+
+    name: str = "attachments"
+    direction_change: float = 0.0
+    exact_bound: bool = True
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        return attachments_cut(assembly, batch)
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        return attachments_inside(assembly, nodes)
+
+
+@dataclass(frozen=True)
+class Complexity(_Base):
+    """Operation complexity (seed section II, criterion a), a weighted sum per operation:
+
+    ``operation`` (each operation) + ``attachment`` x fasteners released + ``contact`` x
+    contacts broken + ``constraint`` x (1 - free / |D|), where free is the number of
+    directions along which the split can be done and |D| the product's directions (a motion
+    allowed along one direction only is the most constrained) — plus ``direction_change``
+    per change of direction from the operation before (module docstring). The defaults are
+    1, 1, 0.5, 1 and 0.5; every weight is a field (``complexity:contact=2`` on the CLI).
+    """
+
+    operation: float = 1.0
+    attachment: float = 1.0
+    contact: float = 0.5
+    constraint: float = 1.0
+    direction_change: float = 0.5
+    name: str = "complexity"
+    exact_bound: bool = False
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        w = np.full(len(batch), self.operation, dtype=np.float64)
+        if self.attachment:
+            w += self.attachment * attachments_cut(assembly, batch)
+        if self.contact:
+            w += self.contact * contacts_broken(assembly, batch)
+        if self.constraint:
+            free = popcounts(np.asarray(batch.directions, dtype=np.uint64))
+            w += self.constraint * (1.0 - free / len(assembly.directions))
+        return w
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        # Operations, fasteners and contacts inside a node are paid exactly once by every
+        # complete disassembly of it; constraint and direction changes are at least 0.
+        h = self.operation * operations_inside(nodes)
+        if self.attachment:
+            h += self.attachment * attachments_inside(assembly, nodes)
+        if self.contact:
+            h += self.contact * contacts_inside(assembly, nodes)
+        return h
+
+
+def subassembly_entropy(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+    """Parts entropy (bits) of each subassembly, from the model's blocking relation.
+
+    After Sanderson's parts-entropy method (seed reference [10]: A. C. Sanderson, "Parts
+    entropy methods for robotic assembly system design", IEEE ICRA 1984), where the entropy of
+    a part is the logarithm of the number of configurations it may take. The model knows no
+    tolerances, so the configurations counted here are discrete: part i inside subassembly S
+    may stay or slip out along each direction d in which it hits no other part of S, giving
+    ``H(S) = sum over i in S of log2(1 + free_i(S))`` — zero when every part is locked by the
+    others, larger the more degrees of freedom the subassembly leaves its parts. A single part
+    has nothing to move against: H = 0.
+    """
+    total = np.zeros(len(nodes), dtype=np.float64)
+    sizes = popcounts(nodes)
+    for part in range(assembly.n_parts):
+        rows = np.flatnonzero(_has(nodes, 1 << part) & (sizes >= 2))
+        if not len(rows):
+            continue
+        sub = nodes[rows]
+        free = np.zeros(len(rows), dtype=np.float64)
+        for hits in assembly.hits:
+            free += (sub & mask_scalar(hits[part], sub.dtype)) == 0
+        total[rows] += np.log2(1.0 + free)
+    return total
+
+
+@dataclass(frozen=True)
+class Entropy(_Base):
+    """Subassembly degrees of freedom / parts entropy (seed section II, criterion b).
+
+    An operation costs the parts entropy (`subassembly_entropy`) of the two subassemblies it
+    handles: mating loosely held subassemblies is harder than mating ones whose parts lock
+    each other. The bound is 0 (no cheaper valid bound is known), so AO* under this cost is
+    uniform-cost search.
+    """
+
+    name: str = "entropy"
+    direction_change: float = 0.0
+    exact_bound: bool = False
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        return subassembly_entropy(assembly, batch.base) + subassembly_entropy(
+            assembly, batch.moving
+        )
+
+    def arc_weights(self, graph: AndOrGraph) -> np.ndarray:
+        per_node = subassembly_entropy(graph.assembly, graph.node_masks)
+        return per_node[graph.arc_base] + per_node[graph.arc_moving]
+
+
+@dataclass(frozen=True)
+class TaskWeights(_Base):
+    """Weights from a user's file: task ``X|Y`` -> number, every other task 1.
+
+    `tasks` maps ``(parent, one side)`` masks (either side) to the weight; `source` names the
+    file for error messages.
+    """
+
+    tasks: Mapping[tuple[int, int], float] = field(default_factory=dict)
+    source: str = ""
+    names: Mapping[tuple[int, int], str] = field(default_factory=dict)
+    name: str = "weights"
+    direction_change: float = 0.0
+    exact_bound: bool = False
+
+    def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
+        w = np.ones(len(batch), dtype=np.float64)
+        by_parent: dict[int, list[tuple[int, float]]] = {}
+        for (parent, side), weight in self.tasks.items():
+            by_parent.setdefault(parent, []).append((side, weight))
+        for parent, sides in by_parent.items():
+            rows = np.flatnonzero(batch.parent == mask_scalar(parent, batch.parent.dtype))
+            if not len(rows):
+                continue
+            moving, base = batch.moving[rows], batch.base[rows]
+            for side, weight in sides:
+                s = mask_scalar(side, moving.dtype)
+                w[rows[(moving == s) | (base == s)]] = weight
+        return w
+
+    @property
+    def least(self) -> float:
+        return min([1.0, *self.tasks.values()])
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        return self.least * operations_inside(nodes)
+
+    def check_against(self, graph: AndOrGraph) -> None:
+        """Every task of the file must be a hyperarc of `graph` (one-line error otherwise)."""
+        for parent, side in self.tasks:
+            found = False
+            if graph.has_node(parent):
+                node = graph.node_index(parent)
+                arcs = graph.arcs_of(node)
+                sides = graph.node_masks[graph.arc_moving[arcs.start : arcs.stop]]
+                bases = graph.node_masks[graph.arc_base[arcs.start : arcs.stop]]
+                found = bool(np.any((sides == side) | (bases == side)))
+            if not found:
+                raise InputError(
+                    self.source or None,
+                    self.names.get((parent, side), None),
+                    "task is no hyperarc of the AND/OR graph (not a feasible split)",
+                )
+
+
+def parse_side(assembly: Assembly, text: str) -> int:
+    """A side of a task in the seed's list syntax: a node name, or part names joined by '+'
+    in any order. KeyError when a name is unknown."""
+    text = text.strip()
+    if "+" in text:
+        names = [t.strip() for t in text.split("+")]
+        if any(not t for t in names):
+            raise KeyError(text)
+        return assembly.mask(names)
+    if text in assembly.part_index:
+        return assembly.mask([text])
+    return assembly.parse_node(text)
+
+
+def read_task_weights(assembly: Assembly, path: str | Path) -> TaskWeights:
+    """A weights file: a YAML/JSON mapping of tasks ``X|Y`` to numbers >= 0."""
+    from hyperarc.readwrite.assembly_file import load_document
+
+    source = str(path)
+    document = load_document(path)
+    if isinstance(document, dict) and set(document) == {"weights"}:
+        document = document["weights"]
+    if not isinstance(document, dict) or not document:
+        raise InputError(source, None, "expected a mapping of tasks 'X|Y' to numbers")
+    tasks: dict[tuple[int, int], float] = {}
+    names: dict[tuple[int, int], str] = {}
+    for key, value in document.items():
+        place = str(key)
+        sides = place.split("|")
+        if len(sides) != 2:
+            raise InputError(source, place, "expected a task 'X|Y' (two sides joined by '|')")
+        try:
+            first, second = (parse_side(assembly, s) for s in sides)
+        except KeyError as exc:
+            raise InputError(source, place, f"unknown part or subassembly {exc}") from None
+        if first == 0 or second == 0 or first & second:
+            raise InputError(source, place, "expected two non-empty sides without common parts")
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise InputError(source, place, f"expected a number, got {value!r}")
+        if not math.isfinite(value) or value < 0:
+            raise InputError(source, place, f"expected a finite number >= 0, got {value}")
+        parent = first | second
+        key_masks = (parent, min(first, second))
+        if key_masks in tasks:
+            raise InputError(source, place, "task given twice")
+        tasks[key_masks] = float(value)
+        names[key_masks] = place
+    return TaskWeights(tasks, source, names)
+
+
+# ------------------------------------------------------------------ registry
+CostFactory = Callable[..., PlanCost]
+COSTS: dict[str, CostFactory] = {
+    "operations": Operations,
+    "attachments": Attachments,
+    "complexity": Complexity,
+    "entropy": Entropy,
+}
+"""Cost names -> factories (called with the keyword weights of ``name:key=value``)."""
+
+
+def register_cost(name: str, factory: CostFactory) -> None:
+    """Make `name` usable wherever a cost is named (``--cost NAME``)."""
+    if not name or ":" in name or "|" in name:
+        raise ValueError(f"cost names must be plain words, got {name!r}")
+    COSTS[name] = factory
+
+
+def _parse_settings(text: str, option: str) -> dict[str, float]:
+    settings: dict[str, float] = {}
+    for item in text.split(","):
+        key, sep, value = item.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = math.nan
+        if not sep or not key.strip() or not math.isfinite(number) or number < 0:
+            raise InputError(option, None, f"expected key=number (number >= 0), got '{item}'")
+        settings[key.strip()] = number
+    return settings
+
+
+def resolve_cost(
+    spec: str | PlanCost, assembly: Assembly | None = None, option: str = "--cost"
+) -> PlanCost:
+    """A cost from a name in `COSTS`, ``name:key=value,...`` (e.g. ``complexity:contact=2``),
+    or the path of a weights file (needs `assembly` to read the task names)."""
+    if not isinstance(spec, str):
+        return spec
+    name, _, settings = spec.partition(":")
+    if name in COSTS:
+        keywords = _parse_settings(settings, option) if settings else {}
+        factory = COSTS[name]
+        known = {f.name for f in fields(factory)} if isinstance(factory, type) else None
+        if known is not None:
+            for key in keywords:
+                if key not in known or key in {"name", "exact_bound"}:
+                    allowed = sorted(known - {"name", "exact_bound"})
+                    raise InputError(
+                        option, None, f"unknown weight '{key}' of {name} (expected one of "
+                        f"{', '.join(allowed) or 'none'})"
+                    )
+        return factory(**keywords)
+    path = Path(spec)
+    if path.is_file():
+        if assembly is None:
+            raise InputError(option, None, "a weights file needs the product to read its tasks")
+        return read_task_weights(assembly, path)
+    raise InputError(
+        option,
+        None,
+        f"unknown cost '{spec}' (expected one of {', '.join(COSTS)}, name:key=value, "
+        "or a weights file)",
+    )
+
+
+def with_direction_change(cost: PlanCost, extra: float) -> PlanCost:
+    """`cost` with `extra` added to its direction-change weight (a dataclass copy)."""
+    if not extra:
+        return cost
+    try:
+        return replace(cost, direction_change=cost.direction_change + extra)  # type: ignore[type-var]
+    except TypeError:
+        raise InputError(
+            "--direction-change", None, f"cost '{cost.name}' has no direction-change weight"
+        ) from None
+
+
+def describe(cost: PlanCost) -> dict[str, Any]:
+    """The cost's name and settings, for JSON output."""
+    out: dict[str, Any] = {"name": cost.name, "direction_change": cost.direction_change}
+    if isinstance(cost, Complexity):
+        out.update(
+            operation=cost.operation,
+            attachment=cost.attachment,
+            contact=cost.contact,
+            constraint=cost.constraint,
+        )
+    if isinstance(cost, TaskWeights):
+        out["file"] = cost.source
+    return out
