@@ -151,7 +151,7 @@ def brute_cost(problem: RepairProblem, s: RepairSequence, model: CostModel) -> f
     graph = problem.graph
     ops = [("disassembly", a) for a in operation_order(s.disassembly, "disassembly")]
     ops += [("reassembly", a) for a in operation_order(s.reassembly, "reassembly")]
-    total = sum(model.operation(graph.hyperarc(a), phase) for phase, a in ops)
+    total = sum(model.operation_weight(graph, a, phase) for phase, a in ops)
     if not model.direction_change or not ops:
         return total
     best = {d: 0.0 for d in graph.hyperarc(ops[0][1]).directions}
@@ -193,7 +193,7 @@ def test_sequences_are_valid_and_counted_exactly(problem: RepairProblem) -> None
     st.sampled_from([0.0, 0.5, 2.0]),
 )
 def test_best_is_the_brute_force_minimum(problem: RepairProblem, cost: str, weight: float) -> None:
-    model = CostModel(COST_MODELS[cost], weight, cost)
+    model = CostModel(COST_MODELS[cost](), weight, cost)
     listed = list(replace_part(problem, limit=ENUMERATION_CAP + 1))
     assume(len(listed) <= ENUMERATION_CAP)
     found = best_sequence(problem, model)
@@ -223,7 +223,7 @@ def test_best_is_the_brute_force_minimum(problem: RepairProblem, cost: str, weig
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(problems(), st.sampled_from(sorted(COST_MODELS)))
 def test_disassemblies_come_cheapest_first(problem: RepairProblem, cost: str) -> None:
-    model = CostModel(COST_MODELS[cost], 0.0, cost)
+    model = CostModel(COST_MODELS[cost](), 0.0, cost)
     everything = list(solve_assembly(problem, 0, problem.disassembly_mode, ENUMERATION_CAP + 1))
     assume(len(everything) <= ENUMERATION_CAP)
     ordered = list(disassemblies_by_cost(problem, model))

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -19,30 +18,22 @@ import typer
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import build_graph, flag_of, open_product
-from hyperarc.errors import InputError, LimitExceeded
+from hyperarc.errors import InputError
+from hyperarc.plans.costs import PlanCost, TaskWeights, describe, resolve_cost
 from hyperarc.plans.trees import format_tree, parse_tree
 from hyperarc.repair import (
-    COST_MODELS,
     CostModel,
-    ReassemblyCase,
     RepairProblem,
     RepairSequence,
     all_reassembly_terminals,
-    best_sequence,
-    best_sequence_among,
-    best_sequence_best_first,
     check_disassembly,
-    count_trees_with_terminals,
-    reassembly_cases,
     repair_problem,
     repair_steps,
-    replace_part,
-    sequence_cost,
 )
+from hyperarc.repair.plan import BEST_SAMPLE, plan_repair
 from hyperarc.repair.replace import DEFAULT_MAX_STATES
 
 DEFAULT_LIMIT = 10
-BEST_SAMPLE = 500  # disassembly trees tried by --best when the exact programme is too big
 MAX_CASES_SHOWN = 4
 MAX_NAMES_SHOWN = 40
 
@@ -89,17 +80,11 @@ def sequence_record(
     }
 
 
-def _check_options(
-    limit: int | None, cost: str, direction_change: float, fmt: str, name: str
-) -> None:
+def _check_options(limit: int | None, direction_change: float, fmt: str, name: str) -> None:
     from hyperarc.drawing.repair import FORMATS
 
     if limit is not None and limit < 0:
         raise InputError("--limit", None, f"expected a number of sequences >= 0, got {limit}")
-    if cost not in COST_MODELS:
-        raise InputError(
-            "--cost", None, f"unknown cost '{cost}' (expected one of {', '.join(COST_MODELS)})"
-        )
     if not math.isfinite(direction_change) or direction_change < 0:
         raise InputError("--direction-change", None, "expected a finite weight >= 0")
     if fmt not in FORMATS:
@@ -137,7 +122,12 @@ def repair(
         typer.Option("--draw", help="Folder for pictures of the first listed sequence's trees."),
     ] = None,
     cost: Annotated[
-        str, typer.Option("--cost", help="Per-operation cost: operations | attachments.")
+        str,
+        typer.Option(
+            "--cost",
+            help="Cost: operations | attachments | complexity | entropy, name:key=value, "
+            "or a weights file (task X|Y -> number).",
+        ),
     ] = "operations",
     direction_change: Annotated[
         float,
@@ -162,67 +152,27 @@ def repair(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Plan the replacement of defective parts: disassembly, swap, reassembly (seed Fig. 2)."""
-    _check_options(limit, cost, direction_change, fmt, name)
+    _check_options(limit, direction_change, fmt, name)
     if max_states < 1:
         raise InputError("--max-states", None, f"expected a positive number, got {max_states}")
     assembly = open_product(file, contacts)
     graph = build_graph(assembly, max_nodes)
     problem = repair_problem(graph, replace, spares)
-    model = CostModel(COST_MODELS[cost], direction_change, cost)
+    model = CostModel.from_cost(resolve_cost(cost, assembly), direction_change)
+    if isinstance(model.operation, TaskWeights):
+        model.operation.check_against(graph)
 
     fixed = None
     if disassembly is not None:
         fixed = check_disassembly(
             problem, parse_tree(graph, disassembly, "--disassembly"), "--disassembly"
         )
-
-    # The exact count may outgrow the memory guard on big products; the listing is lazy and
-    # still works then, so the count is reported as unknown (null) rather than failing.
-    count_note = None
-    cases: list[ReassemblyCase] | None
-    if fixed is not None:
-        kept = problem.kept_tips(fixed)
-        terminals = problem.reassembly_terminals(kept)
-        after = count_trees_with_terminals(graph, terminals)
-        cases = [
-            ReassemblyCase(
-                tuple(problem.in_graph_order(kept)),
-                tuple(problem.in_graph_order(terminals)),
-                1,
-                after,
-            )
-        ]
-    else:
-        try:
-            cases = reassembly_cases(problem, max_states)
-        except LimitExceeded as exc:
-            cases, count_note = None, exc.describe(flag_of)
-    count = None if cases is None else sum(case.sequences for case in cases)
-    listed: list[tuple[RepairSequence, float]] = []
-    best_exact: bool | None = None
-    if best:
-        try:
-            if fixed is not None:
-                raise LimitExceeded("one disassembly tree: search its reassemblies only")
-            found = best_sequence(problem, model, max_states)
-            best_exact = True
-        except LimitExceeded:
-            # Too many kept-tip sets for the exact programme: try disassembly trees cheapest
-            # first (proven optimal for the built-in costs without direction changes).
-            if fixed is not None:
-                sampled = best_sequence_among(problem, model, 1, fixed)
-            else:
-                sampled = best_sequence_best_first(problem, model, BEST_SAMPLE)
-            found = None if sampled is None else sampled[:2]
-            best_exact = bool(sampled and sampled[2])
-        if found is not None:
-            listed.append(found)
-    else:
-        # A limit past a machine word means 'all' (islice takes at most sys.maxsize).
-        shown = DEFAULT_LIMIT if limit is None else min(limit, sys.maxsize)
-        for sequence in replace_part(problem, shown, fixed):
-            total, costed = sequence_cost(problem, sequence, model)
-            listed.append((costed, total))
+    shown = DEFAULT_LIMIT if limit is None else limit
+    report = plan_repair(problem, model, best=best, limit=shown, fixed=fixed, max_states=max_states)
+    cases = report.cases
+    count, best_exact = report.count, report.best_exact
+    count_note = None if report.count_limit is None else report.count_limit.describe(flag_of)
+    listed = list(report.sequences)
 
     drawings: list[str] = []
     if draw is not None and listed:
@@ -255,7 +205,11 @@ def repair(
         ],
         "count": count,
         "fixed_disassembly": fixed is not None,
-        "cost_model": {"operation": cost, "direction_change": direction_change},
+        "cost_model": {
+            "operation": model.name,
+            "direction_change": model.direction_change,
+            "cost": describe(model.operation) if isinstance(model.operation, PlanCost) else None,
+        },
         "sequences": records,
     }
     if count_note is not None:

@@ -152,7 +152,8 @@ def format_plan(assembly: Assembly, node: PlanNode) -> str:
     if node.base is None or node.moving is None:
         return f"({name})"
     task = f"{assembly.node_name(node.base.mask)}|{assembly.node_name(node.moving.mask)}"
-    return f"({name} {task} {format_plan(assembly, node.base)} {format_plan(assembly, node.moving)})"
+    inner = f"{format_plan(assembly, node.base)} {format_plan(assembly, node.moving)}"
+    return f"({name} {task} {inner})"
 
 
 def operation_rows(assembly: Assembly, plan: Plan) -> list[dict[str, object]]:
@@ -184,9 +185,7 @@ class _Items:
         self.graph = graph
         self.cost = cost
         self.weights = np.asarray(cost.arc_weights(graph), dtype=np.float64)
-        if len(self.weights) and (
-            not np.all(np.isfinite(self.weights)) or self.weights.min() < 0
-        ):
+        if len(self.weights) and (not np.all(np.isfinite(self.weights)) or self.weights.min() < 0):
             raise ValueError(f"cost '{cost.name}' gave a weight that is negative or not finite")
         self.change = float(cost.direction_change)
         self.n_dirs = len(graph.assembly.directions)
@@ -296,8 +295,11 @@ def cost_table(items: _Items) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return best, arc_of, dir_of
 
 
-def _rebuild(items: _Items, table: tuple[np.ndarray, np.ndarray, np.ndarray], node: int, e: int) -> PlanNode:
-    best, arc_of, dir_of = table
+Table = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def _rebuild(items: _Items, table: Table, node: int, e: int) -> PlanNode:
+    _, arc_of, dir_of = table
     graph = items.graph
     mask = graph.node_mask(node)
     arc = int(arc_of[node, e])
@@ -400,7 +402,7 @@ class _KBest:
             heapq.heappush(self.heaps[item], (float(value), arc, d, nb, nm))
 
     def plan(self, item: tuple[int, int], rank: int) -> PlanNode:
-        cost, arc, d, jb, jm = self.found[item][rank]
+        _, arc, d, jb, jm = self.found[item][rank]
         graph = self.items.graph
         mask = graph.node_mask(item[0])
         if arc < 0:
@@ -419,9 +421,7 @@ class _KBest:
         )
 
 
-def iter_best_plans(
-    graph: AndOrGraph, cost: PlanCost, goal: Goal | None = None
-) -> Iterator[Plan]:
+def iter_best_plans(graph: AndOrGraph, cost: PlanCost, goal: Goal | None = None) -> Iterator[Plan]:
     """Plans cheapest first, distinct, lazily (Huang & Chiang 2005, algorithm 3)."""
     items = _Items(graph, cost, goal or Goal())
     if graph.n_nodes == 0:
@@ -443,9 +443,7 @@ def iter_best_plans(
         yield Plan(cost_value, node)
 
 
-def best_plans(
-    graph: AndOrGraph, cost: PlanCost, k: int, goal: Goal | None = None
-) -> list[Plan]:
+def best_plans(graph: AndOrGraph, cost: PlanCost, k: int, goal: Goal | None = None) -> list[Plan]:
     """The `k` cheapest distinct plans, cheapest first (fewer if the product has fewer)."""
     out: list[Plan] = []
     if k <= 0:

@@ -32,14 +32,14 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import Any, Protocol, runtime_checkable
+from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
 from hyperarc.feasibility.checkers import SplitBatch
-from hyperarc.model.assembly import Assembly
+from hyperarc.model.assembly import Assembly, cuts
 from hyperarc.model.masks import mask_scalar, popcounts
 
 
@@ -87,10 +87,9 @@ def attachments_cut(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
     """Releasable attachments each split releases (`Assembly.releases`, vectorised)."""
     count = np.zeros(len(batch), dtype=np.float64)
     for attachment in assembly.attachments:
-        if not attachment.releasable:
-            continue
-        m = attachment.mask
-        count += _has(batch.base, m) & _has(batch.moving, m) & _holds(batch.parent, m)
+        if attachment.releasable:
+            m = mask_scalar(attachment.mask, batch.base.dtype)
+            count += cuts(m, batch.base, batch.moving)
     return count
 
 
@@ -149,6 +148,9 @@ class _Base:
     name = "cost"
     direction_change = 0.0
     exact_bound = False
+    # Repair's best-first search may stop early under costs for which a reassembly never
+    # costs less than the disassembly before it (see hyperarc.repair.costs).
+    repair_monotone: ClassVar[bool] = False
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         raise NotImplementedError
@@ -168,6 +170,7 @@ class Operations(_Base):
     name: str = "operations"
     direction_change: float = 0.0
     exact_bound: bool = True
+    repair_monotone: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         return np.ones(len(batch), dtype=np.float64)
@@ -187,6 +190,7 @@ class Attachments(_Base):
     name: str = "attachments"
     direction_change: float = 0.0
     exact_bound: bool = True
+    repair_monotone: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         return attachments_cut(assembly, batch)
@@ -343,17 +347,17 @@ class TaskWeights(_Base):
 
 
 def parse_side(assembly: Assembly, text: str) -> int:
-    """A side of a task in the seed's list syntax: a node name, or part names joined by '+'
-    in any order. KeyError when a name is unknown."""
-    text = text.strip()
-    if "+" in text:
-        names = [t.strip() for t in text.split("+")]
-        if any(not t for t in names):
+    """A side of a task in the seed's list syntax: part or node names joined by '+' in any
+    order (``FP+M``, ``M+P+F``, ``FPM``). KeyError when a name is unknown."""
+    mask = 0
+    for token in text.split("+"):
+        token = token.strip()
+        if not token:
             raise KeyError(text)
-        return assembly.mask(names)
-    if text in assembly.part_index:
-        return assembly.mask([text])
-    return assembly.parse_node(text)
+        mask |= (
+            assembly.mask([token]) if token in assembly.part_index else assembly.parse_node(token)
+        )
+    return mask
 
 
 def read_task_weights(assembly: Assembly, path: str | Path) -> TaskWeights:
@@ -410,7 +414,7 @@ def register_cost(name: str, factory: CostFactory) -> None:
     COSTS[name] = factory
 
 
-def _parse_settings(text: str, option: str) -> dict[str, float]:
+def _parse_settings(text: str, parameter: str) -> dict[str, float]:
     settings: dict[str, float] = {}
     for item in text.split(","):
         key, sep, value = item.partition("=")
@@ -419,13 +423,15 @@ def _parse_settings(text: str, option: str) -> dict[str, float]:
         except ValueError:
             number = math.nan
         if not sep or not key.strip() or not math.isfinite(number) or number < 0:
-            raise InputError(option, None, f"expected key=number (number >= 0), got '{item}'")
+            raise InputError(
+                None, None, f"expected key=number (number >= 0), got '{item}'", parameter=parameter
+            )
         settings[key.strip()] = number
     return settings
 
 
 def resolve_cost(
-    spec: str | PlanCost, assembly: Assembly | None = None, option: str = "--cost"
+    spec: str | PlanCost, assembly: Assembly | None = None, parameter: str = "cost"
 ) -> PlanCost:
     """A cost from a name in `COSTS`, ``name:key=value,...`` (e.g. ``complexity:contact=2``),
     or the path of a weights file (needs `assembly` to read the task names)."""
@@ -433,7 +439,7 @@ def resolve_cost(
         return spec
     name, _, settings = spec.partition(":")
     if name in COSTS:
-        keywords = _parse_settings(settings, option) if settings else {}
+        keywords = _parse_settings(settings, parameter) if settings else {}
         factory = COSTS[name]
         known = {f.name for f in fields(factory)} if isinstance(factory, type) else None
         if known is not None:
@@ -441,20 +447,29 @@ def resolve_cost(
                 if key not in known or key in {"name", "exact_bound"}:
                     allowed = sorted(known - {"name", "exact_bound"})
                     raise InputError(
-                        option, None, f"unknown weight '{key}' of {name} (expected one of "
-                        f"{', '.join(allowed) or 'none'})"
+                        None,
+                        None,
+                        f"unknown weight '{key}' of {name} (expected one of "
+                        f"{', '.join(allowed) or 'none'})",
+                        parameter=parameter,
                     )
         return factory(**keywords)
     path = Path(spec)
     if path.is_file():
         if assembly is None:
-            raise InputError(option, None, "a weights file needs the product to read its tasks")
+            raise InputError(
+                None,
+                None,
+                "a weights file needs the product to read its tasks",
+                parameter=parameter,
+            )
         return read_task_weights(assembly, path)
     raise InputError(
-        option,
+        None,
         None,
         f"unknown cost '{spec}' (expected one of {', '.join(COSTS)}, name:key=value, "
         "or a weights file)",
+        parameter=parameter,
     )
 
 
@@ -466,7 +481,10 @@ def with_direction_change(cost: PlanCost, extra: float) -> PlanCost:
         return replace(cost, direction_change=cost.direction_change + extra)  # type: ignore[type-var]
     except TypeError:
         raise InputError(
-            "--direction-change", None, f"cost '{cost.name}' has no direction-change weight"
+            None,
+            None,
+            f"cost '{cost.name}' has no direction-change weight",
+            parameter="direction_change",
         ) from None
 
 

@@ -4,12 +4,10 @@ from hyperarc.repair.costs import (
     COST_MODELS,
     FEWEST_OPERATIONS,
     CostModel,
-    attachments_released,
     best_sequence,
     best_sequence_among,
     best_sequence_best_first,
     disassemblies_by_cost,
-    operation_count,
     sequence_cost,
 )
 from hyperarc.repair.replace import (
@@ -44,7 +42,6 @@ __all__ = [
     "RepairSequence",
     "Step",
     "all_reassembly_terminals",
-    "attachments_released",
     "best_sequence",
     "best_sequence_among",
     "best_sequence_best_first",
@@ -53,7 +50,6 @@ __all__ = [
     "count_trees_with_terminals",
     "disassemblies_by_cost",
     "kept_tip_table",
-    "operation_count",
     "reassembly_cases",
     "repair_problem",
     "repair_steps",

@@ -3,9 +3,10 @@
 Seed section II proposes weights on hyperarcs (operation complexity) and a search such as AO*
 for the best plan. A `CostModel` here has two parts:
 
-* a per-operation cost ``operation(hyperarc, phase)`` (default 1: fewest operations;
-  `attachments_released` counts the fasteners each operation undoes or redoes), additive over
-  the operations of both trees;
+* a per-operation cost: one of the shared costs of `hyperarc.plans.costs` (default
+  `operations`: fewest operations; `attachments` counts the fasteners each operation undoes
+  or redoes; `complexity`, `entropy`, a weights file) or a function ``f(hyperarc, phase)``,
+  additive over the operations of both trees;
 * a `direction_change` weight charged each time two consecutive motions of the step list use
   different removal directions (a reassembly step inserts along the opposite of the removal
   direction, so lifting M along +z and inserting the new M along -z is no change). Steps run
@@ -30,9 +31,13 @@ import heapq
 import itertools
 import math
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+
+import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph, Hyperarc
+from hyperarc.feasibility.checkers import SplitBatch
+from hyperarc.plans.costs import COSTS, Operations, PlanCost
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.repair.replace import (
     DEFAULT_MAX_STATES,
@@ -49,37 +54,57 @@ from hyperarc.repair.replace import (
 )
 
 OperationCost = Callable[[Hyperarc, str], float]
-"""Cost of one operation: ``cost(hyperarc, phase)`` with phase "disassembly" or "reassembly"."""
-
-
-def operation_count(hyperarc: Hyperarc, phase: str) -> float:
-    """Every operation costs 1: the best sequence has the fewest operations."""
-    return 1.0
-
-
-def attachments_released(hyperarc: Hyperarc, phase: str) -> float:
-    """Fasteners the operation releases (disassembly) or fastens again (reassembly)."""
-    return float(len(hyperarc.releases))
+"""A user's per-operation cost: ``cost(hyperarc, phase)`` with phase "disassembly" or
+"reassembly" (one Python call per hyperarc; the costs of `hyperarc.plans.costs` are vectorised)."""
 
 
 @dataclass(frozen=True)
 class CostModel:
-    """Per-operation cost plus a weight per change of direction between consecutive steps."""
+    """Per-operation cost plus a weight per change of direction between consecutive steps.
 
-    operation: OperationCost = operation_count
+    `operation` is a cost of the shared model (`hyperarc.plans.costs`, weights computed for
+    all hyperarcs at once) or a per-hyperarc function. `from_cost` takes the direction-change
+    weight from the cost itself.
+    """
+
+    operation: PlanCost | OperationCost = field(default_factory=Operations)
     direction_change: float = 0.0
     name: str = "operations"
+
+    @classmethod
+    def from_cost(cls, cost: PlanCost, extra_direction_change: float = 0.0) -> CostModel:
+        return cls(cost, cost.direction_change + extra_direction_change, cost.name)
 
     @property
     def tracks_directions(self) -> bool:
         return self.direction_change != 0.0
 
+    @property
+    def monotone(self) -> bool:
+        """Whether a reassembly never costs less than the disassembly before it (see
+        `best_sequence_best_first`); costs declare it with ``repair_monotone``."""
+        return bool(getattr(self.operation, "repair_monotone", False)) and (
+            self.direction_change >= 0
+        )
+
+    def operation_weight(self, graph: AndOrGraph, arc: int, phase: str) -> float:
+        """The weight of one operation, computed on its own (for checks and small uses)."""
+        if isinstance(self.operation, PlanCost):
+            one = slice(arc, arc + 1)
+            m = graph.node_masks
+            batch = SplitBatch(
+                m[graph.arc_parent[one]],
+                m[graph.arc_base[one]],
+                m[graph.arc_moving[one]],
+                graph.arc_directions[one],
+            )
+            return float(self.operation.split_weights(graph.assembly, batch)[0])
+        return float(self.operation(graph.hyperarc(arc), phase))
+
 
 FEWEST_OPERATIONS = CostModel()
-COST_MODELS: dict[str, OperationCost] = {
-    "operations": operation_count,
-    "attachments": attachments_released,
-}
+COST_MODELS = COSTS
+"""The cost names repair accepts: the shared registry of `hyperarc.plans.costs`."""
 
 # A state: (kept tips, direction index of the first step, of the last step); None = no step.
 State = tuple[frozenset[int], int | None, int | None]
@@ -115,20 +140,17 @@ class _Costs:
         self.states = 0
         self._cost: dict[tuple[int, str], float] = {}
         self._dirs: dict[int, tuple[int, ...]] = {}
+        # The shared model's weights hold for both phases and come for all arcs at once.
+        self._weights: np.ndarray | None = None
+        if isinstance(model.operation, PlanCost):
+            self._weights = np.asarray(model.operation.arc_weights(graph), dtype=np.float64)
 
     def cost(self, arc: int, phase: str) -> float:
+        if self._weights is not None:
+            return float(self._weights[arc])
         key = (arc, phase)
         if key not in self._cost:
-            if self.model.operation is operation_count:
-                self._cost[key] = 1.0
-            elif self.model.operation is attachments_released:
-                # Same value as the function, without building the Hyperarc view.
-                graph = self.graph
-                base = graph.node_mask(int(graph.arc_base[arc]))
-                moving = graph.node_mask(int(graph.arc_moving[arc]))
-                self._cost[key] = float(len(graph.assembly.releases(base, moving)))
-            else:
-                self._cost[key] = float(self.model.operation(self.graph.hyperarc(arc), phase))
+            self._cost[key] = float(self.model.operation(self.graph.hyperarc(arc), phase))  # type: ignore[operator]
         return self._cost[key]
 
     def directions(self, arc: int) -> tuple[int, ...]:
@@ -380,12 +402,6 @@ def best_sequence_among(
 
 
 # ------------------------------------------------------ best-first (big products)
-MONOTONE_COSTS = (operation_count, attachments_released)
-"""Per-operation costs under which a reassembly never costs less than the disassembly before
-it: the reassembly's tips refine the disassembly's (kept tips stay whole or break into new
-single parts, discarded tips into new single parts), so it has at least as many operations
-and cuts every fastener at least as often."""
-
 
 def disassemblies_by_cost(
     problem: RepairProblem, model: CostModel = FEWEST_OPERATIONS
@@ -455,7 +471,10 @@ def best_sequence_best_first(
     """The cheapest sequence, trying disassembly trees cheapest first, each with its best
     reassembly (dynamic programme, memoised per kept-tip set).
 
-    With a monotone per-operation cost (`MONOTONE_COSTS`), a reassembly's operations cost at
+    With a monotone per-operation cost (`CostModel.monotone`: operations and attachments,
+    because the reassembly's tips refine the disassembly's — kept tips stay whole or break
+    into new single parts, discarded tips into new single parts — so it has at least as many
+    operations and cuts every fastener at least as often), a reassembly's operations cost at
     least its disassembly's, and direction changes only add, so the search stops, proven
     optimal, at the first disassembly whose operations cost at least half the best total
     found; otherwise, or after
@@ -465,7 +484,7 @@ def best_sequence_best_first(
     graph = problem.graph
     costs = _Costs(graph, model)
     # Direction changes only add (weight >= 0), so the bound holds with them too.
-    monotone = model.operation in MONOTONE_COSTS and model.direction_change >= 0
+    monotone = model.monotone
     re_tables: dict[frozenset[int], dict[int, dict[State, Entry]]] = {}
     best: tuple[float, SolutionTree, frozenset[int], _Fixed, State, State] | None = None
     proven = False

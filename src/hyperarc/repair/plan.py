@@ -1,0 +1,133 @@
+"""One library call for a repair request: counts, listed or best sequences, with the policy.
+
+The policy that used to live in the CLI: the exact count may outgrow the memory guard on big
+products (the listing is lazy and still works, so the count is reported as unknown); the best
+sequence is searched exactly first and, when the exact programme outgrows `max_states`, by
+trying disassembly trees cheapest first (proven optimal for monotone costs, see
+`best_sequence_best_first`). With a fixed disassembly tree only its reassemblies are searched.
+"""
+
+from __future__ import annotations
+
+import sys
+from dataclasses import dataclass
+
+from hyperarc.errors import LimitExceeded
+from hyperarc.plans.trees import SolutionTree
+from hyperarc.repair.costs import (
+    FEWEST_OPERATIONS,
+    CostModel,
+    best_sequence,
+    best_sequence_among,
+    best_sequence_best_first,
+    sequence_cost,
+)
+from hyperarc.repair.replace import (
+    DEFAULT_MAX_STATES,
+    ReassemblyCase,
+    RepairProblem,
+    RepairSequence,
+    count_trees_with_terminals,
+    reassembly_cases,
+    replace_part,
+)
+
+BEST_SAMPLE = 500
+"""Disassembly trees the best-first fallback tries when the exact programme is too big."""
+
+
+@dataclass(frozen=True)
+class RepairReport:
+    """What a repair request found.
+
+    `cases` groups the complete sequences by kept tips (None when the count outgrew the
+    guard, `count_limit` is the guard's error); `sequences` are the listed (or the best) sequences with
+    their costs; `best_exact` tells, for a best search, whether the answer is proven optimal
+    (None when no best search was asked for) and `best_note` how it was found otherwise.
+    """
+
+    problem: RepairProblem
+    model: CostModel
+    fixed: SolutionTree | None
+    cases: tuple[ReassemblyCase, ...] | None
+    count_limit: LimitExceeded | None
+    sequences: tuple[tuple[RepairSequence, float], ...]
+    best_exact: bool | None
+    best_note: str | None
+
+    @property
+    def count(self) -> int | None:
+        return None if self.cases is None else sum(case.sequences for case in self.cases)
+
+
+def _fixed_cases(problem: RepairProblem, fixed: SolutionTree) -> tuple[ReassemblyCase, ...]:
+    kept = problem.kept_tips(fixed)
+    terminals = problem.reassembly_terminals(kept)
+    after = count_trees_with_terminals(problem.graph, terminals)
+    return (
+        ReassemblyCase(
+            tuple(problem.in_graph_order(kept)),
+            tuple(problem.in_graph_order(terminals)),
+            1,
+            after,
+        ),
+    )
+
+
+def plan_repair(
+    problem: RepairProblem,
+    model: CostModel = FEWEST_OPERATIONS,
+    *,
+    best: bool = False,
+    limit: int = 10,
+    fixed: SolutionTree | None = None,
+    max_states: int = DEFAULT_MAX_STATES,
+    sample: int = BEST_SAMPLE,
+) -> RepairReport:
+    """Count the complete repair sequences and list `limit` of them, or find the cheapest.
+
+    `fixed` (a checked disassembly tree) restricts everything to the reassemblies after it.
+    `max_states` guards the exact count and the exact best search; `sample` bounds the
+    best-first fallback.
+    """
+    cases: tuple[ReassemblyCase, ...] | None
+    count_limit = None
+    if fixed is not None:
+        cases = _fixed_cases(problem, fixed)
+    else:
+        try:
+            cases = tuple(reassembly_cases(problem, max_states))
+        except LimitExceeded as exc:
+            cases, count_limit = None, exc
+    listed: list[tuple[RepairSequence, float]] = []
+    best_exact: bool | None = None
+    best_note: str | None = None
+    if best:
+        found: tuple[RepairSequence, float] | None = None
+        if fixed is not None:
+            sampled = best_sequence_among(problem, model, 1, fixed)
+            found = None if sampled is None else sampled[:2]
+            best_exact = True  # every reassembly after the one tree is searched exactly
+        else:
+            try:
+                found = best_sequence(problem, model, max_states)
+                best_exact = True
+            except LimitExceeded:
+                sampled = best_sequence_best_first(problem, model, sample)
+                found = None if sampled is None else sampled[:2]
+                best_exact = bool(sampled and sampled[2])
+                if not best_exact:
+                    best_note = (
+                        f"cheapest over the {sample} cheapest disassembly trees, each with its "
+                        "best reassembly; the exact search exceeded max_states"
+                    )
+        if found is not None:
+            listed.append(found)
+    else:
+        # A limit past a machine word means 'all' (islice takes at most sys.maxsize).
+        for sequence in replace_part(problem, min(limit, sys.maxsize), fixed):
+            total, costed = sequence_cost(problem, sequence, model)
+            listed.append((costed, total))
+    return RepairReport(
+        problem, model, fixed, cases, count_limit, tuple(listed), best_exact, best_note
+    )

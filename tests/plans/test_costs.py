@@ -1,0 +1,122 @@
+"""The shared cost model: vectorised weights equal the scalar formulas, bounds are admissible,
+the registry and the weights file behave as documented."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from tests.andor.strategies import assembly_documents
+from tests.plans.oracle import op_weight
+
+from hyperarc.andor import generate
+from hyperarc.errors import InputError
+from hyperarc.plans.best import best_plan
+from hyperarc.plans.costs import (
+    COSTS,
+    Complexity,
+    Operations,
+    read_task_weights,
+    register_cost,
+    resolve_cost,
+)
+from hyperarc.readwrite import assembly_from_document, read_product
+
+ROOT = Path(__file__).resolve().parents[2]
+SATELLITE = ROOT / "examples" / "satellite.yaml"
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(max_parts=6))
+def test_vectorised_weights_equal_the_scalar_formulas(document: dict) -> None:
+    graph = generate(assembly_from_document(document))
+    for name in COSTS:
+        weights = COSTS[name]().arc_weights(graph)
+        expected = [op_weight(graph, a, name) for a in range(graph.n_hyperarcs)]
+        assert np.allclose(weights, expected), name
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(max_parts=6))
+def test_lower_bounds_never_exceed_the_best_plan(document: dict) -> None:
+    graph = generate(assembly_from_document(document))
+    for name in COSTS:
+        cost = COSTS[name]()
+        bound = cost.lower_bound(graph.assembly, graph.node_masks)
+        plan = best_plan(graph, cost)
+        if plan is None:
+            continue
+        assert bound[0] <= plan.cost + 1e-9
+        if cost.exact_bound:
+            assert bound[0] == pytest.approx(plan.cost)
+
+
+def test_operations_bound_is_size_minus_one() -> None:
+    graph = generate(read_product(SATELLITE))
+    sizes = graph.node_sizes
+    assert (
+        Operations().lower_bound(graph.assembly, graph.node_masks).tolist() == (sizes - 1).tolist()
+    )
+
+
+def test_registry_takes_a_users_cost_and_settings() -> None:
+    class Doubled(Operations):
+        def split_weights(self, assembly, batch):
+            return 2 * super().split_weights(assembly, batch)
+
+    register_cost("doubled", Doubled)
+    try:
+        graph = generate(read_product(SATELLITE))
+        plan = best_plan(graph, resolve_cost("doubled"))
+        assert plan is not None and plan.cost == 8.0
+    finally:
+        del COSTS["doubled"]
+    tuned = resolve_cost("complexity:contact=2,direction_change=0")
+    assert isinstance(tuned, Complexity) and tuned.contact == 2 and tuned.direction_change == 0
+    with pytest.raises(InputError, match="unknown weight 'foo'"):
+        resolve_cost("complexity:foo=1")
+    with pytest.raises(InputError, match="unknown cost"):
+        resolve_cost("cheapest")
+
+
+def test_weights_file_sides_in_any_order(tmp_path: Path) -> None:
+    assembly = read_product(SATELLITE)
+    graph = generate(assembly)
+    path = tmp_path / "w.yaml"
+    path.write_text("'A|B+M+P+F': 5\nF|P: 0\n")
+    cost = read_task_weights(assembly, path)
+    cost.check_against(graph)
+    weights = dict(
+        zip(
+            [
+                f"{graph.node_name(int(b))}|{graph.node_name(int(m))}"
+                for b, m in zip(graph.arc_base, graph.arc_moving, strict=True)
+            ],
+            cost.arc_weights(graph).tolist(),
+            strict=True,
+        )
+    )
+    assert weights["FPMB|A"] == 5 and weights["F|P"] == 0
+    assert all(w == 1 for t, w in weights.items() if t not in {"FPMB|A", "F|P"})
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("FP|MAB: 2\n", "no hyperarc"),
+        ("F|Q: 2\n", "unknown part"),
+        ("F|P: -1\n", ">= 0"),
+        ("F|P: x\n", "expected a number"),
+        ("FP: 1\n", "two sides"),
+        ("F|F: 1\n", "without common parts"),
+    ],
+)
+def test_weights_file_errors_name_the_task(tmp_path: Path, text: str, message: str) -> None:
+    assembly = read_product(SATELLITE)
+    path = tmp_path / "w.yaml"
+    path.write_text(text)
+    with pytest.raises(InputError, match=message) as info:
+        read_task_weights(assembly, path).check_against(generate(assembly))
+    assert str(path) in str(info.value)
