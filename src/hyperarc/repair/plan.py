@@ -42,8 +42,9 @@ class RepairReport:
 
     `cases` groups the complete sequences by kept tips (None when the count outgrew the
     guard; `count_limit` is then the guard's error); `sequences` are the listed (or the best)
-    sequences with their costs; `best_exact` tells, for a best search, whether the answer is proven optimal
-    (None when no best search was asked for) and `best_note` how it was found otherwise.
+    sequences with their costs; `best_exact` tells, for a best search, whether the answer is
+    proven optimal (None when no best search was asked for) and `best_note` how it was found
+    otherwise.
     """
 
     problem: RepairProblem
