@@ -114,7 +114,7 @@ def plan_product(path: str | os.PathLike[str], *, max_nodes: int | None = None) 
     from hyperarc.readwrite import read_product
 
     path = Path(path)
-    values: dict[str, object] = {}
+    values: dict[str, Any] = {}
     error = None
     tracing = not tracemalloc.is_tracing()
     if tracing:

@@ -20,7 +20,7 @@ def _stable(assembly: Assembly, mask: int) -> bool:
         return False
     if assembly.stability == "none":
         return True
-    graph = nx.Graph()
+    graph: nx.Graph[int] = nx.Graph()
     graph.add_nodes_from(members)
     if assembly.stability == "contacts":
         if assembly.all_in_contact:

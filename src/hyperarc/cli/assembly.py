@@ -6,7 +6,7 @@ import json
 import sys
 import time
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -101,7 +101,7 @@ def plans_command(
     total = count_solution_trees(graph)
     plans = []
     for tree in solution_trees(graph, limit=limit):
-        entry = {"tree": format_tree(graph, tree)}
+        entry: dict[str, Any] = {"tree": format_tree(graph, tree)}
         if sequences:
             entry["sequences"] = [
                 [task_name(graph, arc) for arc in seq]

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from types import ModuleType
 from typing import Annotated
 
 import typer
@@ -173,6 +174,7 @@ def _draw(design: FeederDesign, folder: Path) -> list[str]:
     target = folder / "feeder_search_tree.png"
     draw_search_tree(design.search, target, title=f"{design.part.name}: fence-sequence search")
     written.append(str(target))
+    feeder_drawing: ModuleType | None
     try:
         from hyperarc.drawing import feeder as feeder_drawing
     except ImportError:

@@ -27,7 +27,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 TWO_PI = 2.0 * math.pi
 
@@ -38,11 +38,15 @@ class BoundingSet(Protocol):
 
     def is_empty(self) -> bool: ...
 
-    def intersects(self, other: BoundingSet) -> bool: ...
+    # `other` is a set of the same kind (intervals with intervals, arcs with arcs); each
+    # class states that with its own argument type.
+    def intersects(self, other: Any) -> bool: ...
 
-    def union(self, other: BoundingSet) -> BoundingSet: ...
+    def union(self, other: Any) -> BoundingSet: ...
 
-    def intersection(self, other: BoundingSet) -> BoundingSet: ...
+    def intersection(self, other: Any) -> BoundingSet: ...
+
+    def contains(self, point: Any) -> bool: ...
 
 
 def _merge(pairs: Iterable[tuple[float, float]]) -> tuple[tuple[float, float], ...]:

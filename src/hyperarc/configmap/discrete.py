@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hyperarc.configmap.bounding import CircleSet, IntervalSet
+from hyperarc.configmap.bounding import BoundingSet, CircleSet, IntervalSet
 
 GridSet = IntervalSet | CircleSet
 
@@ -67,7 +67,7 @@ class Grid:
     def _index(self, x: float) -> int:
         return math.floor((x - self.low) / self.width)
 
-    def mask_of(self, s: GridSet) -> np.ndarray:
+    def mask_of(self, s: BoundingSet) -> np.ndarray:
         """Cells touched by the closed set ``s`` (a point on a cell edge marks the upper cell)."""
         mask = np.zeros(self.cells, dtype=bool)
         if self.periodic:
@@ -76,8 +76,10 @@ class Grid:
             if not math.isclose(s.period, self.period):
                 raise ValueError("the set's period differs from the grid's")
             pieces = [(lo + self.low, hi + self.low) for lo, hi in s.pieces.intervals]
-        else:
+        elif isinstance(s, IntervalSet):
             pieces = list(s.intervals)
+        else:
+            raise ValueError("a line grid takes an IntervalSet")
         for lo, hi in pieces:
             i0 = self._index(lo)
             i1 = self._index(hi)
@@ -176,7 +178,7 @@ class GridMap:
             rows = reach & ~outside
         else:
             rows = self.relation[:, cols].any(axis=1)
-        return self.inputs.set_of(rows)
+        return self.inputs.set_of(np.asarray(rows))
 
     def is_function(self) -> bool:
         """True when every input cell reaches exactly one output cell (a unique mapping)."""

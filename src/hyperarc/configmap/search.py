@@ -38,7 +38,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Generic, Protocol, TypeVar
+from typing import Any, Generic, Protocol, TypeVar, cast
 
 from hyperarc.configmap.bounding import BoundingSet, CircleSet, IntervalSet
 
@@ -101,7 +101,7 @@ def set_key(s: BoundingSet, digits: int = 9) -> Hashable:
         )
     if isinstance(s, IntervalSet):
         return ("line", tuple((round(a, digits), round(b, digits)) for a, b in s.intervals))
-    return s
+    return cast(Hashable, s)  # other set types are values (frozen dataclasses)
 
 
 @dataclass(frozen=True)
@@ -170,8 +170,9 @@ def breadth_first_plan(
     apply_op: Callable[[Op, S], S | None] = apply or (lambda op, s: op.apply(s))  # type: ignore[attr-defined]
     key_of: Callable[[S], Hashable] = key or (lambda s: s)
     group_of: Callable[[Op, S], Hashable] = group or (lambda op, s: key_of(s))
+    fixed_ops = () if callable(operations) else tuple(operations)
     ops_at: Callable[[S, int], Sequence[Op]] = (
-        operations if callable(operations) else (lambda s, d, _ops=tuple(operations): _ops)
+        operations if callable(operations) else (lambda s, d: fixed_ops)
     )
 
     nodes: list[SearchNode[S, Op]] = [SearchNode(0, None, None, start, 0, "expanded")]

@@ -160,7 +160,7 @@ def _inside(a: BoundingSet, b: BoundingSet) -> bool:
 
 
 def _difference(a: BoundingSet, b: BoundingSet) -> BoundingSet:
-    if isinstance(a, IntervalSet):
+    if isinstance(a, IntervalSet) and isinstance(b, IntervalSet):
         return a.difference(b)
     if isinstance(a, CircleSet) and isinstance(b, CircleSet):
         return CircleSet(a.pieces.difference(b.pieces), a.period)
@@ -223,7 +223,7 @@ def rectangularise(
     }
     band_of_cell = np.full(out_grid.cells, -1, dtype=int)
     out_runs: list[tuple[int, int]] = []
-    for a, b in _runs(reached, out_grid.periodic):
+    for a, b in _runs(np.asarray(reached), out_grid.periodic):
         start = a
         for c in range(a, b + 1):
             if c != start and c % out_grid.cells in cut_cells:

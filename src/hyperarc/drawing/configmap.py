@@ -23,6 +23,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from hyperarc.configmap.bounding import BoundingSet, CircleSet
 from hyperarc.configmap.discrete import GridMap, compose
 from hyperarc.configmap.search import SearchResult
 from hyperarc.configmap.symbolic import rectangularise
@@ -44,8 +45,8 @@ def _show_map(ax: Any, gm: GridMap, title: str, bands: bool = False, cuts: Any =
     if bands:
         sym = rectangularise(gm, cuts=cuts)
         for i, j in sym.pairs:
-            for a0, a1 in sym.input_band(i).arcs():
-                for b0, b1 in sym.output_band(j).arcs():
+            for a0, a1 in _arcs(sym.input_band(i)):
+                for b0, b1 in _arcs(sym.output_band(j)):
                     for shift_a in (0.0, -gm.inputs.period):
                         for shift_b in (0.0, -gm.outputs.period):
                             ax.add_patch(
@@ -247,3 +248,10 @@ def draw_search_tree(
 
     write_with(path, writer)
     return len(shown)
+
+
+def _arcs(band: BoundingSet) -> tuple[tuple[float, float], ...]:
+    """The arcs of a band of a fence map (maps of orientations are periodic)."""
+    if not isinstance(band, CircleSet):
+        raise TypeError(f"expected a band of orientations (a CircleSet), got {band!r}")
+    return band.arcs()

@@ -10,6 +10,7 @@ the new parts are filled green and the kept modules grey.
 from __future__ import annotations
 
 import shutil
+from functools import partial
 from pathlib import Path
 
 import graphviz
@@ -130,6 +131,6 @@ def draw_sequence(
     paths = []
     for phase, data in rendered:
         path = folder / f"{prefix}_{phase}.{fmt}"
-        write_with(path, lambda tmp, data=data: tmp.write_bytes(data))
+        write_with(path, partial(Path.write_bytes, data=data))
         paths.append(path)
     return paths

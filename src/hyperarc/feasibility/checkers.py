@@ -64,7 +64,10 @@ class SplitChecker(Protocol):
     also offer necessary conditions the enumeration applies early: see `PruningChecker`.
     """
 
-    name: str
+    @property
+    def name(self) -> str:
+        """A short name for messages and reports (``"stability"``)."""
+        ...
 
     def admit(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         """Direction bits still feasible for each split of `batch` (0 = infeasible)."""

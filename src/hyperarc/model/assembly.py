@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import overload
+from typing import Any, overload
 
 import numpy as np
 
@@ -82,7 +82,7 @@ def popcount(mask: int) -> int:
 def cuts(attachment: int, first: int, second: int) -> bool: ...
 @overload
 def cuts(attachment: int | np.uint64, first: np.ndarray, second: np.ndarray) -> np.ndarray: ...
-def cuts(attachment, first, second):  # type: ignore[no-untyped-def]
+def cuts(attachment: Any, first: Any, second: Any) -> Any:
     """Whether splitting ``first | second`` releases the attachment with mask `attachment`.
 
     It joins parts on both sides and all its parts are in the parent (a split of a smaller

@@ -150,9 +150,9 @@ def make_direction_set(
     directions = tuple(Direction(n, v) for n, v in closed)
     opposite = []
     for direction in directions:
-        negated = tuple(-c for c in direction.vector)
+        flipped = tuple(-c for c in direction.vector)
         opposite.append(
-            next(k for k, other in enumerate(directions) if _close(negated, other.vector))
+            next(k for k, other in enumerate(directions) if _close(flipped, other.vector))
         )
     return DirectionSet(directions, tuple(opposite))
 

@@ -190,7 +190,7 @@ def precedence_graph(tree: SolutionTree) -> nx.DiGraph:
     Nodes are hyperarc indices; in assembly order the operations that build a subassembly
     precede the one that mates it (for disassembly, read the edges backwards).
     """
-    order = nx.DiGraph()
+    order: nx.DiGraph[int] = nx.DiGraph()
 
     def walk(t: SolutionTree) -> None:
         if t.arc is None:
@@ -208,7 +208,7 @@ def precedence_graph(tree: SolutionTree) -> nx.DiGraph:
 def linear_sequences(tree: SolutionTree, limit: int | None = None) -> Iterator[tuple[int, ...]]:
     """The linear assembly sequences of a plan (its linear extensions), lazily."""
     order = precedence_graph(tree)
-    sequences = (tuple(s) for s in nx.all_topological_sorts(order))
+    sequences: Iterator[tuple[int, ...]] = (tuple(s) for s in nx.all_topological_sorts(order))
     if order.number_of_nodes() == 0:
         sequences = iter([()])
     return islice(sequences, limit) if limit is not None else sequences

@@ -232,14 +232,14 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
     declared = complete_hits(len(spec.parts), directions, declared_pairs)
 
     attachments: list[Attachment] = []
-    for k, entry in enumerate(spec.attachments):
+    for k, fastener in enumerate(spec.attachments):
         place = f"attachments[{k}]"
-        members = tuple(part(n, f"{place}.parts[{j}]") for j, n in enumerate(entry.parts))
+        members = tuple(part(n, f"{place}.parts[{j}]") for j, n in enumerate(fastener.parts))
         if len(set(members)) != len(members):
             raise InputError(source, f"{place}.parts", "a part is listed twice")
-        releasable = entry.releasable
+        releasable = fastener.releasable
         if releasable is None:
-            kind = entry.kind.lower()
+            kind = fastener.kind.lower()
             if kind in PERMANENT_KINDS:
                 releasable = False
             elif kind in RELEASABLE_KINDS:
@@ -248,9 +248,9 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
                 raise InputError(
                     source,
                     f"{place}.releasable",
-                    f"kind '{entry.kind}' has no default; expected releasable: true or false",
+                    f"kind '{fastener.kind}' has no default; expected releasable: true or false",
                 )
-        attachments.append(Attachment(members, entry.kind, releasable, entry.name))
+        attachments.append(Attachment(members, fastener.kind, releasable, fastener.name))
 
     unstable = set()
     for k, group in enumerate(spec.unstable):

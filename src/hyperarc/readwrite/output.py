@@ -45,7 +45,7 @@ def write_text_atomically(target: str | os.PathLike[str], text: str) -> None:
         tmp.write_text(text, encoding="utf-8")
 
 
-def write_with(target: str | os.PathLike[str], writer: Callable[[Path], None]) -> None:
+def write_with(target: str | os.PathLike[str], writer: Callable[[Path], object]) -> None:
     """Call ``writer(tmp_path)`` and move the result onto `target` only if it succeeds."""
     with atomic_path(target) as tmp:
         writer(tmp)

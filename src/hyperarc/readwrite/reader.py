@@ -240,7 +240,10 @@ class _SafeLoader(yaml.SafeLoader):
 
 _SafeLoader.add_constructor("tag:yaml.org,2002:int", _SafeLoader.construct_yaml_int)
 # An unquoted 2024-01-31 stays text: a date object would only fail later, further from the file.
-_SafeLoader.add_constructor("tag:yaml.org,2002:timestamp", yaml.SafeLoader.construct_yaml_str)
+_SafeLoader.add_constructor(  # the stubs type the method by its own class, not a subclass
+    "tag:yaml.org,2002:timestamp",
+    yaml.SafeLoader.construct_yaml_str,  # type: ignore[type-var]
+)
 
 
 def _parse_yaml(text: str, source: str | None) -> Any:
