@@ -47,9 +47,13 @@ from hyperarc.model.masks import mask_scalar, popcounts
 class PlanCost(Protocol):
     """What a search needs from a cost (see the module docstring)."""
 
-    name: str
-    direction_change: float
-    exact_bound: bool
+    # Read-only properties, so frozen dataclasses satisfy the protocol (mypy).
+    @property
+    def name(self) -> str: ...
+    @property
+    def direction_change(self) -> float: ...
+    @property
+    def exact_bound(self) -> bool: ...
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         """float64 weight >= 0 of each split of `batch`."""
