@@ -1,0 +1,78 @@
+"""CLI command `report`: one self-contained HTML page for a product or a part file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from hyperarc.cli.app import app
+from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
+from hyperarc.cli.common import build_graph, open_product
+from hyperarc.errors import InputError
+from hyperarc.readwrite.output import write_text_atomically
+
+
+def _is_part_file(file: Path) -> bool:
+    """A part file (vertices of a polygon) rather than an assembly: it has `vertices`."""
+    if file.is_dir() or file.suffix.lower() not in {".yaml", ".yml", ".json"}:
+        return False
+    from hyperarc.readwrite.assembly_file import load_document
+
+    document = load_document(file)
+    return isinstance(document, dict) and "vertices" in document and "parts" not in document
+
+
+@app.command("report")
+def report_command(
+    file: Annotated[
+        Path,
+        typer.Argument(
+            help="Product (assembly file or blocking-graph folder), or a part file (PART.yaml)."
+        ),
+    ],
+    out: Annotated[Path, typer.Option("--out", help="The HTML file to write.")],
+    replace: Annotated[
+        str | None,
+        typer.Option("--replace", help="Add the repair plan for these part(s): PART[,PART...]."),
+    ] = None,
+    plans: Annotated[int, typer.Option("--plans", help="How many plans to list.")] = 10,
+    samples: Annotated[
+        int, typer.Option("--samples", help="Part files: simulated parts in the histogram.")
+    ] = 1000,
+    seed: Annotated[int, typer.Option("--seed", help="Part files: random seed.")] = 0,
+    contacts: ContactsOpt = None,
+    max_nodes: MaxNodesOpt = None,
+) -> None:
+    """Write one self-contained HTML report: summary, explorable AND/OR graph, plans, repair;
+    for a part file, its feeder design."""
+    if out.suffix.lower() not in {".html", ".htm"}:
+        raise InputError(str(out), None, "expected an .html file name")
+    if plans < 0:
+        raise InputError("--plans", None, f"expected a number >= 0, got {plans}")
+    if not out.parent.is_dir() and str(out.parent):
+        raise InputError(str(out), None, f"output folder '{out.parent}' does not exist")
+    if _is_part_file(file):
+        if replace is not None:
+            raise InputError("--replace", None, "applies to products, not to a part file")
+        if samples < 1:
+            raise InputError("--samples", None, f"expected a positive number, got {samples}")
+        from hyperarc.report.feeder import feeder_report
+        from hyperarc.report.html import render_feeder_report
+
+        html = render_feeder_report(feeder_report(file, samples=samples, seed=seed))
+        write_text_atomically(out, html)
+        typer.echo(f"wrote {out}")
+        return
+
+    from hyperarc.report import assembly_report, render_assembly_report
+
+    assembly = open_product(file, contacts)
+    graph = build_graph(assembly, max_nodes)
+    report = assembly_report(graph, source=str(file), plans=plans, replace=replace)
+    write_text_atomically(out, render_assembly_report(report))
+    typer.echo(
+        f"wrote {out}: {graph.n_nodes} nodes, {graph.n_hyperarcs} hyperarcs, "
+        f"{len(report.plans)} plans" + (", repair plan" if report.repair else "")
+    )

@@ -1,0 +1,273 @@
+"""The report object of a product: summary, graph view, plans and an optional repair.
+
+`assembly_report` gathers everything the HTML page shows into plain values (strings,
+numbers, tuples), so that rendering (`hyperarc.report.html`) is only templating and the
+page's contents can be tested without a browser.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.drawing.labels import PartLabels, part_labels
+from hyperarc.errors import LimitExceeded
+from hyperarc.plans.counting import count_sequences, count_solution_trees
+from hyperarc.plans.trees import SolutionTree, format_tree, solution_trees
+from hyperarc.report.layout import GraphLayout, layout_graph
+from hyperarc.repair.replace import REASSEMBLY
+from hyperarc.repair.steps import attachment_label, operation_order
+
+DEFAULT_PLANS = 10
+# Past this size the page would carry tens of thousands of SVG paths: a browser still opens
+# it, but nobody can read it; the report then lists the plans without the graph view.
+MAX_VIEW_NODES = 1500
+MAX_VIEW_ARCS = 5000
+
+
+@dataclass(frozen=True)
+class Picture:
+    """An image to inline: a caption and a ``data:`` URI."""
+
+    caption: str
+    uri: str
+
+
+@dataclass(frozen=True)
+class PlanView:
+    """One plan: its tree (seed list syntax), hyperarcs, nodes and assembly steps."""
+
+    index: int
+    tree: str
+    arcs: tuple[int, ...]
+    nodes: tuple[int, ...]
+    steps: tuple[str, ...]
+    cost: float | None = None
+
+    @property
+    def operations(self) -> int:
+        return len(self.arcs)
+
+
+@dataclass(frozen=True)
+class RepairView:
+    """The repair of `replace`: both trees (hyperarcs) and the technician's steps."""
+
+    replace: tuple[str, ...]
+    disassembly: str
+    reassembly: str
+    disassembly_arcs: tuple[int, ...]
+    reassembly_arcs: tuple[int, ...]
+    steps: tuple[tuple[str, str], ...]  # (phase, sentence)
+    cost: float
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class AssemblyReport:
+    """Everything the product page shows (see the module docstring)."""
+
+    title: str
+    source: str
+    labels: PartLabels
+    contacts: tuple[tuple[str, str, str], ...]  # (part, part, free directions or "")
+    attachments: tuple[tuple[str, str, str], ...]  # (name, kind, parts)
+    counts: dict[str, int]
+    nodes: tuple[dict[str, object], ...]
+    arcs: tuple[dict[str, object], ...]
+    layout: GraphLayout | None
+    view_note: str
+    plans: tuple[PlanView, ...]
+    plans_note: str
+    repair: RepairView | None = None
+    repair_request: tuple[str, ...] = ()  # the parts asked for, even when no repair exists
+    pictures: tuple[Picture, ...] = field(default=())
+
+
+def _node_records(graph: AndOrGraph, labels: PartLabels) -> tuple[dict[str, object], ...]:
+    dead = set(graph.dead_ends.tolist())
+    a = graph.assembly
+    records = []
+    for node in range(graph.n_nodes):
+        mask = graph.node_mask(node)
+        records.append(
+            {
+                "id": node,
+                "label": labels.node_label(mask),
+                "name": graph.node_name(node),
+                "parts": [a.parts[i] for i in range(a.n_parts) if mask >> i & 1],
+                "size": int(graph.node_sizes[node]),
+                "dead": node in dead,
+                "arcs": list(graph.arcs_of(node)),
+            }
+        )
+    return tuple(records)
+
+
+def _arc_records(graph: AndOrGraph) -> tuple[dict[str, object], ...]:
+    records = []
+    for h in graph.hyperarcs():
+        records.append(
+            {
+                "id": h.index,
+                "parent": graph.node_index(h.parent),
+                "base": graph.node_index(h.base),
+                "moving": graph.node_index(h.moving),
+                "directions": list(h.directions),
+                "releases": [attachment_label(graph, r) for r in h.releases],
+                "joins": [attachment_label(graph, j) for j in getattr(h, "joints", ())],
+            }
+        )
+    return tuple(records)
+
+
+def assembly_steps(graph: AndOrGraph, tree: SolutionTree) -> tuple[str, ...]:
+    """The plan as assembly instructions: each subassembly built before it is joined, the
+    moving side inserted against a direction it can leave along, fasteners made after."""
+    a = graph.assembly
+    names, opposite = a.directions.names, a.directions.opposite
+    steps = []
+    for arc in operation_order(tree, REASSEMBLY):
+        h = graph.hyperarc(arc)
+        back = names[opposite[names.index(h.directions[0])]]
+        steps.append(f"insert {a.node_name(h.moving)} into {a.node_name(h.base)} along {back}")
+        steps.extend(f"fasten {attachment_label(graph, r)}" for r in h.releases)
+    return tuple(steps)
+
+
+def plan_view(graph: AndOrGraph, tree: SolutionTree, index: int) -> PlanView:
+    arcs = tuple(tree.arcs())
+    nodes = sorted(
+        {int(graph.arc_parent[a]) for a in arcs}
+        | {int(graph.arc_base[a]) for a in arcs}
+        | {int(graph.arc_moving[a]) for a in arcs}
+    )
+    return PlanView(index, format_tree(graph, tree), arcs, tuple(nodes), assembly_steps(graph, tree))
+
+
+def repair_view(graph: AndOrGraph, replace: str | Iterable[str]) -> RepairView | None:
+    """The fewest-operations repair of `replace` (exact when it fits the repair planner's
+    memory guard, else the first sequence Replace-Part lists); None if there is none."""
+    from hyperarc.repair import (
+        best_sequence,
+        repair_problem,
+        repair_steps,
+        replace_part,
+        sequence_cost,
+    )
+
+    problem = repair_problem(graph, replace)
+    note = "fewest operations (exact)"
+    try:
+        found = best_sequence(problem)
+    except LimitExceeded:
+        first = next(iter(replace_part(problem, 1)), None)
+        found = None if first is None else sequence_cost(problem, first)[::-1]
+        note = "first sequence found (the exact search exceeded its memory guard)"
+    if found is None:
+        return None
+    sequence, cost = found
+    a = graph.assembly
+    targets = tuple(a.parts[i] for i in range(a.n_parts) if problem.targets >> i & 1)
+    return RepairView(
+        replace=targets,
+        disassembly=format_tree(graph, sequence.disassembly),
+        reassembly=format_tree(graph, sequence.reassembly),
+        disassembly_arcs=tuple(sequence.disassembly.arcs()),
+        reassembly_arcs=tuple(sequence.reassembly.arcs()),
+        steps=tuple((s.phase, s.text) for s in repair_steps(problem, sequence)),
+        cost=float(cost),
+        note=note,
+    )
+
+
+def assembly_report(
+    graph: AndOrGraph,
+    *,
+    source: str = "",
+    plans: int = DEFAULT_PLANS,
+    replace: str | Iterable[str] | None = None,
+    pictures: Iterable[Picture] = (),
+) -> AssemblyReport:
+    """Build the report of `graph`'s product: counts, graph view (when small enough to
+    read), the first `plans` solution trees with their steps, and the repair of `replace`."""
+    a = graph.assembly
+    labels = part_labels(a.parts)
+    names = a.directions.names
+    contacts = tuple(
+        (
+            a.parts[c.first],
+            a.parts[c.second],
+            "" if c.free is None else " ".join(names[d] for d in sorted(c.free)),
+        )
+        for c in a.contacts
+    )
+    attachments = tuple(
+        (
+            t.name or t.kind,
+            t.kind + ("" if t.releasable else " (permanent)"),
+            "\u2013".join(a.parts[p] for p in t.parts),
+        )
+        for t in a.attachments
+    )
+    counts = {
+        "parts": a.n_parts,
+        "contacts": len(a.contacts),
+        "attachments": len(a.attachments),
+        "nodes": graph.n_nodes,
+        "hyperarcs": graph.n_hyperarcs,
+        "dead_ends": len(graph.dead_ends),
+        "solution_trees": count_solution_trees(graph),
+        "sequences": count_sequences(graph),
+    }
+    small = graph.n_nodes <= MAX_VIEW_NODES and graph.n_hyperarcs <= MAX_VIEW_ARCS
+    if small:
+        layout = layout_graph(graph, lambda n: labels.node_label(graph.node_mask(n)))
+        view_note = ""
+    else:
+        layout = None
+        view_note = (
+            f"The graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, more than "
+            f"the view shows readably ({MAX_VIEW_NODES} nodes, {MAX_VIEW_ARCS} hyperarcs); "
+            "export it with `hyperarc graph FILE --out graph.dot` to explore it elsewhere."
+        )
+    views = tuple(
+        plan_view(graph, tree, k) for k, tree in enumerate(solution_trees(graph, limit=plans), 1)
+    )
+    total = counts["solution_trees"]
+    plans_note = f"the first {len(views)} of {total} solution trees, in enumeration order"
+    repair = repair_view(graph, replace) if replace is not None else None
+    request: tuple[str, ...] = ()
+    if replace is not None:
+        request = tuple(replace.split(",")) if isinstance(replace, str) else tuple(replace)
+    return AssemblyReport(
+        title=a.name or source,
+        source=source,
+        labels=labels,
+        contacts=contacts,
+        attachments=attachments,
+        counts=counts,
+        nodes=_node_records(graph, labels) if small else (),
+        arcs=_arc_records(graph) if small else (),
+        layout=layout,
+        view_note=view_note,
+        plans=views,
+        plans_note=plans_note,
+        repair=repair,
+        repair_request=request,
+        pictures=tuple(pictures),
+    )
+
+
+__all__ = [
+    "DEFAULT_PLANS",
+    "AssemblyReport",
+    "Picture",
+    "PlanView",
+    "RepairView",
+    "assembly_report",
+    "assembly_steps",
+    "plan_view",
+    "repair_view",
+]

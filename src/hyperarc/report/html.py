@@ -1,0 +1,78 @@
+"""Rendering report objects to one self-contained HTML page (Jinja2 templates).
+
+The templates, style sheet and script are package data (``hyperarc/report/templates``); the
+page inlines all of them, and pictures as ``data:`` URIs, so it opens from a file, a mail
+attachment or a share without any network access.
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+from functools import cache
+from importlib import resources
+from typing import Any
+
+from markupsafe import Markup
+
+from hyperarc.report.assembly import AssemblyReport, Picture
+
+
+@cache
+def _environment() -> Any:
+    import jinja2
+
+    return jinja2.Environment(
+        loader=jinja2.PackageLoader("hyperarc.report", "templates"),
+        autoescape=jinja2.select_autoescape(["html", "j2"]),
+        trim_blocks=True,
+        lstrip_blocks=True,
+        undefined=jinja2.StrictUndefined,
+    )
+
+
+def _resource(name: str) -> str:
+    return resources.files("hyperarc.report").joinpath("templates", name).read_text("utf-8")
+
+
+def _json_for_script(data: Any) -> Markup:
+    """JSON that is safe inside a ``<script>`` element (no ``</script>`` can close it)."""
+    text = json.dumps(data, separators=(",", ":"))
+    return Markup(text.replace("<", "\\u003c").replace(">", "\\u003e").replace("&", "\\u0026"))
+
+
+def picture_from_bytes(caption: str, data: bytes, mime: str = "image/png") -> Picture:
+    """An inlined picture from the bytes of a PNG (or SVG with ``mime='image/svg+xml'``)."""
+    return Picture(caption, f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}")
+
+
+def _common() -> dict[str, Any]:
+    return {"style": Markup(_resource("report.css")), "script": Markup(_resource("report.js"))}
+
+
+def render_assembly_report(report: AssemblyReport) -> str:
+    """The HTML page of a product report."""
+    data = {
+        "nodes": list(report.nodes),
+        "arcs": list(report.arcs),
+        "plans": [
+            {"index": p.index, "arcs": list(p.arcs), "nodes": list(p.nodes)} for p in report.plans
+        ],
+        "repair": None
+        if report.repair is None
+        else {
+            "disassembly": list(report.repair.disassembly_arcs),
+            "reassembly": list(report.repair.reassembly_arcs),
+        },
+    }
+    template = _environment().get_template("assembly.html.j2")
+    return template.render(report=report, data=_json_for_script(data), **_common())
+
+
+def render_feeder_report(report: Any) -> str:
+    """The HTML page of a part's feeder design (see `hyperarc.report.feeder`)."""
+    template = _environment().get_template("feeder.html.j2")
+    return template.render(report=report, **_common())
+
+
+__all__ = ["picture_from_bytes", "render_assembly_report", "render_feeder_report"]
