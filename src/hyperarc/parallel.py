@@ -41,7 +41,10 @@ def check_scheduler_address(address: str) -> str:
     host, colon, port = rest.rpartition(":")
     if not sep or not protocol or not colon or not host or not port.isdigit():
         raise InputError(
-            "scheduler", None, f"expected an address like tcp://HOST:PORT, got '{address}'"
+            None,
+            None,
+            f"expected an address like tcp://HOST:PORT, got '{address}'",
+            parameter="scheduler",
         )
     return address
 
@@ -54,7 +57,9 @@ def dask_client(
     `distributed.LocalCluster` of `workers` single-threaded workers (processes unless
     `processes` is False), closed again on exit."""
     if workers is not None and workers < 1:
-        raise InputError("workers", None, f"expected a positive number, got {workers}")
+        raise InputError(
+            None, None, f"expected a positive number, got {workers}", parameter="workers"
+        )
     distributed = _distributed()
     if scheduler is not None:
         address = check_scheduler_address(scheduler)
@@ -110,9 +115,11 @@ def seeded_chunks(runs: int, seed: int, chunk_runs: int = DEFAULT_CHUNK_RUNS) ->
     import numpy as np
 
     if runs < 0:
-        raise InputError("runs", None, f"expected a number >= 0, got {runs}")
+        raise InputError(None, None, f"expected a number >= 0, got {runs}", parameter="runs")
     if chunk_runs < 1:
-        raise InputError("chunk_runs", None, f"expected a positive number, got {chunk_runs}")
+        raise InputError(
+            None, None, f"expected a positive number, got {chunk_runs}", parameter="chunk_runs"
+        )
     n = (runs + chunk_runs - 1) // chunk_runs
     children = np.random.SeedSequence(seed).spawn(n)
     return [

@@ -15,10 +15,10 @@ from typer._click.exceptions import ClickException, NoArgsIsHelpError, UsageErro
 from hyperarc.cli import (  # noqa: F401  (register commands)
     assembly,
     batch,
-    report,
     feeder,
     peg,
     repair,
+    report,
     simulate,
 )
 from hyperarc.cli.app import app

@@ -74,10 +74,7 @@ def batch_command(
 
     check_workers(workers)
     if scheduler is not None:
-        try:
-            check_scheduler_address(scheduler)
-        except InputError as exc:
-            raise InputError("--scheduler", None, exc.message) from None
+        check_scheduler_address(scheduler)
         if workers is not None:
             raise InputError("--workers", None, "only applies without --scheduler")
     if max_nodes is not None and max_nodes < 1:

@@ -58,10 +58,17 @@ def report_command(
             raise InputError("--replace", None, "applies to products, not to a part file")
         if samples < 1:
             raise InputError("--samples", None, f"expected a positive number, got {samples}")
+        from hyperarc.cli.feeder import DEFAULT_LENGTH_RADII
+        from hyperarc.readwrite.part_file import load_part
         from hyperarc.report.feeder import feeder_report
         from hyperarc.report.html import render_feeder_report
 
-        html = render_feeder_report(feeder_report(file, samples=samples, seed=seed))
+        part = load_part(file)
+        length = DEFAULT_LENGTH_RADII * part.radius  # as `hyperarc feeder` by default
+        feeder = feeder_report(
+            part, source=str(file), fence_length=length, samples=samples, seed=seed
+        )
+        html = render_feeder_report(feeder)
         write_text_atomically(out, html)
         typer.echo(f"wrote {out}")
         return

@@ -15,9 +15,9 @@ from hyperarc.drawing.labels import PartLabels, part_labels
 from hyperarc.errors import LimitExceeded
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.trees import SolutionTree, format_tree, solution_trees
-from hyperarc.report.layout import GraphLayout, layout_graph
 from hyperarc.repair.replace import REASSEMBLY
 from hyperarc.repair.steps import attachment_label, operation_order
+from hyperarc.report.layout import GraphLayout, layout_graph
 
 DEFAULT_PLANS = 10
 # Past this size the page would carry tens of thousands of SVG paths: a browser still opens
@@ -143,7 +143,9 @@ def plan_view(graph: AndOrGraph, tree: SolutionTree, index: int) -> PlanView:
         | {int(graph.arc_base[a]) for a in arcs}
         | {int(graph.arc_moving[a]) for a in arcs}
     )
-    return PlanView(index, format_tree(graph, tree), arcs, tuple(nodes), assembly_steps(graph, tree))
+    return PlanView(
+        index, format_tree(graph, tree), arcs, tuple(nodes), assembly_steps(graph, tree)
+    )
 
 
 def repair_view(graph: AndOrGraph, replace: str | Iterable[str]) -> RepairView | None:

@@ -116,9 +116,7 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
         arcs = list(graph.arcs_of(node))
         if not arcs:
             continue
-        centre = {
-            a: (x[int(graph.arc_base[a])] + x[int(graph.arc_moving[a])]) / 2 for a in arcs
-        }
+        centre = {a: (x[int(graph.arc_base[a])] + x[int(graph.arc_moving[a])]) / 2 for a in arcs}
         arcs.sort(key=lambda a: (centre[a], a))
         span = widths[node] - BOX_PADDING / 2
         bottom = y[node] + BOX_HEIGHT / 2
@@ -134,9 +132,7 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
                 _curve(jx, jy, x[moving], y[moving] - BOX_HEIGHT / 2),
             )
     height = MARGIN * 2 + BOX_HEIGHT + (len(levels) - 1) * RANK_GAP
-    return GraphLayout(
-        width + 2 * MARGIN, height, boxes, tuple(p for p in paths if p is not None)
-    )
+    return GraphLayout(width + 2 * MARGIN, height, boxes, tuple(p for p in paths if p is not None))
 
 
 def _place(row: list[int], order: list[float]) -> None:

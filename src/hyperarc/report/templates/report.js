@@ -115,7 +115,11 @@
       var arc = data.arcs[arcId];
       var item = el("li", "split");
       item.dataset.arc = arcId;
-      item.appendChild(el("div", null, data.nodes[arc.moving].name + " leaves " + data.nodes[arc.base].name));
+      var moving = data.nodes[arc.moving], base = data.nodes[arc.base];
+      item.appendChild(el("div", "labels", moving.label + " leaves " + base.label));
+      if (moving.label !== moving.name || base.label !== base.name) {
+        item.appendChild(el("div", "names", moving.name + " leaves " + base.name));
+      }
       item.appendChild(el("div", "dirs", "along " + arc.directions.join(", ")));
       if (arc.releases.length) { item.appendChild(el("div", "rel", "releases " + arc.releases.join("; "))); }
       if (arc.joins && arc.joins.length) { item.appendChild(el("div", "rel", "joint made on assembly: " + arc.joins.join("; "))); }

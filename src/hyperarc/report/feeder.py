@@ -1,0 +1,245 @@
+"""The report object of a part: its fence feeder design with pictures (seed V, Figs. 10-12).
+
+The part, the shortest fence sequence that aligns it, each fence's configuration map (the
+first one, and the product of the first two), the fence layout on the belt with simulated
+parts, the design search tree, and a histogram of the final orientations of parts simulated
+through the feeder from random orientations on random supports (the predicted final band
+shaded), with how many ended inside it.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from hyperarc.manipulation.fences import Conveyor
+from hyperarc.manipulation.fences.feeder import FeederDesign, design_feeder
+from hyperarc.manipulation.fences.push import push_parts
+from hyperarc.manipulation.fences.supports import random_supports
+from hyperarc.manipulation.fences.verify import arc_excess
+from hyperarc.manipulation.geometry import Part
+from hyperarc.report.assembly import Picture
+from hyperarc.report.html import picture_from_bytes
+
+# Simulated outcomes within this angle (radians) of the final band count as inside, as in
+# `hyperarc.manipulation.fences.verify` (the simulator integrates with a finite step).
+OUTCOME_TOLERANCE = 2e-3
+HISTOGRAM_BIN_DEG = 2.0
+
+
+@dataclass(frozen=True)
+class FenceRow:
+    number: int
+    side: str
+    push_angle_deg: float
+    length: float | None
+
+
+@dataclass(frozen=True)
+class Outcomes:
+    """Final orientations of simulated parts: how many, and how many in the final band."""
+
+    samples: int
+    inside: int
+    seed: int
+
+
+@dataclass(frozen=True)
+class FeederReport:
+    """Everything the part page shows."""
+
+    title: str
+    source: str
+    vertices: int
+    hull: int
+    radius: float
+    symmetry: int
+    fences: tuple[FenceRow, ...]
+    final_deg: tuple[float, float]
+    tolerance_deg: float
+    excluded_fraction: float
+    search_nodes: int
+    seconds: float
+    outcomes: Outcomes
+    pictures: tuple[Picture, ...]
+
+
+def simulate_outcomes(
+    design: FeederDesign, samples: int, seed: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Initial and final orientations of `samples` parts pushed through every fence of
+    `design`, from uniform random orientations on random supports (seeded)."""
+    part = design.part
+    rng = np.random.default_rng(seed)
+    supports = random_supports(part, samples, rng)
+    theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples)
+    theta = theta0.copy()
+    for fence in design.fences:
+        theta = push_parts(
+            part,
+            supports,
+            theta,
+            fence.push_angle,
+            fence_length=fence.length,
+            belt_angle=design.conveyor.belt_angle,
+        ).orientation
+    return theta0, theta
+
+
+def _png(draw: Callable[[Path], object]) -> bytes:
+    """Run a drawing function that writes a PNG file and return the file's bytes."""
+    with tempfile.TemporaryDirectory(prefix="hyperarc-report-") as folder:
+        path = Path(folder) / "picture.png"
+        draw(path)
+        return path.read_bytes()
+
+
+def _figure_png(figure: object) -> bytes:
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")  # type: ignore[attr-defined]
+    plt.close(figure)  # type: ignore[arg-type]
+    return buffer.getvalue()
+
+
+def _part_picture(part: Part) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ring = np.asarray((*part.vertices, part.vertices[0]), dtype=float)
+    hull = np.vstack([part.hull, part.hull[:1]])
+    fig, ax = plt.subplots(figsize=(4.2, 4.2))
+    ax.fill(ring[:, 0], ring[:, 1], color="#d6e4f0", edgecolor="#1f4e79", linewidth=2)
+    ax.plot(hull[:, 0], hull[:, 1], color="#888", linestyle="--", linewidth=1, label="convex hull")
+    cx, cy = part.center_of_mass
+    ax.plot([cx], [cy], marker="+", markersize=14, mew=2, color="#c0392b", label="centre of mass")
+    ax.set_aspect("equal")
+    ax.set_title(f"{part.name}: {len(part.vertices)} vertices")
+    ax.legend(loc="best", fontsize=8)
+    ax.grid(alpha=0.3)
+    return _figure_png(fig)
+
+
+def _histogram(design: FeederDesign, final: np.ndarray) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    degrees = np.degrees(np.mod(final, 2 * math.pi))
+    bins = np.arange(0.0, 360.0 + HISTOGRAM_BIN_DEG, HISTOGRAM_BIN_DEG)
+    fig, ax = plt.subplots(figsize=(7.5, 3.2))
+    period = math.degrees(design.part.period)
+    lo, hi = (math.degrees(v) for v in design.final_orientation)
+    for k in range(round(360.0 / period)):
+        # The band repeats with the part's symmetry period; at least the bin's width shows.
+        start = (lo + k * period) % 360.0
+        width = max(hi - lo, HISTOGRAM_BIN_DEG)
+        ax.axvspan(
+            start - HISTOGRAM_BIN_DEG / 2,
+            start + width,
+            color="#f5b7b1",
+            alpha=0.7,
+            label="predicted final band" if k == 0 else None,
+        )
+    ax.hist(degrees, bins=bins, color="#1f4e79")
+    ax.set_xlim(0, 360)
+    ax.set_xticks(np.arange(0, 361, 45))
+    ax.set_xlabel("final orientation (deg)")
+    ax.set_ylabel("parts")
+    ax.set_title(f"{len(final)} simulated parts after {len(design.fences)} fences")
+    ax.legend(loc="upper right", fontsize=8)
+    return _figure_png(fig)
+
+
+def feeder_report(
+    part: Part,
+    *,
+    source: str = "",
+    conveyor: Conveyor | None = None,
+    fence_length: float | None = None,
+    angles: int = 180,
+    tolerance: float = math.radians(5.0),
+    samples: int = 1000,
+    seed: int = 0,
+) -> FeederReport:
+    """Design the feeder of `part` (`design_feeder`), simulate `samples` parts through it and
+    draw the pictures the page inlines. `fence_length=None` means ideal fences."""
+    from hyperarc.drawing.configmap import draw_fence_map, draw_map_product, draw_search_tree
+    from hyperarc.drawing.feeder import draw_feeder
+
+    design = design_feeder(
+        part, conveyor, fence_length=fence_length, angles=angles, tolerance=tolerance
+    )
+    _, final = simulate_outcomes(design, samples, seed)
+    lo, hi = design.final_orientation
+    excess = arc_excess(final, lo, hi, part.period)
+    inside = int((excess <= OUTCOME_TOLERANCE).sum())
+
+    pictures = [picture_from_bytes("the part", _part_picture(part))]
+    maps = design.fence_maps()
+    if maps:
+        pictures.append(
+            picture_from_bytes(
+                "configuration map of fence 1", _png(lambda p: draw_fence_map(maps[0], p))
+            )
+        )
+    if len(maps) >= 2:
+        pictures.append(
+            picture_from_bytes(
+                "product of the maps of fences 1 and 2",
+                _png(lambda p: draw_map_product(maps[0], maps[1], p, cells=720)),
+            )
+        )
+    pictures.append(
+        picture_from_bytes(
+            "fence layout on the belt, with simulated parts",
+            _png(
+                lambda p: draw_feeder(
+                    p,
+                    part,
+                    design.fences,
+                    design.conveyor,
+                    final_orientation=design.final_orientation,
+                )
+            ),
+        )
+    )
+    pictures.append(picture_from_bytes("simulated final orientations", _histogram(design, final)))
+    pictures.append(
+        picture_from_bytes(
+            "fence-sequence search tree",
+            _png(lambda p: draw_search_tree(design.search, p, title=f"{part.name}: search")),
+        )
+    )
+    return FeederReport(
+        title=part.name,
+        source=source,
+        vertices=len(part.vertices),
+        hull=len(part.hull),
+        radius=float(part.radius),
+        symmetry=int(part.symmetry_order),
+        fences=tuple(
+            FenceRow(k, f.side, math.degrees(f.push_angle), f.length)
+            for k, f in enumerate(design.fences, 1)
+        ),
+        final_deg=(math.degrees(lo), math.degrees(hi)),
+        tolerance_deg=math.degrees(design.tolerance),
+        excluded_fraction=float(design.excluded_fraction),
+        search_nodes=len(design.search.nodes),
+        seconds=float(design.seconds),
+        outcomes=Outcomes(samples=samples, inside=inside, seed=seed),
+        pictures=tuple(pictures),
+    )
+
+
+__all__ = ["FeederReport", "feeder_report", "simulate_outcomes"]
