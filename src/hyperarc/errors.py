@@ -17,7 +17,11 @@ parameter (``max_nodes``); `describe` takes the caller's spelling, so the CLI pr
 
 from __future__ import annotations
 
+import math
+import numbers
+import operator
 from collections.abc import Callable, Sequence
+from typing import Any
 
 
 def _as_is(parameter: str) -> str:
@@ -74,3 +78,99 @@ class LimitExceeded(HyperarcError):
 
 class MissingTool(HyperarcError):
     """An external program the command needs (such as Graphviz ``dot``) is not installed."""
+
+
+def excerpt(value: Any, limit: int = 60) -> str:
+    """A short, bounded rendering of `value` for an error message (never the whole input).
+
+    Containers are described by size, long text and long numbers are cut, and control
+    characters and surrogates are shown escaped, so the excerpt is itself one safe line.
+    """
+    if isinstance(value, str):
+        shown = value if len(value) <= limit else value[: max(limit - 3, 1)]
+        text = shown.encode("unicode_escape", "backslashreplace").decode("ascii")
+        text = text.replace("'", "\\'")
+        return f"'{text}'" + ("..." if len(shown) < len(value) else "")
+    if isinstance(value, bool) or value is None:
+        return repr(value)
+    if isinstance(value, int):
+        if value.bit_length() > 3 * limit:
+            return f"an integer of about {int(value.bit_length() * 0.30103)} digits"
+        text = str(value)
+        return text if len(text) <= limit else text[: limit - 3] + "..."
+    if isinstance(value, float):
+        return repr(value)
+    if isinstance(value, dict):
+        return f"a mapping of {len(value)} keys"
+    if isinstance(value, list | tuple):
+        return f"a list of {len(value)} items"
+    return f"a {type(value).__name__}"
+
+
+class ParameterError(InputError, ValueError):
+    """A value passed to a library function or constructor is out of its range.
+
+    It is a `ValueError` for callers of the API and an `InputError` naming the parameter for
+    the CLI, which prints the parameter as its flag (``--max-nodes: expected ...``). So the
+    command line's ranges are the library's.
+
+    >>> str(ParameterError("max_nodes", "expected a positive integer, got -5"))
+    'max_nodes: expected a positive integer, got -5'
+    """
+
+    def __init__(self, parameter: str, message: str) -> None:
+        super().__init__(None, None, message, parameter=parameter)
+
+
+def check_integer(
+    value: Any, parameter: str, *, low: int | None = None, high: int | None = None
+) -> int:
+    """`value` if it is an integer (not a bool) within [`low`, `high`], else `ParameterError`.
+
+    numpy integers count as integers.
+    """
+    if isinstance(value, bool):
+        raise ParameterError(parameter, f"expected an integer, got {excerpt(value)}")
+    try:
+        number = operator.index(value)
+    except TypeError:
+        raise ParameterError(parameter, f"expected an integer, got {excerpt(value)}") from None
+    if (low is not None and number < low) or (high is not None and number > high):
+        raise ParameterError(parameter, f"expected {_range(low, high)}, got {excerpt(number)}")
+    return number
+
+
+def check_number(
+    value: Any, parameter: str, *, low: float | None = None, high: float | None = None
+) -> float:
+    """`value` as a float if it is a finite number within [`low`, `high`], else `ParameterError`."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise ParameterError(parameter, f"expected a number, got {excerpt(value)}")
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond the float range
+        number = math.inf
+    if not math.isfinite(number):
+        raise ParameterError(parameter, f"expected a finite number, got {excerpt(value)}")
+    if (low is not None and number < low) or (high is not None and number > high):
+        raise ParameterError(parameter, f"expected {_range(low, high)}, got {excerpt(value)}")
+    return number
+
+
+def _range(low: float | None, high: float | None) -> str:
+    if low is not None and high is not None:
+        return f"a value from {low:g} to {high:g}"
+    if low is not None:
+        return f"a value >= {low:g}"
+    return f"a value <= {high:g}"
+
+
+def printable_line(text: str) -> str:
+    """`text` as one terminal-safe line: whitespace runs become one space, and control
+    characters, lone surrogates and other unprintable characters are shown escaped."""
+    joined = " ".join(text.split())
+    if joined.isprintable():
+        return joined
+    return "".join(
+        c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in joined
+    )

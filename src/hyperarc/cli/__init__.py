@@ -23,7 +23,7 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
 )
 from hyperarc.cli.app import app
 from hyperarc.cli.common import flag_of
-from hyperarc.errors import HyperarcError
+from hyperarc.errors import HyperarcError, printable_line
 
 EXIT_BAD_INPUT = 2
 
@@ -53,8 +53,8 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def _fail(message: str, status: int) -> None:
-    one_line = " ".join(message.split())
-    print(f"hyperarc: error: {one_line}", file=sys.stderr)
+    # A name from a file may hold escapes or surrogates; the terminal gets them escaped.
+    print(f"hyperarc: error: {printable_line(message)}", file=sys.stderr)
     sys.exit(status)
 
 

@@ -12,6 +12,7 @@ from hyperarc.errors import InputError
 from hyperarc.model.assembly import Assembly
 from hyperarc.readwrite import read_blocking_graphs, read_product
 from hyperarc.readwrite.assembly_file import load_document
+from hyperarc.readwrite.blocking_graphs import part_id
 
 
 def flag_of(parameter: str) -> str:
@@ -34,7 +35,8 @@ def load_contacts(path: Path) -> list[tuple[str, str]]:
     for k, item in enumerate(document):
         if not (isinstance(item, list | tuple) and len(item) == 2):
             raise InputError(str(path), f"contacts[{k}]", "expected a pair [part, part]")
-        pairs.append((str(item[0]), str(item[1])))
+        first = part_id(item[0], str(path), f"contacts[{k}][0]")
+        pairs.append((first, part_id(item[1], str(path), f"contacts[{k}][1]")))
     return pairs
 
 

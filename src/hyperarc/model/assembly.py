@@ -18,8 +18,10 @@ from typing import Any, overload
 
 import numpy as np
 
+from hyperarc.errors import ParameterError, check_integer, excerpt
 from hyperarc.model.directions import AXES, DirectionSet
 from hyperarc.model.masks import mask_scalar
+from hyperarc.model.names import check_name, check_part_name
 
 STABILITY_MODES = ("contacts", "attachments", "none")
 
@@ -40,6 +42,12 @@ class Contact:
     second: int
     free: frozenset[int] | None = None
 
+    def __post_init__(self) -> None:
+        check_integer(self.first, "first", low=0)
+        check_integer(self.second, "second", low=0)
+        if self.first == self.second:
+            raise ParameterError("second", f"part {self.first} cannot touch itself")
+
 
 @dataclass(frozen=True)
 class Attachment:
@@ -49,6 +57,16 @@ class Attachment:
     kind: str
     releasable: bool
     name: str = ""
+
+    def __post_init__(self) -> None:
+        if len(self.parts) < 2:
+            raise ParameterError("parts", f"expected at least two parts, got {len(self.parts)}")
+        for p in self.parts:
+            check_integer(p, "parts", low=0)
+        if len(set(self.parts)) != len(self.parts):
+            raise ParameterError("parts", "a part is listed twice")
+        check_name(self.kind, "kind")
+        check_name(self.name, "name", allow_empty=True)
 
     @property
     def mask(self) -> int:
@@ -116,6 +134,38 @@ class Assembly:
     unstable: frozenset[int] = frozenset()
     name: str = ""
     all_in_contact: bool = field(default=False)
+
+    def __post_init__(self) -> None:
+        # The readers check files; these checks make the Python API as safe as the CLI.
+        if not isinstance(self.parts, tuple) or not self.parts:
+            raise ParameterError("parts", "expected a non-empty tuple of part names")
+        for name in self.parts:
+            check_part_name(name, "parts")
+        if len(set(self.parts)) != len(self.parts):
+            raise ParameterError("parts", "a part name is listed twice")
+        check_name(self.name, "name", allow_empty=True)
+        if self.stability not in STABILITY_MODES:
+            raise ParameterError(
+                "stability",
+                f"expected one of {', '.join(STABILITY_MODES)}, got {excerpt(self.stability)}",
+            )
+        n = len(self.parts)
+        for c in self.contacts:
+            if c.first >= n or c.second >= n:
+                raise ParameterError("contacts", f"a contact names part index >= {n}")
+        for a in self.attachments:
+            if max(a.parts) >= n:
+                raise ParameterError("attachments", f"an attachment names part index >= {n}")
+        for parameter, table in (
+            ("declared_hits", self.declared_hits),
+            ("contact_hits", self.contact_hits),
+        ):
+            if table and (
+                len(table) != len(self.directions) or any(len(row) != n for row in table)
+            ):
+                raise ParameterError(
+                    parameter, f"expected one row of {n} masks per direction, or none"
+                )
 
     # ------------------------------------------------------------------ naming
     @property

@@ -12,7 +12,8 @@ import math
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
+from hyperarc.model.names import name_problem
 
 AXIS_DIRECTIONS: tuple[tuple[str, tuple[float, float, float]], ...] = (
     ("+x", (1.0, 0.0, 0.0)),
@@ -116,6 +117,9 @@ def make_direction_set(
     named: list[tuple[str, tuple[float, float, float]]] = list(AXIS_DIRECTIONS)
     for name, vector in (extra or {}).items():
         where = f"{place}.{name}"
+        problem = name_problem(name)
+        if problem is not None:
+            raise InputError(source, place, f"direction {excerpt(name)}: {problem}")
         unit = _unit(vector, source, where)
         for other_name, other in named:
             if other_name == name:

@@ -21,13 +21,12 @@ Every error names the file, the place in the document and what was expected.
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 from hyperarc.model.assembly import (
     PERMANENT_KINDS,
     RELEASABLE_KINDS,
@@ -37,9 +36,16 @@ from hyperarc.model.assembly import (
     complete_hits,
 )
 from hyperarc.model.directions import make_direction_set
+from hyperarc.model.names import PART_NAME, name_problem, part_name_problem  # noqa: F401
 from hyperarc.readwrite.reader import read_document
 
-PART_NAME = re.compile(r"^[A-Za-z0-9_.:#\-]+$")
+
+def _named(value: str, what: str, *, allow_empty: bool = False) -> str:
+    """The name rule (`model.names`) as a pydantic check: the message names the field."""
+    problem = name_problem(value, allow_empty=allow_empty)
+    if problem is not None:
+        raise ValueError(f"{what} {excerpt(value)}: {problem}")
+    return value
 
 
 class _Strict(BaseModel):
@@ -69,6 +75,16 @@ class AttachmentSpec(_Strict):
         description="Whether it can be undone; defaults by kind (weld, glue: permanent).",
     )
     name: str = ""
+
+    @field_validator("kind")
+    @classmethod
+    def _kind_is_a_name(cls, kind: str) -> str:
+        return _named(kind, "kind")
+
+    @field_validator("name")
+    @classmethod
+    def _name_is_a_name(cls, name: str) -> str:
+        return _named(name, "name", allow_empty=True)
 
 
 class AssemblySpec(_Strict):
@@ -106,11 +122,22 @@ class AssemblySpec(_Strict):
     @classmethod
     def _names_are_words(cls, names: list[str]) -> list[str]:
         for k, name in enumerate(names):
-            if not PART_NAME.match(name):
-                raise ValueError(
-                    f"part {k} '{name}': expected a name of letters, digits and _ . : # -"
-                )
+            problem = part_name_problem(name)
+            if problem is not None:
+                raise ValueError(f"part {k} {excerpt(name)}: {problem}")
         return names
+
+    @field_validator("name")
+    @classmethod
+    def _name_is_a_name(cls, name: str) -> str:
+        return _named(name, "name", allow_empty=True)
+
+    @field_validator("directions")
+    @classmethod
+    def _direction_names(cls, directions: dict[str, list[float]]) -> dict[str, list[float]]:
+        for name in directions:
+            _named(name, "direction")
+        return directions
 
 
 def assembly_schema() -> dict[str, Any]:
@@ -174,7 +201,9 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
 
     def part(name: str, place: str) -> int:
         if name not in index:
-            raise InputError(source, place, f"unknown part '{name}' (expected one of {known})")
+            raise InputError(
+                source, place, f"unknown part {excerpt(name)} (expected one of {known})"
+            )
         return index[name]
 
     directions = make_direction_set(spec.directions, source=source)
@@ -186,7 +215,7 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
             raise InputError(
                 source,
                 place,
-                f"unknown direction '{name}' (expected one of {' '.join(directions.names)})",
+                f"unknown direction {excerpt(name)} (expected one of {' '.join(directions.names)})",
             ) from None
 
     # Contacts and the local constraints of their `free` lists.

@@ -16,10 +16,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 from hyperarc.model.assembly import Assembly, Contact, complete_hits
 from hyperarc.model.directions import AXES
-from hyperarc.readwrite.assembly_file import PART_NAME, load_document
+from hyperarc.model.names import part_name_problem
+from hyperarc.readwrite.assembly_file import load_document
 
 AXIS_FILES = {
     "+x": "GeomConstraints_POS_X.json",
@@ -47,13 +48,27 @@ def _load(file: Path) -> dict[str, Any]:
     return {"nodes": data["nodes"], "links": links}
 
 
+def part_id(value: Any, source: str, place: str) -> str:
+    """A node id as a part name: text or a whole number, never null, a boolean or a float.
+
+    (``str(None)`` would silently make a part called "None", ``str(True)`` one called "True".)
+    """
+    if isinstance(value, bool) or not isinstance(value, str | int):
+        raise InputError(source, place, f"expected a text or integer id, got {excerpt(value)}")
+    name = str(value)
+    problem = part_name_problem(name)
+    if problem is not None:
+        raise InputError(source, place, f"part {excerpt(name)}: {problem}")
+    return name
+
+
 def _node_id(node: Any, file: Path, place: str) -> str:
     if isinstance(node, dict):
         for key in ("name", "id"):
             if key in node:
-                return str(node[key])
+                return part_id(node[key], str(file), f"{place}.{key}")
         raise InputError(str(file), place, "expected a node with a 'name' or 'id'")
-    return str(node)
+    return part_id(node, str(file), place)
 
 
 def read_blocking_graphs(
@@ -88,12 +103,6 @@ def read_blocking_graphs(
         file = folder / AXIS_FILES[direction]
         for k, node in enumerate(graph["nodes"]):
             pid = _node_id(node, file, f"nodes[{k}]")
-            if not PART_NAME.match(pid):
-                raise InputError(
-                    str(file),
-                    f"nodes[{k}]",
-                    f"part '{pid}': expected a name of letters, digits and _ . : # -",
-                )
             if pid not in index:
                 index[pid] = len(parts)
                 parts.append(pid)
@@ -108,10 +117,11 @@ def read_blocking_graphs(
                 raise InputError(
                     str(file), f"links[{k}]", "expected an object with source and target"
                 )
-            s, t = str(link["source"]), str(link["target"])
+            s = part_id(link["source"], str(file), f"links[{k}].source")
+            t = part_id(link["target"], str(file), f"links[{k}].target")
             for end, pid in (("source", s), ("target", t)):
                 if pid not in index:
-                    raise InputError(str(file), f"links[{k}].{end}", f"unknown node '{pid}'")
+                    raise InputError(str(file), f"links[{k}].{end}", f"unknown node {excerpt(pid)}")
             if s == t:
                 raise InputError(str(file), f"links[{k}]", "a part cannot hit itself")
             pairs.append((d, index[s], index[t]))
@@ -122,7 +132,7 @@ def read_blocking_graphs(
         for k, (a, b) in enumerate(contacts):
             for pid in (a, b):
                 if pid not in index:
-                    raise InputError(contacts_source, f"[{k}]", f"unknown part '{pid}'")
+                    raise InputError(contacts_source, f"[{k}]", f"unknown part {excerpt(pid)}")
             if a == b:
                 raise InputError(contacts_source, f"[{k}]", f"part '{a}' is in contact with itself")
             key = frozenset((index[a], index[b]))

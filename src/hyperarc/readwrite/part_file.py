@@ -17,8 +17,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 from hyperarc.manipulation.geometry import Part, part_from_vertices
+from hyperarc.model.names import name_problem
 from hyperarc.readwrite.reader import read_document
 
 #: The keys a part file may hold.
@@ -47,4 +48,9 @@ def part_from_document(doc: object, source: str, default_name: str = "part") -> 
     name = doc.get("name", default_name)
     if not isinstance(name, str):
         raise InputError(source, "name", "expected a string")
+    problem = name_problem(name)
+    if problem is not None:
+        if "name" in doc:
+            raise InputError(source, "name", f"{excerpt(name)}: {problem}")
+        name = "part"  # the file's stem is no usable name; the part still is
     return part_from_vertices(doc["vertices"], doc.get("center_of_mass"), name=name, source=source)

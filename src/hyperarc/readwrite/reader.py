@@ -19,7 +19,7 @@ for all of them at once:
 - error messages quote the input only through `excerpt`, a short bounded rendering.
 
 Public API: `read_input_bytes`, `read_input_text`, `read_document`, `parse_document`,
-`input_size_limit`, `excerpt`.
+`input_size_limit`, `check_document`, and `excerpt` (from `hyperarc.errors`).
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from typing import Any
 
 import yaml
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 
 #: Environment variable that sets the largest input file, in bytes.
 MAX_INPUT_BYTES_VARIABLE = "HYPERARC_MAX_INPUT_BYTES"
@@ -325,33 +325,6 @@ def _check_text(text: str, source: str | None, place: str | None, what: str) -> 
 
 
 # ---------------------------------------------------------------------------- helpers
-
-
-def excerpt(value: Any, limit: int = 60) -> str:
-    """A short, bounded rendering of `value` for an error message (never the whole input).
-
-    Containers are described by size, long text and long numbers are cut, and control
-    characters and surrogates are shown escaped, so the excerpt is itself one safe line.
-    """
-    if isinstance(value, str):
-        shown = value if len(value) <= limit else value[: max(limit - 3, 1)]
-        text = shown.encode("unicode_escape", "backslashreplace").decode("ascii")
-        text = text.replace("'", "\\'")
-        return f"'{text}'" + ("..." if len(shown) < len(value) else "")
-    if isinstance(value, bool) or value is None:
-        return repr(value)
-    if isinstance(value, int):
-        if value.bit_length() > 3 * limit:
-            return f"an integer of about {int(value.bit_length() * 0.30103)} digits"
-        text = str(value)
-        return text if len(text) <= limit else text[: limit - 3] + "..."
-    if isinstance(value, float):
-        return repr(value)
-    if isinstance(value, dict):
-        return f"a mapping of {len(value)} keys"
-    if isinstance(value, list | tuple):
-        return f"a list of {len(value)} items"
-    return f"a {type(value).__name__}"
 
 
 def _too_large(size: int, limit: int) -> str:
