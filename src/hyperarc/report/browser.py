@@ -68,7 +68,7 @@ def open_page(
             errors: list[str] = []
             page.on("pageerror", lambda error: errors.append(str(error)))
             page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-            page.errors = errors
+            setattr(page, "errors", errors)  # noqa: B010  (Page has no slot for it)
             page.goto(Path(html).resolve().as_uri())
             yield page
         finally:

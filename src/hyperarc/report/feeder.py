@@ -151,7 +151,7 @@ def _histogram(design: FeederDesign, final: np.ndarray) -> bytes:
             alpha=0.7,
             label="predicted final band" if k == 0 else None,
         )
-    ax.hist(degrees, bins=bins, color="#1f4e79")
+    ax.hist(degrees, bins=bins.tolist(), color="#1f4e79")
     ax.set_xlim(0, 360)
     ax.set_xticks(np.arange(0, 361, 45))
     ax.set_xlabel("final orientation (deg)")
@@ -182,7 +182,7 @@ def feeder_report(
     )
     _, final = simulate_outcomes(design, samples, seed)
     lo, hi = design.final_orientation
-    excess = arc_excess(final, lo, hi, part.period)
+    excess = arc_excess(final, np.array(lo), np.array(hi), part.period)
     inside = int((excess <= OUTCOME_TOLERANCE).sum())
 
     pictures = [picture_from_bytes("the part", _part_picture(part))]
