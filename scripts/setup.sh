@@ -29,4 +29,4 @@ fi
 if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[dev,dask]'
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[dev,dask,mesh]'

@@ -15,6 +15,7 @@ from typer._click.exceptions import ClickException, NoArgsIsHelpError, UsageErro
 from hyperarc.cli import (  # noqa: F401  (register commands)
     assembly,
     batch,
+    cad,
     feeder,
     peg,
     repair,

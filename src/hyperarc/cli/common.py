@@ -48,6 +48,12 @@ def open_product(file: Path, contacts: Path | None = None) -> Assembly:
         return read_blocking_graphs(
             file, contacts=load_contacts(contacts), contacts_source=str(contacts)
         )
+    from hyperarc.cad.bodies import is_cad_path
+
+    if is_cad_path(file):
+        from hyperarc.cli.cad import open_cad
+
+        return open_cad(file).assembly()
     return read_product(file)
 
 

@@ -1,0 +1,315 @@
+"""Contacts and directional blocking computed from meshes (seed section II).
+
+The seed separates two analyses. *Local* analysis looks at incremental motion at the contacts:
+a part may start to move along d only if d does not push into a neighbour, which the contact
+normals decide (`contact_geometry`). *Global* analysis follows the whole trajectory: part i is
+blocked by part j along d when i, translated along d to infinity, sweeps through j
+(`blocking`).
+
+The global test is exact for translations to infinity and needs first hits only. On a line
+parallel to d, i's sweep meets j exactly when some point of j lies ahead of some point of i,
+that is when j's farthest point along d is ahead of i's nearest point. So for each pair of
+opposite directions we cast one grid of rays each way (Embree through trimesh) and keep, per
+body and per line, its nearest and farthest hit (its depth envelopes). Comparing envelopes
+answers every ordered pair at once, and both opposite directions from the same two grids.
+
+Tolerance rules (``length`` = relative tolerance x the diagonal of the model's bounding box):
+
+* penetration: on a line, j counts as ahead of i only if by more than ``length``, so faces that
+  touch across d (j resting behind i) are not a collision;
+* width: the lines where j is ahead must contain a disc of radius ``length`` across d, so a
+  sliding contact along d and the thin slivers where two tessellations of one curved surface
+  cross are not a collision. Regions that are thin on the coarse grid are re-cast on a grid
+  finer than the tolerance before they are decided.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import cKDTree
+
+from hyperarc.cad.bodies import Body
+from hyperarc.model.directions import DirectionSet
+
+DEFAULT_TOLERANCE = 5e-4
+DEFAULT_RESOLUTION = 400
+# A refined region is never cast with more rays than this; past it the pitch grows.
+MAX_REFINED_RAYS = 1_500_000
+# A contact normal blocks a direction when their cosine exceeds this (about 3 degrees).
+NORMAL_SLACK = 0.05
+# Two surface samples face each other when their normals are within ~25 degrees of opposite.
+FACING = -0.9
+# A contact needs at least this many facing sample pairs (one stray sample is an edge graze).
+MIN_CONTACT_SAMPLES = 3
+
+
+def model_size(bodies: Sequence[Body]) -> float:
+    """The diagonal of the bounding box of all bodies: the unit of the relative tolerance."""
+    lo = np.min([b.mesh.bounds[0] for b in bodies], axis=0)
+    hi = np.max([b.mesh.bounds[1] for b in bodies], axis=0)
+    return float(np.linalg.norm(hi - lo))
+
+
+def _basis(d: np.ndarray) -> np.ndarray:
+    """Rows e1, e2, d: an orthonormal frame whose third axis is the motion direction."""
+    helper = np.eye(3)[int(np.argmin(np.abs(d)))]
+    e1 = np.cross(d, helper)
+    e1 /= np.linalg.norm(e1)
+    return np.array([e1, np.cross(d, e1), d])
+
+
+class _FirstHits:
+    """Distance to the first hit of each ray on one mesh: Embree when present, else trimesh.
+
+    Embree works in float32, so vertices are shifted to the mesh's corner and scaled to a unit
+    box first (as trimesh does); distances are scaled back.
+    """
+
+    def __init__(self, mesh: object) -> None:
+        vertices = np.asarray(mesh.vertices, dtype=np.float64)  # type: ignore[attr-defined]
+        self.origin = vertices.min(axis=0)
+        self.scale = 1.0 / max(float(np.ptp(vertices, axis=0).max()), 1e-300)
+        try:
+            from embreex import rtcore_scene
+            from embreex.mesh_construction import TriangleMesh
+        except ImportError:
+            from trimesh.ray.ray_triangle import RayMeshIntersector
+
+            self.scene = None
+            self.slow = RayMeshIntersector(mesh)
+            return
+        self.scene = rtcore_scene.EmbreeScene()
+        TriangleMesh(
+            scene=self.scene,
+            vertices=((vertices - self.origin) * self.scale).astype(np.float32),
+            indices=np.asarray(mesh.faces, dtype=np.int32),  # type: ignore[attr-defined]
+        )
+
+    def distances(self, origins: np.ndarray, direction: np.ndarray) -> np.ndarray:
+        """Ray parameter of the first hit along `direction` (unit) from each origin; inf: none."""
+        rays = np.broadcast_to(direction, origins.shape)
+        if self.scene is None:
+            locations, index, _ = self.slow.intersects_location(origins, rays, multiple_hits=False)
+            out = np.full(len(origins), np.inf)
+            out[index] = (locations - origins[index]) @ direction
+            return out
+        scaled = ((origins - self.origin) * self.scale).astype(np.float32)
+        result = self.scene.run(scaled, np.ascontiguousarray(rays, dtype=np.float32), output=1)
+        out = np.asarray(result["tfar"], dtype=np.float64) / self.scale
+        out[np.asarray(result["geomID"]) < 0] = np.inf
+        return out
+
+
+class _Envelopes:
+    """Nearest and farthest hits of each body along the lines of one direction family."""
+
+    def __init__(self, bodies: Sequence[Body], direction: np.ndarray) -> None:
+        self.frame = _basis(direction)
+        self.bodies = bodies
+        self.casters = [_FirstHits(b.mesh) for b in bodies]
+        projected = [b.mesh.vertices @ self.frame.T for b in bodies]
+        self.lo = np.array([p.min(axis=0) for p in projected])  # per body: u, v, depth
+        self.hi = np.array([p.max(axis=0) for p in projected])
+        self.depth_lo = float(self.lo[:, 2].min())
+        self.depth_hi = float(self.hi[:, 2].max())
+        self.rays = 0
+
+    def cast(self, k: int, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Body k's nearest and farthest depth on the grid u x v (inf / -inf: no hit)."""
+        shape = (len(u), len(v))
+        if not len(u) or not len(v):
+            return np.full(shape, np.inf), np.full(shape, -np.inf)
+        uu, vv = np.meshgrid(u, v, indexing="ij")
+        flat = uu.ravel()[:, None] * self.frame[0] + vv.ravel()[:, None] * self.frame[1]
+        # Start just outside the body along the lines.
+        margin = 0.01 * (self.depth_hi - self.depth_lo) + 1e-9
+        start, stop = self.lo[k, 2] - margin, self.hi[k, 2] + margin
+        d = self.frame[2]
+        near = start + self.casters[k].distances(flat + start * d, d)
+        far = stop - self.casters[k].distances(flat + stop * d, -d)
+        self.rays += 2 * len(flat)
+        return near.reshape(shape), far.reshape(shape)
+
+
+def _axis_grid(lo: float, hi: float, pitch: float, phase: float) -> np.ndarray:
+    """Line positions of pitch `pitch` covering [lo, hi], shifted off round coordinates."""
+    count = int(np.floor((hi - lo) / pitch)) + 2
+    return lo + (np.arange(count) + phase) * pitch
+
+
+# An irrational shift keeps grid lines off the round coordinates CAD faces sit on.
+_PHASE = 0.5 - (np.sqrt(5) - 2) / 4
+
+
+def blocking(
+    bodies: Sequence[Body],
+    directions: DirectionSet,
+    length: float,
+    *,
+    resolution: int = DEFAULT_RESOLUTION,
+    progress: Callable[[str], None] | None = None,
+) -> tuple[frozenset[tuple[int, int, int]], int]:
+    """Global blocking: ``(d, i, j)`` for "body i hits body j translating along d".
+
+    Returns the triples and the number of rays cast. `length` is the absolute tolerance
+    (module docstring); `resolution` the number of coarse lines across the model.
+    """
+    found: set[tuple[int, int, int]] = set()
+    rays = 0
+    for d in directions.representatives():
+        vector = np.asarray(directions.directions[d].vector, dtype=float)
+        back = directions.opposite[d]
+        if progress:
+            progress(f"sweeping along {directions.directions[d].name}")
+        env = _Envelopes(bodies, vector)
+        for i, j in _blocked_pairs(env, length, resolution):
+            found.add((d, i, j))
+            found.add((back, j, i))
+        rays += env.rays
+    return frozenset(found), rays
+
+
+def _blocked_pairs(env: _Envelopes, length: float, resolution: int) -> Iterable[tuple[int, int]]:
+    """Ordered pairs (i, j) with i blocked by j along the family's direction."""
+    lo, hi = env.lo, env.hi
+    extent = max(float(hi[:, 0].max() - lo[:, 0].min()), float(hi[:, 1].max() - lo[:, 1].min()))
+    pitch = extent / resolution
+    gu = _axis_grid(float(lo[:, 0].min()), float(hi[:, 0].max()), pitch, _PHASE)
+    gv = _axis_grid(float(lo[:, 1].min()), float(hi[:, 1].max()), pitch, _PHASE)
+    windows = []
+    near, far = [], []
+    for k in range(len(env.bodies)):
+        iu = np.searchsorted(gu, [lo[k, 0], hi[k, 0]])
+        iv = np.searchsorted(gv, [lo[k, 1], hi[k, 1]])
+        windows.append((iu[0], iu[1], iv[0], iv[1]))
+        n, f = env.cast(k, gu[iu[0] : iu[1]], gv[iv[0] : iv[1]])
+        near.append(n)
+        far.append(f)
+    count = len(env.bodies)
+    for i in range(count):
+        for j in range(count):
+            if i == j or (lo[j, 2] + length >= hi[i, 2] and hi[j, 2] - length <= lo[i, 2]):
+                pass
+            if i == j or hi[j, 2] - lo[i, 2] <= length:
+                continue  # j lies wholly behind i
+            wi, wj = windows[i], windows[j]
+            u0, u1 = max(wi[0], wj[0]), min(wi[1], wj[1])
+            v0, v1 = max(wi[2], wj[2]), min(wi[3], wj[3])
+            if u0 >= u1 or v0 >= v1:
+                continue
+            ahead = (
+                far[j][u0 - wj[0] : u1 - wj[0], v0 - wj[2] : v1 - wj[2]]
+                - near[i][u0 - wi[0] : u1 - wi[0], v0 - wi[2] : v1 - wi[2]]
+            )
+            candidate = np.isfinite(ahead) & (ahead > length)
+            if not candidate.any():
+                continue
+            # Inscribed radius on the coarse grid: at least (edt - 1) pitches.
+            radius = ndimage.distance_transform_edt(np.pad(candidate, 1)).max()
+            if (radius - 1.0) * pitch >= length or _refined(
+                env, i, j, candidate, gu[u0:u1], gv[v0:v1], pitch, length
+            ):
+                yield i, j
+
+
+def _refined(
+    env: _Envelopes,
+    i: int,
+    j: int,
+    candidate: np.ndarray,
+    gu: np.ndarray,
+    gv: np.ndarray,
+    pitch: float,
+    length: float,
+) -> bool:
+    """Decide a thin coarse region on a grid finer than the tolerance, piece by piece."""
+    labels, count = ndimage.label(candidate, structure=np.ones((3, 3)))
+    for piece in ndimage.find_objects(labels)[:count]:
+        su, sv = piece
+        u_lo, u_hi = gu[su.start] - pitch, gu[su.stop - 1] + pitch
+        v_lo, v_hi = gv[sv.start] - pitch, gv[sv.stop - 1] + pitch
+        fine = length / 2.5
+        area = (u_hi - u_lo) * (v_hi - v_lo)
+        fine = max(fine, float(np.sqrt(area / MAX_REFINED_RAYS)))
+        fu = _axis_grid(u_lo, u_hi, fine, _PHASE)
+        fv = _axis_grid(v_lo, v_hi, fine, _PHASE)
+        near_i, _ = env.cast(i, fu, fv)
+        _, far_j = env.cast(j, fu, fv)
+        ahead = far_j - near_i
+        region = np.isfinite(ahead) & (ahead > length)
+        if region.any() and ndimage.distance_transform_edt(np.pad(region, 1)).max() * fine > length:
+            return True
+    return False
+
+
+@dataclass(frozen=True)
+class ContactPatch:
+    """Bodies `first` and `second` touch; `normals` point out of `first` into `second`."""
+
+    first: int
+    second: int
+    normals: np.ndarray  # (k, 3) unit vectors, distinct up to rounding
+    samples: int
+
+
+def contact_geometry(
+    bodies: Sequence[Body], length: float, *, spacing: float | None = None, seed: int = 0
+) -> tuple[ContactPatch, ...]:
+    """Pairs of bodies whose surfaces come within `length` of each other, facing each other.
+
+    Each surface is sampled (area-weighted, about two points per `spacing` squared; by
+    default the larger of four tolerances and 1/250 of the model's size). A sample of one
+    body touches the other when the other's nearest sample has an opposite normal (cosine
+    below `FACING`) and lies within `length` of its tangent plane and within two spacings
+    along it.
+    """
+    spacing = spacing or max(4.0 * length, model_size(bodies) / 250)
+    clouds = [_surface_samples(b.mesh, spacing, seed + k) for k, b in enumerate(bodies)]
+    trees = [cKDTree(points) for points, _ in clouds]
+    boxes = [(b.mesh.bounds[0] - length, b.mesh.bounds[1] + length) for b in bodies]
+    patches = []
+    for a in range(len(bodies)):
+        for b in range(a + 1, len(bodies)):
+            if np.any(boxes[a][1] < boxes[b][0]) or np.any(boxes[b][1] < boxes[a][0]):
+                continue
+            points, normals = clouds[a]
+            near_b = np.all((points >= boxes[b][0]) & (points <= boxes[b][1]), axis=1)
+            if not near_b.any():
+                continue
+            pa, na = points[near_b], normals[near_b]
+            dist, idx = trees[b].query(pa, distance_upper_bound=2.0 * spacing)
+            hit = np.isfinite(dist)
+            if not hit.any():
+                continue
+            pa, na, idx = pa[hit], na[hit], idx[hit]
+            pb, nb = clouds[b][0][idx], clouds[b][1][idx]
+            facing = np.einsum("ij,ij->i", na, nb) < FACING
+            gap = np.abs(np.einsum("ij,ij->i", pa - pb, nb))
+            touching = facing & (gap <= length)
+            if touching.sum() >= MIN_CONTACT_SAMPLES:
+                rounded = np.unique(np.round(na[touching], 3), axis=0)
+                patches.append(ContactPatch(a, b, rounded, int(touching.sum())))
+    return tuple(patches)
+
+
+def _surface_samples(mesh: object, spacing: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    import trimesh
+
+    count = int(min(400_000, max(200, 2.0 * mesh.area / spacing**2)))  # type: ignore[attr-defined]
+    points, faces = trimesh.sample.sample_surface(mesh, count, seed=seed)
+    return np.asarray(points), np.asarray(mesh.face_normals[faces])  # type: ignore[attr-defined]
+
+
+def free_directions(normals: np.ndarray, directions: DirectionSet) -> frozenset[int]:
+    """Directions along which a body can start to move away from a contact (local analysis).
+
+    A direction pushes into the neighbour when it has a positive component along one of the
+    contact normals (which point out of the moving body); all others are free.
+    """
+    vectors = np.array([d.vector for d in directions.directions])
+    pushes = (vectors @ normals.T > NORMAL_SLACK).any(axis=1)
+    return frozenset(int(k) for k in np.flatnonzero(~pushes))

@@ -1,0 +1,348 @@
+"""From CAD bodies to the native assembly document: the derived model, its file and cache.
+
+`derive_model` runs the local and global analyses of `geometry` and returns a `CadModel`:
+parts named as in the CAD file, contacts with their ``free`` lists, and the global blocking
+table. The model turns into the native document (`CadModel.document`), which the usual
+reader turns into an `Assembly`, so nothing downstream knows the product came from CAD.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import stat
+import time
+import warnings
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, field
+from itertools import product
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hyperarc.cad.bodies import Body, CadWarning, Split, read_bodies, read_cad_bytes
+from hyperarc.cad.geometry import (
+    DEFAULT_RESOLUTION,
+    DEFAULT_TOLERANCE,
+    blocking,
+    contact_geometry,
+    free_directions,
+    model_size,
+)
+from hyperarc.errors import InputError
+from hyperarc.model.assembly import Assembly
+from hyperarc.model.directions import AXIS_DIRECTIONS, DirectionSet, make_direction_set
+
+#: Bump when the derivation changes, so that old cache files are not reused.
+CACHE_VERSION = 1
+DIRECTION_COUNTS = (6, 14, 26)
+
+
+def _sign_name(vector: tuple[int, int, int]) -> str:
+    return "".join(
+        f"{'+' if c > 0 else '-'}{axis}" for c, axis in zip(vector, "xyz", strict=True) if c
+    )
+
+
+def cube_directions(count: int) -> dict[str, list[float]]:
+    """The directions beyond the six axes of a cube's 14 (faces, corners) or 26 (and edges).
+
+    Named by their signs: ``+x+y`` (an edge direction), ``+x-y+z`` (a corner direction).
+    """
+    if count not in DIRECTION_COUNTS:
+        raise InputError(
+            "directions", None, f"expected 6, 14, 26 or a list of vectors, got {count}"
+        )
+    extra: dict[str, list[float]] = {}
+    if count == 6:
+        return extra
+    for vector in product((-1, 0, 1), repeat=3):
+        nonzero = sum(1 for c in vector if c)
+        if nonzero == 3 or (nonzero == 2 and count == 26):
+            extra[_sign_name(vector)] = [float(c) for c in vector]
+    return extra
+
+
+def direction_spec(directions: int | Sequence[Sequence[float]]) -> dict[str, list[float]]:
+    """Named extra directions for `directions`: a cube count, or vectors named d1, d2, ..."""
+    if isinstance(directions, int):
+        return cube_directions(directions)
+    extra: dict[str, list[float]] = {}
+    for k, vector in enumerate(directions, 1):
+        values = [float(v) for v in vector]
+        if len(values) != 3 or not all(math.isfinite(v) for v in values):
+            raise InputError("directions", f"vector {k}", "expected three finite numbers")
+        if not any(values):
+            raise InputError("directions", f"vector {k}", "expected a non-zero vector")
+        if any(_parallel(values, axis) for _, axis in AXIS_DIRECTIONS):
+            continue  # an axis direction is always there
+        extra[f"d{k}"] = values
+    return extra
+
+
+def _parallel(a: Sequence[float], b: Sequence[float]) -> bool:
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return bool(np.linalg.norm(np.cross(a, b)) < 1e-9 * np.linalg.norm(a) * np.linalg.norm(b))
+
+
+@dataclass(frozen=True)
+class ImportOptions:
+    """What the derivation depends on besides the file; part of the cache key.
+
+    `tolerance` is relative to the model's size (its bounding-box diagonal); `directions` a
+    cube count (6, 14, 26) or explicit vectors; `split` how bodies come apart (see
+    `read_bodies`); `resolution` the coarse ray grid's lines across the model.
+    """
+
+    tolerance: float = DEFAULT_TOLERANCE
+    directions: int | tuple[tuple[float, float, float], ...] = 6
+    split: Split = "auto"
+    resolution: int = DEFAULT_RESOLUTION
+
+    def checked(self) -> ImportOptions:
+        if not (math.isfinite(self.tolerance) and 0 < self.tolerance < 0.1):
+            raise InputError(
+                "tolerance", None, f"expected a number between 0 and 0.1, got {self.tolerance}"
+            )
+        if not 16 <= self.resolution <= 4000:
+            raise InputError(
+                "resolution", None, f"expected 16 to 4000 lines, got {self.resolution}"
+            )
+        direction_spec(self.directions)
+        return self
+
+    def key(self) -> str:
+        return json.dumps(asdict(self), sort_keys=True)
+
+
+@dataclass(frozen=True)
+class CadContact:
+    """Two parts touch; `free` lists the directions along which `first` can leave `second`."""
+
+    first: str
+    second: str
+    free: tuple[str, ...]
+    samples: int
+
+
+@dataclass(frozen=True)
+class CadModel:
+    """The assembly model derived from a CAD file (plain data; JSON in the cache)."""
+
+    source: str
+    parts: tuple[str, ...]
+    directions: dict[str, list[float]]
+    contacts: tuple[CadContact, ...]
+    blocking: dict[str, dict[str, list[str]]]
+    options: ImportOptions
+    size: float
+    length: float
+    open_bodies: tuple[str, ...] = ()
+    rays: int = 0
+    seconds: float = 0.0
+    cached: bool = field(default=False, compare=False)
+
+    def direction_set(self) -> DirectionSet:
+        return make_direction_set(self.directions, source=self.source)
+
+    def document(self) -> dict[str, Any]:
+        """The native assembly document (see readwrite/assembly_file.py)."""
+        doc: dict[str, Any] = {"name": Path(self.source).stem, "parts": list(self.parts)}
+        if self.directions:
+            doc["directions"] = self.directions
+        doc["contacts"] = [
+            {"parts": [c.first, c.second], "free": list(c.free)} for c in self.contacts
+        ]
+        doc["blocking"] = self.blocking
+        return doc
+
+    def assembly(self) -> Assembly:
+        from hyperarc.readwrite import assembly_from_document
+
+        return assembly_from_document(self.document(), source=self.source)
+
+    def assembly_all_in_contact(self) -> Assembly:
+        """The same model with every pair of parts counted as touching (as APLAN does)."""
+        from hyperarc.readwrite import assembly_from_document
+
+        document = self.document()
+        document["all_in_contact"] = True
+        return assembly_from_document(document, source=self.source)
+
+    def to_json(self) -> dict[str, Any]:
+        data = asdict(self)
+        data.pop("cached")
+        data["cache_version"] = CACHE_VERSION
+        return data
+
+    @staticmethod
+    def from_json(data: dict[str, Any]) -> CadModel:
+        opts = dict(data["options"])
+        if not isinstance(opts["directions"], int):
+            opts["directions"] = tuple(tuple(v) for v in opts["directions"])
+        return CadModel(
+            source=data["source"],
+            parts=tuple(data["parts"]),
+            directions=data["directions"],
+            contacts=tuple(
+                CadContact(c["first"], c["second"], tuple(c["free"]), c["samples"])
+                for c in data["contacts"]
+            ),
+            blocking=data["blocking"],
+            options=ImportOptions(**opts),
+            size=data["size"],
+            length=data["length"],
+            open_bodies=tuple(data["open_bodies"]),
+            rays=data["rays"],
+            seconds=data["seconds"],
+            cached=True,
+        )
+
+
+def derive_model(
+    bodies: Sequence[Body],
+    options: ImportOptions,
+    *,
+    source: str = "",
+    progress: Callable[[str], None] | None = None,
+) -> CadModel:
+    """Contacts, local free lists and global blocking of `bodies` (seed section II)."""
+    start = time.perf_counter()
+    options = options.checked()
+    extra = direction_spec(options.directions)
+    directions = make_direction_set(extra, source=source)
+    size = model_size(bodies)
+    length = options.tolerance * size
+    if progress:
+        progress("finding contacts")
+    patches = contact_geometry(bodies, length)
+    triples, rays = blocking(
+        bodies, directions, length, resolution=options.resolution, progress=progress
+    )
+    names = [b.name for b in bodies]
+    contacts = tuple(
+        CadContact(
+            names[p.first],
+            names[p.second],
+            directions.names_of(_bits(free_directions(p.normals, directions))),
+            p.samples,
+        )
+        for p in patches
+    )
+    # The file lists one direction of each opposite pair: the reader adds the reverse.
+    table: dict[str, dict[str, list[str]]] = {}
+    for d in directions.representatives():
+        rows: dict[str, list[str]] = {}
+        for i, name in enumerate(names):
+            hit = sorted(j for (dd, ii, j) in triples if dd == d and ii == i)
+            if hit:
+                rows[name] = [names[j] for j in hit]
+        table[directions.directions[d].name] = rows
+    return CadModel(
+        source=source,
+        parts=tuple(names),
+        directions=extra,
+        contacts=contacts,
+        blocking=table,
+        options=options,
+        size=size,
+        length=length,
+        open_bodies=tuple(b.name for b in bodies if not b.mesh.is_watertight),
+        rays=rays,
+        seconds=time.perf_counter() - start,
+    )
+
+
+def _bits(indices: frozenset[int]) -> int:
+    out = 0
+    for k in indices:
+        out |= 1 << k
+    return out
+
+
+# ---------------------------------------------------------------------------- the cache
+def content_hash(path: Path) -> str:
+    """SHA-256 of a CAD file, or of a folder's mesh files (names and bytes, in name order)."""
+    from hyperarc.cad.bodies import _mesh_files
+
+    digest = hashlib.sha256()
+    files = _mesh_files(path) if path.is_dir() else [path]
+    for file in files:
+        digest.update(file.name.encode() + b"\0")
+        digest.update(read_cad_bytes(file))
+    return digest.hexdigest()
+
+
+def cache_path(path: Path, options: ImportOptions) -> Path:
+    """Where the derived model of `path` is cached: beside it, else in the user's cache.
+
+    The name holds the first 16 hex digits of SHA-256 over the content hash, the options and
+    the derivation's version; any change to one of them is a different file.
+    """
+    key = hashlib.sha256(
+        f"{content_hash(path)}|{options.key()}|{CACHE_VERSION}".encode()
+    ).hexdigest()[:16]
+    name = f".{path.name}.hyperarc-{key}.json"
+    beside = path.parent if path.is_file() else path
+    if _writable(beside):
+        return beside / name
+    home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "hyperarc"
+    return home / name
+
+
+def _writable(folder: Path) -> bool:
+    """Writable by us and not marked read-only (root may write anywhere; shared data says no)."""
+    try:
+        mode = folder.stat().st_mode
+    except OSError:
+        return False
+    return bool(mode & stat.S_IWUSR) and os.access(folder, os.W_OK)
+
+
+def import_cad(
+    path: str | Path,
+    options: ImportOptions | None = None,
+    *,
+    use_cache: bool = True,
+    progress: Callable[[str], None] | None = None,
+) -> CadModel:
+    """Read a CAD file (or folder of meshes) and derive its model, reusing a cached one."""
+    path = Path(path)
+    options = (options or ImportOptions()).checked()
+    if not path.exists():
+        raise InputError(str(path), None, "no such file or folder")
+    target = cache_path(path, options) if use_cache else None
+    if target is not None and target.is_file():
+        try:
+            data = json.loads(target.read_text(encoding="utf-8"))
+            if data.get("cache_version") == CACHE_VERSION:
+                model = CadModel.from_json(data)
+                for name in model.open_bodies:
+                    warnings.warn(
+                        f"{path}: body '{name}' is not watertight; its blocking is computed "
+                        "from its outer surface",
+                        CadWarning,
+                        stacklevel=2,
+                    )
+                return model
+        except (OSError, ValueError, KeyError, TypeError):
+            pass  # a damaged cache file is recomputed and replaced
+    bodies = read_bodies(path, split=options.split, progress=progress)
+    model = derive_model(bodies, options, source=str(path), progress=progress)
+    if target is not None:
+        _write_cache(target, model)
+    return model
+
+
+def _write_cache(target: Path, model: CadModel) -> None:
+    """Best effort: a cache that cannot be written only costs the next run its time."""
+    import contextlib
+
+    from hyperarc.readwrite.output import write_text_atomically
+
+    with contextlib.suppress(OSError, InputError):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomically(target, json.dumps(model.to_json()))

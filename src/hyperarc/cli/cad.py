@@ -1,0 +1,154 @@
+"""CLI commands for CAD models: `import` (CAD file -> native file) and `verify` (replay a plan).
+
+Planning commands read CAD files too: `cli.common.open_product` hands them to `open_cad`.
+"""
+
+from __future__ import annotations
+
+import sys
+import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from hyperarc.cli.app import app
+from hyperarc.errors import InputError
+
+if False:  # typing only: importing hyperarc.cad pulls in numpy/scipy at start-up
+    from hyperarc.cad.model import CadModel, ImportOptions
+
+
+def parse_directions(text: str) -> int | tuple[tuple[float, float, float], ...]:
+    """``6``, ``14``, ``26``, or vectors ``"1,1,0; 0,1,1"`` (semicolon between vectors)."""
+    text = text.strip()
+    if text in {"6", "14", "26"}:
+        return int(text)
+    vectors = []
+    for k, chunk in enumerate(text.split(";"), 1):
+        parts = [p for p in chunk.replace(" ", ",").split(",") if p]
+        try:
+            values = tuple(float(p) for p in parts)
+        except ValueError:
+            values = ()
+        if len(values) != 3:
+            raise InputError(
+                "--directions",
+                None,
+                f"expected 6, 14, 26 or vectors like '1,1,0;0,1,1', got '{chunk.strip()}' "
+                f"as vector {k}",
+            )
+        vectors.append(values)
+    return tuple(vectors)  # type: ignore[return-value]
+
+
+@contextmanager
+def _progress(enabled: bool) -> Iterator[object]:
+    """A spinner with the current import stage on an interactive terminal, else nothing."""
+    if not (enabled and sys.stderr.isatty()):
+        yield None
+        return
+    from rich.console import Console
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    with Progress(
+        SpinnerColumn(),
+        TextColumn("{task.description}"),
+        TimeElapsedColumn(),
+        console=Console(stderr=True),
+        transient=True,
+    ) as bar:
+        task = bar.add_task("importing", total=None)
+        yield lambda stage: bar.update(task, description=f"importing: {stage}")
+
+
+def open_cad(
+    file: Path, options: ImportOptions | None = None, *, use_cache: bool = True
+) -> CadModel:
+    """Import a CAD file for a command, printing each warning (open bodies) as one line."""
+    from hyperarc.cad.bodies import CadWarning
+    from hyperarc.cad.model import import_cad
+
+    with warnings.catch_warnings(record=True) as caught, _progress(True) as report:
+        warnings.simplefilter("always", CadWarning)
+        model = import_cad(file, options, use_cache=use_cache, progress=report)  # type: ignore[arg-type]
+    for warning in caught:
+        if issubclass(warning.category, CadWarning):
+            typer.echo(f"hyperarc: warning: {warning.message}", err=True)
+    return model
+
+
+CadFileArg = Annotated[
+    Path,
+    typer.Argument(help="STEP (.step/.stp), mesh (.stl .obj .glb .ply) or a folder of meshes."),
+]
+ToleranceOpt = Annotated[
+    float,
+    typer.Option(
+        "--tolerance", help="Contact and collision tolerance, relative to the model's diagonal."
+    ),
+]
+DirectionsOpt = Annotated[
+    str,
+    typer.Option(
+        "--directions", help="6, 14 or 26 (cube faces, corners, edges) or vectors '1,1,0;0,1,1'."
+    ),
+]
+SplitOpt = Annotated[
+    str,
+    typer.Option(
+        "--split",
+        help="auto (split a single body into connected components), components, or none.",
+    ),
+]
+NoCacheOpt = Annotated[
+    bool, typer.Option("--no-cache", help="Recompute instead of reusing the cached model.")
+]
+
+
+def import_options(tolerance: float, directions: str, split: str) -> ImportOptions:
+    from hyperarc.cad.bodies import SPLIT_MODES
+    from hyperarc.cad.model import ImportOptions
+
+    if split not in SPLIT_MODES:
+        raise InputError("--split", None, f"expected one of {', '.join(SPLIT_MODES)}, got {split}")
+    if not 0 < tolerance < 0.1:
+        raise InputError(
+            "--tolerance", None, f"expected a number between 0 and 0.1, got {tolerance}"
+        )
+    return ImportOptions(
+        tolerance=tolerance,
+        directions=parse_directions(directions),
+        split=split,  # type: ignore[arg-type]
+    )
+
+
+@app.command("import")
+def import_command(
+    file: CadFileArg,
+    out: Annotated[Path, typer.Option("--out", help="The native assembly file to write (.yaml).")],
+    tolerance: ToleranceOpt = 5e-4,
+    directions: DirectionsOpt = "6",
+    split: SplitOpt = "auto",
+    no_cache: NoCacheOpt = False,
+) -> None:
+    """Derive contacts, free lists and blocking from a CAD model; write a native file."""
+    from hyperarc.cad.document import native_text
+    from hyperarc.readwrite import assembly_from_document
+    from hyperarc.readwrite.output import write_text_atomically
+
+    if out.suffix.lower() not in {".yaml", ".yml"}:
+        raise InputError(str(out), None, "expected a .yaml or .yml file name")
+    model = open_cad(file, import_options(tolerance, directions, split), use_cache=not no_cache)
+    assembly = assembly_from_document(model.document(), source=str(file))  # checks it reads back
+    write_text_atomically(out, native_text(model))
+    pairs = sum(len(hits) for rows in model.blocking.values() for hits in rows.values())
+    how = "from the cache" if model.cached else f"in {model.seconds:.2f} s"
+    typer.echo(f"{file}: {assembly.n_parts} parts, derived {how}")
+    typer.echo(f"  contacts        {len(model.contacts)}")
+    typer.echo(f"  directions      {len(assembly.directions)}")
+    typer.echo(f"  blocking pairs  {pairs} (listed directions; opposites implied)")
+    typer.echo(f"  tolerance       {model.length:.4g} file units")
+    typer.echo(f"  written         {out}  (attachments left for you to add)")
