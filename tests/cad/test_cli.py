@@ -5,8 +5,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import trimesh
-
 from hyperarc.readwrite import read_assembly
 
 from .shapes import Body, box, stack, write_folder, write_scene
