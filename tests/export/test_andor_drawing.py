@@ -20,8 +20,13 @@ SVG = "{http://www.w3.org/2000/svg}"
 
 
 def svg_groups(path: Path, kind: str) -> list[ET.Element]:
+    """The SVG groups of one kind, without the legend (a node of its own)."""
     root = ET.parse(path).getroot()
-    return [g for g in root.iter(f"{SVG}g") if g.get("class") == kind]
+    return [
+        g
+        for g in root.iter(f"{SVG}g")
+        if g.get("class") == kind and g.findtext(f"{SVG}title") != "legend"
+    ]
 
 
 def texts(group: ET.Element) -> list[str]:
@@ -146,6 +151,44 @@ def test_large_graphs_get_the_coarse_layout(
     draw_graph(satellite, tmp_path / "small.svg")
     monkeypatch.setattr(andor, "FAST_LAYOUT_ARCS", satellite.n_hyperarcs - 1)
     draw_graph(satellite, tmp_path / "large.svg")
-    assert seen[0] == {}
-    assert seen[1] == andor.FAST_LAYOUT
+    assert seen[0] == andor.PICTURE_SPACING
+    assert seen[1] == {**andor.PICTURE_SPACING, **andor.FAST_LAYOUT}
     assert (tmp_path / "large.svg").stat().st_size > 0
+
+
+@pytest.mark.graphviz
+@needs_dot
+def test_junctions_sit_under_their_own_parent(tmp_path: Path) -> None:
+    """Each hyperarc's junction is closer (in x) to its parent than to any other node of the
+    parent's rank, and lies between the parent's rank and the next (the 4-part drawing used to
+    put junction dots under the wrong box)."""
+    import subprocess
+
+    from hyperarc.andor import generate
+    from hyperarc.drawing.andor_dot import dot_text
+    from hyperarc.readwrite import read_product
+
+    root = Path(__file__).resolve().parents[2]
+    for product in ("four_part.yaml", "satellite.yaml", "bourjault_pen"):
+        graph = generate(read_product(root / "examples" / product))
+        text = dot_text(graph, group_junctions=True)
+        plain = subprocess.run(
+            ["dot", "-Tplain"], input=text, capture_output=True, text=True, check=True
+        ).stdout
+        where = {}
+        for line in plain.splitlines():
+            fields = line.split()
+            if fields and fields[0] == "node":
+                where[fields[1].strip('"')] = (float(fields[2]), float(fields[3]))
+        sizes = graph.node_sizes.tolist()
+        for arc in range(graph.n_hyperarcs):
+            parent = int(graph.arc_parent[arc])
+            jx, jy = where[f"h{arc}"]
+            py = where[f"n{parent}"][1]
+            rank = [n for n in range(graph.n_nodes) if sizes[n] == sizes[parent]]
+            nearest = min(rank, key=lambda n: abs(where[f"n{n}"][0] - jx))
+            assert nearest == parent, (product, arc)
+            child_y = max(
+                where[f"n{int(graph.arc_base[arc])}"][1], where[f"n{int(graph.arc_moving[arc])}"][1]
+            )
+            assert child_y < jy < py, (product, arc)

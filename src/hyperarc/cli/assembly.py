@@ -126,7 +126,7 @@ def draw_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Draw the AND/OR graph like the seed's Figs. 1 and 4 (needs Graphviz `dot`)."""
-    from hyperarc.drawing.andor import draw_graph
+    from hyperarc.drawing.andor import READABLE_NODES, draw_graph
 
     if out.suffix.lower() not in {".svg", ".png", ".pdf"}:
         raise InputError(str(out), None, "expected a .svg, .png or .pdf file name")
@@ -134,6 +134,13 @@ def draw_command(
     graph = build_graph(assembly, max_nodes)
     draw_graph(graph, out)
     typer.echo(f"wrote {out}")
+    if graph.n_nodes > READABLE_NODES:
+        typer.echo(
+            f"note: {graph.n_nodes} nodes are more than a static drawing shows readably "
+            f"(about {READABLE_NODES}); explore the graph with `hyperarc report {file} --out "
+            f"report.html`, or export it with `hyperarc graph {file} --out graph.dot`",
+            err=True,
+        )
 
 
 @app.command("schema")

@@ -17,7 +17,8 @@ from pathlib import Path
 import graphviz
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.drawing.andor_dot import dot_text
+from hyperarc.drawing.andor_dot import HIGHLIGHT, INK, dot_text
+from hyperarc.drawing.labels import PartLabels, part_labels
 from hyperarc.errors import HyperarcError, InputError, MissingTool
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.readwrite.output import write_with
@@ -32,6 +33,15 @@ PNG_DPI = "150"
 # layout keeps it to seconds (chain of 16 discs, 680 hyperarcs: 25 s -> 7 s on 2 cores).
 FAST_LAYOUT_ARCS = 300
 FAST_LAYOUT = {"nslimit": "0.5", "nslimit1": "0.5", "mclimit": "0.1"}
+
+# Junctions sit in rows under their parents (up to a dozen per parent): narrow spacing keeps
+# the rows short, and taller ranks give the arrows room to fan out (the 6-part pen: 6650 x 1267
+# px before, about 3600 x 1300 with these).
+PICTURE_SPACING = {"nodesep": "0.12", "ranksep": "0.6"}
+
+# Past this many nodes a static picture is no longer readable (the CLI says so and points to
+# `hyperarc report` and the DOT export).
+READABLE_NODES = 60
 
 MISSING_DOT = (
     "the Graphviz 'dot' program is not installed; install the Debian package graphviz "
@@ -70,10 +80,21 @@ def draw_graph(
         raise MissingTool(MISSING_DOT)
 
     arcs = tuple(_tree_arcs(graph, highlight)) if highlight is not None else ()
-    extra = {"dpi": PNG_DPI} if fmt == "png" else {}
+    extra = dict(PICTURE_SPACING)
+    if fmt == "png":
+        extra["dpi"] = PNG_DPI
     if graph.n_hyperarcs > FAST_LAYOUT_ARCS:
         extra.update(FAST_LAYOUT)
-    source = graphviz.Source(dot_text(graph, highlight_arcs=arcs, graph_attributes=extra))
+    labels = part_labels(graph.assembly.parts)
+    text = dot_text(
+        graph,
+        highlight_arcs=arcs,
+        graph_attributes=extra,
+        node_label=lambda node: labels.node_label(graph.node_mask(node)),
+        group_junctions=True,
+        legend=legend_html(labels, dead_ends=len(graph.dead_ends) > 0, highlight=bool(arcs)),
+    )
+    source = graphviz.Source(text)
     try:
         picture = source.pipe(format=fmt, engine="dot")
     except graphviz.ExecutableNotFound as exc:
@@ -85,6 +106,42 @@ def draw_graph(
     write_with(path, lambda tmp: tmp.write_bytes(picture))
 
 
+def _html(text: str) -> str:
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+def legend_html(labels: PartLabels, *, dead_ends: bool, highlight: bool) -> str:
+    """The picture's legend as a Graphviz HTML-like table: what the marks mean, and the part
+    behind each symbol when the boxes use symbols instead of names."""
+    cell = '<td align="left">{}</td>'
+    rows = [
+        f'<tr><td><font color="{INK}">&#9679;</font></td>'
+        + cell.format("hyperarc: junction under its parent, arrows to the two parts")
+        + "</tr>",
+    ]
+    if dead_ends:
+        rows.append(
+            '<tr><td border="1" style="dashed"> </td>' + cell.format("dead end: no split") + "</tr>"
+        )
+    if highlight:
+        rows.append(
+            f'<tr><td><font color="{HIGHLIGHT}"><b>&#8212;</b></font></td>'
+            + cell.format("highlighted solution tree")
+            + "</tr>"
+        )
+    if labels.needs_legend:
+        rows.append('<tr><td colspan="2" align="left"><b>parts</b></td></tr>')
+        rows += [
+            f"<tr><td>{_html(symbol)}</td>" + cell.format(_html(name)) + "</tr>"
+            for symbol, name in labels.legend()
+        ]
+    return (
+        '<table border="0" cellborder="0" cellspacing="0" cellpadding="2">'
+        + "".join(rows)
+        + "</table>"
+    )
+
+
 def _tree_arcs(graph: AndOrGraph, tree: SolutionTree) -> list[int]:
     """The tree's hyperarc indices, checked to belong to `graph`."""
     arcs = list(tree.arcs())
@@ -94,4 +151,4 @@ def _tree_arcs(graph: AndOrGraph, tree: SolutionTree) -> list[int]:
     return arcs
 
 
-__all__ = ["DRAWING_FORMATS", "draw_graph"]
+__all__ = ["DRAWING_FORMATS", "READABLE_NODES", "draw_graph", "legend_html"]

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Collection, Iterator, Mapping
+from collections.abc import Callable, Collection, Iterator, Mapping
 from typing import Any
 
 import numpy as np
@@ -43,15 +43,24 @@ def dot_chunks(
     counts: Mapping[str, Any] | None = None,
     highlight_arcs: Collection[int] = (),
     graph_attributes: Mapping[str, str] | None = None,
+    node_label: Callable[[int], str] | None = None,
+    group_junctions: bool = False,
+    legend: str | None = None,
 ) -> Iterator[bytes]:
     """Graphviz text of the AND/OR graph drawn in the manner of the seed's Figs. 1 and 4.
 
-    A box per subassembly labelled by its parts, one rank per subassembly size with the
-    product on top, dead ends dashed. Each hyperarc (a 2-connector) is a small junction dot
-    just below its parent: a stem from the parent to the dot, and the two arrows to the
-    successors leaving the dot together. Its tooltip says which part leaves along which
-    directions and which attachments are released. Hyperarcs in `highlight_arcs`, and the
-    nodes they join, are drawn in bold colour.
+    A box per subassembly labelled by its parts (or by ``node_label(node)``), one rank per
+    subassembly size with the product on top, dead ends dashed. Each hyperarc (a 2-connector)
+    is a small junction dot just below its parent: a stem from the parent to the dot, and the
+    two arrows to the successors leaving the dot together. Its tooltip says which part leaves
+    along which directions and which attachments are released. Hyperarcs in
+    `highlight_arcs`, and the nodes they join, are drawn in bold colour.
+
+    `group_junctions` puts each node and its junctions in an invisible cluster, so that dot
+    keeps the junctions under their own parent instead of ordering a whole rank of junctions
+    freely (with ``newrank`` the size ranks still hold across clusters); pictures use it, the
+    streamed export of huge graphs does not. `legend` is the HTML-like label of a legend
+    node placed beside the product.
     """
     a = graph.assembly
     lit = np.zeros(graph.n_hyperarcs, dtype=np.int64)
@@ -69,6 +78,8 @@ def dot_chunks(
         "labelloc": "t",
         "label": a.name,
     }
+    if group_junctions:
+        attrs["newrank"] = "true"
     attrs.update(graph_attributes or {})
     head = [f"digraph {dot_quote(a.name or 'andor')} {{"]
     if counts:
@@ -95,12 +106,25 @@ def dot_chunks(
                 extra.append('style="rounded,dashed"')
             if i in lit_nodes:
                 extra.append(f'color="{HIGHLIGHT}", penwidth=2.5, fontcolor="{HIGHLIGHT}"')
-            attr = ", ".join([f"label={dot_quote(graph.node_name(i))}", *extra])
+            label = graph.node_name(i) if node_label is None else node_label(i)
+            attr = ", ".join([f"label={dot_quote(label)}", *extra])
+            if node_label is not None:
+                attr += f", tooltip={dot_quote(graph.node_name(i))}"
             members.append(f"n{i} [{attr}];")
+        if legend is not None and start == 0:
+            members.append(f"legend [shape=plaintext, style=solid, margin=0, label=<{legend}>];")
         head.append("  { rank=same; " + " ".join(members) + " }")
         start = stop
     head.append("  // hyperarcs: junction h<a> below its parent, arrows to base and moving")
     head.append(f'  node [shape=point, width=0.07, height=0.07, label="", color="{INK}"];')
+    if group_junctions:
+        head.append("  // each node with its junctions, so the junctions stay under it")
+        for i in range(graph.n_nodes):
+            arcs = graph.arcs_of(i)
+            if len(arcs):
+                junctions = " ".join(f"h{h};" for h in arcs)
+                cluster = f'label=""; peripheries=0; margin=4; n{i}; {junctions}'
+                head.append(f"  subgraph cluster_{i} {{ {cluster} }}")
     yield ("\n".join(head) + "\n").encode("utf-8")
 
     names = TextTable([dot_escape(graph.node_name(i)) for i in range(graph.n_nodes)])
