@@ -41,7 +41,7 @@ CACHE_VERSION = 1
 DIRECTION_COUNTS = (6, 14, 26)
 
 
-def _sign_name(vector: tuple[int, int, int]) -> str:
+def _sign_name(vector: Sequence[int]) -> str:
     return "".join(
         f"{'+' if c > 0 else '-'}{axis}" for c, axis in zip(vector, "xyz", strict=True) if c
     )
@@ -84,8 +84,8 @@ def direction_spec(directions: int | Sequence[Sequence[float]]) -> dict[str, lis
 
 
 def _parallel(a: Sequence[float], b: Sequence[float]) -> bool:
-    a, b = np.asarray(a, float), np.asarray(b, float)
-    return bool(np.linalg.norm(np.cross(a, b)) < 1e-9 * np.linalg.norm(a) * np.linalg.norm(b))
+    u, v = np.asarray(a, float), np.asarray(b, float)
+    return bool(np.linalg.norm(np.cross(u, v)) < 1e-9 * np.linalg.norm(u) * np.linalg.norm(v))
 
 
 @dataclass(frozen=True)
