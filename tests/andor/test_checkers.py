@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from hyperarc.andor import generate
 from hyperarc.feasibility import (
     PredicateChecker,
@@ -72,3 +74,25 @@ def test_a_checker_must_follow_the_protocol() -> None:
         StabilityCheck(), PruningChecker
     )
     assert not isinstance(PredicateChecker(lambda *a: True), PruningChecker)
+
+
+def test_a_chain_of_three_rejecting_checkers_sees_only_live_splits() -> None:
+    """Each checker in turn rejects some splits; later ones get the survivors only."""
+    from hyperarc.feasibility import CheckerChain, SplitBatch
+
+    assembly = chain(4)
+    seen: list[int] = []
+
+    def drop(moving_part: int):  # rejects the splits whose moving side is that one part
+        def admit(assembly, batch):  # type: ignore[no-untyped-def]
+            seen.append(len(batch))
+            return np.where(batch.moving == (1 << moving_part), np.uint64(0), batch.directions)
+
+        return type("Drop", (), {"name": f"drop {moving_part}", "admit": staticmethod(admit)})()
+
+    moving = np.array([1, 2, 4, 8, 3], dtype=np.uint64)
+    parent = np.full(5, 15, dtype=np.uint64)
+    batch = SplitBatch(parent, parent ^ moving, moving, np.full(5, 3, dtype=np.uint64))
+    out = CheckerChain((drop(0), drop(1), drop(2))).admit(assembly, batch)
+    assert out.tolist() == [0, 0, 0, 3, 3]
+    assert seen == [5, 4, 3]

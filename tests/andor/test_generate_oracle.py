@@ -9,7 +9,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 
 from hyperarc.andor import generate
-from hyperarc.andor.bruteforce import brute_force_graph
+from hyperarc.andor.bruteforce import brute_force_graph, cuts_permanent
+from hyperarc.feasibility import AttachmentCheck, default_checkers
 from hyperarc.model.assembly import popcount
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.readwrite import assembly_from_document
@@ -60,6 +61,27 @@ def test_graph_equals_brute_force(document: dict) -> None:
     assert graph.node_mask(0) == assembly.product
     dead = {m for m in nodes if popcount(m) > 1 and not any(a[0] == m for a in arcs)}
     assert {graph.node_mask(i) for i in graph.dead_ends} == dead
+    # The permanent-joint flag, against the pair-by-pair definition.
+    for h in graph.hyperarcs():
+        flagged = bool(graph.arc_permanent[h.index])
+        assert flagged == cuts_permanent(assembly, h.base, h.moving) == h.makes_permanent_joint
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(max_parts=8))
+def test_reversible_only_graph_equals_brute_force(document: dict) -> None:
+    """With permanent cuts rejected, the graph is the one of reversible operations only."""
+    assembly = assembly_from_document(document)
+    checkers = [AttachmentCheck(cut_permanent=False), *default_checkers(assembly)[1:]]
+    graph = generate(assembly, checkers, replace_defaults=True)
+    # Added to the defaults instead, the stricter check gives the same graph.
+    assert generate(assembly, [AttachmentCheck(cut_permanent=False)]).hyperarc_set() == (
+        graph.hyperarc_set()
+    )
+    nodes, arcs = brute_force_graph(assembly, cut_permanent=False)
+    assert graph.node_set() == nodes
+    assert graph.hyperarc_set() == arcs
+    assert not graph.arc_permanent.any()
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])

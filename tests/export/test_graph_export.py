@@ -56,6 +56,10 @@ def expected_hyperarcs(graph: AndOrGraph) -> list[dict]:
                     {"name": r.name, "kind": r.kind, "parts": [a.parts[p] for p in r.parts]}
                     for r in arc.releases
                 ],
+                "joins": [
+                    {"name": r.name, "kind": r.kind, "parts": [a.parts[p] for p in r.parts]}
+                    for r in arc.joints
+                ],
             }
         )
     return out
@@ -100,6 +104,7 @@ def check_graphml(graph: AndOrGraph, path: Path) -> nx.DiGraph:
         assert roles == {"base": f"n{base}", "moving": f"n{moving}"}
         assert loaded.nodes[h]["directions"].split() == arc["directions"]
         assert loaded.nodes[h].get("releases", "").count("(") == len(arc["releases"])
+        assert loaded.nodes[h].get("joins", "").count("(") == len(arc["joins"])
     return loaded
 
 
@@ -216,6 +221,30 @@ def test_dot_text_names_every_node_and_hyperarc(satellite: AndOrGraph, tmp_path:
         assert f"h{arc} -> n{m}" in text
     # one rank per subassembly size
     assert text.count("rank=same") == len(set(satellite.node_sizes.tolist()))
+
+
+def test_permanent_joints_are_marked_in_every_format(tmp_path: Path) -> None:
+    """The glued pair's joining operation carries `joins` (JSON, GraphML) and a label (DOT)."""
+    glued = generate(
+        assembly_from_document(
+            {
+                "parts": ["T", "B"],
+                "contacts": [{"parts": ["T", "B"], "free": ["+z"]}],
+                "attachments": [{"parts": ["T", "B"], "kind": "glue", "name": "tile glue"}],
+            }
+        )
+    )
+    write_graph(glued, tmp_path / "g.json")
+    (arc,) = json.loads((tmp_path / "g.json").read_text())["hyperarcs"]
+    assert arc["releases"] == [] and arc["joins"] == [
+        {"name": "tile glue", "kind": "glue", "parts": ["T", "B"]}
+    ]
+    write_graph(glued, tmp_path / "g.graphml")
+    assert nx.read_graphml(tmp_path / "g.graphml").nodes["h0"]["joins"] == "tile glue (glue: T B)"
+    write_graph(glued, tmp_path / "g.dot")
+    text = (tmp_path / "g.dot").read_text()
+    assert 'makes the permanent joint tile glue (glue: T B) (assembly only)"' in text
+    assert text.count("shape=diamond") == 1 and "makes a permanent joint" in text
 
 
 @pytest.mark.graphviz

@@ -190,11 +190,24 @@ def test_no_sequence(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None
     welded.write_text(text.replace(bolts, "{parts: [M, P], kind: weld, name: box weld}"))
     folder = tmp_path / "pictures"
     code, out, _ = run(["repair", str(welded), "--replace", "M", "--draw", str(folder)], capsys)
-    assert code == 0
-    assert "complete repair sequences: 0" in out and "no complete repair sequence" in out
+    # A failed search: exit 1, with the permanent joint that binds M to P as the reason.
+    assert code == 1
+    assert "complete repair sequences: 0" in out
+    reason = "no complete repair sequence: M is joined permanently to P (box weld (M\u2013P))"
+    assert reason in out and "new parts are needed for P" in out
     assert not folder.exists()
-    doc = run_json(["repair", str(welded), "--replace", "M", "--best"], capsys)
-    assert doc["count"] == 0 and doc["sequences"] == [] and doc["best"] is None
+    code, out, _ = run(["repair", str(welded), "--replace", "M", "--best", "--json"], capsys)
+    doc = json.loads(out)
+    assert code == 1 and doc["count"] == 0 and doc["sequences"] == [] and doc["best"] is None
+    assert "box weld" in doc["no_sequence_reason"]
+    assert doc["replaced_together"][0]["parts"] == ["P", "M"]
+    # With a new panel the welded pair comes out whole and is welded again.
+    doc = run_json(["repair", str(welded), "--replace", "M", "--spares", "P", "--best"], capsys)
+    steps = [s["text"] for s in doc["best"]["steps"]]
+    assert "discard PM (holds defective M)" in steps and "weld M to P (box weld)" in steps
+    assert "no_sequence_reason" not in doc
+    code, out, _ = run(["repair", str(welded), "--replace", "M", "--spares", "P"], capsys)
+    assert code == 0 and "replaced together: M is joined permanently to P" in out
 
 
 def test_fixed_disassembly(capsys: pytest.CaptureFixture[str]) -> None:

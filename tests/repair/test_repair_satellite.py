@@ -21,6 +21,7 @@ from hyperarc.repair import (
     sequence_cost,
     solve_assembly,
     solve_task,
+    why_no_repair,
 )
 from hyperarc.repair.steps import operation_order
 
@@ -224,16 +225,43 @@ def welded_satellite() -> AndOrGraph:
     return generate(assembly_from_document(document))
 
 
-def test_no_sequence_when_the_target_cannot_be_freed() -> None:
+def test_a_permanent_joint_binds_the_target_to_its_partner() -> None:
     graph = welded_satellite()
+    # The weld stays in the graph: the assembly operations FP|M and P|M make it.
+    welds = [h for h in graph.hyperarcs() if h.makes_permanent_joint]
+    assert names(graph, [h.parent for h in welds]) == {"FPM", "PM"}
+    assert all(h.joints[0].name == "box weld" and not h.releases for h in welds)
+    assert {graph.joint_phrases(h.index) for h in welds} == {("weld M to P (box weld)",)}
     alone = repair_problem(graph, "M")
     assert count_repair_sequences(alone) == 0
     assert list(replace_part(alone)) == [] and best_sequence(alone) is None
-    # With a spare panel, PM can be taken out whole, but a new PM cannot be welded here.
+    (group,) = alone.replaced_together()
+    assert names(graph, [group.parts]) == {"PM"} and names(graph, [group.targets]) == {"M"}
+    reason = why_no_repair(alone)
+    assert "box weld (M\u2013P)" in reason and "P, M are replaced together" in reason
+    assert reason.endswith("new parts are needed for P as well")
+
+
+def test_with_a_spare_partner_the_group_is_replaced_and_welded_again() -> None:
+    graph = welded_satellite()
     with_panel = repair_problem(graph, "M", "P")
     cases = reassembly_cases(with_panel)
+    # PM comes out whole (A, B taken off in either order); it is never split.
     assert sum(c.disassembly_trees for c in cases) == 2
-    assert count_repair_sequences(with_panel) == 0 == len(list(replace_part(with_panel)))
+    sequences = list(replace_part(with_panel))
+    assert len(sequences) == count_repair_sequences(with_panel) > 0
+    permanent = graph.arc_permanent
+    for sequence in sequences:
+        assert not any(permanent[a] for a in sequence.disassembly.arcs())
+        assert names(graph, with_panel.discarded_tips(sequence.disassembly)) == {"PM"}
+        # The new M and the new P are welded together again on the way back.
+        assert any(permanent[a] for a in sequence.reassembly.arcs())
+        steps = repair_steps(with_panel, sequence)
+        assert [s.text for s in steps if s.action == "join"] == ["weld M to P (box weld)"]
+    # A disassembly tree given by hand that breaks the weld is refused.
+    broken = "(FPMAB FPMB|A (FPMB FPM|B (FPM F|PM (F) (PM P|M (P) (M))) (B)) (A))"
+    with pytest.raises(InputError, match="PM: this split would break the permanent joint box"):
+        check_disassembly(repair_problem(graph, "M"), parse_tree(graph, broken))
 
 
 def test_whole_product_from_spares(satellite: AndOrGraph) -> None:

@@ -41,16 +41,19 @@ def _separable_directions(assembly: Assembly, base: int, moving: int) -> int:
     return found
 
 
-def _cuts_permanent(assembly: Assembly, base: int, moving: int) -> bool:
+def cuts_permanent(assembly: Assembly, base: int, moving: int) -> bool:
+    """Whether the split separates two parts of one permanent attachment."""
     return any(not a.releasable and a.mask & base and a.mask & moving for a in assembly.attachments)
 
 
 def brute_force_graph(
-    assembly: Assembly,
+    assembly: Assembly, *, cut_permanent: bool = True
 ) -> tuple[frozenset[int], frozenset[tuple[int, int, int, int]]]:
     """``(nodes, hyperarcs)`` as masks; hyperarcs are ``(parent, base, moving, directions)``.
 
-    `base` holds the parent's lowest part, as in `AndOrGraph`.
+    `base` holds the parent's lowest part, as in `AndOrGraph`. Splits separating the parts
+    of a permanent attachment are kept (the assembly operations making the joint) unless
+    `cut_permanent` is false.
     """
     nodes = {assembly.product}
     arcs = set()
@@ -68,7 +71,7 @@ def brute_force_graph(
                 dirs = _separable_directions(assembly, base, moving)
                 if (
                     dirs
-                    and not _cuts_permanent(assembly, base, moving)
+                    and (cut_permanent or not cuts_permanent(assembly, base, moving))
                     and _stable(assembly, base)
                     and _stable(assembly, moving)
                 ):

@@ -6,6 +6,11 @@ that the counting and search algorithms exploit). Hyperarcs are 2-connectors: th
 ``parent`` into ``base`` (the part holding the parent's lowest-numbered part) and ``moving``,
 with the bits of the directions along which ``moving`` can leave ``base``. All of it lives in
 numpy arrays; `Hyperarc` values are made on demand.
+
+Read as assembly (from the successors up), a hyperarc that separates the parts of a permanent
+attachment is the operation that makes that joint (weld, glue, ...); read as disassembly it
+cannot be performed. Such hyperarcs stay in the graph, flagged by `arc_permanent`: every
+solution tree is an assembly plan, and disassembly searches skip the flagged hyperarcs.
 """
 
 from __future__ import annotations
@@ -16,8 +21,19 @@ from functools import cached_property
 
 import numpy as np
 
-from hyperarc.model.assembly import Assembly, Attachment
+from hyperarc.model.assembly import Assembly, Attachment, bits
 from hyperarc.model.masks import popcounts
+
+
+def joint_phrase(assembly: Assembly, attachment: Attachment, joined: int, onto: int) -> str:
+    """``glue T to B (name)``: a permanent joint made between the `joined` and `onto` sides."""
+    verb = attachment.kind.removesuffix("-permanent")
+
+    def side(mask: int) -> str:
+        return ", ".join(assembly.parts[p] for p in bits(attachment.mask & mask))
+
+    label = f" ({attachment.name})" if attachment.name else ""
+    return f"{verb} {side(joined)} to {side(onto)}{label}"
 
 
 @dataclass(frozen=True)
@@ -25,7 +41,8 @@ class Hyperarc:
     """One disassembly operation: split `parent` into `base` and `moving`.
 
     `directions` are the names of the directions along which `moving` leaves `base`;
-    `releases` the releasable attachments the split must undo first.
+    `releases` the releasable attachments the split must undo first; `joints` the permanent
+    attachments the operation makes when read as assembly (non-empty: it cannot be undone).
     """
 
     index: int
@@ -34,10 +51,16 @@ class Hyperarc:
     moving: int
     directions: tuple[str, ...]
     releases: tuple[Attachment, ...]
+    joints: tuple[Attachment, ...] = ()
 
     @property
     def children(self) -> tuple[int, int]:
         return (self.base, self.moving)
+
+    @property
+    def makes_permanent_joint(self) -> bool:
+        """Whether the operation makes a permanent joint, hence is assembly only."""
+        return bool(self.joints)
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,6 +98,15 @@ class AndOrGraph:
         return np.flatnonzero((self.node_sizes >= 2) & (self.out_degree == 0))
 
     @cached_property
+    def arc_permanent(self) -> np.ndarray:
+        """Per hyperarc, whether it makes a permanent joint (assembly only, never undone)."""
+        if not any(not a.releasable for a in self.assembly.attachments):
+            return np.zeros(self.n_hyperarcs, dtype=bool)
+        masks = self.node_masks
+        joints = self.assembly.joint_matrix(masks[self.arc_base], masks[self.arc_moving])
+        return joints.any(axis=1)
+
+    @cached_property
     def _index(self) -> dict[int, int]:
         return {int(m): k for k, m in enumerate(self.node_masks)}
 
@@ -97,19 +129,34 @@ class AndOrGraph:
         return range(int(self.arc_offsets[node]), int(self.arc_offsets[node + 1]))
 
     def hyperarc(self, arc: int) -> Hyperarc:
-        """The value view of hyperarc `arc` (masks, direction names, releases)."""
+        """The value view of hyperarc `arc` (masks, direction names, releases, joints)."""
         parent = self.node_mask(int(self.arc_parent[arc]))
         base = self.node_mask(int(self.arc_base[arc]))
         moving = self.node_mask(int(self.arc_moving[arc]))
         directions = self.assembly.directions.names_of(int(self.arc_directions[arc]))
         releases = self.assembly.releases(base, moving)
-        return Hyperarc(arc, parent, base, moving, directions, releases)
+        joints = self.assembly.joints(base, moving)
+        return Hyperarc(arc, parent, base, moving, directions, releases, joints)
+
+    def joint_phrases(self, arc: int) -> tuple[str, ...]:
+        """What the operation makes, as words: ``("glue T to B",)`` (empty if nothing).
+
+        The verb is the attachment's kind (``weld``, ``glue``, ...), the parts those of the
+        attachment on the moving side, then on the base side; the name follows in brackets.
+        """
+        base = self.node_mask(int(self.arc_base[arc]))
+        moving = self.node_mask(int(self.arc_moving[arc]))
+        return tuple(
+            joint_phrase(self.assembly, a, moving, base) for a in self.assembly.joints(base, moving)
+        )
 
     def arc_releases(self, start: int = 0, stop: int | None = None) -> np.ndarray:
-        """``out[a, k]``: hyperarc ``start + a`` releases attachment k (seed precondition 1).
+        """``out[a, k]``: hyperarc ``start + a`` releases attachment k (seed precondition 1),
+        or makes it when k is permanent.
 
-        The vectorised form of ``hyperarc(arc).releases`` for a range of hyperarcs (both
-        come from `Assembly.release_matrix`), for writers that stream millions of them.
+        The vectorised form of ``hyperarc(arc).releases + hyperarc(arc).joints`` for a range
+        of hyperarcs (both come from `Assembly.release_matrix`), for writers that stream
+        millions of them.
         """
         stop = self.n_hyperarcs if stop is None else stop
         masks = self.node_masks

@@ -55,6 +55,7 @@ def graph_command(
         "parts": assembly.n_parts,
         "nodes": graph.n_nodes,
         "hyperarcs": graph.n_hyperarcs,
+        "permanent_hyperarcs": int(graph.arc_permanent.sum()),
         "dead_ends": len(graph.dead_ends),
         "solution_trees": trees,
         "sequences": sequences,
@@ -70,7 +71,9 @@ def graph_command(
     title = assembly.name or str(file)
     typer.echo(f"{title}: {assembly.n_parts} parts")
     typer.echo(f"  nodes          {graph.n_nodes}  (dead ends: {len(graph.dead_ends)})")
-    typer.echo(f"  hyperarcs      {graph.n_hyperarcs}")
+    permanent = summary["permanent_hyperarcs"]
+    joints = f"  ({permanent} make a permanent joint: assembly only)" if permanent else ""
+    typer.echo(f"  hyperarcs      {graph.n_hyperarcs}{joints}")
     typer.echo(f"  solution trees {trees}")
     typer.echo(f"  sequences      {sequences}")
     typer.echo(f"  time           {seconds:.3f} s")
@@ -102,6 +105,10 @@ def plans_command(
     plans = []
     for tree in solution_trees(graph, limit=limit):
         entry: dict[str, Any] = {"tree": format_tree(graph, tree)}
+        # Operations that make a permanent joint (weld, glue): assembly only, never undone.
+        joints = [p for arc in tree.arcs() for p in graph.joint_phrases(arc)]
+        if joints:
+            entry["permanent_joints"] = joints
         if sequences:
             entry["sequences"] = [
                 [task_name(graph, arc) for arc in seq]
@@ -114,6 +121,8 @@ def plans_command(
     typer.echo(f"{total} solution trees; showing {len(plans)}")
     for k, entry in enumerate(plans, 1):
         typer.echo(f"{k}. {entry['tree']}")
+        if "permanent_joints" in entry:
+            typer.echo("     permanent joints made: " + "; ".join(entry["permanent_joints"]))
         for seq in entry.get("sequences", []):
             typer.echo("     assembly order: " + " ; ".join(seq))
 

@@ -203,6 +203,15 @@ def repair(
             }
             for case in cases or ()
         ],
+        "replaced_together": [
+            {
+                "targets": _parts(problem, group.targets),
+                "parts": _parts(problem, group.parts),
+                "joints": [assembly.attachment_label(a) for a in group.joints],
+                "text": group.describe(assembly),
+            }
+            for group in problem.replaced_together()
+        ],
         "count": count,
         "fixed_disassembly": fixed is not None,
         "cost_model": {
@@ -214,6 +223,10 @@ def repair(
     }
     if count_note is not None:
         document["count_note"] = count_note
+    # No sequence at all is a failed search: say why, and exit 1 after printing.
+    failed = report.no_sequence is not None
+    if failed:
+        document["no_sequence_reason"] = report.no_sequence
     if best:
         document["best"] = records[0] if records else None
         document["best_exact"] = best_exact
@@ -226,8 +239,10 @@ def repair(
         document["drawings"] = drawings
     if as_json:
         typer.echo(json.dumps(document, indent=2))
-        return
-    typer.echo(_human(problem, document, best, limit))
+    else:
+        typer.echo(_human(problem, document, best, limit))
+    if failed:
+        raise typer.Exit(1)
 
 
 def _human(problem: RepairProblem, doc: dict[str, Any], best: bool, limit: int | None) -> str:
@@ -239,6 +254,8 @@ def _human(problem: RepairProblem, doc: dict[str, Any], best: bool, limit: int |
         f"disassembly terminals: {_few(doc['disassembly_terminals'])}",
         f"reassembly terminals{union}: {_few(doc['reassembly_terminals'])}",
     ]
+    if "no_sequence_reason" not in doc:  # otherwise the reason says it
+        lines += [f"replaced together: {g['text']}" for g in doc["replaced_together"]]
     cases = doc["reassembly_cases"]
     if doc["count"] is None:
         lines.append(f"complete repair sequences: not counted ({doc['count_note']})")
@@ -253,10 +270,8 @@ def _human(problem: RepairProblem, doc: dict[str, Any], best: bool, limit: int |
         groups = f" (disassembly trees in {len(cases)} groups by kept tips)" if cases else ""
         lines.append(f"complete repair sequences: {doc['count']}{groups}")
     records = doc["sequences"]
-    if doc["count"] == 0:
-        lines.append(
-            "no complete repair sequence: the target cannot be freed or the product rebuilt"
-        )
+    if "no_sequence_reason" in doc:
+        lines.append(f"no complete repair sequence: {doc['no_sequence_reason']}")
     elif best:
         if not doc["best_exact"]:
             lines.append(f"not proven optimal: {doc['best_note']}")

@@ -19,6 +19,7 @@ import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
+from hyperarc.model.assembly import Attachment
 from hyperarc.readwrite.graph_export import ArcTables, json_counts, release_text, write_chunks
 from hyperarc.readwrite.text_records import Rendered, TextTable, records
 
@@ -53,8 +54,10 @@ def dot_chunks(
     subassembly size with the product on top, dead ends dashed. Each hyperarc (a 2-connector)
     is a small junction dot just below its parent: a stem from the parent to the dot, and the
     two arrows to the successors leaving the dot together. Its tooltip says which part leaves
-    along which directions and which attachments are released. Hyperarcs in
-    `highlight_arcs`, and the nodes they join, are drawn in bold colour.
+    along which directions and which attachments are released. A hyperarc that makes a
+    permanent joint (assembly only) has a hollow diamond junction, explained under the title;
+    its tooltip names the joint. Hyperarcs in `highlight_arcs`, and the nodes they join, are
+    drawn in bold colour.
 
     `group_junctions` puts each node and its junctions in an invisible cluster, so that dot
     keeps the junctions under their own parent instead of ordering a whole rank of junctions
@@ -76,7 +79,8 @@ def dot_chunks(
         "ranksep": "0.35",
         "fontname": "Helvetica",
         "labelloc": "t",
-        "label": a.name,
+        "label": a.name
+        + ("\n\u25c7 makes a permanent joint (assembly only)" if graph.arc_permanent.any() else ""),
     }
     if group_junctions:
         attrs["newrank"] = "true"
@@ -130,10 +134,24 @@ def dot_chunks(
     names = TextTable([dot_escape(graph.node_name(i)) for i in range(graph.n_nodes)])
     tables = ArcTables(graph)
     along = Rendered(tables.directions, lambda d: dot_escape(" along " + " ".join(d)) if d else "")
-    release = Rendered(
-        tables.releases,
-        lambda r: dot_escape("; release " + release_text(graph, r)) if r else "",
-    )
+
+    def fastener_note(r: tuple[Attachment, ...]) -> str:
+        released, made = release_text(graph, r), release_text(graph, r, releasable=False)
+        note = ("; release " + released if released else "") + (
+            "; makes the permanent joint " + made + " (assembly only)" if made else ""
+        )
+        return dot_escape(note)
+
+    def joint_mark(r: tuple[Attachment, ...]) -> str:
+        # A hyperarc making a permanent joint (assembly only) has a hollow diamond for a
+        # junction (a label beside it lands next to whichever junction dot finds room).
+        kinds = sorted({a.kind for a in r if not a.releasable})
+        if not kinds:
+            return ""
+        return ", shape=diamond, width=0.14, height=0.14, style=filled, fillcolor=white"
+
+    release = Rendered(tables.releases, fastener_note)
+    joint = Rendered(tables.releases, joint_mark)
     bold = f'color="{HIGHLIGHT}", penwidth=2.5'
     junction_style = TextTable(["", f', color="{HIGHLIGHT}", width=0.1, height=0.1'])
     stem_style = TextTable(["", ", " + bold])
@@ -156,6 +174,7 @@ def dot_chunks(
                 (chunk.direction, along.refresh()),
                 (chunk.release, release.refresh()),
                 '"',
+                (chunk.release, joint.refresh()),
                 (style, junction_style),
                 "];\n  n",
                 chunk.parent,

@@ -22,7 +22,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import UnionTable, connected, mask_scalar, unique_masks
+from hyperarc.model.masks import UnionTable, connected, unique_masks
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,20 +89,28 @@ class PruningChecker(SplitChecker, Protocol):
 
 @dataclass(frozen=True)
 class AttachmentCheck:
-    """Precondition 1: a split may release releasable attachments, never permanent ones."""
+    """Precondition 1: a split may release releasable attachments; permanent ones are made.
 
+    Seed section II reads the AND/OR graph as assembly plans found by a backward search over
+    reversible operations. A permanent joint is not reversible, but the assembly operation
+    that makes it is perfectly feasible, so by default (`cut_permanent` true) such splits are
+    kept and marked (`AndOrGraph.arc_permanent`); disassembly and repair refuse to use them.
+    With `cut_permanent` false the check rejects them, leaving only operations that can be
+    undone (the graph of a product that is only ever taken apart).
+    """
+
+    cut_permanent: bool = True
     name: str = "attachments"
 
     def admit(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
-        ok = np.ones(len(batch), dtype=bool)
-        for attachment in assembly.attachments:
-            if attachment.releasable:
-                continue
-            m = mask_scalar(attachment.mask, batch.parent.dtype)
-            ok &= ~(((batch.base & m) != 0) & ((batch.moving & m) != 0))
+        if self.cut_permanent:
+            return batch.directions
+        ok = ~assembly.joint_matrix(batch.base, batch.moving).any(axis=1)
         return np.where(ok, batch.directions, np.uint64(0))
 
     def pruning(self, assembly: Assembly) -> Pruning:
+        if self.cut_permanent:
+            return Pruning()
         return Pruning(never_cut=tuple(a.mask for a in assembly.attachments if not a.releasable))
 
 
@@ -211,18 +219,21 @@ class CheckerChain:
     checkers: tuple[SplitChecker, ...] = field(default_factory=tuple)
 
     def admit(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
-        directions = batch.directions
+        whole = batch
+        directions = whole.directions
         for checker in self.checkers:
             if not len(directions):
                 break
+            # Each checker sees the splits still alive, always cut from the whole batch (the
+            # direction array stays whole-length).
             keep = directions != 0
             if not keep.all():
                 batch = SplitBatch(
-                    batch.parent[keep], batch.base[keep], batch.moving[keep], directions[keep]
+                    whole.parent[keep], whole.base[keep], whole.moving[keep], directions[keep]
                 )
                 index = np.flatnonzero(keep)
             else:
-                batch = SplitBatch(batch.parent, batch.base, batch.moving, directions)
+                batch = SplitBatch(whole.parent, whole.base, whole.moving, directions)
                 index = None
             narrowed = np.asarray(checker.admit(assembly, batch), dtype=np.uint64)
             narrowed &= batch.directions  # a checker may only narrow

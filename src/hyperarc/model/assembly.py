@@ -116,6 +116,22 @@ def cuts(attachment: Any, first: Any, second: Any) -> Any:
     )
 
 
+@overload
+def joins(attachment: int, first: int, second: int) -> bool: ...
+@overload
+def joins(attachment: int | np.uint64, first: np.ndarray, second: np.ndarray) -> np.ndarray: ...
+def joins(attachment, first, second):  # type: ignore[no-untyped-def]
+    """Whether the split ``first | second`` separates parts of the attachment (mask).
+
+    The rule for permanent attachments: every such split, read as assembly, makes (part of)
+    the joint, and none can be undone. Works on integers and on mask arrays alike.
+
+    >>> joins(0b011, 0b001, 0b110), joins(0b101, 0b001, 0b010)
+    (True, False)
+    """
+    return ((attachment & first) != 0) & ((attachment & second) != 0)
+
+
 @dataclass(frozen=True)
 class Assembly:
     """A product: parts, contacts, attachments and directional blocking.
@@ -237,28 +253,85 @@ class Assembly:
         return tuple(tuple(local[d][i] | declared[d][i] for i in range(n)) for d in range(nd))
 
     def releases(self, first: int, second: int) -> tuple[Attachment, ...]:
-        """Attachments that a split of ``first | second`` cuts (seed precondition 1).
+        """Releasable attachments that a split of ``first | second`` undoes (seed
+        precondition 1).
 
         An attachment of three or more parts is released by the first split that separates
         any of its parts, the one whose parent still holds all of them; later splits of its
-        parts find it undone already.
+        parts find it undone already. Permanent attachments are never released: see `joints`.
 
         >>> a = Assembly(("A", "B"), attachments=(Attachment((0, 1), "bolt", True),))
         >>> [r.kind for r in a.releases(0b01, 0b10)]
         ['bolt']
         """
-        return tuple(a for a in self.attachments if cuts(a.mask, first, second))
+        return tuple(a for a in self.attachments if a.releasable and cuts(a.mask, first, second))
+
+    def joints(self, first: int, second: int) -> tuple[Attachment, ...]:
+        """Permanent attachments (weld, glue, ...) with parts on both sides of a split.
+
+        Read as assembly, the operation joining `first` and `second` makes these joints;
+        read as disassembly it would have to break them, so a disassembly never performs it.
+        Unlike `releases`, every split separating two parts of the attachment counts: none
+        of them can be undone.
+
+        >>> a = Assembly(("T", "B"), attachments=(Attachment((0, 1), "glue", False),))
+        >>> [j.kind for j in a.joints(0b01, 0b10)], a.releases(0b01, 0b10)
+        (['glue'], ())
+        """
+        return tuple(
+            a for a in self.attachments if not a.releasable and joins(a.mask, first, second)
+        )
 
     def release_matrix(self, first: np.ndarray, second: np.ndarray) -> np.ndarray:
-        """``out[s, k]``: split ``first[s] | second[s]`` cuts attachment k (as `releases`).
+        """``out[s, k]``: split ``first[s] | second[s]`` releases attachment k (`releases`),
+        or, for a permanent k, makes it (`joints`); one rule per kind, as the scalar forms.
 
         `first` and `second` are mask arrays (`hyperarc.model.masks`); one column per
         attachment, so a graph's hyperarcs are classified without a Python loop over them.
         """
         out = np.empty((len(first), len(self.attachments)), dtype=bool)
         for k, attachment in enumerate(self.attachments):
-            out[:, k] = cuts(mask_scalar(attachment.mask, first.dtype), first, second)
+            rule = cuts if attachment.releasable else joins
+            out[:, k] = rule(mask_scalar(attachment.mask, first.dtype), first, second)
         return out
+
+    def joint_matrix(self, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+        """``out[s, k]``: split s makes permanent attachment k (`joints`); releasable
+        attachments' columns are false."""
+        out = np.zeros((len(first), len(self.attachments)), dtype=bool)
+        for k, attachment in enumerate(self.attachments):
+            if not attachment.releasable:
+                m = mask_scalar(attachment.mask, first.dtype)
+                out[:, k] = joins(m, first, second)
+        return out
+
+    def attachment_label(self, attachment: Attachment) -> str:
+        """``box bolts (M–P)``: the fastener's name (or kind) and the parts it joins."""
+        parts = "\u2013".join(self.parts[p] for p in attachment.parts)
+        return f"{attachment.name or attachment.kind} ({parts})"
+
+    @cached_property
+    def permanent_neighbours(self) -> tuple[int, ...]:
+        """Per part, the mask of the parts joined to it by a permanent attachment."""
+        nb = [0] * self.n_parts
+        for a in self.attachments:
+            if a.releasable:
+                continue
+            for p in a.parts:
+                nb[p] |= a.mask & ~(1 << p)
+        return tuple(nb)
+
+    def permanently_joined(self, mask: int) -> int:
+        """The parts that can never be separated from those of `mask`: its closure under
+        permanent attachments (disassembly never breaks one)."""
+        closure, frontier = mask, mask
+        while frontier:
+            grown = 0
+            for p in bits(frontier):
+                grown |= self.permanent_neighbours[p]
+            frontier = grown & ~closure
+            closure |= grown
+        return closure
 
     def __str__(self) -> str:
         label = f"{self.name}: " if self.name else ""

@@ -53,6 +53,9 @@ class SolutionTree:
 
 
 TerminalTest = Callable[[int], bool]
+ArcTest = Callable[[int], bool]
+"""Whether a search may use hyperarc `arc` (e.g. a disassembly: not one making a permanent
+joint, `AndOrGraph.arc_permanent`)."""
 
 
 def _is_single(graph: AndOrGraph) -> TerminalTest:
@@ -66,14 +69,19 @@ def task_name(graph: AndOrGraph, arc: int) -> str:
     )
 
 
-def solvable_nodes(graph: AndOrGraph, terminal: TerminalTest) -> list[bool]:
-    """Which nodes have at least one solution tree whose tips all pass `terminal`."""
+def solvable_nodes(
+    graph: AndOrGraph, terminal: TerminalTest, usable: ArcTest | None = None
+) -> list[bool]:
+    """Which nodes have at least one solution tree whose tips all pass `terminal` (through
+    hyperarcs passing `usable`, all by default)."""
     ok = [False] * graph.n_nodes
     for node in range(graph.n_nodes - 1, -1, -1):
         if terminal(node):
             ok[node] = True
             continue
         for arc in graph.arcs_of(node):
+            if usable is not None and not usable(arc):
+                continue
             if ok[int(graph.arc_base[arc])] and ok[int(graph.arc_moving[arc])]:
                 ok[node] = True
                 break
@@ -86,21 +94,26 @@ def solution_trees(
     *,
     terminal: TerminalTest | None = None,
     limit: int | None = None,
+    usable: ArcTest | None = None,
 ) -> Iterator[SolutionTree]:
     """Lazily enumerate the solution trees from `node` (seed Appendices I and II).
 
     A node for which `terminal` holds is a tip (default: single parts). Branches that cannot
     be completed are skipped before they are entered, so each tree costs time proportional
-    to its size. `limit` stops after that many trees.
+    to its size. `limit` stops after that many trees; `usable` restricts the hyperarcs.
     """
     terminal = terminal or _is_single(graph)
-    ok = solvable_nodes(graph, terminal)
-    trees = _trees(graph, node, terminal, ok)
+    ok = solvable_nodes(graph, terminal, usable)
+    trees = _trees(graph, node, terminal, ok, usable)
     return islice(trees, limit) if limit is not None else trees
 
 
 def _trees(
-    graph: AndOrGraph, node: int, terminal: TerminalTest, ok: list[bool]
+    graph: AndOrGraph,
+    node: int,
+    terminal: TerminalTest,
+    ok: list[bool],
+    usable: ArcTest | None = None,
 ) -> Iterator[SolutionTree]:
     mask = graph.node_mask(node)
     if terminal(node):
@@ -110,10 +123,10 @@ def _trees(
         return
     for arc in graph.arcs_of(node):
         b, m = int(graph.arc_base[arc]), int(graph.arc_moving[arc])
-        if not (ok[b] and ok[m]):
+        if not (ok[b] and ok[m]) or (usable is not None and not usable(arc)):
             continue
-        for left in _trees(graph, b, terminal, ok):
-            for right in _trees(graph, m, terminal, ok):
+        for left in _trees(graph, b, terminal, ok, usable):
+            for right in _trees(graph, m, terminal, ok, usable):
                 yield SolutionTree(mask, arc, (left, right))
 
 

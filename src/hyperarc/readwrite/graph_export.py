@@ -13,8 +13,10 @@ Formats (`hyperarc.export.write_graph` picks one by the file name's suffix):
 - ``.json``: one object with ``assembly``, ``parts``, ``directions``, optional ``counts``,
   ``nodes`` (``id``, ``name``, ``parts``, ``size``, ``dead_end``) and ``hyperarcs`` (``id``,
   ``parent``, ``children`` = ``[base, moving]``, ``moving`` = the child that leaves,
-  ``directions`` it can leave along, ``releases`` = the attachments to undo first). Ids are
-  node and hyperarc indices; node 0 is the product.
+  ``directions`` it can leave along, ``releases`` = the attachments to undo first,
+  ``joins`` = the permanent attachments the operation makes, read as assembly: a hyperarc
+  with ``joins`` is assembly only and never undone). Ids are node and hyperarc indices;
+  node 0 is the product.
 - ``.graphml``: a bipartite directed graph, one vertex per subassembly (``n<i>``) and one per
   hyperarc (``h<a>``), edges parent -> hyperarc -> base and moving; it loads with
   ``networkx.read_graphml``.
@@ -190,12 +192,19 @@ def json_chunks(graph: AndOrGraph, counts: Mapping[str, Any] | None = None) -> I
 
     tables = ArcTables(graph)
     directions = Rendered(tables.directions, lambda d: _compact(list(d)))
-    releases = Rendered(
-        tables.releases,
-        lambda rs: _compact(
-            [{"name": r.name, "kind": r.kind, "parts": _part_names(graph, r.parts)} for r in rs]
-        ),
-    )
+
+    def fasteners(rs: tuple[Attachment, ...], releasable: bool) -> str:
+        return _compact(
+            [
+                {"name": r.name, "kind": r.kind, "parts": _part_names(graph, r.parts)}
+                for r in rs
+                if r.releasable == releasable
+            ]
+        )
+
+    # The coded sets hold both kinds (`Assembly.release_matrix`); each key keeps its own.
+    releases = Rendered(tables.releases, lambda rs: fasteners(rs, True))
+    joins = Rendered(tables.releases, lambda rs: fasteners(rs, False))
     for chunk in tables.chunks():
         text = records(
             len(chunk),
@@ -214,6 +223,8 @@ def json_chunks(graph: AndOrGraph, counts: Mapping[str, Any] | None = None) -> I
                 (chunk.direction, directions.refresh()),
                 ',"releases":',
                 (chunk.release, releases.refresh()),
+                ',"joins":',
+                (chunk.release, joins.refresh()),
                 "}",
             ],
         )
@@ -235,6 +246,7 @@ _GRAPHML_KEYS = (
     ("v_dead_end", "node", "dead_end", "boolean"),
     ("v_directions", "node", "directions", "string"),
     ("v_releases", "node", "releases", "string"),
+    ("v_joins", "node", "joins", "string"),
     ("e_role", "edge", "role", "string"),
 )
 
@@ -243,10 +255,15 @@ def _data(key: str, value: object) -> str:
     return f'<data key="{key}">{xml_escape(str(value))}</data>'
 
 
-def release_text(graph: AndOrGraph, releases: tuple[Attachment, ...]) -> str:
-    """``lock A (connector: A M); box bolts (bolt: M P)``: names, kinds and parts."""
+def release_text(
+    graph: AndOrGraph, releases: tuple[Attachment, ...], releasable: bool = True
+) -> str:
+    """``lock A (connector: A M); box bolts (bolt: M P)``: names, kinds and parts of the
+    releasable attachments of `releases` (of the permanent ones if `releasable` is false)."""
     return "; ".join(
-        f"{r.name or r.kind} ({r.kind}: {' '.join(_part_names(graph, r.parts))})" for r in releases
+        f"{r.name or r.kind} ({r.kind}: {' '.join(_part_names(graph, r.parts))})"
+        for r in releases
+        if r.releasable == releasable
     )
 
 
@@ -285,7 +302,13 @@ def graphml_chunks(graph: AndOrGraph, counts: Mapping[str, Any] | None = None) -
 
     tables = ArcTables(graph)
     directions = Rendered(tables.directions, lambda d: _data("v_directions", " ".join(d)))
-    releases = Rendered(tables.releases, lambda r: _data("v_releases", release_text(graph, r)))
+    releases = Rendered(
+        tables.releases,
+        lambda r: (
+            _data("v_releases", release_text(graph, r))
+            + _data("v_joins", release_text(graph, r, releasable=False))
+        ),
+    )
     for chunk in tables.chunks():
         h = chunk.ids
         yield records(

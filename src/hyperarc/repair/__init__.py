@@ -17,6 +17,7 @@ from hyperarc.repair.replace import (
     ReassemblyCase,
     RepairProblem,
     RepairSequence,
+    ReplacedTogether,
     all_reassembly_terminals,
     check_disassembly,
     count_repair_sequences,
@@ -27,6 +28,7 @@ from hyperarc.repair.replace import (
     replace_part,
     solve_assembly,
     solve_task,
+    why_no_repair,
 )
 from hyperarc.repair.steps import Step, repair_steps
 
@@ -40,6 +42,7 @@ __all__ = [
     "ReassemblyCase",
     "RepairProblem",
     "RepairSequence",
+    "ReplacedTogether",
     "Step",
     "all_reassembly_terminals",
     "best_sequence",
@@ -57,4 +60,5 @@ __all__ = [
     "sequence_cost",
     "solve_assembly",
     "solve_task",
+    "why_no_repair",
 ]

@@ -202,7 +202,7 @@ def _graph_table(
             table[node] = {(kept, None, None): (0.0, None)}
             continue
         acc: dict[State, Entry] = {}
-        for arc, b, m in _arcs_of(graph, node):
+        for arc, b, m in _arcs_of(graph, node, mode):
             if table[b] and table[m]:
                 costs.combine(arc, phase, table[b], table[m], acc)
         table[node] = acc
@@ -424,7 +424,7 @@ def disassemblies_by_cost(
         finish[node] = min(
             (
                 costs.cost(a, DISASSEMBLY) + finish[b] + finish[m]
-                for a, b, m in _arcs_of(graph, node)
+                for a, b, m in _arcs_of(graph, node, mode)
             ),
             default=math.inf,
         )
@@ -443,7 +443,7 @@ def disassemblies_by_cost(
             continue
         node, rest = open_nodes[0], open_nodes[1:]
         rest_bound = sum(finish[n] for n in rest)
-        for arc, b, m in _arcs_of(graph, node):
+        for arc, b, m in _arcs_of(graph, node, mode):
             if math.isinf(finish[b]) or math.isinf(finish[m]):
                 continue
             paid = spent + costs.cost(arc, DISASSEMBLY)

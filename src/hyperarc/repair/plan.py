@@ -30,6 +30,7 @@ from hyperarc.repair.replace import (
     count_trees_with_terminals,
     reassembly_cases,
     replace_part,
+    why_no_repair,
 )
 
 BEST_SAMPLE = 500
@@ -44,7 +45,8 @@ class RepairReport:
     guard; `count_limit` is then the guard's error); `sequences` are the listed (or the best)
     sequences with their costs; `best_exact` tells, for a best search, whether the answer is
     proven optimal (None when no best search was asked for) and `best_note` how it was found
-    otherwise.
+    otherwise. `no_sequence` says why, when the request found no complete sequence at all
+    (a failed search; see `why_no_repair`).
     """
 
     problem: RepairProblem
@@ -55,6 +57,7 @@ class RepairReport:
     sequences: tuple[tuple[RepairSequence, float], ...]
     best_exact: bool | None
     best_note: str | None
+    no_sequence: str | None = None
 
     @property
     def count(self) -> int | None:
@@ -129,6 +132,17 @@ def plan_repair(
         for sequence in replace_part(problem, min(limit, sys.maxsize), fixed):
             total, costed = sequence_cost(problem, sequence, model)
             listed.append((costed, total))
+    count = None if cases is None else sum(case.sequences for case in cases)
+    asked = best or limit > 0
+    failed = count == 0 or (count is None and asked and not listed)
     return RepairReport(
-        problem, model, fixed, cases, count_limit, tuple(listed), best_exact, best_note
+        problem,
+        model,
+        fixed,
+        cases,
+        count_limit,
+        tuple(listed),
+        best_exact,
+        best_note,
+        why_no_repair(problem) if failed else None,
     )

@@ -14,6 +14,13 @@ trees of the product's AND/OR graph; they differ only in which nodes are termina
 
 A complete repair sequence is a pair (disassembly tree, reassembly tree that follows it).
 
+Permanent joints. The graph keeps the operations that make a permanent joint (weld, glue):
+they are assembly operations. A disassembly never uses one, so every disassembly tip is a
+union of groups of permanently joined parts, and a target is freed only together with its
+whole group (`Assembly.permanently_joined`): the group must be replaced as one, with new
+parts for all of it (`ReplacedTogether`). The reassembly may make such joints again (glue
+the new part in).
+
 Counting without enumerating. The reassembly terminals depend on the disassembly tree only
 through its *kept tips* (the tips holding no target). A dynamic programme over the nodes in
 topological order maps, at every node, each possible set of kept tips to the number of
@@ -33,14 +40,14 @@ it; the lazy enumeration never builds them and is not bounded.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from itertools import islice
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, LimitExceeded
-from hyperarc.model.assembly import Assembly, bits
+from hyperarc.model.assembly import Assembly, Attachment, bits
 from hyperarc.plans.trees import SolutionTree, solution_trees
 
 DISASSEMBLY = "disassembly"
@@ -68,12 +75,15 @@ class Mode:
 
     In disassembly mode a node (mask) is terminal when it holds no target, or only spared
     parts. In reassembly mode the terminals are an explicit set of node masks.
+    `makes_joints` false (disassembly) bars the hyperarcs that make a permanent joint: they
+    cannot be undone.
     """
 
     name: str
     targets: int = 0
     spared: int = 0
     terminals: frozenset[int] | None = None
+    makes_joints: bool = True
 
     def is_terminal(self, mask: int) -> bool:
         if self.terminals is not None:
@@ -81,18 +91,31 @@ class Mode:
         return (mask & self.targets) == 0 or (mask & ~self.spared) == 0
 
 
-def _arcs_of(graph: AndOrGraph, node: int) -> Iterator[tuple[int, int, int]]:
-    """The hyperarcs of `node` as ``(arc, base node, moving node)`` Python integers.
+def _arcs_of(graph: AndOrGraph, node: int, mode: Mode) -> Iterator[tuple[int, int, int]]:
+    """The hyperarcs of `node` that `mode` may use, as ``(arc, base node, moving node)``
+    Python integers (a disassembly skips those making a permanent joint).
 
     Made per node on demand rather than cached: graphs of millions of hyperarcs stay arrays.
     """
     lo, hi = int(graph.arc_offsets[node]), int(graph.arc_offsets[node + 1])
-    return zip(
+    arcs = zip(
         range(lo, hi),
         graph.arc_base[lo:hi].tolist(),
         graph.arc_moving[lo:hi].tolist(),
         strict=True,
     )
+    if mode.makes_joints:
+        return arcs
+    permanent = graph.arc_permanent
+    return (item for item in arcs if not permanent[item[0]])
+
+
+def usable_arcs(graph: AndOrGraph, mode: Mode) -> Callable[[int], bool] | None:
+    """The hyperarc test of `mode` for `solution_trees` (None: every hyperarc)."""
+    if mode.makes_joints:
+        return None
+    permanent = graph.arc_permanent
+    return lambda arc: not permanent[arc]
 
 
 @lru_cache(maxsize=16)
@@ -109,7 +132,7 @@ def reachable_nodes(graph: AndOrGraph, mode: Mode, root: int = 0) -> list[int]:
         node = stack.pop()
         if mode.is_terminal(masks[node]):
             continue
-        for _, b, m in _arcs_of(graph, node):
+        for _, b, m in _arcs_of(graph, node, mode):
             for child in (b, m):
                 if child not in seen:
                     seen.add(child)
@@ -140,7 +163,7 @@ class RepairProblem:
 
     @cached_property
     def disassembly_mode(self) -> Mode:
-        return Mode(DISASSEMBLY, self.targets, self.spared)
+        return Mode(DISASSEMBLY, self.targets, self.spared, makes_joints=False)
 
     def disassembly_terminals(self) -> list[int]:
         """Masks of the graph's nodes that are terminal for disassembly, in graph order."""
@@ -173,6 +196,52 @@ class RepairProblem:
     def in_graph_order(self, masks: Iterable[int]) -> list[int]:
         wanted = set(masks)
         return [m for m in _masks(self.graph) if m in wanted]
+
+    def replaced_together(self) -> tuple[ReplacedTogether, ...]:
+        """The groups of parts that permanent joints force to be replaced with a target.
+
+        A disassembly never breaks a permanent joint, so a target leaves the product only
+        with every part permanently joined to it; all of them are discarded and need new
+        parts. One entry per group holding a target and some other part, in part order.
+        """
+        assembly = self.assembly
+        groups: list[ReplacedTogether] = []
+        left = self.targets
+        while left:
+            group = assembly.permanently_joined(left & -left)
+            left &= ~group
+            if group & (group - 1) == 0:
+                continue
+            joints = tuple(a for a in assembly.attachments if not a.releasable and a.mask & group)
+            groups.append(ReplacedTogether(group & self.targets, group, joints))
+        return tuple(groups)
+
+
+@dataclass(frozen=True)
+class ReplacedTogether:
+    """Target parts (`targets`, a mask) that permanent `joints` bind to other parts: the whole
+    group `parts` must be taken out and replaced as one."""
+
+    targets: int
+    parts: int
+    joints: tuple[Attachment, ...]
+
+    def missing(self, spared: int) -> int:
+        """Parts of the group without a new part at hand."""
+        return self.parts & ~spared
+
+    def describe(self, assembly: Assembly) -> str:
+        """``M is welded permanently to P (box weld (M–P)): M, P are replaced together``."""
+        targets = ", ".join(sorted(assembly.names(self.targets), key=assembly.part_index.get))
+        others = ", ".join(
+            sorted(assembly.names(self.parts & ~self.targets), key=assembly.part_index.get)
+        )
+        joints = "; ".join(assembly.attachment_label(a) for a in self.joints)
+        group = ", ".join(sorted(assembly.names(self.parts), key=assembly.part_index.get))
+        return (
+            f"{targets} is joined permanently to {others} ({joints}): a disassembly never "
+            f"breaks a permanent joint, so {group} are replaced together"
+        )
 
 
 def _part_list(
@@ -237,13 +306,21 @@ def solve_assembly(
     tips are the terminals of `mode`, lazily; a terminal node is its own only solution."""
     graph = problem.graph
     masks = _masks(graph)
-    return solution_trees(graph, node, terminal=lambda n: mode.is_terminal(masks[n]), limit=limit)
+    return solution_trees(
+        graph,
+        node,
+        terminal=lambda n: mode.is_terminal(masks[n]),
+        limit=limit,
+        usable=usable_arcs(graph, mode),
+    )
 
 
 def solve_task(problem: RepairProblem, arc: int, mode: Mode) -> Iterator[SolutionTree]:
     """The seed's Solve-Task (Appendix II): the solutions through hyperarc `arc` — the product
     of the solutions of its two successor nodes (nothing if either has none)."""
     graph = problem.graph
+    if not mode.makes_joints and graph.arc_permanent[arc]:
+        return
     parent = int(graph.arc_parent[arc])
     base, moving = int(graph.arc_base[arc]), int(graph.arc_moving[arc])
     mask = graph.node_mask(parent)
@@ -311,8 +388,13 @@ def check_disassembly(
             source, None, "expected a tree from the whole product", parameter=parameter
         )
 
+    graph = problem.graph
+
     def walk(t: SolutionTree) -> None:
         name = assembly.node_name(t.node)
+        if t.arc is not None and graph.arc_permanent[t.arc]:
+            joints = "; ".join(assembly.attachment_label(a) for a in graph.hyperarc(t.arc).joints)
+            raise InputError(source, name, f"this split would break the permanent joint {joints}")
         if t.arc is None and not mode.is_terminal(t.node):
             raise InputError(
                 source,
@@ -351,7 +433,7 @@ def kept_tip_table(
             table[node] = {kept: 1}
             continue
         acc: dict[frozenset[int], int] = defaultdict(int)
-        for _, b, m in _arcs_of(graph, node):
+        for _, b, m in _arcs_of(graph, node, mode):
             left, right = table[b], table[m]
             if not left or not right:
                 continue
@@ -374,7 +456,7 @@ def count_trees_with_terminals(graph: AndOrGraph, terminals: frozenset[int]) -> 
         if masks[node] in terminals:
             count[node] = 1
         else:
-            count[node] = sum(count[b] * count[m] for _, b, m in _arcs_of(graph, node))
+            count[node] = sum(count[b] * count[m] for _, b, m in _arcs_of(graph, node, mode))
     return count[0]
 
 
@@ -419,6 +501,17 @@ def count_repair_sequences(
     return sum(case.sequences for case in reassembly_cases(problem, max_states))
 
 
+def _solvable(graph: AndOrGraph, mode: Mode, nodes: list[int]) -> dict[int, bool]:
+    """Per node of `nodes` (reachable in `mode`, sorted), whether a tree of `mode` solves it."""
+    masks = _masks(graph)
+    solvable: dict[int, bool] = {}
+    for node in reversed(nodes):
+        solvable[node] = mode.is_terminal(masks[node]) or any(
+            solvable[b] and solvable[m] for _, b, m in _arcs_of(graph, node, mode)
+        )
+    return solvable
+
+
 def all_reassembly_terminals(problem: RepairProblem) -> list[int]:
     """Union of the reassembly terminal sets over all disassembly trees (graph order).
 
@@ -429,11 +522,7 @@ def all_reassembly_terminals(problem: RepairProblem) -> list[int]:
     graph, mode = problem.graph, problem.disassembly_mode
     masks = _masks(graph)
     nodes = reachable_nodes(graph, mode)
-    solvable: dict[int, bool] = {}
-    for node in reversed(nodes):
-        solvable[node] = mode.is_terminal(masks[node]) or any(
-            solvable[b] and solvable[m] for _, b, m in _arcs_of(graph, node)
-        )
+    solvable = _solvable(graph, mode, nodes)
     if not solvable[0]:
         return []
     on_tree = {0}
@@ -445,7 +534,44 @@ def all_reassembly_terminals(problem: RepairProblem) -> list[int]:
             if not problem.holds_target(masks[node]):
                 kept.add(masks[node])
             continue
-        for _, b, m in _arcs_of(graph, node):
+        for _, b, m in _arcs_of(graph, node, mode):
             if solvable[b] and solvable[m]:
                 on_tree.update((b, m))
     return problem.in_graph_order(problem.reassembly_terminals(kept))
+
+
+def why_no_repair(problem: RepairProblem) -> str:
+    """Why the problem has no complete repair sequence, as a sentence a person can act on.
+
+    In order: a permanent joint binds a target to parts without new parts; no disassembly
+    frees the targets (naming the subassemblies where every disassembly gets stuck); no
+    reassembly rebuilds the product after any disassembly.
+    """
+    assembly = problem.assembly
+    for group in problem.replaced_together():
+        missing = group.missing(problem.spared)
+        if missing:
+            names = ", ".join(sorted(assembly.names(missing), key=assembly.part_index.get))
+            return f"{group.describe(assembly)}; new parts are needed for {names} as well"
+    graph, mode = problem.graph, problem.disassembly_mode
+    masks = _masks(graph)
+    nodes = reachable_nodes(graph, mode)
+    if not _solvable(graph, mode, nodes)[0]:
+        stuck = [
+            assembly.node_name(masks[n])
+            for n in nodes
+            if not mode.is_terminal(masks[n]) and not any(True for _ in _arcs_of(graph, n, mode))
+        ]
+        targets = ", ".join(sorted(assembly.names(problem.targets), key=assembly.part_index.get))
+        where = (
+            f"; every disassembly gets stuck at {', '.join(stuck[:8])}"
+            + (f" ... ({len(stuck)} in all)" if len(stuck) > 8 else "")
+            + " (no feasible split there can be undone)"
+            if stuck
+            else ""
+        )
+        return (
+            f"no disassembly frees {targets}: each leaves a target with parts that have "
+            f"no new parts{where}"
+        )
+    return "no reassembly rebuilds the product from the parts kept and the new parts"

@@ -5,7 +5,8 @@ side): for each operation, release the attachments it cuts, then move the moving
 base along a direction in which it is free. Then the tips holding a target are discarded and
 the new parts taken out. Reassembly runs the reassembly tree in post-order (both sides built
 before they are joined): each operation is a disassembly operation reversed — the moving side
-is inserted along the opposite direction and the attachments are fastened again.
+is inserted along the opposite direction and the attachments are fastened again; where it
+makes a permanent joint, the joint is made ("glue T to B"). A disassembly never breaks one.
 """
 
 from __future__ import annotations
@@ -49,8 +50,7 @@ class Step:
 
 def attachment_label(graph: AndOrGraph, attachment: Attachment) -> str:
     """``box bolts (M–P)``: the fastener's name (or kind) and the parts it joins."""
-    parts = "\u2013".join(graph.assembly.parts[p] for p in attachment.parts)
-    return f"{attachment.name or attachment.kind} ({parts})"
+    return graph.assembly.attachment_label(attachment)
 
 
 def _preorder(tree: SolutionTree) -> list[SolutionTree]:
@@ -146,4 +146,6 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
         )
         for attachment in h.releases:
             add(REASSEMBLY, "fasten", f"fasten {attachment_label(graph, attachment)}")
+        for phrase in graph.joint_phrases(arc):
+            add(REASSEMBLY, "join", phrase)
     return steps
