@@ -104,7 +104,7 @@ class AndOrGraph:
             return np.zeros(self.n_hyperarcs, dtype=bool)
         masks = self.node_masks
         joints = self.assembly.joint_matrix(masks[self.arc_base], masks[self.arc_moving])
-        return joints.any(axis=1)
+        return np.asarray(joints.any(axis=1), dtype=bool)
 
     @cached_property
     def _index(self) -> dict[int, int]:

@@ -209,6 +209,10 @@ class Assembly:
         """
         return self._joiner.join(self.parts[i] for i in bits(mask))
 
+    def part_list(self, mask: int) -> str:
+        """``P, M``: the names of the parts of `mask` in file order, for sentences."""
+        return ", ".join(self.parts[i] for i in bits(mask))
+
     def names(self, mask: int) -> frozenset[str]:
         return frozenset(self.parts[i] for i in bits(mask))
 

@@ -403,6 +403,7 @@ def best_sequence_among(
 
 # ------------------------------------------------------ best-first (big products)
 
+
 def disassemblies_by_cost(
     problem: RepairProblem, model: CostModel = FEWEST_OPERATIONS
 ) -> Iterator[tuple[SolutionTree, float]]:

@@ -232,12 +232,10 @@ class ReplacedTogether:
 
     def describe(self, assembly: Assembly) -> str:
         """``M is welded permanently to P (box weld (M–P)): M, P are replaced together``."""
-        targets = ", ".join(sorted(assembly.names(self.targets), key=assembly.part_index.get))
-        others = ", ".join(
-            sorted(assembly.names(self.parts & ~self.targets), key=assembly.part_index.get)
-        )
+        targets = assembly.part_list(self.targets)
+        others = assembly.part_list(self.parts & ~self.targets)
         joints = "; ".join(assembly.attachment_label(a) for a in self.joints)
-        group = ", ".join(sorted(assembly.names(self.parts), key=assembly.part_index.get))
+        group = assembly.part_list(self.parts)
         return (
             f"{targets} is joined permanently to {others} ({joints}): a disassembly never "
             f"breaks a permanent joint, so {group} are replaced together"
@@ -551,7 +549,7 @@ def why_no_repair(problem: RepairProblem) -> str:
     for group in problem.replaced_together():
         missing = group.missing(problem.spared)
         if missing:
-            names = ", ".join(sorted(assembly.names(missing), key=assembly.part_index.get))
+            names = assembly.part_list(missing)
             return f"{group.describe(assembly)}; new parts are needed for {names} as well"
     graph, mode = problem.graph, problem.disassembly_mode
     masks = _masks(graph)
@@ -562,7 +560,7 @@ def why_no_repair(problem: RepairProblem) -> str:
             for n in nodes
             if not mode.is_terminal(masks[n]) and not any(True for _ in _arcs_of(graph, n, mode))
         ]
-        targets = ", ".join(sorted(assembly.names(problem.targets), key=assembly.part_index.get))
+        targets = assembly.part_list(problem.targets)
         where = (
             f"; every disassembly gets stuck at {', '.join(stuck[:8])}"
             + (f" ... ({len(stuck)} in all)" if len(stuck) > 8 else "")
