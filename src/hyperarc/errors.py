@@ -72,6 +72,13 @@ class InputError(HyperarcError):
         )
 
 
+class OutputError(InputError):
+    """An output file could not be written: names the path and the reason, in one line."""
+
+    def __init__(self, target: str, message: str) -> None:
+        super().__init__(target, None, message)
+
+
 class LimitExceeded(HyperarcError):
     """A user-set guard (such as ``max_nodes``) stopped a computation before it finished."""
 

@@ -25,7 +25,7 @@ def part_runs(cli, path: Path):
     yield cli("feeder", path)
     yield cli("orient", path)
     yield cli("simulate", path)
-    yield cli("configmap", path, "--push-angle", "30", "--out", out)
+    yield cli("configmap", path, "--push-angle", "150", "--out", out)
     assert not out.exists()
 
 

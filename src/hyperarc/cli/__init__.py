@@ -7,7 +7,12 @@ with exit status 2 (the architecture notes: errors are part of the interface).
 
 from __future__ import annotations
 
+import contextlib
+import signal
 import sys
+import threading
+from collections.abc import Iterator
+from typing import Any
 
 from typer import Abort
 from typer._click.exceptions import ClickException, NoArgsIsHelpError, UsageError
@@ -25,8 +30,46 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
 from hyperarc.cli.app import app
 from hyperarc.cli.common import flag_of
 from hyperarc.errors import HyperarcError, printable_line
+from hyperarc.readwrite.output import remove_pending_outputs
 
 EXIT_BAD_INPUT = 2
+#: The shell's status for "killed by signal N" is 128 + N (130 for Ctrl-C, 143 for SIGTERM).
+_SIGNAL_STATUS_BASE = 128
+_SIGNAL_WORDS: dict[int, str] = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
+
+
+class Interrupted(BaseException):
+    """SIGINT or SIGTERM arrived. A BaseException, so no ``except Exception`` swallows it and
+    Typer does not turn it into a silent exit status; unwinding runs every ``finally``, so
+    temporary output files are removed and old outputs stay as they were."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+@contextlib.contextmanager
+def _signals_as_exceptions() -> Iterator[None]:
+    """While the CLI runs, SIGINT and SIGTERM raise `Interrupted` (then later ones are ignored,
+    so cleanup is not cut short); the previous handlers come back afterwards."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous: dict[int, Any] = {}
+
+    def stop(signum: int, frame: object) -> None:
+        for sig in previous:
+            signal.signal(sig, signal.SIG_IGN)
+        raise Interrupted(signum)
+
+    for sig in _SIGNAL_WORDS:
+        with contextlib.suppress(ValueError, OSError):
+            previous[sig] = signal.signal(sig, stop)
+    try:
+        yield
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -36,7 +79,11 @@ def main(argv: list[str] | None = None) -> None:
     naming the option, instead of Typer's framed panel.
     """
     try:
-        result = app(args=argv, prog_name="hyperarc", standalone_mode=False)
+        with _signals_as_exceptions():
+            result = app(args=argv, prog_name="hyperarc", standalone_mode=False)
+    except Interrupted as stop:
+        remove_pending_outputs()
+        _fail(_SIGNAL_WORDS.get(stop.signum, "stopped"), _SIGNAL_STATUS_BASE + stop.signum)
     except HyperarcError as error:
         _fail(error.describe(flag_of), EXIT_BAD_INPUT)
     except NoArgsIsHelpError as error:
@@ -49,7 +96,15 @@ def main(argv: list[str] | None = None) -> None:
     except ClickException as error:
         _fail(error.format_message(), error.exit_code)
     except (Abort, KeyboardInterrupt):
-        _fail("interrupted", 130)
+        _fail("interrupted", _SIGNAL_STATUS_BASE + signal.SIGINT)
+    except OSError as error:
+        # Writers and readers name their files; this is the last guard (standard output on a
+        # full disk, say), so no OS error reaches a user as a traceback.
+        where = f"{error.filename}: " if error.filename else "input/output: "
+        _fail(f"{where}{(error.strerror or type(error).__name__).lower()}", EXIT_BAD_INPUT)
+    if result == _SIGNAL_STATUS_BASE + signal.SIGINT:
+        # Typer turns a KeyboardInterrupt it catches into this status without a word.
+        _fail("interrupted", result)
     sys.exit(result if isinstance(result, int) else 0)
 
 

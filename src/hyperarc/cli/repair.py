@@ -9,7 +9,6 @@ number of disassembly and reassembly trees it accounts for (their products sum t
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -18,7 +17,8 @@ import typer
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import build_graph, flag_of, open_product
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_number, excerpt
+from hyperarc.model.names import name_problem
 from hyperarc.plans.costs import PlanCost, TaskWeights, describe, resolve_cost
 from hyperarc.plans.trees import format_tree, parse_tree
 from hyperarc.repair import (
@@ -30,6 +30,7 @@ from hyperarc.repair import (
     repair_problem,
     repair_steps,
 )
+from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
 from hyperarc.repair.plan import BEST_SAMPLE, plan_repair
 from hyperarc.repair.replace import DEFAULT_MAX_STATES
 
@@ -85,14 +86,17 @@ def _check_options(limit: int | None, direction_change: float, fmt: str, name: s
 
     if limit is not None and limit < 0:
         raise InputError("--limit", None, f"expected a number of sequences >= 0, got {limit}")
-    if not math.isfinite(direction_change) or direction_change < 0:
-        raise InputError("--direction-change", None, "expected a finite weight >= 0")
+    # The library's range (`CostModel` checks the total too), checked before any work.
+    check_number(direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
     if fmt not in FORMATS:
         raise InputError(
             "--format", None, f"unknown format '{fmt}' (expected one of {', '.join(FORMATS)})"
         )
     if not name or "/" in name or "\\" in name or name.startswith("."):
         raise InputError("--name", None, "expected a plain file-name prefix such as 'repair'")
+    problem = name_problem(name)  # the one name rule: printable, at most MAX_NAME_LENGTH
+    if problem is not None:
+        raise InputError("--name", None, f"{excerpt(name)}: {problem}")
 
 
 @app.command("repair")

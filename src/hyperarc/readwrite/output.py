@@ -3,40 +3,80 @@
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import tempfile
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
-from hyperarc.errors import InputError
+from hyperarc.errors import OutputError, excerpt
+
+#: The longest file name most file systems take, in bytes (NAME_MAX).
+MAX_FILE_NAME_BYTES = 255
+
+# Temporary files not yet moved onto their targets, so a signal handler can remove them.
+_PENDING: set[Path] = set()
 
 
 @contextlib.contextmanager
 def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
     """Yield a temporary path beside `target`; move it onto `target` only on success.
 
-    Writers (matplotlib, graphviz, plain text) write to the yielded path. If they raise,
-    the temporary file is removed and `target` is left as it was.
+    Writers (matplotlib, graphviz, plain text) write to the yielded path. If they raise, or
+    the process is interrupted (the CLI turns SIGINT and SIGTERM into exceptions), the
+    temporary file is removed and `target` is left as it was. Every `OSError` on the way
+    (permission denied, no space left, file too large, name too long) becomes one
+    `OutputError` naming `target`.
     """
     target = Path(target)
     directory = target.parent if str(target.parent) else Path(".")
+    source = str(target)
+    if len(os.fsencode(target.name)) > MAX_FILE_NAME_BYTES:
+        raise OutputError(
+            source, f"file name too long (expected at most {MAX_FILE_NAME_BYTES} bytes)"
+        )
     if not directory.is_dir():
-        raise InputError(str(target), None, f"output folder '{directory}' does not exist")
+        raise OutputError(source, f"output folder {excerpt(str(directory))} does not exist")
     if target.is_dir():
-        raise InputError(str(target), None, "expected a file name for the output, found a folder")
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=directory)
+        raise OutputError(source, "expected a file name for the output, found a folder")
+    # A short temporary name: the target's own name may already be near the length limit.
+    suffix = target.suffix if len(target.suffix) <= 12 else ""
+    try:
+        fd, tmp_name = tempfile.mkstemp(
+            prefix=f".{target.stem[:40]}.", suffix=suffix, dir=directory
+        )
+    except OSError as exc:
+        raise OutputError(source, f"cannot write: {_reason(exc)}") from None
     os.close(fd)
     tmp = Path(tmp_name)
-    # mkstemp makes the file private; give the result the permissions a plain open() would.
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)
+    _PENDING.add(tmp)
     try:
+        # mkstemp makes the file private; give the result the permissions a plain open() would.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         yield tmp
         os.replace(tmp, target)
+    except OSError as exc:
+        raise OutputError(source, f"cannot write: {_reason(exc)}") from None
     finally:
-        with contextlib.suppress(FileNotFoundError):
+        _PENDING.discard(tmp)
+        with contextlib.suppress(OSError):
             tmp.unlink()
+
+
+def remove_pending_outputs() -> None:
+    """Remove every temporary output file not yet moved into place (for signal handlers)."""
+    for tmp in list(_PENDING):
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        _PENDING.discard(tmp)
+
+
+def _reason(exc: OSError) -> str:
+    if exc.errno == errno.EFBIG:
+        return "file too large (the file-size limit, ulimit -f, was reached)"
+    return (exc.strerror or type(exc).__name__).lower()
 
 
 def write_text_atomically(target: str | os.PathLike[str], text: str) -> None:
@@ -55,9 +95,9 @@ def ensure_directory(path: str | os.PathLike[str]) -> Path:
     """Create an output folder (for ``--draw DIR``) or fail with a one-line error."""
     path = Path(path)
     if path.exists() and not path.is_dir():
-        raise InputError(str(path), None, "expected a folder for the drawings, found a file")
+        raise OutputError(str(path), "expected a folder for the drawings, found a file")
     try:
         path.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise InputError(str(path), None, f"cannot create folder: {exc.strerror}") from exc
+        raise OutputError(str(path), f"cannot create folder: {_reason(exc)}") from None
     return path

@@ -36,6 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph, Hyperarc
+from hyperarc.errors import check_number
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.plans.costs import COSTS, Operations, PlanCost
 from hyperarc.plans.trees import SolutionTree
@@ -58,6 +59,11 @@ OperationCost = Callable[[Hyperarc, str], float]
 "reassembly" (one Python call per hyperarc; the costs of `hyperarc.plans.costs` are vectorised)."""
 
 
+#: The largest weight per change of direction: sequences have far fewer than 10**9 steps, so
+#: every total stays below 2**53 and two totals that differ by one operation stay distinct.
+MAX_DIRECTION_CHANGE = 1e6
+
+
 @dataclass(frozen=True)
 class CostModel:
     """Per-operation cost plus a weight per change of direction between consecutive steps.
@@ -70,6 +76,10 @@ class CostModel:
     operation: PlanCost | OperationCost = field(default_factory=Operations)
     direction_change: float = 0.0
     name: str = "operations"
+
+    def __post_init__(self) -> None:
+        # Bounded so sums of weights stay finite and exact enough to rank (no inf ties).
+        check_number(self.direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
 
     @classmethod
     def from_cost(cls, cost: PlanCost, extra_direction_change: float = 0.0) -> CostModel:
