@@ -173,27 +173,41 @@ def blocking(
     return frozenset(found), rays
 
 
-def _blocked_pairs(env: _Envelopes, length: float, resolution: int) -> Iterable[tuple[int, int]]:
-    """Ordered pairs (i, j) with i blocked by j along the family's direction."""
+def _coarse_grid(env: _Envelopes, resolution: int) -> tuple[np.ndarray, np.ndarray, float]:
     lo, hi = env.lo, env.hi
     extent = max(float(hi[:, 0].max() - lo[:, 0].min()), float(hi[:, 1].max() - lo[:, 1].min()))
     pitch = extent / resolution
     gu = _axis_grid(float(lo[:, 0].min()), float(hi[:, 0].max()), pitch, _PHASE)
     gv = _axis_grid(float(lo[:, 1].min()), float(hi[:, 1].max()), pitch, _PHASE)
-    windows = []
-    near, far = [], []
-    for k in range(len(env.bodies)):
+    return gu, gv, pitch
+
+
+def _blocked_pairs(
+    env: _Envelopes,
+    length: float,
+    resolution: int,
+    movers: Iterable[int] | None = None,
+    obstacles: Iterable[int] | None = None,
+) -> Iterable[tuple[int, int]]:
+    """Ordered pairs (i, j) with i blocked by j along the family's direction.
+
+    `movers` and `obstacles` restrict the pairs tried (default: all bodies).
+    """
+    lo, hi = env.lo, env.hi
+    gu, gv, pitch = _coarse_grid(env, resolution)
+    count = len(env.bodies)
+    movers = list(range(count)) if movers is None else list(movers)
+    obstacles = list(range(count)) if obstacles is None else list(obstacles)
+    windows: dict[int, tuple[int, int, int, int]] = {}
+    near: dict[int, np.ndarray] = {}
+    far: dict[int, np.ndarray] = {}
+    for k in sorted(set(movers) | set(obstacles)):
         iu = np.searchsorted(gu, [lo[k, 0], hi[k, 0]])
         iv = np.searchsorted(gv, [lo[k, 1], hi[k, 1]])
-        windows.append((iu[0], iu[1], iv[0], iv[1]))
-        n, f = env.cast(k, gu[iu[0] : iu[1]], gv[iv[0] : iv[1]])
-        near.append(n)
-        far.append(f)
-    count = len(env.bodies)
-    for i in range(count):
-        for j in range(count):
-            if i == j or (lo[j, 2] + length >= hi[i, 2] and hi[j, 2] - length <= lo[i, 2]):
-                pass
+        windows[k] = (int(iu[0]), int(iu[1]), int(iv[0]), int(iv[1]))
+        near[k], far[k] = env.cast(k, gu[iu[0] : iu[1]], gv[iv[0] : iv[1]])
+    for i in movers:
+        for j in obstacles:
             if i == j or hi[j, 2] - lo[i, 2] <= length:
                 continue  # j lies wholly behind i
             wi, wj = windows[i], windows[j]
@@ -214,6 +228,40 @@ def _blocked_pairs(env: _Envelopes, length: float, resolution: int) -> Iterable[
                 env, i, j, candidate, gu[u0:u1], gv[v0:v1], pitch, length
             ):
                 yield i, j
+
+
+@dataclass(frozen=True)
+class SweepCheck:
+    """One side swept along one direction against the parts of the other side."""
+
+    direction: str
+    hits: tuple[str, ...]
+
+    @property
+    def clear(self) -> bool:
+        return not self.hits
+
+
+def sweep_check(
+    moving: Sequence[Body],
+    base: Sequence[Body],
+    directions: DirectionSet,
+    direction: int,
+    length: float,
+    *,
+    resolution: int = DEFAULT_RESOLUTION,
+) -> SweepCheck:
+    """Sweep the moving side (as one rigid body) along `direction` to infinity; which base
+    parts does it pass through? Same tolerance rules as `blocking`."""
+    import trimesh
+
+    union = Body("moving", trimesh.util.concatenate([b.mesh for b in moving]))
+    vector = np.asarray(directions.directions[direction].vector, dtype=float)
+    env = _Envelopes([union, *base], vector)
+    hit = sorted(
+        j for _, j in _blocked_pairs(env, length, resolution, [0], range(1, len(base) + 1))
+    )
+    return SweepCheck(directions.directions[direction].name, tuple(base[j - 1].name for j in hit))
 
 
 def _refined(

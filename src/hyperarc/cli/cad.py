@@ -152,3 +152,97 @@ def import_command(
     typer.echo(f"  blocking pairs  {pairs} (listed directions; opposites implied)")
     typer.echo(f"  tolerance       {model.length:.4g} file units")
     typer.echo(f"  written         {out}  (attachments left for you to add)")
+
+
+@app.command("verify")
+def verify_command(
+    file: CadFileArg,
+    plan: Annotated[
+        str | None,
+        typer.Option(
+            "--plan", help="A solution tree in the seed's list syntax (default: the first plan)."
+        ),
+    ] = None,
+    model_file: Annotated[
+        Path | None,
+        typer.Option(
+            "--model",
+            help="Plan from this native file (e.g. an edited import) instead of the CAD model.",
+        ),
+    ] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    tolerance: ToleranceOpt = 5e-4,
+    directions: DirectionsOpt = "6",
+    split: SplitOpt = "auto",
+) -> None:
+    """Replay a plan on the geometry: sweep each moving side against its base; exit 1 on a hit."""
+    from hyperarc.andor import generate
+    from hyperarc.cad.bodies import is_cad_path, read_bodies
+    from hyperarc.cad.replay import replay_plan
+    from hyperarc.cli.common import print_json
+    from hyperarc.plans.trees import format_tree, parse_tree, solution_trees
+
+    if not is_cad_path(file):
+        raise InputError(str(file), None, "verify needs the CAD model (STEP or mesh files)")
+    options = import_options(tolerance, directions, split)
+    model = open_cad(file, options)
+    if model_file is None:
+        assembly = model.assembly()
+    else:
+        from hyperarc.readwrite import read_assembly
+
+        assembly = read_assembly(model_file)
+        if set(assembly.parts) != set(model.parts):
+            raise InputError(
+                str(model_file), "parts", f"expected the parts of {file} ({len(model.parts)})"
+            )
+    graph = generate(assembly)
+    if plan is None:
+        tree = next(iter(solution_trees(graph, limit=1)), None)
+        if tree is None:
+            raise InputError(str(file), None, "the model has no plan to verify (no solution tree)")
+    else:
+        tree = parse_tree(graph, plan, source="--plan")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # already reported by open_cad
+        bodies = read_bodies(file, split=options.split)
+    replay = replay_plan(bodies, model, graph, tree)
+    if as_json:
+        print_json(
+            {
+                "plan": format_tree(graph, tree),
+                "clear": replay.clear,
+                "steps": [
+                    {
+                        "step": s.step,
+                        "task": s.task,
+                        "moving": list(s.moving),
+                        "base": list(s.base),
+                        "clear": s.clear,
+                        "direction": s.direction,
+                        "checks": [
+                            {"direction": c.direction, "hits": list(c.hits)} for c in s.checks
+                        ],
+                    }
+                    for s in replay.steps
+                ],
+            }
+        )
+    else:
+        typer.echo(f"plan: {format_tree(graph, tree)}")
+        for s in replay.steps:
+            verdict = f"clear along {s.direction}" if s.clear else "COLLIDES along every direction"
+            typer.echo(f"step {s.step}  {s.task}: {verdict}")
+            typer.echo(f"  moving  {'+'.join(s.moving)}")
+            typer.echo(f"  base    {'+'.join(s.base)}")
+            for c in s.checks:
+                typer.echo(
+                    f"  {c.direction:>8}  " + ("clear" if c.clear else "hits " + ", ".join(c.hits))
+                )
+        bad = sum(1 for s in replay.steps if not s.clear)
+        typer.echo(
+            f"{len(replay.steps)} steps, "
+            + ("all collision-free" if replay.clear else f"{bad} colliding")
+        )
+    if not replay.clear:
+        raise typer.Exit(1)
