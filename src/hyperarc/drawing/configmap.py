@@ -29,19 +29,36 @@ from hyperarc.configmap.search import SearchResult
 from hyperarc.configmap.symbolic import rectangularise
 from hyperarc.readwrite.output import write_with
 
+# Feasible cells are shaded as an image and outlined by a contour drawn in points, so a band
+# one cell wide stays visible however small the figure: the image alone, resampled to the
+# figure's pixels, dropped whole bands (720 cells into 390 pixels lost the inputs 8-143 and
+# 143-215 deg of the L-bracket's first fence).
+BAND_FILL = "Blues"
+BAND_EDGE = "#1f4e79"
+BAND_LINE = 1.1
+
 
 def _show_map(ax: Any, gm: GridMap, title: str, bands: bool = False, cuts: Any = ()) -> None:
+    import numpy as np
+
     deg = math.degrees(gm.inputs.period)
+    out_deg = math.degrees(gm.outputs.period)
     ax.imshow(
         gm.relation.T,
         origin="lower",
-        extent=(0, deg, 0, math.degrees(gm.outputs.period)),
-        cmap="Blues",
+        extent=(0, deg, 0, out_deg),
+        cmap=BAND_FILL,
         vmin=0,
-        vmax=1.0,
-        interpolation="nearest",
+        vmax=1.6,
+        interpolation="antialiased",
         aspect="equal",
     )
+    # Zero padding closes the outlines at the borders; cell centres carry the contour.
+    padded = np.pad(gm.relation.astype(float), 1)
+    xs = (np.arange(gm.inputs.cells + 2) - 0.5) * deg / gm.inputs.cells
+    ys = (np.arange(gm.outputs.cells + 2) - 0.5) * out_deg / gm.outputs.cells
+    if gm.relation.any():
+        ax.contour(xs, ys, padded.T, levels=[0.5], colors=BAND_EDGE, linewidths=BAND_LINE)
     if bands:
         sym = rectangularise(gm, cuts=cuts)
         for i, j in sym.pairs:
@@ -56,8 +73,9 @@ def _show_map(ax: Any, gm: GridMap, title: str, bands: bool = False, cuts: Any =
                                     math.degrees(b1 - b0),
                                     fill=False,
                                     linestyle=":",
-                                    linewidth=0.8,
+                                    linewidth=1.2,
                                     edgecolor="#b03030",
+                                    zorder=3,
                                 )
                             )
     ax.set_xlim(0, deg)
@@ -169,9 +187,15 @@ def draw_search_tree(
     place(nodes[0])
     width = max(slot[0], 1.0)
     depth = max(levels)
+    sibling_rank = {k.index: r for kids in children.values() for r, k in enumerate(kids)}
+
+    def labelled(n: Any) -> bool:
+        """Pruned branches go unlabelled (their marker says enough) unless the tree is small:
+        at depth 3 and beyond their labels were what overlapped."""
+        return n.index in on_path or n.status != "pruned" or len(shown) <= 25
 
     def writer(tmp: Path) -> None:
-        fig, ax = plt.subplots(figsize=(min(2 + 0.45 * width, 40), 1.6 + 1.5 * depth), dpi=110)
+        fig, ax = plt.subplots(figsize=(min(2 + 0.55 * width, 40), 1.6 + 1.5 * depth), dpi=110)
         for n in shown:
             if n.parent is None:
                 continue
@@ -191,10 +215,12 @@ def draw_search_tree(
             others = len(n.alternatives) or len(getattr(n.operation, "group", ()) or ())
             if others:
                 op += f" +{others}"
-            if len(shown) <= 60 or n.index in on_path:
+            if labelled(n):
+                # Siblings' labels alternate along their edges so neighbours do not collide.
+                t = 0.38 if sibling_rank[n.index] % 2 else 0.62
                 ax.text(
-                    0.5 * (px + cx),
-                    0.5 * (py + cy),
+                    px + t * (cx - px),
+                    py + t * (cy - py),
                     op,
                     fontsize=6,
                     ha="center",
@@ -214,7 +240,7 @@ def draw_search_tree(
                 linewidths=0.6,
                 zorder=3,
             )
-            if len(shown) <= 60 or n.index in on_path:
+            if labelled(n):
                 ax.text(
                     x[n.index],
                     -n.depth - 0.18,
@@ -234,6 +260,8 @@ def draw_search_tree(
             )
         left_out = len(nodes) - len(shown)
         note = f" ({left_out} more nodes not drawn)" if left_out else ""
+        if len(shown) > 25:
+            note += "; pruned branches unlabelled"
         ax.set_title(f"{title}: {len(nodes)} nodes, {result.expanded} expanded{note}", fontsize=9)
         ax.legend(loc="lower left", fontsize=7, ncol=4)
         ax.set_yticks([-d for d in range(depth + 1)])
