@@ -16,7 +16,7 @@ solution tree is an assembly plan, and disassembly searches skip the flagged hyp
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
@@ -40,9 +40,20 @@ def joint_phrase(assembly: Assembly, attachment: Attachment, joined: int, onto: 
 class Hyperarc:
     """One disassembly operation: split `parent` into `base` and `moving`.
 
-    `directions` are the names of the directions along which `moving` leaves `base`;
-    `releases` the releasable attachments the split must undo first; `joints` the permanent
-    attachments the operation makes when read as assembly (non-empty: it cannot be undone).
+    `parent`, `base` and `moving` are the subassemblies' part masks (bit k = part k), and
+    `parent_node`, `base_node`, `moving_node` their node indices in the graph. `directions`
+    are the names of the directions along which `moving` leaves `base`; `releases` the
+    releasable attachments the split must undo first; `joints` the permanent attachments the
+    operation makes when read as assembly (non-empty: it cannot be undone).
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(3))
+    >>> arc = graph.hyperarc(0)
+    >>> graph.node_name(arc.parent_node), arc.parent == graph.node_mask(arc.parent_node)
+    ('d0+d1+d2', True)
+    >>> [graph.node_name(n) for n in arc.child_nodes], arc.directions
+    (['d0+d1', 'd2'], ('+x', '+y', '-y', '+z', '-z'))
     """
 
     index: int
@@ -52,15 +63,24 @@ class Hyperarc:
     directions: tuple[str, ...]
     releases: tuple[Attachment, ...]
     joints: tuple[Attachment, ...] = ()
+    parent_node: int = field(kw_only=True)
+    base_node: int = field(kw_only=True)
+    moving_node: int = field(kw_only=True)
 
     @property
     def children(self) -> tuple[int, int]:
+        """Masks of the two successors, base first."""
         return (self.base, self.moving)
 
     @property
     def makes_permanent_joint(self) -> bool:
         """Whether the operation makes a permanent joint, hence is assembly only."""
         return bool(self.joints)
+
+    @property
+    def child_nodes(self) -> tuple[int, int]:
+        """Node indices of the two successors, base first."""
+        return (self.base_node, self.moving_node)
 
 
 @dataclass(frozen=True, eq=False)
@@ -129,14 +149,25 @@ class AndOrGraph:
         return range(int(self.arc_offsets[node]), int(self.arc_offsets[node + 1]))
 
     def hyperarc(self, arc: int) -> Hyperarc:
-        """The value view of hyperarc `arc` (masks, direction names, releases, joints)."""
-        parent = self.node_mask(int(self.arc_parent[arc]))
-        base = self.node_mask(int(self.arc_base[arc]))
-        moving = self.node_mask(int(self.arc_moving[arc]))
+        """The value view of hyperarc `arc` (node indices and masks, directions, releases,
+        joints)."""
+        nodes = int(self.arc_parent[arc]), int(self.arc_base[arc]), int(self.arc_moving[arc])
+        parent, base, moving = (self.node_mask(n) for n in nodes)
         directions = self.assembly.directions.names_of(int(self.arc_directions[arc]))
         releases = self.assembly.releases(base, moving)
         joints = self.assembly.joints(base, moving)
-        return Hyperarc(arc, parent, base, moving, directions, releases, joints)
+        return Hyperarc(
+            arc,
+            parent,
+            base,
+            moving,
+            directions,
+            releases,
+            joints,
+            parent_node=nodes[0],
+            base_node=nodes[1],
+            moving_node=nodes[2],
+        )
 
     def joint_phrases(self, arc: int) -> tuple[str, ...]:
         """What the operation makes, as words: ``("glue T to B",)`` (empty if nothing).

@@ -9,10 +9,8 @@ from typing import Any
 
 from hyperarc.andor import AndOrGraph, generate
 from hyperarc.errors import InputError
+from hyperarc.inputs import load_assembly
 from hyperarc.model.assembly import Assembly
-from hyperarc.readwrite import read_blocking_graphs, read_product
-from hyperarc.readwrite.assembly_file import load_document
-from hyperarc.readwrite.blocking_graphs import part_id
 
 
 def flag_of(parameter: str) -> str:
@@ -24,37 +22,22 @@ def flag_of(parameter: str) -> str:
     return "--" + parameter.replace("_", "-")
 
 
-def load_contacts(path: Path) -> list[tuple[str, str]]:
-    """A contact graph for blocking-graph folders: a YAML/JSON list of part-name pairs."""
-    document = load_document(path)
-    if isinstance(document, dict) and "contacts" in document:
-        document = document["contacts"]
-    if not isinstance(document, list):
-        raise InputError(str(path), "contacts", "expected a list of [part, part] pairs")
-    pairs = []
-    for k, item in enumerate(document):
-        if not (isinstance(item, list | tuple) and len(item) == 2):
-            raise InputError(str(path), f"contacts[{k}]", "expected a pair [part, part]")
-        first = part_id(item[0], str(path), f"contacts[{k}][0]")
-        pairs.append((first, part_id(item[1], str(path), f"contacts[{k}][1]")))
-    return pairs
-
-
 def open_product(file: Path, contacts: Path | None = None) -> Assembly:
-    """Read FILE (native assembly file or blocking-graph folder), with optional contacts."""
+    """Read FILE (a CAD file, or any product `hyperarc.load_assembly` reads), with contacts.
+
+    CAD files go through `hyperarc.cli.cad.open_cad`, which prints the importer's warnings.
+    """
     if contacts is not None:
         if not file.is_dir():
             raise InputError("--contacts", None, "only applies to a folder of blocking graphs")
-        return read_blocking_graphs(
-            file, contacts=load_contacts(contacts), contacts_source=str(contacts)
-        )
+        return load_assembly(file, contacts=contacts)
     from hyperarc.cad.bodies import is_cad_path
 
     if is_cad_path(file):
         from hyperarc.cli.cad import open_cad
 
         return open_cad(file).assembly()
-    return read_product(file)
+    return load_assembly(file)
 
 
 def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:

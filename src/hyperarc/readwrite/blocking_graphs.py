@@ -75,7 +75,7 @@ def read_blocking_graphs(
     path: str | Path,
     contacts: list[tuple[str, str]] | None = None,
     name: str | None = None,
-    contacts_source: str = "--contacts",
+    contacts_source: str = "contacts",
 ) -> Assembly:
     """Read a folder of per-axis blocking graphs into an `Assembly`.
 
@@ -154,3 +154,21 @@ def read_blocking_graphs(
         name=name or (folder.parent.name if folder.name == "GroundTruth" else folder.name),
         all_in_contact=contacts is None,
     )
+
+
+def read_contacts(path: str | Path) -> list[tuple[str, str]]:
+    """A contact graph for a blocking-graph folder: a YAML/JSON list of part-name pairs
+    (or a mapping whose ``contacts`` key holds that list)."""
+    source = str(path)
+    document = load_document(path)
+    if isinstance(document, dict) and "contacts" in document:
+        document = document["contacts"]
+    if not isinstance(document, list):
+        raise InputError(source, "contacts", "expected a list of [part, part] pairs")
+    pairs = []
+    for k, item in enumerate(document):
+        if not (isinstance(item, list | tuple) and len(item) == 2):
+            raise InputError(source, f"contacts[{k}]", "expected a pair [part, part]")
+        first = part_id(item[0], source, f"contacts[{k}][0]")
+        pairs.append((first, part_id(item[1], source, f"contacts[{k}][1]")))
+    return pairs

@@ -1,0 +1,129 @@
+"""`load`: read any input the command line reads, chosen by what the path is.
+
+A folder is a set of blocking graphs (`hyperarc.readwrite.blocking_graphs`); a file is read by
+the loader registered for its suffix. The native ``.yaml`` / ``.yml`` / ``.json`` documents
+are an assembly file (`hyperarc.readwrite.assembly_file`) or, when they hold ``vertices``
+and no ``parts``, a planar part file (`hyperarc.readwrite.part_file`). A new file format
+registers its reader with `register_loader`, and `load`, `load_assembly` and every command
+that opens a product accept it from then on.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from hyperarc.errors import InputError
+from hyperarc.model.assembly import Assembly
+
+Loader = Callable[[Path], Any]
+"""Reads one file (a path) into a value; raises `InputError` naming the file."""
+
+LOADERS: dict[str, Loader] = {}
+"""File suffix (lower case, with the dot) -> its loader."""
+
+
+def register_loader(suffixes: Iterable[str], loader: Loader) -> None:
+    """Make `load` read files with these suffixes (``".step"``) through `loader`."""
+    for suffix in suffixes:
+        LOADERS[suffix.lower()] = loader
+
+
+def _read_native(path: Path) -> Any:
+    from hyperarc.readwrite.assembly_file import assembly_from_document
+    from hyperarc.readwrite.reader import read_document
+
+    document = read_document(path)
+    if isinstance(document, dict) and "vertices" in document and "parts" not in document:
+        from hyperarc.readwrite.part_file import part_from_document
+
+        return part_from_document(document, str(path), default_name=path.stem)
+    return assembly_from_document(document, source=str(path))
+
+
+register_loader((".yaml", ".yml", ".json"), _read_native)
+
+
+def load(
+    path: str | os.PathLike[str],
+    *,
+    contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None = None,
+) -> Any:
+    """Read the product, part or other input at `path`.
+
+    A folder is read as blocking graphs, with `contacts` (a contacts file or a list of
+    part-name pairs) for its liaison graph; a file by the loader of its suffix (an
+    `Assembly` for assembly files, a `hyperarc.manipulation.geometry.Part` for part files).
+    Raises `InputError` naming the path for anything it cannot read.
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (folder / "pair.yaml").write_text("{parts: [A, B], contacts: [[A, B]]}")
+    >>> load(folder / "pair.yaml").parts
+    ('A', 'B')
+    >>> _ = (folder / "square.yaml").write_text("vertices: [[0, 0], [1, 0], [1, 1], [0, 1]]")
+    >>> load(folder / "square.yaml").name
+    'square'
+    """
+    path = Path(path)
+    if path.is_dir():
+        return _read_folder(path, contacts)
+    if contacts is not None:
+        raise InputError(
+            None, None, "only applies to a folder of blocking graphs", parameter="contacts"
+        )
+    if not path.exists():
+        raise InputError(str(path), None, "no such file or folder")
+    loader = LOADERS.get(path.suffix.lower())
+    if loader is None:
+        known = ", ".join(sorted(LOADERS))
+        raise InputError(
+            str(path), None, f"unknown kind of file (expected a folder or one of {known})"
+        )
+    return loader(path)
+
+
+def _read_folder(
+    path: Path, contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None
+) -> Assembly:
+    from hyperarc.readwrite.blocking_graphs import read_blocking_graphs, read_contacts
+
+    if contacts is None:
+        return read_blocking_graphs(path)
+    if isinstance(contacts, str | os.PathLike):
+        return read_blocking_graphs(
+            path, contacts=read_contacts(contacts), contacts_source=str(contacts)
+        )
+    return read_blocking_graphs(path, contacts=list(contacts))
+
+
+def load_assembly(
+    path: str | os.PathLike[str],
+    *,
+    contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None = None,
+) -> Assembly:
+    """`load` for products only: raises `InputError` when `path` holds something else.
+
+    >>> import tempfile, pathlib
+    >>> file = pathlib.Path(tempfile.mkdtemp()) / "pair.json"
+    >>> _ = file.write_text('{"parts": ["A", "B"], "contacts": [["A", "B"]]}')
+    >>> load_assembly(file).n_parts
+    2
+    """
+    value = load(path, contacts=contacts)
+    if not isinstance(value, Assembly):
+        raise InputError(
+            str(path),
+            None,
+            f"expected an assembly file or a blocking-graph folder, got a {_kind(value)}",
+        )
+    return value
+
+
+def _kind(value: Any) -> str:
+    return "part file" if type(value).__name__ == "Part" else f"{type(value).__name__} file"
+
+
+__all__ = ["LOADERS", "Loader", "load", "load_assembly", "register_loader"]
