@@ -1,9 +1,10 @@
 """`load`: read any input the command line reads, chosen by what the path is.
 
 A folder is a set of blocking graphs (`hyperarc.readwrite.blocking_graphs`); a file is read by
-the loader registered for its suffix. The native ``.yaml`` / ``.yml`` / ``.json`` documents
-are an assembly file (`hyperarc.readwrite.assembly_file`) or, when they hold ``vertices``
-and no ``parts``, a planar part file (`hyperarc.readwrite.part_file`). A new file format
+the loader registered for its suffix, and as a native document when none is. The native
+``.yaml`` / ``.yml`` / ``.json`` documents are an assembly file
+(`hyperarc.readwrite.assembly_file`) or, when they hold ``vertices`` and no ``parts``, a
+planar part file (`hyperarc.readwrite.part_file`). A new file format
 registers its reader with `register_loader`, and `load`, `load_assembly` and every command
 that opens a product accept it from then on.
 """
@@ -26,7 +27,16 @@ LOADERS: dict[str, Loader] = {}
 
 
 def register_loader(suffixes: Iterable[str], loader: Loader) -> None:
-    """Make `load` read files with these suffixes (``".step"``) through `loader`."""
+    """Make `load` read files with these suffixes (``".step"``) through `loader`.
+
+    >>> import tempfile, pathlib
+    >>> register_loader([".pairs"], lambda path: path.read_text().split())
+    >>> file = pathlib.Path(tempfile.mkdtemp()) / "x.pairs"
+    >>> _ = file.write_text("A B")
+    >>> load(file)
+    ['A', 'B']
+    >>> del LOADERS[".pairs"]
+    """
     for suffix in suffixes:
         LOADERS[suffix.lower()] = loader
 
@@ -76,13 +86,8 @@ def load(
         )
     if not path.exists():
         raise InputError(str(path), None, "no such file or folder")
-    loader = LOADERS.get(path.suffix.lower())
-    if loader is None:
-        known = ", ".join(sorted(LOADERS))
-        raise InputError(
-            str(path), None, f"unknown kind of file (expected a folder or one of {known})"
-        )
-    return loader(path)
+    # A file with a suffix nobody registered is read as a native YAML document, as always.
+    return LOADERS.get(path.suffix.lower(), _read_native)(path)
 
 
 def _read_folder(
@@ -94,7 +99,7 @@ def _read_folder(
         return read_blocking_graphs(path)
     if isinstance(contacts, str | os.PathLike):
         return read_blocking_graphs(
-            path, contacts=read_contacts(contacts), contacts_source=str(contacts)
+            path, contacts=read_contacts(Path(contacts)), contacts_source=str(contacts)
         )
     return read_blocking_graphs(path, contacts=list(contacts))
 

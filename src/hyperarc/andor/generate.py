@@ -372,6 +372,11 @@ def generate(
     `replace_defaults`, `checkers` are the only preconditions. `max_nodes`
     stops the search with `LimitExceeded` once more nodes than that have been found; it is
     checked after each wave of expansion, so one wave may run past it.
+
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(4))  # connected runs of discs: 4*5/2 nodes
+    >>> graph.n_nodes, graph.n_hyperarcs
+    (10, 10)
     """
     n = assembly.n_parts
     dtype = mask_dtype(n)

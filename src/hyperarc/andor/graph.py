@@ -144,6 +144,11 @@ class AndOrGraph:
     def node_name(self, node: int) -> str:
         return self.assembly.node_name(self.node_mask(node))
 
+    def task_name(self, arc: int) -> str:
+        """The seed's task symbol of hyperarc `arc`: ``base|moving`` (section III)."""
+        base, moving = int(self.arc_base[arc]), int(self.arc_moving[arc])
+        return f"{self.node_name(base)}|{self.node_name(moving)}"
+
     def arcs_of(self, node: int) -> range:
         """Indices of the hyperarcs leaving `node`."""
         return range(int(self.arc_offsets[node]), int(self.arc_offsets[node + 1]))

@@ -15,7 +15,6 @@ from collections.abc import Iterator
 from typing import Any
 
 from typer import Abort
-from typer._click.exceptions import ClickException, NoArgsIsHelpError, UsageError
 
 from hyperarc.cli import (  # noqa: F401  (register commands)
     assembly,
@@ -86,15 +85,6 @@ def main(argv: list[str] | None = None) -> None:
         _fail(_SIGNAL_WORDS.get(stop.signum, "stopped"), _SIGNAL_STATUS_BASE + stop.signum)
     except HyperarcError as error:
         _fail(error.describe(flag_of), EXIT_BAD_INPUT)
-    except NoArgsIsHelpError as error:
-        # `hyperarc` or a group without a command: show the help, as Typer would.
-        print(error.ctx.get_help() if error.ctx else str(error), file=sys.stderr)
-        sys.exit(EXIT_BAD_INPUT)
-    except UsageError as error:
-        command = error.ctx.command_path if error.ctx else "hyperarc"
-        _fail(f"{error.format_message()} (see '{command} --help')", EXIT_BAD_INPUT)
-    except ClickException as error:
-        _fail(error.format_message(), error.exit_code)
     except (Abort, KeyboardInterrupt):
         _fail("interrupted", _SIGNAL_STATUS_BASE + signal.SIGINT)
     except OSError as error:
@@ -102,10 +92,36 @@ def main(argv: list[str] | None = None) -> None:
         # full disk, say), so no OS error reaches a user as a traceback.
         where = f"{error.filename}: " if error.filename else "input/output: "
         _fail(f"{where}{(error.strerror or type(error).__name__).lower()}", EXIT_BAD_INPUT)
+    except Exception as error:
+        kind = _parsing_error(error)
+        if kind is None:
+            raise
+        _report_parsing_error(error, kind)
     if result == _SIGNAL_STATUS_BASE + signal.SIGINT:
         # Typer turns a KeyboardInterrupt it catches into this status without a word.
         _fail("interrupted", result)
     sys.exit(result if isinstance(result, int) else 0)
+
+
+# Typer raises click's exception classes for bad command lines but does not export them, so
+# they are recognised by their documented names (`click.exceptions`), most specific first.
+_PARSING_ERRORS = ("NoArgsIsHelpError", "UsageError", "ClickException")
+
+
+def _parsing_error(error: Exception) -> str | None:
+    names = {cls.__name__ for cls in type(error).__mro__}
+    return next((kind for kind in _PARSING_ERRORS if kind in names), None)
+
+
+def _report_parsing_error(error: Any, kind: str) -> None:
+    if kind == "NoArgsIsHelpError":
+        # `hyperarc` or a group without a command: show the help, as Typer would.
+        print(error.ctx.get_help() if error.ctx else str(error), file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
+    if kind == "UsageError":
+        command = error.ctx.command_path if error.ctx else "hyperarc"
+        _fail(f"{error.format_message()} (see '{command} --help')", EXIT_BAD_INPUT)
+    _fail(error.format_message(), error.exit_code)
 
 
 def _fail(message: str, status: int) -> None:

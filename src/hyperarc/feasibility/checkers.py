@@ -259,7 +259,12 @@ def combined_pruning(assembly: Assembly, checkers: Sequence[SplitChecker]) -> Pr
 
 
 def default_checkers(assembly: Assembly) -> tuple[SplitChecker, ...]:
-    """The checkers an assembly's own description asks for: attachments, then stability."""
+    """The checkers an assembly's own description asks for: attachments, then stability.
+
+    >>> from hyperarc.synthetic import chain
+    >>> [checker.name for checker in default_checkers(chain(3))]
+    ['attachments', 'stability']
+    """
     return (AttachmentCheck(), StabilityCheck(assembly.stability, assembly.unstable))
 
 

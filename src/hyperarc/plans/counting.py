@@ -84,10 +84,22 @@ def sequence_counts(graph: AndOrGraph) -> list[int]:
 
 
 def count_solution_trees(graph: AndOrGraph, node: int = 0) -> int:
-    """Solution trees of the AND/OR graph from `node` (default: the product)."""
+    """Solution trees of the AND/OR graph from `node` (default: the product).
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> count_solution_trees(generate(chain(5)))  # Catalan(4) ways to split a row of 5
+    14
+    """
     return tree_counts(graph)[node]
 
 
 def count_sequences(graph: AndOrGraph, node: int = 0) -> int:
-    """Linear assembly sequences (linear extensions of all solution trees) from `node`."""
+    """Linear assembly sequences (linear extensions of all solution trees) from `node`.
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> count_sequences(generate(chain(5)))  # (n - 1)! for a row of n discs
+    24
+    """
     return sequence_counts(graph)[node]

@@ -18,6 +18,7 @@ import networkx as nx
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
+from hyperarc.model.assembly import bits
 
 
 @dataclass(frozen=True)
@@ -63,10 +64,8 @@ def _is_single(graph: AndOrGraph) -> TerminalTest:
 
 
 def task_name(graph: AndOrGraph, arc: int) -> str:
-    """The task symbol of a hyperarc: ``base|moving``."""
-    return (
-        f"{graph.node_name(int(graph.arc_base[arc]))}|{graph.node_name(int(graph.arc_moving[arc]))}"
-    )
+    """The task symbol of a hyperarc: ``base|moving`` (`AndOrGraph.task_name`)."""
+    return graph.task_name(arc)
 
 
 def solvable_nodes(
@@ -101,6 +100,12 @@ def solution_trees(
     A node for which `terminal` holds is a tip (default: single parts). Branches that cannot
     be completed are skipped before they are entered, so each tree costs time proportional
     to its size. `limit` stops after that many trees; `usable` restricts the hyperarcs.
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(3))
+    >>> [tree.n_operations for tree in solution_trees(graph)]
+    [2, 2]
     """
     terminal = terminal or _is_single(graph)
     ok = solvable_nodes(graph, terminal, usable)
@@ -132,7 +137,14 @@ def _trees(
 
 # ------------------------------------------------------------------ list syntax
 def format_tree(graph: AndOrGraph, tree: SolutionTree) -> str:
-    """The seed's solution-tree list: ``(FPMAB FPMA|B (FPMA ...) (B))``."""
+    """The seed's solution-tree list: ``(FPMAB FPMA|B (FPMA ...) (B))``.
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(2))
+    >>> format_tree(graph, next(solution_trees(graph)))
+    '(d0+d1 d0|d1 (d0) (d1))'
+    """
     name = graph.assembly.node_name(tree.node)
     if tree.arc is None:
         return f"({name})"
@@ -141,7 +153,14 @@ def format_tree(graph: AndOrGraph, tree: SolutionTree) -> str:
 
 
 def parse_tree(graph: AndOrGraph, text: str, source: str | None = None) -> SolutionTree:
-    """Read a solution-tree list back (inverse of `format_tree`), checking it against `graph`."""
+    """Read a solution-tree list back (inverse of `format_tree`), checking it against `graph`.
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(2))
+    >>> parse_tree(graph, "(d0+d1 d0|d1 (d0) (d1))") == next(solution_trees(graph))
+    True
+    """
     tokens = text.replace("(", " ( ").replace(")", " ) ").split()
     pos = 0
 
@@ -197,18 +216,33 @@ def parse_tree(graph: AndOrGraph, text: str, source: str | None = None) -> Solut
 
 
 # ------------------------------------------------------------------ partial orders
-def precedence_graph(tree: SolutionTree) -> nx.DiGraph:
+def precedence_graph(tree: SolutionTree, graph: AndOrGraph | None = None) -> nx.DiGraph:
     """The plan as a partial order: an edge u -> v when operation u must come before v.
 
     Nodes are hyperarc indices; in assembly order the operations that build a subassembly
-    precede the one that mates it (for disassembly, read the edges backwards).
+    precede the one that mates it (for disassembly, read the edges backwards). With the
+    `graph` the tree comes from, each node also carries the operation's names: ``task``
+    (``base|moving``), ``base`` and ``moving`` (tuples of part names).
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(3))
+    >>> tree = next(solution_trees(graph))
+    >>> order = precedence_graph(tree, graph)
+    >>> sorted(order.nodes[arc]["task"] for arc in order)
+    ['d0+d1|d2', 'd0|d1']
+    >>> [order.nodes[arc]["task"] for arc in nx.topological_sort(order)]
+    ['d0|d1', 'd0+d1|d2']
     """
     order: nx.DiGraph[int] = nx.DiGraph()
 
     def walk(t: SolutionTree) -> None:
         if t.arc is None:
             return
-        order.add_node(t.arc)
+        if graph is None:
+            order.add_node(t.arc)
+        else:
+            order.add_node(t.arc, **_operation_names(graph, t.arc))
         for child in t.children:
             if child.arc is not None:
                 order.add_edge(child.arc, t.arc)
@@ -218,10 +252,45 @@ def precedence_graph(tree: SolutionTree) -> nx.DiGraph:
     return order
 
 
+def _operation_names(graph: AndOrGraph, arc: int) -> dict[str, object]:
+    assembly = graph.assembly
+    base = graph.node_mask(int(graph.arc_base[arc]))
+    moving = graph.node_mask(int(graph.arc_moving[arc]))
+    return {
+        "task": task_name(graph, arc),
+        "base": tuple(assembly.parts[i] for i in bits(base)),
+        "moving": tuple(assembly.parts[i] for i in bits(moving)),
+    }
+
+
 def linear_sequences(tree: SolutionTree, limit: int | None = None) -> Iterator[tuple[int, ...]]:
-    """The linear assembly sequences of a plan (its linear extensions), lazily."""
+    """The linear assembly sequences of a plan (its linear extensions), lazily.
+
+    Each sequence is a tuple of hyperarc indices; `task_sequences` names them.
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import star
+    >>> graph = generate(star(3))  # a hub and two satellites: either comes off first
+    >>> len(list(linear_sequences(next(solution_trees(graph)))))
+    1
+    """
     order = precedence_graph(tree)
     sequences: Iterator[tuple[int, ...]] = (tuple(s) for s in nx.all_topological_sorts(order))
     if order.number_of_nodes() == 0:
         sequences = iter([()])
     return islice(sequences, limit) if limit is not None else sequences
+
+
+def task_sequences(
+    graph: AndOrGraph, tree: SolutionTree, limit: int | None = None
+) -> Iterator[tuple[str, ...]]:
+    """The linear assembly sequences of a plan as task names (``base|moving``), lazily.
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(3))
+    >>> list(task_sequences(graph, next(solution_trees(graph))))
+    [('d0|d1', 'd0+d1|d2')]
+    """
+    for sequence in linear_sequences(tree, limit):
+        yield tuple(task_name(graph, arc) for arc in sequence)
