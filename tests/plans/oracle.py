@@ -19,13 +19,14 @@ def op_weight(graph: AndOrGraph, arc: int, cost_name: str, settings: dict | None
     a = graph.assembly
     h = graph.hyperarc(arc)
     base, moving = h.base, h.moving
+    # Releasable: once, where the parent still holds all its parts; permanent: every split
+    # separating its parts makes part of the joint.
     released = sum(
         1
         for att in a.attachments
-        if att.releasable
-        and any(base >> p & 1 for p in att.parts)
+        if any(base >> p & 1 for p in att.parts)
         and any(moving >> p & 1 for p in att.parts)
-        and all(h.parent >> p & 1 for p in att.parts)
+        and (not att.releasable or all(h.parent >> p & 1 for p in att.parts))
     )
     if cost_name == "operations":
         return 1.0

@@ -109,7 +109,7 @@ class _Search:
         if fresh:
             arr = as_masks(fresh, self.assembly.n_parts)
             status = self.goal.status(arr)
-            bound = np.asarray(self.cost.lower_bound(self.assembly, arr), dtype=np.float64)
+            bound = self.bounds(arr)
             f = np.repeat(bound[:, None], self.states, axis=1)
             f[status == TIP] = 0.0
             f[status == DEAD] = math.inf
@@ -125,6 +125,25 @@ class _Search:
             self.solved.add(solved)
         return [self.index[m] for m in masks]
 
+    def bounds(self, arr: np.ndarray) -> np.ndarray:
+        """Admissible estimates of the nodes `arr` for this goal.
+
+        With pieces on hand, a node holding pieces P_i needs only the operations that join
+        them: bound(node) - sum bound(P_i), valid for costs whose bound is a sum of totals
+        every complete disassembly pays (`additive_bound`); other costs get 0.
+        """
+        bound = np.asarray(self.cost.lower_bound(self.assembly, arr), dtype=np.float64)
+        pieces = sorted(self.goal.on_hand)
+        if not pieces:
+            return bound
+        if not getattr(self.cost, "additive_bound", False):
+            return np.zeros(len(arr))
+        piece_masks = as_masks(pieces, self.assembly.n_parts)
+        piece_bounds = np.asarray(self.cost.lower_bound(self.assembly, piece_masks))
+        for piece, value in zip(piece_masks, piece_bounds.tolist(), strict=True):
+            bound = bound - np.where((arr & piece) == piece, value, 0.0)
+        return np.maximum(bound, 0.0)
+
     def expand(self, ids: list[int]) -> None:
         masks = [self.masks[i] for i in ids]
         splits = self.expander(as_masks(masks, self.assembly.n_parts))
@@ -137,7 +156,9 @@ class _Search:
             dtype=np.float64,
         )
         if len(weights) and (not np.all(np.isfinite(weights)) or weights.min() < 0):
-            raise ValueError(f"cost '{self.cost.name}' gave a weight that is negative or not finite")
+            raise ValueError(
+                f"cost '{self.cost.name}' gave a weight that is negative or not finite"
+            )
         base_ids = np.asarray(self.add_nodes([int(m) for m in splits.base]), dtype=np.int64)
         moving_ids = np.asarray(self.add_nodes([int(m) for m in splits.moving]), dtype=np.int64)
         owner = np.asarray(splits.owner, dtype=np.int64)

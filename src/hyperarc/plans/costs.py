@@ -39,7 +39,7 @@ import numpy as np
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
 from hyperarc.feasibility.checkers import SplitBatch
-from hyperarc.model.assembly import Assembly, cuts
+from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import mask_scalar, popcounts
 
 
@@ -88,13 +88,11 @@ def _holds(masks: np.ndarray, mask: int) -> np.ndarray:
 
 
 def attachments_cut(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
-    """Releasable attachments each split releases (`Assembly.releases`, vectorised)."""
-    count = np.zeros(len(batch), dtype=np.float64)
-    for attachment in assembly.attachments:
-        if attachment.releasable:
-            m = mask_scalar(attachment.mask, batch.base.dtype)
-            count += cuts(m, batch.base, batch.moving)
-    return count
+    """Fastening work of each split: releasable attachments it releases (read as assembly:
+    fastens) and permanent joints it makes — `Assembly.release_matrix`, one rule per kind."""
+    if not assembly.attachments:
+        return np.zeros(len(batch), dtype=np.float64)
+    return assembly.release_matrix(batch.base, batch.moving).sum(axis=1).astype(np.float64)
 
 
 def contacts_broken(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
@@ -132,12 +130,17 @@ def contacts_inside(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
 
 
 def attachments_inside(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
-    """Releasable attachments whose parts all lie in each node (each is released exactly once
-    by a complete disassembly of the node, by the split whose parent still holds it)."""
+    """The fastening work every complete disassembly of each node pays (`attachments_cut`):
+    a releasable attachment whose parts all lie in the node is released exactly once (by the
+    split whose parent still holds it); a permanent one with k of its parts in the node is
+    met by exactly k - 1 splits (those separating its parts form a binary tree over them)."""
     count = np.zeros(len(nodes), dtype=np.float64)
     for attachment in assembly.attachments:
         if attachment.releasable:
             count += _holds(nodes, attachment.mask)
+        else:
+            inside = popcounts(nodes & mask_scalar(attachment.mask, nodes.dtype))
+            count += np.maximum(inside - 1, 0)
     return count
 
 
@@ -155,6 +158,9 @@ class _Base:
     # Repair's best-first search may stop early under costs for which a reassembly never
     # costs less than the disassembly before it (see hyperarc.repair.costs).
     repair_monotone: ClassVar[bool] = False
+    # The bound is a sum of totals every complete disassembly pays, so for pieces P_i inside
+    # a node, bound(node) - sum bound(P_i) bounds the cost of joining them (AO* replanning).
+    additive_bound: ClassVar[bool] = False
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         raise NotImplementedError
@@ -174,6 +180,7 @@ class Operations(_Base):
     name: str = "operations"
     direction_change: float = 0.0
     exact_bound: bool = True
+    additive_bound: ClassVar[bool] = True
     repair_monotone: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
@@ -185,15 +192,18 @@ class Operations(_Base):
 
 @dataclass(frozen=True)
 class Attachments(_Base):
-    """Fasteners released: each releasable attachment counts once at the split that undoes it.
+    """Fasteners released (read as assembly: fastened): each releasable attachment counts
+    once, at the split that undoes it; a permanent joint (weld, glue) counts at every
+    operation that makes part of it (`attachments_cut`).
 
-    A complete plan releases every attachment of the product exactly once, so all complete
-    plans tie; the cost separates repair sequences and replanning, which stop early.
+    Every complete plan pays the same total (`attachments_inside`), so all complete plans tie;
+    the cost separates repair sequences and replanning, which stop early.
     """
 
     name: str = "attachments"
     direction_change: float = 0.0
     exact_bound: bool = True
+    additive_bound: ClassVar[bool] = True
     repair_monotone: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
@@ -222,6 +232,7 @@ class Complexity(_Base):
     direction_change: float = 0.5
     name: str = "complexity"
     exact_bound: bool = False
+    additive_bound: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         w = np.full(len(batch), self.operation, dtype=np.float64)
@@ -284,6 +295,7 @@ class Entropy(_Base):
     name: str = "entropy"
     direction_change: float = 0.0
     exact_bound: bool = False
+    additive_bound: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         return subassembly_entropy(assembly, batch.base) + subassembly_entropy(
@@ -309,6 +321,7 @@ class TaskWeights(_Base):
     name: str = "weights"
     direction_change: float = 0.0
     exact_bound: bool = False
+    additive_bound: ClassVar[bool] = True
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         w = np.ones(len(batch), dtype=np.float64)

@@ -1,0 +1,173 @@
+"""Best plans against brute force: the DP optimum is the minimum over all enumerated trees,
+the k best are the k smallest in order and distinct, AO* equals DP (also when replanning)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+from tests.andor.strategies import assembly_documents
+from tests.plans.oracle import all_trees, op_weight, tree_cost
+
+from hyperarc.andor import generate
+from hyperarc.errors import InputError
+from hyperarc.plans.aostar import ao_star
+from hyperarc.plans.best import TIP, Goal, best_plan, best_plans, format_plan
+from hyperarc.plans.costs import COSTS, Complexity, TaskWeights
+from hyperarc.plans.select import replan
+from hyperarc.plans.trees import solution_trees
+from hyperarc.readwrite import assembly_from_document, read_product
+
+ROOT = Path(__file__).resolve().parents[2]
+SATELLITE = ROOT / "examples" / "satellite.yaml"
+CAP = 400
+SLOW = settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+
+
+@st.composite
+def costed_graphs(draw: st.DrawFn):
+    """A random product's graph, a cost (built-in, tuned complexity or random task weights)
+    and the oracle's weight function for it."""
+    graph = generate(assembly_from_document(draw(assembly_documents(max_parts=6))))
+    assume(graph.n_hyperarcs > 0)
+    kind = draw(st.sampled_from([*COSTS, "complexity-tuned", "weights"]))
+    if kind == "weights":
+        chosen = draw(st.sets(st.integers(0, graph.n_hyperarcs - 1), max_size=6))
+        tasks = {}
+        for arc in chosen:
+            h = graph.hyperarc(arc)
+            tasks[(h.parent, min(h.base, h.moving))] = float(draw(st.integers(0, 6)))
+        cost = TaskWeights(tasks)
+
+        def weight(arc: int) -> float:
+            h = graph.hyperarc(arc)
+            return tasks.get((h.parent, min(h.base, h.moving)), 1.0)
+
+        return graph, cost, weight
+    if kind == "complexity-tuned":
+        settings_ = {
+            "contact": draw(st.sampled_from([0.0, 2.0])),
+            "constraint": draw(st.sampled_from([0.0, 3.0])),
+            "direction_change": draw(st.sampled_from([0.0, 1.0, 4.0])),
+        }
+        cost = Complexity(**settings_)
+        return graph, cost, lambda arc: op_weight(graph, arc, "complexity", settings_)
+    cost = COSTS[kind]()
+    return graph, cost, lambda arc: op_weight(graph, arc, kind)
+
+
+@SLOW
+@given(costed_graphs())
+def test_dp_optimum_is_the_minimum_over_enumerated_trees(case) -> None:
+    graph, cost, weight = case
+    trees = all_trees(graph, CAP)
+    assume(trees is not None)
+    plan = best_plan(graph, cost)
+    if not trees:
+        assert plan is None
+        return
+    brute = [tree_cost(graph, t, weight, cost.direction_change) for t in trees]
+    assert plan is not None
+    assert plan.cost == pytest.approx(min(brute))
+    assert plan.root.cost == pytest.approx(plan.cost)
+    chosen = plan.root.solution_tree()
+    assert tree_cost(graph, chosen, weight, cost.direction_change) == pytest.approx(plan.cost)
+
+
+@SLOW
+@given(costed_graphs(), st.integers(1, 12))
+def test_k_best_are_the_k_smallest_in_order_and_distinct(case, k: int) -> None:
+    graph, cost, weight = case
+    trees = all_trees(graph, CAP)
+    assume(trees is not None)
+    brute = sorted(tree_cost(graph, t, weight, cost.direction_change) for t in trees)
+    found = best_plans(graph, cost, k)
+    assert len(found) == min(k, len(trees))
+    assert [p.cost for p in found] == pytest.approx(brute[: len(found)])
+    assert len({p.root.key() for p in found}) == len(found)
+    for p in found:
+        tree = p.root.solution_tree()
+        assert tree_cost(graph, tree, weight, cost.direction_change) == pytest.approx(p.cost)
+
+
+@SLOW
+@given(costed_graphs())
+def test_ao_star_equals_dp_with_fewer_or_equal_expansions(case) -> None:
+    graph, cost, _ = case
+    plan = best_plan(graph, cost)
+    result = ao_star(graph.assembly, cost)
+    if plan is None:
+        assert result.plan is None
+        return
+    assert result.plan is not None
+    assert result.plan.cost == pytest.approx(plan.cost)
+    assert result.plan.root.cost == pytest.approx(plan.cost)
+    # The AO* plan is a plan of the graph: every operation is one of its hyperarcs.
+    arcs = {(p, m) for p, _, m, _ in graph.hyperarc_set()} | {
+        (p, b) for p, b, _, _ in graph.hyperarc_set()
+    }
+    for op in result.plan.root.operations():
+        assert op.moving is not None and (op.mask, op.moving.mask) in arcs
+    assert result.expanded <= int((graph.node_sizes >= 2).sum())
+
+
+@SLOW
+@given(costed_graphs(), st.data())
+def test_replan_is_the_minimum_over_trees_from_the_pieces(case, data: st.DataObject) -> None:
+    graph, cost, weight = case
+    assume(graph.n_nodes > 2)
+    # Pieces: a random solution tree cut at random nodes gives feasible disjoint pieces.
+    tree = next(iter(solution_trees(graph)), None)
+    assume(tree is not None)
+    pieces: list[int] = []
+
+    def cut(t) -> None:
+        if t.arc is None or (t.node != graph.assembly.product and data.draw(st.booleans())):
+            pieces.append(t.node)
+            return
+        for c in t.children:
+            cut(c)
+
+    cut(tree)
+    goal = Goal(frozenset(p for p in pieces if p.bit_count() >= 2))
+    status = goal.status(graph.node_masks)
+    trees = list(solution_trees(graph, terminal=lambda n: bool(status[n] == TIP), limit=CAP + 1))
+    assume(len(trees) <= CAP)
+    brute = [tree_cost(graph, t, weight, cost.direction_change) for t in trees]
+    # Parts joined by '+', so multi-character part names parse.
+    names = [
+        "+".join(graph.assembly.parts[i] for i in range(graph.assembly.n_parts) if p >> i & 1)
+        for p in pieces
+    ]
+    dp = replan(graph.assembly, cost, names, graph=graph)
+    ao = replan(graph.assembly, cost, names, search="aostar")
+    assert dp.plans and ao.plans
+    assert dp.plans[0].cost == pytest.approx(min(brute))
+    assert ao.plans[0].cost == pytest.approx(min(brute))
+    assert sorted(dp.plans[0].root.tips()) == sorted(
+        [p for p in pieces if p.bit_count() >= 2]
+        + [1 << i for i in range(graph.assembly.n_parts) if any(p == 1 << i for p in pieces)]
+    )
+
+
+def test_satellite_best_plan_in_the_seed_list_syntax() -> None:
+    graph = generate(read_product(SATELLITE))
+    plan = best_plan(graph, COSTS["operations"]())
+    assert plan is not None and plan.cost == 4 and plan.sequences() == 1
+    assert format_plan(graph.assembly, plan.root) == (
+        "(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP F|P (F) (P)) (M)) (B)) (A))"
+    )
+
+
+def test_replan_names_the_piece_that_is_no_subassembly() -> None:
+    assembly = read_product(SATELLITE)
+    cost = COSTS["operations"]()
+    for search in ("dp", "aostar"):
+        with pytest.raises(InputError, match="'FM' is not a feasible subassembly"):
+            replan(assembly, cost, "FM,P,A,B", search=search)
+    with pytest.raises(InputError, match="shares parts"):
+        replan(assembly, cost, "FP,P,M")
+    selection = replan(assembly, cost, "FP,M,A,B")
+    assert selection.plans[0].cost == 3 and selection.loose == ()

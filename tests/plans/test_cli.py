@@ -1,0 +1,68 @@
+"""`hyperarc best` and `hyperarc replan`: the JSON keys the issue names, errors in one line."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+SATELLITE = ROOT / "examples" / "satellite.yaml"
+APLAN = ROOT.parent / "shared" / "data" / "aplan-benchmark"
+PUMP = APLAN / "005_centrifugal_pump"
+
+
+def run(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
+    )
+
+
+def test_best_json_object_and_k_list() -> None:
+    one = run("best", str(SATELLITE), "--json")
+    assert one.returncode == 0, one.stderr
+    data = json.loads(one.stdout)
+    assert data["cost"] == 4.0 and data["plan"].startswith("(FPMAB ")
+    ranked = json.loads(run("best", str(SATELLITE), "--k", "10", "--json").stdout)
+    assert isinstance(ranked, list) and len(ranked) == 4  # the satellite has four plans
+    assert [r["cost"] for r in ranked] == sorted(r["cost"] for r in ranked)
+    assert len({r["plan"] for r in ranked}) == 4
+
+
+def test_best_aostar_reports_expanded_and_equals_dp_on_the_pump() -> None:
+    dp = json.loads(run("best", str(PUMP), "--cost", "entropy", "--json").stdout)
+    ao = run("best", str(PUMP), "--cost", "entropy", "--search", "aostar", "--json")
+    assert ao.returncode == 0, ao.stderr
+    found = json.loads(ao.stdout)
+    assert found["cost"] == pytest.approx(dp["cost"])
+    assert 0 < found["expanded"] < dp["graph_nodes"]
+
+
+def test_replan_json_from_the_state(tmp_path: Path) -> None:
+    result = run("replan", str(SATELLITE), "--state", "FP,M,A,B", "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["cost"] == 3.0 and data["state"] == ["FP", "M", "A", "B"]
+    assert data["plan"] == "(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP) (M)) (B)) (A))"
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["best", str(SATELLITE), "--cost", "cheap"], "--cost: unknown cost 'cheap'"),
+        (["best", str(SATELLITE), "--search", "bfs"], "--search: unknown search"),
+        (["best", str(SATELLITE), "--k", "0"], "--k: expected a number of plans >= 1"),
+        (["best", str(SATELLITE), "--search", "aostar", "--k", "2"], "--k: AO*"),
+        (["replan", str(SATELLITE), "--state", "FM,P,A,B"], "'FM' is not a feasible"),
+        (["replan", str(SATELLITE), "--state", "FP,X"], "'X' names no subassembly"),
+        (["best", "nope.yaml"], "nope.yaml"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(args: list[str], message: str) -> None:
+    result = run(*args)
+    assert result.returncode == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], result.stderr
