@@ -10,6 +10,7 @@ from typing import Annotated, Any
 
 import typer
 
+from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_dead_ends, explain_node
 from hyperarc.cli.app import app
 from hyperarc.cli.common import build_graph, open_product, print_json
 from hyperarc.errors import InputError
@@ -61,6 +62,10 @@ def graph_command(
         "sequences": sequences,
         "seconds": round(seconds, 3),
     }
+    # Why nodes have no feasible split (the product first): actionable lines, a few at most.
+    why = [e.summary() for e in explain_dead_ends(graph, limit=DEAD_ENDS_EXPLAINED)]
+    if why:
+        summary["dead_end_reasons"] = why
     if out is not None:
         from hyperarc.export import write_graph
 
@@ -77,8 +82,19 @@ def graph_command(
     typer.echo(f"  solution trees {trees}")
     typer.echo(f"  sequences      {sequences}")
     typer.echo(f"  time           {seconds:.3f} s")
+    _echo_dead_ends(why, len(graph.dead_ends), file)
     if out is not None:
         typer.echo(f"  written        {out}")
+
+
+DEAD_ENDS_EXPLAINED = 3
+
+
+def _echo_dead_ends(why: list[str], n_dead: int, file: Path) -> None:
+    for line in why:
+        typer.echo(f"  dead end       {line}")
+    if n_dead > len(why):
+        typer.echo(f"  ... {n_dead - len(why)} more dead ends: hyperarc explain {file} --node NAME")
 
 
 @app.command("plans")
@@ -115,16 +131,94 @@ def plans_command(
                 for seq in linear_sequences(tree, limit=sequences)
             ]
         plans.append(entry)
+    why = (
+        [e.summary() for e in explain_dead_ends(graph, limit=DEAD_ENDS_EXPLAINED)]
+        if total == 0
+        else []
+    )
     if as_json:
-        print_json({"solution_trees": total, "shown": len(plans), "plans": plans})
+        document: dict[str, Any] = {"solution_trees": total, "shown": len(plans), "plans": plans}
+        if why:
+            document["no_plan_reasons"] = why
+        print_json(document)
         return
     typer.echo(f"{total} solution trees; showing {len(plans)}")
+    if total == 0:
+        typer.echo("no assembly plan: every way of taking the product apart ends in a dead end")
+        _echo_dead_ends(why, len(graph.dead_ends), file)
     for k, entry in enumerate(plans, 1):
         typer.echo(f"{k}. {entry['tree']}")
         if "permanent_joints" in entry:
             typer.echo("     permanent joints made: " + "; ".join(entry["permanent_joints"]))
         for seq in entry.get("sequences", []):
             typer.echo("     assembly order: " + " ; ".join(seq))
+
+
+@app.command("explain")
+def explain_command(
+    file: FileArg,
+    node: Annotated[
+        str | None,
+        typer.Option("--node", help="Subassembly, named like FPM or a+b (default: the product)."),
+    ] = None,
+    limit: Annotated[int, typer.Option("--limit", help="Candidate splits to list.")] = 50,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    contacts: ContactsOpt = None,
+) -> None:
+    """List every candidate split of a node and the first precondition that rejects it."""
+    if limit < 0:
+        raise InputError("--limit", None, f"expected a number >= 0, got {limit}")
+    assembly = open_product(file, contacts)
+    mask = assembly.product
+    if node is not None:
+        try:
+            mask = assembly.parse_node(node)
+        except KeyError:
+            raise InputError(
+                "--node",
+                None,
+                f"'{node}' names no subassembly (expected part names of "
+                f"{assembly.name or file} joined as in FPM, or with + when names are longer)",
+            ) from None
+    explanation = explain_node(assembly, mask, max_candidates=DEFAULT_MAX_CANDIDATES)
+    shown = explanation.verdicts[: min(limit, sys.maxsize)]
+    if as_json:
+        print_json(
+            {
+                "node": explanation.name,
+                "parts": sorted(assembly.names(mask), key=assembly.parts.index),
+                "candidates": explanation.candidates,
+                "examined": explanation.examined,
+                "counts": dict(explanation.counts),
+                "summary": explanation.summary(),
+                "shown": len(shown),
+                "splits": [
+                    {
+                        "task": v.task(assembly),
+                        "base": assembly.node_name(v.base),
+                        "moving": assembly.node_name(v.moving),
+                        "verdict": v.rejected_by or "feasible",
+                        "reason": v.reason,
+                        "directions": list(v.directions),
+                    }
+                    for v in shown
+                ],
+            }
+        )
+        return
+    typer.echo(explanation.summary())
+    if explanation.only_single_parts:
+        typer.echo(
+            f"  (too many candidates to test them all: the {explanation.examined} "
+            "one-part removals are shown)"
+        )
+    width = max((len(v.rejected_by or "feasible") for v in shown), default=8)
+    task_width = max((len(v.task(assembly)) for v in shown), default=4)
+    for v in shown:
+        label = v.rejected_by or "feasible"
+        typer.echo(f"  {label:<{width}}  {v.task(assembly):<{task_width}}  {v.reason}")
+    if len(shown) < len(explanation.verdicts):
+        typer.echo(f"  ... {len(explanation.verdicts) - len(shown)} more (--limit N)")
 
 
 @app.command("draw")

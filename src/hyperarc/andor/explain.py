@@ -1,0 +1,370 @@
+"""Why a subassembly has no feasible split: every candidate and the precondition that stops it.
+
+Seed section II tests a disassembly operation against a hierarchy of preconditions:
+1) attachments, 2) stability of both sides, 3) separability, a) locally (the contacts'
+incremental motions) and b) globally (a trajectory to infinity past declared blocking).
+The generator never builds most rejected splits, so it cannot say why a node is a dead end.
+`explain_node` does: it enumerates the candidate splits of one node (both sides non-empty,
+the base holding the node's lowest part, as in `AndOrGraph`) and runs them through the same
+preconditions in the seed's order, keeping for each the first one that rejects it and why, in
+words a person can act on ("S is blocked along every direction: +z by C, -z by H, ..."). Checkers of the
+caller's own come last, after global separability.
+
+A node of k + 1 parts has 2^k - 1 candidates; past `max_candidates` only the one-part
+removals are examined (each part against the rest), and the explanation says so.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.feasibility.checkers import (
+    AttachmentCheck,
+    SplitBatch,
+    SplitChecker,
+    StabilityCheck,
+    resolve_checkers,
+)
+from hyperarc.model.assembly import Assembly, bits
+from hyperarc.model.masks import UnionTable, as_masks, mask_dtype
+
+FEASIBLE = "feasible"
+ATTACHMENTS = "attachments"
+STABILITY = "stability"
+LOCAL = "local"
+GLOBAL = "global"
+PRECONDITIONS = (ATTACHMENTS, STABILITY, LOCAL, GLOBAL)
+"""The seed's preconditions in its order; a caller's own checker is named by its `name`."""
+
+DEFAULT_MAX_CANDIDATES = 1 << 14
+# Directions named in one reason before the rest are summarised.
+SHOWN_DIRECTIONS = 6
+
+
+@dataclass(frozen=True)
+class SplitVerdict:
+    """One candidate split ``base | moving`` (masks) and what became of it.
+
+    `rejected_by` is the first precondition that rejects it (None: feasible), `reason` says
+    why in words, or for a feasible split how it goes; `directions` are the directions along
+    which `moving` leaves `base` (empty when rejected).
+    """
+
+    base: int
+    moving: int
+    rejected_by: str | None
+    reason: str
+    directions: tuple[str, ...] = ()
+
+    @property
+    def feasible(self) -> bool:
+        return self.rejected_by is None
+
+    def task(self, assembly: Assembly) -> str:
+        """The split's task name, ``base|moving`` (as `hyperarc.plans.trees.task_name`)."""
+        return f"{assembly.node_name(self.base)}|{assembly.node_name(self.moving)}"
+
+
+@dataclass(frozen=True)
+class NodeExplanation:
+    """The candidate splits of `node` (a mask) and their verdicts.
+
+    `candidates` counts every candidate of the node, `examined` those tested (fewer when only
+    one-part removals were); `counts` pairs each outcome (`FEASIBLE` or a precondition name)
+    with its number of candidates, in the order of the preconditions; `verdicts` lists the
+    examined candidates, feasible first, then by precondition.
+    """
+
+    assembly: Assembly
+    node: int
+    candidates: int
+    examined: int
+    counts: tuple[tuple[str, int], ...]
+    verdicts: tuple[SplitVerdict, ...]
+
+    @property
+    def name(self) -> str:
+        return self.assembly.node_name(self.node)
+
+    @property
+    def feasible(self) -> tuple[SplitVerdict, ...]:
+        return tuple(v for v in self.verdicts if v.feasible)
+
+    @property
+    def only_single_parts(self) -> bool:
+        """Whether only the one-part removals were examined (the node had too many)."""
+        return self.examined < self.candidates
+
+    def summary(self) -> str:
+        """One line: the feasible splits, or why there is none, per precondition.
+
+        ``T+B: no split — B cannot leave T: -z by T, ...`` for one candidate; otherwise the
+        number each precondition rejects with an example.
+        """
+        name = self.name
+        if self.node & (self.node - 1) == 0:
+            return f"{name}: a single part, nothing to split"
+        n_feasible = dict(self.counts).get(FEASIBLE, 0)
+        if n_feasible:
+            return f"{name}: {n_feasible} feasible split(s) of {self.candidates} candidates"
+        if self.examined == 1:
+            return f"{name}: no split \u2014 {self.verdicts[0].reason}"
+        scope = (
+            f"{self.examined} one-part removals (of {self.candidates} candidates)"
+            if self.only_single_parts
+            else f"{self.candidates} candidates"
+        )
+        pieces = []
+        for outcome, count in self.counts:
+            example = next(v for v in self.verdicts if v.rejected_by == outcome)
+            task = (
+                f"{self.assembly.node_name(example.base)}|{self.assembly.node_name(example.moving)}"
+            )
+            pieces.append(f"{outcome} rejects {count} (e.g. {task}: {example.reason})")
+        return f"{name}: no feasible split among {scope} \u2014 " + "; ".join(pieces)
+
+
+def candidate_splits(node: int, n_parts: int, max_candidates: int) -> tuple[np.ndarray, int]:
+    """The moving sides to examine for `node` and the number of candidates in all.
+
+    Every non-empty subset of the node without its lowest part, or, past `max_candidates`,
+    each part alone (the lowest part's removal is the split whose moving side is the rest).
+    """
+    low = node & -node
+    rest = list(bits(node ^ low))
+    total = (1 << len(rest)) - 1
+    if total <= max_candidates and n_parts <= 64:
+        index = np.arange(1, total + 1, dtype=np.uint64)
+        moving = np.zeros(total, dtype=np.uint64)
+        for j, part in enumerate(rest):
+            moving |= ((index >> np.uint64(j)) & np.uint64(1)) << np.uint64(part)
+        return moving, total
+    singles = [1 << p for p in rest] + ([node ^ low] if len(rest) > 1 else [])
+    return as_masks(singles, n_parts), total
+
+
+def _blockers(
+    assembly: Assembly, tables: Sequence[UnionTable], base: np.ndarray, moving: np.ndarray
+) -> np.ndarray:
+    """``hit[s, d]``: the parts of base[s] that moving[s] hits along direction d (masks)."""
+    dtype = mask_dtype(assembly.n_parts)
+    hit = np.empty((len(base), len(tables)), dtype=dtype)
+    for d, table in enumerate(tables):
+        hit[:, d] = table(moving) & base
+    return hit
+
+
+def _tables(assembly: Assembly, hits: tuple[tuple[int, ...], ...]) -> list[UnionTable]:
+    n = assembly.n_parts
+    rows = hits or tuple((0,) * n for _ in range(len(assembly.directions)))
+    return [UnionTable(rows[d], n) for d in range(len(assembly.directions))]
+
+
+def _lowest_name(assembly: Assembly, mask: int) -> str:
+    return assembly.parts[(mask & -mask).bit_length() - 1]
+
+
+def _direction_list(pieces: list[str]) -> str:
+    shown = pieces[:SHOWN_DIRECTIONS]
+    more = len(pieces) - len(shown)
+    return ", ".join(shown) + (f", ... ({more} more)" if more else "")
+
+
+def explain_node(
+    assembly: Assembly,
+    node: int,
+    checkers: Sequence[SplitChecker] | None = None,
+    *,
+    replace_defaults: bool = False,
+    max_candidates: int = DEFAULT_MAX_CANDIDATES,
+) -> NodeExplanation:
+    """Every candidate split of `node` (a mask of two or more parts) with the first
+    precondition that rejects it, in the seed's order (see the module docstring).
+
+    `checkers` and `replace_defaults` as in `generate`, so the verdicts agree with the graph
+    that call builds: the feasible candidates are exactly the node's hyperarcs there.
+    """
+    node = int(node)
+    n = assembly.n_parts
+    if node <= 0 or node & ~assembly.product:
+        raise ValueError(f"node {node:#x} is not a subassembly of the product")
+    chosen = resolve_checkers(assembly, checkers, replace_defaults=replace_defaults)
+    dtype = mask_dtype(n)
+    if node & (node - 1) == 0:
+        return NodeExplanation(assembly, node, 0, 0, (), ())
+    moving, total = candidate_splits(node, n, max_candidates)
+    parent = (
+        as_masks([node] * len(moving), n)
+        if dtype.kind == "O"
+        else np.full(len(moving), node, dtype=np.uint64)
+    )
+    base = parent ^ moving
+    all_bits = (1 << len(assembly.directions)) - 1
+    directions = np.full(len(moving), all_bits, dtype=np.uint64)
+    outcome = np.full(len(moving), "", dtype=object)
+    reasons: list[str] = [""] * len(moving)
+    names = assembly.directions.names
+
+    def batch(rows: np.ndarray) -> SplitBatch:
+        return SplitBatch(parent[rows], base[rows], moving[rows], directions[rows])
+
+    def alive() -> np.ndarray:
+        return np.flatnonzero(outcome == "")
+
+    def side(mask: int) -> str:
+        return assembly.node_name(mask)
+
+    # 1-2) attachments and stability, where the chain has them (direction-independent).
+    for checker in chosen:
+        rows = alive()
+        if not len(rows):
+            break
+        if isinstance(checker, AttachmentCheck):
+            kept = np.asarray(checker.admit(assembly, batch(rows)), dtype=np.uint64)
+            for r in rows[kept == 0].tolist():
+                b, m = int(base[r]), int(moving[r])
+                joints = "; ".join(assembly.attachment_label(a) for a in assembly.joints(b, m))
+                outcome[r] = ATTACHMENTS
+                reasons[r] = f"cuts the permanent joint {joints} (reversible operations only)"
+        elif isinstance(checker, StabilityCheck):
+            stable_base = checker.stable(assembly, base[rows])
+            stable_moving = checker.stable(assembly, moving[rows])
+            through = "contacts" if checker.mode == "contacts" else "attachments"
+            for k, r in enumerate(rows.tolist()):
+                if stable_base[k] and stable_moving[k]:
+                    continue
+                bad = int(base[r]) if not stable_base[k] else int(moving[r])
+                outcome[r] = STABILITY
+                reasons[r] = (
+                    f"{side(bad)} is declared unstable"
+                    if bad in checker.unstable
+                    else f"{side(bad)} is not connected through {through}"
+                )
+
+    # 3a-3b) separability: local (contacts), then global (declared blocking).
+    rows = alive()
+    if len(rows):
+        b_rows, m_rows = base[rows], moving[rows]
+        local_hit = _blockers(assembly, _tables(assembly, assembly.contact_hits), b_rows, m_rows)
+        global_hit = _blockers(assembly, _tables(assembly, assembly.declared_hits), b_rows, m_rows)
+        for k, r in enumerate(rows.tolist()):
+            b, m = int(base[r]), int(moving[r])
+            local_free = [d for d in range(len(names)) if not int(local_hit[k, d])]
+            if not local_free:
+                outcome[r] = LOCAL
+                pieces = [
+                    f"{names[d]} by {_lowest_name(assembly, int(local_hit[k, d]))}"
+                    for d in range(len(names))
+                ]
+                reasons[r] = (
+                    f"{side(m)} cannot leave {side(b)} at its contacts: {_direction_list(pieces)}"
+                )
+                continue
+            free = [d for d in local_free if not int(global_hit[k, d])]
+            if not free:
+                outcome[r] = GLOBAL
+                pieces = [
+                    f"{names[d]} by {_lowest_name(assembly, int(global_hit[k, d]))}"
+                    for d in local_free
+                ]
+                if len(local_free) == len(names):
+                    reasons[r] = (
+                        f"{side(m)} is blocked along every direction: {_direction_list(pieces)}"
+                    )
+                else:
+                    reasons[r] = (
+                        f"{side(m)} can leave {side(b)} at its contacts only along "
+                        f"{' '.join(names[d] for d in local_free)}, and is blocked there: "
+                        f"{_direction_list(pieces)}"
+                    )
+                continue
+            directions[r] = sum(1 << d for d in free)
+
+    # Then the caller's own checkers, on the directions separability leaves.
+    for checker in chosen:
+        if isinstance(checker, AttachmentCheck | StabilityCheck):
+            continue
+        rows = alive()
+        if not len(rows):
+            break
+        kept = np.asarray(checker.admit(assembly, batch(rows)), dtype=np.uint64)
+        kept &= directions[rows]
+        for k, r in enumerate(rows.tolist()):
+            if int(kept[k]) == 0:
+                outcome[r] = checker.name
+                tried = " ".join(assembly.directions.names_of(int(directions[r])))
+                reasons[r] = f"checker '{checker.name}' allows none of {tried}"
+            directions[r] = kept[k]
+
+    verdicts: list[SplitVerdict] = []
+    for r in range(len(moving)):
+        b, m = int(base[r]), int(moving[r])
+        if outcome[r] == "":
+            along = assembly.directions.names_of(int(directions[r]))
+            text = f"{side(m)} leaves {side(b)} along {' '.join(along)}"
+            released = assembly.releases(b, m)
+            if released:
+                text += "; releases " + "; ".join(assembly.attachment_label(a) for a in released)
+            made = assembly.joints(b, m)
+            if made:
+                text += "; makes the permanent joint " + "; ".join(
+                    assembly.attachment_label(a) for a in made
+                )
+                text += " (assembly only)"
+            verdicts.append(SplitVerdict(b, m, None, text, along))
+        else:
+            verdicts.append(SplitVerdict(b, m, str(outcome[r]), reasons[r]))
+    order = [FEASIBLE, *PRECONDITIONS, *(c.name for c in chosen)]
+    rank = {o: k for k, o in enumerate(dict.fromkeys(order))}
+    verdicts.sort(key=lambda v: rank[v.rejected_by or FEASIBLE])
+    tally: dict[str, int] = {}
+    for v in verdicts:
+        key = v.rejected_by or FEASIBLE
+        tally[key] = tally.get(key, 0) + 1
+    counts = tuple((o, tally[o]) for o in rank if o in tally)
+    return NodeExplanation(assembly, node, total, len(moving), counts, tuple(verdicts))
+
+
+def explain_dead_ends(
+    graph: AndOrGraph,
+    checkers: Sequence[SplitChecker] | None = None,
+    *,
+    replace_defaults: bool = False,
+    limit: int = 5,
+    max_candidates: int = DEFAULT_MAX_CANDIDATES,
+) -> tuple[NodeExplanation, ...]:
+    """Explanations of up to `limit` dead ends of `graph` (nodes of two or more parts with no
+    feasible split): the product first if it is one, then the largest.
+
+    Pass the `checkers` the graph was generated with, so the reasons are the graph's.
+    """
+    dead = [int(i) for i in graph.dead_ends]  # nodes come in decreasing size, product first
+    return tuple(
+        explain_node(
+            graph.assembly,
+            graph.node_mask(i),
+            checkers,
+            replace_defaults=replace_defaults,
+            max_candidates=max_candidates,
+        )
+        for i in dead[:limit]
+    )
+
+
+__all__ = [
+    "ATTACHMENTS",
+    "FEASIBLE",
+    "GLOBAL",
+    "LOCAL",
+    "PRECONDITIONS",
+    "STABILITY",
+    "NodeExplanation",
+    "SplitVerdict",
+    "candidate_splits",
+    "explain_dead_ends",
+    "explain_node",
+]

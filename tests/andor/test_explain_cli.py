@@ -1,0 +1,107 @@
+"""`hyperarc explain`, and the dead-end reasons `graph` and `plans` print."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from hyperarc.cli import main
+
+ROOT = Path(__file__).resolve().parents[2]
+SATELLITE = ROOT / "examples" / "satellite.yaml"
+
+# S sits in housing H under cover C, with a lip of H above it: once C is off, S is stuck.
+BOXED = """\
+name: boxed
+parts: [H, S, C]
+contacts: [[H, S], [S, C], [H, C]]
+blocking:
+  +z: {S: [C, H], H: [C]}
+  -z: {S: [H], C: [S]}
+  +x: {S: [H], C: [H]}
+  -x: {S: [H], C: [H]}
+  +y: {S: [H], C: [H]}
+  -y: {S: [H], C: [H]}
+"""
+STUCK = (
+    "HS: no split \u2014 S is blocked along every direction: "
+    "+x by H, -x by H, +y by H, -y by H, +z by H, -z by H"
+)
+
+
+def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
+    try:
+        main(argv)
+        code = 0
+    except SystemExit as exit_:
+        code = int(exit_.code or 0)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.fixture
+def boxed(tmp_path: Path) -> Path:
+    path = tmp_path / "boxed.yaml"
+    path.write_text(BOXED)
+    return path
+
+
+def test_explain_lists_every_candidate_of_the_product(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(["explain", str(SATELLITE)], capsys)
+    lines = out.splitlines()
+    assert code == 0 and lines[0] == "FPMAB: 2 feasible split(s) of 15 candidates"
+    assert len(lines) == 1 + 15
+    assert lines[1].split()[:2] == ["feasible", "FPMB|A"]
+    assert any(line.split()[:2] == ["global", "F|PMAB"] for line in lines)
+    assert "PMAB can leave F at its contacts only along +z, and is blocked there: +z by F" in out
+
+
+def test_explain_one_node_as_json(capsys: pytest.CaptureFixture[str], boxed: Path) -> None:
+    code, out, _ = run(["explain", str(boxed), "--node", "HS", "--json"], capsys)
+    doc = json.loads(out)
+    assert code == 0 and doc["node"] == "HS" and doc["parts"] == ["H", "S"]
+    assert doc["candidates"] == doc["examined"] == 1 and doc["counts"] == {"global": 1}
+    assert doc["summary"] == STUCK
+    (split,) = doc["splits"]
+    assert split["task"] == "H|S" and split["verdict"] == "global" and split["directions"] == []
+
+
+def test_explain_limits_the_listing(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(["explain", str(SATELLITE), "--limit", "2"], capsys)
+    assert code == 0 and out.splitlines()[-1] == "  ... 13 more (--limit N)"
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["--node", "FQ"], "--node: 'FQ' names no subassembly"),
+        (["--limit", "-1"], "--limit: expected a number >= 0"),
+    ],
+)
+def test_explain_bad_options(
+    capsys: pytest.CaptureFixture[str], argv: list[str], words: str
+) -> None:
+    code, out, err = run(["explain", str(SATELLITE), *argv], capsys)
+    assert code == 2 and out == "" and words in err and err.count("\n") == 1
+
+
+def test_graph_and_plans_say_why_there_is_no_plan(
+    capsys: pytest.CaptureFixture[str], boxed: Path
+) -> None:
+    code, out, _ = run(["graph", str(boxed)], capsys)
+    assert code == 0 and f"  dead end       {STUCK}" in out.splitlines()
+    code, out, _ = run(["graph", str(boxed), "--json"], capsys)
+    assert json.loads(out)["dead_end_reasons"] == [STUCK]
+    code, out, _ = run(["plans", str(boxed)], capsys)
+    assert out.splitlines()[:3] == [
+        "0 solution trees; showing 0",
+        "no assembly plan: every way of taking the product apart ends in a dead end",
+        f"  dead end       {STUCK}",
+    ]
+    code, out, _ = run(["plans", str(boxed), "--json"], capsys)
+    assert json.loads(out)["no_plan_reasons"] == [STUCK]
+    # A product with plans and no dead end prints no reasons.
+    code, out, _ = run(["graph", str(SATELLITE), "--json"], capsys)
+    assert "dead_end_reasons" not in json.loads(out)
