@@ -6,9 +6,9 @@ incremental motions) and b) globally (a trajectory to infinity past declared blo
 The generator never builds most rejected splits, so it cannot say why a node is a dead end.
 `explain_node` does: it enumerates the candidate splits of one node (both sides non-empty,
 the base holding the node's lowest part, as in `AndOrGraph`) and runs them through the same
-preconditions in the seed's order, keeping for each the first one that rejects it and why, in
-words a person can act on ("S is blocked along every direction: +z by C, -z by H, ..."). Checkers of the
-caller's own come last, after global separability.
+preconditions in the seed's order, keeping for each the first one that rejects it and why,
+in words a person can act on ("S is blocked along every direction: +z by C, -z by H, ...").
+Checkers of the caller's own come last, after global separability.
 
 A node of k + 1 parts has 2^k - 1 candidates; past `max_candidates` only the one-part
 removals are examined (each part against the rest), and the explanation says so.
