@@ -77,6 +77,29 @@ def test_declared_directions_are_closed_under_negation() -> None:
     assert len(names) == 8
 
 
+def test_a_named_direction_is_also_written_with_a_sign() -> None:
+    """Directions come in pairs +d <-> -d: a direction declared as d1 is also +d1."""
+
+    def document(free: str, block: str) -> dict:
+        return {
+            "parts": ["A", "B", "C"],
+            "directions": {"d1": [1, 1, 0]},
+            "contacts": [{"parts": ["A", "B"], "free": [free, "+z"]}, ["B", "C"]],
+            "blocking": {block: {"C": ["B"]}},
+        }
+
+    plain = assembly_from_document(document("d1", "d1"))
+    signed = assembly_from_document(document("+d1", "+d1"))
+    assert plain.directions.names == signed.directions.names  # the declared name is kept
+    assert "d1" in plain.directions.names and "-d1" in plain.directions.names
+    assert plain.hits == signed.hits
+    assert generate(plain).hyperarc_set() == generate(signed).hyperarc_set()
+    d = plain.directions
+    assert d.index("+d1") == d.index("d1") and d.names[d.opposite[d.index("+d1")]] == "-d1"
+    with pytest.raises(InputError, match="unknown direction '\\+d2'"):
+        assembly_from_document(document("+d2", "d1"), source="x.yaml")
+
+
 def test_attachment_defaults_by_kind() -> None:
     assembly = assembly_from_document(
         {

@@ -63,10 +63,23 @@ class DirectionSet:
         return tuple(d.name for d in self.directions)
 
     def index(self, name: str) -> int:
-        """Index of the direction called `name` (KeyError if there is none)."""
+        """Index of the direction called `name` (KeyError if there is none).
+
+        A direction declared without a sign, ``d1``, is also ``+d1`` (its opposite is
+        ``-d1``), and one declared as ``+d1`` is also ``d1``; an exact name always wins.
+
+        >>> ds = make_direction_set({"d1": [1, 1, 0]})
+        >>> ds.index("+d1") == ds.index("d1"), ds.names[ds.opposite[ds.index("+d1")]]
+        (True, '-d1')
+        """
         for k, direction in enumerate(self.directions):
             if direction.name == name:
                 return k
+        alias = name[1:] if name.startswith("+") else "+" + name
+        if not alias.startswith("-"):
+            for k, direction in enumerate(self.directions):
+                if direction.name == alias:
+                    return k
         raise KeyError(name)
 
     def representatives(self) -> tuple[int, ...]:
