@@ -30,3 +30,22 @@ def test_a_plan_from_an_edited_file_that_passes_through_a_part_fails_with_exit_1
     assert run.code == 1, run.err
     assert "+z  hits clamp" in run.out and "COLLIDES" in run.out
     assert "1 colliding" in run.out
+
+
+def test_verify_draws_an_exploded_view_a_picture_per_step_and_a_gif(cli, tmp_path):
+    from PIL import Image
+
+    from .shapes import stack
+
+    scene = write_scene(stack(), tmp_path / "stack.glb")
+    run = cli("verify", scene, "--draw", tmp_path / "pictures")
+    assert run.code == 0, run.err
+    folder = tmp_path / "pictures"
+    names = sorted(p.name for p in folder.iterdir())
+    assert names == ["disassembly.gif", "exploded.png", "step_01.png", "step_02.png"]
+    for name in names[1:]:
+        with Image.open(folder / name) as picture:
+            assert picture.format == "PNG" and picture.size[0] > 300
+    with Image.open(folder / "disassembly.gif") as gif:
+        assert gif.n_frames > 4  # frames of each step sliding out, then the final layout
+    assert (folder / "step_01.png").read_bytes() != (folder / "step_02.png").read_bytes()

@@ -13,13 +13,14 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 from hyperarc.andor import AndOrGraph
 from hyperarc.cad.bodies import Body
 from hyperarc.cad.geometry import SweepCheck, sweep_check
-from hyperarc.cad.model import CadModel
+from hyperarc.cad.model import CadModel, ImportOptions
 from hyperarc.errors import InputError
-from hyperarc.model.assembly import bits
+from hyperarc.model.assembly import Assembly, bits
 from hyperarc.plans.trees import SolutionTree, task_name
 
 
@@ -81,3 +82,56 @@ def replay_plan(
         )
         steps.append(StepCheck(step, task_name(graph, arc), tuple(moving), tuple(base), checks))
     return Replay(tuple(steps))
+
+
+@dataclass(frozen=True, eq=False)
+class CadReplay:
+    """A CAD model, the graph planned on it, the plan replayed and the meshes it used."""
+
+    model: CadModel
+    graph: AndOrGraph
+    tree: SolutionTree
+    bodies: tuple[Body, ...]
+    replay: Replay
+
+
+def replay_cad(
+    path: str | Path,
+    options: ImportOptions | None = None,
+    *,
+    plan: str | None = None,
+    assembly: Assembly | None = None,
+    model: CadModel | None = None,
+) -> CadReplay:
+    """Import `path` (cached), plan, and replay a plan on its meshes.
+
+    `plan`: a solution tree in the seed's list syntax (default: the graph's first one).
+    `assembly`: plan from this model instead of the derived one (an edited native file);
+    it must have the same parts. `model`: the already imported model, if the caller has it.
+    """
+    import warnings
+
+    from hyperarc.andor import generate
+    from hyperarc.cad.bodies import read_bodies
+    from hyperarc.cad.model import import_cad
+    from hyperarc.plans.trees import parse_tree, solution_trees
+
+    options = options or ImportOptions()
+    model = model or import_cad(path, options)
+    if assembly is None:
+        assembly = model.assembly()
+    elif set(assembly.parts) != set(model.parts):
+        raise InputError(
+            assembly.name or None, "parts", f"expected the parts of {path} ({len(model.parts)})"
+        )
+    graph = generate(assembly)
+    if plan is None:
+        tree = next(iter(solution_trees(graph, limit=1)), None)
+        if tree is None:
+            raise InputError(str(path), None, "the model has no plan to replay (no solution tree)")
+    else:
+        tree = parse_tree(graph, plan, source="plan")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the import reported open bodies already
+        bodies = read_bodies(path, split=options.split)
+    return CadReplay(model, graph, tree, bodies, replay_plan(bodies, model, graph, tree))

@@ -170,43 +170,44 @@ def verify_command(
             help="Plan from this native file (e.g. an edited import) instead of the CAD model.",
         ),
     ] = None,
+    draw: Annotated[
+        Path | None,
+        typer.Option("--draw", help="Folder for pictures: exploded view, one PNG per step, a GIF."),
+    ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     tolerance: ToleranceOpt = 5e-4,
     directions: DirectionsOpt = "6",
     split: SplitOpt = "auto",
 ) -> None:
     """Replay a plan on the geometry: sweep each moving side against its base; exit 1 on a hit."""
-    from hyperarc.andor import generate
-    from hyperarc.cad.bodies import is_cad_path, read_bodies
-    from hyperarc.cad.replay import replay_plan
+    from hyperarc.cad.bodies import is_cad_path
+    from hyperarc.cad.replay import replay_cad
     from hyperarc.cli.common import print_json
-    from hyperarc.plans.trees import format_tree, parse_tree, solution_trees
+    from hyperarc.plans.trees import format_tree
 
     if not is_cad_path(file):
         raise InputError(str(file), None, "verify needs the CAD model (STEP or mesh files)")
     options = import_options(tolerance, directions, split)
     model = open_cad(file, options)
-    if model_file is None:
-        assembly = model.assembly()
-    else:
+    assembly = None
+    if model_file is not None:
         from hyperarc.readwrite import read_assembly
 
         assembly = read_assembly(model_file)
-        if set(assembly.parts) != set(model.parts):
-            raise InputError(
-                str(model_file), "parts", f"expected the parts of {file} ({len(model.parts)})"
-            )
-    graph = generate(assembly)
-    if plan is None:
-        tree = next(iter(solution_trees(graph, limit=1)), None)
-        if tree is None:
-            raise InputError(str(file), None, "the model has no plan to verify (no solution tree)")
-    else:
-        tree = parse_tree(graph, plan, source="--plan")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # already reported by open_cad
-        bodies = read_bodies(file, split=options.split)
-    replay = replay_plan(bodies, model, graph, tree)
+    try:
+        done = replay_cad(file, options, plan=plan, assembly=assembly, model=model)
+    except InputError as error:
+        # The library names its parameter; on the command line it is a flag.
+        if error.source == "plan":
+            raise InputError("--plan", error.place, error.message) from None
+        if error.place == "parts" and model_file is not None:
+            raise InputError(str(model_file), error.place, error.message) from None
+        raise
+    graph, tree, replay = done.graph, done.tree, done.replay
+    if draw is not None:
+        from hyperarc.drawing.cad import write_replay_pictures
+
+        written = write_replay_pictures(done, draw)
     if as_json:
         print_json(
             {
@@ -244,5 +245,7 @@ def verify_command(
             f"{len(replay.steps)} steps, "
             + ("all collision-free" if replay.clear else f"{bad} colliding")
         )
+        if draw is not None:
+            typer.echo(f"pictures: {len(written)} files in {draw}")
     if not replay.clear:
         raise typer.Exit(1)
