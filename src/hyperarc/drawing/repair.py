@@ -18,7 +18,13 @@ import graphviz
 from hyperarc.errors import MissingTool
 from hyperarc.plans.trees import SolutionTree, task_name
 from hyperarc.readwrite.output import ensure_directory, write_with
-from hyperarc.repair.replace import DISASSEMBLY, REASSEMBLY, RepairProblem, RepairSequence
+from hyperarc.repair.replace import (
+    DISASSEMBLY,
+    REASSEMBLY,
+    Phase,
+    RepairProblem,
+    RepairSequence,
+)
 
 FORMATS = ("png", "svg", "pdf")
 _DISCARDED = "#f4a6a6"
@@ -36,7 +42,7 @@ def require_dot() -> None:
 
 
 def tree_diagram(
-    problem: RepairProblem, sequence: RepairSequence, phase: str, title: str | None = None
+    problem: RepairProblem, sequence: RepairSequence, phase: Phase, title: str | None = None
 ) -> graphviz.Digraph:
     """The disassembly or reassembly tree of `sequence` as a Graphviz digraph."""
     graph = problem.graph

@@ -21,7 +21,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from hyperarc.model.assembly import Assembly
+from hyperarc.model.assembly import Assembly, StabilityMode
 from hyperarc.model.masks import UnionTable, connected, unique_masks
 
 
@@ -123,7 +123,7 @@ class StabilityCheck:
     Subassemblies listed in ``unstable`` are rejected in every mode.
     """
 
-    mode: str = "contacts"
+    mode: StabilityMode = "contacts"
     unstable: frozenset[int] = frozenset()
     name: str = "stability"
 

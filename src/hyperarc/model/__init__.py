@@ -1,9 +1,11 @@
 """Assembly value types: parts, contacts, attachments, directions, subassembly masks."""
 
 from hyperarc.model.assembly import (
+    STABILITY_MODES,
     Assembly,
     Attachment,
     Contact,
+    StabilityMode,
     bits,
     complete_hits,
     mask_of,
@@ -13,11 +15,13 @@ from hyperarc.model.directions import AXES, Direction, DirectionSet, make_direct
 
 __all__ = [
     "AXES",
+    "STABILITY_MODES",
     "Assembly",
     "Attachment",
     "Contact",
     "Direction",
     "DirectionSet",
+    "StabilityMode",
     "bits",
     "complete_hits",
     "make_direction_set",

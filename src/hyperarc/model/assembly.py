@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any, overload
+from typing import Any, Literal, get_args, overload
 
 import numpy as np
 
@@ -23,7 +23,10 @@ from hyperarc.model.directions import AXES, DirectionSet
 from hyperarc.model.masks import mask_scalar
 from hyperarc.model.names import check_name, check_part_name
 
-STABILITY_MODES = ("contacts", "attachments", "none")
+StabilityMode = Literal["contacts", "attachments", "none"]
+"""How a subassembly counts as stable: connected through contacts, through attachments, or
+always (seed precondition 2; `hyperarc.feasibility.StabilityCheck`)."""
+STABILITY_MODES: tuple[StabilityMode, ...] = get_args(StabilityMode)
 
 # Kinds of fastener that cannot be undone without destroying the joint.
 PERMANENT_KINDS = frozenset({"weld", "glue", "rivet", "solder", "press-fit-permanent"})
@@ -146,7 +149,7 @@ class Assembly:
     directions: DirectionSet = AXES
     declared_hits: tuple[tuple[int, ...], ...] = ()
     contact_hits: tuple[tuple[int, ...], ...] = ()
-    stability: str = "contacts"
+    stability: StabilityMode = "contacts"
     unstable: frozenset[int] = frozenset()
     name: str = ""
     all_in_contact: bool = field(default=False)

@@ -44,14 +44,17 @@ from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from functools import cached_property, lru_cache
 from itertools import islice
+from typing import Literal
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, LimitExceeded
 from hyperarc.model.assembly import Assembly, Attachment, bits
 from hyperarc.plans.trees import SolutionTree, solution_trees
 
-DISASSEMBLY = "disassembly"
-REASSEMBLY = "reassembly"
+Phase = Literal["disassembly", "reassembly"]
+"""The two halves of a repair: taking the product apart, and putting it back together."""
+DISASSEMBLY: Phase = "disassembly"
+REASSEMBLY: Phase = "reassembly"
 
 # Guard on the dynamic programmes: partial states (node, kept-tip set) kept in memory at once.
 DEFAULT_MAX_STATES = 200_000
@@ -79,7 +82,7 @@ class Mode:
     cannot be undone.
     """
 
-    name: str
+    name: Phase
     targets: int = 0
     spared: int = 0
     terminals: frozenset[int] | None = None

@@ -12,13 +12,22 @@ makes a permanent joint, the joint is made ("glue T to B"). A disassembly never 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Literal
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.model.assembly import Attachment
 from hyperarc.plans.trees import SolutionTree
-from hyperarc.repair.replace import DISASSEMBLY, REASSEMBLY, RepairProblem, RepairSequence
+from hyperarc.repair.replace import (
+    DISASSEMBLY,
+    REASSEMBLY,
+    Phase,
+    RepairProblem,
+    RepairSequence,
+)
 
-REPLACEMENT = "replacement"
+REPLACEMENT: Literal["replacement"] = "replacement"
+StepPhase = Phase | Literal["replacement"]
+"""A step belongs to the disassembly, the exchange of parts between them, or the reassembly."""
 
 
 @dataclass(frozen=True)
@@ -27,7 +36,7 @@ class Step:
     direction it belongs to when it is a motion."""
 
     number: int
-    phase: str
+    phase: StepPhase
     action: str
     text: str
     arc: int | None = None
@@ -72,7 +81,7 @@ def _postorder(tree: SolutionTree) -> list[SolutionTree]:
     return out
 
 
-def operation_order(tree: SolutionTree, phase: str) -> list[int]:
+def operation_order(tree: SolutionTree, phase: Phase) -> list[int]:
     """Hyperarcs of a tree in the order the step list performs them."""
     nodes = _preorder(tree) if phase == DISASSEMBLY else _postorder(tree)
     return [t.arc for t in nodes if t.arc is not None]
@@ -93,11 +102,11 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
     steps: list[Step] = []
 
     def add(
-        phase: str, action: str, text: str, arc: int | None = None, d: str | None = None
+        phase: StepPhase, action: str, text: str, arc: int | None = None, d: str | None = None
     ) -> None:
         steps.append(Step(len(steps) + 1, phase, action, text, arc, d))
 
-    def direction(phase: str, arc: int) -> str:
+    def direction(phase: Phase, arc: int) -> str:
         if (phase, arc) in chosen:
             return chosen[(phase, arc)]
         return graph.hyperarc(arc).directions[0]
