@@ -295,7 +295,8 @@ def _human(problem: RepairProblem, doc: dict[str, Any], best: bool, limit: int |
     for record in records:
         lines += [
             "",
-            f"sequence {record['index']}: {record['operations']} operations, "
+            f"sequence {record['index']}: {record['operations']} operations "
+            f"(an operation is a split or a join; releases and fastenings are extra steps), "
             f"cost {record['cost']:g}",
             f"  disassembly: {record['disassembly']}",
             f"  reassembly terminals: {' '.join(record['reassembly_terminals'])}",
