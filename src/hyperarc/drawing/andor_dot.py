@@ -65,7 +65,6 @@ def dot_chunks(
     streamed export of huge graphs does not. `legend` is the HTML-like label of a legend
     node placed beside the product.
     """
-    a = graph.assembly
     lit = np.zeros(graph.n_hyperarcs, dtype=np.int64)
     lit[np.asarray(sorted({int(h) for h in highlight_arcs}), dtype=np.int64)] = 1
     lit_nodes: set[int] = set()
@@ -73,6 +72,25 @@ def dot_chunks(
         lit_nodes.update(
             (int(graph.arc_parent[arc]), int(graph.arc_base[arc]), int(graph.arc_moving[arc]))
         )
+    head = _preamble(graph, counts, graph_attributes, group_junctions)
+    head += _node_ranks(graph, lit_nodes, node_label, legend)
+    head.append("  // hyperarcs: junction h<a> below its parent, arrows to base and moving")
+    head.append(f'  node [shape=point, width=0.07, height=0.07, label="", color="{INK}"];')
+    if group_junctions:
+        head += _junction_clusters(graph)
+    yield ("\n".join(head) + "\n").encode("utf-8")
+    yield from _hyperarc_records(graph, lit)
+    yield b"}\n"
+
+
+def _preamble(
+    graph: AndOrGraph,
+    counts: Mapping[str, Any] | None,
+    graph_attributes: Mapping[str, str] | None,
+    group_junctions: bool,
+) -> list[str]:
+    """The digraph line, the counts comment and the default graph, node and edge styles."""
+    a = graph.assembly
     attrs = {
         "rankdir": "TB",
         "nodesep": "0.25",
@@ -94,8 +112,17 @@ def dot_chunks(
         f'height=0.3, margin="0.08,0.03", color="{INK}", fontcolor="{INK}"];'
     )
     head.append(f'  edge [arrowsize=0.6, color="{INK}"];')
-    head.append("  // subassemblies, one rank per size, the product on top")
+    return head
 
+
+def _node_ranks(
+    graph: AndOrGraph,
+    lit_nodes: set[int],
+    node_label: Callable[[int], str] | None,
+    legend: str | None,
+) -> list[str]:
+    """One ``rank=same`` line per subassembly size, the product (and the legend) on top."""
+    lines = ["  // subassemblies, one rank per size, the product on top"]
     dead = set(graph.dead_ends.tolist())
     sizes = graph.node_sizes.tolist()
     start = 0
@@ -117,20 +144,28 @@ def dot_chunks(
             members.append(f"n{i} [{attr}];")
         if legend is not None and start == 0:
             members.append(f"legend [shape=plaintext, style=solid, margin=0, label=<{legend}>];")
-        head.append("  { rank=same; " + " ".join(members) + " }")
+        lines.append("  { rank=same; " + " ".join(members) + " }")
         start = stop
-    head.append("  // hyperarcs: junction h<a> below its parent, arrows to base and moving")
-    head.append(f'  node [shape=point, width=0.07, height=0.07, label="", color="{INK}"];')
-    if group_junctions:
-        head.append("  // each node with its junctions, so the junctions stay under it")
-        for i in range(graph.n_nodes):
-            arcs = graph.arcs_of(i)
-            if len(arcs):
-                junctions = " ".join(f"h{h};" for h in arcs)
-                cluster = f'label=""; peripheries=0; margin=4; n{i}; {junctions}'
-                head.append(f"  subgraph cluster_{i} {{ {cluster} }}")
-    yield ("\n".join(head) + "\n").encode("utf-8")
+    return lines
 
+
+def _junction_clusters(graph: AndOrGraph) -> list[str]:
+    """An invisible cluster per node holding it and its junctions."""
+    lines = ["  // each node with its junctions, so the junctions stay under it"]
+    for i in range(graph.n_nodes):
+        arcs = graph.arcs_of(i)
+        if len(arcs):
+            junctions = " ".join(f"h{h};" for h in arcs)
+            cluster = f'label=""; peripheries=0; margin=4; n{i}; {junctions}'
+            lines.append(f"  subgraph cluster_{i} {{ {cluster} }}")
+    return lines
+
+
+def _hyperarc_records(graph: AndOrGraph, lit: np.ndarray) -> Iterator[bytes]:
+    """The junction, stem and two arrows of every hyperarc, a chunk of hyperarcs at a time.
+
+    `lit[a]` is 1 for a highlighted hyperarc.
+    """
     names = TextTable([dot_escape(graph.node_name(i)) for i in range(graph.n_nodes)])
     tables = ArcTables(graph)
     along = Rendered(tables.directions, lambda d: dot_escape(" along " + " ".join(d)) if d else "")
@@ -195,7 +230,6 @@ def dot_chunks(
                 ";\n",
             ],
         )
-    yield b"}\n"
 
 
 def dot_text(graph: AndOrGraph, **options: Any) -> str:
