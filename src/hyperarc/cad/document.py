@@ -34,6 +34,11 @@ def native_text(model: CadModel) -> str:
         lines.append(
             "# not watertight (blocking from the outer surface): " + ", ".join(model.open_bodies)
         )
+    if model.dropped:
+        lines.append(
+            f"# left out (smaller than {opts.drop_small:g} of the model): "
+            + ", ".join(model.dropped)
+        )
     doc = model.document()
     lines.append(f"name: {_flow(doc['name'])}")
     lines.append(f"parts: {_flow(doc['parts'])}")
@@ -49,6 +54,8 @@ def native_text(model: CadModel) -> str:
     lines.append("# attachments: not derived from the geometry. Add the fasteners yourself, e.g.")
     lines.append("#   - {parts: [A, B], kind: screw}     (kinds: bolt screw snap ... weld glue)")
     lines.append("attachments: []")
+    if doc.get("all_in_contact"):
+        lines.append("all_in_contact: true   # every pair counts as touching (stability)")
     lines.append("blocking:")
     for direction, rows in doc["blocking"].items():
         if not rows:

@@ -37,7 +37,7 @@ from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import AXIS_DIRECTIONS, DirectionSet, make_direction_set
 
 #: Bump when the derivation changes, so that old cache files are not reused.
-CACHE_VERSION = 1
+CACHE_VERSION = 2
 DIRECTION_COUNTS = (6, 14, 26)
 
 
@@ -94,13 +94,18 @@ class ImportOptions:
 
     `tolerance` is relative to the model's size (its bounding-box diagonal); `directions` a
     cube count (6, 14, 26) or explicit vectors; `split` how bodies come apart (see
-    `read_bodies`); `resolution` the coarse ray grid's lines across the model.
+    `read_bodies`); `resolution` the coarse ray grid's lines across the model;
+    `drop_small` leaves out bodies whose bounding-box diagonal is below that fraction of the
+    model's (screws and the scraps a fused model leaves; 0 keeps all); `all_in_contact`
+    counts every pair of parts as touching (APLAN's convention) in the native document.
     """
 
     tolerance: float = DEFAULT_TOLERANCE
     directions: int | tuple[tuple[float, float, float], ...] = 6
     split: Split = "auto"
     resolution: int = DEFAULT_RESOLUTION
+    drop_small: float = 0.0
+    all_in_contact: bool = False
 
     def checked(self) -> ImportOptions:
         if not (math.isfinite(self.tolerance) and 0 < self.tolerance < 0.1):
@@ -110,6 +115,10 @@ class ImportOptions:
         if not 16 <= self.resolution <= 4000:
             raise InputError(
                 "resolution", None, f"expected 16 to 4000 lines, got {self.resolution}"
+            )
+        if not (math.isfinite(self.drop_small) and 0 <= self.drop_small < 1):
+            raise InputError(
+                "drop_small", None, f"expected a fraction from 0 to 1, got {self.drop_small}"
             )
         direction_spec(self.directions)
         return self
@@ -141,6 +150,7 @@ class CadModel:
     size: float
     length: float
     open_bodies: tuple[str, ...] = ()
+    dropped: tuple[str, ...] = ()
     rays: int = 0
     seconds: float = 0.0
     cached: bool = field(default=False, compare=False)
@@ -157,6 +167,8 @@ class CadModel:
             {"parts": [c.first, c.second], "free": list(c.free)} for c in self.contacts
         ]
         doc["blocking"] = self.blocking
+        if self.options.all_in_contact:
+            doc["all_in_contact"] = True
         return doc
 
     def assembly(self) -> Assembly:
@@ -196,6 +208,7 @@ class CadModel:
             size=data["size"],
             length=data["length"],
             open_bodies=tuple(data["open_bodies"]),
+            dropped=tuple(data["dropped"]),
             rays=data["rays"],
             seconds=data["seconds"],
             cached=True,
@@ -216,6 +229,13 @@ def derive_model(
     directions = make_direction_set(extra, source=source)
     size = model_size(bodies)
     length = options.tolerance * size
+    kept = [b for b in bodies if float(np.linalg.norm(b.mesh.extents)) >= options.drop_small * size]
+    dropped = tuple(b.name for b in bodies if b not in kept)
+    if len(kept) < 2:
+        raise InputError(
+            source or None, "drop_small", f"leaves {len(kept)} bodies; expected two or more"
+        )
+    bodies = kept
     if progress:
         progress("finding contacts")
     patches = contact_geometry(bodies, length)
@@ -251,6 +271,7 @@ def derive_model(
         size=size,
         length=length,
         open_bodies=tuple(b.name for b in bodies if not b.mesh.is_watertight),
+        dropped=dropped,
         rays=rays,
         seconds=time.perf_counter() - start,
     )

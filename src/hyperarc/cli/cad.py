@@ -108,7 +108,13 @@ NoCacheOpt = Annotated[
 ]
 
 
-def import_options(tolerance: float, directions: str, split: str) -> ImportOptions:
+def import_options(
+    tolerance: float,
+    directions: str,
+    split: str,
+    drop_small: float = 0.0,
+    all_in_contact: bool = False,
+) -> ImportOptions:
     from hyperarc.cad.bodies import SPLIT_MODES
     from hyperarc.cad.model import ImportOptions
 
@@ -118,10 +124,14 @@ def import_options(tolerance: float, directions: str, split: str) -> ImportOptio
         raise InputError(
             "--tolerance", None, f"expected a number between 0 and 0.1, got {tolerance}"
         )
+    if not 0 <= drop_small < 1:
+        raise InputError("--drop-small", None, f"expected a fraction from 0 to 1, got {drop_small}")
     return ImportOptions(
         tolerance=tolerance,
         directions=parse_directions(directions),
         split=split,  # type: ignore[arg-type]
+        drop_small=drop_small,
+        all_in_contact=all_in_contact,
     )
 
 
@@ -132,6 +142,17 @@ def import_command(
     tolerance: ToleranceOpt = 5e-4,
     directions: DirectionsOpt = "6",
     split: SplitOpt = "auto",
+    drop_small: Annotated[
+        float,
+        typer.Option(
+            "--drop-small",
+            help="Leave out bodies smaller than this fraction of the model (screws, scraps).",
+        ),
+    ] = 0.0,
+    all_in_contact: Annotated[
+        bool,
+        typer.Option("--all-in-contact", help="Write all_in_contact: true (every pair touches)."),
+    ] = False,
     no_cache: NoCacheOpt = False,
 ) -> None:
     """Derive contacts, free lists and blocking from a CAD model; write a native file."""
@@ -141,12 +162,15 @@ def import_command(
 
     if out.suffix.lower() not in {".yaml", ".yml"}:
         raise InputError(str(out), None, "expected a .yaml or .yml file name")
-    model = open_cad(file, import_options(tolerance, directions, split), use_cache=not no_cache)
+    options = import_options(tolerance, directions, split, drop_small, all_in_contact)
+    model = open_cad(file, options, use_cache=not no_cache)
     assembly = assembly_from_document(model.document(), source=str(file))  # checks it reads back
     write_text_atomically(out, native_text(model))
     pairs = sum(len(hits) for rows in model.blocking.values() for hits in rows.values())
     how = "from the cache" if model.cached else f"in {model.seconds:.2f} s"
     typer.echo(f"{file}: {assembly.n_parts} parts, derived {how}")
+    if model.dropped:
+        typer.echo(f"  left out        {len(model.dropped)} small bodies")
     typer.echo(f"  contacts        {len(model.contacts)}")
     typer.echo(f"  directions      {len(assembly.directions)}")
     typer.echo(f"  blocking pairs  {pairs} (listed directions; opposites implied)")
