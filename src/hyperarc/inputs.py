@@ -1,6 +1,7 @@
 """`load`: read any input the command line reads, chosen by what the path is.
 
-A folder is a set of blocking graphs (`hyperarc.readwrite.blocking_graphs`); a file is read by
+A folder is a set of blocking graphs (`hyperarc.readwrite.blocking_graphs`) or of mesh files
+(`hyperarc.cad`); a file is read by
 the loader registered for its suffix, and as a native document when none is. The native
 ``.yaml`` / ``.yml`` / ``.json`` documents are an assembly file
 (`hyperarc.readwrite.assembly_file`) or, when they hold ``vertices`` and no ``parts``, a
@@ -53,6 +54,22 @@ def _read_native(path: Path) -> Any:
     return assembly_from_document(document, source=str(path))
 
 
+def _read_cad(path: Path) -> Assembly:
+    # The CAD importer (`hyperarc.cad`, the ``mesh`` extra) loads only when a CAD file comes.
+    from hyperarc.cad.model import import_cad
+
+    return import_cad(path).assembly()
+
+
+def _read_unregistered(path: Path) -> Any:
+    # CAD suffixes are known to `hyperarc.cad`, whose import is heavy: ask it only here.
+    from hyperarc.cad.bodies import CAD_SUFFIXES
+
+    if path.suffix.lower() in CAD_SUFFIXES:
+        return _read_cad(path)
+    return _read_native(path)  # any other file is read as a native document, as always
+
+
 register_loader((".yaml", ".yml", ".json"), _read_native)
 
 
@@ -64,8 +81,9 @@ def load(
     """Read the product, part or other input at `path`.
 
     A folder is read as blocking graphs, with `contacts` (a contacts file or a list of
-    part-name pairs) for its liaison graph; a file by the loader of its suffix (an
-    `Assembly` for assembly files, a `hyperarc.manipulation.geometry.Part` for part files).
+    part-name pairs) for its liaison graph, or as meshes when it holds mesh files and no
+    blocking graphs; a file by the loader of its suffix (an `Assembly` for assembly and CAD
+    files, a `hyperarc.manipulation.geometry.Part` for part files).
     Raises `InputError` naming the path for anything it cannot read.
 
     >>> import tempfile, pathlib
@@ -86,16 +104,24 @@ def load(
         )
     if not path.exists():
         raise InputError(str(path), None, "no such file or folder")
-    # A file with a suffix nobody registered is read as a native YAML document, as always.
-    return LOADERS.get(path.suffix.lower(), _read_native)(path)
+    return LOADERS.get(path.suffix.lower(), _read_unregistered)(path)
 
 
 def _read_folder(
     path: Path, contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None
 ) -> Assembly:
-    from hyperarc.readwrite.blocking_graphs import read_blocking_graphs, read_contacts
+    from hyperarc.readwrite.blocking_graphs import (
+        find_blocking_folder,
+        read_blocking_graphs,
+        read_contacts,
+    )
 
     if contacts is None:
+        if find_blocking_folder(path) is None:
+            from hyperarc.cad.bodies import is_cad_path
+
+            if is_cad_path(path):  # a folder of mesh files
+                return _read_cad(path)
         return read_blocking_graphs(path)
     if isinstance(contacts, str | os.PathLike):
         return read_blocking_graphs(
