@@ -95,3 +95,13 @@ def test_an_open_body_is_a_warning_naming_it_and_the_import_goes_on(cli, tmp_pat
     warnings = [line for line in run.err.splitlines() if "warning" in line]
     assert len(warnings) == 1 and "'cube'" in warnings[0] and "not watertight" in warnings[0]
     assert read_assembly(tmp_path / "leaky.yaml").n_parts == 3
+
+
+def test_the_library_loader_reads_cad_files_and_mesh_folders(tmp_path):
+    from hyperarc import inputs
+    from hyperarc.cad.bodies import CAD_SUFFIXES
+
+    assert set(CAD_SUFFIXES) <= set(inputs.LOADERS)
+    folder = write_folder(stack(), tmp_path / "stack")
+    assert set(inputs.load_assembly(folder).parts) == {"base", "plate", "cube"}
+    assert inputs.load_assembly(PEN).n_parts == 6
