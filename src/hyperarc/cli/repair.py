@@ -20,7 +20,7 @@ from hyperarc.cli.common import build_graph, flag_of, open_product
 from hyperarc.errors import InputError, check_number, excerpt
 from hyperarc.model.names import name_problem
 from hyperarc.plans.costs import PlanCost, TaskWeights, describe, resolve_cost
-from hyperarc.plans.trees import format_tree, parse_tree
+from hyperarc.plans.trees import SolutionTree, format_tree, parse_tree
 from hyperarc.repair import (
     CostModel,
     RepairProblem,
@@ -31,7 +31,7 @@ from hyperarc.repair import (
     repair_steps,
 )
 from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
-from hyperarc.repair.plan import BEST_SAMPLE, plan_repair
+from hyperarc.repair.plan import BEST_SAMPLE, RepairReport, plan_repair
 from hyperarc.repair.replace import DEFAULT_MAX_STATES
 
 DEFAULT_LIMIT = 10
@@ -173,11 +173,7 @@ def repair(
         )
     shown = DEFAULT_LIMIT if limit is None else limit
     report = plan_repair(problem, model, best=best, limit=shown, fixed=fixed, max_states=max_states)
-    cases = report.cases
-    count, best_exact = report.count, report.best_exact
-    count_note = None if report.count_limit is None else report.count_limit.describe(flag_of)
     listed = list(report.sequences)
-
     drawings: list[str] = []
     if draw is not None and listed:
         from hyperarc.drawing.repair import draw_sequence
@@ -185,6 +181,29 @@ def repair(
         paths = draw_sequence(problem, listed[0][0], draw, prefix=name, fmt=fmt)
         drawings = [str(p) for p in paths]
 
+    document = _repair_document(problem, report, model, fixed, best)
+    if draw is not None:
+        document["drawings"] = drawings
+    if as_json:
+        typer.echo(json.dumps(document, indent=2))
+    else:
+        typer.echo(_human(problem, document, best, limit))
+    if report.no_sequence is not None:  # a failed search: said why, now exit 1
+        raise typer.Exit(1)
+
+
+def _repair_document(
+    problem: RepairProblem,
+    report: RepairReport,
+    model: CostModel,
+    fixed: SolutionTree | None,
+    best: bool,
+) -> dict[str, Any]:
+    """The JSON document of a repair report (the text output is rendered from it)."""
+    assembly = problem.assembly
+    cases = report.cases
+    listed = list(report.sequences)
+    count_note = None if report.count_limit is None else report.count_limit.describe(flag_of)
     records = [sequence_record(problem, s, c, k + 1) for k, (s, c) in enumerate(listed)]
     document: dict[str, Any] = {
         "product": assembly.name,
@@ -216,7 +235,7 @@ def repair(
             }
             for group in problem.replaced_together()
         ],
-        "count": count,
+        "count": report.count,
         "fixed_disassembly": fixed is not None,
         "cost_model": {
             "operation": model.name,
@@ -227,26 +246,18 @@ def repair(
     }
     if count_note is not None:
         document["count_note"] = count_note
-    # No sequence at all is a failed search: say why, and exit 1 after printing.
-    failed = report.no_sequence is not None
-    if failed:
+    # No sequence at all is a failed search: say why (the command exits 1 after printing).
+    if report.no_sequence is not None:
         document["no_sequence_reason"] = report.no_sequence
     if best:
         document["best"] = records[0] if records else None
-        document["best_exact"] = best_exact
-        if not best_exact:
+        document["best_exact"] = report.best_exact
+        if not report.best_exact:
             document["best_note"] = (
                 f"cheapest over the {BEST_SAMPLE} cheapest disassembly trees, each with its best "
                 "reassembly; the exact search exceeded --max-states"
             )
-    if draw is not None:
-        document["drawings"] = drawings
-    if as_json:
-        typer.echo(json.dumps(document, indent=2))
-    else:
-        typer.echo(_human(problem, document, best, limit))
-    if failed:
-        raise typer.Exit(1)
+    return document
 
 
 def _human(problem: RepairProblem, doc: dict[str, Any], best: bool, limit: int | None) -> str:
