@@ -129,7 +129,7 @@ def simulate_command(
         no_design = str(exc)
     if push_angle is not None:
         fence = Fence(psi, conveyor.side(psi), length)
-    elif design is not None:
+    elif design is not None and design.fences:
         fence = design.fences[0]
     else:
         fence = Fence(conveyor.push_angle("left", sum(conveyor.delta_limits) / 2), "left", length)
@@ -141,6 +141,10 @@ def simulate_command(
         if design is not None
         else None
     )
+    if draw is not None and design is not None and not design.fences:
+        raise InputError(
+            "--draw", None, "the part is aligned by its symmetry alone: no fence to draw"
+        )
     if draw is not None and design is not None:
         from hyperarc.drawing.feeder import draw_feeder
 

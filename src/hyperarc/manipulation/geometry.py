@@ -36,6 +36,7 @@ from hyperarc.readwrite.reader import excerpt
 
 __all__ = [
     "MAX_COORDINATE",
+    "MAX_VERTICES",
     "TWO_PI",
     "Part",
     "convex_hull",
@@ -81,23 +82,22 @@ class Part:
 
         Only the hull and the centre of mass matter to pushing, so a part whose hull is symmetric
         about its centre of mass cannot be told apart from its turned copies by fences.
+        The turn must map hull vertex ``i`` onto vertex ``i + n/k`` (the hull is listed
+        counter-clockwise about the centre of mass, which lies inside it), so ``k`` divides the
+        number ``n`` of hull vertices; every divisor is tried, largest first, at ``O(n)`` each.
+        Vertices must match to ``1e-7`` of the radius (or the coordinates' own precision, for a
+        part far from the origin).
         """
         h = self.hull_about_com
-        scale = self.radius
-        best = 1
-        for k in range(2, 13):
-            if len(h) % k:
-                continue
-            turn = 2 * math.pi / k
-            c, s = math.cos(turn), math.sin(turn)
-            turned = h @ np.array([[c, s], [-s, c]])
-            dist = np.min(
-                np.hypot(turned[:, None, 0] - h[None, :, 0], turned[:, None, 1] - h[None, :, 1]),
-                axis=1,
-            )
-            if np.all(dist <= 1e-7 * scale):
-                best = k
-        return best
+        n = len(h)
+        tolerance = max(1e-7 * self.radius, 1e-14 * float(np.max(np.abs(self.hull))))
+        for k in sorted((d for d in range(2, n + 1) if n % d == 0), reverse=True):
+            image = turned(h, TWO_PI / k)
+            # Vertex i turned by 2 pi / k lands on vertex i + n/k (counter-clockwise order).
+            target = np.roll(h, -(n // k), axis=0)
+            if np.all(np.hypot(*(image - target).T) <= tolerance):
+                return k
+        return 1
 
     @property
     def period(self) -> float:
@@ -123,14 +123,22 @@ def convex_hull(points: np.ndarray) -> np.ndarray:
 
 
 def drop_collinear(ring: np.ndarray) -> np.ndarray:
-    """The vertices of a closed ring ``(n, 2)`` where it turns (relative tolerance 1e-12)."""
+    """The vertices of a closed ring ``(n, 2)`` where it turns.
+
+    A vertex is kept when it lies off the line through its neighbours by more than ``1e-12``
+    of the ring's size (or the coordinates' own precision, far from the origin). The offset
+    is ``|cross| / |after - before|``: measured per vertex, so a ring of 100,000 short edges
+    (a fine polygon) keeps its vertices.
+    """
     before = np.roll(ring, 1, axis=0)
     after = np.roll(ring, -1, axis=0)
     cross = (ring[:, 0] - before[:, 0]) * (after[:, 1] - ring[:, 1]) - (
         ring[:, 1] - before[:, 1]
     ) * (after[:, 0] - ring[:, 0])
-    scale = max(float(np.ptp(ring[:, 0])), float(np.ptp(ring[:, 1])), 1e-300)
-    return ring[np.abs(cross) > 1e-12 * scale * scale]
+    size = max(float(np.ptp(ring[:, 0])), float(np.ptp(ring[:, 1])), 1e-300)
+    floor = max(1e-12 * size, 1e-14 * float(np.max(np.abs(ring))))
+    chord = np.hypot(*(after - before).T)
+    return ring[np.abs(cross) > floor * chord]
 
 
 def turned(points: np.ndarray, alpha: np.ndarray | float) -> np.ndarray:
@@ -161,6 +169,9 @@ def diameter_function(part: Part, alpha: np.ndarray | float) -> np.ndarray:
 
 #: Coordinates beyond this overflow the geometry (areas, cross products) in floating point.
 MAX_COORDINATE = 1e12
+#: The most vertices a part may have (README "Limits"): every command stays within seconds and
+#: a few hundred MB up to here (benchmarks/feeder_bench.py).
+MAX_VERTICES = 100_000
 
 
 def _point(value: Any, source: str, place: str) -> tuple[float, float]:
@@ -196,19 +207,34 @@ def part_from_vertices(
     """
     if not isinstance(vertices, list | tuple):
         raise InputError(source, "vertices", "expected a list of points [[x, y], ...]")
+    if len(vertices) > MAX_VERTICES:
+        raise InputError(
+            source, "vertices", f"at most {MAX_VERTICES} vertices, got {len(vertices)}"
+        )
     pts = [_point(v, source, f"vertices[{k}]") for k, v in enumerate(vertices)]
     if len(pts) < 3:
         raise InputError(source, "vertices", f"expected at least 3 vertices, got {len(pts)}")
-    scale = max(max(abs(c) for p in pts for c in p), 1e-300)
-    for k in range(len(pts)):
-        nxt = pts[(k + 1) % len(pts)]
-        if math.dist(pts[k], nxt) <= 1e-12 * scale:
-            raise InputError(
-                source,
-                f"vertices[{(k + 1) % len(pts)}]",
-                "repeats the previous vertex (degenerate polygon)",
-            )
-    spread = np.asarray(pts) - np.asarray(pts[0])
+    xy = np.asarray(pts)
+    # Tolerances are relative to the part's own size, not to its distance from the origin.
+    scale = max(float(np.ptp(xy[:, 0])), float(np.ptp(xy[:, 1])), 1e-300)
+    farthest = float(np.max(np.abs(xy)))
+    step = np.hypot(*(np.roll(xy, -1, axis=0) - xy).T)
+    repeated = np.flatnonzero(step <= 1e-12 * scale)
+    if len(repeated):
+        k = int(repeated[0])
+        raise InputError(
+            source,
+            f"vertices[{(k + 1) % len(pts)}]",
+            "repeats the previous vertex (degenerate polygon)",
+        )
+    if scale <= 1e-12 * farthest:
+        raise InputError(
+            source,
+            "vertices",
+            f"the part (size {scale:g}) is too small for the precision of its coordinates "
+            f"(up to {farthest:g}): move it nearer the origin",
+        )
+    spread = xy - xy[0]
     if np.linalg.matrix_rank(spread, tol=1e-12 * scale) < 2:
         raise InputError(source, "vertices", "all vertices lie on one line (degenerate polygon)")
     ring = shapely.LinearRing(pts)
@@ -229,8 +255,11 @@ def part_from_vertices(
         com = (float(c.x), float(c.y))
     else:
         com = _point(center_of_mass, source, "center_of_mass")
-    hull = polygon.convex_hull
-    if not hull.buffer(-1e-9 * scale).contains(shapely.Point(com)):
+    # In coordinates about the centre of mass, so that a part far from the origin is tested
+    # at its own scale.
+    hull = shapely.Polygon(convex_hull(xy) - np.asarray(com))
+    origin = shapely.Point(0.0, 0.0)
+    if not (hull.contains(origin) and hull.exterior.distance(origin) > 1e-9 * scale):
         raise InputError(
             source, "center_of_mass", f"{list(com)} must lie strictly inside the part's convex hull"
         )
@@ -238,13 +267,17 @@ def part_from_vertices(
 
 
 def _first_crossing(pts: list[tuple[float, float]]) -> str:
-    """Name the first edge that crosses a non-adjacent one, for the error message."""
+    """Name the first edge that crosses a non-adjacent one, for the error message.
+
+    Candidate pairs come from a spatial index (``O(n log n)``), not from all ``n^2`` pairs.
+    """
     n = len(pts)
-    edges = [shapely.LineString([pts[k], pts[(k + 1) % n]]) for k in range(n)]
-    for i in range(n):
-        for j in range(i + 1, n):
-            if j == i + 1 or (i == 0 and j == n - 1):
-                continue
-            if edges[i].intersects(edges[j]):
-                return f"vertices[{i}]..vertices[{(i + 1) % n}]"
-    return "vertices"
+    xy = np.asarray(pts)
+    edges = shapely.linestrings(np.stack([xy, np.roll(xy, -1, axis=0)], axis=1))
+    first, second = shapely.STRtree(edges).query(edges, predicate="intersects")
+    gap = np.abs(first - second)
+    crossing = (gap > 1) & (gap < n - 1)
+    if not crossing.any():
+        return "vertices"
+    i = int(np.min(np.minimum(first, second)[crossing]))
+    return f"vertices[{i}]..vertices[{(i + 1) % n}]"

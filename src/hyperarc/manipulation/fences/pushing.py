@@ -186,6 +186,48 @@ def contact_pieces(part: Part) -> tuple[Piece, ...]:
     return tuple(pieces)
 
 
+def _one_period(
+    unstable: list[float], stable: list[tuple[float, int]], period: float, order: int
+) -> tuple[np.ndarray, np.ndarray, list[int]]:
+    """One period of alternating unstable / stable orientations, from all found on the turn.
+
+    The orientations are checked to alternate around the full turn (else the hull is
+    degenerate: `ValueError`); a part with ``order``-fold symmetry has ``order`` copies of each,
+    and the first ``m / order`` basins from the lowest unstable orientation are one period.
+    Copies are matched by their index in the sorted list, not by comparing angles, so the
+    floating-point spread of a 27-gon's copies (or an orientation that falls on the period's
+    end) cannot break the count. Each basin's stable orientation is that of its copy lowest on
+    the turn (the first period's, whose hull edge labels the basin), shifted into the basin.
+    """
+    us = sorted({round(u, 12) for u in unstable})
+    ss = sorted(stable)
+    m = len(us)
+    if not m or len(ss) != m or m % order:
+        raise ValueError("degenerate part: stable and unstable orientations do not alternate")
+    # Basin b runs from us[b] to us[b + 1]; its stable orientation is ss[(start + b) % m].
+    start = int(np.searchsorted([x for x, _ in ss], us[0], side="right")) % m
+    for b in range(m):
+        lo = us[b]
+        hi = us[b + 1] if b + 1 < m else us[0] + TWO_PI
+        x = ss[(start + b) % m][0]
+        if not lo < (x if x > lo else x + TWO_PI) < hi:
+            raise ValueError("degenerate part: a basin without exactly one stable edge")
+    per = m // order
+    u = np.array(us[:per])
+    st = np.empty(per)
+    edges = []
+    for b in range(per):
+        copies = [ss[(start + b + j * per) % m] for j in range(order)]
+        first, edge = min(copies)
+        hi = us[b + 1] if b + 1 < m else us[0] + TWO_PI
+        # The first copy moved by whole periods into this basin.
+        shift = math.floor((hi - first) / period)
+        value = first + shift * period
+        st[b] = value if value > u[b] else value + period
+        edges.append(edge)
+    return u, st, edges
+
+
 def push_function(part: Part, lean: float = 0.0) -> PushFunction:
     """Stable and unstable relative orientations of ``part`` (see the module docstring).
 
@@ -207,34 +249,27 @@ def push_function(part: Part, lean: float = 0.0) -> PushFunction:
         # Repelling: the contact vertex straight behind the centre of mass (phi + alpha = pi).
         z = _wrap(math.pi - phi[p.vertex])
         for cand in (z, z + TWO_PI):
-            if p.start - 1e-12 <= cand <= p.end + 1e-12:
-                unstable.append(_wrap(cand))
+            if not p.start - 1e-12 <= cand <= p.end + 1e-12:
+                continue
+            # At a piece's end the orientation repels only if the neighbouring contact turns
+            # the part away too: a vertex straight behind the centre of mass exactly as an edge
+            # comes flush is no equilibrium (the radius function falls on through the kink).
+            if cand <= p.start + 1e-12:
+                left = (p.vertex + 1) % n
+                if not rho[left] * math.sin(phi[left] + p.start) > 0:
+                    continue
+            elif cand >= p.end - 1e-12:
+                right = (p.vertex - 1) % n
+                if not rho[right] * math.sin(phi[right] + p.end) < 0:
+                    continue
+            unstable.append(_wrap(cand))
         # The flush edge at p.start is edge p.vertex; below it vertex p.vertex + 1 touches.
         below = (p.vertex + 1) % n
         cy_below = rho[below] * math.sin(phi[below] + p.start)
         cy_above = rho[p.vertex] * math.sin(phi[p.vertex] + p.start)
         if cy_below < -1e-12 * part.radius and cy_above > 1e-12 * part.radius:
             stable.append((_wrap(p.start), p.vertex))
-    # Keep one period's worth (a symmetric part repeats itself k times around).
-    us = sorted({round(u, 12) for u in unstable if u < period - 1e-12})
-    ss = sorted((s, e) for s, e in stable if s < period - 1e-12)
-    if not us or len(us) != len(ss):
-        raise ValueError("degenerate part: stable and unstable orientations do not alternate")
-    u = np.array(us)
-    st = np.empty(len(u))
-    edges = []
-    for k in range(len(u)):
-        lo = u[k]
-        hi = u[k + 1] if k + 1 < len(u) else u[0] + period
-        inside = [
-            (s if s > lo else s + period, e)
-            for s, e in ss
-            if lo < (s if s > lo else s + period) < hi
-        ]
-        if len(inside) != 1:
-            raise ValueError("degenerate part: a basin without exactly one stable edge")
-        st[k] = inside[0][0]
-        edges.append(inside[0][1])
+    u, st, edges = _one_period(unstable, stable, period, part.symmetry_order)
     return PushFunction(period, u, st, tuple(edges), pieces)
 
 

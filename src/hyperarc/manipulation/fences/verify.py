@@ -229,6 +229,9 @@ def check_feeder(
     orientations) are simulated but counted under ``excluded`` only.
     """
     part = design.part
+    if not design.fences:
+        # Aligned by symmetry alone (its period is within the tolerance): nothing to push.
+        return Containment(samples=samples, inside=samples, outside=0)
     rng = np.random.default_rng(seed)
     supports = random_supports(part, samples, rng)
     theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples) if thetas is None else thetas

@@ -99,25 +99,41 @@ def circular_difference(a: float, b: float, period: float) -> float:
     return (a - b + period / 2.0) % period - period / 2.0
 
 
-def _reduce_period(boundaries: list[float], values: list[float], period: float) -> StepFunction:
-    """Smallest period T = period / j under which the steps repeat (the part's symmetry)."""
+def _repeats(
+    boundaries: list[float], values: list[float], period: float, j: int, tolerance: float
+) -> bool:
+    """Whether the steps repeat after a turn of ``period / j`` (to ``tolerance`` rad)."""
     n = len(boundaries)
-    for j in range(n, 1, -1):
-        if n % j:
-            continue
-        shift_steps, shift = n // j, period / j
-        if all(
-            abs(
-                circular_difference(
-                    boundaries[(k + shift_steps) % n], boundaries[k] + shift, period
-                )
-            )
-            < 1e-7
-            and abs(circular_difference(values[(k + shift_steps) % n], values[k] + shift, period))
-            < 1e-7
-            for k in range(n)
-        ):
-            return _normalised(boundaries[:shift_steps], values[:shift_steps], shift)
+    if n % j:
+        return False
+    shift_steps, shift = n // j, period / j
+    return all(
+        abs(circular_difference(boundaries[(k + shift_steps) % n], boundaries[k] + shift, period))
+        < tolerance
+        and abs(circular_difference(values[(k + shift_steps) % n], values[k] + shift, period))
+        < tolerance
+        for k in range(n)
+    )
+
+
+def _reduce_period(
+    boundaries: list[float], values: list[float], period: float, symmetry: int = 1
+) -> StepFunction:
+    """Smallest period T = period / j under which the steps repeat (the part's symmetry).
+
+    Steps must repeat to 1e-7 rad. ``symmetry`` is the repetition the part's hull promises
+    (`hyperarc.manipulation.geometry.Part.symmetry_order`, which matches vertices to 1e-7 of
+    the radius): the extrema of a polygon with rounded coordinates can spread further than
+    1e-7 rad between copies (by the rounding over an edge's length), so when the strict test
+    finds less, the promised repetition is accepted at 1e-5 rad.
+    """
+    n = len(boundaries)
+    found = next((j for j in range(n, 1, -1) if _repeats(boundaries, values, period, j, 1e-7)), 1)
+    if found < symmetry and _repeats(boundaries, values, period, symmetry, 1e-5):
+        found = symmetry
+    if found > 1:
+        shift_steps = n // found
+        return _normalised(boundaries[:shift_steps], values[:shift_steps], period / found)
     return _normalised(boundaries, values, period)
 
 
@@ -220,7 +236,10 @@ def step_function_of(part: Part, kind: str) -> StepFunction:
         if len(inside) != 1:
             raise ValueError("a step of the function does not hold exactly one minimum")
         values.append(inside[0])
-    return _reduce_period(list(maxima), values, TWO_PI)
+    order = part.symmetry_order
+    # The diameter function has period pi besides the hull's own 2 pi / order.
+    repeats = order if kind == "radius" or order % 2 == 0 else 2 * order
+    return _reduce_period(list(maxima), values, TWO_PI, repeats)
 
 
 def squeeze_function(part: Part) -> StepFunction:
@@ -260,4 +279,9 @@ def push_grasp_function(part: Part) -> StepFunction:
     ]
     if not keep:  # every push ends in the same squeeze orientation
         return _normalised([push.boundaries[0]], [outcomes[0]], TWO_PI)
-    return _reduce_period([push.boundaries[k] for k in keep], [outcomes[k] for k in keep], TWO_PI)
+    return _reduce_period(
+        [push.boundaries[k] for k in keep],
+        [outcomes[k] for k in keep],
+        TWO_PI,
+        part.symmetry_order,
+    )
