@@ -15,7 +15,6 @@ import pytest
 
 from hyperarc.manipulation.fences.pushing import push_function
 from hyperarc.manipulation.geometry import MAX_VERTICES, drop_collinear, part_from_vertices
-from tests.qa.conftest import assert_clean_error
 
 
 def regular(n: int, radius: float = 1.0, digits: int | None = None, turn: float = 0.0):
@@ -125,9 +124,9 @@ def test_many_short_hull_edges_keep_their_vertices() -> None:
     assert len(drop_collinear(square)) == 4
 
 
-def test_the_vertex_limit_is_one_clean_line(cli, tmp_path) -> None:
+def test_the_vertex_limit_is_one_clean_line(cli, clean_error, tmp_path) -> None:
     run = cli("feeder", write(tmp_path, regular(MAX_VERTICES + 1, 10.0)))
-    assert_clean_error(run, "vertices", f"at most {MAX_VERTICES}")
+    clean_error(run, "vertices", f"at most {MAX_VERTICES}")
 
 
 def test_a_10000_gon_runs_within_bounded_memory(cli, tmp_path) -> None:
@@ -153,11 +152,15 @@ def test_a_unit_square_far_from_the_origin_is_a_part(cli, tmp_path) -> None:
     assert outputs[0] == outputs[1]
 
 
-def test_a_part_too_small_for_its_coordinates_precision_is_refused(cli, tmp_path) -> None:
+def test_a_part_too_small_for_its_coordinates_precision_is_refused(
+    cli, clean_error, tmp_path
+) -> None:
     tiny = [[1e11, 1e11], [1e11 + 0.01, 1e11], [1e11, 1e11 + 0.01]]
-    assert_clean_error(cli("feeder", write(tmp_path, tiny)), "too small", "precision")
+    clean_error(cli("feeder", write(tmp_path, tiny)), "too small", "precision")
 
 
-def test_a_self_intersecting_polygon_names_the_first_crossing_edge(cli, tmp_path) -> None:
+def test_a_self_intersecting_polygon_names_the_first_crossing_edge(
+    cli, clean_error, tmp_path
+) -> None:
     bow = [[0, 0], [2, 2], [2, 0], [0, 2]]
-    assert_clean_error(cli("feeder", write(tmp_path, bow)), "vertices[0]..vertices[1]", "cross")
+    clean_error(cli("feeder", write(tmp_path, bow)), "vertices[0]..vertices[1]", "cross")
