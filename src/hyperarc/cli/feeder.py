@@ -17,8 +17,9 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
+from hyperarc.configmap.bounding import CircleSet
 from hyperarc.errors import InputError
-from hyperarc.manipulation.fences import Conveyor, Fence, fence_family
+from hyperarc.manipulation.fences import Conveyor, Fence, FenceMap, fence_family, symbolic_fence_map
 from hyperarc.manipulation.fences.feeder import FeederDesign, check_fence_length, design_feeder
 from hyperarc.manipulation.geometry import Part
 from hyperarc.readwrite.output import ensure_directory
@@ -245,6 +246,38 @@ def feeder_command(
         typer.echo(f"wrote {w}")
 
 
+def _configmap_record(
+    name: str, push_angle: float, fence: Fence, fmap: FenceMap, out: Path | None
+) -> dict[str, object]:
+    """`configmap --json`: the fence and its map's labelled bands, in degrees (keys say so)."""
+    symbolic = symbolic_fence_map(fmap)
+
+    def arcs_deg(band_set: CircleSet) -> list[list[float]]:
+        return [[round(math.degrees(a), 6), round(math.degrees(b), 6)] for a, b in band_set.arcs()]
+
+    d_lo, d_hi = fmap.family.distance_bounds[0]
+    return {
+        "part": name,
+        "push_angle_deg": push_angle,
+        "side": fence.side,
+        "fence_length": fence.length,
+        "push_distance": [round(float(d_lo), 9), round(float(d_hi), 9)],
+        "period_deg": round(math.degrees(fmap.period), 9),
+        "input_bands": [
+            {
+                "label": band.label,
+                "arcs_deg": arcs_deg(band.set),
+                "outputs": sorted(j for i, j in symbolic.pairs if i == band.label),
+            }
+            for band in symbolic.inputs
+        ],
+        "output_bands": [
+            {"label": band.label, "arcs_deg": arcs_deg(band.set)} for band in symbolic.outputs
+        ],
+        "drawing": None if out is None else str(out),
+    }
+
+
 @app.command("configmap")
 def configmap_command(
     part_file: PartFileArg,
@@ -252,7 +285,9 @@ def configmap_command(
         float,
         typer.Option("--push-angle", help="The fence's push angle in the belt frame, degrees."),
     ],
-    out: Annotated[Path, typer.Option("--out", help="Picture to write (PNG, SVG or PDF).")],
+    out: Annotated[
+        Path | None, typer.Option("--out", help="Picture to write (PNG, SVG or PDF).")
+    ] = None,
     fence_length: Annotated[
         float | None,
         typer.Option(
@@ -267,15 +302,20 @@ def configmap_command(
     max_angle: MaxAngleOpt = 75.0,
     friction_angle: FrictionAngleOpt = 0.0,
     belt_angle: BeltAngleOpt = 0.0,
+    as_json: Annotated[
+        bool, typer.Option("--json", help="Print the map's bands as one JSON object.")
+    ] = False,
 ) -> None:
     """Draw one fence's configuration map: input vs output orientation (seed Fig. 10)."""
     from matplotlib.backend_bases import FigureCanvasBase
 
     from hyperarc.drawing.configmap import draw_fence_map
 
+    if out is None and not as_json:
+        raise InputError("--out", None, "expected a picture file to write (or --json)")
     formats = FigureCanvasBase.get_supported_filetypes()
-    suffix = out.suffix.lower().lstrip(".")
-    if suffix not in formats:
+    suffix = "png" if out is None else out.suffix.lower().lstrip(".")
+    if out is not None and suffix not in formats:
         raise InputError(
             str(out),
             None,
@@ -290,8 +330,12 @@ def configmap_command(
         raise InputError("--cells", None, f"expected 8..4000 cells, got {cells}")
     fence = Fence(psi, conveyor.side(psi), length)
     fmap = fence_family(part, conveyor, [fence]).fence_map(0)
-    draw_fence_map(fmap, out, cells=cells)
+    if out is not None:
+        draw_fence_map(fmap, out, cells=cells)
     d_lo, d_hi = fmap.family.distance_bounds[0]
+    if as_json:
+        typer.echo(json.dumps(_configmap_record(part.name, push_angle, fence, fmap, out)))
+        return
     typer.echo(
         f"wrote {out}: {part.name}, push angle {push_angle:g} deg ({fence.side} side), "
         f"push distance {d_lo:.4g}..{d_hi:.4g}"

@@ -44,7 +44,14 @@ def _check_finite(**values: float) -> None:
 
 
 def _rounded(x: float) -> float:
-    return round(float(x), 9)
+    """A length in the JSON: band ends are found by bisection to 1e-9, so digits past 1e-8
+    are noise (0.250000001 beside an inserted band ending at 0.25)."""
+    return round(float(x), 8)
+
+
+def _degrees(x: float) -> float:
+    """An angle in degrees for the JSON, without float noise (30.0, not 29.999999999999996)."""
+    return round(math.degrees(x), 9)
 
 
 def peg_report(
@@ -63,9 +70,9 @@ def peg_report(
         },
         "move": {
             "direction": move.direction,
-            "direction_deg": math.degrees(move.direction),
+            "direction_deg": _degrees(move.direction),
             "cone": move.cone,
-            "cone_deg": math.degrees(move.cone),
+            "cone_deg": _degrees(move.cone),
             "start_height": move.start_height,
         },
         "input_bands": [
@@ -130,7 +137,7 @@ def peg_command(
         found = pegmod.plan_insertion(setup, candidates, max_moves=3)
         report["plan"] = {
             "moves": [
-                {"direction": m.direction, "direction_deg": math.degrees(m.direction),
+                {"direction": m.direction, "direction_deg": _degrees(m.direction),
                  "start_height": m.start_height}
                 for m in found.moves
             ],
@@ -179,13 +186,18 @@ def orient_report(part: Part, by: str, plan: sq.OrientingPlan) -> dict[str, Any]
     for r in plan.rotations:
         total = (total + r) % (2 * math.pi)
         angles.append(total)
+    # Angles in radians, as in every JSON output; each has a rounded `_deg` companion.
     return {
         "by": by,
         "plan_length": plan.length,
         "rotations": list(plan.rotations),
+        "rotations_deg": [_degrees(r) for r in plan.rotations],
         "gripper_angles": angles,
+        "gripper_angles_deg": [_degrees(a) for a in angles],
         "final_orientation": plan.final_orientation,
+        "final_orientation_deg": _degrees(plan.final_orientation),
         "symmetry_period": plan.period,
+        "symmetry_period_deg": _degrees(plan.period),
         "code_sets": [sorted(c) for c in plan.code_sets],
         "goldberg_length": None if reference is None else reference.length,
     }
@@ -210,7 +222,7 @@ def orient_command(
         plan = sq.orienting_plan(part, by.value)
     except ValueError as exc:
         raise InputError(str(part_file), None, str(exc)) from exc
-    report = {"part": str(part_file), **orient_report(part, by.value, plan)}
+    report = {"part": part.name, **orient_report(part, by.value, plan)}
     if folder is not None:
         from hyperarc.drawing import peg as pegdraw
 
@@ -221,7 +233,7 @@ def orient_command(
         typer.echo(json.dumps(report))
         return
     typer.echo(
-        f"{part_file}: {plan.length} {by.value} action(s) orient the part up to a symmetry of "
+        f"{part.name}: {plan.length} {by.value} action(s) orient the part up to a symmetry of "
         f"{math.degrees(plan.period):g} deg (Goldberg's algorithm: {report['goldberg_length']})"
     )
     for k, (rot, ang) in enumerate(zip(plan.rotations, report["gripper_angles"], strict=True)):

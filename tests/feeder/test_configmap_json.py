@@ -1,0 +1,60 @@
+"""`hyperarc configmap --json`: the fence's map as labelled bands, in degrees."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import math
+from pathlib import Path
+
+from hyperarc.cli import main
+from hyperarc.manipulation.fences import Conveyor, Fence, fence_family
+from hyperarc.readwrite.part_file import load_part
+
+PART = Path(__file__).resolve().parents[2] / "examples" / "parts" / "l_bracket.yaml"
+
+
+def run(*args: str) -> tuple[int, str, str]:
+    out, err = io.StringIO(), io.StringIO()
+    code = 0
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            main(list(args))
+        except SystemExit as exc:
+            code = int(exc.code or 0)
+    return code, out.getvalue(), err.getvalue()
+
+
+def _inside(angle: float, arcs: list[list[float]], slack: float = 1e-6) -> bool:
+    return any(lo - slack <= angle <= hi + slack or lo - slack <= angle + 360 <= hi + slack
+               for lo, hi in arcs)  # fmt: skip
+
+
+def test_configmap_json_bands_hold_the_maps_outcomes() -> None:
+    code, out, err = run(
+        "configmap", str(PART), "--push-angle", "125", "--fence-length", "160", "--json"
+    )
+    assert code == 0, err
+    doc = json.loads(out)
+    assert doc["part"] == "l_bracket" and doc["push_angle_deg"] == 125.0
+    assert doc["side"] == "right" and doc["drawing"] is None
+    outputs = {b["label"]: b["arcs_deg"] for b in doc["output_bands"]}
+    # The input bands tile one period; each sampled input's outcomes lie in its listed outputs.
+    covered = sum(hi - lo for b in doc["input_bands"] for lo, hi in b["arcs_deg"])
+    assert math.isclose(covered, doc["period_deg"], abs_tol=1e-6)
+    part = load_part(PART)
+    conveyor = Conveyor()
+    psi = math.radians(125)
+    fmap = fence_family(part, conveyor, [Fence(psi, conveyor.side(psi), 160.0)]).fence_map(0)
+    for band in doc["input_bands"]:
+        arcs = [a for label in band["outputs"] for a in outputs[label]]
+        for lo, hi in band["arcs_deg"]:
+            theta = math.radians((lo + hi) / 2)
+            low, high = (math.degrees(x) % 360 for x in fmap.band(theta))
+            assert _inside(low, arcs) and _inside(high, arcs), (band["label"], low, high)
+
+
+def test_configmap_needs_a_picture_or_json() -> None:
+    code, out, err = run("configmap", str(PART), "--push-angle", "125")
+    assert code == 2 and out == "" and "--out: expected a picture file to write (or --json)" in err
