@@ -134,25 +134,36 @@ def seeded_chunks(runs: int, seed: int, chunk_runs: int = DEFAULT_CHUNK_RUNS) ->
 
 
 def map_chunks(
-    function: Callable[[Chunk], Any],
+    function: Callable[..., Any],
     chunks: Sequence[Chunk],
     *,
+    shared: Any = None,
+    client: Any | None = None,
     scheduler: str | None = None,
     workers: int | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> list[Any]:
-    """``[function(chunk) for chunk in chunks]``, on Dask when `scheduler` or `workers` is
-    given (in this process otherwise). Results keep the order of `chunks`."""
+    """``[function(chunk) for chunk in chunks]`` — or ``function(shared, chunk)`` when
+    `shared` is given: an object every chunk needs, sent to each worker once rather than with
+    every task. Runs on `client` (a `distributed.Client`) when given, else on a cluster opened
+    for this call when `scheduler` or `workers` is given, else in this process. Results keep
+    the order of `chunks`."""
+    if client is not None:
+        if shared is None:
+            futures = [client.submit(function, chunk, pure=False) for chunk in chunks]
+        else:
+            [sent] = client.scatter([shared], broadcast=True)
+            futures = [client.submit(function, sent, chunk, pure=False) for chunk in chunks]
+        return gather_in_order(futures, progress)
     if scheduler is None and workers is None:
         results = []
         for k, chunk in enumerate(chunks, 1):
-            results.append(function(chunk))
+            results.append(function(chunk) if shared is None else function(shared, chunk))
             if progress is not None:
                 progress(k, len(chunks))
         return results
-    with dask_client(scheduler=scheduler, workers=workers) as client:
-        futures = [client.submit(function, chunk, pure=False) for chunk in chunks]
-        return gather_in_order(futures, progress)
+    with dask_client(scheduler=scheduler, workers=workers) as opened:
+        return map_chunks(function, chunks, shared=shared, client=opened, progress=progress)
 
 
 __all__ = [

@@ -6,7 +6,7 @@ import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -44,9 +44,28 @@ def progress_bar(description: str) -> Iterator[Callable[[int, int], None]]:
         yield lambda done, total: bar.update(task, completed=done, total=total)
 
 
-def check_workers(workers: int | None) -> None:
+def check_dask_options(scheduler: str | None, workers: int | None) -> None:
+    """--workers is a positive count of local workers; --scheduler an address; not both."""
+    from hyperarc.parallel import check_scheduler_address
+
     if workers is not None and workers < 1:
         raise InputError("--workers", None, f"expected a positive number, got {workers}")
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
+        if workers is not None:
+            raise InputError("--workers", None, "only applies without --scheduler")
+
+
+@contextmanager
+def optional_dask_client(scheduler: str | None, workers: int | None) -> Iterator[Any]:
+    """A Dask client when --scheduler or --workers asks for one, else None (run here)."""
+    if scheduler is None and workers is None:
+        yield None
+        return
+    from hyperarc.parallel import dask_client
+
+    with dask_client(scheduler=scheduler, workers=workers) as client:
+        yield client
 
 
 @app.command("batch")
@@ -70,13 +89,8 @@ def batch_command(
 ) -> None:
     """Plan many products on Dask: one row per product (counts, time, peak memory, error)."""
     from hyperarc.batch import plan_batch, write_results
-    from hyperarc.parallel import check_scheduler_address
 
-    check_workers(workers)
-    if scheduler is not None:
-        check_scheduler_address(scheduler)
-        if workers is not None:
-            raise InputError("--workers", None, "only applies without --scheduler")
+    check_dask_options(scheduler, workers)
     if max_nodes is not None and max_nodes < 1:
         raise InputError("--max-nodes", None, f"expected a positive number, got {max_nodes}")
     if out.suffix.lower() != ".parquet":

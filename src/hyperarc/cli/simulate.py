@@ -16,6 +16,12 @@ from typing import Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
+from hyperarc.cli.batch import (
+    SchedulerOpt,
+    WorkersOpt,
+    check_dask_options,
+    optional_dask_client,
+)
 from hyperarc.cli.feeder import (
     DEFAULT_LENGTH_RADII,
     FenceLengthOpt,
@@ -30,9 +36,8 @@ from hyperarc.manipulation.fences.feeder import NoDesign, check_fence_length, de
 from hyperarc.manipulation.fences.verify import (
     DEFAULT_TOLERANCE,
     Containment,
-    check_feeder,
-    check_fence,
 )
+from hyperarc.montecarlo import check_feeder_chunked, check_fence_chunked
 from hyperarc.readwrite.part_file import load_part
 
 MAX_SAMPLES = 1_000_000
@@ -81,8 +86,11 @@ def simulate_command(
         typer.Option("--draw", metavar="FILE.png", help="Draw the feeder with simulated parts."),
     ] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    scheduler: SchedulerOpt = None,
+    workers: WorkersOpt = None,
 ) -> None:
     """Check a fence's configuration map and the designed feeder by quasi-static simulation."""
+    check_dask_options(scheduler, workers)
     part = load_part(part_file)
     if not 1 <= samples <= MAX_SAMPLES:
         raise InputError("--samples", None, f"expected 1..{MAX_SAMPLES}, got {samples}")
@@ -133,14 +141,30 @@ def simulate_command(
         fence = design.fences[0]
     else:
         fence = Fence(conveyor.push_angle("left", sum(conveyor.delta_limits) / 2), "left", length)
-    one = check_fence(
-        part, fence, conveyor, samples=samples, seed=seed, step=step_length, fence_friction=mu
-    )
-    whole = (
-        check_feeder(design, samples=samples, seed=seed + 1, step=step_length, fence_friction=mu)
-        if design is not None
-        else None
-    )
+    # Seeded chunks: the same counts here, on one Dask worker or on many.
+    with optional_dask_client(scheduler, workers) as client:
+        one = check_fence_chunked(
+            part,
+            fence,
+            conveyor,
+            samples=samples,
+            seed=seed,
+            step=step_length,
+            fence_friction=mu,
+            client=client,
+        )
+        whole = (
+            check_feeder_chunked(
+                design,
+                samples=samples,
+                seed=seed + 1,
+                step=step_length,
+                fence_friction=mu,
+                client=client,
+            )
+            if design is not None
+            else None
+        )
     if draw is not None and design is not None and not design.fences:
         raise InputError(
             "--draw", None, "the part is aligned by its symmetry alone: no fence to draw"

@@ -1,0 +1,108 @@
+"""The Monte Carlo checks of `hyperarc simulate`, split into seeded chunks (local or on Dask).
+
+A check of ``samples`` runs is cut into chunks of a fixed size (`hyperarc.parallel.seeded_chunks`);
+chunk k runs `check_fence` / `check_feeder` of `hyperarc.manipulation.fences.verify` on its own
+runs with its own seed, and the chunks' counts are added up in chunk order. Neither the chunks
+nor their seeds depend on where they run, so the counts are the same in this process, on one
+Dask worker or on many.
+
+Like `batch`, this module sits at the top of the package (it joins the simulator and the
+parallel runner).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Sequence
+from functools import partial
+from typing import Any
+
+from hyperarc.manipulation.fences import Conveyor, Fence
+from hyperarc.manipulation.fences.feeder import FeederDesign
+from hyperarc.manipulation.fences.verify import Containment, check_feeder, check_fence
+from hyperarc.manipulation.geometry import Part
+from hyperarc.parallel import DEFAULT_CHUNK_RUNS, Chunk, map_chunks, seeded_chunks
+
+KEEP_MISSES = 10
+
+
+def merge_containments(chunks: Sequence[Chunk], results: Sequence[Containment]) -> Containment:
+    """Add up the chunks' counts; misses keep their run number in the whole experiment (the
+    chunk's first run plus their index in the chunk), the first `KEEP_MISSES` of them."""
+    misses = [
+        dataclasses.replace(miss, sample=chunk.start + miss.sample)
+        for chunk, result in zip(chunks, results, strict=True)
+        for miss in result.misses
+    ]
+    return Containment(
+        samples=sum(r.samples for r in results),
+        inside=sum(r.inside for r in results),
+        outside=sum(r.outside for r in results),
+        excluded=sum(r.excluded for r in results),
+        worst_excess=max((r.worst_excess for r in results), default=0.0),
+        misses=tuple(misses[:KEEP_MISSES]),
+    )
+
+
+def _fence_chunk(
+    setup: tuple[Part, Fence, Conveyor], options: dict[str, Any], chunk: Chunk
+) -> Containment:
+    part, fence, conveyor = setup
+    return check_fence(part, fence, conveyor, samples=chunk.runs, seed=chunk.seed, **options)
+
+
+def _feeder_chunk(options: dict[str, Any], design: FeederDesign, chunk: Chunk) -> Containment:
+    return check_feeder(design, samples=chunk.runs, seed=chunk.seed, **options)
+
+
+def _run(
+    function: Callable[..., Containment],
+    shared: Any,
+    samples: int,
+    seed: int,
+    chunk_runs: int,
+    client: Any | None,
+) -> Containment:
+    chunks = seeded_chunks(samples, seed, chunk_runs)
+    results = map_chunks(function, chunks, shared=shared, client=client)
+    return merge_containments(chunks, results)
+
+
+def check_fence_chunked(
+    part: Part,
+    fence: Fence,
+    conveyor: Conveyor,
+    *,
+    samples: int,
+    seed: int,
+    step: float | None = None,
+    fence_friction: float = 0.0,
+    chunk_runs: int = DEFAULT_CHUNK_RUNS,
+    client: Any | None = None,
+) -> Containment:
+    """`check_fence` over `samples` runs in seeded chunks (see the module docstring),
+    on `client` (a `distributed.Client`, see `hyperarc.parallel.dask_client`) or here."""
+    options = {"step": step, "fence_friction": fence_friction}
+    function = partial(_fence_chunk, (part, fence, conveyor), options)
+    return _run(function, None, samples, seed, chunk_runs, client)
+
+
+def check_feeder_chunked(
+    design: FeederDesign,
+    *,
+    samples: int,
+    seed: int,
+    step: float | None = None,
+    fence_friction: float = 0.0,
+    chunk_runs: int = DEFAULT_CHUNK_RUNS,
+    client: Any | None = None,
+) -> Containment:
+    """`check_feeder` over `samples` runs in seeded chunks (see the module docstring),
+    on `client` or here."""
+    options = {"step": step, "fence_friction": fence_friction}
+    # The design (with its candidate fence maps) is large: each worker gets it once.
+    function = partial(_feeder_chunk, options)
+    return _run(function, design, samples, seed, chunk_runs, client)
+
+
+__all__ = ["check_feeder_chunked", "check_fence_chunked", "merge_containments"]
