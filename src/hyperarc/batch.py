@@ -37,7 +37,8 @@ class ProductRow:
     so `solution_trees` and `sequences` are exact decimal strings. `peak_memory_bytes` is
     the peak of memory allocated through Python's allocators while the product was planned
     (tracemalloc, which numpy reports its arrays to). A failed product has `error` set and
-    the fields it did not reach left empty.
+    the fields it did not reach left empty. `best_cost` is the cheapest plan's cost under
+    the batch's cost (`hyperarc.plans.best.best_plan`), empty when the product has no plan.
     """
 
     path: str
@@ -48,6 +49,7 @@ class ProductRow:
     dead_ends: int | None = None
     solution_trees: str | None = None
     sequences: str | None = None
+    best_cost: float | None = None
     seconds: float = 0.0
     peak_memory_bytes: int = 0
     error: str | None = None
@@ -102,14 +104,19 @@ def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
     return found
 
 
-def plan_product(path: str | os.PathLike[str], *, max_nodes: int | None = None) -> ProductRow:
-    """Read and plan one product: its graph size and plan counts, time and peak memory.
+def plan_product(
+    path: str | os.PathLike[str], *, max_nodes: int | None = None, cost: str = "operations"
+) -> ProductRow:
+    """Read and plan one product: its graph size, plan counts, the cheapest plan's cost under
+    `cost` (a `hyperarc.plans.costs` name), time and peak memory.
 
     Never raises for a bad product: a `HyperarcError` (bad file, `max_nodes` exceeded)
     becomes the row's error, and so does any other failure, marked as internal, so that one
     product can never end a batch.
     """
     from hyperarc.andor import generate
+    from hyperarc.plans.best import best_plan
+    from hyperarc.plans.costs import resolve_cost
     from hyperarc.plans.counting import count_sequences, count_solution_trees
     from hyperarc.readwrite import read_product
 
@@ -130,6 +137,8 @@ def plan_product(path: str | os.PathLike[str], *, max_nodes: int | None = None) 
         )
         values["solution_trees"] = str(count_solution_trees(graph))
         values["sequences"] = str(count_sequences(graph))
+        best = best_plan(graph, resolve_cost(cost, assembly))
+        values["best_cost"] = None if best is None else float(best.cost)
     except HyperarcError as exc:
         error = _one_line(str(exc))
     except MemoryError:
@@ -179,6 +188,7 @@ def plan_batch(
     scheduler: str | None = None,
     workers: int | None = None,
     max_nodes: int | None = None,
+    cost: str = "operations",
     progress: Progress | None = None,
 ) -> BatchResult:
     """Plan every product of `paths` (see `product_paths`) on Dask, one task per product.
@@ -192,7 +202,7 @@ def plan_batch(
     if workers == 0 and scheduler is None:
         rows = []
         for k, product in enumerate(products, 1):
-            rows.append(plan_product(product, max_nodes=max_nodes))
+            rows.append(plan_product(product, max_nodes=max_nodes, cost=cost))
             if progress is not None:
                 progress(k, len(products))
         return BatchResult(tuple(rows), workers=0)
@@ -201,7 +211,8 @@ def plan_batch(
 
     with dask_client(scheduler=scheduler, workers=workers) as client:
         futures = [
-            client.submit(plan_product, str(p), max_nodes=max_nodes, pure=False) for p in products
+            client.submit(plan_product, str(p), max_nodes=max_nodes, cost=cost, pure=False)
+            for p in products
         ]
         rows = gather_in_order(futures, progress)
         n_workers = len(client.scheduler_info().get("workers", {}))
@@ -228,6 +239,7 @@ _TYPES = {
     "dead_ends": "int64",
     "solution_trees": "string",
     "sequences": "string",
+    "best_cost": "float64",
     "seconds": "float64",
     "peak_memory_bytes": "int64",
     "error": "string",

@@ -84,6 +84,8 @@ def test_counts_match_the_closed_forms(sequential):
         assert star.error is None
         assert int(star.solution_trees) == math.factorial(n - 1)
         assert star.seconds > 0 and star.peak_memory_bytes > 0
+        # Every complete plan takes n-1 operations: the cheapest under 'operations' too.
+        assert chain.best_cost == star.best_cost == n - 1
 
 
 def test_a_bad_file_is_a_row_with_its_one_line_error(sequential):
@@ -166,6 +168,7 @@ def test_cli_on_an_existing_scheduler_writes_parquet_and_csv(family, sequential,
         (["--out", "x.csv"], "expected a .parquet file name"),
         (["--out", "x.parquet", "--workers", "0"], "--workers: expected a positive number"),
         (["--out", "x.parquet", "--scheduler", "localhost"], "--scheduler: expected an address"),
+        (["--out", "x.parquet", "--cost", "cheapest"], "--cost: unknown cost 'cheapest'"),
     ],
 )
 def test_bad_options_are_one_line_errors(tmp_path, capsys, args, message, monkeypatch):

@@ -173,3 +173,17 @@ def test_part_file_report_refuses_replace(tmp_path, capsys):
         main(["report", str(part), "--out", str(tmp_path / "x.html"), "--replace", "A"])
     assert stop.value.code == 2
     assert "--replace: applies to products" in capsys.readouterr().err
+
+
+def test_plans_are_the_cheapest_under_the_cost():
+    from hyperarc.plans.best import best_plan
+    from hyperarc.plans.costs import resolve_cost
+
+    graph = generate(read_product(PEN))
+    report = assembly_report(graph, plans=6, cost="complexity")
+    costs = [p.cost for p in report.plans]
+    assert costs == sorted(costs) and len(costs) == 6
+    best = best_plan(graph, resolve_cost("complexity", graph.assembly))
+    assert costs[0] == pytest.approx(best.cost)
+    assert len({p.tree for p in report.plans}) == 6  # distinct plans
+    assert "cheapest of 153 solution trees under the cost 'complexity'" in report.plans_note

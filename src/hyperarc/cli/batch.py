@@ -82,6 +82,9 @@ def batch_command(
     csv: Annotated[
         bool, typer.Option("--csv", help="Also write the table as CSV beside it (same name, .csv).")
     ] = False,
+    cost: Annotated[
+        str, typer.Option("--cost", help="Cost of the cheapest plan (see `hyperarc best`).")
+    ] = "operations",
     max_nodes: Annotated[
         int | None,
         typer.Option("--max-nodes", help="A product past this many nodes becomes an error row."),
@@ -91,6 +94,12 @@ def batch_command(
     from hyperarc.batch import plan_batch, write_results
 
     check_dask_options(scheduler, workers)
+    from hyperarc.plans.costs import COSTS
+
+    if cost.partition(":")[0] not in COSTS and not Path(cost).is_file():
+        raise InputError(
+            "--cost", None, f"unknown cost '{cost}' (expected one of {', '.join(COSTS)} or a file)"
+        )
     if max_nodes is not None and max_nodes < 1:
         raise InputError("--max-nodes", None, f"expected a positive number, got {max_nodes}")
     if out.suffix.lower() != ".parquet":
@@ -99,7 +108,12 @@ def batch_command(
         raise InputError(str(out), None, f"output folder '{out.parent}' does not exist")
     with progress_bar("planning") as progress:
         result = plan_batch(
-            paths, scheduler=scheduler, workers=workers, max_nodes=max_nodes, progress=progress
+            paths,
+            scheduler=scheduler,
+            workers=workers,
+            max_nodes=max_nodes,
+            cost=cost,
+            progress=progress,
         )
     written = [out, out.with_suffix(".csv")] if csv else [out]
     for target in written:

@@ -10,6 +10,7 @@ import typer
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import build_graph, open_product
+from hyperarc.cli.select import CostOpt
 from hyperarc.errors import InputError
 from hyperarc.readwrite.output import write_text_atomically
 
@@ -37,7 +38,10 @@ def report_command(
         str | None,
         typer.Option("--replace", help="Add the repair plan for these part(s): PART[,PART...]."),
     ] = None,
-    plans: Annotated[int, typer.Option("--plans", help="How many plans to list.")] = 10,
+    plans: Annotated[
+        int, typer.Option("--plans", help="How many of the cheapest plans to list.")
+    ] = 10,
+    cost: CostOpt = "operations",
     samples: Annotated[
         int, typer.Option("--samples", help="Part files: simulated parts in the histogram.")
     ] = 1000,
@@ -77,7 +81,7 @@ def report_command(
 
     assembly = open_product(file, contacts)
     graph = build_graph(assembly, max_nodes)
-    report = assembly_report(graph, source=str(file), plans=plans, replace=replace)
+    report = assembly_report(graph, source=str(file), plans=plans, cost=cost, replace=replace)
     write_text_atomically(out, render_assembly_report(report))
     typer.echo(
         f"wrote {out}: {graph.n_nodes} nodes, {graph.n_hyperarcs} hyperarcs, "

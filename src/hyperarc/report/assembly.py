@@ -13,8 +13,9 @@ from dataclasses import dataclass, field
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.drawing.labels import PartLabels, part_labels
 from hyperarc.errors import LimitExceeded
+from hyperarc.plans.costs import PlanCost
 from hyperarc.plans.counting import count_sequences, count_solution_trees
-from hyperarc.plans.trees import SolutionTree, format_tree, solution_trees
+from hyperarc.plans.trees import SolutionTree, format_tree
 from hyperarc.repair.replace import REASSEMBLY
 from hyperarc.repair.steps import attachment_label, operation_order
 from hyperarc.report.layout import GraphLayout, layout_graph
@@ -122,30 +123,59 @@ def _arc_records(graph: AndOrGraph) -> tuple[dict[str, object], ...]:
     return tuple(records)
 
 
-def assembly_steps(graph: AndOrGraph, tree: SolutionTree) -> tuple[str, ...]:
+def assembly_steps(
+    graph: AndOrGraph, tree: SolutionTree, directions: dict[int, str] | None = None
+) -> tuple[str, ...]:
     """The plan as assembly instructions: each subassembly built before it is joined, the
-    moving side inserted against a direction it can leave along, fasteners made after."""
+    moving side inserted against the direction it leaves along (``directions[arc]`` when the
+    plan chose one, else the hyperarc's first), fasteners made after."""
     a = graph.assembly
     names, opposite = a.directions.names, a.directions.opposite
+    chosen = directions or {}
     steps = []
     for arc in operation_order(tree, REASSEMBLY):
         h = graph.hyperarc(arc)
-        back = names[opposite[names.index(h.directions[0])]]
+        back = names[opposite[names.index(chosen.get(arc, h.directions[0]))]]
         steps.append(f"insert {a.node_name(h.moving)} into {a.node_name(h.base)} along {back}")
         steps.extend(f"fasten {attachment_label(graph, r)}" for r in h.releases)
     return tuple(steps)
 
 
-def plan_view(graph: AndOrGraph, tree: SolutionTree, index: int) -> PlanView:
+def plan_view(
+    graph: AndOrGraph,
+    tree: SolutionTree,
+    index: int,
+    cost: float | None = None,
+    directions: dict[int, str] | None = None,
+) -> PlanView:
     arcs = tuple(tree.arcs())
     nodes = sorted(
         {int(graph.arc_parent[a]) for a in arcs}
         | {int(graph.arc_base[a]) for a in arcs}
         | {int(graph.arc_moving[a]) for a in arcs}
     )
-    return PlanView(
-        index, format_tree(graph, tree), arcs, tuple(nodes), assembly_steps(graph, tree)
-    )
+    steps = assembly_steps(graph, tree, directions)
+    return PlanView(index, format_tree(graph, tree), arcs, tuple(nodes), steps, cost)
+
+
+def cheapest_plan_views(graph: AndOrGraph, cost: str | PlanCost, k: int) -> list[PlanView]:
+    """The `k` cheapest plans under `cost` (`hyperarc.plans.best.best_plans`), with the
+    directions the cost chose."""
+    from hyperarc.plans.best import best_plans
+    from hyperarc.plans.costs import resolve_cost
+
+    names = graph.assembly.directions.names
+    views = []
+    for rank, plan in enumerate(best_plans(graph, resolve_cost(cost, graph.assembly), k), 1):
+        directions = {
+            op.arc: names[op.direction]
+            for op in plan.root.operations()
+            if op.arc is not None and op.direction is not None
+        }
+        views.append(
+            plan_view(graph, plan.root.solution_tree(), rank, float(plan.cost), directions)
+        )
+    return views
 
 
 def repair_view(graph: AndOrGraph, replace: str | Iterable[str]) -> RepairView | None:
@@ -189,11 +219,13 @@ def assembly_report(
     *,
     source: str = "",
     plans: int = DEFAULT_PLANS,
+    cost: str | PlanCost = "operations",
     replace: str | Iterable[str] | None = None,
     pictures: Iterable[Picture] = (),
 ) -> AssemblyReport:
     """Build the report of `graph`'s product: counts, graph view (when small enough to
-    read), the first `plans` solution trees with their steps, and the repair of `replace`."""
+    read), the `plans` cheapest plans under `cost` (a `hyperarc.plans.costs` name or cost)
+    with their steps, and the repair of `replace`."""
     a = graph.assembly
     labels = part_labels(a.parts)
     names = a.directions.names
@@ -234,11 +266,13 @@ def assembly_report(
             f"the view shows readably ({MAX_VIEW_NODES} nodes, {MAX_VIEW_ARCS} hyperarcs); "
             "export it with `hyperarc graph FILE --out graph.dot` to explore it elsewhere."
         )
-    views = tuple(
-        plan_view(graph, tree, k) for k, tree in enumerate(solution_trees(graph, limit=plans), 1)
-    )
+    views = tuple(cheapest_plan_views(graph, cost, plans))
     total = counts["solution_trees"]
-    plans_note = f"the first {len(views)} of {total} solution trees, in enumeration order"
+    cost_name = cost if isinstance(cost, str) else cost.name
+    plans_note = (
+        f"the {len(views)} cheapest of {total} solution trees under the cost '{cost_name}', "
+        "cheapest first (ties in graph order)"
+    )
     repair = repair_view(graph, replace) if replace is not None else None
     request: tuple[str, ...] = ()
     if replace is not None:
