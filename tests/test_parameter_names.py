@@ -31,20 +31,16 @@ def test_repair_problem_names_the_parameter() -> None:
     assert str(caught.value).startswith("replace: 'Q' is not a part")
 
 
-def test_the_cli_prints_its_flags() -> None:
-    result = subprocess.run(
-        [sys.executable, "-m", "hyperarc", "graph", str(SATELLITE), "--max-nodes", "3"],
-        capture_output=True,
-        text=True,
-        check=False,
+def _cli(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
     )
+
+
+def test_the_cli_prints_its_flags() -> None:
+    result = _cli("graph", str(SATELLITE), "--max-nodes", "3")
     assert result.returncode == 2
     assert result.stderr.strip().endswith("raise --max-nodes")
-    result = subprocess.run(
-        [sys.executable, "-m", "hyperarc", "repair", str(SATELLITE), "--replace", "Q"],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
+    result = _cli("repair", str(SATELLITE), "--replace", "Q")
     assert result.returncode == 2
     assert result.stderr.startswith("hyperarc: error: --replace: 'Q' is not a part")
