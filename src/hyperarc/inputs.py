@@ -55,7 +55,9 @@ def _read_native(path: Path) -> Any:
 
 
 def _read_cad(path: Path) -> Assembly:
-    # The CAD importer (`hyperarc.cad`, the ``mesh`` extra) loads only when a CAD file comes.
+    """A CAD model (STEP, meshes, a folder of meshes): imported with the default options and
+    cached beside it (`hyperarc.cad.import_cad`); open bodies are `CadWarning`s. The importer
+    (the ``mesh`` extra) loads only when a CAD file comes."""
     from hyperarc.cad.model import import_cad
 
     return import_cad(path).assembly()
@@ -71,23 +73,6 @@ def _read_unregistered(path: Path) -> Any:
 
 
 register_loader((".yaml", ".yml", ".json"), _read_native)
-
-
-def _read_cad(path: Path) -> Any:
-    """A CAD model (STEP, meshes, a folder of meshes): imported with the default options and
-    cached beside it (`hyperarc.cad.import_cad`); open bodies are `CadWarning`s."""
-    from hyperarc.cad.model import import_cad
-
-    return import_cad(path).assembly()
-
-
-def _cad_suffixes() -> list[str]:
-    from hyperarc.cad.bodies import CAD_SUFFIXES  # plain names; trimesh loads only on use
-
-    return sorted(CAD_SUFFIXES)
-
-
-register_loader(_cad_suffixes(), _read_cad)
 
 
 def load(
@@ -114,10 +99,6 @@ def load(
     """
     path = Path(path)
     if path.is_dir():
-        from hyperarc.cad.bodies import is_cad_path
-
-        if contacts is None and is_cad_path(path):  # a folder of mesh files, one per part
-            return _read_cad(path)
         return _read_folder(path, contacts)
     if contacts is not None:
         raise InputError(

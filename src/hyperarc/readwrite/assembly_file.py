@@ -192,80 +192,121 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
     free upward at its contact and still hits the clamp's upper arm, so blocking along a
     locally free direction only restricts the motion further.
     """
-    index: dict[str, int] = {}
-    for k, name in enumerate(spec.parts):
-        if name in index:
-            raise InputError(source, f"parts[{k}]", f"duplicate part name '{name}'")
-        index[name] = k
-    known = ", ".join(spec.parts[:8]) + (", ..." if len(spec.parts) > 8 else "")
+    # In the document's order, so that the first error reported is the first in the file.
+    names = _Names(spec, source)
+    contacts, local_pairs = _contacts(spec, names)
+    declared_pairs = _declared_pairs(spec, names)
+    attachments = _attachments(spec, names)
+    unstable = _unstable(spec, names)
+    directions = names.directions
+    return Assembly(
+        parts=tuple(spec.parts),
+        contacts=tuple(contacts),
+        attachments=attachments,
+        directions=directions,
+        declared_hits=complete_hits(len(spec.parts), directions, declared_pairs),
+        contact_hits=complete_hits(len(spec.parts), directions, local_pairs),
+        stability=spec.stability,
+        unstable=unstable,
+        name=spec.name,
+        all_in_contact=spec.all_in_contact,
+    )
 
-    def part(name: str, place: str) -> int:
-        if name not in index:
+
+class _Names:
+    """Part and direction names of one document resolved to indices, or a one-line error."""
+
+    def __init__(self, spec: AssemblySpec, source: str | None) -> None:
+        self.source = source
+        self.index: dict[str, int] = {}
+        for k, name in enumerate(spec.parts):
+            if name in self.index:
+                raise InputError(source, f"parts[{k}]", f"duplicate part name '{name}'")
+            self.index[name] = k
+        self.known = ", ".join(spec.parts[:8]) + (", ..." if len(spec.parts) > 8 else "")
+        self.directions = make_direction_set(spec.directions, source=source)
+
+    def part(self, name: str, place: str) -> int:
+        if name not in self.index:
             raise InputError(
-                source, place, f"unknown part {excerpt(name)} (expected one of {known})"
+                self.source, place, f"unknown part {excerpt(name)} (expected one of {self.known})"
             )
-        return index[name]
+        return self.index[name]
 
-    directions = make_direction_set(spec.directions, source=source)
-
-    def direction(name: str, place: str) -> int:
+    def direction(self, name: str, place: str) -> int:
         try:
-            return directions.index(name)
+            return self.directions.index(name)
         except KeyError:
+            expected = " ".join(self.directions.names)
             raise InputError(
-                source,
+                self.source,
                 place,
-                f"unknown direction {excerpt(name)} (expected one of {' '.join(directions.names)})",
+                f"unknown direction {excerpt(name)} (expected one of {expected})",
             ) from None
 
-    # Contacts and the local constraints of their `free` lists.
+
+def _contacts(
+    spec: AssemblySpec, names: _Names
+) -> tuple[list[Contact], list[tuple[int, int, int]]]:
+    """Contacts, and the local constraints ``(direction, i, j)`` of their `free` lists."""
+    source = names.source
     contacts: list[Contact] = []
     seen_pairs: dict[frozenset[int], int] = {}
     local_pairs: list[tuple[int, int, int]] = []
     for k, entry in enumerate(spec.contacts):
         place = f"contacts[{k}]"
-        names, free = (entry.parts, entry.free) if isinstance(entry, ContactSpec) else (entry, None)
-        a = part(names[0], f"{place}.parts[0]")
-        b = part(names[1], f"{place}.parts[1]")
+        pair, free = (entry.parts, entry.free) if isinstance(entry, ContactSpec) else (entry, None)
+        a = names.part(pair[0], f"{place}.parts[0]")
+        b = names.part(pair[1], f"{place}.parts[1]")
         if a == b:
-            raise InputError(source, place, f"part '{names[0]}' is in contact with itself")
+            raise InputError(source, place, f"part '{pair[0]}' is in contact with itself")
         key = frozenset((a, b))
         if key in seen_pairs:
             raise InputError(
                 source,
                 place,
-                f"contact {names[0]}-{names[1]} already listed at contacts[{seen_pairs[key]}]",
+                f"contact {pair[0]}-{pair[1]} already listed at contacts[{seen_pairs[key]}]",
             )
         seen_pairs[key] = k
         free_set: frozenset[int] | None = None
         if free is not None:
-            free_set = frozenset(direction(d, f"{place}.free[{j}]") for j, d in enumerate(free))
-            for d in range(len(directions)):
+            free_set = frozenset(
+                names.direction(d, f"{place}.free[{j}]") for j, d in enumerate(free)
+            )
+            for d in range(len(names.directions)):
                 if d not in free_set:
                     local_pairs.append((d, a, b))
         contacts.append(Contact(a, b, free_set))
+    return contacts, local_pairs
 
-    # Declared (global) blocking.
-    declared_pairs: list[tuple[int, int, int]] = []
+
+def _declared_pairs(spec: AssemblySpec, names: _Names) -> list[tuple[int, int, int]]:
+    """Declared (global) blocking as ``(direction, i, j)``: i hits j moving along it."""
+    pairs: list[tuple[int, int, int]] = []
     for dname, table in spec.blocking.items():
-        d = direction(dname, f"blocking.{dname}")
+        d = names.direction(dname, f"blocking.{dname}")
         for mover, hit_list in table.items():
-            i = part(mover, f"blocking.{dname}.{mover}")
+            i = names.part(mover, f"blocking.{dname}.{mover}")
             for j_pos, hit in enumerate(hit_list):
-                j = part(hit, f"blocking.{dname}.{mover}[{j_pos}]")
+                j = names.part(hit, f"blocking.{dname}.{mover}[{j_pos}]")
                 if i == j:
                     raise InputError(
-                        source, f"blocking.{dname}.{mover}[{j_pos}]", "a part cannot hit itself"
+                        names.source,
+                        f"blocking.{dname}.{mover}[{j_pos}]",
+                        "a part cannot hit itself",
                     )
-                declared_pairs.append((d, i, j))
-    declared = complete_hits(len(spec.parts), directions, declared_pairs)
+                pairs.append((d, i, j))
+    return pairs
 
+
+def _attachments(spec: AssemblySpec, names: _Names) -> tuple[Attachment, ...]:
+    """Attachments; `releasable` defaults by kind (`PERMANENT_KINDS`, `RELEASABLE_KINDS`)."""
     attachments: list[Attachment] = []
     for k, fastener in enumerate(spec.attachments):
         place = f"attachments[{k}]"
-        members = tuple(part(n, f"{place}.parts[{j}]") for j, n in enumerate(fastener.parts))
+        members = tuple(names.part(n, f"{place}.parts[{j}]") for j, n in enumerate(fastener.parts))
         if len(set(members)) != len(members):
-            raise InputError(source, f"{place}.parts", "a part is listed twice")
+            raise InputError(names.source, f"{place}.parts", "a part is listed twice")
         releasable = fastener.releasable
         if releasable is None:
             kind = fastener.kind.lower()
@@ -275,30 +316,22 @@ def assembly_from_spec(spec: AssemblySpec, source: str | None = None) -> Assembl
                 releasable = True
             else:
                 raise InputError(
-                    source,
+                    names.source,
                     f"{place}.releasable",
                     f"kind '{fastener.kind}' has no default; expected releasable: true or false",
                 )
         attachments.append(Attachment(members, fastener.kind, releasable, fastener.name))
+    return tuple(attachments)
 
+
+def _unstable(spec: AssemblySpec, names: _Names) -> frozenset[int]:
+    """Masks of the subassemblies declared unstable (two parts or more each)."""
     unstable = set()
     for k, group in enumerate(spec.unstable):
         m = 0
         for j, n in enumerate(group):
-            m |= 1 << part(n, f"unstable[{k}][{j}]")
+            m |= 1 << names.part(n, f"unstable[{k}][{j}]")
         if m.bit_count() < 2:
-            raise InputError(source, f"unstable[{k}]", "expected at least two parts")
+            raise InputError(names.source, f"unstable[{k}]", "expected at least two parts")
         unstable.add(m)
-
-    return Assembly(
-        parts=tuple(spec.parts),
-        contacts=tuple(contacts),
-        attachments=tuple(attachments),
-        directions=directions,
-        declared_hits=declared,
-        contact_hits=complete_hits(len(spec.parts), directions, local_pairs),
-        stability=spec.stability,
-        unstable=frozenset(unstable),
-        name=spec.name,
-        all_in_contact=spec.all_in_contact,
-    )
+    return frozenset(unstable)

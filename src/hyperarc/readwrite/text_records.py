@@ -48,7 +48,10 @@ Field = str | np.ndarray | tuple[np.ndarray, TextTable]
 
 
 # Zero-padded four-digit groups: a number's digits come from a few table look-ups.
-_GROUPS = np.array([list(f"{k:04d}".encode()) for k in range(10000)], dtype=np.uint8)
+_K = np.arange(10000)
+_GROUPS = (
+    np.stack([_K // 1000, _K // 100 % 10, _K // 10 % 10, _K % 10], axis=1) + ord("0")
+).astype(np.uint8)
 
 
 def _digits(values: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
