@@ -5,13 +5,15 @@ from __future__ import annotations
 from functools import cache
 
 import networkx as nx
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 
-from hyperarc.andor import generate
+from hyperarc.andor import expand, generate
 from hyperarc.andor.bruteforce import brute_force_graph, cuts_permanent
 from hyperarc.feasibility import AttachmentCheck, default_checkers
 from hyperarc.model.assembly import popcount
+from hyperarc.model.masks import mask_ints
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.readwrite import assembly_from_document
 from hyperarc.synthetic import chain, stack
@@ -95,18 +97,56 @@ def test_counts_equal_enumeration(document: dict) -> None:
     assert count_sequences(graph) == sequences
 
 
-@pytest.mark.slow
-def test_more_than_64_parts_uses_python_integers() -> None:
-    # A stack of discs: runs of discs are the nodes; trees are counted by Catalan numbers.
-    n = 66
-    graph = generate(stack(n))
-    assert graph.node_masks.dtype == object
+def _catalan(k: int) -> int:
+    value = 1
+    for j in range(k):
+        value = value * 2 * (2 * j + 1) // (j + 2)
+    return value
+
+
+@pytest.mark.parametrize(
+    ("family", "n"), [(stack, 65), (chain, 65), (stack, 97), (chain, 130), (stack, 130)]
+)
+def test_past_64_parts_masks_are_words_and_counts_closed_forms(family, n: int) -> None:
+    # Runs of discs are the nodes: n(n+1)/2 of them, C(n+1, 3) hyperarcs, Catalan(n-1) trees.
+    graph = generate(family(n))
+    assert graph.node_masks.dtype == np.uint64 and graph.node_masks.shape[1] == -(-n // 64)
     assert graph.n_nodes == n * (n + 1) // 2
     assert graph.n_hyperarcs == (n + 1) * n * (n - 1) // 6
-    catalan = 1
-    for k in range(n - 1):
-        catalan = catalan * 2 * (2 * k + 1) // (k + 2)
-    assert count_solution_trees(graph) == catalan
+    assert graph.node_mask(0) == (1 << n) - 1
+    runs = {((1 << (j - i)) - 1) << i for i in range(n) for j in range(i + 1, n + 1)}
+    assert graph.node_set() == runs
+    if n <= 65:
+        assert count_solution_trees(graph) == _catalan(n - 1)
+
+
+def _padded(document: dict, extra: int) -> dict:
+    """The same product with `extra` isolated blocks first, so its parts sit past bit 64.
+
+    A block touches nothing and nothing hits it, so it only adds its own node and the splits
+    that take it off; the padded product's graph restricted to the original parts is the
+    original graph shifted by `extra` bits.
+    """
+    blocks = [f"pad{k}" for k in range(extra)]
+    return {**document, "parts": blocks + list(document["parts"])}
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(max_parts=6))
+def test_products_padded_past_64_parts_equal_brute_force(document: dict) -> None:
+    extra = 66
+    assembly = assembly_from_document(document)
+    nodes, arcs = brute_force_graph(assembly)
+    padded = assembly_from_document(_padded(document, extra))
+    graph = expand_all(padded, [m << extra for m in nodes])
+    assert graph == {(p << extra, b << extra, m << extra, d) for p, b, m, d in arcs}
+
+
+def expand_all(assembly, masks) -> set[tuple[int, int, int, int]]:
+    """Every feasible split of the given nodes, as mask tuples (through `expand`)."""
+    splits = expand(assembly, masks)
+    parent, base, moving = (mask_ints(x) for x in (splits.parent, splits.base, splits.moving))
+    return set(zip(parent, base, moving, splits.directions.tolist(), strict=True))
 
 
 def test_chain_counts_are_closed_forms() -> None:

@@ -22,7 +22,7 @@ from functools import cached_property
 import numpy as np
 
 from hyperarc.model.assembly import Assembly, Attachment, bits
-from hyperarc.model.masks import popcounts
+from hyperarc.model.masks import mask_int, mask_ints, popcounts
 
 
 def joint_phrase(assembly: Assembly, attachment: Attachment, joined: int, onto: int) -> str:
@@ -88,11 +88,11 @@ class AndOrGraph:
     """The AND/OR graph of an assembly: arrays of nodes and of hyperarcs (CSR by parent)."""
 
     assembly: Assembly
-    node_masks: np.ndarray  # uint64 (or object beyond 64 parts), node 0 = product
-    arc_parent: np.ndarray  # int64 node index, non-decreasing
-    arc_base: np.ndarray  # int64 node index
-    arc_moving: np.ndarray  # int64 node index
-    arc_directions: np.ndarray  # uint64 direction bits (moving leaves base along them)
+    node_masks: np.ndarray  # uint64, one per node (rows of words past 64 parts); 0 = product
+    arc_parent: np.ndarray  # int32 node index, non-decreasing
+    arc_base: np.ndarray  # int32 node index
+    arc_moving: np.ndarray  # int32 node index
+    arc_directions: np.ndarray  # direction bits (moving leaves base along them), uint8 for 8
     arc_offsets: np.ndarray  # int64, len = nodes + 1: arcs of node i are offsets[i]:offsets[i+1]
 
     # --------------------------------------------------------------- sizes
@@ -128,7 +128,7 @@ class AndOrGraph:
 
     @cached_property
     def _index(self) -> dict[int, int]:
-        return {int(m): k for k, m in enumerate(self.node_masks)}
+        return {m: k for k, m in enumerate(mask_ints(self.node_masks))}
 
     # ------------------------------------------------------------ lookups
     def node_index(self, mask: int) -> int:
@@ -139,7 +139,7 @@ class AndOrGraph:
         return int(mask) in self._index
 
     def node_mask(self, node: int) -> int:
-        return int(self.node_masks[node])
+        return mask_int(self.node_masks, node)
 
     def node_name(self, node: int) -> str:
         return self.assembly.node_name(self.node_mask(node))
@@ -206,19 +206,22 @@ class AndOrGraph:
 
     def nodes(self) -> Iterator[int]:
         """Masks of all nodes, product first."""
-        for m in self.node_masks:
-            yield int(m)
+        yield from mask_ints(self.node_masks)
 
     def node_set(self) -> frozenset[int]:
-        return frozenset(int(m) for m in self.node_masks)
+        return frozenset(mask_ints(self.node_masks))
 
     def hyperarc_set(self) -> frozenset[tuple[int, int, int, int]]:
         """``(parent, base, moving, direction bits)`` for every hyperarc, as masks."""
-        m = self.node_masks
+        m = mask_ints(self.node_masks)
         return frozenset(
-            (int(m[p]), int(m[b]), int(m[v]), int(d))
+            (m[p], m[b], m[v], int(d))
             for p, b, v, d in zip(
-                self.arc_parent, self.arc_base, self.arc_moving, self.arc_directions, strict=True
+                self.arc_parent.tolist(),
+                self.arc_base.tolist(),
+                self.arc_moving.tolist(),
+                self.arc_directions.tolist(),
+                strict=True,
             )
         )
 

@@ -22,7 +22,14 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from hyperarc.model.assembly import Assembly, StabilityMode
-from hyperarc.model.masks import UnionTable, connected, unique_masks
+from hyperarc.model.masks import (
+    UnionTable,
+    any_bits,
+    connected,
+    mask_int,
+    mask_ints,
+    unique_masks,
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -31,12 +38,17 @@ class SplitBatch:
 
     `base` holds the parent's lowest-numbered part; `directions` has bit k set when `moving`
     can leave `base` along direction k (equivalently `base` leaves `moving` along -k).
+    Masks are in the shape of `hyperarc.model.masks` (flat up to 64 parts, rows of words
+    beyond). `connected_through` names neighbour graphs through which the producer already
+    knows both sides of every split to be connected (the generator tracks them exactly), so a
+    stability checker need not test them again.
     """
 
     parent: np.ndarray
     base: np.ndarray
     moving: np.ndarray
     directions: np.ndarray
+    connected_through: tuple[tuple[int, ...], ...] = ()
 
     def __len__(self) -> int:
         return len(self.parent)
@@ -138,20 +150,28 @@ class StabilityCheck:
         graph = self._neighbours(assembly)
         return Pruning(connected_through=() if graph is None else (graph,))
 
-    def stable(self, assembly: Assembly, masks: np.ndarray) -> np.ndarray:
-        """Whether each subassembly in `masks` is stable (single parts always are)."""
+    def stable(
+        self, assembly: Assembly, masks: np.ndarray, known_connected: bool = False
+    ) -> np.ndarray:
+        """Whether each subassembly in `masks` is stable (single parts always are).
+
+        `known_connected`: the masks are known to be connected through this check's graph.
+        """
+        neighbours = self._neighbours(assembly)
+        if (neighbours is None or known_connected) and not self.unstable:
+            return np.ones(len(masks), dtype=bool)
         unique, inverse = unique_masks(masks)
         ok = np.ones(len(unique), dtype=bool)
-        neighbours = self._neighbours(assembly)
-        if neighbours is not None:
+        if neighbours is not None and not known_connected:
             ok = connected(unique, UnionTable(neighbours, assembly.n_parts))
         if self.unstable:
-            ok &= np.array([int(m) not in self.unstable for m in unique], dtype=bool)
+            ok &= np.array([m not in self.unstable for m in mask_ints(unique)], dtype=bool)
         return ok[inverse]
 
     def admit(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         both = np.concatenate([batch.base, batch.moving])
-        ok = self.stable(assembly, both)
+        known = self._neighbours(assembly) in batch.connected_through
+        ok = self.stable(assembly, both, known_connected=known)
         n = len(batch)
         return np.where(ok[:n] & ok[n:], batch.directions, np.uint64(0))
 
@@ -179,7 +199,7 @@ class RelationalSeparability:
                     per_part[i] |= assembly.contact_hits[d][i]
                 if self.global_ and assembly.declared_hits:
                     per_part[i] |= assembly.declared_hits[d][i]
-            blocked = (UnionTable(per_part, n)(batch.moving) & batch.base) != 0
+            blocked = any_bits(UnionTable(per_part, n)(batch.moving) & batch.base)
             bit = np.uint64(1 << d)
             result |= np.where(~blocked & ((batch.directions & bit) != 0), bit, np.uint64(0))
         return result
@@ -201,8 +221,8 @@ class PredicateChecker:
         out = np.zeros(len(batch), dtype=np.uint64)
         names = assembly.directions.names
         for row in range(len(batch)):
-            base = assembly.names(int(batch.base[row]))
-            moving = assembly.names(int(batch.moving[row]))
+            base = assembly.names(mask_int(batch.base, row))
+            moving = assembly.names(mask_int(batch.moving, row))
             bits_in = int(batch.directions[row])
             kept = 0
             for k, dname in enumerate(names):
@@ -229,11 +249,17 @@ class CheckerChain:
             keep = directions != 0
             if not keep.all():
                 batch = SplitBatch(
-                    whole.parent[keep], whole.base[keep], whole.moving[keep], directions[keep]
+                    whole.parent[keep],
+                    whole.base[keep],
+                    whole.moving[keep],
+                    directions[keep],
+                    whole.connected_through,
                 )
                 index = np.flatnonzero(keep)
             else:
-                batch = SplitBatch(whole.parent, whole.base, whole.moving, directions)
+                batch = SplitBatch(
+                    whole.parent, whole.base, whole.moving, directions, whole.connected_through
+                )
                 index = None
             narrowed = np.asarray(checker.admit(assembly, batch), dtype=np.uint64)
             narrowed &= batch.directions  # a checker may only narrow

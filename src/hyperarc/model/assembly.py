@@ -20,7 +20,7 @@ import numpy as np
 
 from hyperarc.errors import ParameterError, check_integer, excerpt
 from hyperarc.model.directions import AXES, DirectionSet
-from hyperarc.model.masks import mask_scalar
+from hyperarc.model.masks import any_bits, mask_constant
 from hyperarc.model.names import check_name, check_part_name
 
 StabilityMode = Literal["contacts", "attachments", "none"]
@@ -133,6 +133,16 @@ def joins(attachment, first, second):  # type: ignore[no-untyped-def]
     (True, False)
     """
     return ((attachment & first) != 0) & ((attachment & second) != 0)
+
+
+def _split_rule(attachment: Attachment, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+    """`cuts` (releasable) or `joins` (permanent) on mask arrays, flat or rows of words: the
+    tests "meets a side" and "lies in the parent" hold per mask, not per word."""
+    m = mask_constant(attachment.mask, first)
+    both = any_bits(first & m) & any_bits(second & m)
+    if not attachment.releasable:
+        return both
+    return both & ~any_bits(m & ~(first | second))
 
 
 @dataclass(frozen=True)
@@ -298,8 +308,7 @@ class Assembly:
         """
         out = np.empty((len(first), len(self.attachments)), dtype=bool)
         for k, attachment in enumerate(self.attachments):
-            rule = cuts if attachment.releasable else joins
-            out[:, k] = rule(mask_scalar(attachment.mask, first.dtype), first, second)
+            out[:, k] = _split_rule(attachment, first, second)
         return out
 
     def joint_matrix(self, first: np.ndarray, second: np.ndarray) -> np.ndarray:
@@ -308,8 +317,7 @@ class Assembly:
         out = np.zeros((len(first), len(self.attachments)), dtype=bool)
         for k, attachment in enumerate(self.attachments):
             if not attachment.releasable:
-                m = mask_scalar(attachment.mask, first.dtype)
-                out[:, k] = joins(m, first, second)
+                out[:, k] = _split_rule(attachment, first, second)
         return out
 
     def attachment_label(self, attachment: Attachment) -> str:

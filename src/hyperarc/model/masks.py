@@ -1,8 +1,10 @@
 """Vectorised operations on arrays of subassembly bitmasks.
 
-Masks live in ``uint64`` arrays when the product has at most 64 parts, and in object arrays
-of Python integers beyond that; every function here works on both, so the generator has one
-code path whatever the product's size.
+A mask array is a ``uint64`` array: one-dimensional (one mask per element) when the product
+has at most 64 parts, and two-dimensional beyond, one row of fixed-width 64-bit words per mask
+(lowest word first). Internally the generator always works on rows of words (``n_words`` of
+them, one for small products), so there is one code path whatever the product's size; the
+functions here accept both shapes.
 """
 
 from __future__ import annotations
@@ -12,63 +14,230 @@ from collections.abc import Sequence
 import numpy as np
 
 WORD_BITS = 64
+_WORD = (1 << 64) - 1
+
+
+def n_words(n_parts: int) -> int:
+    """Number of 64-bit words of one mask of a product with `n_parts` parts."""
+    return max(1, -(-n_parts // WORD_BITS))
 
 
 def mask_dtype(n_parts: int) -> np.dtype:
-    """uint64 for up to 64 parts, Python integers (object) beyond."""
-    return np.dtype(np.uint64) if n_parts <= WORD_BITS else np.dtype(object)
+    """The element type of mask arrays: always ``uint64`` (several words past 64 parts)."""
+    return np.dtype(np.uint64)
+
+
+def words_of_ints(values: Sequence[int], words: int) -> np.ndarray:
+    """Python-integer masks as rows of `words` 64-bit words: shape (len(values), words)."""
+    out = np.empty((len(values), words), dtype=np.uint64)
+    for w in range(words):
+        out[:, w] = [(int(v) >> (64 * w)) & _WORD for v in values]
+    return out
 
 
 def as_masks(values: Sequence[int], n_parts: int) -> np.ndarray:
-    dtype = mask_dtype(n_parts)
-    if dtype.kind == "O":
-        out = np.empty(len(values), dtype=object)
-        out[:] = list(values)
-        return out
-    return np.asarray(values, dtype=dtype)
+    """Masks given as integers, in the public shape (see the module docstring)."""
+    return public_masks(words_of_ints(values, n_words(n_parts)))
 
 
-def mask_scalar(value: int, dtype: np.dtype) -> int | np.uint64:
-    """`value` as a scalar that combines with mask arrays of `dtype`."""
-    return value if dtype.kind == "O" else np.uint64(value)
+def public_masks(words: np.ndarray) -> np.ndarray:
+    """Rows of words in the public shape: a flat array when one word suffices."""
+    return words[:, 0] if words.shape[1] == 1 else words
+
+
+def as_words(masks: np.ndarray | Sequence[int], n_parts: int) -> np.ndarray:
+    """Masks (public shape, or integers) as rows of words, shape (m, n_words(n_parts))."""
+    words = n_words(n_parts)
+    if isinstance(masks, np.ndarray) and masks.dtype == np.uint64:
+        if masks.ndim == 1:
+            return masks.reshape(-1, 1)
+        if masks.shape[1] == words:
+            return masks
+    return words_of_ints([int(m) for m in _ints(masks)], words)
+
+
+def _ints(masks: np.ndarray | Sequence[int]) -> list[int]:
+    if isinstance(masks, np.ndarray) and masks.ndim == 2:
+        return mask_ints(masks)
+    return [int(m) for m in masks]
+
+
+def mask_ints(masks: np.ndarray) -> list[int]:
+    """The masks of an array as Python integers."""
+    if masks.ndim == 1:
+        return [int(m) for m in masks.tolist()]
+    out = [0] * len(masks)
+    for w in range(masks.shape[1] - 1, -1, -1):
+        column = masks[:, w].tolist()
+        out = [(o << 64) | c for o, c in zip(out, column, strict=True)]
+    return out
+
+
+def mask_int(masks: np.ndarray, k: int) -> int:
+    """Mask `k` of an array as a Python integer."""
+    row = masks[k]
+    if masks.ndim == 1:
+        return int(row)
+    return sum(int(x) << (64 * w) for w, x in enumerate(row.tolist()))
+
+
+def mask_constant(value: int, like: np.ndarray) -> np.uint64 | np.ndarray:
+    """`value` in a form that combines (``&``, ``|``) with every mask of the array `like`."""
+    if like.ndim == 1:
+        return np.uint64(value)
+    return words_of_ints([value], like.shape[1])[0]
+
+
+def mask_scalar(value: int, dtype: np.dtype) -> np.uint64:
+    """`value` as a scalar for one-word (flat) mask arrays."""
+    return np.uint64(value)
+
+
+def any_bits(masks: np.ndarray) -> np.ndarray:
+    """Whether each mask is non-empty."""
+    if masks.ndim == 1:
+        return masks != 0
+    if masks.shape[1] == 1:
+        return masks[:, 0] != 0
+    return (masks != 0).any(axis=1)
+
+
+def same_masks(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Whether the masks of `a` and `b` are equal, row by row."""
+    if a.ndim == 1:
+        return a == b
+    if a.shape[1] == 1:
+        return a[:, 0] == b[:, 0]
+    return (a == b).all(axis=1)
+
+
+_MIX = (
+    np.uint64(0x9E3779B97F4A7C15),
+    np.uint64(0xC2B2AE3D27D4EB4F),
+    np.uint64(0x165667B19E3779F9),
+    np.uint64(0x27D4EB2F165667C5),
+)
+
+
+def row_keys(words: np.ndarray) -> np.ndarray:
+    """One uint64 key per row of words: the word itself for one word, a mixed hash beyond.
+
+    Equal rows have equal keys; callers that rely on keys to tell rows apart check the rows
+    themselves where keys coincide (see `group_rows`).
+    """
+    if words.shape[1] == 1:
+        return words[:, 0]
+    key = np.zeros(len(words), dtype=np.uint64)
+    with np.errstate(over="ignore"):
+        for w in range(words.shape[1]):
+            key = (key ^ words[:, w]) * _MIX[w % len(_MIX)]
+            key ^= key >> np.uint64(29)
+    return key
+
+
+def group_rows(words: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``(order, starts)``: a permutation putting equal rows together, and where groups start.
+
+    Sorting one key per row is much faster than a lexicographic sort of several words; where
+    two different rows share a key (a hash collision), it falls back to the exact sort.
+    """
+    if not len(words):
+        return np.arange(0), np.arange(0)
+    keys = row_keys(words)
+    order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    same_key = sorted_keys[1:] == sorted_keys[:-1]
+    if words.shape[1] > 1:
+        rows = words[order]
+        same_row = (rows[1:] == rows[:-1]).all(axis=1)
+        if (same_key & ~same_row).any():  # a collision: sort the words themselves
+            order = np.lexsort(words.T[::-1])
+            rows = words[order]
+            same_key = (rows[1:] == rows[:-1]).all(axis=1)
+    starts = np.flatnonzero(np.r_[True, ~same_key])
+    return order, starts
+
+
+def distinct_rows(words: np.ndarray) -> np.ndarray:
+    """The distinct rows of `words` (in key order)."""
+    order, starts = group_rows(words)
+    return words[order[starts]]
+
+
+class MaskIndex:
+    """Position of each mask of a table of distinct masks (rows of words), by sorted keys."""
+
+    def __init__(self, table: np.ndarray) -> None:
+        self.table = table
+        keys = row_keys(table)
+        self.order = np.argsort(keys, kind="stable")
+        self.keys = keys[self.order]
+        self.exact = table.shape[1] == 1 or not (self.keys[1:] == self.keys[:-1]).any()
+        if not self.exact:
+            self._dict = {m: k for k, m in enumerate(mask_ints(table))}
+
+    def find(self, words: np.ndarray) -> np.ndarray:
+        """Index in the table of each row of `words`; -1 where it is absent."""
+        if not self.exact:
+            return np.array([self._dict.get(m, -1) for m in mask_ints(words)], dtype=np.int64)
+        if not len(self.keys):
+            return np.full(len(words), -1, dtype=np.int64)
+        at = np.searchsorted(self.keys, row_keys(words))
+        at = np.minimum(at, len(self.keys) - 1)
+        found = self.order[at].astype(np.int64)
+        hit = (self.table[found] == words).all(axis=1)
+        return np.where(hit, found, -1)
 
 
 def unique_masks(masks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The distinct masks, sorted, and for each input its index among them."""
-    if masks.dtype.kind == "O":
-        distinct = sorted(set(masks.tolist()))
-        position = {m: k for k, m in enumerate(distinct)}
-        out = np.empty(len(distinct), dtype=object)
-        out[:] = distinct
-        inverse = np.fromiter((position[m] for m in masks.tolist()), np.intp, len(masks))
-        return out, inverse
-    unique, inverse = np.unique(masks, return_inverse=True)
-    return unique, inverse.reshape(-1)
+    """The distinct masks and, for each input, its index among them.
+
+    Flat masks come out sorted; rows of words in key order.
+    """
+    words = masks.reshape(len(masks), -1)
+    order, starts = group_rows(words)
+    group = np.zeros(len(words), dtype=np.intp)
+    if len(words):
+        marks = np.zeros(len(words), dtype=np.intp)
+        marks[starts[1:]] = 1
+        group[order] = np.cumsum(marks)
+    distinct = words[order[starts]]
+    return (distinct[:, 0] if masks.ndim == 1 else distinct), group
 
 
 def lowest_bit(masks: np.ndarray) -> np.ndarray:
     """The lowest set bit of each mask (0 for an empty mask)."""
-    if masks.dtype.kind == "O":
-        return masks & -masks
-    return masks & (~masks + np.uint64(1))
+    if masks.ndim == 1:
+        return masks & (~masks + np.uint64(1))
+    out = np.zeros_like(masks)
+    nonzero = masks != 0
+    first = np.argmax(nonzero, axis=1)
+    rows = np.flatnonzero(nonzero.any(axis=1))
+    value = masks[rows, first[rows]]
+    out[rows, first[rows]] = value & (~value + np.uint64(1))
+    return out
 
 
 def popcounts(masks: np.ndarray) -> np.ndarray:
     """Number of set bits of each mask, as int64."""
-    if masks.dtype.kind == "O":
-        return np.fromiter((int(m).bit_count() for m in masks), dtype=np.int64, count=len(masks))
-    return np.bitwise_count(masks).astype(np.int64)
+    counts = np.bitwise_count(masks).astype(np.int64)
+    return counts if masks.ndim == 1 else counts.sum(axis=1)
+
+
+def zeros(n: int, n_parts: int) -> np.ndarray:
+    """`n` empty masks in the public shape."""
+    return public_masks(np.zeros((n, n_words(n_parts)), dtype=np.uint64))
 
 
 class UnionTable:
     """Maps a mask X to the OR of ``per_part[i]`` over the parts i in X, by byte lookups.
 
     This is the workhorse of flood fills (neighbours of a set of parts) and of the blocking
-    tests: eight table look-ups per 64 parts instead of a loop over bits.
+    tests: eight table look-ups per word instead of a loop over bits.
     """
 
     def __init__(self, per_part: Sequence[int], n_parts: int) -> None:
-        self.dtype = mask_dtype(n_parts)
+        self.n_words = n_words(n_parts)
         self.n_bytes = max(1, (n_parts + 7) // 8)
         tables = []
         for k in range(self.n_bytes):
@@ -77,100 +246,42 @@ class UnionTable:
             for b in range(1, 256):
                 low = b & -b
                 row[b] = row[b ^ low] | base[low.bit_length() - 1]
-            tables.append(as_masks(row, n_parts))
-        self.tables = tables
-        self.n_words = max(1, -(-n_parts // 64))
-        # The same tables split into 64-bit words, for Python-integer masks (see `words_of`).
-        self.word_tables = [words_of(t, self.n_words) for t in tables] if n_parts > 64 else []
+            tables.append(words_of_ints(row, self.n_words))
+        self.tables = tables  # per byte of the mask: (256, n_words) words
 
     def on_words(self, words: np.ndarray) -> np.ndarray:
-        """`__call__` for masks given as rows of 64-bit words (shape (m, n_words))."""
-        out = np.zeros_like(words)
-        for k, table in enumerate(self.word_tables):
+        """The union for masks given as rows of words (shape (m, n_words))."""
+        out = np.zeros((len(words), self.n_words), dtype=np.uint64)
+        for k, table in enumerate(self.tables):
             w, shift = divmod(8 * k, 64)
             index = ((words[:, w] >> np.uint64(shift)) & np.uint64(255)).astype(np.intp)
             out |= table[index]
         return out
 
     def __call__(self, masks: np.ndarray) -> np.ndarray:
-        out = (
-            np.zeros(len(masks), dtype=self.dtype)
-            if self.dtype.kind != "O"
-            else _zeros_obj(len(masks))
-        )
-        for k, table in enumerate(self.tables):
-            if self.dtype.kind == "O":
-                index = ((masks >> (8 * k)) & 255).astype(np.intp)
-            else:
-                index = ((masks >> np.uint64(8 * k)) & np.uint64(255)).astype(np.intp)
-            out |= table[index]
-        return out
-
-
-def _zeros_obj(n: int) -> np.ndarray:
-    out = np.empty(n, dtype=object)
-    out[:] = 0
-    return out
-
-
-def zeros(n: int, n_parts: int) -> np.ndarray:
-    if mask_dtype(n_parts).kind == "O":
-        return _zeros_obj(n)
-    return np.zeros(n, dtype=np.uint64)
-
-
-_WORD = (1 << 64) - 1
-
-
-def words_of(masks: np.ndarray, n_words: int) -> np.ndarray:
-    """Python-integer masks as rows of 64-bit words, lowest word first: shape (m, n_words)."""
-    return np.stack(
-        [((masks >> (64 * w)) & _WORD).astype(np.uint64) for w in range(n_words)], axis=1
-    )
-
-
-def _reaches_all_words(
-    targets: np.ndarray, regions: np.ndarray, neighbours: UnionTable
-) -> np.ndarray:
-    """`reaches_all` on word rows: machine integers instead of one Python call per element."""
-    t = words_of(targets, neighbours.n_words)
-    r = words_of(regions, neighbours.n_words)
-    rows = np.arange(len(t))
-    first = np.argmax(t != 0, axis=1)
-    value = t[rows, first]
-    reach = np.zeros_like(t)
-    reach[rows, first] = value & (~value + np.uint64(1))
-    reach &= r
-    done = ((reach & t) == t).all(axis=1)
-    active = np.flatnonzero(~done & (reach != 0).any(axis=1))
-    while len(active):
-        current = reach[active]
-        grown = current | (neighbours.on_words(current) & r[active])
-        reach[active] = grown
-        covered = ((grown & t[active]) == t[active]).all(axis=1)
-        done[active[covered]] = True
-        active = active[~covered & (grown != current).any(axis=1)]
-    return done
+        if masks.ndim == 1:
+            return self.on_words(masks.reshape(-1, 1))[:, 0]
+        return self.on_words(masks)
 
 
 def reaches_all(targets: np.ndarray, regions: np.ndarray, neighbours: UnionTable) -> np.ndarray:
     """Whether all of each target set lies in one connected piece of its region.
 
     A flood fill from the target's lowest part inside the region, stopped for a row as soon
-    as it covers the target (which is all the pruning of the generator needs to know).
+    as it covers the target.
     """
-    if targets.dtype.kind == "O":
-        return _reaches_all_words(targets, regions, neighbours)
-    reach = lowest_bit(targets) & regions
-    done = (reach & targets) == targets
-    active = np.flatnonzero(~done & (reach != 0))
+    t = targets.reshape(len(targets), -1)
+    r = regions.reshape(len(regions), -1)
+    reach = lowest_bit(t) & r
+    done = same_masks(reach & t, t)
+    active = np.flatnonzero(~done & any_bits(reach))
     while len(active):
         current = reach[active]
-        grown = current | (neighbours(current) & regions[active])
+        grown = current | (neighbours.on_words(current) & r[active])
         reach[active] = grown
-        covered = (grown & targets[active]) == targets[active]
+        covered = same_masks(grown & t[active], t[active])
         done[active[covered]] = True
-        active = active[~covered & (grown != current)]
+        active = active[~covered & ~same_masks(grown, current)]
     return done
 
 

@@ -49,6 +49,7 @@ from typing import Literal
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, LimitExceeded
 from hyperarc.model.assembly import Assembly, Attachment, bits
+from hyperarc.model.masks import mask_ints
 from hyperarc.plans.trees import SolutionTree, solution_trees
 
 Phase = Literal["disassembly", "reassembly"]
@@ -123,7 +124,7 @@ def usable_arcs(graph: AndOrGraph, mode: Mode) -> Callable[[int], bool] | None:
 
 @lru_cache(maxsize=16)
 def _masks(graph: AndOrGraph) -> tuple[int, ...]:
-    return tuple(int(m) for m in graph.node_masks)
+    return tuple(mask_ints(graph.node_masks))
 
 
 def reachable_nodes(graph: AndOrGraph, mode: Mode, root: int = 0) -> list[int]:

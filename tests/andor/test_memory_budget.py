@@ -1,0 +1,56 @@
+"""The generator's memory budget: a wave too big to hold is refused before it is built."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tracemalloc
+
+import pytest
+import yaml
+
+from hyperarc.andor import generate
+from hyperarc.errors import LimitExceeded
+from hyperarc.readwrite import assembly_from_document
+
+
+def _loose(n: int) -> dict:
+    # Every pair touching and no blocking: the root alone has 2^(n-1) - 1 splits.
+    return {"parts": [f"p{k}" for k in range(n)], "all_in_contact": True}
+
+
+@pytest.mark.parametrize("n", [24, 30])
+def test_a_root_with_two_to_the_n_splits_is_refused_early_with_the_number(n: int) -> None:
+    assembly = assembly_from_document(_loose(n))
+    tracemalloc.start()
+    try:
+        with pytest.raises(LimitExceeded, match=r"needs at least [\d,]+ MB.*memory_budget"):
+            generate(assembly, max_nodes=10)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 100 * 2**20  # refused before the splits exist, not after gigabytes
+
+
+def test_a_small_budget_refuses_and_no_budget_completes() -> None:
+    assembly = assembly_from_document(_loose(10))
+    with pytest.raises(LimitExceeded, match="memory budget of 0 MB"):
+        generate(assembly, memory_budget=100_000)
+    graph = generate(assembly, memory_budget=None)
+    assert graph.n_nodes == 2**10 - 1
+    assert graph.out_degree[0] == 2**9 - 1
+
+
+def test_the_cli_says_it_in_one_line(tmp_path) -> None:
+    path = tmp_path / "loose.yaml"
+    path.write_text(yaml.safe_dump(_loose(26)))
+    result = subprocess.run(
+        [sys.executable, "-m", "hyperarc", "graph", str(path), "--max-nodes", "10"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
+    assert result.returncode == 2
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert "memory budget" in result.stderr and "Traceback" not in result.stderr
