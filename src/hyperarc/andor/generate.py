@@ -605,6 +605,7 @@ def closed_sets(
             accept = settled & ~dead & any_bits(a_in) & ~same_masks(a_in, a_node)
             retire = dead | settled
             pool = np.zeros(len(a_at), dtype=bool)
+            assert unrelated is not None
             deal = np.flatnonzero(~retire & unrelated[a_owner, k])
             if len(deal):
                 rest_free = a_node[deal] & ~(a_in[deal] | a_out[deal])
