@@ -30,7 +30,7 @@ from hyperarc.feasibility.checkers import (
     resolve_checkers,
 )
 from hyperarc.model.assembly import Assembly, bits
-from hyperarc.model.masks import UnionTable, as_masks, mask_dtype
+from hyperarc.model.masks import UnionTable, as_masks, mask_int, mask_ints
 
 FEASIBLE = "feasible"
 ATTACHMENTS = "attachments"
@@ -149,13 +149,10 @@ def candidate_splits(node: int, n_parts: int, max_candidates: int) -> tuple[np.n
 
 def _blockers(
     assembly: Assembly, tables: Sequence[UnionTable], base: np.ndarray, moving: np.ndarray
-) -> np.ndarray:
-    """``hit[s, d]``: the parts of base[s] that moving[s] hits along direction d (masks)."""
-    dtype = mask_dtype(assembly.n_parts)
-    hit = np.empty((len(base), len(tables)), dtype=dtype)
-    for d, table in enumerate(tables):
-        hit[:, d] = table(moving) & base
-    return hit
+) -> list[list[int]]:
+    """``hit[s][d]``: the parts of base[s] that moving[s] hits along direction d (masks)."""
+    per_direction = [mask_ints(table(moving) & base) for table in tables]
+    return [list(row) for row in zip(*per_direction, strict=True)] if per_direction else []
 
 
 def _tables(assembly: Assembly, hits: tuple[tuple[int, ...], ...]) -> list[UnionTable]:
@@ -193,15 +190,10 @@ def explain_node(
     if node <= 0 or node & ~assembly.product:
         raise ValueError(f"node {node:#x} is not a subassembly of the product")
     chosen = resolve_checkers(assembly, checkers, replace_defaults=replace_defaults)
-    dtype = mask_dtype(n)
     if node & (node - 1) == 0:
         return NodeExplanation(assembly, node, 0, 0, (), ())
     moving, total = candidate_splits(node, n, max_candidates)
-    parent = (
-        as_masks([node] * len(moving), n)
-        if dtype.kind == "O"
-        else np.full(len(moving), node, dtype=np.uint64)
-    )
+    parent = as_masks([node] * len(moving), n)
     base = parent ^ moving
     all_bits = (1 << len(assembly.directions)) - 1
     directions = np.full(len(moving), all_bits, dtype=np.uint64)
@@ -226,7 +218,7 @@ def explain_node(
         if isinstance(checker, AttachmentCheck):
             kept = np.asarray(checker.admit(assembly, batch(rows)), dtype=np.uint64)
             for r in rows[kept == 0].tolist():
-                b, m = int(base[r]), int(moving[r])
+                b, m = mask_int(base, r), mask_int(moving, r)
                 joints = "; ".join(assembly.attachment_label(a) for a in assembly.joints(b, m))
                 outcome[r] = ATTACHMENTS
                 reasons[r] = f"cuts the permanent joint {joints} (reversible operations only)"
@@ -237,7 +229,7 @@ def explain_node(
             for k, r in enumerate(rows.tolist()):
                 if stable_base[k] and stable_moving[k]:
                     continue
-                bad = int(base[r]) if not stable_base[k] else int(moving[r])
+                bad = mask_int(base, r) if not stable_base[k] else mask_int(moving, r)
                 outcome[r] = STABILITY
                 reasons[r] = (
                     f"{side(bad)} is declared unstable"
@@ -252,23 +244,23 @@ def explain_node(
         local_hit = _blockers(assembly, _tables(assembly, assembly.contact_hits), b_rows, m_rows)
         global_hit = _blockers(assembly, _tables(assembly, assembly.declared_hits), b_rows, m_rows)
         for k, r in enumerate(rows.tolist()):
-            b, m = int(base[r]), int(moving[r])
-            local_free = [d for d in range(len(names)) if not int(local_hit[k, d])]
+            b, m = mask_int(base, r), mask_int(moving, r)
+            local_free = [d for d in range(len(names)) if not local_hit[k][d]]
             if not local_free:
                 outcome[r] = LOCAL
                 pieces = [
-                    f"{names[d]} by {_lowest_name(assembly, int(local_hit[k, d]))}"
+                    f"{names[d]} by {_lowest_name(assembly, local_hit[k][d])}"
                     for d in range(len(names))
                 ]
                 reasons[r] = (
                     f"{side(m)} cannot leave {side(b)} at its contacts: {_direction_list(pieces)}"
                 )
                 continue
-            free = [d for d in local_free if not int(global_hit[k, d])]
+            free = [d for d in local_free if not global_hit[k][d]]
             if not free:
                 outcome[r] = GLOBAL
                 pieces = [
-                    f"{names[d]} by {_lowest_name(assembly, int(global_hit[k, d]))}"
+                    f"{names[d]} by {_lowest_name(assembly, global_hit[k][d])}"
                     for d in local_free
                 ]
                 if len(local_free) == len(names):
@@ -302,7 +294,7 @@ def explain_node(
 
     verdicts: list[SplitVerdict] = []
     for r in range(len(moving)):
-        b, m = int(base[r]), int(moving[r])
+        b, m = mask_int(base, r), mask_int(moving, r)
         if outcome[r] == "":
             along = assembly.directions.names_of(int(directions[r]))
             text = f"{side(m)} leaves {side(b)} along {' '.join(along)}"

@@ -102,13 +102,15 @@ def any_bits(masks: np.ndarray) -> np.ndarray:
     return (masks != 0).any(axis=1)
 
 
-def same_masks(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def same_masks(a: np.ndarray, b: np.ndarray | np.uint64) -> np.ndarray:
     """Whether the masks of `a` and `b` are equal, row by row."""
     if a.ndim == 1:
-        return a == b
+        return np.asarray(a == b)
+    rows = np.asarray(b)
+    rows = rows if rows.ndim == 2 else rows.reshape(1, -1)  # a row of `a` against one mask
     if a.shape[1] == 1:
-        return a[:, 0] == b[:, 0]
-    return (a == b).all(axis=1)
+        return a[:, 0] == rows[:, 0]
+    return (a == rows).all(axis=1)
 
 
 _MIX = (

@@ -35,7 +35,7 @@ import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import mask_scalar, popcounts
+from hyperarc.model.masks import any_bits, mask_constant, popcounts, same_masks
 from hyperarc.plans.costs import PlanCost
 from hyperarc.plans.trees import SolutionTree
 
@@ -57,10 +57,10 @@ class Goal:
         sizes = popcounts(nodes)
         out = np.where(sizes <= 1, TIP, OPEN).astype(np.int8)
         for piece in self.on_hand:
-            p = mask_scalar(piece, nodes.dtype)
+            p = mask_constant(piece, nodes)
             common = nodes & p
-            out[nodes == p] = TIP
-            out[(common != 0) & (common != p)] = DEAD
+            out[same_masks(nodes, p)] = TIP
+            out[any_bits(common) & ~same_masks(common, p)] = DEAD
         return out
 
 

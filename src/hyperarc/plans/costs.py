@@ -40,7 +40,7 @@ from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import mask_scalar, popcounts
+from hyperarc.model.masks import any_bits, mask_constant, popcounts, same_masks
 
 
 @runtime_checkable
@@ -78,13 +78,13 @@ def graph_batch(graph: AndOrGraph) -> SplitBatch:
 
 def _has(masks: np.ndarray, mask: int) -> np.ndarray:
     """Whether each mask shares a part with `mask`."""
-    return (masks & mask_scalar(mask, masks.dtype)) != 0
+    return any_bits(masks & mask_constant(mask, masks))
 
 
 def _holds(masks: np.ndarray, mask: int) -> np.ndarray:
     """Whether each mask holds all parts of `mask`."""
-    m = mask_scalar(mask, masks.dtype)
-    return (masks & m) == m
+    m = mask_constant(mask, masks)
+    return ~any_bits(m & ~masks)
 
 
 def attachments_cut(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
@@ -106,7 +106,7 @@ def contacts_broken(assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         moves = _has(batch.moving, 1 << part)
         if moves.any():
             rows = np.flatnonzero(moves)
-            count[rows] += popcounts(batch.base[rows] & mask_scalar(neighbours, batch.base.dtype))
+            count[rows] += popcounts(batch.base[rows] & mask_constant(neighbours, batch.base))
     return count
 
 
@@ -116,7 +116,7 @@ def _pairs_inside(per_part: tuple[int, ...], nodes: np.ndarray) -> np.ndarray:
     for part, neighbours in enumerate(per_part):
         if neighbours:
             rows = np.flatnonzero(_has(nodes, 1 << part))
-            twice[rows] += popcounts(nodes[rows] & mask_scalar(neighbours, nodes.dtype))
+            twice[rows] += popcounts(nodes[rows] & mask_constant(neighbours, nodes))
     return twice / 2
 
 
@@ -139,7 +139,7 @@ def attachments_inside(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
         if attachment.releasable:
             count += _holds(nodes, attachment.mask)
         else:
-            inside = popcounts(nodes & mask_scalar(attachment.mask, nodes.dtype))
+            inside = popcounts(nodes & mask_constant(attachment.mask, nodes))
             count += np.maximum(inside - 1, 0)
     return count
 
@@ -277,7 +277,7 @@ def subassembly_entropy(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
         sub = nodes[rows]
         free = np.zeros(len(rows), dtype=np.float64)
         for hits in assembly.hits:
-            free += (sub & mask_scalar(hits[part], sub.dtype)) == 0
+            free += ~any_bits(sub & mask_constant(hits[part], sub))
         total[rows] += np.log2(1.0 + free)
     return total
 
@@ -329,13 +329,13 @@ class TaskWeights(_Base):
         for (parent, side), weight in self.tasks.items():
             by_parent.setdefault(parent, []).append((side, weight))
         for parent, sides in by_parent.items():
-            rows = np.flatnonzero(batch.parent == mask_scalar(parent, batch.parent.dtype))
+            rows = np.flatnonzero(same_masks(batch.parent, mask_constant(parent, batch.parent)))
             if not len(rows):
                 continue
             moving, base = batch.moving[rows], batch.base[rows]
             for side, weight in sides:
-                s = mask_scalar(side, moving.dtype)
-                w[rows[(moving == s) | (base == s)]] = weight
+                s = mask_constant(side, moving)
+                w[rows[same_masks(moving, s) | same_masks(base, s)]] = weight
         return w
 
     @property
