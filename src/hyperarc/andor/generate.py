@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import LimitExceeded
+from hyperarc.errors import LimitExceeded, check_integer
 from hyperarc.feasibility.checkers import (
     CheckerChain,
     Pruning,
@@ -860,6 +860,8 @@ def generate(
     >>> graph.n_nodes, graph.n_hyperarcs
     (10, 10)
     """
+    if max_nodes is not None:
+        check_integer(max_nodes, "max_nodes", low=1)  # ParameterError (a ValueError) if not
     n = assembly.n_parts
     words = n_words(n)
     expander = Expander(

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from hyperarc.andor import AndOrGraph, generate
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_integer
 from hyperarc.inputs import load_assembly
 from hyperarc.model.assembly import Assembly
 
@@ -42,8 +42,8 @@ def open_product(file: Path, contacts: Path | None = None) -> Assembly:
 
 def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:
     """Generate the AND/OR graph, with a progress line on an interactive terminal."""
-    if max_nodes is not None and max_nodes < 1:
-        raise InputError("--max-nodes", None, f"expected a positive number, got {max_nodes}")
+    if max_nodes is not None:  # the library's range, checked before the progress bar starts
+        check_integer(max_nodes, "max_nodes", low=1)
     if not sys.stderr.isatty():
         return generate(assembly, max_nodes=max_nodes)
     from rich.console import Console

@@ -44,9 +44,11 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
     sizes = graph.node_sizes
     counts[sizes == 1] = 1
     offsets = graph.arc_offsets
-    base_size = sizes[graph.arc_base]
-    moving_size = sizes[graph.arc_moving]
-    ways_table = _interleavings(int(sizes.max()) if n else 1)
+    ways = (
+        _interleavings(sizes[graph.arc_base] - 1, sizes[graph.arc_moving] - 1)
+        if interleave
+        else None
+    )
     for size, lo, hi in _levels(graph):
         if size == 1:
             continue
@@ -54,8 +56,8 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
         if a0 == a1:
             continue
         product = counts[graph.arc_base[a0:a1]] * counts[graph.arc_moving[a0:a1]]
-        if interleave:
-            product = product * ways_table[base_size[a0:a1] - 1, moving_size[a0:a1] - 1]
+        if ways is not None:
+            product = product * ways[a0:a1]
         starts = offsets[lo:hi] - a0
         has_arcs = offsets[lo + 1 : hi + 1] > offsets[lo:hi]
         sums = np.add.reduceat(product, starts[has_arcs])
@@ -64,13 +66,20 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
     return counts
 
 
-def _interleavings(max_size: int) -> np.ndarray:
-    """``table[p, q]`` = C(p + q, p): ways to interleave p and q operations."""
-    table = np.empty((max_size, max_size), dtype=object)
-    for p in range(max_size):
-        for q in range(max_size):
-            table[p, q] = comb(p + q, p)
-    return table
+def _interleavings(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Per hyperarc, C(p + q, p): the ways to interleave p and q operations.
+
+    Each binomial is computed once per distinct (p, q) pair that occurs, so the work is sized
+    to the graph's hyperarcs, never to a table over every pair of sizes up to the part count.
+    """
+    out = np.empty(len(p), dtype=object)
+    if len(p) == 0:
+        return out
+    pairs, inverse = np.unique(np.stack([p, q], axis=1), axis=0, return_inverse=True)
+    values = np.empty(len(pairs), dtype=object)
+    values[:] = [comb(int(a) + int(b), int(a)) for a, b in pairs]
+    out[:] = values[inverse.reshape(-1)]
+    return out
 
 
 def tree_counts(graph: AndOrGraph) -> list[int]:

@@ -1,0 +1,44 @@
+"""Issue 10: value checks on the assembly side's public API (ValueError naming the parameter),
+and the CLI's ranges coming from them."""
+
+from __future__ import annotations
+
+import pytest
+
+from hyperarc.andor import generate
+from hyperarc.errors import ParameterError, check_integer, check_number
+from hyperarc.synthetic import chain
+
+
+@pytest.mark.parametrize("bad", [-5, 0, True, 2.5, "10"])
+def test_generate_checks_max_nodes(bad) -> None:
+    with pytest.raises(ValueError, match="max_nodes") as caught:
+        generate(chain(3), max_nodes=bad)
+    assert isinstance(caught.value, ParameterError)
+
+
+def test_generate_accepts_numpy_integers() -> None:
+    import numpy as np
+
+    assert generate(chain(3), max_nodes=np.int64(100)).n_nodes == 6
+
+
+@pytest.mark.parametrize("value", ["-5", "0"])
+def test_cli_max_nodes_range_is_the_librarys(cli, clean_error, examples, value) -> None:
+    clean_error(
+        cli("graph", examples / "satellite.yaml", "--max-nodes", value), "--max-nodes", ">= 1"
+    )
+
+
+def test_cli_huge_integer_option_is_one_line(cli, clean_error, examples) -> None:
+    clean_error(cli("graph", examples / "satellite.yaml", "--max-nodes", "9" * 5000), "--max-nodes")
+
+
+def test_check_helpers() -> None:
+    assert check_integer(3, "k", low=1, high=5) == 3
+    assert check_number(2, "x", low=0.5) == 2.0
+    for bad in (float("nan"), float("inf"), 10**400, "1", None):
+        with pytest.raises(ParameterError, match=r"^x: "):
+            check_number(bad, "x")
+    with pytest.raises(ParameterError, match="from 0 to 1"):
+        check_number(2, "x", low=0, high=1)
