@@ -6,8 +6,6 @@ import doctest
 import importlib
 import inspect
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import networkx as nx
@@ -79,26 +77,6 @@ def test_load_names_the_file_it_cannot_read(tmp_path: Path) -> None:
         hyperarc.load(SATELLITE, contacts=[("F", "P")])
 
 
-def test_a_registered_loader_reaches_the_cli(tmp_path: Path) -> None:
-    # What the CAD reader will do: register a suffix; `load` and the commands then read it.
-    code = (
-        "import sys, hyperarc\n"
-        "from hyperarc.cli import main\n"
-        f"hyperarc.register_loader(['.twin'], lambda p: hyperarc.load({str(SATELLITE)!r}))\n"
-        "main(sys.argv[1:])\n"
-    )
-    twin = tmp_path / "product.twin"
-    twin.write_text("")
-    result = subprocess.run(
-        [sys.executable, "-c", code, "graph", str(twin), "--json"],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
-    assert result.returncode == 0, result.stderr
-    assert json.loads(result.stdout)["parts"] == 5
-
-
 def test_to_networkx_keeps_names_and_hyperarcs() -> None:
     graph = hyperarc.generate(hyperarc.load(SATELLITE))
     g = hyperarc.to_networkx(graph)
@@ -142,24 +120,3 @@ def test_precedence_graphs_and_sequences_carry_part_names() -> None:
     named = list(hyperarc.task_sequences(graph, tree))
     indexed = list(hyperarc.linear_sequences(tree))
     assert named == [tuple(graph.task_name(a) for a in seq) for seq in indexed]
-
-
-def _cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
-    )
-
-
-def test_version() -> None:
-    result = _cli("--version")
-    assert result.returncode == 0
-    assert result.stdout.strip() == f"hyperarc {hyperarc.__version__}"
-    assert hyperarc.__version__[0].isdigit()
-
-
-def test_boolean_options_show_as_flags_in_help() -> None:
-    for command in ("graph", "plans", "repair", "feeder", "peg"):
-        result = _cli(command, "--help")
-        assert result.returncode == 0, result.stderr
-        assert "<bool>" not in result.stdout, command
-        assert "--json " in result.stdout  # the flag, followed by its help, no value

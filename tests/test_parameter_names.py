@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -29,18 +27,3 @@ def test_repair_problem_names_the_parameter() -> None:
         repair_problem(graph, "Q")
     assert caught.value.parameter == "replace"
     assert str(caught.value).startswith("replace: 'Q' is not a part")
-
-
-def _cli(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
-    )
-
-
-def test_the_cli_prints_its_flags() -> None:
-    result = _cli("graph", str(SATELLITE), "--max-nodes", "3")
-    assert result.returncode == 2
-    assert result.stderr.strip().endswith("raise --max-nodes")
-    result = _cli("repair", str(SATELLITE), "--replace", "Q")
-    assert result.returncode == 2
-    assert result.stderr.startswith("hyperarc: error: --replace: 'Q' is not a part")

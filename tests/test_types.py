@@ -6,9 +6,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
+@pytest.mark.slow  # about 40 s from a cold cache on a loaded machine; CI runs it
 def test_mypy_passes_over_src() -> None:
     result = subprocess.run(
         [sys.executable, "-m", "mypy"],
