@@ -1,4 +1,8 @@
-"""Reading and writing files: native assembly files, blocking graphs, parts, outputs."""
+"""Reading and writing files: native assembly files, blocking graphs, parts, outputs.
+
+`hyperarc.load` picks among these readers by what a path is; `read_product` is the native
+part of it (an assembly file or a blocking-graph folder, no CAD).
+"""
 
 from pathlib import Path
 
@@ -9,7 +13,11 @@ from hyperarc.readwrite.assembly_file import (
     assembly_schema,
     read_assembly,
 )
-from hyperarc.readwrite.blocking_graphs import find_blocking_folder, read_blocking_graphs
+from hyperarc.readwrite.blocking_graphs import (
+    find_blocking_folder,
+    read_blocking_graphs,
+    read_contacts,
+)
 
 
 def read_product(path: str | Path) -> Assembly:
@@ -28,5 +36,6 @@ __all__ = [
     "find_blocking_folder",
     "read_assembly",
     "read_blocking_graphs",
+    "read_contacts",
     "read_product",
 ]
