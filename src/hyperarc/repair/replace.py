@@ -363,7 +363,16 @@ def replace_part(
 ) -> Iterator[RepairSequence]:
     """The seed's Replace-Part (Fig. 2), lazily: for each disassembly tree (in the order of
     Solve-Assembly), every reassembly tree that follows it. `limit` caps the pairs yielded;
-    `disassembly` fixes the disassembly tree (see `check_disassembly`)."""
+    `disassembly` fixes the disassembly tree (see `check_disassembly`).
+
+    >>> from hyperarc.andor import generate
+    >>> from hyperarc.plans.trees import format_tree
+    >>> from hyperarc.synthetic import chain
+    >>> graph = generate(chain(3))
+    >>> first = next(replace_part(repair_problem(graph, "d2")))
+    >>> format_tree(graph, first.disassembly)  # d2 comes off; d0+d1 stays whole
+    '(d0+d1+d2 d0+d1|d2 (d0+d1) (d2))'
+    """
     sequences = _replace_part(problem, disassembly)
     return islice(sequences, limit) if limit is not None else sequences
 
