@@ -22,6 +22,7 @@ from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.verify import Containment, check_feeder, check_fence
 from hyperarc.manipulation.geometry import Part
 from hyperarc.parallel import DEFAULT_CHUNK_RUNS, Chunk, map_chunks, seeded_chunks
+from hyperarc.progress import StepProgress
 
 KEEP_MISSES = 10
 
@@ -62,9 +63,10 @@ def _run(
     seed: int,
     chunk_runs: int,
     client: Any | None,
+    progress: StepProgress | None = None,
 ) -> Containment:
     chunks = seeded_chunks(samples, seed, chunk_runs)
-    results = map_chunks(function, chunks, shared=shared, client=client)
+    results = map_chunks(function, chunks, shared=shared, client=client, progress=progress)
     return merge_containments(chunks, results)
 
 
@@ -79,12 +81,14 @@ def check_fence_chunked(
     fence_friction: float = 0.0,
     chunk_runs: int = DEFAULT_CHUNK_RUNS,
     client: Any | None = None,
+    progress: StepProgress | None = None,
 ) -> Containment:
     """`check_fence` over `samples` runs in seeded chunks (see the module docstring),
-    on `client` (a `distributed.Client`, see `hyperarc.parallel.dask_client`) or here."""
+    on `client` (a `distributed.Client`, see `hyperarc.parallel.dask_client`) or here;
+    `progress` hears ``(chunks done, chunks)``."""
     options = {"step": step, "fence_friction": fence_friction}
     function = partial(_fence_chunk, (part, fence, conveyor), options)
-    return _run(function, None, samples, seed, chunk_runs, client)
+    return _run(function, None, samples, seed, chunk_runs, client, progress)
 
 
 def check_feeder_chunked(
@@ -96,13 +100,14 @@ def check_feeder_chunked(
     fence_friction: float = 0.0,
     chunk_runs: int = DEFAULT_CHUNK_RUNS,
     client: Any | None = None,
+    progress: StepProgress | None = None,
 ) -> Containment:
     """`check_feeder` over `samples` runs in seeded chunks (see the module docstring),
-    on `client` or here."""
+    on `client` or here; `progress` hears ``(chunks done, chunks)``."""
     options = {"step": step, "fence_friction": fence_friction}
     # The design (with its candidate fence maps) is large: each worker gets it once.
     function = partial(_feeder_chunk, options)
-    return _run(function, design, samples, seed, chunk_runs, client)
+    return _run(function, design, samples, seed, chunk_runs, client, progress)
 
 
 __all__ = ["check_feeder_chunked", "check_fence_chunked", "merge_containments"]

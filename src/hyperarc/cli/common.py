@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -11,6 +13,7 @@ from hyperarc.andor import AndOrGraph, generate
 from hyperarc.errors import InputError, check_integer
 from hyperarc.inputs import load_assembly
 from hyperarc.model.assembly import Assembly
+from hyperarc.progress import StepProgress
 
 
 def flag_of(parameter: str) -> str:
@@ -38,6 +41,43 @@ def open_product(file: Path, contacts: Path | None = None) -> Assembly:
 
         return open_cad(file).assembly()
     return load_assembly(file)
+
+
+@contextmanager
+def terminal_progress(label: str) -> Iterator[StepProgress]:
+    """A rich progress bar on stderr while the block runs, on an interactive terminal only.
+
+    Yields the callback that a library call's ``progress`` parameter takes; off a terminal
+    (pipes, files, tests) it does nothing, so output stays clean for scripts.
+    """
+    if not sys.stderr.isatty():
+        yield lambda done, total: None
+        return
+    from rich.console import Console
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        SpinnerColumn,
+        TextColumn,
+        TimeElapsedColumn,
+    )
+
+    with Progress(
+        SpinnerColumn(),
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=Console(stderr=True),
+        transient=True,
+    ) as bar:
+        task = bar.add_task(label, total=None)
+
+        def report(done: int, total: int | None) -> None:
+            bar.update(task, completed=done, total=total)
+
+        yield report
 
 
 def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:

@@ -252,7 +252,8 @@ def _configmap_record(
     """`configmap --json`: the fence and its map's labelled bands, in degrees (keys say so)."""
     symbolic = symbolic_fence_map(fmap)
 
-    def arcs_deg(band_set: CircleSet) -> list[list[float]]:
+    def arcs_deg(band_set: object) -> list[list[float]]:
+        assert isinstance(band_set, CircleSet)  # a fence map's bands are arcs of the circle
         return [[round(math.degrees(a), 6), round(math.degrees(b), 6)] for a, b in band_set.arcs()]
 
     d_lo, d_hi = fmap.family.distance_bounds[0]
@@ -267,7 +268,7 @@ def _configmap_record(
             {
                 "label": band.label,
                 "arcs_deg": arcs_deg(band.set),
-                "outputs": sorted(j for i, j in symbolic.pairs if i == band.label),
+                "outputs": sorted(str(j) for i, j in symbolic.pairs if i == band.label),
             }
             for band in symbolic.inputs
         ],

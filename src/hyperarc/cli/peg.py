@@ -17,6 +17,7 @@ from typing import Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
+from hyperarc.cli.common import terminal_progress
 from hyperarc.errors import InputError
 from hyperarc.manipulation import grasp as sq
 from hyperarc.manipulation import peg as pegmod
@@ -134,7 +135,8 @@ def peg_command(
         candidates = pegmod.candidate_moves(
             [-40, -30, -20, -10, 0, 10, 20, 30, 40], [0.5, 1.0, height], move.cone
         )
-        found = pegmod.plan_insertion(setup, candidates, max_moves=3)
+        with terminal_progress("peg plan: building the candidates' maps") as progress:
+            found = pegmod.plan_insertion(setup, candidates, max_moves=3, progress=progress)
         report["plan"] = {
             "moves": [
                 {"direction": m.direction, "direction_deg": _degrees(m.direction),

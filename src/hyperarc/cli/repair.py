@@ -16,7 +16,7 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
-from hyperarc.cli.common import build_graph, flag_of, open_product
+from hyperarc.cli.common import build_graph, flag_of, open_product, terminal_progress
 from hyperarc.errors import InputError, check_number, excerpt
 from hyperarc.model.names import name_problem
 from hyperarc.plans.costs import PlanCost, TaskWeights, describe, resolve_cost
@@ -172,7 +172,16 @@ def repair(
             problem, parse_tree(graph, disassembly, "--disassembly"), "--disassembly"
         )
     shown = DEFAULT_LIMIT if limit is None else limit
-    report = plan_repair(problem, model, best=best, limit=shown, fixed=fixed, max_states=max_states)
+    with terminal_progress("repair: searching (disassembly trees tried best-first)") as progress:
+        report = plan_repair(
+            problem,
+            model,
+            best=best,
+            limit=shown,
+            fixed=fixed,
+            max_states=max_states,
+            progress=progress,
+        )
     listed = list(report.sequences)
     drawings: list[str] = []
     if draw is not None and listed:

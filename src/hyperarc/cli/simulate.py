@@ -22,6 +22,7 @@ from hyperarc.cli.batch import (
     check_dask_options,
     optional_dask_client,
 )
+from hyperarc.cli.common import terminal_progress
 from hyperarc.cli.feeder import (
     DEFAULT_LENGTH_RADII,
     FenceLengthOpt,
@@ -143,28 +144,30 @@ def simulate_command(
         fence = Fence(conveyor.push_angle("left", sum(conveyor.delta_limits) / 2), "left", length)
     # Seeded chunks: the same counts here, on one Dask worker or on many.
     with optional_dask_client(scheduler, workers) as client:
-        one = check_fence_chunked(
-            part,
-            fence,
-            conveyor,
-            samples=samples,
-            seed=seed,
-            step=step_length,
-            fence_friction=mu,
-            client=client,
-        )
-        whole = (
-            check_feeder_chunked(
-                design,
+        with terminal_progress(f"simulating one fence: chunks of {samples} samples") as progress:
+            one = check_fence_chunked(
+                part,
+                fence,
+                conveyor,
                 samples=samples,
-                seed=seed + 1,
+                seed=seed,
                 step=step_length,
                 fence_friction=mu,
                 client=client,
+                progress=progress,
             )
-            if design is not None
-            else None
-        )
+        whole = None
+        if design is not None:
+            with terminal_progress(f"simulating the feeder: chunks of {samples} samples") as bar:
+                whole = check_feeder_chunked(
+                    design,
+                    samples=samples,
+                    seed=seed + 1,
+                    step=step_length,
+                    fence_friction=mu,
+                    client=client,
+                    progress=bar,
+                )
     if draw is not None and design is not None and not design.fences:
         raise InputError(
             "--draw", None, "the part is aligned by its symmetry alone: no fence to draw"

@@ -40,6 +40,7 @@ from hyperarc.errors import check_number
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.plans.costs import COSTS, Operations, PlanCost
 from hyperarc.plans.trees import SolutionTree
+from hyperarc.progress import StepProgress, report
 from hyperarc.repair.replace import (
     DEFAULT_MAX_STATES,
     DISASSEMBLY,
@@ -478,9 +479,12 @@ def best_sequence_best_first(
     problem: RepairProblem,
     model: CostModel = FEWEST_OPERATIONS,
     disassemblies: int = 2000,
+    *,
+    progress: StepProgress | None = None,
 ) -> tuple[RepairSequence, float, bool] | None:
     """The cheapest sequence, trying disassembly trees cheapest first, each with its best
-    reassembly (dynamic programme, memoised per kept-tip set).
+    reassembly (dynamic programme, memoised per kept-tip set). `progress` hears
+    ``(trees tried, disassemblies)`` after each disassembly tree.
 
     With a monotone per-operation cost (`CostModel.monotone`: operations and attachments,
     because the reassembly's tips refine the disassembly's — kept tips stay whole or break
@@ -506,6 +510,7 @@ def best_sequence_best_first(
         if seen > disassemblies:
             break
         best = _improve_with_tree(problem, tree, model, costs, re_tables, best)
+        report(progress, seen, disassemblies)
     else:
         proven = True  # every disassembly tree was tried, each with its exact best reassembly
     if best is None:

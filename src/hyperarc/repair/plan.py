@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from hyperarc.errors import LimitExceeded
 from hyperarc.plans.trees import SolutionTree
+from hyperarc.progress import StepProgress
 from hyperarc.repair.costs import (
     FEWEST_OPERATIONS,
     CostModel,
@@ -87,12 +88,13 @@ def plan_repair(
     fixed: SolutionTree | None = None,
     max_states: int = DEFAULT_MAX_STATES,
     sample: int = BEST_SAMPLE,
+    progress: StepProgress | None = None,
 ) -> RepairReport:
     """Count the complete repair sequences and list `limit` of them, or find the cheapest.
 
     `fixed` (a checked disassembly tree) restricts everything to the reassemblies after it.
     `max_states` guards the exact count and the exact best search; `sample` bounds the
-    best-first fallback.
+    best-first fallback, whose trees tried `progress` hears.
     """
     cases: tuple[ReassemblyCase, ...] | None
     count_limit = None
@@ -117,7 +119,7 @@ def plan_repair(
                 found = best_sequence(problem, model, max_states)
                 best_exact = True
             except LimitExceeded:
-                sampled = best_sequence_best_first(problem, model, sample)
+                sampled = best_sequence_best_first(problem, model, sample, progress=progress)
                 found = None if sampled is None else sampled[:2]
                 best_exact = bool(sampled and sampled[2])
                 if not best_exact:

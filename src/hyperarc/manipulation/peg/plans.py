@@ -25,6 +25,7 @@ from hyperarc.manipulation.peg.motion import (
     CompliantMove,
     PegSetup,
 )
+from hyperarc.progress import StepProgress, report
 
 # --------------------------------------------------------------------------------------------
 # Band structure over parameters, and the search for insertion strategies
@@ -94,16 +95,28 @@ def inserted_range(product: PegMap) -> tuple[tuple[float, float], ...]:
 
 
 def plan_insertion(
-    setup: PegSetup, candidates: Sequence[CompliantMove], max_moves: int = 3
+    setup: PegSetup,
+    candidates: Sequence[CompliantMove],
+    max_moves: int = 3,
+    *,
+    progress: StepProgress | None = None,
 ) -> InsertionPlan:
     """Shortest sequence of candidate moves inserting from the widest range of x0.
 
     First the configuration-map search (BFS over code sets, pruned and grouped) for a sequence
     that inserts from every x0; if none exists within `max_moves`, the single move or pair with
-    the widest guaranteed range.
+    the widest guaranteed range. `progress` hears ``(maps built, maps)`` while the two maps of
+    each candidate (first move, later move) are built, which is most of the time.
     """
-    maps = {m: peg_map(setup, m) for m in candidates}
-    sequels = {m: sequel_map(setup, maps[m]) for m in candidates}
+    total = 2 * len(candidates)
+    maps: dict[CompliantMove, PegMap] = {}
+    for k, m in enumerate(candidates, start=1):
+        maps[m] = peg_map(setup, m)
+        report(progress, k, total)
+    sequels = {}
+    for k, m in enumerate(candidates, start=1):
+        sequels[m] = sequel_map(setup, maps[m])
+        report(progress, len(candidates) + k, total)
     span = setup.half_span
     # a node is the set of output bands (intervals with labels) the peg may be in
     start = frozenset({(-span, span, "start")})

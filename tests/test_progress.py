@@ -1,0 +1,90 @@
+"""Progress of long library calls: the callbacks, and bars on a terminal only."""
+
+from __future__ import annotations
+
+import os
+import pty
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from hyperarc.manipulation import peg
+from hyperarc.manipulation.fences import Conveyor
+from hyperarc.manipulation.fences.feeder import design_feeder
+from hyperarc.montecarlo import check_feeder_chunked
+from hyperarc.readwrite.part_file import load_part
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_chunked_simulation_reports_each_chunk() -> None:
+    part = load_part(ROOT / "examples" / "parts" / "rectangle.yaml")
+    design = design_feeder(part, Conveyor())
+    calls: list[tuple[int, int | None]] = []
+    check_feeder_chunked(
+        design, samples=25, seed=0, chunk_runs=10, progress=lambda d, t: calls.append((d, t))
+    )
+    assert calls == [(1, 3), (2, 3), (3, 3)]
+
+
+def test_plan_insertion_reports_every_map() -> None:
+    setup = peg.PegSetup(1.0, 1.5, 1.0, 0.25, 0.3, 3.0)
+    candidates = peg.candidate_moves([-10, 0, 10], [1.0], cone=0.17453292519943295)
+    calls: list[tuple[int, int | None]] = []
+    peg.plan_insertion(setup, candidates, 2, progress=lambda d, t: calls.append((d, t)))
+    total = 2 * len(candidates)
+    assert calls == [(k, total) for k in range(1, total + 1)]
+
+
+def test_best_first_repair_reports_the_trees_it_tries() -> None:
+    from hyperarc.andor import generate
+    from hyperarc.readwrite import read_product
+    from hyperarc.repair import best_sequence_best_first, repair_problem
+
+    graph = generate(read_product(ROOT / "examples" / "satellite.yaml"))
+    calls: list[tuple[int, int | None]] = []
+    found = best_sequence_best_first(
+        repair_problem(graph, "M"), disassemblies=5, progress=lambda d, t: calls.append((d, t))
+    )
+    assert found is not None and calls
+    assert [d for d, _ in calls] == list(range(1, len(calls) + 1))
+    assert all(t == 5 for _, t in calls)
+
+
+def _stderr_on_a_terminal(*args: str) -> tuple[int, str]:
+    leader, follower = pty.openpty()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "hyperarc", *args],
+        stdout=subprocess.DEVNULL,
+        stderr=follower,
+        cwd=ROOT,
+        env={**os.environ, "COLUMNS": "120"},
+    )
+    os.close(follower)
+    chunks = []
+    while True:
+        try:
+            data = os.read(leader, 4096)
+        except OSError:  # the child closed the terminal
+            break
+        if not data:
+            break
+        chunks.append(data)
+    os.close(leader)
+    return proc.wait(), b"".join(chunks).decode("utf-8", "replace")
+
+
+@pytest.mark.slow
+def test_a_bar_is_drawn_on_a_terminal_and_nothing_off_it() -> None:
+    code, shown = _stderr_on_a_terminal("peg", "--plan")
+    assert code == 0 and "peg plan: building the candidates' maps" in shown
+    off = subprocess.run(
+        [sys.executable, "-m", "hyperarc", "peg", "--plan"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert off.returncode == 0 and off.stderr == ""
