@@ -34,6 +34,12 @@ quiet $hyperarc simulate examples/parts/l_bracket.yaml --samples 1000 --seed 0 \
 quiet $hyperarc peg --draw "$dest"
 quiet $hyperarc orient examples/parts/squeeze_house.yaml --by push-grasp --draw "$dest"
 
+# CAD models replayed on their geometry (issue 13): exploded view, a picture per step, a GIF.
+# Data: ../shared/data/aplan-benchmark (martcram/FreeCAD-APLAN-benchmark, LGPL-2.1).
+aplan=../shared/data/aplan-benchmark
+quiet $hyperarc verify "$aplan/001_bourjault_pen_simple/asm_bourjault_ballpoint.stp" --draw "$dest/cad_pen"
+quiet $hyperarc verify "$aplan/004_shear_mold/asm_shear_mold.step" --draw "$dest/cad_shear_mold"
+
 # The HTML report's graph, as headless Chromium shows it (skipped without chromium)
 if .venv/bin/python -c "import sys; from hyperarc.report.browser import chromium_executable as c; sys.exit(c() is None)"; then
   page=$(mktemp -d)/pen.html

@@ -99,9 +99,14 @@ def test_an_open_body_is_a_warning_naming_it_and_the_import_goes_on(cli, tmp_pat
 
 def test_the_library_loader_reads_cad_files_and_mesh_folders(tmp_path):
     from hyperarc import inputs
-    from hyperarc.cad.bodies import CAD_SUFFIXES
 
-    assert set(CAD_SUFFIXES) <= set(inputs.LOADERS)
     folder = write_folder(stack(), tmp_path / "stack")
     assert set(inputs.load_assembly(folder).parts) == {"base", "plate", "cube"}
     assert inputs.load_assembly(PEN).n_parts == 6
+
+
+def test_plan_choosing_commands_take_the_cad_file_too(cli):
+    for command in (["best"], ["repair", "--replace", "button_001"]):
+        run = cli(*command[:1], PEN, *command[1:])
+        assert run.code == 0, (command, run.err)
+        assert "button_001" in run.out

@@ -30,8 +30,10 @@ _MAX_FACES_PER_PART = 6000
 
 
 def _colours(names: Sequence[str]) -> dict[str, tuple[float, float, float]]:
+    """A colour per part from tab20 without its two greys (grey is the base side's)."""
     cmap = plt.get_cmap("tab20")
-    return {name: to_rgb(cmap(k % 20)) for k, name in enumerate(names)}
+    palette = [to_rgb(cmap(k)) for k in range(20) if k not in (14, 15)]
+    return {name: palette[k % len(palette)] for k, name in enumerate(names)}
 
 
 def _add_mesh(ax, body: Body, offset: np.ndarray, colour, alpha: float = 1.0) -> None:  # type: ignore[no-untyped-def]
@@ -185,14 +187,17 @@ def disassembly_gif(
     vectors: dict[str, np.ndarray],
     path: str | Path,
     *,
-    frames_per_step: int = 4,
+    frames_per_step: int | None = None,
     seconds_per_frame: float = 0.2,
 ) -> Path:
     """An animated GIF of the plan: step after step, the moving side slides out.
 
     Steps follow the tree's pre-order (a linear order of the plan). Offsets add up, so the
-    last frame shows every part where the disassembly left it.
+    last frame shows every part where the disassembly left it. `frames_per_step` defaults to
+    4, fewer for long plans (about 40 frames in all, at least 2 per step).
     """
+    if frames_per_step is None:
+        frames_per_step = max(2, min(4, 40 // max(1, len(replay.steps))))
     from PIL import Image
 
     from hyperarc.readwrite.output import write_with
