@@ -187,3 +187,21 @@ def test_plans_are_the_cheapest_under_the_cost():
     assert costs[0] == pytest.approx(best.cost)
     assert len({p.tree for p in report.plans}) == 6  # distinct plans
     assert "cheapest of 153 solution trees under the cost 'complexity'" in report.plans_note
+
+
+CAD_PEN = ROOT.parent / "shared" / "data" / "aplan-benchmark" / "001_bourjault_pen_simple"
+
+
+@pytest.mark.slow
+def test_a_cad_model_brings_its_pictures(tmp_path, capsys):
+    pytest.importorskip("trimesh", reason="the mesh extra is not installed")
+    out = tmp_path / "cad.html"
+    with pytest.raises(SystemExit) as stop:
+        main(["report", str(CAD_PEN / "asm_bourjault_ballpoint.stp"), "--out", str(out)])
+    assert stop.value.code == 0
+    html = out.read_text()
+    captions = re.findall(r"<figcaption>([^<]*)</figcaption>", html)
+    assert captions[0] == "exploded view"
+    # One picture per step of the cheapest plan: 6 parts, 5 operations.
+    assert len([c for c in captions if c.startswith("step ")]) == 5
+    assert html.count('src="data:image/png;base64,') == 6

@@ -81,7 +81,16 @@ def report_command(
 
     assembly = open_product(file, contacts)
     graph = build_graph(assembly, max_nodes)
-    report = assembly_report(graph, source=str(file), plans=plans, cost=cost, replace=replace)
+    from hyperarc.cad.bodies import is_cad_path
+
+    report = assembly_report(
+        graph,
+        source=str(file),
+        plans=plans,
+        cost=cost,
+        replace=replace,
+        cad_source=file if is_cad_path(file) else None,
+    )
     write_text_atomically(out, render_assembly_report(report))
     typer.echo(
         f"wrote {out}: {graph.n_nodes} nodes, {graph.n_hyperarcs} hyperarcs, "

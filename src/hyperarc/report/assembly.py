@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.drawing.labels import PartLabels, part_labels
@@ -214,6 +215,17 @@ def repair_view(graph: AndOrGraph, replace: str | Iterable[str]) -> RepairView |
     )
 
 
+def cad_pictures(path: str | Path, graph: AndOrGraph, plan: str) -> tuple[Picture, ...]:
+    """The CAD model's pictures for the report: the exploded view and one per step of `plan`
+    (seed list syntax), replayed on the meshes (`hyperarc.cad.replay.replay_cad`)."""
+    from hyperarc.cad.replay import replay_cad
+    from hyperarc.drawing.cad import replay_pictures
+    from hyperarc.report.html import picture_from_bytes
+
+    done = replay_cad(path, plan=plan, assembly=graph.assembly)
+    return tuple(picture_from_bytes(caption, png) for caption, png in replay_pictures(done))
+
+
 def assembly_report(
     graph: AndOrGraph,
     *,
@@ -222,10 +234,12 @@ def assembly_report(
     cost: str | PlanCost = "operations",
     replace: str | Iterable[str] | None = None,
     pictures: Iterable[Picture] = (),
+    cad_source: str | Path | None = None,
 ) -> AssemblyReport:
     """Build the report of `graph`'s product: counts, graph view (when small enough to
     read), the `plans` cheapest plans under `cost` (a `hyperarc.plans.costs` name or cost)
-    with their steps, and the repair of `replace`."""
+    with their steps, and the repair of `replace`. When the model came from the CAD file
+    `cad_source`, its pictures (exploded view, one per step) replay the cheapest plan."""
     a = graph.assembly
     labels = part_labels(a.parts)
     names = a.directions.names
@@ -273,6 +287,9 @@ def assembly_report(
         f"the {len(views)} cheapest of {total} solution trees under the cost '{cost_name}', "
         "cheapest first (ties in graph order)"
     )
+    pictures = tuple(pictures)
+    if cad_source is not None and views:
+        pictures += cad_pictures(cad_source, graph, views[0].tree)
     repair = repair_view(graph, replace) if replace is not None else None
     request: tuple[str, ...] = ()
     if replace is not None:
@@ -292,7 +309,7 @@ def assembly_report(
         plans_note=plans_note,
         repair=repair,
         repair_request=request,
-        pictures=tuple(pictures),
+        pictures=pictures,
     )
 
 
