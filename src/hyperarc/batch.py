@@ -1,9 +1,9 @@
 """Planning many products at once: one row of counts, time and memory per product.
 
 A family of product variants is planned as a batch: every path names one product (a native
-assembly file or a blocking-graph folder), or a folder of them. Each product becomes one
-`ProductRow`; a product that cannot be read or planned becomes a row carrying its one-line
-error instead of stopping the batch. Rows come back in the order of the paths, whatever ran
+assembly file, a blocking-graph folder or a CAD model), or a folder of them. Each product
+becomes one `ProductRow`; a product that cannot be read or planned becomes a row carrying its
+one-line error instead of stopping the batch. Rows come back in the order of the paths, whatever ran
 where, so a batch on a cluster equals the same batch run sequentially, row for row (apart
 from the measured time and memory).
 
@@ -74,12 +74,18 @@ COLUMNS = tuple(f.name for f in fields(ProductRow))
 def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
     """Expand the given paths into one path per product, in a stable order.
 
-    A file, or a folder holding blocking-graph files, is one product. Any other folder
-    stands for the products inside it: its assembly files (.yaml, .yml, .json) and its
-    blocking-graph subfolders, in name order, searched recursively. A path that does not
-    exist is kept, so that it becomes a row with its error.
+    A file (assembly file or CAD file), a folder holding blocking-graph files, or a folder of
+    mesh files is one product. Any other folder stands for the products inside it: its
+    assembly files (.yaml, .yml, .json) and its blocking-graph and mesh subfolders, in name
+    order, searched recursively (CAD files inside folders are not taken: a folder of part
+    models is not a family of products). A path that does not exist is kept, so that it
+    becomes a row with its error.
     """
+    from hyperarc.cad.bodies import is_cad_path
     from hyperarc.readwrite import find_blocking_folder
+
+    def product_folder(folder: Path) -> bool:
+        return find_blocking_folder(folder) is not None or is_cad_path(folder)
 
     found: list[Path] = []
 
@@ -88,7 +94,7 @@ def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
             if entry.name.startswith("."):
                 continue
             if entry.is_dir():
-                if find_blocking_folder(entry) is not None:
+                if product_folder(entry):
                     found.append(entry)
                 else:
                     visit(entry)
@@ -97,7 +103,7 @@ def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
 
     for raw in paths:
         path = Path(raw)
-        if path.is_dir() and find_blocking_folder(path) is None:
+        if path.is_dir() and not product_folder(path):
             visit(path)
         else:
             found.append(path)
@@ -115,10 +121,10 @@ def plan_product(
     product can never end a batch.
     """
     from hyperarc.andor import generate
+    from hyperarc.inputs import load_assembly
     from hyperarc.plans.best import best_plan
     from hyperarc.plans.costs import resolve_cost
     from hyperarc.plans.counting import count_sequences, count_solution_trees
-    from hyperarc.readwrite import read_product
 
     path = Path(path)
     values: dict[str, Any] = {}
@@ -129,7 +135,7 @@ def plan_product(
     tracemalloc.reset_peak()
     start = time.perf_counter()
     try:
-        assembly = read_product(path)
+        assembly = load_assembly(path)
         values.update(name=assembly.name, parts=assembly.n_parts)
         graph = generate(assembly, max_nodes=max_nodes)
         values.update(

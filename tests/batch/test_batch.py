@@ -179,3 +179,14 @@ def test_bad_options_are_one_line_errors(tmp_path, capsys, args, message, monkey
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
     assert not list(tmp_path.iterdir())
+
+
+CAD_PEN = ROOT.parent / "shared" / "data" / "aplan-benchmark" / "001_bourjault_pen_simple"
+
+
+@pytest.mark.slow
+def test_a_cad_model_is_a_product():
+    pytest.importorskip("trimesh", reason="the mesh extra is not installed")
+    result = plan_batch([CAD_PEN / "asm_bourjault_ballpoint.stp"], workers=0)
+    [row] = result.rows
+    assert row.error is None and row.parts == 6 and row.best_cost == 5
