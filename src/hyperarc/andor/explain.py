@@ -171,6 +171,141 @@ def _direction_list(pieces: list[str]) -> str:
     return ", ".join(shown) + (f", ... ({more} more)" if more else "")
 
 
+class _Candidates:
+    """The candidate splits of one node being judged: masks, the directions still open, and
+    for each the first rejecting precondition and its reason ("" while it stands)."""
+
+    def __init__(self, assembly: Assembly, node: int, moving: np.ndarray) -> None:
+        self.assembly = assembly
+        self.moving = moving
+        self.parent = as_masks([node] * len(moving), assembly.n_parts)
+        self.base = self.parent ^ moving
+        everything = (1 << len(assembly.directions)) - 1
+        self.directions = np.full(len(moving), everything, dtype=np.uint64)
+        self.outcome = np.full(len(moving), "", dtype=object)
+        self.reasons = [""] * len(moving)
+
+    def alive(self) -> np.ndarray:
+        return np.flatnonzero(self.outcome == "")
+
+    def batch(self, rows: np.ndarray) -> SplitBatch:
+        return SplitBatch(
+            self.parent[rows], self.base[rows], self.moving[rows], self.directions[rows]
+        )
+
+    def sides(self, row: int) -> tuple[int, int]:
+        return mask_int(self.base, row), mask_int(self.moving, row)
+
+    def reject(self, row: int, precondition: str, reason: str) -> None:
+        self.outcome[row], self.reasons[row] = precondition, reason
+
+    def name(self, mask: int) -> str:
+        return self.assembly.node_name(mask)
+
+
+def _attachments_and_stability(c: _Candidates, chosen: Sequence[SplitChecker]) -> None:
+    """Preconditions 1 and 2, where the chain has them (they do not depend on directions)."""
+    assembly = c.assembly
+    for checker in chosen:
+        rows = c.alive()
+        if not len(rows):
+            return
+        if isinstance(checker, AttachmentCheck):
+            kept = np.asarray(checker.admit(assembly, c.batch(rows)), dtype=np.uint64)
+            for r in rows[kept == 0].tolist():
+                joints = "; ".join(
+                    assembly.attachment_label(a) for a in assembly.joints(*c.sides(r))
+                )
+                c.reject(
+                    r,
+                    ATTACHMENTS,
+                    f"cuts the permanent joint {joints} (reversible operations only)",
+                )
+        elif isinstance(checker, StabilityCheck):
+            stable_base = checker.stable(assembly, c.base[rows])
+            stable_moving = checker.stable(assembly, c.moving[rows])
+            through = "contacts" if checker.mode == "contacts" else "attachments"
+            for k, r in enumerate(rows.tolist()):
+                if stable_base[k] and stable_moving[k]:
+                    continue
+                bad = c.sides(r)[0] if not stable_base[k] else c.sides(r)[1]
+                if bad in checker.unstable:
+                    c.reject(r, STABILITY, f"{c.name(bad)} is declared unstable")
+                else:
+                    c.reject(r, STABILITY, f"{c.name(bad)} is not connected through {through}")
+
+
+def _separability(c: _Candidates) -> None:
+    """Precondition 3: a) local (the contacts' motions), then b) global (declared blocking);
+    the survivors keep the directions both allow."""
+    assembly, names = c.assembly, c.assembly.directions.names
+    rows = c.alive()
+    if not len(rows):
+        return
+    b_rows, m_rows = c.base[rows], c.moving[rows]
+    local_hit = _blockers(assembly, _tables(assembly, assembly.contact_hits), b_rows, m_rows)
+    global_hit = _blockers(assembly, _tables(assembly, assembly.declared_hits), b_rows, m_rows)
+    for k, r in enumerate(rows.tolist()):
+        b, m = c.sides(r)
+
+        def by(hit: list[int], ds: Sequence[int]) -> str:
+            return _direction_list([f"{names[d]} by {_lowest_name(assembly, hit[d])}" for d in ds])
+
+        local_free = [d for d in range(len(names)) if not local_hit[k][d]]
+        if not local_free:
+            where = by(local_hit[k], range(len(names)))
+            c.reject(r, LOCAL, f"{c.name(m)} cannot leave {c.name(b)} at its contacts: {where}")
+            continue
+        free = [d for d in local_free if not global_hit[k][d]]
+        if free:
+            c.directions[r] = sum(1 << d for d in free)
+        elif len(local_free) == len(names):
+            where = by(global_hit[k], local_free)
+            c.reject(r, GLOBAL, f"{c.name(m)} is blocked along every direction: {where}")
+        else:
+            c.reject(
+                r,
+                GLOBAL,
+                f"{c.name(m)} can leave {c.name(b)} at its contacts only along "
+                f"{' '.join(names[d] for d in local_free)}, and is blocked there: "
+                f"{by(global_hit[k], local_free)}",
+            )
+
+
+def _own_checkers(c: _Candidates, chosen: Sequence[SplitChecker]) -> None:
+    """The caller's checkers, on the directions separability leaves."""
+    for checker in chosen:
+        if isinstance(checker, AttachmentCheck | StabilityCheck):
+            continue
+        rows = c.alive()
+        if not len(rows):
+            return
+        kept = np.asarray(checker.admit(c.assembly, c.batch(rows)), dtype=np.uint64)
+        kept &= c.directions[rows]
+        for k, r in enumerate(rows.tolist()):
+            if int(kept[k]) == 0:
+                tried = " ".join(c.assembly.directions.names_of(int(c.directions[r])))
+                c.reject(r, checker.name, f"checker '{checker.name}' allows none of {tried}")
+            c.directions[r] = kept[k]
+
+
+def _verdict(c: _Candidates, row: int) -> SplitVerdict:
+    assembly = c.assembly
+    b, m = c.sides(row)
+    if c.outcome[row] != "":
+        return SplitVerdict(b, m, str(c.outcome[row]), c.reasons[row])
+    along = assembly.directions.names_of(int(c.directions[row]))
+    text = f"{c.name(m)} leaves {c.name(b)} along {' '.join(along)}"
+    released = assembly.releases(b, m)
+    if released:
+        text += "; releases " + "; ".join(assembly.attachment_label(a) for a in released)
+    made = assembly.joints(b, m)
+    if made:
+        joints = "; ".join(assembly.attachment_label(a) for a in made)
+        text += f"; makes the permanent joint {joints} (assembly only)"
+    return SplitVerdict(b, m, None, text, along)
+
+
 def explain_node(
     assembly: Assembly,
     node: int,
@@ -186,137 +321,24 @@ def explain_node(
     that call builds: the feasible candidates are exactly the node's hyperarcs there.
     """
     node = int(node)
-    n = assembly.n_parts
     if node <= 0 or node & ~assembly.product:
         raise ValueError(f"node {node:#x} is not a subassembly of the product")
     chosen = resolve_checkers(assembly, checkers, replace_defaults=replace_defaults)
     if node & (node - 1) == 0:
         return NodeExplanation(assembly, node, 0, 0, (), ())
-    moving, total = candidate_splits(node, n, max_candidates)
-    parent = as_masks([node] * len(moving), n)
-    base = parent ^ moving
-    all_bits = (1 << len(assembly.directions)) - 1
-    directions = np.full(len(moving), all_bits, dtype=np.uint64)
-    outcome = np.full(len(moving), "", dtype=object)
-    reasons: list[str] = [""] * len(moving)
-    names = assembly.directions.names
-
-    def batch(rows: np.ndarray) -> SplitBatch:
-        return SplitBatch(parent[rows], base[rows], moving[rows], directions[rows])
-
-    def alive() -> np.ndarray:
-        return np.flatnonzero(outcome == "")
-
-    def side(mask: int) -> str:
-        return assembly.node_name(mask)
-
-    # 1-2) attachments and stability, where the chain has them (direction-independent).
-    for checker in chosen:
-        rows = alive()
-        if not len(rows):
-            break
-        if isinstance(checker, AttachmentCheck):
-            kept = np.asarray(checker.admit(assembly, batch(rows)), dtype=np.uint64)
-            for r in rows[kept == 0].tolist():
-                b, m = mask_int(base, r), mask_int(moving, r)
-                joints = "; ".join(assembly.attachment_label(a) for a in assembly.joints(b, m))
-                outcome[r] = ATTACHMENTS
-                reasons[r] = f"cuts the permanent joint {joints} (reversible operations only)"
-        elif isinstance(checker, StabilityCheck):
-            stable_base = checker.stable(assembly, base[rows])
-            stable_moving = checker.stable(assembly, moving[rows])
-            through = "contacts" if checker.mode == "contacts" else "attachments"
-            for k, r in enumerate(rows.tolist()):
-                if stable_base[k] and stable_moving[k]:
-                    continue
-                bad = mask_int(base, r) if not stable_base[k] else mask_int(moving, r)
-                outcome[r] = STABILITY
-                reasons[r] = (
-                    f"{side(bad)} is declared unstable"
-                    if bad in checker.unstable
-                    else f"{side(bad)} is not connected through {through}"
-                )
-
-    # 3a-3b) separability: local (contacts), then global (declared blocking).
-    rows = alive()
-    if len(rows):
-        b_rows, m_rows = base[rows], moving[rows]
-        local_hit = _blockers(assembly, _tables(assembly, assembly.contact_hits), b_rows, m_rows)
-        global_hit = _blockers(assembly, _tables(assembly, assembly.declared_hits), b_rows, m_rows)
-        for k, r in enumerate(rows.tolist()):
-            b, m = mask_int(base, r), mask_int(moving, r)
-            local_free = [d for d in range(len(names)) if not local_hit[k][d]]
-            if not local_free:
-                outcome[r] = LOCAL
-                pieces = [
-                    f"{names[d]} by {_lowest_name(assembly, local_hit[k][d])}"
-                    for d in range(len(names))
-                ]
-                reasons[r] = (
-                    f"{side(m)} cannot leave {side(b)} at its contacts: {_direction_list(pieces)}"
-                )
-                continue
-            free = [d for d in local_free if not global_hit[k][d]]
-            if not free:
-                outcome[r] = GLOBAL
-                pieces = [
-                    f"{names[d]} by {_lowest_name(assembly, global_hit[k][d])}"
-                    for d in local_free
-                ]
-                if len(local_free) == len(names):
-                    reasons[r] = (
-                        f"{side(m)} is blocked along every direction: {_direction_list(pieces)}"
-                    )
-                else:
-                    reasons[r] = (
-                        f"{side(m)} can leave {side(b)} at its contacts only along "
-                        f"{' '.join(names[d] for d in local_free)}, and is blocked there: "
-                        f"{_direction_list(pieces)}"
-                    )
-                continue
-            directions[r] = sum(1 << d for d in free)
-
-    # Then the caller's own checkers, on the directions separability leaves.
-    for checker in chosen:
-        if isinstance(checker, AttachmentCheck | StabilityCheck):
-            continue
-        rows = alive()
-        if not len(rows):
-            break
-        kept = np.asarray(checker.admit(assembly, batch(rows)), dtype=np.uint64)
-        kept &= directions[rows]
-        for k, r in enumerate(rows.tolist()):
-            if int(kept[k]) == 0:
-                outcome[r] = checker.name
-                tried = " ".join(assembly.directions.names_of(int(directions[r])))
-                reasons[r] = f"checker '{checker.name}' allows none of {tried}"
-            directions[r] = kept[k]
-
-    verdicts: list[SplitVerdict] = []
-    for r in range(len(moving)):
-        b, m = mask_int(base, r), mask_int(moving, r)
-        if outcome[r] == "":
-            along = assembly.directions.names_of(int(directions[r]))
-            text = f"{side(m)} leaves {side(b)} along {' '.join(along)}"
-            released = assembly.releases(b, m)
-            if released:
-                text += "; releases " + "; ".join(assembly.attachment_label(a) for a in released)
-            made = assembly.joints(b, m)
-            if made:
-                text += "; makes the permanent joint " + "; ".join(
-                    assembly.attachment_label(a) for a in made
-                )
-                text += " (assembly only)"
-            verdicts.append(SplitVerdict(b, m, None, text, along))
-        else:
-            verdicts.append(SplitVerdict(b, m, str(outcome[r]), reasons[r]))
-    order = [FEASIBLE, *PRECONDITIONS, *(c.name for c in chosen)]
+    moving, total = candidate_splits(node, assembly.n_parts, max_candidates)
+    c = _Candidates(assembly, node, moving)
+    _attachments_and_stability(c, chosen)
+    _separability(c)
+    _own_checkers(c, chosen)
+    order = [FEASIBLE, *PRECONDITIONS, *(checker.name for checker in chosen)]
     rank = {o: k for k, o in enumerate(dict.fromkeys(order))}
-    verdicts.sort(key=lambda v: rank[v.rejected_by or FEASIBLE])
+    verdicts = sorted(
+        (_verdict(c, r) for r in range(len(moving))), key=lambda v: rank[v.rejected_by or FEASIBLE]
+    )
     tally: dict[str, int] = {}
     for v in verdicts:
-        key = v.rejected_by or FEASIBLE
-        tally[key] = tally.get(key, 0) + 1
+        tally[v.rejected_by or FEASIBLE] = tally.get(v.rejected_by or FEASIBLE, 0) + 1
     counts = tuple((o, tally[o]) for o in rank if o in tally)
     return NodeExplanation(assembly, node, total, len(moving), counts, tuple(verdicts))
 
