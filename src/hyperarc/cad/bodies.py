@@ -94,7 +94,9 @@ def read_bodies(
     path = Path(path)
     source = str(path)
     if split not in SPLIT_MODES:
-        raise InputError(source, "split", f"expected one of {', '.join(SPLIT_MODES)}, got {split}")
+        raise InputError(
+            None, None, f"expected one of {', '.join(SPLIT_MODES)}, got {split}", parameter="split"
+        )
     if not path.exists():
         raise InputError(source, None, "no such file or folder")
     trimesh = _trimesh()

@@ -23,7 +23,14 @@ from typing import Any
 
 import numpy as np
 
-from hyperarc.cad.bodies import Body, CadWarning, Split, read_bodies, read_cad_bytes
+from hyperarc.cad.bodies import (
+    SPLIT_MODES,
+    Body,
+    CadWarning,
+    Split,
+    read_bodies,
+    read_cad_bytes,
+)
 from hyperarc.cad.geometry import (
     DEFAULT_RESOLUTION,
     DEFAULT_TOLERANCE,
@@ -54,7 +61,10 @@ def cube_directions(count: int) -> dict[str, list[float]]:
     """
     if count not in DIRECTION_COUNTS:
         raise InputError(
-            "directions", None, f"expected 6, 14, 26 or a list of vectors, got {count}"
+            None,
+            None,
+            f"expected 6, 14, 26 or a list of vectors, got {count}",
+            parameter="directions",
         )
     extra: dict[str, list[float]] = {}
     if count == 6:
@@ -74,9 +84,13 @@ def direction_spec(directions: int | Sequence[Sequence[float]]) -> dict[str, lis
     for k, vector in enumerate(directions, 1):
         values = [float(v) for v in vector]
         if len(values) != 3 or not all(math.isfinite(v) for v in values):
-            raise InputError("directions", f"vector {k}", "expected three finite numbers")
+            raise InputError(
+                None, f"vector {k}", "expected three finite numbers", parameter="directions"
+            )
         if not any(values):
-            raise InputError("directions", f"vector {k}", "expected a non-zero vector")
+            raise InputError(
+                None, f"vector {k}", "expected a non-zero vector", parameter="directions"
+            )
         if any(_parallel(values, axis) for _, axis in AXIS_DIRECTIONS):
             continue  # an axis direction is always there
         extra[f"d{k}"] = values
@@ -110,15 +124,31 @@ class ImportOptions:
     def checked(self) -> ImportOptions:
         if not (math.isfinite(self.tolerance) and 0 < self.tolerance < 0.1):
             raise InputError(
-                "tolerance", None, f"expected a number between 0 and 0.1, got {self.tolerance}"
+                None,
+                None,
+                f"expected a number between 0 and 0.1, got {self.tolerance}",
+                parameter="tolerance",
             )
         if not 16 <= self.resolution <= 4000:
             raise InputError(
-                "resolution", None, f"expected 16 to 4000 lines, got {self.resolution}"
+                None,
+                None,
+                f"expected 16 to 4000 lines, got {self.resolution}",
+                parameter="resolution",
             )
         if not (math.isfinite(self.drop_small) and 0 <= self.drop_small < 1):
             raise InputError(
-                "drop_small", None, f"expected a fraction from 0 to 1, got {self.drop_small}"
+                None,
+                None,
+                f"expected a fraction from 0 to 1, got {self.drop_small}",
+                parameter="drop_small",
+            )
+        if self.split not in SPLIT_MODES:
+            raise InputError(
+                None,
+                None,
+                f"expected one of {', '.join(SPLIT_MODES)}, got {self.split}",
+                parameter="split",
             )
         direction_spec(self.directions)
         return self
@@ -233,7 +263,10 @@ def derive_model(
     dropped = tuple(b.name for b in bodies if b not in kept)
     if len(kept) < 2:
         raise InputError(
-            source or None, "drop_small", f"leaves {len(kept)} bodies; expected two or more"
+            source or None,
+            None,
+            f"leaves {len(kept)} bodies; expected two or more",
+            parameter="drop_small",
         )
     bodies = kept
     if progress:

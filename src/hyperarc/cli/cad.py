@@ -115,24 +115,16 @@ def import_options(
     drop_small: float = 0.0,
     all_in_contact: bool = False,
 ) -> ImportOptions:
-    from hyperarc.cad.bodies import SPLIT_MODES
     from hyperarc.cad.model import ImportOptions
 
-    if split not in SPLIT_MODES:
-        raise InputError("--split", None, f"expected one of {', '.join(SPLIT_MODES)}, got {split}")
-    if not 0 < tolerance < 0.1:
-        raise InputError(
-            "--tolerance", None, f"expected a number between 0 and 0.1, got {tolerance}"
-        )
-    if not 0 <= drop_small < 1:
-        raise InputError("--drop-small", None, f"expected a fraction from 0 to 1, got {drop_small}")
+    # Values are checked by the library, whose errors name the parameters (printed as flags).
     return ImportOptions(
         tolerance=tolerance,
         directions=parse_directions(directions),
         split=split,  # type: ignore[arg-type]
         drop_small=drop_small,
         all_in_contact=all_in_contact,
-    )
+    ).checked()
 
 
 @app.command("import")
