@@ -12,19 +12,6 @@ from hyperarc.cli import main
 ROOT = Path(__file__).resolve().parents[2]
 SATELLITE = ROOT / "examples" / "satellite.yaml"
 
-# S sits in housing H under cover C, with a lip of H above it: once C is off, S is stuck.
-BOXED = """\
-name: boxed
-parts: [H, S, C]
-contacts: [[H, S], [S, C], [H, C]]
-blocking:
-  +z: {S: [C, H], H: [C]}
-  -z: {S: [H], C: [S]}
-  +x: {S: [H], C: [H]}
-  -x: {S: [H], C: [H]}
-  +y: {S: [H], C: [H]}
-  -y: {S: [H], C: [H]}
-"""
 STUCK = (
     "HS: no split \u2014 S is blocked along every direction: "
     "+x by H, -x by H, +y by H, -y by H, +z by H, -z by H"
@@ -42,10 +29,9 @@ def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, 
 
 
 @pytest.fixture
-def boxed(tmp_path: Path) -> Path:
-    path = tmp_path / "boxed.yaml"
-    path.write_text(BOXED)
-    return path
+def boxed() -> Path:
+    """S in housing H under cover C, with a lip of H above S: once C is off, S is stuck."""
+    return ROOT / "examples" / "boxed_part.yaml"
 
 
 def test_explain_lists_every_candidate_of_the_product(capsys: pytest.CaptureFixture[str]) -> None:
