@@ -10,6 +10,10 @@ Each is built as a native document and read through the same validation as a use
   Same counts as chain(n), without the connectivity test.
 * star(n): a hub with n-1 satellites, each touching only the hub and leaving it along one
   axis direction; a plan removes the satellites one at a time: (n-1)! solution trees.
+* row_on_base(n): a base and n - 1 parts standing on it in a row; each part leaves the base
+  only upward (+z) and slides only vertically against its neighbours, which it touches
+  sideways. Removing any run of neighbours is feasible, so every base-holding subset is a
+  node: 2^(n-1) nodes, far past the complete graph at n = 120 (for AO*).
 * grid(rows, cols): tiles in a plane; a tile moving along +x (+y) hits the tiles after it in
   its row (column); lifting along z is free. Connected splits grow fast.
 """
@@ -65,4 +69,13 @@ def grid(rows: int, cols: int) -> Assembly:
             blocking["+y"][name[r][c]] = [name[rr][c] for rr in range(r + 1, rows)]
     return assembly_from_document(
         {"name": f"grid-{rows}x{cols}", "parts": parts, "contacts": contacts, "blocking": blocking}
+    )
+
+
+def row_on_base(n: int) -> Assembly:
+    parts = ["base"] + [f"p{k}" for k in range(1, n)]
+    contacts: list[object] = [{"parts": [p, "base"], "free": ["+z"]} for p in parts[1:]]
+    contacts += [{"parts": [parts[k], parts[k + 1]], "free": ["+z", "-z"]} for k in range(1, n - 1)]
+    return assembly_from_document(
+        {"name": f"row-on-base-{n}", "parts": parts, "contacts": contacts}
     )

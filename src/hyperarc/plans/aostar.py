@@ -16,7 +16,9 @@ direction-change weight. Estimates only grow (each revision keeps the larger of 
 estimate and the new one, both lower bounds), so a parent's unmarked choices never become
 better than its marked one and only parents whose marked choice uses a revised node need
 revising. All unexpanded nodes of the marked plan are expanded together in one batch per
-round, so the number of numpy rounds is about the depth of the plan.
+round, so the number of numpy rounds is about the depth of the plan; among choices of equal
+estimate the most balanced split (largest smaller side, then the first) is marked, which keeps
+that depth near log2(parts) when many plans tie (every plan ties under `operations`).
 
 `expanded` counts the nodes whose splits were generated; with the exact bound of
 `operations` (|node| - 1) only the nodes of one plan are expanded.
@@ -90,6 +92,7 @@ class _Search:
         self.split_moving: dict[int, np.ndarray] = {}
         self.split_dirs: dict[int, np.ndarray] = {}
         self.split_weight: dict[int, np.ndarray] = {}
+        self.split_balance: dict[int, np.ndarray] = {}  # size of the smaller side
         self.choice: dict[int, np.ndarray] = {}  # (states, 2): split index, direction
         self.parents: dict[int, set[int]] = {}
         self.chosen: dict[int, set[int]] = {}  # children used by the marked choices
@@ -162,6 +165,8 @@ class _Search:
         base_ids = np.asarray(self.add_nodes([int(m) for m in splits.base]), dtype=np.int64)
         moving_ids = np.asarray(self.add_nodes([int(m) for m in splits.moving]), dtype=np.int64)
         owner = np.asarray(splits.owner, dtype=np.int64)
+        sizes = np.asarray(self.sizes, dtype=np.int64)
+        base_sizes, moving_sizes = sizes[base_ids], sizes[moving_ids]
         dirs = np.asarray(splits.directions, dtype=np.uint64)
         starts = np.searchsorted(owner, np.arange(len(ids) + 1))
         for k, node in enumerate(ids):
@@ -170,6 +175,7 @@ class _Search:
             self.split_moving[node] = moving_ids[lo:hi]
             self.split_dirs[node] = dirs[lo:hi]
             self.split_weight[node] = weights[lo:hi]
+            self.split_balance[node] = np.minimum(base_sizes[lo:hi], moving_sizes[lo:hi])
             for child in {*base_ids[lo:hi].tolist(), *moving_ids[lo:hi].tolist()}:
                 self.parents.setdefault(child, set()).add(node)
 
@@ -178,6 +184,7 @@ class _Search:
         """Recompute the node's estimates and choices; True if anything changed."""
         base, moving = self.split_base[node], self.split_moving[node]
         w, dirs = self.split_weight[node], self.split_dirs[node]
+        balance = self.split_balance[node]
         f, solved = self.f.data, self.solved.data
         s = self.states
         new_f = np.full(s, math.inf)
@@ -186,7 +193,8 @@ class _Search:
         if len(w):
             if not self.tracks:
                 vals = w + f[base, 0] + f[moving, 0]
-                pick = int(np.argmin(vals))
+                tied = np.flatnonzero(vals == vals.min())
+                pick = int(tied[np.argmax(balance[tied])])
                 new_f[0] = vals[pick]
                 low = dirs[pick] & (~dirs[pick] + np.uint64(1))
                 new_choice[0] = (pick, int(low).bit_length() - 1)
@@ -195,11 +203,13 @@ class _Search:
                 nd = self.n_dirs
                 allowed = ((dirs[:, None] >> self.dir_shifts) & np.uint64(1)).astype(bool)
                 vals = np.where(allowed, w[:, None] + f[base, :nd] + f[moving, :nd], math.inf)
-                per_pick = vals.argmin(axis=0)
+                lowest = vals.min(axis=0)
+                per_pick = np.where(vals == lowest[None, :], balance[:, None], -1).argmax(axis=0)
                 per_dir = vals[per_pick, self.dir_range]
                 charged = per_dir[None, :] + self.charges  # (states, nd)
                 best = charged.min(axis=1)
-                key = np.where(charged == best[:, None], per_pick * nd + self.dir_range, -1)
+                spread = int(balance.max()) - balance[per_pick]
+                key = np.where(charged == best[:, None], spread * nd + self.dir_range, -1)
                 key = np.where(key < 0, np.iinfo(np.int64).max, key)
                 d_pick = key.argmin(axis=1)
                 p_pick = per_pick[d_pick]
