@@ -24,6 +24,7 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
     peg,
     repair,
     report,
+    schedule,
     select,
     simulate,
 )

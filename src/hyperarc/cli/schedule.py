@@ -1,0 +1,130 @@
+"""`hyperarc schedule`: on-line scheduling of a workstation, Monte Carlo over presentations.
+
+The model and the strategies are described in `hyperarc.schedule.online`; this module parses,
+prints and draws.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from hyperarc.cli.app import app
+from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
+from hyperarc.cli.common import build_graph, open_product, print_json
+from hyperarc.errors import InputError
+from hyperarc.plans.best import PlanNode, format_plan
+from hyperarc.schedule import (
+    SEED_IMPROVEMENT,
+    STRATEGIES,
+    ScheduleReport,
+    ScheduleSetup,
+    monte_carlo,
+)
+
+
+def _tree_text(report: ScheduleReport) -> str:
+    setup = report.setup
+
+    def node(mask: int) -> PlanNode:
+        if mask not in setup.tree:
+            return PlanNode(mask)
+        base, moving = setup.tree[mask]
+        return PlanNode(mask, node(base), node(moving))
+
+    return format_plan(setup.graph.assembly, node(setup.graph.assembly.product))
+
+
+def schedule_document(report: ScheduleReport) -> dict[str, Any]:
+    """The JSON object: `strategies` -> each with `mean_operations` and `improvement`."""
+    assembly = report.setup.graph.assembly
+    return {
+        "product": assembly.name,
+        "parts": assembly.n_parts,
+        "runs": report.runs,
+        "seed": report.seed,
+        "fixture_slots": report.setup.fixture_slots,
+        "precedence_tree": _tree_text(report),
+        "fixed_sequence": [
+            "|".join(assembly.node_name(m) for m in report.setup.tree[z])
+            for z in report.setup.sequence
+        ],
+        "strategies": {
+            s.name: {
+                "mean_operations": s.mean_operations,
+                "ci95": list(s.ci95),
+                "improvement": s.improvement,
+                "improvement_ci95": list(s.improvement_ci95),
+                "min": s.minimum,
+                "max": s.maximum,
+                "seed_paper_improvement": SEED_IMPROVEMENT[s.name],
+            }
+            for s in report.strategies
+        },
+    }
+
+
+def _human(doc: dict[str, Any]) -> str:
+    lines = [
+        f"{doc['product'] or 'product'}: {doc['parts']} parts, {doc['runs']} random "
+        f"presentations (seed {doc['seed']}), {doc['fixture_slots']} fixture slot(s)",
+        f"precedence diagram (most linear sequences): {doc['precedence_tree']}",
+        "",
+        f"{'strategy':<11} {'mean ops':>9} {'95% CI':>17} {'improvement':>11} "
+        f"{'95% CI':>17} {'seed':>5}",
+    ]
+    for name in STRATEGIES:
+        s = doc["strategies"][name]
+        lo, hi = s["ci95"]
+        ilo, ihi = s["improvement_ci95"]
+        lines.append(
+            f"{name:<11} {s['mean_operations']:>9.3f} {f'[{lo:.3f}, {hi:.3f}]':>17} "
+            f"{s['improvement']:>10.1%} {f'[{ilo:.1%}, {ihi:.1%}]':>17} "
+            f"{s['seed_paper_improvement']:>5.0%}"
+        )
+    return "\n".join(lines)
+
+
+@app.command("schedule")
+def schedule_command(
+    file: FileArg,
+    runs: Annotated[int, typer.Option("--runs", help="Random presentations (Monte Carlo).")] = (
+        10_000
+    ),
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the presentations.")] = 0,
+    fixture_slots: Annotated[
+        int, typer.Option("--fixture-slots", help="Subassemblies the fixture holds at once.")
+    ] = 1,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    plot: Annotated[
+        Path | None,
+        typer.Option("--plot", help="Histogram of operations per strategy (.png/.svg)."),
+    ] = None,
+    contacts: ContactsOpt = None,
+    max_nodes: MaxNodesOpt = None,
+) -> None:
+    """Fixed sequence vs precedence diagram vs AND/OR graph with random part presentation."""
+    if runs < 2:
+        raise InputError("--runs", None, f"expected at least 2 runs, got {runs}")
+    if seed < 0:
+        raise InputError("--seed", None, f"expected a seed >= 0, got {seed}")
+    if plot is not None and plot.suffix.lower() not in {".png", ".svg", ".pdf"}:
+        raise InputError(str(plot), None, "expected a .png, .svg or .pdf file name")
+    assembly = open_product(file, contacts)
+    graph = build_graph(assembly, max_nodes)
+    setup = ScheduleSetup.of(graph, fixture_slots)
+    report = monte_carlo(setup, runs, seed)
+    doc = schedule_document(report)
+    if plot is not None:
+        from hyperarc.drawing.schedule import draw_schedule
+
+        draw_schedule(report, plot)
+        doc["plot"] = str(plot)
+    if as_json:
+        print_json(doc)
+        return
+    typer.echo(_human(doc))
+    if plot is not None:
+        typer.echo(f"wrote {plot}")

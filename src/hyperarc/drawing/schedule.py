@@ -1,0 +1,51 @@
+"""Histogram of the operations per run of each scheduling strategy (`hyperarc schedule`)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+from hyperarc.readwrite.output import write_with
+from hyperarc.schedule import STRATEGIES, ScheduleReport
+
+COLOURS = {"fixed": "#888888", "precedence": "#3b75af", "andor": "#d1612a"}
+
+
+def draw_schedule(report: ScheduleReport, target: str | Path) -> None:
+    """Runs per number of operations, one bar per strategy, means dashed; written
+    atomically to `target`."""
+    ops = report.operations
+    low, high = int(ops.min()), int(ops.max())
+    values = np.arange(low, high + 1)
+    width = 0.8 / len(STRATEGIES)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for k, name in enumerate(STRATEGIES):
+        stats = report.stats(name)
+        label = f"{name}: mean {stats.mean_operations:.2f}"
+        if name != "fixed":
+            label += f" ({stats.improvement:+.1%} vs fixed)"
+        counts = np.bincount(ops[:, k] - low, minlength=len(values))
+        # Bars of the three strategies side by side at each number of operations.
+        offset = (k - (len(STRATEGIES) - 1) / 2) * width
+        ax.bar(values + offset, counts, width=width, color=COLOURS[name], label=label)
+        ax.axvline(stats.mean_operations, color=COLOURS[name], linestyle="--", linewidth=1)
+    assembly = report.setup.graph.assembly
+    ax.set_title(
+        f"{assembly.name or 'product'}: operations per run, {report.runs} random presentations, "
+        f"{report.setup.fixture_slots} fixture slot(s)",
+        fontsize=10,
+    )
+    ax.set_xlabel("operations (mates + buffer + retrieve)")
+    ax.set_ylabel("runs")
+    ax.legend(fontsize=9)
+    fig.tight_layout()
+    suffix = Path(target).suffix.lstrip(".").lower() or "png"
+    try:
+        write_with(target, lambda tmp: fig.savefig(tmp, format=suffix, dpi=110))
+    finally:
+        plt.close(fig)

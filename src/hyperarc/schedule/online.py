@@ -1,0 +1,460 @@
+"""On-line scheduling of one robotic workstation with random presentation of parts.
+
+Seed section II: "We have illustrated the use of the AND/OR graph for on-line scheduling of
+a simple robotic workstation with random presentation of parts [2]. The resulting analysis
+showed a relative improvement in efficiency (number of operations required) from fixed
+sequence operation of 6 percent for precedence diagrams and 18 percent for the AND/OR graph.
+The principal advantage ... was the reduced need for buffering and corresponding retrieval of
+parts." The seed gives no more detail of that workstation; this module is one concrete model:
+
+* The product's parts arrive one at a time, in a uniformly random order, into the robot's
+  hand. Items (parts and subassemblies) sit in the fixture, which has `fixture_slots` slots,
+  or in a buffer of unbounded size.
+* Operations, each counted 1: *mate* two items (one in a slot, the other in the hand or in a
+  slot; the result stays in the slot), *buffer* an item (from the hand or a slot), *retrieve*
+  one (buffer to hand). Putting the arriving part into a free slot is part of its
+  presentation and costs nothing. A complete run has n - 1 mates; the rest is buffering,
+  and every buffered item is retrieved once.
+* The same greedy rule for every strategy; strategies differ only in which mates they allow:
+  ``fixed`` the next operation of one linear sequence; ``precedence`` any operation of one
+  solution tree whose two subassemblies are built (any order the precedence diagram allows);
+  ``andor`` any hyperarc of the whole graph joining two items, provided the subassemblies on
+  hand can still be completed to the product (some solution tree has them as tips).
+  The tree of ``precedence`` (and the sequence of ``fixed``, its first linear extension) is
+  the solution tree with the most linear sequences, the most flexible single partial order.
+* Greedy rule, after each arrival: (1) mate the hand item with a slot item if allowed (the
+  largest result first); else (2) put it into a free slot; else (3) buffer it. Then settle:
+  repeat mating two slot items, or retrieving a buffered item that mates with a slot item,
+  while possible. When every part has arrived, finish: repeat choosing the allowed mate that
+  needs the fewest moves (retrieving its buffered items and, when the slots are full,
+  buffering other slot items), then settle.
+
+`run_chunk(setup, runs, seed, chunk)` simulates one seeded chunk of presentations
+(numpy ``default_rng([seed, chunk])``), so chunks can run anywhere (Dask workers) and the
+concatenation is identical to `monte_carlo` run locally.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from math import comb
+
+import numpy as np
+
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import InputError
+from hyperarc.plans.best import TIP, Goal
+
+STRATEGIES = ("fixed", "precedence", "andor")
+SEED_IMPROVEMENT = {"fixed": 0.0, "precedence": 0.06, "andor": 0.18}
+"""Seed section II: fewer operations than a fixed sequence, as fractions."""
+
+
+# ------------------------------------------------------------------ the plans the strategies use
+def most_flexible_tree(graph: AndOrGraph) -> dict[int, tuple[int, int]]:
+    """The solution tree with the most linear sequences, as {node mask: (base, moving)}.
+
+    Dynamic programme over the nodes (decreasing size): sequences(node) = max over hyperarcs
+    of sequences(base) * sequences(moving) * C(ops(base) + ops(moving), ops(base)); ties go
+    to the first hyperarc.
+    """
+    n = graph.n_nodes
+    sizes = graph.node_sizes.tolist()
+    best: list[int] = [0] * n
+    pick: list[int] = [-1] * n
+    for node in range(n - 1, -1, -1):
+        if sizes[node] == 1:
+            best[node] = 1
+            continue
+        for arc in graph.arcs_of(node):
+            b, m = int(graph.arc_base[arc]), int(graph.arc_moving[arc])
+            if not best[b] or not best[m]:
+                continue
+            value = best[b] * best[m] * comb(sizes[b] - 1 + sizes[m] - 1, sizes[b] - 1)
+            if value > best[node]:
+                best[node], pick[node] = value, arc
+    if not best[0]:
+        raise InputError(None, None, "the product has no assembly plan to schedule")
+    tree: dict[int, tuple[int, int]] = {}
+    stack = [0]
+    while stack:
+        node = stack.pop()
+        arc = pick[node]
+        if arc < 0:
+            continue
+        b, m = int(graph.arc_base[arc]), int(graph.arc_moving[arc])
+        tree[graph.node_mask(node)] = (graph.node_mask(b), graph.node_mask(m))
+        stack += [b, m]
+    return tree
+
+
+def first_sequence(tree: dict[int, tuple[int, int]], product: int) -> list[int]:
+    """A linear assembly sequence of the tree (node masks, in assembly order): post-order,
+    base side first."""
+    out: list[int] = []
+
+    def walk(node: int) -> None:
+        if node not in tree:
+            return
+        base, moving = tree[node]
+        walk(base)
+        walk(moving)
+        out.append(node)
+
+    walk(product)
+    return out
+
+
+class Completable:
+    """Whether subassemblies on hand can still be completed to the product (memoised).
+
+    A partition is completable when some solution tree has its multi-part pieces as tips;
+    single parts are always fine (every node of the graph decomposes to single parts).
+    """
+
+    def __init__(self, graph: AndOrGraph) -> None:
+        self.graph = graph
+        self.memo: dict[frozenset[int], bool] = {}
+        sizes = graph.node_sizes
+        cuts = np.flatnonzero(np.diff(sizes)) + 1
+        bounds = np.concatenate([[0], cuts, [len(sizes)]]).astype(np.int64)
+        self.levels = [(int(bounds[k]), int(bounds[k + 1])) for k in range(len(bounds) - 2, -1, -1)]
+
+    def __call__(self, pieces: frozenset[int]) -> bool:
+        if pieces not in self.memo:
+            self.memo[pieces] = self._solve(pieces)
+        return self.memo[pieces]
+
+    def _solve(self, pieces: frozenset[int]) -> bool:
+        graph = self.graph
+        status = Goal(pieces).status(graph.node_masks)
+        ok = status == TIP
+        open_ = status == 0
+        offsets = graph.arc_offsets
+        for lo, hi in self.levels:
+            a0, a1 = int(offsets[lo]), int(offsets[hi])
+            if a0 == a1:
+                continue
+            good = ok[graph.arc_base[a0:a1]] & ok[graph.arc_moving[a0:a1]]
+            parents = graph.arc_parent[a0:a1][good]
+            parents = parents[open_[parents]]
+            ok[parents] = True
+        return bool(ok[0])
+
+
+# ------------------------------------------------------------------ the workstation
+@dataclass
+class Station:
+    """The state of one run: slots, buffer, operations so far and (optionally) a trace."""
+
+    slots: int
+    fixture: list[int] = field(default_factory=list)
+    buffer: list[int] = field(default_factory=list)
+    operations: int = 0
+    trace: list[tuple[str, int, int]] | None = None
+
+    def log(self, kind: str, a: int, b: int = 0) -> None:
+        self.operations += 1
+        if self.trace is not None:
+            self.trace.append((kind, a, b))
+
+
+Allowed = Callable[[int, int], bool]
+
+
+@dataclass(frozen=True)
+class ScheduleSetup:
+    """What the scheduler needs of a product: its graph, the tree and sequence of the
+    ``precedence`` and ``fixed`` strategies, and the fixture's slots."""
+
+    graph: AndOrGraph
+    tree: dict[int, tuple[int, int]]
+    sequence: tuple[int, ...]
+    fixture_slots: int
+    hyperarcs: frozenset[tuple[int, int]]
+
+    @classmethod
+    def of(cls, graph: AndOrGraph, fixture_slots: int = 1) -> ScheduleSetup:
+        if fixture_slots < 1:
+            raise InputError(
+                None,
+                None,
+                f"expected at least 1 fixture slot, got {fixture_slots}",
+                parameter="fixture_slots",
+            )
+        tree = most_flexible_tree(graph)
+        sequence = tuple(first_sequence(tree, graph.assembly.product))
+        m = graph.node_masks
+        pairs = frozenset(
+            (min(int(b), int(v)), max(int(b), int(v)))
+            for b, v in zip(m[graph.arc_base], m[graph.arc_moving], strict=True)
+        )
+        return cls(graph, tree, sequence, fixture_slots, pairs)
+
+
+class _Rules:
+    """Which mates each strategy allows, given the state of a run."""
+
+    def __init__(self, setup: ScheduleSetup, strategy: str, completable: Completable) -> None:
+        self.setup = setup
+        self.strategy = strategy
+        self.completable = completable
+        self.step = 0  # fixed: index of the next operation of the sequence
+        self.pieces: frozenset[int] = frozenset()  # multi-part items on hand
+
+    def allowed(self, x: int, y: int) -> bool:
+        z = x | y
+        if self.strategy == "fixed":
+            seq = self.setup.sequence
+            return (
+                self.step < len(seq) and seq[self.step] == z and set(self.setup.tree[z]) == {x, y}
+            )
+        if self.strategy == "precedence":
+            children = self.setup.tree.get(z)
+            return children is not None and set(children) == {x, y}
+        if (min(x, y), max(x, y)) not in self.setup.hyperarcs:
+            return False
+        after = (self.pieces - {x, y}) | {z}
+        return self.completable(frozenset(after))
+
+    def mated(self, x: int, y: int) -> None:
+        z = x | y
+        self.pieces = (self.pieces - {x, y}) | {z}
+        if self.strategy == "fixed":
+            self.step += 1
+
+
+def _mate(station: Station, rules: _Rules, hand: int, slot: int) -> None:
+    z = station.fixture[slot] | hand
+    station.log("mate", station.fixture[slot], hand)
+    rules.mated(station.fixture[slot], hand)
+    station.fixture[slot] = z
+
+
+def _settle(station: Station, rules: _Rules) -> None:
+    """Mate slot items with each other, or retrieve buffered items that mate with a slot
+    item, while any is allowed."""
+    fx = station.fixture
+    changed = True
+    while changed:
+        changed = False
+        pair = next(
+            (
+                (fx[i], fx[j])
+                for i in range(len(fx))
+                for j in range(len(fx))
+                if i != j and rules.allowed(fx[i], fx[j])
+            ),
+            None,
+        )
+        if pair is not None:
+            x, y = pair
+            fx.remove(y)
+            _mate(station, rules, y, fx.index(x))
+            changed = True
+            continue
+        for item in station.buffer:
+            slot = next((k for k in range(len(fx)) if rules.allowed(fx[k], item)), None)
+            if slot is not None:
+                station.buffer.remove(item)
+                station.log("retrieve", item)
+                _mate(station, rules, item, slot)
+                changed = True
+                break
+
+
+def _arrive(station: Station, rules: _Rules, part: int) -> None:
+    fx = station.fixture
+    options = [k for k in range(len(fx)) if rules.allowed(fx[k], part)]
+    if options:
+        slot = max(options, key=lambda k: (fx[k].bit_count(), -k))
+        _mate(station, rules, part, slot)
+    elif len(fx) < station.slots:
+        fx.append(part)
+    else:
+        station.buffer.append(part)
+        station.log("buffer", part)
+    _settle(station, rules)
+
+
+def _moves(station: Station, x: int, y: int) -> int:
+    """Buffer moves needed before x and y can mate (retrievals, and a slot freed when both
+    wait in the buffer and the fixture is full)."""
+    waiting = (x in station.buffer) + (y in station.buffer)
+    full = len(station.fixture) >= station.slots
+    return waiting + (1 if waiting == 2 and full else 0)
+
+
+def _finish(station: Station, rules: _Rules, product: int) -> None:
+    """After the last arrival: the allowed mate needing the fewest moves, until done."""
+    fx, buf = station.fixture, station.buffer
+    while len(fx) + len(buf) > 1:
+        items = fx + buf
+        pairs = [
+            (_moves(station, items[i], items[j]), i, j)
+            for i in range(len(items))
+            for j in range(i + 1, len(items))
+            if rules.allowed(items[i], items[j])
+        ]
+        if not pairs:
+            raise RuntimeError("scheduler reached a state with no allowed mate")
+        _, i, j = min(pairs)
+        x, y = items[i], items[j]
+        if x in buf and y in fx:
+            x, y = y, x
+        if x in buf:  # both wait in the buffer: x goes to a slot first
+            if len(fx) >= station.slots:
+                spare = fx.pop()
+                buf.append(spare)
+                station.log("buffer", spare)
+            buf.remove(x)
+            station.log("retrieve", x)
+            fx.append(x)
+        if y in buf:
+            buf.remove(y)
+            station.log("retrieve", y)
+        else:
+            fx.remove(y)
+        _mate(station, rules, y, fx.index(x))
+        _settle(station, rules)
+    if fx != [product]:
+        raise RuntimeError("scheduler ended without the product")
+
+
+def run_once(
+    setup: ScheduleSetup,
+    strategy: str,
+    order: list[int],
+    completable: Completable | None = None,
+    trace: list[tuple[str, int, int]] | None = None,
+) -> int:
+    """Operations one run needs: parts (indices) arrive in `order`; `trace` collects
+    ``(kind, item, item)`` per operation."""
+    if strategy not in STRATEGIES:
+        raise InputError(
+            None,
+            None,
+            f"unknown strategy '{strategy}' (expected one of {', '.join(STRATEGIES)})",
+            parameter="strategy",
+        )
+    rules = _Rules(setup, strategy, completable or Completable(setup.graph))
+    station = Station(setup.fixture_slots, trace=trace)
+    for part in order:
+        _arrive(station, rules, 1 << part)
+    _finish(station, rules, setup.graph.assembly.product)
+    return station.operations
+
+
+# ------------------------------------------------------------------ Monte Carlo
+@dataclass(frozen=True)
+class ChunkResult:
+    """Operations per run (rows) and strategy (columns, in `STRATEGIES` order)."""
+
+    seed: int
+    chunk: int
+    operations: np.ndarray
+
+
+def run_chunk(setup: ScheduleSetup, runs: int, seed: int, chunk: int) -> ChunkResult:
+    """`runs` random presentations drawn from ``default_rng([seed, chunk])``, each run by
+    every strategy (paired: the same order for all three)."""
+    rng = np.random.default_rng([seed, chunk])
+    n = setup.graph.assembly.n_parts
+    completable = Completable(setup.graph)
+    out = np.empty((runs, len(STRATEGIES)), dtype=np.int64)
+    for r in range(runs):
+        order = rng.permutation(n).tolist()
+        for k, strategy in enumerate(STRATEGIES):
+            out[r, k] = run_once(setup, strategy, order, completable)
+    return ChunkResult(seed, chunk, out)
+
+
+def chunk_sizes(runs: int, chunk_runs: int) -> list[int]:
+    """Runs per chunk: full chunks of `chunk_runs`, the remainder last."""
+    full, rest = divmod(runs, chunk_runs)
+    return [chunk_runs] * full + ([rest] if rest else [])
+
+
+@dataclass(frozen=True)
+class StrategyStats:
+    name: str
+    mean_operations: float
+    ci95: tuple[float, float]
+    improvement: float
+    improvement_ci95: tuple[float, float]
+    minimum: int
+    maximum: int
+
+
+@dataclass(frozen=True)
+class ScheduleReport:
+    """Monte Carlo result: per-run operations and each strategy's statistics."""
+
+    setup: ScheduleSetup
+    runs: int
+    seed: int
+    operations: np.ndarray
+    strategies: tuple[StrategyStats, ...]
+
+    def stats(self, name: str) -> StrategyStats:
+        return next(s for s in self.strategies if s.name == name)
+
+
+def _stats(operations: np.ndarray) -> tuple[StrategyStats, ...]:
+    """Means with normal 95 % intervals; improvement = 1 - mean / mean(fixed), its interval
+    by the delta method on the paired runs."""
+    n = len(operations)
+    fixed = operations[:, 0].astype(np.float64)
+    out = []
+    for k, name in enumerate(STRATEGIES):
+        ops = operations[:, k].astype(np.float64)
+        mean = float(ops.mean())
+        half = 1.96 * float(ops.std(ddof=1)) / math.sqrt(n) if n > 1 else math.nan
+        saved = fixed - ops
+        ratio = float(saved.mean() / fixed.mean())
+        if n > 1:
+            cov = np.cov(saved, fixed, ddof=1)
+            var = (cov[0, 0] - 2 * ratio * cov[0, 1] + ratio**2 * cov[1, 1]) / (
+                n * fixed.mean() ** 2
+            )
+            rhalf = 1.96 * math.sqrt(max(float(var), 0.0))
+        else:
+            rhalf = math.nan
+        out.append(
+            StrategyStats(
+                name,
+                mean,
+                (mean - half, mean + half),
+                ratio,
+                (ratio - rhalf, ratio + rhalf),
+                int(ops.min()),
+                int(ops.max()),
+            )
+        )
+    return tuple(out)
+
+
+def monte_carlo(
+    setup: ScheduleSetup, runs: int = 10_000, seed: int = 0, chunk_runs: int = 1000
+) -> ScheduleReport:
+    """Seeded Monte Carlo over random presentations: chunks of `chunk_runs` (chunk k is
+    ``run_chunk(setup, size_k, seed, k)``), so a distributed run gives the same numbers."""
+    if runs < 2:
+        raise InputError(None, None, f"expected at least 2 runs, got {runs}", parameter="runs")
+    parts = [
+        run_chunk(setup, size, seed, k).operations
+        for k, size in enumerate(chunk_sizes(runs, chunk_runs))
+    ]
+    operations = np.concatenate(parts)
+    return ScheduleReport(setup, runs, seed, operations, _stats(operations))
+
+
+def report_from_chunks(
+    setup: ScheduleSetup, seed: int, chunks: list[ChunkResult]
+) -> ScheduleReport:
+    """The report of chunks computed elsewhere (ordered by chunk index)."""
+    ordered = sorted(chunks, key=lambda c: c.chunk)
+    operations = np.concatenate([c.operations for c in ordered])
+    return ScheduleReport(setup, len(operations), seed, operations, _stats(operations))

@@ -1,0 +1,111 @@
+"""On-line scheduling: every operation is feasible, every run finishes, the Monte Carlo is
+reproducible chunk by chunk, and the CLI prints the keys the issue names."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+from tests.andor.strategies import assembly_documents
+
+from hyperarc.andor import generate
+from hyperarc.errors import InputError
+from hyperarc.readwrite import assembly_from_document, read_product
+from hyperarc.schedule import STRATEGIES, ScheduleSetup, monte_carlo, run_chunk, run_once
+
+ROOT = Path(__file__).resolve().parents[2]
+SATELLITE = ROOT / "examples" / "satellite.yaml"
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(max_parts=7), st.integers(1, 3), st.randoms(use_true_random=False))
+def test_scheduler_only_performs_feasible_operations_and_finishes(document, slots, rng) -> None:
+    graph = generate(assembly_from_document(document))
+    try:
+        setup = ScheduleSetup.of(graph, slots)
+    except InputError:
+        assume(False)
+    n = graph.assembly.n_parts
+    order = list(range(n))
+    rng.shuffle(order)
+    for strategy in STRATEGIES:
+        trace: list[tuple[str, int, int]] = []
+        total = run_once(setup, strategy, order, trace=trace)
+        on_hand: set[int] = set()
+        mates = 0
+        for kind, a, b in trace:
+            if kind != "mate":
+                continue
+            mates += 1
+            for item in (a, b):
+                if item.bit_count() == 1 and item not in on_hand:
+                    on_hand.add(item)  # a part taken as it arrived
+            assert a in on_hand and b in on_hand and not a & b
+            assert (a, b) in setup.hyperarcs or (b, a) in setup.hyperarcs
+            if strategy != "andor":
+                assert set(setup.tree[a | b]) == {a, b}
+            on_hand -= {a, b}
+            on_hand.add(a | b)
+        assert mates == n - 1
+        if n > 1:
+            assert on_hand == {graph.assembly.product}
+        buffered = sum(1 for t in trace if t[0] == "buffer")
+        retrieved = sum(1 for t in trace if t[0] == "retrieve")
+        assert buffered == retrieved and total == mates + buffered + retrieved
+
+
+def test_fixed_follows_its_sequence_in_order() -> None:
+    setup = ScheduleSetup.of(generate(read_product(SATELLITE)), 1)
+    trace: list[tuple[str, int, int]] = []
+    run_once(setup, "fixed", [4, 3, 2, 1, 0], trace=trace)
+    built = [a | b for kind, a, b in trace if kind == "mate"]
+    assert tuple(built) == setup.sequence
+
+
+def test_monte_carlo_is_the_concatenation_of_seeded_chunks() -> None:
+    setup = ScheduleSetup.of(generate(read_product(SATELLITE)), 2)
+    report = monte_carlo(setup, runs=25, seed=7, chunk_runs=10)
+    parts = [run_chunk(setup, size, 7, k).operations for k, size in enumerate((10, 10, 5))]
+    assert np.array_equal(report.operations, np.concatenate(parts))
+    again = monte_carlo(setup, runs=25, seed=7, chunk_runs=10)
+    assert np.array_equal(report.operations, again.operations)
+    # andor allows every mate the precedence diagram allows: never more operations here.
+    assert report.stats("andor").mean_operations <= report.stats("precedence").mean_operations
+
+
+def test_schedule_cli_json_keys_and_errors(tmp_path: Path) -> None:
+    run = [sys.executable, "-m", "hyperarc", "schedule", str(SATELLITE)]
+    result = subprocess.run(
+        [*run, "--runs", "200", "--seed", "3", "--fixture-slots", "2", "--json"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    doc = json.loads(result.stdout)
+    for name in ("fixed", "precedence", "andor"):
+        entry = doc["strategies"][name]
+        assert isinstance(entry["mean_operations"], float)
+        assert isinstance(entry["improvement"], float)
+    assert doc["strategies"]["fixed"]["improvement"] == 0.0
+    bad = subprocess.run(
+        [*run, "--fixture-slots", "0"], capture_output=True, text=True, check=False
+    )
+    assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1
+    assert "--fixture-slots" in bad.stderr
+
+
+@pytest.mark.parametrize("slots", [1, 2])
+def test_plot_is_written(tmp_path: Path, slots: int) -> None:
+    from hyperarc.drawing.schedule import draw_schedule
+
+    setup = ScheduleSetup.of(generate(read_product(SATELLITE)), slots)
+    target = tmp_path / "ops.png"
+    draw_schedule(monte_carlo(setup, runs=50, seed=1), target)
+    assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
