@@ -50,10 +50,11 @@ def test_final_set_contains_and_is_filled_by_dense_samples() -> None:
 def test_random_setups_every_execution_lies_in_the_rectangular_map(
     hole, chamfer, mu, cone, direction, height, seed
 ) -> None:
-    setup = peg.PegSetup(hole_width=hole, chamfer=chamfer, mu=mu)
-    move = peg.CompliantMove(math.radians(direction), math.radians(cone), height)
-    if setup.problems() or move.problems():
-        return
+    try:
+        setup = peg.PegSetup(hole_width=hole, chamfer=chamfer, mu=mu)
+        move = peg.CompliantMove(math.radians(direction), math.radians(cone), height)
+    except ValueError:
+        return  # an invalid combination (the constructors name the parameter)
     symbolic = peg.peg_map(setup, move, grid=61)
     # the input bands partition the workspace
     assert symbolic.input_bands[0].low == -setup.half_span

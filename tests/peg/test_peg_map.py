@@ -9,6 +9,7 @@ import pytest
 
 from hyperarc.configmap.discrete import Grid, compose
 from hyperarc.configmap.symbolic import product
+from hyperarc.errors import ParameterError
 from hyperarc.manipulation import peg
 
 SETUP = peg.PegSetup()
@@ -76,8 +77,12 @@ def test_contact_rules_of_the_generalized_damper() -> None:
 
 
 def test_invalid_parameters_are_reported() -> None:
-    assert [f for f, _ in peg.PegSetup(hole_width=0.9).problems()] == ["hole"]
-    assert [f for f, _ in peg.CompliantMove(direction=math.radians(85)).problems()] == ["direction"]
+    with pytest.raises(ParameterError) as bad_setup:
+        peg.PegSetup(hole_width=0.9)
+    assert bad_setup.value.parameter == "hole_width"
+    with pytest.raises(ParameterError) as bad_move:
+        peg.CompliantMove(direction=math.radians(85))
+    assert bad_move.value.parameter == "direction"
 
 
 def aligned_grid(setup: peg.PegSetup, cells: int = 120) -> Grid:

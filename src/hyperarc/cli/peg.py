@@ -18,7 +18,7 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.common import terminal_progress
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, ParameterError
 from hyperarc.manipulation import grasp as sq
 from hyperarc.manipulation import peg as pegmod
 from hyperarc.manipulation.geometry import Part
@@ -35,6 +35,20 @@ _FLAG_OF_FIELD = {
     "cone": "--cone",
     "direction": "--direction",
     "height": "--height",
+}
+
+
+# The library's parameters (`PegSetup`, `CompliantMove`) as this command's flags.
+_FLAG_OF_PARAMETER = {
+    "peg_width": "--width",
+    "hole_width": "--hole",
+    "hole_depth": "--depth",
+    "chamfer": "--chamfer",
+    "mu": "--mu",
+    "half_span": "--span",
+    "cone": "--cone",
+    "direction": "--direction",
+    "start_height": "--height",
 }
 
 
@@ -123,10 +137,11 @@ def peg_command(
         width=width, hole=hole, depth=depth, chamfer=chamfer, mu=mu, cone=cone,
         direction=direction, height=height, span=span,
     )  # fmt: skip
-    setup = pegmod.PegSetup(width, hole, depth, chamfer, mu, span)
-    move = pegmod.CompliantMove(math.radians(direction), math.radians(cone), height)
-    for field, message in setup.problems() + move.problems():
-        raise InputError(_FLAG_OF_FIELD[field], None, message)
+    try:
+        setup = pegmod.PegSetup(width, hole, depth, chamfer, mu, span)
+        move = pegmod.CompliantMove(math.radians(direction), math.radians(cone), height)
+    except ParameterError as exc:
+        raise InputError(_FLAG_OF_PARAMETER[exc.parameter or ""], None, exc.message) from exc
     folder = ensure_directory(draw) if draw is not None else None
     symbolic = pegmod.peg_map(setup, move)
     report = peg_report(setup, move, symbolic)

@@ -51,7 +51,7 @@ from typing import Literal, get_args
 
 import numpy as np
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, ParameterError, check_number, excerpt
 from hyperarc.manipulation.geometry import TWO_PI, Part
 
 #: The belt edge a fence is attached to.
@@ -81,6 +81,11 @@ class Conveyor:
     friction_angle: float = 0.0
     min_fence_angle: float = math.radians(10.0)
     max_fence_angle: float = math.radians(75.0)
+
+    def __post_init__(self) -> None:
+        # Finite angles here; their ranges are `check` (the CLI names them as its flags).
+        for name in ("belt_angle", "friction_angle", "min_fence_angle", "max_fence_angle"):
+            check_number(getattr(self, name), name)
 
     @property
     def delta_limits(self) -> tuple[float, float]:
@@ -143,6 +148,17 @@ class Fence:
     push_angle: float
     side: Side
     length: float | None
+
+    def __post_init__(self) -> None:
+        check_number(self.push_angle, "push_angle")
+        if self.side not in SIDES:
+            raise ParameterError(
+                "side", f"expected {' or '.join(map(repr, SIDES))}, got {excerpt(self.side)}"
+            )
+        if self.length is not None and not check_number(self.length, "length") > 0:
+            raise ParameterError(
+                "length", f"expected a positive length or None, got {self.length:g}"
+            )
 
     def as_dict(self) -> dict[str, object]:
         return {

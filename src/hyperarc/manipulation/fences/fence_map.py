@@ -242,6 +242,7 @@ def fence_family(
     bounds: RotationBounds | None = None,
 ) -> FenceFamily:
     """Build a `FenceFamily` (``cells``: orientation grid cells per period, default ~0.1 deg)."""
+    conveyor.check()
     leans = {round(fence_lean(conveyor, f.push_angle), 12) for f in fences}
     if len(leans) > 1:
         raise ValueError("a fence family needs one friction lean: build one family per side")

@@ -52,6 +52,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hyperarc.errors import ParameterError, check_number
 from hyperarc.manipulation.fences.conveyor import (
     Conveyor,
     Fence,
@@ -97,6 +98,28 @@ class PushResult:
     released: np.ndarray
     trace: PushTrace | None = None
     sticking: np.ndarray | None = None
+
+
+#: The most integration steps one push may take (a hang guard: ``--step 1e-300``).
+MAX_PUSH_STEPS = 1_000_000
+
+
+def _check_push(
+    distance: float,
+    fence_length: float | None,
+    entry: float,
+    fence_friction: float,
+    step: float | None,
+) -> None:
+    """`ParameterError` for push parameters out of range (before any work is done)."""
+    if math.isnan(distance) or not distance > 0:
+        raise ParameterError("distance", f"expected a positive push distance, got {distance!r}")
+    if fence_length is not None and not check_number(fence_length, "fence_length") > 0:
+        raise ParameterError("fence_length", f"expected a positive length, got {fence_length:g}")
+    check_number(entry, "entry")
+    check_number(fence_friction, "fence_friction", low=0.0)
+    if step is not None and not check_number(step, "step") > 0:
+        raise ParameterError("step", f"expected a positive step, got {step:g}")
 
 
 def default_step(part: Part) -> float:
@@ -156,6 +179,7 @@ def push_parts(
     """
     count = len(supports)
     theta = np.broadcast_to(np.asarray(theta0, dtype=float), (count,)).copy()
+    _check_push(distance, fence_length, entry, fence_friction, step)
     if step is None:
         step = default_step(part)
     if fence_length is not None:
@@ -188,7 +212,20 @@ def push_parts(
         # edge); a finite one once the part has slid past its end.
         guard = 400.0 * rho if fence_length is None else 4.0 * (fence_length + rho) / slide
         limit[:] = guard
-    max_steps = 4 * int(np.max(limit) / step) + 10_000
+    needed = float(np.max(limit)) / step
+    if not needed <= MAX_PUSH_STEPS:
+        # Blame the step only if the default step would have done.
+        blame = (
+            "step"
+            if float(np.max(limit)) / default_step(part) <= MAX_PUSH_STEPS
+            else ("distance" if math.isfinite(distance) else "fence_length")
+        )
+        raise ParameterError(
+            blame,
+            f"a push of up to {float(np.max(limit)):.4g} in steps of {step:.4g} needs "
+            f"{needed:.3g} integration steps; at most {MAX_PUSH_STEPS:g}",
+        )
+    max_steps = 4 * int(needed) + 10_000
     steps_done = 0
 
     def rates(

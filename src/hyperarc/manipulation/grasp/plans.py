@@ -10,6 +10,7 @@ its previous pose; ``beta_1 = 0``), so the part's orientation relative to the gr
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from hyperarc.configmap.search import breadth_first_plan
@@ -17,6 +18,7 @@ from hyperarc.manipulation.geometry import Part
 from hyperarc.manipulation.grasp.steps import (
     ANGLE_TOLERANCE,
     StepFunction,
+    circular_difference,
     push_grasp_function,
     squeeze_function,
 )
@@ -67,6 +69,18 @@ def candidate_rotations(f: StepFunction) -> tuple[float, ...]:
     return tuple(m % f.period for m in mids)
 
 
+#: A plan whose rotations lie closer than this (rad) to a critical rotation is refused: a real
+#: gripper cannot be trusted to land on the right side, nor can the mechanics check.
+MIN_ROTATION_MARGIN = 1e-5
+
+
+def _clearance(f: StepFunction, rotation: float) -> float:
+    """Distance from ``rotation`` to the nearest critical rotation ``values[i] - boundaries[k]``."""
+    return min(
+        abs(circular_difference(rotation, v - b, f.period)) for v in f.values for b in f.boundaries
+    )
+
+
 @dataclass(frozen=True)
 class OrientingPlan:
     """A sensorless plan: gripper rotations before each action and the promised orientation."""
@@ -109,6 +123,13 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
             f"no {action} plan of at most {max_length} actions orients this part ({result.reason})"
         )
     sequence = result.plan
+    margin = min(_clearance(f, r) for r in sequence) if sequence else math.inf
+    if margin < MIN_ROTATION_MARGIN:
+        raise ValueError(
+            f"no robust {action} plan: the shortest one needs the gripper turned to within "
+            f"{margin:.1e} rad of a critical rotation (the part has features below "
+            f"{MIN_ROTATION_MARGIN:g} rad, e.g. a hull angle this sharp)"
+        )
     code_sets = tuple(node.state for node in result.path()[1:])
     (final,) = code_sets[-1]
     return OrientingPlan(

@@ -209,8 +209,10 @@ def _piecewise_sinusoid_extrema(part: Part, kind: str) -> tuple[list[float], lis
         if lo + ANGLE_TOLERANCE < peak < hi - ANGLE_TOLERANCE:
             maxima.append(peak % TWO_PI)
         w_prev = _support_vector(part, kind, 0.5 * (float(breaks[j - 1]) + float(ends[j - 1])))
-        scale = max(float(np.hypot(*w)), 1e-12)
-        left, right = slope(w_prev, lo) / scale, slope(w, lo) / scale
+        # Each one-sided slope relative to its own sinusoid's amplitude: a needle's short piece
+        # (amplitude 1e-3 beside 1e3) must not look flat against its long neighbour.
+        left = slope(w_prev, lo) / max(float(np.hypot(*w_prev)), 1e-12)
+        right = slope(w, lo) / max(float(np.hypot(*w)), 1e-12)
         # a zero slope at a piece's end means the sinusoid falls away from the kink on that side
         rising_into = left >= -1e-10
         rising_out = right > 1e-10

@@ -45,6 +45,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from hyperarc.errors import ParameterError, check_number
+
 INSERTED = "inserted"
 MISSED_LEFT = "missed-left"
 MISSED_RIGHT = "missed-right"
@@ -69,24 +71,37 @@ class PegSetup:
     mu: float = 0.3
     half_span: float = 3.0  # the walls stand at x = +-half_span (configuration space)
 
+    def __post_init__(self) -> None:
+        for name in ("peg_width", "hole_width", "hole_depth", "chamfer", "mu", "half_span"):
+            check_number(getattr(self, name), name)
+        for name, message in self.problems()[:1]:
+            raise ParameterError(name, message)
+
     @property
     def clearance(self) -> float:
         """c = (W - w) / 2: how far the peg's centre may stray from the hole's axis inside it."""
         return (self.hole_width - self.peg_width) / 2.0
 
     def problems(self) -> list[tuple[str, str]]:
-        """(field, what is wrong) for every invalid parameter; empty when the setup is valid."""
+        """(parameter, what is wrong) for every invalid parameter; empty when the setup is valid.
+
+        The constructor raises `hyperarc.errors.ParameterError` for the first of them.
+        """
         found = []
         if not self.peg_width > 0:
-            found.append(("width", "the peg width must be positive"))
+            found.append(("peg_width", "the peg width must be positive"))
         if not self.hole_width > self.peg_width:
-            found.append(("hole", "the hole must be wider than the peg"))
+            found.append(("hole_width", "the hole must be wider than the peg"))
         elif not self.clearance >= _MIN_FEATURE:
             found.append(
-                ("hole", f"the hole must be at least {2 * _MIN_FEATURE:g} wider than the peg")
+                ("hole_width", f"the hole must be at least {2 * _MIN_FEATURE:g} wider than the peg")
             )
         if not self.hole_depth > 0:
-            found.append(("depth", "the hole depth must be positive"))
+            found.append(("hole_depth", "the hole depth must be positive"))
+        elif not self.hole_depth <= WALL_TOP:
+            # the contact and bisection tolerances are absolute: a deeper hole loses the band
+            # ends (at 1e15 the inner ends moved from +-0.2355 to +-0.25)
+            found.append(("hole_depth", f"the hole depth must be at most {WALL_TOP:g}"))
         if not 0 <= self.chamfer < self.hole_depth:
             found.append(("chamfer", "the chamfer must be in [0, hole depth)"))
         elif not self.hole_depth - self.chamfer >= _MIN_FEATURE:
@@ -96,10 +111,10 @@ class PegSetup:
         if not self.mu >= 0:
             found.append(("mu", "the friction coefficient must be >= 0"))
         if not self.half_span > self.clearance + self.chamfer:
-            found.append(("span", "the workspace must be wider than the hole"))
+            found.append(("half_span", "the workspace must be wider than the hole"))
         elif not self.half_span <= WALL_TOP:
             # the contact tolerances are absolute: far wider workspaces lose the band ends
-            found.append(("span", f"the workspace half-width must be at most {WALL_TOP:g}"))
+            found.append(("half_span", f"the workspace half-width must be at most {WALL_TOP:g}"))
         return found
 
     def boundary(self) -> np.ndarray:
@@ -122,7 +137,14 @@ class CompliantMove:
     cone: float = math.radians(10.0)
     start_height: float = 1.5
 
+    def __post_init__(self) -> None:
+        for name in ("direction", "cone", "start_height"):
+            check_number(getattr(self, name), name)
+        for name, message in self.problems()[:1]:
+            raise ParameterError(name, message)
+
     def problems(self) -> list[tuple[str, str]]:
+        """(parameter, what is wrong) for every invalid parameter; empty when the move is valid."""
         found = []
         if not 0 <= self.cone < math.pi / 2:
             found.append(("cone", "the cone half-angle must be in [0, 90) degrees"))
@@ -130,11 +152,14 @@ class CompliantMove:
             found.append(("direction", "every direction of the cone must point downwards"))
         if not self.start_height >= _MIN_FEATURE:
             found.append(
-                ("height", f"the start height must be at least {_MIN_FEATURE:g} above the surface")
+                (
+                    "start_height",
+                    f"the start height must be at least {_MIN_FEATURE:g} above the surface",
+                )
             )
         elif not self.start_height < WALL_TOP:
             # a start above the walls' top would fly out of the closed workspace
-            found.append(("height", f"the start height must be below {WALL_TOP:g}"))
+            found.append(("start_height", f"the start height must be below {WALL_TOP:g}"))
         return found
 
     def label(self) -> str:

@@ -12,6 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from hyperarc.configmap.search import breadth_first_plan
+from hyperarc.errors import ParameterError, check_integer
 from hyperarc.manipulation.peg.maps import (
     PegMap,
     peg_map,
@@ -108,6 +109,9 @@ def plan_insertion(
     the widest guaranteed range. `progress` hears ``(maps built, maps)`` while the two maps of
     each candidate (first move, later move) are built, which is most of the time.
     """
+    if not candidates:
+        raise ParameterError("candidates", "expected at least one candidate move")
+    check_integer(max_moves, "max_moves", low=1)
     total = 2 * len(candidates)
     maps: dict[CompliantMove, PegMap] = {}
     for k, m in enumerate(candidates, start=1):
@@ -149,8 +153,7 @@ def plan_insertion(
         plan = InsertionPlan(seq, inserted_range(product), product)
         if best is None or plan.covered > best.covered + 1e-9:
             best = plan
-    assert best is not None
-    return best
+    return best  # type: ignore[return-value]  # candidates is not empty
 
 
 def candidate_moves(
