@@ -93,6 +93,7 @@ def _human(selection: Selection, records: list[dict[str, Any]], title: str) -> s
             lines.append(
                 f"  {op['task']:<30} {op['direction'] or '-':>4} {op['weight']:>8.4g} "
                 f"{op['direction_change']:>10.4g}"
+                + "".join(f"  makes: {joint}" for joint in op.get("joints", ()))
             )
     return "\n".join(lines)
 

@@ -33,7 +33,7 @@ from math import comb
 
 import numpy as np
 
-from hyperarc.andor.graph import AndOrGraph
+from hyperarc.andor.graph import AndOrGraph, joint_phrase
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import any_bits, mask_constant, popcounts, same_masks
 from hyperarc.plans.costs import PlanCost
@@ -157,17 +157,22 @@ def format_plan(assembly: Assembly, node: PlanNode) -> str:
 
 
 def operation_rows(assembly: Assembly, plan: Plan) -> list[dict[str, object]]:
-    """Per operation (pre-order): task, direction, weight, direction charge."""
+    """Per operation (pre-order): task, direction, weight, direction charge, and the permanent
+    joints it makes (``["glue T to B (tile glue)"]``; assembly only, see `AndOrGraph`)."""
     names = assembly.directions.names
     rows: list[dict[str, object]] = []
     for op in plan.root.operations():
         assert op.base is not None and op.moving is not None
+        base, moving = op.base.mask, op.moving.mask
         rows.append(
             {
-                "task": f"{assembly.node_name(op.base.mask)}|{assembly.node_name(op.moving.mask)}",
+                "task": f"{assembly.node_name(base)}|{assembly.node_name(moving)}",
                 "direction": None if op.direction is None else names[op.direction],
                 "weight": op.weight,
                 "direction_change": op.charge,
+                "joints": [
+                    joint_phrase(assembly, a, moving, base) for a in assembly.joints(base, moving)
+                ],
             }
         )
     return rows

@@ -82,7 +82,8 @@ class Containment:
             "inside": self.inside,
             "outside": self.outside,
             "excluded": self.excluded,
-            "worst_excess": self.worst_excess,
+            # Radians; below 1e-12 it is rounding in the simulator (8.9e-16 is 0).
+            "worst_excess": round(self.worst_excess, 12),
             "misses": [m.as_dict() for m in self.misses],
         }
 
