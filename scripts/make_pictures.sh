@@ -44,7 +44,7 @@ quiet $hyperarc verify "$aplan/004_shear_mold/asm_shear_mold.step" --draw "$dest
 if .venv/bin/python -c "import sys; from hyperarc.report.browser import chromium_executable as c; sys.exit(c() is None)"; then
   page=$(mktemp -d)/pen.html
   quiet $hyperarc report examples/bourjault_pen --out "$page"
-  .venv/bin/python -c "import sys; from hyperarc.report.browser import screenshot_graph; screenshot_graph(sys.argv[1], sys.argv[2], node=0, plan=1)" "$page" "$dest/report_pen.png"
+  .venv/bin/python -c "import sys; from hyperarc.report.browser import screenshot_graph; screenshot_graph(sys.argv[1], sys.argv[2], node=0, plan=1, width=1900)" "$page" "$dest/report_pen.png"
 else
   echo "make_pictures: no chromium, report_pen.png left as it is" >&2
 fi

@@ -192,3 +192,39 @@ def test_junctions_sit_under_their_own_parent(tmp_path: Path) -> None:
                 where[f"n{int(graph.arc_base[arc])}"][1], where[f"n{int(graph.arc_moving[arc])}"][1]
             )
             assert child_y < jy < py, (product, arc)
+
+
+@pytest.mark.graphviz
+@needs_dot
+def test_no_edge_crosses_a_box_it_does_not_join() -> None:
+    """Graphviz routes every stem and arrow around the other boxes (sampled along each
+    edge's cubic B-spline; a box's border margin of 10 % is allowed for touching curves)."""
+    import numpy as np
+
+    from hyperarc.andor import generate
+    from hyperarc.drawing.andor import plain_layout
+    from hyperarc.readwrite import read_product
+
+    root = Path(__file__).resolve().parents[2]
+    t = np.linspace(0.0, 1.0, 25)[:, None]
+    for product in ("four_part.yaml", "satellite.yaml", "bourjault_pen"):
+        graph = generate(read_product(root / "examples" / product))
+        layout = plain_layout(graph)
+        boxes = {k: v for k, v in layout.boxes.items() if k.startswith("n")}
+        assert len(layout.edges) == 3 * graph.n_hyperarcs
+        for tail, head, ctrl in layout.edges:
+            points = np.asarray(ctrl)
+            curve = np.vstack(
+                [
+                    (1 - t) ** 3 * points[k]
+                    + 3 * (1 - t) ** 2 * t * points[k + 1]
+                    + 3 * (1 - t) * t**2 * points[k + 2]
+                    + t**3 * points[k + 3]
+                    for k in range(0, len(points) - 3, 3)
+                ]
+            )
+            for name, (x, y, w, h) in boxes.items():
+                if name in (tail, head):
+                    continue
+                inside = (np.abs(curve[:, 0] - x) < 0.45 * w) & (np.abs(curve[:, 1] - y) < 0.45 * h)
+                assert not inside.any(), (product, tail, head, name)

@@ -205,3 +205,17 @@ def test_a_cad_model_brings_its_pictures(tmp_path, capsys):
     # One picture per step of the cheapest plan: 6 parts, 5 operations.
     assert len([c for c in captions if c.startswith("step ")]) == 5
     assert html.count('src="data:image/png;base64,') == 6
+
+
+def test_the_layout_without_graphviz_keeps_ranks_and_junctions_under_their_parent():
+    from hyperarc.report.layout import layout_graph
+
+    graph = generate(read_product(PEN))
+    layout = layout_graph(graph, lambda n: str(n))
+    sizes = graph.node_sizes.tolist()
+    for size in set(sizes):
+        assert len({layout.boxes[n].y for n in range(graph.n_nodes) if sizes[n] == size}) == 1
+    for path in layout.arcs:
+        parent = layout.boxes[int(graph.arc_parent[path.arc])]
+        jx, jy = path.junction
+        assert abs(jx - parent.x) <= parent.width / 2 and parent.y < jy < parent.y + 60

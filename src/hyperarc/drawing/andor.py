@@ -10,8 +10,11 @@ so a graph too large to draw here can be exported and rendered by hand with the 
 from __future__ import annotations
 
 import os
+import shlex
 import shutil
 import subprocess
+from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
 import graphviz
@@ -80,21 +83,8 @@ def draw_graph(
         raise MissingTool(MISSING_DOT)
 
     arcs = tuple(_tree_arcs(graph, highlight)) if highlight is not None else ()
-    extra = dict(PICTURE_SPACING)
-    if fmt == "png":
-        extra["dpi"] = PNG_DPI
-    if graph.n_hyperarcs > FAST_LAYOUT_ARCS:
-        extra.update(FAST_LAYOUT)
-    labels = part_labels(graph.assembly.parts)
-    text = dot_text(
-        graph,
-        highlight_arcs=arcs,
-        graph_attributes=extra,
-        node_label=lambda node: labels.node_label(graph.node_mask(node)),
-        group_junctions=True,
-        legend=legend_html(labels, dead_ends=len(graph.dead_ends) > 0, highlight=bool(arcs)),
-    )
-    source = graphviz.Source(text)
+    extra = {"dpi": PNG_DPI} if fmt == "png" else {}
+    source = graphviz.Source(picture_dot(graph, highlight_arcs=arcs, attributes=extra))
     try:
         picture = source.pipe(format=fmt, engine="dot")
     except graphviz.ExecutableNotFound as exc:
@@ -104,6 +94,81 @@ def draw_graph(
         reason = detail[-1] if detail else f"exit status {exc.returncode}"
         raise HyperarcError(f"{path}: Graphviz 'dot' failed: {reason}") from exc
     write_with(path, lambda tmp: tmp.write_bytes(picture))
+
+
+@dataclass(frozen=True)
+class PlainLayout:
+    """Graphviz's layout of the picture (``dot -Tplain``), in points with y downwards.
+
+    `boxes` maps DOT node names (``n<i>`` subassemblies, ``h<a>`` junctions) to their centre
+    and size ``(x, y, width, height)``; `edges` lists ``(tail, head, control points)`` of each
+    edge's cubic B-spline (1 + 3k points).
+    """
+
+    width: float
+    height: float
+    boxes: dict[str, tuple[float, float, float, float]]
+    edges: tuple[tuple[str, str, tuple[tuple[float, float], ...]], ...]
+
+
+def picture_dot(
+    graph: AndOrGraph,
+    *,
+    highlight_arcs: tuple[int, ...] = (),
+    legend: bool = True,
+    attributes: Mapping[str, str] | None = None,
+) -> str:
+    """The DOT text `draw_graph` renders: short labels, junctions under their parent, and
+    (unless `legend` is False) the legend."""
+    labels = part_labels(graph.assembly.parts)
+    extra = {**PICTURE_SPACING, **(attributes or {})}
+    if graph.n_hyperarcs > FAST_LAYOUT_ARCS:
+        extra.update(FAST_LAYOUT)
+    return dot_text(
+        graph,
+        highlight_arcs=highlight_arcs,
+        graph_attributes=extra,
+        node_label=lambda node: labels.node_label(graph.node_mask(node)),
+        group_junctions=True,
+        legend=legend_html(
+            labels, dead_ends=len(graph.dead_ends) > 0, highlight=bool(highlight_arcs)
+        )
+        if legend
+        else None,
+    )
+
+
+def plain_layout(graph: AndOrGraph) -> PlainLayout:
+    """Where Graphviz puts the picture's boxes, junctions and edges (needs ``dot``); the
+    legend is left out."""
+    if shutil.which("dot") is None:
+        raise MissingTool(MISSING_DOT)
+    try:
+        text = picture_dot(graph, legend=False)
+        plain = graphviz.Source(text).pipe(format="plain", engine="dot")
+    except (graphviz.CalledProcessError, subprocess.CalledProcessError) as exc:
+        raise HyperarcError(f"Graphviz 'dot' failed on the layout: {exc}") from exc
+    boxes: dict[str, tuple[float, float, float, float]] = {}
+    edges = []
+    height = width = 0.0
+    points = 72.0  # -Tplain speaks inches, y upwards
+    for line in plain.decode("utf-8").splitlines():
+        fields = shlex.split(line)
+        if not fields:
+            continue
+        if fields[0] == "graph":
+            width, height = float(fields[2]) * points, float(fields[3]) * points
+        elif fields[0] == "node":
+            x, y, w, h = (float(v) * points for v in fields[2:6])
+            boxes[fields[1]] = (x, height - y, w, h)
+        elif fields[0] == "edge":
+            n = int(fields[3])
+            ctrl = tuple(
+                (float(fields[4 + 2 * k]) * points, height - float(fields[5 + 2 * k]) * points)
+                for k in range(n)
+            )
+            edges.append((fields[1], fields[2], ctrl))
+    return PlainLayout(width, height, boxes, tuple(edges))
 
 
 def _html(text: str) -> str:
@@ -151,4 +216,12 @@ def _tree_arcs(graph: AndOrGraph, tree: SolutionTree) -> list[int]:
     return arcs
 
 
-__all__ = ["DRAWING_FORMATS", "READABLE_NODES", "draw_graph", "legend_html"]
+__all__ = [
+    "DRAWING_FORMATS",
+    "READABLE_NODES",
+    "PlainLayout",
+    "draw_graph",
+    "legend_html",
+    "picture_dot",
+    "plain_layout",
+]

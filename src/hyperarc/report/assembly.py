@@ -19,7 +19,7 @@ from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.trees import SolutionTree, format_tree
 from hyperarc.repair.replace import REASSEMBLY
 from hyperarc.repair.steps import attachment_label, operation_order
-from hyperarc.report.layout import GraphLayout, layout_graph
+from hyperarc.report.layout import GraphLayout, graphviz_layout, layout_graph
 
 DEFAULT_PLANS = 10
 # Past this size the page would carry tens of thousands of SVG paths: a browser still opens
@@ -226,6 +226,15 @@ def cad_pictures(path: str | Path, graph: AndOrGraph, plan: str) -> tuple[Pictur
     return tuple(picture_from_bytes(caption, png) for caption, png in replay_pictures(done))
 
 
+def _view_layout(graph: AndOrGraph, labels: PartLabels) -> GraphLayout:
+    """Graphviz's layout when ``dot`` is there (edges routed around boxes), else ours."""
+    import shutil
+
+    if shutil.which("dot") is not None:
+        return graphviz_layout(graph)
+    return layout_graph(graph, lambda n: labels.node_label(graph.node_mask(n)))
+
+
 def assembly_report(
     graph: AndOrGraph,
     *,
@@ -271,7 +280,7 @@ def assembly_report(
     }
     small = graph.n_nodes <= MAX_VIEW_NODES and graph.n_hyperarcs <= MAX_VIEW_ARCS
     if small:
-        layout = layout_graph(graph, lambda n: labels.node_label(graph.node_mask(n)))
+        layout = _view_layout(graph, labels)
         view_note = ""
     else:
         layout = None

@@ -82,10 +82,12 @@ def screenshot_graph(
     node: int = 0,
     plan: int | None = 1,
     repair: bool = False,
+    width: int = 1400,
 ) -> None:
     """Save a picture of the report's graph section: node `node` clicked (its splits in the
-    side panel) and plan `plan` (or the repair's trees) highlighted."""
-    with open_page(html) as page:
+    side panel) and plan `plan` (or the repair's trees) highlighted, in a window `width`
+    pixels wide."""
+    with open_page(html, width=width) as page:
         page.locator(f'.node[data-node="{node}"]').click()
         if repair:
             page.locator("button.show-repair").click()

@@ -7,7 +7,9 @@ crossings on the graphs a person can read. Each hyperarc's junction sits just un
 parent, spread across the parent's width in the order of its children, so the two arrows of a
 2-connector visibly leave together from next to their parent.
 
-Pure Python over the graph's arrays: no Graphviz, so a report can be made anywhere.
+`layout_graph` is pure Python over the graph's arrays, so a report can be made anywhere;
+`graphviz_layout` takes the static drawing's layout from Graphviz when ``dot`` is installed
+(its splines are routed around the boxes), and the report prefers it.
 """
 
 from __future__ import annotations
@@ -135,6 +137,50 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
     return GraphLayout(width + 2 * MARGIN, height, boxes, tuple(p for p in paths if p is not None))
 
 
+def graphviz_layout(graph: AndOrGraph) -> GraphLayout:
+    """The static drawing's layout (`hyperarc.drawing.andor.plain_layout`, needs ``dot``):
+    splines routed around the boxes, junctions under their parent, as `GraphLayout`."""
+    from hyperarc.drawing.andor import plain_layout
+
+    plain = plain_layout(graph)
+    boxes = tuple(
+        NodeBox(node, *_round(plain.boxes[f"n{node}"][:3])) for node in range(graph.n_nodes)
+    )
+    splines: dict[tuple[str, str], str] = {}
+    for tail, head, ctrl in plain.edges:
+        splines[(tail, head)] = _spline(ctrl)
+    arcs = []
+    for arc in range(graph.n_hyperarcs):
+        h = f"h{arc}"
+        parent = f"n{int(graph.arc_parent[arc])}"
+        base, moving = f"n{int(graph.arc_base[arc])}", f"n{int(graph.arc_moving[arc])}"
+        jx, jy = plain.boxes[h][:2]
+        arcs.append(
+            ArcPath(
+                arc,
+                (round(jx, 1), round(jy, 1)),
+                splines[(parent, h)],
+                splines[(h, base)],
+                splines.get((h, moving), splines[(h, base)]),
+            )
+        )
+    return GraphLayout(round(plain.width, 1), round(plain.height, 1), boxes, tuple(arcs))
+
+
+def _round(values: tuple[float, ...]) -> tuple[float, ...]:
+    return tuple(round(v, 1) for v in values)
+
+
+def _spline(ctrl: tuple[tuple[float, float], ...]) -> str:
+    """SVG path data of a cubic B-spline given as 1 + 3k control points."""
+    head = f"M{ctrl[0][0]:.1f},{ctrl[0][1]:.1f}"
+    pieces = [
+        "C" + " ".join(f"{x:.1f},{y:.1f}" for x, y in ctrl[k : k + 3])
+        for k in range(1, len(ctrl) - 2, 3)
+    ]
+    return " ".join([head, *pieces])
+
+
 def _place(row: list[int], order: list[float]) -> None:
     """Positions as fractions of the row's length, so ranks of different sizes compare."""
     for k, node in enumerate(row):
@@ -147,4 +193,4 @@ def _curve(x0: float, y0: float, x1: float, y1: float) -> str:
     return f"M{x0:.1f},{y0:.1f} C{x0:.1f},{mid:.1f} {x1:.1f},{mid:.1f} {x1:.1f},{y1:.1f}"
 
 
-__all__ = ["GraphLayout", "layout_graph"]
+__all__ = ["GraphLayout", "graphviz_layout", "layout_graph"]

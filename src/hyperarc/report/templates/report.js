@@ -23,7 +23,7 @@
     // Show the whole graph, but never shrink text below a readable size: wide graphs
     // start at the product (top centre) and the rest is a drag away.
     var rect = svg.getBoundingClientRect();
-    var minScale = 0.55;
+    var minScale = 0.6;
     var scale = Math.max(Math.min(rect.width / full.w, rect.height / full.h), minScale);
     box.w = rect.width / scale;
     box.h = rect.height / scale;
