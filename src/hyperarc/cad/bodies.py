@@ -7,7 +7,8 @@ stem. A single mesh that holds several disconnected shells can be split into its
 components (``split="components"``), which is how the toy truck's fused model comes apart.
 
 Every way a file can be unusable ends in one `InputError`; a body that is not watertight is
-only a warning (its ray envelopes stay correct as long as its holes are small cracks).
+only a warning, given by the import (`warn_open_bodies`) for the bodies it keeps: its ray
+envelopes stay correct as long as its holes are small cracks.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import os
 import re
 import sys
 import warnings
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -57,6 +58,17 @@ def is_cad_path(path: str | Path) -> bool:
 
         return find_blocking_folder(path) is None and bool(_mesh_files(path))
     return path.suffix.lower() in CAD_SUFFIXES
+
+
+def warn_open_bodies(source: str, names: Sequence[str]) -> None:
+    """One `CadWarning` per body that is not watertight (the import goes on)."""
+    for name in names:
+        warnings.warn(
+            f"{source}: body '{name}' is not watertight; its blocking is computed from its "
+            "outer surface",
+            CadWarning,
+            stacklevel=3,
+        )
 
 
 def _mesh_files(folder: Path) -> list[Path]:
@@ -136,13 +148,6 @@ def read_bodies(
             clean = f"{clean}#{seen[clean]}"
         else:
             seen[clean] = 1
-        if not mesh.is_watertight:
-            warnings.warn(
-                f"{source}: body '{clean}' is not watertight; its blocking is computed from "
-                "its outer surface",
-                CadWarning,
-                stacklevel=2,
-            )
         bodies.append(Body(clean, mesh))
     return tuple(bodies)
 

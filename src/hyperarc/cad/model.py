@@ -14,7 +14,6 @@ import math
 import os
 import stat
 import time
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from itertools import product
@@ -26,10 +25,10 @@ import numpy as np
 from hyperarc.cad.bodies import (
     SPLIT_MODES,
     Body,
-    CadWarning,
     Split,
     read_bodies,
     read_cad_bytes,
+    warn_open_bodies,
 )
 from hyperarc.cad.geometry import (
     DEFAULT_RESOLUTION,
@@ -374,18 +373,13 @@ def import_cad(
             data = json.loads(target.read_text(encoding="utf-8"))
             if data.get("cache_version") == CACHE_VERSION:
                 model = CadModel.from_json(data)
-                for name in model.open_bodies:
-                    warnings.warn(
-                        f"{path}: body '{name}' is not watertight; its blocking is computed "
-                        "from its outer surface",
-                        CadWarning,
-                        stacklevel=2,
-                    )
+                warn_open_bodies(str(path), model.open_bodies)
                 return model
         except (OSError, ValueError, KeyError, TypeError):
             pass  # a damaged cache file is recomputed and replaced
     bodies = read_bodies(path, split=options.split, progress=progress)
     model = derive_model(bodies, options, source=str(path), progress=progress)
+    warn_open_bodies(str(path), model.open_bodies)
     if target is not None:
         _write_cache(target, model)
     return model
