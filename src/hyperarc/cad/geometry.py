@@ -160,11 +160,13 @@ def blocking(
     """
     found: set[tuple[int, int, int]] = set()
     rays = 0
-    for d in directions.representatives():
+    families = directions.representatives()
+    for done, d in enumerate(families):
         vector = np.asarray(directions.directions[d].vector, dtype=float)
         back = directions.opposite[d]
         if progress:
-            progress(f"sweeping along {directions.directions[d].name}")
+            name = directions.directions[d].name
+            progress(f"sweeping along ±{name.lstrip('+')} ({done + 1}/{len(families)})")
         env = _Envelopes(bodies, vector)
         for i, j in _blocked_pairs(env, length, resolution):
             found.add((d, i, j))
