@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated, Any
@@ -11,6 +10,7 @@ from typing import Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
+from hyperarc.cli.common import terminal_progress
 from hyperarc.errors import InputError
 
 SchedulerOpt = Annotated[
@@ -21,27 +21,6 @@ WorkersOpt = Annotated[
     int | None,
     typer.Option("--workers", help="Workers of the local Dask cluster (default: one per core)."),
 ]
-
-
-@contextmanager
-def progress_bar(description: str) -> Iterator[Callable[[int, int], None]]:
-    """A rich progress bar on an interactive stderr; a no-op callback otherwise."""
-    if not sys.stderr.isatty():
-        yield lambda done, total: None
-        return
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeElapsedColumn
-
-    with Progress(
-        "{task.description}",
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=Console(stderr=True),
-        transient=True,
-    ) as bar:
-        task = bar.add_task(description, total=None)
-        yield lambda done, total: bar.update(task, completed=done, total=total)
 
 
 def check_dask_options(scheduler: str | None, workers: int | None) -> None:
@@ -106,7 +85,7 @@ def batch_command(
         raise InputError(str(out), None, "expected a .parquet file name")
     if not out.parent.is_dir():
         raise InputError(str(out), None, f"output folder '{out.parent}' does not exist")
-    with progress_bar("planning") as progress:
+    with terminal_progress("planning") as progress:
         result = plan_batch(
             paths,
             scheduler=scheduler,
