@@ -35,7 +35,7 @@ import numpy as np
 from hyperarc.andor import Expander
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import as_masks
+from hyperarc.model.masks import as_masks, mask_ints, same_masks
 from hyperarc.plans.best import DEAD, TIP, Goal, Plan, PlanNode
 from hyperarc.plans.costs import PlanCost
 
@@ -143,8 +143,9 @@ class _Search:
             return np.zeros(len(arr))
         piece_masks = as_masks(pieces, self.assembly.n_parts)
         piece_bounds = np.asarray(self.cost.lower_bound(self.assembly, piece_masks))
-        for piece, value in zip(piece_masks, piece_bounds.tolist(), strict=True):
-            bound = bound - np.where((arr & piece) == piece, value, 0.0)
+        for k, value in enumerate(piece_bounds.tolist()):
+            piece = piece_masks[k]
+            bound = bound - np.where(same_masks(arr & piece, piece), value, 0.0)
         return np.maximum(bound, 0.0)
 
     def expand(self, ids: list[int]) -> None:
@@ -162,8 +163,8 @@ class _Search:
             raise ValueError(
                 f"cost '{self.cost.name}' gave a weight that is negative or not finite"
             )
-        base_ids = np.asarray(self.add_nodes([int(m) for m in splits.base]), dtype=np.int64)
-        moving_ids = np.asarray(self.add_nodes([int(m) for m in splits.moving]), dtype=np.int64)
+        base_ids = np.asarray(self.add_nodes(mask_ints(splits.base)), dtype=np.int64)
+        moving_ids = np.asarray(self.add_nodes(mask_ints(splits.moving)), dtype=np.int64)
         owner = np.asarray(splits.owner, dtype=np.int64)
         sizes = np.asarray(self.sizes, dtype=np.int64)
         base_sizes, moving_sizes = sizes[base_ids], sizes[moving_ids]

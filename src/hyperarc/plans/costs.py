@@ -268,7 +268,13 @@ def subassembly_entropy(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
     others, larger the more degrees of freedom the subassembly leaves its parts. A single part
     has nothing to move against: H = 0.
     """
+    return _entropy_terms(assembly, nodes)[0]
+
+
+def _entropy_terms(assembly: Assembly, nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`subassembly_entropy` and, per node, its largest single-part term."""
     total = np.zeros(len(nodes), dtype=np.float64)
+    largest = np.zeros(len(nodes), dtype=np.float64)
     sizes = popcounts(nodes)
     for part in range(assembly.n_parts):
         rows = np.flatnonzero(_has(nodes, 1 << part) & (sizes >= 2))
@@ -278,8 +284,10 @@ def subassembly_entropy(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
         free = np.zeros(len(rows), dtype=np.float64)
         for hits in assembly.hits:
             free += ~any_bits(sub & mask_constant(hits[part], sub))
-        total[rows] += np.log2(1.0 + free)
-    return total
+        term = np.log2(1.0 + free)
+        total[rows] += term
+        largest[rows] = np.maximum(largest[rows], term)
+    return total, largest
 
 
 @dataclass(frozen=True)
@@ -288,14 +296,16 @@ class Entropy(_Base):
 
     An operation costs the parts entropy (`subassembly_entropy`) of the two subassemblies it
     handles: mating loosely held subassemblies is harder than mating ones whose parts lock
-    each other. The bound is 0 (no cheaper valid bound is known), so AO* under this cost is
-    uniform-cost search.
+    each other. Bound: a part has at least the freedom inside a side that it has inside the
+    whole node (fewer parts to hit), so the first split of a node S of three or more parts
+    costs at least H(S) minus the largest single-part term (one side may be a single part);
+    0 for two parts.
     """
 
     name: str = "entropy"
     direction_change: float = 0.0
     exact_bound: bool = False
-    additive_bound: ClassVar[bool] = True
+    additive_bound: ClassVar[bool] = False  # the bound is not a sum of totals
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         return subassembly_entropy(assembly, batch.base) + subassembly_entropy(
@@ -305,6 +315,10 @@ class Entropy(_Base):
     def arc_weights(self, graph: AndOrGraph) -> np.ndarray:
         per_node = subassembly_entropy(graph.assembly, graph.node_masks)
         return per_node[graph.arc_base] + per_node[graph.arc_moving]
+
+    def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        total, largest = _entropy_terms(assembly, nodes)
+        return np.where(popcounts(nodes) >= 3, np.maximum(total - largest, 0.0), 0.0)
 
 
 @dataclass(frozen=True)
@@ -354,7 +368,8 @@ class TaskWeights(_Base):
                 arcs = graph.arcs_of(node)
                 sides = graph.node_masks[graph.arc_moving[arcs.start : arcs.stop]]
                 bases = graph.node_masks[graph.arc_base[arcs.start : arcs.stop]]
-                found = bool(np.any((sides == side) | (bases == side)))
+                s = mask_constant(side, sides)
+                found = bool(np.any(same_masks(sides, s) | same_masks(bases, s)))
             if not found:
                 raise InputError(
                     self.source or None,

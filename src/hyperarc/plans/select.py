@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from hyperarc.andor import AndOrGraph, Expander, generate
 from hyperarc.errors import InputError
 from hyperarc.model.assembly import Assembly
+from hyperarc.model.masks import mask_ints
 from hyperarc.plans.aostar import ao_star
 from hyperarc.plans.best import Goal, Plan, best_plans
 from hyperarc.plans.costs import PlanCost, TaskWeights, parse_side
@@ -46,7 +47,7 @@ def _check_tasks_implicit(assembly: Assembly, cost: TaskWeights, expander: Expan
     node by `node_problem`)."""
     for parent, side in cost.tasks:
         splits = expander([parent])
-        sides = {int(m) for m in splits.moving} | {int(b) for b in splits.base}
+        sides = {*mask_ints(splits.moving), *mask_ints(splits.base)}
         if side not in sides or node_problem(assembly, parent, expander) is not None:
             raise InputError(
                 cost.source or None,
@@ -64,8 +65,8 @@ def node_problem(assembly: Assembly, piece: int, expander: Expander) -> str | No
     while stack:
         node = stack.pop()
         splits = expander([node])
-        for base, moving in zip(splits.base, splits.moving, strict=True):
-            for child in (int(base), int(moving)):
+        for base, moving in zip(mask_ints(splits.base), mask_ints(splits.moving), strict=True):
+            for child in (base, moving):
                 if child == piece:
                     return None
                 if child & piece == piece and child not in seen:

@@ -45,6 +45,7 @@ import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
+from hyperarc.model.masks import mask_ints
 from hyperarc.plans.best import TIP, Goal
 
 STRATEGIES = ("fixed", "precedence", "andor")
@@ -188,8 +189,10 @@ class ScheduleSetup:
         sequence = tuple(first_sequence(tree, graph.assembly.product))
         m = graph.node_masks
         pairs = frozenset(
-            (min(int(b), int(v)), max(int(b), int(v)))
-            for b, v in zip(m[graph.arc_base], m[graph.arc_moving], strict=True)
+            (min(b, v), max(b, v))
+            for b, v in zip(
+                mask_ints(m[graph.arc_base]), mask_ints(m[graph.arc_moving]), strict=True
+            )
         )
         return cls(graph, tree, sequence, fixture_slots, pairs)
 
