@@ -19,7 +19,7 @@ import os
 import re
 import sys
 import warnings
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
@@ -95,7 +95,6 @@ def read_bodies(
     path: str | Path,
     *,
     split: Split = "auto",
-    progress: Callable[[str], None] | None = None,
 ) -> tuple[Body, ...]:
     """The bodies of a CAD file or of a folder of mesh files, each a part.
 
@@ -118,8 +117,6 @@ def read_bodies(
         if not files:
             raise InputError(source, None, "expected a folder of mesh files (.stl .obj .glb .ply)")
         for file in files:
-            if progress:
-                progress(f"reading {file.name}")
             for name, mesh in _load_meshes(trimesh, file):
                 raw.append((file.stem if name is None else f"{file.stem}.{name}", mesh))
     else:
@@ -127,8 +124,6 @@ def read_bodies(
             raise InputError(
                 source, None, "expected a CAD file: .step .stp .stl .obj .glb .gltf .ply .off"
             )
-        if progress:
-            progress(f"reading {path.name}")
         raw = [(name or path.stem, mesh) for name, mesh in _load_meshes(trimesh, path)]
     raw = [(n, m) for n, m in raw if len(m.faces)]
     if not raw:

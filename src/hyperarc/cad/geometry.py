@@ -151,27 +151,27 @@ def blocking(
     length: float,
     *,
     resolution: int = DEFAULT_RESOLUTION,
-    progress: Callable[[str], None] | None = None,
+    progress: Callable[[int], None] | None = None,
 ) -> tuple[frozenset[tuple[int, int, int]], int]:
     """Global blocking: ``(d, i, j)`` for "body i hits body j translating along d".
 
     Returns the triples and the number of rays cast. `length` is the absolute tolerance
-    (module docstring); `resolution` the number of coarse lines across the model.
+    (module docstring); `resolution` the number of coarse lines across the model;
+    `progress(k)` is called after the k-th pair of opposite directions is swept.
     """
     found: set[tuple[int, int, int]] = set()
     rays = 0
     families = directions.representatives()
-    for done, d in enumerate(families):
+    for done, d in enumerate(families, 1):
         vector = np.asarray(directions.directions[d].vector, dtype=float)
         back = directions.opposite[d]
-        if progress:
-            name = directions.directions[d].name
-            progress(f"sweeping along ±{name.lstrip('+')} ({done + 1}/{len(families)})")
         env = _Envelopes(bodies, vector)
         for i, j in _blocked_pairs(env, length, resolution):
             found.add((d, i, j))
             found.add((back, j, i))
         rays += env.rays
+        if progress:
+            progress(done)
     return frozenset(found), rays
 
 

@@ -14,7 +14,7 @@ import math
 import os
 import stat
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from itertools import product
 from pathlib import Path
@@ -41,6 +41,7 @@ from hyperarc.cad.geometry import (
 from hyperarc.errors import InputError
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import AXIS_DIRECTIONS, DirectionSet, make_direction_set
+from hyperarc.progress import StepProgress, report
 
 #: Bump when the derivation changes, so that old cache files are not reused.
 CACHE_VERSION = 2
@@ -249,9 +250,13 @@ def derive_model(
     options: ImportOptions,
     *,
     source: str = "",
-    progress: Callable[[str], None] | None = None,
+    progress: StepProgress | None = None,
 ) -> CadModel:
-    """Contacts, local free lists and global blocking of `bodies` (seed section II)."""
+    """Contacts, local free lists and global blocking of `bodies` (seed section II).
+
+    `progress(done, total)` counts the steps: the contacts, then one sweep per pair of
+    opposite directions.
+    """
     start = time.perf_counter()
     options = options.checked()
     extra = direction_spec(options.directions)
@@ -268,11 +273,15 @@ def derive_model(
             parameter="drop_small",
         )
     bodies = kept
-    if progress:
-        progress("finding contacts")
+    steps = 1 + len(directions.representatives())
     patches = contact_geometry(bodies, length)
+    report(progress, 1, steps)
     triples, rays = blocking(
-        bodies, directions, length, resolution=options.resolution, progress=progress
+        bodies,
+        directions,
+        length,
+        resolution=options.resolution,
+        progress=None if progress is None else lambda k: progress(1 + k, steps),
     )
     names = [b.name for b in bodies]
     contacts = tuple(
@@ -360,7 +369,7 @@ def import_cad(
     options: ImportOptions | None = None,
     *,
     use_cache: bool = True,
-    progress: Callable[[str], None] | None = None,
+    progress: StepProgress | None = None,
 ) -> CadModel:
     """Read a CAD file (or folder of meshes) and derive its model, reusing a cached one."""
     path = Path(path)
@@ -377,7 +386,8 @@ def import_cad(
                 return model
         except (OSError, ValueError, KeyError, TypeError):
             pass  # a damaged cache file is recomputed and replaced
-    bodies = read_bodies(path, split=options.split, progress=progress)
+    report(progress, 0, None)
+    bodies = read_bodies(path, split=options.split)
     model = derive_model(bodies, options, source=str(path), progress=progress)
     warn_open_bodies(str(path), model.open_bodies)
     if target is not None:

@@ -5,10 +5,7 @@ Planning commands read CAD files too: `cli.common.open_product` hands them to `o
 
 from __future__ import annotations
 
-import sys
 import warnings
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Annotated
 
@@ -44,36 +41,20 @@ def parse_directions(text: str) -> int | tuple[tuple[float, float, float], ...]:
     return tuple(vectors)  # type: ignore[return-value]
 
 
-@contextmanager
-def _progress(enabled: bool) -> Iterator[object]:
-    """A spinner with the current import stage on an interactive terminal, else nothing."""
-    if not (enabled and sys.stderr.isatty()):
-        yield None
-        return
-    from rich.console import Console
-    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-
-    with Progress(
-        SpinnerColumn(),
-        TextColumn("{task.description}"),
-        TimeElapsedColumn(),
-        console=Console(stderr=True),
-        transient=True,
-    ) as bar:
-        task = bar.add_task("importing", total=None)
-        yield lambda stage: bar.update(task, description=f"importing: {stage}")
-
-
 def open_cad(
     file: Path, options: ImportOptions | None = None, *, use_cache: bool = True
 ) -> CadModel:
     """Import a CAD file for a command, printing each warning (open bodies) as one line."""
     from hyperarc.cad.bodies import CadWarning
     from hyperarc.cad.model import import_cad
+    from hyperarc.cli.common import terminal_progress
 
-    with warnings.catch_warnings(record=True) as caught, _progress(True) as report:
+    with (
+        warnings.catch_warnings(record=True) as caught,
+        terminal_progress(f"importing {file.name}") as progress,
+    ):
         warnings.simplefilter("always", CadWarning)
-        model = import_cad(file, options, use_cache=use_cache, progress=report)  # type: ignore[arg-type]
+        model = import_cad(file, options, use_cache=use_cache, progress=progress)
     for warning in caught:
         if issubclass(warning.category, CadWarning):
             typer.echo(f"hyperarc: warning: {warning.message}", err=True)
