@@ -172,12 +172,22 @@ def _range(low: float | None, high: float | None) -> str:
     return f"a value <= {high:g}"
 
 
-def printable_line(text: str) -> str:
-    """`text` as one terminal-safe line: whitespace runs become one space, and control
-    characters, lone surrogates and other unprintable characters are shown escaped."""
+#: The longest error line the CLI prints; a longer message is cut in the middle.
+MAX_ERROR_LINE = 600
+
+
+def printable_line(text: str, limit: int = MAX_ERROR_LINE) -> str:
+    """`text` as one terminal-safe line: whitespace runs become one space, control
+    characters, lone surrogates and other unprintable characters are shown escaped, and a
+    line longer than `limit` keeps its start and end (a message must never repeat the input).
+    """
     joined = " ".join(text.split())
-    if joined.isprintable():
-        return joined
-    return "".join(
-        c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in joined
-    )
+    if not joined.isprintable():
+        joined = "".join(
+            c if c.isprintable() else c.encode("unicode_escape").decode("ascii") for c in joined
+        )
+    if len(joined) > limit:
+        head = limit * 2 // 3
+        tail = limit - head - 5
+        joined = f"{joined[:head]} ... {joined[-tail:]}"
+    return joined

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import ParameterError
 from hyperarc.feasibility.checkers import (
     AttachmentCheck,
     SplitBatch,
@@ -322,7 +323,7 @@ def explain_node(
     """
     node = int(node)
     if node <= 0 or node & ~assembly.product:
-        raise ValueError(f"node {node:#x} is not a subassembly of the product")
+        raise ParameterError("node", f"{node:#x} is not a subassembly of the product")
     chosen = resolve_checkers(assembly, checkers, replace_defaults=replace_defaults)
     if node & (node - 1) == 0:
         return NodeExplanation(assembly, node, 0, 0, (), ())

@@ -13,7 +13,7 @@ import typer
 from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_dead_ends, explain_node
 from hyperarc.cli.app import app
 from hyperarc.cli.common import build_graph, open_product, print_json
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 from hyperarc.export import GRAPH_SUFFIXES
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
@@ -177,7 +177,7 @@ def explain_command(
             raise InputError(
                 "--node",
                 None,
-                f"'{node}' names no subassembly (expected part names of "
+                f"{excerpt(node)} names no subassembly (expected part names of "
                 f"{assembly.name or file} joined as in FPM, or with + when names are longer)",
             ) from None
     explanation = explain_node(assembly, mask, max_candidates=DEFAULT_MAX_CANDIDATES)

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from hyperarc.andor import AndOrGraph, Expander, generate
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.aostar import ao_star
@@ -129,7 +129,10 @@ def parse_state(assembly: Assembly, state: str | Sequence[str]) -> tuple[int, ..
             mask = parse_side(assembly, name)
         except KeyError:
             raise InputError(
-                None, f"item {place + 1}", f"'{name}' names no subassembly", parameter="state"
+                None,
+                f"item {place + 1}",
+                f"{excerpt(name)} names no subassembly",
+                parameter="state",
             ) from None
         if mask & covered:
             raise InputError(

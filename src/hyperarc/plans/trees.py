@@ -17,7 +17,7 @@ from itertools import islice
 import networkx as nx
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, excerpt
 from hyperarc.model.assembly import bits
 
 
@@ -177,7 +177,7 @@ def parse_tree(graph: AndOrGraph, text: str, source: str | None = None) -> Solut
         try:
             node = graph.assembly.parse_node(tokens[pos])
         except KeyError:
-            raise fail(f"'{tokens[pos]}' names no subassembly") from None
+            raise fail(f"{excerpt(tokens[pos])} names no subassembly") from None
         pos += 1
         if pos < len(tokens) and tokens[pos] == ")":
             pos += 1

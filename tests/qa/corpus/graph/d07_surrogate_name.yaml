@@ -1,0 +1,3 @@
+parts: [A, B]
+contacts: [[A, B]]
+name: "X\ud800Y"

@@ -1,0 +1,3 @@
+parts: [A, B]
+contacts: [[A, B]]
+directions: {"d\e[31m": [1, 1, 0]}

@@ -1,0 +1,2 @@
+parts: [A]
+parts: [A, B]

@@ -1,0 +1,1 @@
+parts: !!python/object/apply:os.system [echo]
