@@ -24,7 +24,7 @@
     // start at the product (top centre) and the rest is a drag away.
     var rect = svg.getBoundingClientRect();
     var minScale = 0.6;
-    var scale = Math.max(Math.min(rect.width / full.w, rect.height / full.h), minScale);
+    var scale = Math.max(0.95 * Math.min(rect.width / full.w, rect.height / full.h), minScale);
     box.w = rect.width / scale;
     box.h = rect.height / scale;
     box.x = full.x + (full.w - box.w) / 2;
