@@ -30,7 +30,7 @@ def report_command(
     file: Annotated[
         Path,
         typer.Argument(
-            help="Product (assembly file or blocking-graph folder), or a part file (PART.yaml)."
+            help="Product (assembly file, blocking-graph folder or CAD model), or a part file."
         ),
     ],
     out: Annotated[Path, typer.Option("--out", help="The HTML file to write.")],
