@@ -99,5 +99,5 @@ def batch_command(
         write_results(result, target)
     typer.echo(
         f"{len(result.rows)} products ({result.failed} failed) on {result.workers} "
-        f"workers; wrote {', '.join(map(str, written))}"
+        f"worker{'' if result.workers == 1 else 's'}; wrote {', '.join(map(str, written))}"
     )
