@@ -25,7 +25,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 import shapely
@@ -273,7 +273,8 @@ def _first_crossing(pts: list[tuple[float, float]]) -> str:
     """
     n = len(pts)
     xy = np.asarray(pts)
-    edges = shapely.linestrings(np.stack([xy, np.roll(xy, -1, axis=0)], axis=1))
+    # An array of n edges (the stubs also allow one LineString, which n >= 3 never gives).
+    edges = cast(np.ndarray, shapely.linestrings(np.stack([xy, np.roll(xy, -1, axis=0)], axis=1)))
     first, second = shapely.STRtree(edges).query(edges, predicate="intersects")
     gap = np.abs(first - second)
     crossing = (gap > 1) & (gap < n - 1)
