@@ -7,14 +7,14 @@ from __future__ import annotations
 
 import warnings
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from hyperarc.cli.app import app
 from hyperarc.errors import InputError
 
-if False:  # typing only: importing hyperarc.cad pulls in numpy/scipy at start-up
+if TYPE_CHECKING:  # importing hyperarc.cad pulls in numpy/scipy: only when a command runs
     from hyperarc.cad.model import CadModel, ImportOptions
 
 

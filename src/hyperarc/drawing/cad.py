@@ -141,11 +141,6 @@ def _placements(
     return out
 
 
-def _size(bodies: Sequence[Body]) -> tuple[np.ndarray, np.ndarray, float]:
-    lo, hi = _bounds([(b.mesh.bounds[0], b.mesh.bounds[1]) for b in bodies])
-    return lo, hi, float(np.linalg.norm(hi - lo))
-
-
 def step_pngs(
     bodies: Sequence[Body], replay: Replay, vectors: dict[str, np.ndarray]
 ) -> list[tuple[str, bytes]]:
