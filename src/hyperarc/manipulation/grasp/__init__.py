@@ -7,7 +7,12 @@
 `descent`   the mechanics without step functions (``simulate_action``, ``simulate_plan``).
 """
 
-from hyperarc.manipulation.grasp.descent import orientation_error, simulate_action, simulate_plan
+from hyperarc.manipulation.grasp.descent import (
+    orientation_error,
+    shortest_plan_by_simulation,
+    simulate_action,
+    simulate_plan,
+)
 from hyperarc.manipulation.grasp.goldberg import GoldbergPlan, goldberg_plan
 from hyperarc.manipulation.grasp.plans import (
     ACTIONS,
@@ -41,6 +46,7 @@ __all__ = [
     "orienting_plan",
     "push_grasp_function",
     "push_step_function",
+    "shortest_plan_by_simulation",
     "simulate_action",
     "simulate_plan",
     "squeeze_function",

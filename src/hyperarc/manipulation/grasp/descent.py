@@ -72,6 +72,60 @@ def simulate_plan(part: Part, plan: OrientingPlan, theta: np.ndarray) -> np.ndar
     return theta
 
 
+def shortest_plan_by_simulation(
+    part: Part, action: str, period: float, max_length: int = 5, rotations: int = 720
+) -> int | None:
+    """Length of the shortest plan found by exhaustive search with the mechanics alone.
+
+    The independent check of the step functions and the plan search: no extrema, no step
+    function, no critical rotations. The stable orientations are the distinct outcomes of one
+    simulated action from 1440 starts (merged within 1e-5 rad, modulo ``period``); every plan of
+    up to ``max_length`` actions whose gripper rotations lie on a grid of ``rotations`` values
+    per period is tried (breadth first over the sets of orientations it may leave, each set met
+    once), each rotation's outcome simulated from every stable orientation. Returns the length
+    of the first plan leaving a single orientation, or ``None``. A plan that needs a rotation
+    window narrower than the grid is missed, so the result is an upper bound on the shortest
+    length over all rotations; a shorter plan than the planner's would expose a planner bug.
+    """
+    dense = np.linspace(0.0, 2 * math.pi, 1440, endpoint=False) + 1.234e-4
+    stable = _distinct_orientations(simulate_action(part, action, dense), period)
+    if len(stable) == 1:
+        return 1
+    betas = (np.arange(rotations) + 0.5) * period / rotations
+    starts = (stable[:, None] - betas[None, :]).ravel()
+    outcome = simulate_action(part, action, starts).reshape(len(stable), rotations)
+    gap = np.abs((outcome[..., None] - stable + period / 2) % period - period / 2)
+    # after[i, b]: the stable orientation reached from stable i with gripper rotation b
+    after = np.argmin(gap, axis=-1)
+    frontier = {frozenset(range(len(stable)))}
+    seen = set(frontier)
+    for length in range(2, max_length + 1):
+        following = set()
+        for state in frontier:
+            rows = after[sorted(state)]
+            for b in range(rotations):
+                reached = frozenset(rows[:, b].tolist())
+                if len(reached) == 1:
+                    return length
+                if reached not in seen:
+                    seen.add(reached)
+                    following.add(reached)
+        frontier = following
+    return None
+
+
+def _distinct_orientations(theta: np.ndarray, period: float, tolerance: float = 1e-5) -> np.ndarray:
+    """The distinct values of ``theta`` modulo ``period`` (those within ``tolerance`` merged)."""
+    values = np.sort(np.mod(theta, period))
+    kept = [float(values[0])]
+    for x in values[1:]:
+        if x - kept[-1] > tolerance:
+            kept.append(float(x))
+    if len(kept) > 1 and kept[0] + period - kept[-1] <= tolerance:
+        kept.pop()
+    return np.array(kept)
+
+
 def orientation_error(theta: np.ndarray, target: float, period: float) -> np.ndarray:
     """Distance of each orientation to `target` modulo `period` (the plan's symmetry)."""
     return np.abs((np.asarray(theta) - target + period / 2.0) % period - period / 2.0)

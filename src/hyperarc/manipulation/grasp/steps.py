@@ -263,7 +263,42 @@ def _unfold(f: StepFunction, period: float) -> StepFunction:
 
 
 def push_grasp_function(part: Part) -> StepFunction:
-    """Push-grasp function g = s o p: push with one jaw, then close the other (Goldberg 1993)."""
+    """Push-grasp function g = s o p: push with one jaw, then close the other (Goldberg 1993).
+
+    Derivation, in the gripper frame (jaws parallel to y, closing along x; ``theta`` the part's
+    orientation relative to the gripper; frictionless jaws, quasi-static motion):
+
+    1. *Push.* One jaw moves along ``+x`` alone and meets the part's lowest-``x`` hull point.
+       The contact force is ``+x`` through the contact vertex ``c`` (frictionless), so its moment
+       about the centre of mass is ``-c_y``, and ``c_y = r'(theta)`` for the radius function
+       ``r(theta) = -min_i x_i(theta)`` (`hyperarc.manipulation.geometry.radius_function`):
+       the part turns downhill on ``r`` whatever its support (Mason 1986; the sense of rotation
+       of a pushed part depends only on where the force line passes the centre of mass).
+       It stops where ``r`` has a local minimum, an edge flush with the jaw whose foot of the
+       perpendicular from the centre of mass lies inside it. So the push maps ``theta`` to the
+       minimum of its basin between the neighbouring local maxima of ``r``: the push function
+       ``p``, a step function of period ``2 pi`` (`push_step_function`).
+    2. *Grasp.* With the part resting on the first jaw at ``p(theta)``, the second jaw closes.
+       Both jaws now press along ``x``: the part turns downhill on the diameter function
+       ``d(theta) = r(theta) + r(theta + pi)`` (Goldberg 1993, the squeeze), starting from
+       ``p(theta)``, to the minimum of ``d`` in the squeeze step holding ``p(theta)``: ``s``.
+       ``p(theta)`` is an edge flush with a jaw, which is a kink of ``d``; if it is also a
+       minimum of ``d`` the part does not turn at all.
+    3. *Composition.* ``g(theta) = s(p(theta))``: constant on each push step, so a step function
+       whose boundaries are a subset of the push function's (neighbouring push steps with the
+       same squeeze outcome merge, around the wrap too). A stable push orientation exactly on
+       a squeeze maximum would make ``s`` ambiguous there; it is refused (`ValueError`).
+    4. *Period.* ``p`` has period ``2 pi / k`` for a ``k``-fold symmetric hull about the centre
+       of mass, ``s`` has period ``pi`` besides, so ``g`` repeats every ``2 pi / k``; the function
+       is reduced to its smallest period (`_reduce_period`), the symmetry up to which a plan
+       orients.
+
+    Everything depends on the centre of mass through ``r`` (steps 1 and 3); the squeeze alone
+    does not. The tests check ``g`` against the descent of the mechanics
+    (`hyperarc.manipulation.grasp.descent.simulate_action`), and plan lengths against an
+    exhaustive search of short plans run through those mechanics
+    (`hyperarc.manipulation.grasp.descent.shortest_plan_by_simulation`).
+    """
     push = _unfold(push_step_function(part), TWO_PI)
     squeeze = _unfold(squeeze_function(part), TWO_PI)
     outcomes = []
