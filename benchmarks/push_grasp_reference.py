@@ -54,6 +54,8 @@ def main(count: int, exhaustive: int) -> None:
             searched += 1
             found = grasp.shortest_plan_by_simulation(part, "push-grasp", plan.period)
             search_equal += found == plan.length
+            if found != plan.length:
+                print(f"polygon {k}: planner {plan.length}, exhaustive search {found}")
         if hull_plan.length != plan.length:
             shorter += hull_plan.length < plan.length
             longer += hull_plan.length > plan.length

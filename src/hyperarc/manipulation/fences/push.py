@@ -154,6 +154,250 @@ def slides_along_fence(push_angle: float, belt_angle: float, fence_friction: flo
     return abs(delta) > math.atan(fence_friction) and abs(delta) < math.pi / 2
 
 
+@dataclass(eq=False)
+class _Batch:
+    """A batch being pushed by one fence: its constants and its state, one entry per sample.
+
+    Frame: the fence pushes along +y; ``phi`` is the part's turn in that frame, ``contact``
+    the hull vertex on the fence, ``along`` the centre of mass along the fence (downstream
+    positive), ``pushed`` the push distance so far, ``warm`` the last twist (a warm start).
+    """
+
+    hull: np.ndarray
+    rho: float
+    points: np.ndarray
+    pressures: np.ndarray
+    slide: float
+    sigma: float
+    tilt: float
+    fence_friction: float
+    fence_length: float | None
+    phi: np.ndarray
+    contact: np.ndarray
+    along: np.ndarray
+    limit: np.ndarray
+    pushed: np.ndarray
+    flush: np.ndarray
+    released: np.ndarray
+    sticking: np.ndarray
+    active: np.ndarray
+    warm: np.ndarray
+
+    def rates(
+        self, idx: np.ndarray, angle: np.ndarray, vertex: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Turning rate and sideways velocity per unit push of samples ``idx`` (`twists`)."""
+        rotated = _rotate(self.points[idx], angle)
+        c = _rotate(self.hull[vertex] / self.rho, angle)
+        if self.fence_friction > 0:
+            tw, stuck = solve_fence_twists(
+                rotated,
+                self.pressures[idx],
+                c,
+                friction=self.fence_friction,
+                slide=self.slide,
+                sigma=self.sigma,
+                initial=self.warm[idx],
+            )
+            self.sticking[idx[stuck]] = True
+        else:
+            tw = solve_twists(rotated, self.pressures[idx], c, initial=self.warm[idx])
+        self.warm[idx, 0] = tw.vx
+        self.warm[idx, 1] = tw.omega * 1.0
+        return tw.omega / self.rho, tw.vx
+
+
+def _start(
+    part: Part,
+    supports: SupportBatch,
+    theta: np.ndarray,
+    push_angle: float,
+    distance: float,
+    fence_length: float | None,
+    belt_angle: float | None,
+    entry: float,
+    fence_friction: float,
+) -> _Batch:
+    """The batch at first contact: each part touches the fence with its lowest vertex."""
+    count = len(theta)
+    if fence_length is not None:
+        if belt_angle is None:
+            raise ValueError("a finite fence needs the belt's direction")
+        slide, sigma = fence_slide_rate(push_angle, belt_angle)
+        if fence_friction > 0 and not slides_along_fence(push_angle, belt_angle, fence_friction):
+            raise ValueError("the part would not slide: the fence is too square to the belt")
+    else:
+        slide, sigma = 0.0, 1.0
+    rho = part.radius
+    hull = part.hull_about_com
+    phi = theta - push_angle + math.pi / 2
+    contact = _lowest_vertex(hull, phi)
+    limit = np.full(count, float(distance))
+    if not math.isfinite(distance):
+        # Guards only: an infinite fence ends the push once flush (a hull always finds a stable
+        # edge); a finite one once the part has slid past its end.
+        limit[:] = 400.0 * rho if fence_length is None else 4.0 * (fence_length + rho) / slide
+    return _Batch(
+        hull=hull,
+        rho=rho,
+        points=supports.points / rho,
+        pressures=supports.pressures,
+        slide=slide,
+        sigma=sigma,
+        # Friction at a sliding contact leans the force back against the downstream slide.
+        tilt=-fence_friction * sigma,
+        fence_friction=fence_friction,
+        fence_length=fence_length,
+        phi=phi,
+        contact=contact,
+        along=entry - sigma * _rotate_x(hull[contact], phi),  # centre of mass along the fence
+        limit=limit,
+        pushed=np.zeros(count),
+        flush=np.zeros(count, dtype=bool),
+        released=np.zeros(count, dtype=bool),
+        sticking=np.zeros(count, dtype=bool),
+        active=np.ones(count, dtype=bool),
+        warm=np.zeros((count, 2)),
+    )
+
+
+def _step_budget(part: Part, batch: _Batch, step: float, distance: float) -> int:
+    """Loop guard for `push_parts`; `ParameterError` when a push would need too many steps."""
+    longest = float(np.max(batch.limit))
+    needed = longest / step
+    if not needed <= MAX_PUSH_STEPS:
+        # Blame the step only if the default step would have done.
+        blame = (
+            "step"
+            if longest / default_step(part) <= MAX_PUSH_STEPS
+            else ("distance" if math.isfinite(distance) else "fence_length")
+        )
+        raise ParameterError(
+            blame,
+            f"a push of up to {longest:.4g} in steps of {step:.4g} needs "
+            f"{needed:.3g} integration steps; at most {MAX_PUSH_STEPS:g}",
+        )
+    return 4 * int(needed) + 10_000
+
+
+def _turn(
+    batch: _Batch, idx: np.ndarray, h: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Turning rate and sideways velocity over one step by the midpoint rule, and who turns."""
+    p0 = batch.phi[idx]
+    v0 = batch.contact[idx]
+    omega = np.zeros(len(idx))
+    # A flush part translates along the fence's force direction (no turn, no sliding
+    # friction moment): relative to the belt, (tilt, 1) per unit push.
+    vx = np.full(len(idx), batch.tilt)
+    turning = ~batch.flush[idx]
+    if turning.any():
+        ti = idx[turning]
+        w0, _ = batch.rates(ti, p0[turning], v0[turning])
+        mid = p0[turning] + 0.5 * h[turning] * w0
+        w1, vx1 = batch.rates(ti, mid, v0[turning])
+        omega[turning] = w1
+        vx[turning] = vx1
+    return omega, vx, turning
+
+
+def _contact_switch(
+    batch: _Batch, idx: np.ndarray, omega: np.ndarray, turning: np.ndarray, new_phi: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Stop a step at the next contact switch inside it: ``(new contact, step fraction)``.
+
+    The edge from the contact vertex to one of its neighbours comes flush; the nearer tie
+    angle ahead is taken (the edge behind lies about pi away), so a step never jumps over a
+    short edge. A stable flush edge stays (`flush` is set); an unstable one is stepped past.
+    ``new_phi`` is updated in place.
+    """
+    hull = batch.hull
+    p0 = batch.phi[idx]
+    v0 = batch.contact[idx]
+    new_contact = v0.copy()
+    fraction = np.ones(len(idx))
+    forward = omega > 0
+    best_gap = np.full(len(idx), np.inf)
+    best_next = v0.copy()
+    count_h = len(hull)
+    for offset in (1, -1):
+        nb = (v0 + offset) % count_h
+        d = hull[nb] - hull[v0]
+        tie = np.arctan2(-d[:, 1], d[:, 0])
+        gap = np.where(forward, np.mod(tie - p0, math.pi), np.mod(p0 - tie, math.pi))
+        closer = gap < best_gap
+        best_gap = np.where(closer, gap, best_gap)
+        best_next = np.where(closer, nb, best_next)
+    span = new_phi - p0
+    event = turning & (omega != 0) & (best_gap <= np.abs(span))
+    if event.any():
+        e = np.flatnonzero(event)
+        a = hull[v0[e]]
+        b = hull[best_next[e]]
+        gap = np.where(forward[e], best_gap[e], -best_gap[e])
+        f = np.clip(gap / span[e], 0.0, 1.0)
+        phi_e = p0[e] + gap
+        xa = _rotate_x(a, phi_e)
+        xb = _rotate_x(b, phi_e)
+        # Stable iff the fence's resultant through the centre of mass (along the force
+        # direction, leaning by the fence friction) meets the edge between its ends.
+        ya = np.sin(phi_e) * a[:, 0] + np.cos(phi_e) * a[:, 1]
+        foot = batch.tilt * ya
+        stable = (np.minimum(xa, xb) < foot) & (np.maximum(xa, xb) > foot)
+        # Stop at the flush angle; a stable edge stays, an unstable one is stepped past.
+        nudge = np.where(forward[e], 1e-9, -1e-9)
+        new_phi[e] = np.where(stable, phi_e, phi_e + nudge)
+        new_contact[e] = np.where(stable, v0[e], best_next[e])
+        fraction[e] = np.where(stable, 1.0, f)
+        batch.flush[idx[e[stable]]] = True
+    return new_contact, fraction
+
+
+def _leave_fence_end(
+    batch: _Batch,
+    idx: np.ndarray,
+    turning: np.ndarray,
+    new_phi: np.ndarray,
+    new_contact: np.ndarray,
+    new_along: np.ndarray,
+    ds: np.ndarray,
+) -> None:
+    """Release the parts whose contact passes the finite fence's downstream end in this step.
+
+    The release is interpolated inside the step (the contact moves almost linearly); a switch
+    onto a vertex (or edge) already past the end also ends the contact. ``new_phi``,
+    ``new_along`` and ``ds`` are updated in place; `released` and `active` are set.
+    """
+    hull, sigma, fence_length = batch.hull, batch.sigma, batch.fence_length
+    assert fence_length is not None
+    p0 = batch.phi[idx]
+    v0 = batch.contact[idx]
+    along = batch.along
+    flush = batch.flush
+    was_flush = ~turning
+    old_tip = np.where(was_flush, along[idx], along[idx] + sigma * _rotate_x(hull[v0], p0))
+    # The contact of the step's start followed to its end (or to the contact switch).
+    same_tip = np.where(was_flush, new_along, new_along + sigma * _rotate_x(hull[v0], new_phi))
+    changed = (new_contact != v0) | (flush[idx] & turning)
+    new_tip = np.where(
+        flush[idx], new_along, new_along + sigma * _rotate_x(hull[new_contact], new_phi)
+    )
+    passed = same_tip > fence_length
+    late = ~passed & changed & (new_tip > fence_length)
+    if passed.any():
+        o = np.flatnonzero(passed)
+        width = same_tip[o] - old_tip[o]
+        g = np.clip((fence_length - old_tip[o]) / np.where(width > 0, width, 1.0), 0.0, 1.0)
+        g = np.where(width > 0, g, 0.0)
+        new_phi[o] = p0[o] + g * (new_phi[o] - p0[o])
+        new_along[o] = along[idx[o]] + g * (new_along[o] - along[idx[o]])
+        ds[o] = ds[o] * g
+        flush[idx[o]] = was_flush[o] | (flush[idx[o]] & (g >= 1.0))
+    ended = passed | late
+    batch.released[idx[ended]] = True
+    batch.active[idx[ended]] = False
+
+
 def push_parts(
     part: Part,
     supports: SupportBatch,
@@ -176,186 +420,52 @@ def push_parts(
     ``belt_angle`` (the belt's direction of motion), a fence segment that the part enters with
     its contact at ``entry`` (distance downstream of the fence's upstream end) and leaves past
     its downstream end. ``theta0`` is one orientation per sample (or one for all).
+    `push_over_fence` takes a `Fence` and a `Conveyor` instead.
+
+    Each step of push distance: the twists by the midpoint rule (`_turn`), cut short at a
+    contact switch (`_contact_switch`) and, on a finite fence, at its end (`_leave_fence_end`).
     """
     count = len(supports)
     theta = np.broadcast_to(np.asarray(theta0, dtype=float), (count,)).copy()
     _check_push(distance, fence_length, entry, fence_friction, step)
     if step is None:
         step = default_step(part)
-    if fence_length is not None:
-        if belt_angle is None:
-            raise ValueError("a finite fence needs the belt's direction")
-        slide, sigma = fence_slide_rate(push_angle, belt_angle)
-        if fence_friction > 0 and not slides_along_fence(push_angle, belt_angle, fence_friction):
-            raise ValueError("the part would not slide: the fence is too square to the belt")
-    else:
-        slide, sigma = 0.0, 1.0
-    rho = part.radius
-    hull = part.hull_about_com
-    points = supports.points / rho
-    pressures = supports.pressures
-    # Friction at a sliding contact leans the force back against the downstream slide.
-    tilt = -fence_friction * sigma
-    phi = theta - push_angle + math.pi / 2
-    limit = np.full(count, float(distance))
-    pushed = np.zeros(count)
-    flush = np.zeros(count, dtype=bool)
-    released = np.zeros(count, dtype=bool)
-    sticking = np.zeros(count, dtype=bool)
-    active = np.ones(count, dtype=bool)
-    contact = _lowest_vertex(hull, phi)
-    along = entry - sigma * _rotate_x(hull[contact], phi)  # centre of mass along the fence
-    warm = np.zeros((count, 2))
+    batch = _start(
+        part, supports, theta, push_angle, distance, fence_length, belt_angle, entry, fence_friction
+    )
+    max_steps = _step_budget(part, batch, step, distance)
     traces: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-    if not math.isfinite(distance):
-        # Guards only: an infinite fence ends the push once flush (a hull always finds a stable
-        # edge); a finite one once the part has slid past its end.
-        guard = 400.0 * rho if fence_length is None else 4.0 * (fence_length + rho) / slide
-        limit[:] = guard
-    needed = float(np.max(limit)) / step
-    if not needed <= MAX_PUSH_STEPS:
-        # Blame the step only if the default step would have done.
-        blame = (
-            "step"
-            if float(np.max(limit)) / default_step(part) <= MAX_PUSH_STEPS
-            else ("distance" if math.isfinite(distance) else "fence_length")
-        )
-        raise ParameterError(
-            blame,
-            f"a push of up to {float(np.max(limit)):.4g} in steps of {step:.4g} needs "
-            f"{needed:.3g} integration steps; at most {MAX_PUSH_STEPS:g}",
-        )
-    max_steps = 4 * int(needed) + 10_000
     steps_done = 0
-
-    def rates(
-        idx: np.ndarray, angle: np.ndarray, vertex: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray]:
-        rotated = _rotate(points[idx], angle)
-        c = _rotate(hull[vertex] / rho, angle)
-        if fence_friction > 0:
-            tw, stuck = solve_fence_twists(
-                rotated,
-                pressures[idx],
-                c,
-                friction=fence_friction,
-                slide=slide,
-                sigma=sigma,
-                initial=warm[idx],
-            )
-            sticking[idx[stuck]] = True
-        else:
-            tw = solve_twists(rotated, pressures[idx], c, initial=warm[idx])
-        warm[idx, 0] = tw.vx
-        warm[idx, 1] = tw.omega * 1.0
-        return tw.omega / rho, tw.vx
-
-    while active.any():
+    while batch.active.any():
         if record:
-            traces.append((phi.copy(), along.copy(), _height(hull, phi)))
+            traces.append((batch.phi.copy(), batch.along.copy(), _height(batch.hull, batch.phi)))
         steps_done += 1
         if steps_done > max_steps:
             break
-        idx = np.flatnonzero(active)
-        h = np.minimum(step, limit[idx] - pushed[idx])
-        p0 = phi[idx]
-        v0 = contact[idx]
-        omega = np.zeros(len(idx))
-        # A flush part translates along the fence's force direction (no turn, no sliding
-        # friction moment): relative to the belt, (tilt, 1) per unit push.
-        vx = np.full(len(idx), tilt)
-        turning = ~flush[idx]
-        if turning.any():
-            ti = idx[turning]
-            w0, _ = rates(ti, p0[turning], v0[turning])
-            mid = p0[turning] + 0.5 * h[turning] * w0
-            w1, vx1 = rates(ti, mid, v0[turning])
-            omega[turning] = w1
-            vx[turning] = vx1
-        new_phi = p0 + h * omega
-        new_contact = v0.copy()
-        fraction = np.ones(len(idx))
-        # The next contact switch: the edge from the contact vertex to one of its neighbours
-        # comes flush; take the nearer tie angle ahead (the edge behind lies about pi away), so
-        # a step never jumps over a short edge.
-        forward = omega > 0
-        best_gap = np.full(len(idx), np.inf)
-        best_next = v0.copy()
-        count_h = len(hull)
-        for offset in (1, -1):
-            nb = (v0 + offset) % count_h
-            d = hull[nb] - hull[v0]
-            tie = np.arctan2(-d[:, 1], d[:, 0])
-            gap = np.where(forward, np.mod(tie - p0, math.pi), np.mod(p0 - tie, math.pi))
-            closer = gap < best_gap
-            best_gap = np.where(closer, gap, best_gap)
-            best_next = np.where(closer, nb, best_next)
-        span = new_phi - p0
-        event = turning & (omega != 0) & (best_gap <= np.abs(span))
-        if event.any():
-            e = np.flatnonzero(event)
-            a = hull[v0[e]]
-            b = hull[best_next[e]]
-            gap = np.where(forward[e], best_gap[e], -best_gap[e])
-            f = np.clip(gap / span[e], 0.0, 1.0)
-            phi_e = p0[e] + gap
-            xa = _rotate_x(a, phi_e)
-            xb = _rotate_x(b, phi_e)
-            # Stable iff the fence's resultant through the centre of mass (along the force
-            # direction, leaning by the fence friction) meets the edge between its ends.
-            ya = np.sin(phi_e) * a[:, 0] + np.cos(phi_e) * a[:, 1]
-            foot = tilt * ya
-            stable = (np.minimum(xa, xb) < foot) & (np.maximum(xa, xb) > foot)
-            # Stop at the flush angle; a stable edge stays, an unstable one is stepped past.
-            nudge = np.where(forward[e], 1e-9, -1e-9)
-            new_phi[e] = np.where(stable, phi_e, phi_e + nudge)
-            new_contact[e] = np.where(stable, v0[e], best_next[e])
-            fraction[e] = np.where(stable, 1.0, f)
-            flush[idx[e[stable]]] = True
+        idx = np.flatnonzero(batch.active)
+        h = np.minimum(step, batch.limit[idx] - batch.pushed[idx])
+        omega, vx, turning = _turn(batch, idx, h)
+        new_phi = batch.phi[idx] + h * omega
+        new_contact, fraction = _contact_switch(batch, idx, omega, turning, new_phi)
         ds = h * fraction
-        new_along = along[idx] + ds * (slide + sigma * vx)
+        new_along = batch.along[idx] + ds * (batch.slide + batch.sigma * vx)
         if fence_length is not None:
-            was_flush = ~turning
-            old_tip = np.where(was_flush, along[idx], along[idx] + sigma * _rotate_x(hull[v0], p0))
-            # The contact of the step's start followed to its end (or to the contact switch).
-            same_tip = np.where(
-                was_flush, new_along, new_along + sigma * _rotate_x(hull[v0], new_phi)
-            )
-            changed = (new_contact != v0) | (flush[idx] & turning)
-            new_tip = np.where(
-                flush[idx], new_along, new_along + sigma * _rotate_x(hull[new_contact], new_phi)
-            )
-            passed = same_tip > fence_length
-            # A switch onto a vertex (or edge) already past the end also ends the contact.
-            late = ~passed & changed & (new_tip > fence_length)
-            if passed.any():
-                o = np.flatnonzero(passed)
-                # Interpolate the release inside the step (the contact moves almost linearly).
-                width = same_tip[o] - old_tip[o]
-                g = np.clip((fence_length - old_tip[o]) / np.where(width > 0, width, 1.0), 0.0, 1.0)
-                g = np.where(width > 0, g, 0.0)
-                new_phi[o] = p0[o] + g * (new_phi[o] - p0[o])
-                new_along[o] = along[idx[o]] + g * (new_along[o] - along[idx[o]])
-                ds[o] = ds[o] * g
-                flush[idx[o]] = was_flush[o] | (flush[idx[o]] & (g >= 1.0))
-            ended = passed | late
-            released[idx[ended]] = True
-            active[idx[ended]] = False
-        phi[idx] = new_phi
-        contact[idx] = new_contact
-        along[idx] = new_along
-        pushed[idx] += ds
-        finished = pushed[idx] >= limit[idx] - 1e-12
+            _leave_fence_end(batch, idx, turning, new_phi, new_contact, new_along, ds)
+        batch.phi[idx] = new_phi
+        batch.contact[idx] = new_contact
+        batch.along[idx] = new_along
+        batch.pushed[idx] += ds
+        finished = batch.pushed[idx] >= batch.limit[idx] - 1e-12
         if not math.isfinite(distance) and not record:
             # A stable flush edge stays flush (frictionless fence): the orientation is final,
             # and sliding on to the fence's end changes nothing but the position.
-            done = flush[idx]
-            released[idx[done & (fence_length is not None)]] = True
+            done = batch.flush[idx]
+            batch.released[idx[done & (fence_length is not None)]] = True
             finished |= done
-        active[idx[finished]] = False
+        batch.active[idx[finished]] = False
     if record:
-        traces.append((phi.copy(), along.copy(), _height(hull, phi)))
-    theta_out = np.mod(phi + push_angle - math.pi / 2, TWO_PI)
+        traces.append((batch.phi.copy(), batch.along.copy(), _height(batch.hull, batch.phi)))
+    theta_out = np.mod(batch.phi + push_angle - math.pi / 2, TWO_PI)
     trace = None
     if record:
         trace = PushTrace(
@@ -363,7 +473,34 @@ def push_parts(
             along=np.array([t[1] for t in traces]),
             height=np.array([t[2] for t in traces]),
         )
-    return PushResult(theta_out, pushed, flush, released, trace, sticking)
+    return PushResult(theta_out, batch.pushed, batch.flush, batch.released, trace, batch.sticking)
+
+
+def push_over_fence(
+    part: Part,
+    supports: SupportBatch,
+    theta0: object,
+    fence: Fence,
+    conveyor: Conveyor,
+    *,
+    fence_friction: float = 0.0,
+    step: float | None = None,
+    record: bool = False,
+) -> PushResult:
+    """`push_parts` through one `Fence` on a `Conveyor`: its push angle, its contact length
+    (``None``: an ideal fence, which ignores the belt's direction) and the belt's direction;
+    each part enters at the fence's upstream end (the fences module's contact model)."""
+    return push_parts(
+        part,
+        supports,
+        theta0,
+        fence.push_angle,
+        fence_length=fence.length,
+        belt_angle=conveyor.belt_angle,
+        fence_friction=fence_friction,
+        step=step,
+        record=record,
+    )
 
 
 def simulate_feeder_paths(
@@ -395,16 +532,7 @@ def simulate_feeder_paths(
         upstream = np.asarray(seg.upstream)
         tangent = fence_tangent(conveyor, fence.push_angle)
         normal = fence_normal(fence.push_angle)
-        # An ideal fence (length None) ignores the belt angle.
-        result = push_parts(
-            part,
-            supports,
-            theta,
-            fence.push_angle,
-            fence_length=fence.length,
-            belt_angle=conveyor.belt_angle,
-            record=True,
-        )
+        result = push_over_fence(part, supports, theta, fence, conveyor, record=True)
         trace = result.trace
         assert trace is not None
         steps = trace.orientation.shape[0]

@@ -32,7 +32,7 @@ from hyperarc.configmap.bounding import CircleSet
 from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
 from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.fence_map import single_fence_map
-from hyperarc.manipulation.fences.push import push_parts
+from hyperarc.manipulation.fences.push import push_over_fence
 from hyperarc.manipulation.fences.supports import SupportBatch, random_supports
 from hyperarc.manipulation.geometry import Part
 
@@ -167,7 +167,9 @@ def check_fence(
     theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples)
     fmap = single_fence_map(part, fence, conveyor, cells)
     bands = np.array([fmap.band(float(t)) for t in theta0]).reshape(-1, 2)
-    outcome = _push_one(part, supports, theta0, fence, conveyor, step, fence_friction)
+    outcome = push_over_fence(
+        part, supports, theta0, fence, conveyor, step=step, fence_friction=fence_friction
+    ).orientation
     excess = arc_excess(outcome, bands[:, 0], bands[:, 1], part.period)
     bad = np.flatnonzero(excess > tolerance)
     return Containment(
@@ -181,29 +183,6 @@ def check_fence(
             )
         ),
     )
-
-
-def _push_one(
-    part: Part,
-    supports: SupportBatch,
-    theta: np.ndarray,
-    fence: Fence,
-    conveyor: Conveyor,
-    step: float | None,
-    fence_friction: float = 0.0,
-) -> np.ndarray:
-    # An ideal fence (length None) ignores the belt angle.
-    result = push_parts(
-        part,
-        supports,
-        theta,
-        fence.push_angle,
-        fence_length=fence.length,
-        belt_angle=conveyor.belt_angle,
-        step=step,
-        fence_friction=fence_friction,
-    )
-    return result.orientation
 
 
 def feeder_exclusion(design: FeederDesign) -> float:
@@ -248,7 +227,9 @@ def check_feeder(
     misses: list[Miss] = []
     failed = np.zeros(samples, dtype=bool)
     for stage, fence in enumerate(design.fences, start=1):
-        theta = _push_one(part, supports, theta, fence, design.conveyor, step, fence_friction)
+        theta = push_over_fence(
+            part, supports, theta, fence, design.conveyor, step=step, fence_friction=fence_friction
+        ).orientation
         expected = design.states[stage]
         excess = set_excess(theta, expected, period)
         if stage == len(design.fences):
