@@ -108,8 +108,7 @@ class FeederDesign:
     def fence_maps(self) -> tuple[FenceMap, ...]:
         """The configuration map of each fence of the design, in order."""
         return tuple(
-            self.families[n.operation.fence.side].fence_map(n.operation.index)
-            for n in self.search.path()[1:]
+            self.families[op.fence.side].fence_map(op.index) for op in self.search.plan or ()
         )
 
     def as_dict(self) -> dict[str, Any]:
@@ -135,7 +134,7 @@ def candidate_fences(conveyor: Conveyor, angles: int, length: float | None) -> t
     """``angles`` candidate fences, half per side, evenly over the usable ``|delta|`` range."""
     low, high = conveyor.delta_limits
     per_side = {"left": (angles + 1) // 2, "right": angles // 2}
-    out = []
+    out: list[Fence] = []
     for side in SIDES:
         n = per_side[side]
         values = [0.5 * (low + high)] if n == 1 else list(np.linspace(low, high, n))
@@ -296,7 +295,7 @@ def design_feeder(
     return FeederDesign(
         part=part,
         conveyor=conveyor,
-        fences=tuple(op.fence for op in result.plan),
+        fences=tuple(op.fence for op in result.plan or ()),
         final_orientation=(float(final[0]), float(final[1])),
         states=tuple(n.state.orientations for n in path),
         excluded_fraction=2 * eps * pf.basins / period if pf is not None else 0.0,

@@ -95,7 +95,7 @@ def rotation_rate_bounds(d: np.ndarray | float, a: float) -> tuple[np.ndarray, n
     """
     d = np.abs(np.asarray(d, dtype=float))
     with np.errstate(divide="ignore"):
-        return d / (a * a + d * d), np.where(d > 0, 2.0 / np.maximum(d, 1e-300), np.inf)
+        return np.asarray(d / (a * a + d * d)), np.where(d > 0, 2.0 / np.maximum(d, 1e-300), np.inf)
 
 
 @dataclass(frozen=True)

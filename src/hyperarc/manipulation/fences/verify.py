@@ -88,7 +88,9 @@ class Containment:
         }
 
 
-def arc_excess(theta: np.ndarray, low: np.ndarray, high: np.ndarray, period: float) -> np.ndarray:
+def arc_excess(
+    theta: np.ndarray, low: np.ndarray | float, high: np.ndarray | float, period: float
+) -> np.ndarray:
     """How far (radians) each ``theta`` lies outside the arc ``[low, high]`` modulo ``period``.
 
     Zero inside; an arc at least a period wide contains everything.

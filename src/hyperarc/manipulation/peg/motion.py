@@ -353,17 +353,18 @@ def final_positions(setup: PegSetup, move: CompliantMove, x0: float, samples: in
             if lo < t < hi:
                 thetas.add(t)
     rests = [simulate_direction(setup, x0, move.start_height, t) for t in sorted(thetas)]
-    runs: list[list[float | str | tuple]] = []
+    # runs of neighbouring directions with one contact sequence: (low x, high x, label, contacts)
+    runs: list[tuple[float, float, str, tuple[tuple[str, int], ...]]] = []
     for rest in rests:
         if runs and runs[-1][3] == rest.contacts and runs[-1][2] == rest.label:
-            runs[-1][0] = min(runs[-1][0], rest.x)  # type: ignore[type-var]
-            runs[-1][1] = max(runs[-1][1], rest.x)  # type: ignore[type-var]
+            low, high, label, contacts = runs[-1]
+            runs[-1] = (min(low, rest.x), max(high, rest.x), label, contacts)
         else:
-            runs.append([rest.x, rest.x, rest.label, rest.contacts])
+            runs.append((rest.x, rest.x, rest.label, rest.contacts))
     merged: list[tuple[float, float, str]] = []
-    for a, b, label, _ in sorted(runs, key=lambda r: (r[2], r[0])):  # type: ignore[arg-type, return-value]
+    for a, b, label, _ in sorted(runs, key=lambda r: (r[2], r[0])):
         if merged and merged[-1][2] == label and a <= merged[-1][1] + 1e-6:
-            merged[-1] = (merged[-1][0], max(merged[-1][1], b), label)  # type: ignore[type-var]
+            merged[-1] = (merged[-1][0], max(merged[-1][1], b), label)
         else:
-            merged.append((a, b, label))  # type: ignore[arg-type]
+            merged.append((a, b, label))
     return FinalSet(tuple(sorted(merged)))

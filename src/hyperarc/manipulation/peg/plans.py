@@ -168,7 +168,9 @@ def candidate_moves(
     ]
 
 
-def _with(setup: PegSetup, move: CompliantMove, parameter: str, value: float):
+def _with(
+    setup: PegSetup, move: CompliantMove, parameter: str, value: float
+) -> tuple[PegSetup, CompliantMove]:
     if parameter in PegSetup.__dataclass_fields__:
         return PegSetup(**{**setup.__dict__, parameter: value}), move
     if parameter in CompliantMove.__dataclass_fields__:
