@@ -16,6 +16,7 @@ from hyperarc.errors import InputError
 
 if TYPE_CHECKING:  # importing hyperarc.cad pulls in numpy/scipy: only when a command runs
     from hyperarc.cad.model import CadModel, ImportOptions
+    from hyperarc.cad.replay import Replay
 
 
 def parse_directions(text: str) -> int | tuple[tuple[float, float, float], ...]:
@@ -201,48 +202,52 @@ def verify_command(
             raise InputError(str(model_file), error.place, error.message) from None
         raise
     graph, tree, replay = done.graph, done.tree, done.replay
+    written: list[Path] = []
     if draw is not None:
         from hyperarc.drawing.cad import write_replay_pictures
 
         written = write_replay_pictures(done, draw)
     if as_json:
-        print_json(
-            {
-                "plan": format_tree(graph, tree),
-                "clear": replay.clear,
-                "steps": [
-                    {
-                        "step": s.step,
-                        "task": s.task,
-                        "moving": list(s.moving),
-                        "base": list(s.base),
-                        "clear": s.clear,
-                        "direction": s.direction,
-                        "checks": [
-                            {"direction": c.direction, "hits": list(c.hits)} for c in s.checks
-                        ],
-                    }
-                    for s in replay.steps
-                ],
-            }
-        )
+        print_json(_replay_json(format_tree(graph, tree), replay))
     else:
-        typer.echo(f"plan: {format_tree(graph, tree)}")
-        for s in replay.steps:
-            verdict = f"clear along {s.direction}" if s.clear else "COLLIDES along every direction"
-            typer.echo(f"step {s.step}  {s.task}: {verdict}")
-            typer.echo(f"  moving  {'+'.join(s.moving)}")
-            typer.echo(f"  base    {'+'.join(s.base)}")
-            for c in s.checks:
-                typer.echo(
-                    f"  {c.direction:>8}  " + ("clear" if c.clear else "hits " + ", ".join(c.hits))
-                )
-        bad = sum(1 for s in replay.steps if not s.clear)
-        typer.echo(
-            f"{len(replay.steps)} steps, "
-            + ("all collision-free" if replay.clear else f"{bad} colliding")
-        )
+        _print_replay(format_tree(graph, tree), replay)
         if draw is not None:
             typer.echo(f"pictures: {len(written)} files in {draw}")
     if not replay.clear:
         raise typer.Exit(1)
+
+
+def _replay_json(plan: str, replay: Replay) -> dict[str, object]:
+    return {
+        "plan": plan,
+        "clear": replay.clear,
+        "steps": [
+            {
+                "step": s.step,
+                "task": s.task,
+                "moving": list(s.moving),
+                "base": list(s.base),
+                "clear": s.clear,
+                "direction": s.direction,
+                "checks": [{"direction": c.direction, "hits": list(c.hits)} for c in s.checks],
+            }
+            for s in replay.steps
+        ],
+    }
+
+
+def _print_replay(plan: str, replay: Replay) -> None:
+    """One table per step: the verdict, both sides, and each direction's sweep."""
+    typer.echo(f"plan: {plan}")
+    for s in replay.steps:
+        verdict = f"clear along {s.direction}" if s.clear else "COLLIDES along every direction"
+        typer.echo(f"step {s.step}  {s.task}: {verdict}")
+        typer.echo(f"  moving  {'+'.join(s.moving)}")
+        typer.echo(f"  base    {'+'.join(s.base)}")
+        for c in s.checks:
+            typer.echo(
+                f"  {c.direction:>8}  " + ("clear" if c.clear else "hits " + ", ".join(c.hits))
+            )
+    bad = sum(1 for s in replay.steps if not s.clear)
+    outcome = "all collision-free" if replay.clear else f"{bad} colliding"
+    typer.echo(f"{len(replay.steps)} steps, {outcome}")
