@@ -85,6 +85,17 @@ SplitOpt = Annotated[
         help="auto (split a single body into connected components), components, or none.",
     ),
 ]
+DropSmallOpt = Annotated[
+    float,
+    typer.Option(
+        "--drop-small",
+        help="Leave out bodies smaller than this fraction of the model (screws, scraps).",
+    ),
+]
+AllInContactOpt = Annotated[
+    bool,
+    typer.Option("--all-in-contact", help="Count every pair of parts as touching (APLAN's way)."),
+]
 NoCacheOpt = Annotated[
     bool, typer.Option("--no-cache", help="Recompute instead of reusing the cached model.")
 ]
@@ -116,17 +127,8 @@ def import_command(
     tolerance: ToleranceOpt = 5e-4,
     directions: DirectionsOpt = "6",
     split: SplitOpt = "auto",
-    drop_small: Annotated[
-        float,
-        typer.Option(
-            "--drop-small",
-            help="Leave out bodies smaller than this fraction of the model (screws, scraps).",
-        ),
-    ] = 0.0,
-    all_in_contact: Annotated[
-        bool,
-        typer.Option("--all-in-contact", help="Write all_in_contact: true (every pair touches)."),
-    ] = False,
+    drop_small: DropSmallOpt = 0.0,
+    all_in_contact: AllInContactOpt = False,
     no_cache: NoCacheOpt = False,
 ) -> None:
     """Derive contacts, free lists and blocking from a CAD model; write a native file."""
@@ -176,6 +178,8 @@ def verify_command(
     tolerance: ToleranceOpt = 5e-4,
     directions: DirectionsOpt = "6",
     split: SplitOpt = "auto",
+    drop_small: DropSmallOpt = 0.0,
+    all_in_contact: AllInContactOpt = False,
 ) -> None:
     """Replay a plan on the geometry: sweep each moving side against its base; exit 1 on a hit."""
     from hyperarc.cad.bodies import is_cad_path
@@ -185,7 +189,7 @@ def verify_command(
 
     if not is_cad_path(file):
         raise InputError(str(file), None, "verify needs the CAD model (STEP or mesh files)")
-    options = import_options(tolerance, directions, split)
+    options = import_options(tolerance, directions, split, drop_small, all_in_contact)
     model = open_cad(file, options)
     assembly = None
     if model_file is not None:
