@@ -17,34 +17,81 @@ The names below are the assembly side's public API; each subpackage lists its ow
 '(d0+d1+d2+d3 d0+d1+d2|d3 (d0+d1+d2 d0+d1|d2 (d0+d1 d0|d1 (d0) (d1)) (d2)) (d3))'
 """
 
-from importlib.metadata import PackageNotFoundError, version
+from __future__ import annotations
 
-from hyperarc.andor import AndOrGraph, Hyperarc, generate, to_networkx
+from typing import TYPE_CHECKING, Any
+
 from hyperarc.errors import HyperarcError, InputError, LimitExceeded, MissingTool
-from hyperarc.export import write_graph
-from hyperarc.feasibility import (
-    PredicateChecker,
-    PruningChecker,
-    SplitChecker,
-    default_checkers,
-)
-from hyperarc.inputs import load, load_assembly, register_loader
-from hyperarc.model import Assembly, Attachment, Contact
-from hyperarc.plans.counting import count_sequences, count_solution_trees
-from hyperarc.plans.trees import (
-    SolutionTree,
-    format_tree,
-    linear_sequences,
-    parse_tree,
-    precedence_graph,
-    solution_trees,
-    task_sequences,
-)
+from hyperarc.lazy import lazy_exports
 
-try:
-    __version__ = version("hyperarc")
-except PackageNotFoundError:  # running from a source tree that was never installed
-    __version__ = "0+unknown"
+if TYPE_CHECKING:
+    from hyperarc.andor import AndOrGraph, Hyperarc, generate, to_networkx
+    from hyperarc.export import write_graph
+    from hyperarc.feasibility import (
+        PredicateChecker,
+        PruningChecker,
+        SplitChecker,
+        default_checkers,
+    )
+    from hyperarc.inputs import load, load_assembly, register_loader
+    from hyperarc.model import Assembly, Attachment, Contact
+    from hyperarc.plans.counting import count_sequences, count_solution_trees
+    from hyperarc.plans.trees import (
+        SolutionTree,
+        format_tree,
+        linear_sequences,
+        parse_tree,
+        precedence_graph,
+        solution_trees,
+        task_sequences,
+    )
+
+# Where each public name lives. They are imported on first use (PEP 562), so that
+# ``import hyperarc.cli`` or ``hyperarc --help`` does not load numpy, networkx or the
+# manipulation side before a command needs them (start-up time, issue 12).
+_HOMES = {
+    "AndOrGraph": "hyperarc.andor",
+    "Hyperarc": "hyperarc.andor",
+    "generate": "hyperarc.andor",
+    "to_networkx": "hyperarc.andor",
+    "write_graph": "hyperarc.export",
+    "PredicateChecker": "hyperarc.feasibility",
+    "PruningChecker": "hyperarc.feasibility",
+    "SplitChecker": "hyperarc.feasibility",
+    "default_checkers": "hyperarc.feasibility",
+    "load": "hyperarc.inputs",
+    "load_assembly": "hyperarc.inputs",
+    "register_loader": "hyperarc.inputs",
+    "Assembly": "hyperarc.model",
+    "Attachment": "hyperarc.model",
+    "Contact": "hyperarc.model",
+    "count_sequences": "hyperarc.plans.counting",
+    "count_solution_trees": "hyperarc.plans.counting",
+    "SolutionTree": "hyperarc.plans.trees",
+    "format_tree": "hyperarc.plans.trees",
+    "linear_sequences": "hyperarc.plans.trees",
+    "parse_tree": "hyperarc.plans.trees",
+    "precedence_graph": "hyperarc.plans.trees",
+    "solution_trees": "hyperarc.plans.trees",
+    "task_sequences": "hyperarc.plans.trees",
+}
+
+
+_exported, __dir__ = lazy_exports(__name__, _HOMES, globals())
+
+
+def __getattr__(name: str) -> Any:
+    if name != "__version__":
+        return _exported(name)
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        value = version("hyperarc")
+    except PackageNotFoundError:  # a source tree that was never installed
+        value = "0+unknown"
+    globals()[name] = value
+    return value
+
 
 __all__ = [
     "AndOrGraph",

@@ -13,7 +13,6 @@ from pathlib import Path
 from typing import Any
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.drawing.andor_dot import dot_chunks
 from hyperarc.errors import InputError
 from hyperarc.readwrite.graph_export import graphml_chunks, json_chunks, write_chunks
 
@@ -22,9 +21,16 @@ ChunkWriter = Callable[[AndOrGraph, Mapping[str, Any] | None], Iterator[bytes]]
 GRAPH_FORMATS: dict[str, ChunkWriter] = {
     ".json": json_chunks,
     ".graphml": graphml_chunks,
-    ".dot": lambda graph, counts: dot_chunks(graph, counts=counts),
+    ".dot": lambda graph, counts: _dot_chunks(graph, counts),
 }
 GRAPH_SUFFIXES = tuple(GRAPH_FORMATS)
+
+
+def _dot_chunks(graph: AndOrGraph, counts: Any) -> Iterator[bytes]:
+    # The drawing layer loads only when a DOT file is asked for (start-up time, issue 12).
+    from hyperarc.drawing.andor_dot import dot_chunks
+
+    return dot_chunks(graph, counts=counts)
 
 
 def write_graph(

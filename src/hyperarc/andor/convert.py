@@ -9,10 +9,13 @@ hyperarc: for graphs of millions of hyperarcs, stream them to a file instead
 
 from __future__ import annotations
 
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.model.assembly import bits
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 
 def to_networkx(graph: AndOrGraph) -> nx.MultiDiGraph:
@@ -35,6 +38,8 @@ def to_networkx(graph: AndOrGraph) -> nx.MultiDiGraph:
     >>> sorted({(d["hyperarc"], d["task"]) for _, _, d in g.out_edges(0, data=True)})
     [(0, 'd0+d1|d2'), (1, 'd0|d1+d2')]
     """
+    import networkx as nx  # loaded on use: start-up time (issue 12)
+
     assembly = graph.assembly
     out: nx.MultiDiGraph[int] = nx.MultiDiGraph(assembly=assembly.name, parts=tuple(assembly.parts))
     dead = set(graph.dead_ends.tolist())

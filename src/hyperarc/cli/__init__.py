@@ -31,7 +31,6 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
 from hyperarc.cli.app import app
 from hyperarc.cli.common import flag_of
 from hyperarc.errors import HyperarcError, printable_line
-from hyperarc.readwrite.output import remove_pending_outputs
 
 EXIT_BAD_INPUT = 2
 #: The shell's status for "killed by signal N" is 128 + N (130 for Ctrl-C, 143 for SIGTERM).
@@ -79,6 +78,8 @@ def main(argv: list[str] | None = None) -> None:
     Usage errors (an unknown option, a value of the wrong type) are printed as one line too,
     naming the option, instead of Typer's framed panel.
     """
+    from hyperarc.readwrite.output import remove_pending_outputs
+
     try:
         with _signals_as_exceptions():
             result = app(args=argv, prog_name="hyperarc", standalone_mode=False)

@@ -10,13 +10,9 @@ from typing import Annotated, Any
 
 import typer
 
-from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_dead_ends, explain_node
 from hyperarc.cli.app import app
 from hyperarc.cli.common import build_graph, open_product, print_json
 from hyperarc.errors import InputError, excerpt
-from hyperarc.export import GRAPH_SUFFIXES
-from hyperarc.plans.counting import count_sequences, count_solution_trees
-from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
 
 FileArg = Annotated[
     Path, typer.Argument(help="Native assembly file (.yaml/.json) or a folder of blocking graphs.")
@@ -43,6 +39,10 @@ def graph_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Generate the complete AND/OR graph and print its size and plan counts."""
+    from hyperarc.andor.explain import explain_dead_ends
+    from hyperarc.export import GRAPH_SUFFIXES
+    from hyperarc.plans.counting import count_sequences, count_solution_trees
+
     if out is not None and out.suffix.lower() not in GRAPH_SUFFIXES:
         raise InputError(str(out), None, "expected a .json, .graphml or .dot file name")
     assembly = open_product(file, contacts)
@@ -109,6 +109,10 @@ def plans_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Print solution trees (assembly plans) in the seed's list syntax."""
+    from hyperarc.andor.explain import explain_dead_ends
+    from hyperarc.plans.counting import count_solution_trees
+    from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
+
     if limit < 0:
         raise InputError("--limit", None, f"expected a number >= 0, got {limit}")
     if sequences < 0:
@@ -166,6 +170,8 @@ def explain_command(
     contacts: ContactsOpt = None,
 ) -> None:
     """List every candidate split of a node and the first precondition that rejects it."""
+    from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_node
+
     if limit < 0:
         raise InputError("--limit", None, f"expected a number >= 0, got {limit}")
     assembly = open_product(file, contacts)

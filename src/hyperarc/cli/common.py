@@ -7,13 +7,17 @@ import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from hyperarc.andor import AndOrGraph, generate
 from hyperarc.errors import InputError, check_integer
-from hyperarc.inputs import load_assembly
-from hyperarc.model.assembly import Assembly
-from hyperarc.progress import StepProgress
+
+if TYPE_CHECKING:
+    from hyperarc.andor import AndOrGraph
+    from hyperarc.model.assembly import Assembly
+    from hyperarc.progress import StepProgress
+
+# Suffixes of native assembly files (start-up: they need no CAD importer, issue 12).
+NATIVE_SUFFIXES = (".yaml", ".yml", ".json")
 
 
 def flag_of(parameter: str) -> str:
@@ -30,10 +34,14 @@ def open_product(file: Path, contacts: Path | None = None) -> Assembly:
 
     CAD files go through `hyperarc.cli.cad.open_cad`, which prints the importer's warnings.
     """
+    from hyperarc.inputs import load_assembly
+
     if contacts is not None:
         if not file.is_dir():
             raise InputError("--contacts", None, "only applies to a folder of blocking graphs")
         return load_assembly(file, contacts=contacts)
+    if file.suffix.lower() in NATIVE_SUFFIXES:  # never CAD: skip loading the CAD importer
+        return load_assembly(file)
     from hyperarc.cad.bodies import is_cad_path
 
     if is_cad_path(file):
@@ -82,6 +90,8 @@ def terminal_progress(label: str) -> Iterator[StepProgress]:
 
 def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:
     """Generate the AND/OR graph, with a progress line on an interactive terminal."""
+    from hyperarc.andor import generate
+
     if max_nodes is not None:  # the library's range, checked before the progress bar starts
         check_integer(max_nodes, "max_nodes", low=1)
     if not sys.stderr.isatty():

@@ -12,18 +12,17 @@ import json
 import math
 from pathlib import Path
 from types import ModuleType
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.configmap.bounding import CircleSet
 from hyperarc.errors import InputError
-from hyperarc.manipulation.fences import Conveyor, Fence, FenceMap, fence_family, symbolic_fence_map
-from hyperarc.manipulation.fences.feeder import FeederDesign, check_fence_length, design_feeder
-from hyperarc.manipulation.geometry import Part
-from hyperarc.readwrite.output import ensure_directory
-from hyperarc.readwrite.part_file import load_part
+
+if TYPE_CHECKING:
+    from hyperarc.manipulation.fences import Conveyor, Fence, FenceMap
+    from hyperarc.manipulation.fences.feeder import FeederDesign
+    from hyperarc.manipulation.geometry import Part
 
 _CONVEYOR_FLAGS = {
     "friction_angle": "--friction-angle",
@@ -95,6 +94,8 @@ def check_candidate_angles(angles: int) -> None:
 
 
 def _conveyor(belt: float, friction: float, min_angle: float, max_angle: float) -> Conveyor:
+    from hyperarc.manipulation.fences import Conveyor
+
     for flag, value in (
         ("--belt-angle", belt),
         ("--friction-angle", friction),
@@ -117,6 +118,8 @@ def _conveyor(belt: float, friction: float, min_angle: float, max_angle: float) 
 def _length(
     part: Part, fence_length: float | None, ideal: bool, conveyor: Conveyor
 ) -> float | None:
+    from hyperarc.manipulation.fences.feeder import check_fence_length
+
     if ideal:
         if fence_length is not None:
             raise InputError("--ideal", None, "uses infinitely long fences; drop --fence-length")
@@ -215,6 +218,10 @@ def feeder_command(
     belt_angle: BeltAngleOpt = 0.0,
 ) -> None:
     """Design the shortest fence sequence aligning PART from any orientation (seed Figs. 11-12)."""
+    from hyperarc.manipulation.fences.feeder import design_feeder
+    from hyperarc.readwrite.output import ensure_directory
+    from hyperarc.readwrite.part_file import load_part
+
     part = load_part(part_file)
     conveyor = _conveyor(belt_angle, friction_angle, min_angle, max_angle)
     length = _length(part, fence_length, ideal, conveyor)
@@ -250,6 +257,9 @@ def _configmap_record(
     name: str, push_angle: float, fence: Fence, fmap: FenceMap, out: Path | None
 ) -> dict[str, object]:
     """`configmap --json`: the fence and its map's labelled bands, in degrees (keys say so)."""
+    from hyperarc.configmap.bounding import CircleSet
+    from hyperarc.manipulation.fences import symbolic_fence_map
+
     symbolic = symbolic_fence_map(fmap)
 
     def arcs_deg(band_set: object) -> list[list[float]]:
@@ -311,6 +321,8 @@ def configmap_command(
     from matplotlib.backend_bases import FigureCanvasBase
 
     from hyperarc.drawing.configmap import draw_fence_map
+    from hyperarc.manipulation.fences import Fence, fence_family
+    from hyperarc.readwrite.part_file import load_part
 
     if out is None and not as_json:
         raise InputError("--out", None, "expected a picture file to write (or --json)")

@@ -12,18 +12,18 @@ import json
 import math
 from enum import StrEnum
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.common import terminal_progress
 from hyperarc.errors import InputError, ParameterError
-from hyperarc.manipulation import grasp as sq
-from hyperarc.manipulation import peg as pegmod
-from hyperarc.manipulation.geometry import Part
-from hyperarc.readwrite.output import ensure_directory, write_with
-from hyperarc.readwrite.part_file import load_part
+
+if TYPE_CHECKING:
+    from hyperarc.manipulation import grasp as sq
+    from hyperarc.manipulation import peg as pegmod
+    from hyperarc.manipulation.geometry import Part
 
 _FLAG_OF_FIELD = {
     "width": "--width",
@@ -73,6 +73,8 @@ def peg_report(
     setup: pegmod.PegSetup, move: pegmod.CompliantMove, symbolic: pegmod.PegMap
 ) -> dict[str, Any]:
     """The JSON object of `hyperarc peg` (keys as the issue spells them, plus context)."""
+    from hyperarc.manipulation import peg as pegmod
+
     return {
         "setup": {
             "peg_width": setup.peg_width,
@@ -133,6 +135,9 @@ def peg_command(
     ] = None,
 ) -> None:
     """Configuration map of a compliant peg-insertion move (seed Figs. 8 and 9)."""
+    from hyperarc.manipulation import peg as pegmod
+    from hyperarc.readwrite.output import ensure_directory, write_with
+
     _check_finite(
         width=width, hole=hole, depth=depth, chamfer=chamfer, mu=mu, cone=cone,
         direction=direction, height=height, span=span,
@@ -198,6 +203,8 @@ class OrientBy(StrEnum):
 
 
 def orient_report(part: Part, by: str, plan: sq.OrientingPlan) -> dict[str, Any]:
+    from hyperarc.manipulation import grasp as sq
+
     reference = sq.goldberg_plan(sq.action_function(part, by))
     angles, total = [], 0.0
     for r in plan.rotations:
@@ -230,6 +237,10 @@ def orient_command(
     ] = None,
 ) -> None:
     """Shortest sensorless plan orienting a polygonal part (Goldberg 1993; seed section V)."""
+    from hyperarc.manipulation import grasp as sq
+    from hyperarc.readwrite.output import ensure_directory, write_with
+    from hyperarc.readwrite.part_file import load_part
+
     if by is OrientBy.fence:
         _orient_by_fence(part_file, as_json, draw)
         return

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -18,21 +18,12 @@ from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import build_graph, flag_of, open_product, terminal_progress
 from hyperarc.errors import InputError, check_number, excerpt
-from hyperarc.model.names import name_problem
-from hyperarc.plans.costs import PlanCost, TaskWeights, describe, resolve_cost
-from hyperarc.plans.trees import SolutionTree, format_tree, parse_tree
-from hyperarc.repair import (
-    CostModel,
-    RepairProblem,
-    RepairSequence,
-    all_reassembly_terminals,
-    check_disassembly,
-    repair_problem,
-    repair_steps,
-)
-from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
-from hyperarc.repair.plan import BEST_SAMPLE, RepairReport, plan_repair
 from hyperarc.repair.replace import DEFAULT_MAX_STATES
+
+if TYPE_CHECKING:
+    from hyperarc.plans.trees import SolutionTree
+    from hyperarc.repair import CostModel, RepairProblem, RepairSequence
+    from hyperarc.repair.plan import RepairReport
 
 DEFAULT_LIMIT = 10
 MAX_CASES_SHOWN = 4
@@ -64,6 +55,9 @@ def sequence_record(
     problem: RepairProblem, sequence: RepairSequence, cost: float, index: int
 ) -> dict[str, Any]:
     """The JSON object of one complete sequence."""
+    from hyperarc.plans.trees import format_tree
+    from hyperarc.repair import repair_steps
+
     graph = problem.graph
     return {
         "index": index,
@@ -83,6 +77,8 @@ def sequence_record(
 
 def _check_options(limit: int | None, direction_change: float, fmt: str, name: str) -> None:
     from hyperarc.drawing.repair import FORMATS
+    from hyperarc.model.names import name_problem
+    from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
 
     if limit is not None and limit < 0:
         raise InputError("--limit", None, f"expected a number of sequences >= 0, got {limit}")
@@ -156,6 +152,11 @@ def repair(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Plan the replacement of defective parts: disassembly, swap, reassembly (seed Fig. 2)."""
+    from hyperarc.plans.costs import TaskWeights, resolve_cost
+    from hyperarc.plans.trees import parse_tree
+    from hyperarc.repair import CostModel, check_disassembly, repair_problem
+    from hyperarc.repair.plan import plan_repair
+
     _check_options(limit, direction_change, fmt, name)
     if max_states < 1:
         raise InputError("--max-states", None, f"expected a positive number, got {max_states}")
@@ -209,6 +210,10 @@ def _repair_document(
     best: bool,
 ) -> dict[str, Any]:
     """The JSON document of a repair report (the text output is rendered from it)."""
+    from hyperarc.plans.costs import PlanCost, describe
+    from hyperarc.repair import all_reassembly_terminals
+    from hyperarc.repair.plan import BEST_SAMPLE
+
     assembly = problem.assembly
     cases = report.cases
     listed = list(report.sequences)

@@ -12,7 +12,6 @@ from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import build_graph, open_product
 from hyperarc.cli.select import CostOpt
 from hyperarc.errors import InputError
-from hyperarc.readwrite.output import write_text_atomically
 
 
 def _is_part_file(file: Path) -> bool:
@@ -51,6 +50,8 @@ def report_command(
 ) -> None:
     """Write one self-contained HTML report: summary, explorable AND/OR graph, plans, repair;
     for a part file, its feeder design."""
+    from hyperarc.readwrite.output import write_text_atomically
+
     if out.suffix.lower() not in {".html", ".htm"}:
         raise InputError(str(out), None, "expected an .html file name")
     if plans < 0:

@@ -6,16 +6,16 @@ The library decides (`hyperarc.plans.select`); this module parses and prints.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import build_graph, open_product, print_json
-from hyperarc.plans.best import format_plan, operation_rows
-from hyperarc.plans.costs import describe, resolve_cost
-from hyperarc.plans.select import SEARCHES, Selection, replan, select_plans
+
+if TYPE_CHECKING:
+    from hyperarc.plans.select import Selection
 
 CostOpt = Annotated[
     str,
@@ -36,6 +36,9 @@ JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON.")]
 
 def plan_record(selection: Selection, rank: int) -> dict[str, Any]:
     """The JSON object of one plan (keys `cost`, `plan`, and `expanded` for AO*)."""
+    from hyperarc.plans.best import format_plan, operation_rows
+    from hyperarc.plans.costs import describe
+
     plan = selection.plans[rank]
     record: dict[str, Any] = {
         "rank": rank + 1,
@@ -111,6 +114,7 @@ def _emit(selection: Selection, k: int | None, as_json: bool, title: str) -> Non
 
 def _check_search(search: str) -> None:
     from hyperarc.errors import InputError
+    from hyperarc.plans.select import SEARCHES
 
     if search not in SEARCHES:
         raise InputError("--search", None, f"unknown search '{search}' (expected dp or aostar)")
@@ -127,6 +131,9 @@ def best_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """The cheapest plan (or the k cheapest) with its cost per operation."""
+    from hyperarc.plans.costs import resolve_cost
+    from hyperarc.plans.select import select_plans
+
     _check_search(search)
     assembly = open_product(file, contacts)
     chosen_cost = resolve_cost(cost, assembly)
@@ -154,6 +161,9 @@ def replan_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """The cheapest plan to finish the product from the subassemblies on hand."""
+    from hyperarc.plans.costs import resolve_cost
+    from hyperarc.plans.select import replan
+
     _check_search(search)
     assembly = open_product(file, contacts)
     chosen_cost = resolve_cost(cost, assembly)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -32,14 +32,9 @@ from hyperarc.cli.feeder import (
     push_angle_option,
 )
 from hyperarc.errors import InputError
-from hyperarc.manipulation.fences import Conveyor, Fence
-from hyperarc.manipulation.fences.feeder import NoDesign, check_fence_length, design_feeder
-from hyperarc.manipulation.fences.verify import (
-    DEFAULT_TOLERANCE,
-    Containment,
-)
-from hyperarc.montecarlo import check_feeder_chunked, check_fence_chunked
-from hyperarc.readwrite.part_file import load_part
+
+if TYPE_CHECKING:
+    from hyperarc.manipulation.fences.verify import Containment
 
 MAX_SAMPLES = 1_000_000
 
@@ -91,6 +86,12 @@ def simulate_command(
     workers: WorkersOpt = None,
 ) -> None:
     """Check a fence's configuration map and the designed feeder by quasi-static simulation."""
+    from hyperarc.manipulation.fences import Conveyor, Fence
+    from hyperarc.manipulation.fences.feeder import NoDesign, check_fence_length, design_feeder
+    from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE
+    from hyperarc.montecarlo import check_feeder_chunked, check_fence_chunked
+    from hyperarc.readwrite.part_file import load_part
+
     check_dask_options(scheduler, workers)
     part = load_part(part_file)
     if not 1 <= samples <= MAX_SAMPLES:

@@ -13,12 +13,14 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from itertools import islice
-
-import networkx as nx
+from typing import TYPE_CHECKING
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, excerpt
 from hyperarc.model.assembly import bits
+
+if TYPE_CHECKING:  # networkx loads when a partial order is built (start-up time, issue 12)
+    import networkx as nx
 
 
 @dataclass(frozen=True)
@@ -231,9 +233,12 @@ def precedence_graph(tree: SolutionTree, graph: AndOrGraph | None = None) -> nx.
     >>> order = precedence_graph(tree, graph)
     >>> sorted(order.nodes[arc]["task"] for arc in order)
     ['d0+d1|d2', 'd0|d1']
+    >>> import networkx as nx
     >>> [order.nodes[arc]["task"] for arc in nx.topological_sort(order)]
     ['d0|d1', 'd0+d1|d2']
     """
+    import networkx as nx
+
     order: nx.DiGraph[int] = nx.DiGraph()
 
     def walk(t: SolutionTree) -> None:
@@ -274,6 +279,8 @@ def linear_sequences(tree: SolutionTree, limit: int | None = None) -> Iterator[t
     >>> len(list(linear_sequences(next(solution_trees(graph)))))
     1
     """
+    import networkx as nx
+
     order = precedence_graph(tree)
     sequences: Iterator[tuple[int, ...]] = (tuple(s) for s in nx.all_topological_sorts(order))
     if order.number_of_nodes() == 0:

@@ -2,33 +2,43 @@
 
 `hyperarc.load` picks among these readers by what a path is; `read_product` is the native
 part of it (an assembly file or a blocking-graph folder, no CAD).
+
+The names below load their modules on first use (`hyperarc.lazy`), so that importing a
+light submodule such as `hyperarc.readwrite.output` does not load pydantic and numpy.
 """
 
-from pathlib import Path
+from __future__ import annotations
 
-from hyperarc.errors import InputError
-from hyperarc.model.assembly import Assembly
-from hyperarc.readwrite.assembly_file import (
-    assembly_from_document,
-    assembly_schema,
-    read_assembly,
+from typing import TYPE_CHECKING
+
+from hyperarc.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from hyperarc.readwrite.assembly_file import (
+        assembly_from_document,
+        assembly_schema,
+        read_assembly,
+    )
+    from hyperarc.readwrite.blocking_graphs import (
+        find_blocking_folder,
+        read_blocking_graphs,
+        read_contacts,
+    )
+    from hyperarc.readwrite.products import read_product
+
+__getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "assembly_from_document": "hyperarc.readwrite.assembly_file",
+        "assembly_schema": "hyperarc.readwrite.assembly_file",
+        "read_assembly": "hyperarc.readwrite.assembly_file",
+        "find_blocking_folder": "hyperarc.readwrite.blocking_graphs",
+        "read_blocking_graphs": "hyperarc.readwrite.blocking_graphs",
+        "read_contacts": "hyperarc.readwrite.blocking_graphs",
+        "read_product": "hyperarc.readwrite.products",
+    },
+    globals(),
 )
-from hyperarc.readwrite.blocking_graphs import (
-    find_blocking_folder,
-    read_blocking_graphs,
-    read_contacts,
-)
-
-
-def read_product(path: str | Path) -> Assembly:
-    """Read a native assembly file, or a folder of blocking-graph JSON files."""
-    path = Path(path)
-    if path.is_dir():
-        return read_blocking_graphs(path)
-    if not path.exists():
-        raise InputError(str(path), None, "no such file or folder")
-    return read_assembly(path)
-
 
 __all__ = [
     "assembly_from_document",

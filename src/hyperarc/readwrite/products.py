@@ -1,0 +1,20 @@
+"""`read_product`: a native assembly file or a folder of blocking graphs, by what the path is."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hyperarc.errors import InputError
+from hyperarc.model.assembly import Assembly
+from hyperarc.readwrite.assembly_file import read_assembly
+from hyperarc.readwrite.blocking_graphs import read_blocking_graphs
+
+
+def read_product(path: str | Path) -> Assembly:
+    """Read a native assembly file, or a folder of blocking-graph JSON files."""
+    path = Path(path)
+    if path.is_dir():
+        return read_blocking_graphs(path)
+    if not path.exists():
+        raise InputError(str(path), None, "no such file or folder")
+    return read_assembly(path)

@@ -1,0 +1,55 @@
+"""Start-up (issue 12): help and the assembly commands load only what they need."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SATELLITE = ROOT / "examples" / "satellite.yaml"
+
+# Layers a command loads only when it uses them.
+LAZY = (
+    "matplotlib",
+    "shapely",
+    "scipy",
+    "networkx",
+    "hyperarc.manipulation",
+    "hyperarc.drawing",
+    "hyperarc.configmap",
+    "hyperarc.cad",
+)
+
+
+def _loaded_after(*args: str) -> set[str]:
+    code = (
+        "import sys, json\n"
+        "from hyperarc.cli import main\n"
+        "try:\n"
+        f"    main({list(args)!r})\n"
+        "except SystemExit:\n"
+        "    pass\n"
+        "sys.stderr.write(json.dumps(sorted(sys.modules)))\n"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT
+    )
+    return set(json.loads(result.stderr.strip().splitlines()[-1]))
+
+
+def _lazy_loaded(modules: set[str]) -> set[str]:
+    return {m for m in modules for lazy in LAZY if m == lazy or m.startswith(lazy + ".")}
+
+
+def test_help_loads_no_library_layer() -> None:
+    modules = _loaded_after("--help")
+    assert not _lazy_loaded(modules)
+    assert not {"pydantic", "yaml", "hyperarc.readwrite.assembly_file"} & modules
+
+
+def test_graph_of_an_assembly_file_loads_no_manipulation_or_drawing() -> None:
+    modules = _loaded_after("graph", str(SATELLITE))
+    assert "hyperarc.andor.generate" in modules  # it did run
+    assert not _lazy_loaded(modules)
