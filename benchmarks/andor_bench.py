@@ -1,16 +1,22 @@
 """AND/OR-graph generation benchmark: real products and synthetic families.
 
-Prints one table: parts, nodes, hyperarcs, generation + counting seconds, peak traced memory
-(numpy and Python allocations, from a second run under tracemalloc), hyperarcs per second,
-and the brute-force reference's time on the same input (run in a subprocess with a time
-limit; '>' means it did not finish) with the speed-up as a ratio.
+Prints one table: parts, nodes, hyperarcs, seconds for generation plus the two counts,
+hyperarcs per second, peak traced memory (numpy and Python allocations, from a second run
+under tracemalloc), and side by side the previous code's seconds on the same input (a source
+tree given with --previous, for example a worktree of an older commit, run in a subprocess
+with a time limit; '>' means it did not finish) and the brute-force reference's seconds.
+Every case runs in this one command, so the ratios compare like with like on a shared
+machine.
 
-    .venv/bin/python benchmarks/andor_bench.py [--quick] [--brute-limit SECONDS]
+    git worktree add /tmp/hyperarc-before 858f5fe
+    .venv/bin/python benchmarks/andor_bench.py --previous /tmp/hyperarc-before [--quick]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import os
 import subprocess
 import sys
 import time
@@ -22,22 +28,25 @@ from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.readwrite import read_product
 from hyperarc.synthetic import chain, grid, stack, star
 
-APLAN = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "aplan-benchmark"
+ROOT = Path(__file__).resolve().parents[1]
+APLAN = ROOT.parent / "shared" / "data" / "aplan-benchmark"
+SATELLITE = ROOT / "examples" / "satellite.yaml"
 
 
 def cases(quick: bool) -> list[tuple[str, str]]:
     """(label, python expression building the assembly), so subprocesses can rebuild it."""
     real = [
+        ("satellite (example)", f"read_product({str(SATELLITE)!r})"),
         ("pen (APLAN)", f"read_product({str(APLAN / '001_bourjault_pen_simple')!r})"),
         ("centrifugal pump (APLAN)", f"read_product({str(APLAN / '005_centrifugal_pump')!r})"),
         ("shear mold (APLAN)", f"read_product({str(APLAN / '004_shear_mold')!r})"),
     ]
-    chains = [(f"chain {n}", f"chain({n})") for n in ((8, 16) if quick else (8, 16, 24, 32))]
-    stacks = [(f"stack {n}", f"stack({n})") for n in ((16, 32) if quick else (16, 32, 64))]
-    stars = [(f"star {n}", f"star({n})") for n in ((8, 12) if quick else (8, 12, 16))]
+    chains = [(f"chain {n}", f"chain({n})") for n in ((16, 64) if quick else (16, 64, 200))]
+    stacks = [(f"stack {n}", f"stack({n})") for n in ((32, 64) if quick else (64, 128))]
+    stars = [(f"star {n}", f"star({n})") for n in ((8, 12) if quick else (12, 16))]
     grids = [
         (f"grid {r}x{c}", f"grid({r}, {c})")
-        for r, c in (((3, 3), (3, 4)) if quick else ((3, 3), (3, 4), (4, 4)))
+        for r, c in (((3, 3), (3, 4)) if quick else ((3, 4), (4, 4)))
     ]
     return real + chains + stacks + stars + grids
 
@@ -47,6 +56,41 @@ def build(expression: str):
         expression,
         {"read_product": read_product, "chain": chain, "stack": stack, "star": star, "grid": grid},
     )
+
+
+_MEASURE = """
+import json, sys, time
+sys.path.insert(0, {bench!r})
+from andor_bench import build
+from hyperarc.andor import generate
+from hyperarc.plans.counting import count_sequences, count_solution_trees
+a = build({expression!r})
+t = time.perf_counter()
+g = generate(a)
+count_solution_trees(g)
+count_sequences(g)
+print(json.dumps([g.n_nodes, g.n_hyperarcs, time.perf_counter() - t]))
+"""
+
+
+def previous_seconds(source: Path, expression: str, limit: float) -> tuple[float, int] | None:
+    """Seconds and hyperarcs of the code in `source` (a source tree) on the same case."""
+    code = _MEASURE.format(bench=str(ROOT / "benchmarks"), expression=expression)
+    env = {**os.environ, "PYTHONPATH": str(source / "src")}
+    try:
+        out = subprocess.run(
+            [sys.executable, "-c", code],
+            capture_output=True,
+            text=True,
+            timeout=limit,
+            check=True,
+            env=env,
+            cwd=ROOT,
+        )
+    except subprocess.TimeoutExpired:
+        return None
+    _, arcs, seconds = json.loads(out.stdout.strip().splitlines()[-1])
+    return seconds, arcs
 
 
 def brute_force_seconds(expression: str, limit: float) -> float | None:
@@ -63,26 +107,33 @@ def brute_force_seconds(expression: str, limit: float) -> float | None:
             text=True,
             timeout=limit,
             check=True,
-            cwd=Path(__file__).resolve().parents[1],
+            cwd=ROOT,
         )
     except subprocess.TimeoutExpired:
         return None
     return float(out.stdout.strip())
 
 
+def _limited(value: float | None, limit: float) -> str:
+    return f">{limit:.0f}" if value is None else f"{value:.3f}"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="smaller synthetic sizes")
     parser.add_argument(
-        "--brute-limit",
-        type=float,
-        default=20.0,
-        help="seconds allowed to the brute-force reference per case",
+        "--previous", type=Path, help="source tree of the code to compare with (its src/)"
+    )
+    parser.add_argument(
+        "--previous-limit", type=float, default=120.0, help="seconds allowed to it per case"
+    )
+    parser.add_argument(
+        "--brute-limit", type=float, default=10.0, help="seconds allowed to brute force"
     )
     args = parser.parse_args()
     header = (
-        f"{'case':<26}{'parts':>6}{'nodes':>9}{'hyperarcs':>11}{'seconds':>9}"
-        f"{'peak MB':>9}{'arcs/s':>11}{'brute s':>9}{'speed-up':>10}"
+        f"{'case':<26}{'parts':>6}{'nodes':>8}{'hyperarcs':>11}{'seconds':>9}{'arcs/s':>11}"
+        f"{'peak MB':>9}{'prev s':>9}{'prev/new':>9}{'brute s':>9}"
     )
     print(header)
     print("-" * len(header))
@@ -94,18 +145,25 @@ def main() -> None:
         count_sequences(graph)
         seconds = time.perf_counter() - start
         tracemalloc.start()
-        generate(assembly)
+        graph = generate(assembly)
+        count_solution_trees(graph)
+        count_sequences(graph)
         peak = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
+        prev_text, ratio = "-", "-"
+        if args.previous is not None:
+            previous = previous_seconds(args.previous, expression, args.previous_limit)
+            prev_text = _limited(previous[0] if previous else None, args.previous_limit)
+            if previous is None:
+                ratio = f">{args.previous_limit / seconds:.0f}x"
+            else:
+                assert previous[1] == graph.n_hyperarcs, "the two codes disagree"
+                ratio = f"{previous[0] / seconds:.1f}x"
         brute = brute_force_seconds(expression, args.brute_limit)
-        brute_text = f">{args.brute_limit:.0f}" if brute is None else f"{brute:.3f}"
-        ratio = (
-            f">{args.brute_limit / seconds:.0f}x" if brute is None else f"{brute / seconds:.1f}x"
-        )
         print(
-            f"{label:<26}{assembly.n_parts:>6}{graph.n_nodes:>9}{graph.n_hyperarcs:>11}"
-            f"{seconds:>9.3f}{peak:>9.1f}{graph.n_hyperarcs / seconds:>11.0f}"
-            f"{brute_text:>9}{ratio:>10}",
+            f"{label:<26}{assembly.n_parts:>6}{graph.n_nodes:>8}{graph.n_hyperarcs:>11}"
+            f"{seconds:>9.3f}{graph.n_hyperarcs / seconds:>11,.0f}{peak:>9.1f}"
+            f"{prev_text:>9}{ratio:>9}{_limited(brute, args.brute_limit):>9}",
             flush=True,
         )
 
