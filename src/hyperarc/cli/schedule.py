@@ -15,7 +15,6 @@ from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import build_graph, open_product, print_json
 from hyperarc.errors import InputError
-from hyperarc.plans.best import PlanNode, format_plan
 from hyperarc.schedule import (
     SEED_IMPROVEMENT,
     STRATEGIES,
@@ -26,6 +25,8 @@ from hyperarc.schedule import (
 
 
 def _tree_text(report: ScheduleReport) -> str:
+    from hyperarc.plans.best import PlanNode, format_plan
+
     setup = report.setup
 
     def node(mask: int) -> PlanNode:
