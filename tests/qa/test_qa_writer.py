@@ -155,12 +155,12 @@ def test_sigterm_in_a_real_process_mid_write(tmp_path) -> None:
 
 
 def test_ctrl_c_prints_interrupted(cli, monkeypatch) -> None:
-    import hyperarc.cli.common as common
+    import hyperarc.andor as andor  # the CLI imports generate from here when it runs
 
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(common, "generate", interrupt)
+    monkeypatch.setattr(andor, "generate", interrupt)
     run = cli("graph", SATELLITE)
     assert run.code == 130
     assert run.err.strip() == "hyperarc: error: interrupted"

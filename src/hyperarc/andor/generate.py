@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -71,6 +72,9 @@ CHUNK_NODES = 2048
 DEFAULT_MEMORY_BUDGET = 2**30
 """Bytes the generator may hold in partial splits and hyperarcs (1 GiB) unless told otherwise."""
 
+# Largest dense move table per step (entries) before falling back to a dictionary.
+DENSE_MOVES = 1 << 22
+
 # Widest frontier (parts placed with unplaced neighbours) tracked by frontier states.
 MAX_FRONTIER = 24
 
@@ -79,7 +83,8 @@ MAX_FRONTIER = 24
 DENSE_INDEX_PARTS = 20
 
 
-def _transitive(successors: Sequence[int]) -> bool:
+@lru_cache(maxsize=64)
+def _transitive(successors: tuple[int, ...]) -> bool:
     """Whether "i reaches j" is already "i hits j" (self-loops aside)."""
     for i, succ in enumerate(successors):
         for j in bits(succ):
@@ -98,11 +103,13 @@ def reach_within(nodes: np.ndarray, successors: Sequence[int], n_parts: int) -> 
     """
     words = nodes.shape[1]
     own = words_of_ints([1 << i for i in range(n_parts)], words)
-    holds = any_bits((nodes[:, None, :] & own[None, :, :]).reshape(-1, words))
-    holds = holds.reshape(len(nodes), n_parts)
-    reach = nodes[:, None, :] & words_of_ints(list(successors), words)[None, :, :]
-    reach[~holds] = 0
-    if not _transitive(successors):
+    holds = _part_bits(nodes, n_parts)
+    reach = np.where(
+        holds[:, :, None],
+        nodes[:, None, :] & words_of_ints(list(successors), words)[None, :, :],
+        np.uint64(0),
+    )
+    if not _transitive(tuple(successors)):
         for k in range(n_parts):
             w, b = divmod(k, 64)
             has_k = (reach[:, :, w] & np.uint64(1 << b)) != 0
@@ -110,6 +117,12 @@ def reach_within(nodes: np.ndarray, successors: Sequence[int], n_parts: int) -> 
                 reach |= np.where(has_k[:, :, None], reach[:, k : k + 1, :], np.uint64(0))
     reach |= np.where(holds[:, :, None], own[None, :, :], np.uint64(0))
     return reach
+
+
+def _part_bits(nodes: np.ndarray, n_parts: int) -> np.ndarray:
+    """``B[s, i]``: whether node s holds part i (rows of words unpacked to booleans)."""
+    as_bytes = np.ascontiguousarray(nodes.astype("<u8")).view(np.uint8)
+    return np.unpackbits(as_bytes, axis=1, bitorder="little")[:, :n_parts].astype(bool)
 
 
 def decision_order(assembly: Assembly, pruning: Pruning) -> list[int]:
@@ -231,7 +244,8 @@ class _FrontierStates:
         self.number: dict[tuple[int, ...], int] = {empty: 0}
         self.moves: list[dict[int, int]] = [{} for _ in frontier.steps]
         self.frees: list[dict[int, int]] = [{} for _ in frontier.steps]
-        self._facts = np.zeros((0, 10), dtype=np.int64)
+        self._facts = np.zeros((0, 11), dtype=np.int64)
+        self._luts: list[np.ndarray | None] = [None for _ in frontier.steps]
 
     def _id(self, slots: list[int], closed_in: int, closed_out: int) -> int:
         relabel: dict[int, int] = {}
@@ -275,26 +289,52 @@ class _FrontierStates:
             slots[u] = -1
         return self._id(slots, *self.states[state][w:])
 
-    def place(self, k: int, state: np.ndarray, side: np.ndarray, open_slots: np.ndarray):
+    def place(
+        self, k: int, state: np.ndarray, side: np.ndarray, open_slots: np.ndarray
+    ) -> np.ndarray:
         """Next state of each row once step k's part joins `side` (0 inside, 1 outside)."""
         key = (state.astype(np.int64) * 2 + side) << np.int64(self.width)
         key |= open_slots.astype(np.int64)
-        return self._apply(
-            key,
-            self.moves[k],
-            lambda c: self._place(
-                int(c) >> (self.width + 1),
-                k,
-                int(c) >> self.width & 1,
-                int(c) & ((1 << self.width) - 1),
-            ),
-        )
+        span = len(self.states) * (2 << self.width)
+        if span > DENSE_MOVES:
+            return self._apply(key, self.moves[k], lambda c: self._move(k, c))
+        # A dense table per step, grown with the states: one gather per row, and Python only
+        # for the (state, side, open slots) combinations not met before.
+        lut = self._luts[k]
+        if lut is None or len(lut) < span:
+            grown = np.full(max(span, 2 * len(lut) if lut is not None else span), -1, np.int32)
+            if lut is not None:
+                grown[: len(lut)] = lut
+            lut = self._luts[k] = grown
+        found = lut[key]
+        missing = found < 0
+        if missing.any():
+            for c in np.unique(key[missing]).tolist():
+                lut[c] = self._move(k, c)
+            found = lut[key]
+        return found
+
+    def _move(self, k: int, c: int) -> int:
+        w = self.width
+        return self._place(c >> (w + 1), k, c >> w & 1, c & ((1 << w) - 1))
 
     def free(self, k: int, state: np.ndarray) -> np.ndarray:
-        """Each row's state once step k's leaving slots are forgotten (its part not placed)."""
-        if not self.frontier.steps[k].freed or not len(state):
+        """Each row's state once step k's leaving slots are forgotten (its part not placed).
+
+        Only rows whose state holds one of those slots change.
+        """
+        freed = self.frontier.steps[k].freed
+        if not freed or not len(state):
             return state
-        return self._apply(state.astype(np.int64), self.frees[k], lambda c: self._free(int(c), k))
+        gone = sum(1 << u for u in freed)
+        touched = np.flatnonzero(self.facts()[state, 10] & gone)
+        if not len(touched):
+            return state
+        out = state.copy()
+        out[touched] = self._apply(
+            state[touched].astype(np.int64), self.frees[k], lambda c: self._free(int(c), k)
+        )
+        return out
 
     @staticmethod
     def _apply(key: np.ndarray, cache: dict[int, int], move) -> np.ndarray:
@@ -311,7 +351,7 @@ class _FrontierStates:
         """Per state: closed inside, closed outside, open inside, open outside, components
         inside, components outside (closed plus distinct frontier labels), dead (a closed
         component beside another of its side), inside complete, outside complete, and both
-        sides one closed component."""
+        sides one closed component, and the bits of the occupied slots."""
         if len(self._facts) < len(self.states):
             w = self.width
             rows = []
@@ -324,9 +364,9 @@ class _FrontierStates:
                 full_i = ci == 1 and li == 0
                 full_o = co == 1 and lo == 0
                 both_one = ci == 1 and co == 1
-                rows.append(
-                    (ci, co, li > 0, lo > 0, ci + li, co + lo, dead, full_i, full_o, both_one)
-                )
+                occupied = sum(1 << u for u, e in enumerate(slots) if e >= 0)
+                fact = [ci, co, li > 0, lo > 0, ci + li, co + lo, dead, full_i, full_o, both_one]
+                rows.append((*fact, occupied))
             self._facts = np.concatenate([self._facts, np.array(rows, dtype=np.int64)])
         return self._facts
 
@@ -668,8 +708,14 @@ def _merge_directions(
     if not len(owner):
         return owner, moving, bits_
     key = row_keys(moving)
-    width = int(key.max()).bit_length() if moving.shape[1] == 1 else 64
-    if int(owner.max()).bit_length() + width <= 63:
+    owner_bits = int(owner.max()).bit_length()
+    if moving.shape[1] > 1:
+        # Beyond one word the key is a hash anyway: keep its top bits beside the owner, so
+        # one integer sort groups the rows (equal rows stay adjacent; the check below is
+        # exact).
+        key >>= np.uint64(min(owner_bits, 63))
+    width = int(key.max()).bit_length()
+    if owner_bits + width <= 63:
         # One integer key per row sorts faster than a two-key lexsort.
         order = np.argsort((owner.astype(np.uint64) << np.uint64(width)) | key)
     else:
