@@ -73,7 +73,7 @@ DEFAULT_MEMORY_BUDGET = 2**30
 """Bytes the generator may hold in partial splits and hyperarcs (1 GiB) unless told otherwise."""
 
 # Largest dense move table per step (entries) before falling back to a dictionary.
-DENSE_MOVES = 1 << 22
+DENSE_MOVES = 1 << 18
 
 # Widest frontier (parts placed with unplaced neighbours) tracked by frontier states.
 MAX_FRONTIER = 24
