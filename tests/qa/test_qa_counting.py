@@ -66,3 +66,15 @@ def test_binomials_only_for_the_size_pairs_that_occur(monkeypatch) -> None:
     monkeypatch.setattr(counting, "comb", counted)
     assert counting.count_sequences(graph) == 826761540318916622040  # as before the change
     assert counted.calls == len(pairs)
+
+
+def test_dead_end_lines_are_bounded_for_many_parts(cli, tmp_path) -> None:
+    """A product of many parts without contacts: one dead end, explained in one short line
+    (naming every part in every reason made the explanation quadratic in the parts)."""
+    path = tmp_path / "many.yaml"
+    path.write_text("parts: [" + ", ".join(f"p{k}" for k in range(400)) + "]\n")
+    run = cli("graph", path, "--max-nodes", "10")
+    assert run.code == 0, run.err
+    dead = [line for line in run.out.splitlines() if "dead end " in line]
+    assert len(dead) == 1 and "(400 parts)" in dead[0] and len(dead[0]) < 600, dead
+    assert "about 2^399 candidates" in dead[0]

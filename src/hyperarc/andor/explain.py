@@ -46,6 +46,42 @@ DEFAULT_MAX_CANDIDATES = 1 << 14
 SHOWN_DIRECTIONS = 6
 
 
+#: Reasons and summaries name at most this many parts of a side. A side of 10,000 parts
+#: would otherwise make every reason as long as the product, and building one reason per
+#: candidate quadratic in the number of parts.
+NAMED_PARTS = 12
+
+
+def count_text(count: int) -> str:
+    """A count for a sentence: exact up to 15 digits, else its power of two (a product of
+    10,000 parts has about 2^9999 candidate splits, more digits than Python prints).
+
+    >>> count_text(1023), count_text(2**2000 - 1)
+    ('1023', 'about 2^2000')
+    """
+    if count < 10**15:
+        return str(count)
+    return f"about 2^{(count + 1).bit_length() - 1}"
+
+
+def bounded_name(assembly: Assembly, mask: int) -> str:
+    """The subassembly's name (`Assembly.node_name`), cut after `NAMED_PARTS` parts.
+
+    >>> from hyperarc.model import Assembly
+    >>> bounded_name(Assembly(tuple(f"p{k}" for k in range(20))), (1 << 20) - 1)
+    'p0+p1+p2+p3+p4+p5+p6+p7+p8+p9+p10+p11+... (20 parts)'
+    """
+    count = int(mask).bit_count()
+    if count <= NAMED_PARTS:
+        return assembly.node_name(mask)
+    shown = []
+    for k in bits(int(mask)):
+        shown.append(assembly.parts[k])
+        if len(shown) == NAMED_PARTS:
+            break
+    return f"{'+'.join(shown)}+... ({count} parts)"
+
+
 @dataclass(frozen=True)
 class SplitVerdict:
     """One candidate split ``base | moving`` (masks) and what became of it.
@@ -106,25 +142,25 @@ class NodeExplanation:
         ``T+B: no split — B cannot leave T: -z by T, ...`` for one candidate; otherwise the
         number each precondition rejects with an example.
         """
-        name = self.name
+        name = bounded_name(self.assembly, self.node)
         if self.node & (self.node - 1) == 0:
             return f"{name}: a single part, nothing to split"
         n_feasible = dict(self.counts).get(FEASIBLE, 0)
         if n_feasible:
-            return f"{name}: {n_feasible} feasible split(s) of {self.candidates} candidates"
+            among = count_text(self.candidates)
+            return f"{name}: {n_feasible} feasible split(s) of {among} candidates"
         if self.examined == 1:
             return f"{name}: no split \u2014 {self.verdicts[0].reason}"
         scope = (
-            f"{self.examined} one-part removals (of {self.candidates} candidates)"
+            f"{self.examined} one-part removals (of {count_text(self.candidates)} candidates)"
             if self.only_single_parts
-            else f"{self.candidates} candidates"
+            else f"{count_text(self.candidates)} candidates"
         )
         pieces = []
         for outcome, count in self.counts:
             example = next(v for v in self.verdicts if v.rejected_by == outcome)
-            task = (
-                f"{self.assembly.node_name(example.base)}|{self.assembly.node_name(example.moving)}"
-            )
+            base = bounded_name(self.assembly, example.base)
+            task = f"{base}|{bounded_name(self.assembly, example.moving)}"
             pieces.append(f"{outcome} rejects {count} (e.g. {task}: {example.reason})")
         return f"{name}: no feasible split among {scope} \u2014 " + "; ".join(pieces)
 
@@ -201,7 +237,7 @@ class _Candidates:
         self.outcome[row], self.reasons[row] = precondition, reason
 
     def name(self, mask: int) -> str:
-        return self.assembly.node_name(mask)
+        return bounded_name(self.assembly, mask)
 
 
 def _attachments_and_stability(c: _Candidates, chosen: Sequence[SplitChecker]) -> None:
