@@ -42,3 +42,26 @@ def test_check_helpers() -> None:
             check_number(bad, "x")
     with pytest.raises(ParameterError, match="from 0 to 1"):
         check_number(2, "x", low=0, high=1)
+
+
+def test_readme_limits_state_the_librarys_constants() -> None:
+    """The README's Limits section quotes the numbers the code enforces."""
+    from pathlib import Path
+
+    from hyperarc.andor.generate import DEFAULT_MEMORY_BUDGET
+    from hyperarc.errors import MAX_ERROR_LINE
+    from hyperarc.manipulation.geometry import MAX_COORDINATE, MAX_VERTICES
+    from hyperarc.model.names import MAX_NAME_LENGTH
+    from hyperarc.readwrite.reader import DEFAULT_MAX_INPUT_BYTES, MAX_DEPTH, MAX_INTEGER_DIGITS
+    from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
+
+    readme = Path(__file__).resolve().parents[2].joinpath("README.md").read_text("utf-8")
+    limits = readme[readme.index("## Limits") :]
+    limits = limits[: limits.index("\n## ", 5)]
+    assert f"{DEFAULT_MAX_INPUT_BYTES // 2**20} MiB" in limits
+    assert f"{MAX_INTEGER_DIGITS} digits" in limits and f"{MAX_DEPTH} levels" in limits
+    assert f"{MAX_NAME_LENGTH} characters" in limits and f"{MAX_ERROR_LINE} characters" in limits
+    assert f"{DEFAULT_MEMORY_BUDGET // 2**30} GiB" in limits
+    assert f"{MAX_VERTICES:,} vertices" in limits
+    assert f"±{MAX_COORDINATE:.0e}".replace("+", "") in limits
+    assert f"0 to {MAX_DIRECTION_CHANGE:.0e}".replace("+0", "") in limits
