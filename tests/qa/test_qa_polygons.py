@@ -164,3 +164,22 @@ def test_a_self_intersecting_polygon_names_the_first_crossing_edge(
 ) -> None:
     bow = [[0, 0], [2, 2], [2, 0], [0, 2]]
     clean_error(cli("feeder", write(tmp_path, bow)), "vertices[0]..vertices[1]", "cross")
+
+
+def noisy_circle(n: int, seed: int = 1) -> list[list[float]]:
+    rng = np.random.default_rng(seed)
+    radii = 10.0 + rng.uniform(-0.01, 0.01, n)
+    angles = 2 * math.pi * np.arange(n) / n
+    return np.c_[radii * np.cos(angles), radii * np.sin(angles)].tolist()
+
+
+@pytest.mark.parametrize("by", ["squeeze", "push-grasp"])
+def test_a_noisy_circle_ends_orient_within_the_work_budget(cli, clean_error, tmp_path, by):
+    """A 200-gon with 0.1 % radial noise has ~100 stable orientations: the plan search ran
+    for hours; it now stops at its work budget with one line."""
+    clean_error(cli("orient", write(tmp_path, noisy_circle(200)), "--by", by), "node limit")
+
+
+@pytest.mark.slow
+def test_a_noisy_circle_ends_the_feeder_search_within_the_work_budget(cli, clean_error, tmp_path):
+    clean_error(cli("feeder", write(tmp_path, noisy_circle(200))), "stopped at", "search nodes")

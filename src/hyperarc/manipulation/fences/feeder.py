@@ -42,7 +42,7 @@ import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
 from hyperarc.configmap.search import SearchResult, breadth_first_plan, set_key
-from hyperarc.errors import HyperarcError, InputError
+from hyperarc.errors import HyperarcError, InputError, check_integer
 from hyperarc.manipulation.fences.conveyor import (
     SIDES,
     Conveyor,
@@ -130,6 +130,11 @@ class FeederDesign:
         }
 
 
+#: Work budget of one design search without an explicit ``max_nodes`` (nodes x candidate
+#: fences x basins).
+FEEDER_WORK = 1e7
+
+
 def candidate_fences(conveyor: Conveyor, angles: int, length: float | None) -> tuple[Fence, ...]:
     """``angles`` candidate fences, half per side, evenly over the usable ``|delta|`` range."""
     low, high = conveyor.delta_limits
@@ -170,7 +175,7 @@ def design_feeder(
     angles: int = 180,
     tolerance: float = math.radians(5.0),
     max_fences: int = 8,
-    max_nodes: int = 50_000,
+    max_nodes: int | None = None,
     exclusion: float | None = None,
     cells: int | None = None,
     grouping: bool = True,
@@ -182,6 +187,9 @@ def design_feeder(
     candidate angle (exact but slower). ``pruning="code set"`` (the seed's rule) prunes a node
     whose code set was reached at a shorter depth after a fence on the same side; if that finds
     nothing the search is repeated with ``pruning="exact"`` (prune only repeated sets). Raises
+    ``max_nodes=None`` bounds the search by its work instead: at most 50,000 nodes, fewer for a
+    part with many basins (each node maps every candidate through every basin), so that a
+    noisy circle ends in seconds rather than hours. Raises
     `NoDesign` when no sequence of at most ``max_fences`` fences (or within ``max_nodes`` search
     nodes) reaches the goal.
     """
@@ -207,6 +215,11 @@ def design_feeder(
             shared = fam.bounds
         families[side] = fam
     period = families["left"].period
+    if max_nodes is None:
+        basins = families["left"].bounds.push.basins
+        max_nodes = min(50_000, max(500, int(FEEDER_WORK // (angles * basins))))
+    check_integer(max_nodes, "max_nodes", low=1)
+    check_integer(max_fences, "max_fences", low=1)
     eps = max(exclusion or 0.0, 2.0 * families["left"].bounds.width)
     root = FeederState(CircleSet.full(period), frozenset(), None)
     successors: dict[tuple[Any, str, int], FeederState] = {}

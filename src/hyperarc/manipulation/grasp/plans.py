@@ -69,6 +69,9 @@ def candidate_rotations(f: StepFunction) -> tuple[float, ...]:
     return tuple(m % f.period for m in mids)
 
 
+#: Work budget of one plan search (nodes x candidate rotations x stable orientations).
+PLAN_WORK = 2e7
+
 #: A plan whose rotations lie closer than this (rad) to a critical rotation is refused: a real
 #: gripper cannot be trusted to land on the right side, nor can the mechanics check.
 MIN_ROTATION_MARGIN = 1e-5
@@ -109,18 +112,29 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
     everything = frozenset(range(f.size))
     if f.size == 1:
         return OrientingPlan(action, (0.0,), f.values[0] % f.period, f.period, (everything,))
+    rotations = candidate_rotations(f)
+    # Each node tries every candidate rotation on every code: bound the total work so that a
+    # part with hundreds of near-equal stable orientations (a noisy circle) ends in seconds.
+    max_nodes = min(100_000, max(50, int(PLAN_WORK // (len(rotations) * f.size))))
     # the root stands for "any orientation": after the first action every code is possible
     result = breadth_first_plan(
         start=everything,
-        operations=candidate_rotations(f),
+        operations=rotations,
         apply=lambda rotation, codes: transition(f, codes, rotation),
         goal=lambda codes: len(codes) == 1,
         max_depth=max_length - 1,
+        max_nodes=max_nodes,
         record_pruned=False,
     )
     if result.plan is None:
+        why = result.reason
+        if why == "node limit":
+            why = (
+                f"node limit: {f.size} stable orientations and {len(rotations)} distinct "
+                f"rotations allow {max_nodes} search nodes"
+            )
         raise ValueError(
-            f"no {action} plan of at most {max_length} actions orients this part ({result.reason})"
+            f"no {action} plan of at most {max_length} actions orients this part ({why})"
         )
     sequence = result.plan
     margin = min(_clearance(f, r) for r in sequence) if sequence else math.inf
