@@ -20,12 +20,14 @@ Each is built as a native document and read through the same validation as a use
 
 from __future__ import annotations
 
+from hyperarc.errors import check_integer
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import AXES
 from hyperarc.readwrite.assembly_file import assembly_from_document
 
 
 def chain(n: int) -> Assembly:
+    check_integer(n, "n", low=1)
     parts = [f"d{k}" for k in range(n)]
     contacts = [[parts[k], parts[k + 1]] for k in range(n - 1)]
     blocking = {"+x": {parts[k]: parts[k + 1 :] for k in range(n - 1)}}
@@ -35,6 +37,7 @@ def chain(n: int) -> Assembly:
 
 
 def stack(n: int) -> Assembly:
+    check_integer(n, "n", low=1)
     parts = [f"d{k}" for k in range(n)]
     across = {p: [q for q in parts if q != p] for p in parts}
     blocking = {"+x": {parts[k]: parts[k + 1 :] for k in range(n - 1)}, "+y": across, "+z": across}
@@ -44,6 +47,7 @@ def stack(n: int) -> Assembly:
 
 
 def star(n: int) -> Assembly:
+    check_integer(n, "n", low=1)
     parts = ["hub"] + [f"s{k}" for k in range(1, n)]
     names = AXES.names
     contacts = [
@@ -53,6 +57,8 @@ def star(n: int) -> Assembly:
 
 
 def grid(rows: int, cols: int) -> Assembly:
+    check_integer(rows, "rows", low=1)
+    check_integer(cols, "cols", low=1)
     name = [[f"t{r}_{c}" for c in range(cols)] for r in range(rows)]
     parts = [p for row in name for p in row]
     contacts = []
@@ -73,6 +79,7 @@ def grid(rows: int, cols: int) -> Assembly:
 
 
 def row_on_base(n: int) -> Assembly:
+    check_integer(n, "n", low=1)
     parts = ["base"] + [f"p{k}" for k in range(1, n)]
     contacts: list[object] = [{"parts": [p, "base"], "free": ["+z"]} for p in parts[1:]]
     contacts += [{"parts": [parts[k], parts[k + 1]], "free": ["+z", "-z"]} for k in range(1, n - 1)]

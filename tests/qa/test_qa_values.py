@@ -7,6 +7,7 @@ import pytest
 
 from hyperarc.andor import generate
 from hyperarc.errors import ParameterError, check_integer, check_number
+from hyperarc.plans import counting, trees
 from hyperarc.synthetic import chain
 
 
@@ -65,3 +66,29 @@ def test_readme_limits_state_the_librarys_constants() -> None:
     assert f"{MAX_VERTICES:,} vertices" in limits
     assert f"±{MAX_COORDINATE:.0e}".replace("+", "") in limits
     assert f"0 to {MAX_DIRECTION_CHANGE:.0e}".replace("+0", "") in limits
+
+
+@pytest.mark.parametrize(
+    "call, parameter",
+    [
+        (lambda g: counting.count_sequences(g, -1), "node"),
+        (lambda g: counting.count_solution_trees(g, 99), "node"),
+        (lambda g: list(trees.solution_trees(g, limit=-1)), "limit"),
+        (lambda g: list(trees.solution_trees(g, 7)), "node"),
+    ],
+)
+def test_plan_functions_check_their_values(call, parameter) -> None:
+    graph = generate(chain(3))
+    with pytest.raises(ParameterError, match=f"^{parameter}: "):
+        call(graph)
+
+
+@pytest.mark.parametrize("bad", [0, -1, 2.5, True])
+def test_synthetic_products_check_their_size(bad) -> None:
+    from hyperarc import synthetic
+
+    for build in (synthetic.chain, synthetic.stack, synthetic.star, synthetic.row_on_base):
+        with pytest.raises(ParameterError, match=r"^n: "):
+            build(bad)
+    with pytest.raises(ParameterError, match=r"^cols: "):
+        synthetic.grid(2, bad)

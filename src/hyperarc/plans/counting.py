@@ -21,6 +21,7 @@ from math import comb
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import check_integer
 
 
 def _levels(graph: AndOrGraph) -> list[tuple[int, int, int]]:
@@ -100,6 +101,7 @@ def count_solution_trees(graph: AndOrGraph, node: int = 0) -> int:
     >>> count_solution_trees(generate(chain(5)))  # Catalan(4) ways to split a row of 5
     14
     """
+    check_integer(node, "node", low=0, high=graph.n_nodes - 1)
     return tree_counts(graph)[node]
 
 
@@ -111,4 +113,5 @@ def count_sequences(graph: AndOrGraph, node: int = 0) -> int:
     >>> count_sequences(generate(chain(5)))  # (n - 1)! for a row of n discs
     24
     """
+    check_integer(node, "node", low=0, high=graph.n_nodes - 1)
     return sequence_counts(graph)[node]

@@ -16,7 +16,7 @@ from itertools import islice
 from typing import TYPE_CHECKING
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError, excerpt
+from hyperarc.errors import InputError, check_integer, excerpt
 from hyperarc.model.assembly import bits
 
 if TYPE_CHECKING:  # networkx loads when a partial order is built (start-up time, issue 12)
@@ -109,6 +109,9 @@ def solution_trees(
     >>> [tree.n_operations for tree in solution_trees(graph)]
     [2, 2]
     """
+    check_integer(node, "node", low=0, high=graph.n_nodes - 1)
+    if limit is not None:
+        check_integer(limit, "limit", low=0)
     terminal = terminal or _is_single(graph)
     ok = solvable_nodes(graph, terminal, usable)
     trees = _trees(graph, node, terminal, ok, usable)
@@ -279,6 +282,8 @@ def linear_sequences(tree: SolutionTree, limit: int | None = None) -> Iterator[t
     >>> len(list(linear_sequences(next(solution_trees(graph)))))
     1
     """
+    if limit is not None:
+        check_integer(limit, "limit", low=0)
     import networkx as nx
 
     order = precedence_graph(tree)
