@@ -28,7 +28,7 @@ SATELLITE = ROOT / "examples" / "satellite.yaml"
 def test_scheduler_only_performs_feasible_operations_and_finishes(document, slots, rng) -> None:
     graph = generate(assembly_from_document(document))
     try:
-        setup = ScheduleSetup.of(graph, slots)
+        setup = ScheduleSetup.of(graph, slots, candidates=4, pilot_runs=5)
     except InputError:
         assume(False)
     n = graph.assembly.n_parts
@@ -49,7 +49,8 @@ def test_scheduler_only_performs_feasible_operations_and_finishes(document, slot
             assert a in on_hand and b in on_hand and not a & b
             assert (a, b) in setup.hyperarcs or (b, a) in setup.hyperarcs
             if strategy != "andor":
-                assert set(setup.tree[a | b]) == {a, b}
+                tree = setup.tree if strategy == "precedence" else setup.fixed_tree
+                assert set(tree[a | b]) == {a, b}
             on_hand -= {a, b}
             on_hand.add(a | b)
         assert mates == n - 1

@@ -49,7 +49,7 @@ def schedule_document(report: ScheduleReport) -> dict[str, Any]:
         "fixture_slots": report.setup.fixture_slots,
         "precedence_tree": _tree_text(report),
         "fixed_sequence": [
-            "|".join(assembly.node_name(m) for m in report.setup.tree[z])
+            "|".join(assembly.node_name(m) for m in report.setup.fixed_tree[z])
             for z in report.setup.sequence
         ],
         "strategies": {
@@ -71,7 +71,8 @@ def _human(doc: dict[str, Any]) -> str:
     lines = [
         f"{doc['product'] or 'product'}: {doc['parts']} parts, {doc['runs']} random "
         f"presentations (seed {doc['seed']}), {doc['fixture_slots']} fixture slot(s)",
-        f"precedence diagram (most linear sequences): {doc['precedence_tree']}",
+        f"precedence diagram (best of the pilot): {doc['precedence_tree']}",
+        f"fixed sequence (assembly order): {' ; '.join(doc['fixed_sequence'])}",
         "",
         f"{'strategy':<11} {'mean ops':>9} {'95% CI':>17} {'improvement':>11} "
         f"{'95% CI':>17} {'seed':>5}",
@@ -97,7 +98,7 @@ def schedule_command(
     seed: Annotated[int, typer.Option("--seed", help="Seed of the presentations.")] = 0,
     fixture_slots: Annotated[
         int, typer.Option("--fixture-slots", help="Subassemblies the fixture holds at once.")
-    ] = 1,
+    ] = 2,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     plot: Annotated[
         Path | None,

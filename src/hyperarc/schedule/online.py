@@ -20,8 +20,10 @@ parts." The seed gives no more detail of that workstation; this module is one co
   solution tree whose two subassemblies are built (any order the precedence diagram allows);
   ``andor`` any hyperarc of the whole graph joining two items, provided the subassemblies on
   hand can still be completed to the product (some solution tree has them as tips).
-  The tree of ``precedence`` (and the sequence of ``fixed``, its first linear extension) is
-  the solution tree with the most linear sequences, the most flexible single partial order.
+  The precedence diagram and the fixed sequence are the best found by a pilot Monte Carlo
+  (separate presentations) among candidate plans: the solution tree with the most linear
+  sequences (the most flexible single partial order) and the first trees of the graph; the
+  fixed sequence is the first linear extension of its tree (`ScheduleSetup.of`).
 * Greedy rule, after each arrival: (1) mate the hand item with a slot item if allowed (the
   largest result first); else (2) put it into a free slot; else (3) buffer it. Then settle:
   repeat mating two slot items, or retrieving a buffered item that mates with a slot item,
@@ -47,6 +49,7 @@ from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.best import TIP, Goal
+from hyperarc.plans.trees import solution_trees
 
 STRATEGIES = ("fixed", "precedence", "andor")
 SEED_IMPROVEMENT = {"fixed": 0.0, "precedence": 0.06, "andor": 0.18}
@@ -165,19 +168,59 @@ class Station:
 Allowed = Callable[[int, int], bool]
 
 
+Tree = dict[int, tuple[int, int]]
+
+
+def candidate_trees(graph: AndOrGraph, limit: int) -> list[Tree]:
+    """The most flexible tree, then the first `limit` solution trees in the seed's order."""
+    out = [most_flexible_tree(graph)]
+    for tree in solution_trees(graph, limit=limit):
+        as_dict: Tree = {}
+        stack = [tree]
+        while stack:
+            t = stack.pop()
+            if t.arc is None:
+                continue
+            as_dict[t.node] = (t.children[0].node, t.children[1].node)
+            stack += list(t.children)
+        if as_dict not in out:
+            out.append(as_dict)
+    return out
+
+
+PILOT_STREAM = 2**32 - 1
+"""First seed word of the pilot presentations (chunks use ``[seed, chunk]`` with smaller
+chunk numbers), so choosing the plans never reuses the Monte Carlo's presentations."""
+
+
 @dataclass(frozen=True)
 class ScheduleSetup:
-    """What the scheduler needs of a product: its graph, the tree and sequence of the
-    ``precedence`` and ``fixed`` strategies, and the fixture's slots."""
+    """What the scheduler needs of a product: its graph, the precedence diagram (`tree`) of
+    ``precedence``, the sequence of ``fixed`` (`sequence`, a linear extension of
+    `fixed_tree`), the fixture's slots and the hyperarcs as pairs of masks.
+
+    `of` chooses the two plans by a pilot Monte Carlo: among `candidate_trees`, the tree with
+    the fewest mean operations as a precedence diagram, and the tree whose first linear
+    sequence needs the fewest as a fixed sequence (ties: the first candidate).
+    """
 
     graph: AndOrGraph
-    tree: dict[int, tuple[int, int]]
+    tree: Tree
+    fixed_tree: Tree
     sequence: tuple[int, ...]
     fixture_slots: int
     hyperarcs: frozenset[tuple[int, int]]
 
     @classmethod
-    def of(cls, graph: AndOrGraph, fixture_slots: int = 1) -> ScheduleSetup:
+    def of(
+        cls,
+        graph: AndOrGraph,
+        fixture_slots: int = 1,
+        *,
+        candidates: int = 24,
+        pilot_runs: int = 200,
+        pilot_seed: int = 0,
+    ) -> ScheduleSetup:
         if fixture_slots < 1:
             raise InputError(
                 None,
@@ -185,8 +228,6 @@ class ScheduleSetup:
                 f"expected at least 1 fixture slot, got {fixture_slots}",
                 parameter="fixture_slots",
             )
-        tree = most_flexible_tree(graph)
-        sequence = tuple(first_sequence(tree, graph.assembly.product))
         m = graph.node_masks
         pairs = frozenset(
             (min(b, v), max(b, v))
@@ -194,7 +235,21 @@ class ScheduleSetup:
                 mask_ints(m[graph.arc_base]), mask_ints(m[graph.arc_moving]), strict=True
             )
         )
-        return cls(graph, tree, sequence, fixture_slots, pairs)
+        product = graph.assembly.product
+        trees = candidate_trees(graph, candidates)
+        rng = np.random.default_rng([PILOT_STREAM, pilot_seed])
+        orders = [rng.permutation(graph.assembly.n_parts).tolist() for _ in range(pilot_runs)]
+
+        def mean_ops(tree: Tree, strategy: str) -> float:
+            setup = cls(
+                graph, tree, tree, tuple(first_sequence(tree, product)), fixture_slots, pairs
+            )
+            return sum(run_once(setup, strategy, o) for o in orders) / max(len(orders), 1)
+
+        precedence = min(trees, key=lambda t: mean_ops(t, "precedence"))
+        fixed = min(trees, key=lambda t: mean_ops(t, "fixed"))
+        sequence = tuple(first_sequence(fixed, product))
+        return cls(graph, precedence, fixed, sequence, fixture_slots, pairs)
 
 
 class _Rules:
@@ -212,7 +267,9 @@ class _Rules:
         if self.strategy == "fixed":
             seq = self.setup.sequence
             return (
-                self.step < len(seq) and seq[self.step] == z and set(self.setup.tree[z]) == {x, y}
+                self.step < len(seq)
+                and seq[self.step] == z
+                and set(self.setup.fixed_tree[z]) == {x, y}
             )
         if self.strategy == "precedence":
             children = self.setup.tree.get(z)
