@@ -131,17 +131,7 @@ def best_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """The cheapest plan (or the k cheapest) with its cost per operation."""
-    from hyperarc.plans.costs import resolve_cost
-    from hyperarc.plans.select import select_plans
-
-    _check_search(search)
-    assembly = open_product(file, contacts)
-    chosen_cost = resolve_cost(cost, assembly)
-    graph = build_graph(assembly, max_nodes) if search == "dp" else None
-    selection = select_plans(
-        assembly, chosen_cost, k=1 if k is None else k, search=search, graph=graph
-    )
-    _emit(selection, k, as_json, f"Cheapest plans of {assembly.name or file}")
+    _choose(file, contacts, max_nodes, cost, k, search, as_json, None)
 
 
 @app.command("replan")
@@ -161,14 +151,33 @@ def replan_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """The cheapest plan to finish the product from the subassemblies on hand."""
+    _choose(file, contacts, max_nodes, cost, k, search, as_json, state)
+
+
+def _choose(
+    file: Path,
+    contacts: Path | None,
+    max_nodes: int | None,
+    cost: str,
+    k: int | None,
+    search: str,
+    as_json: bool,
+    state: str | None,
+) -> None:
+    """Read the product, resolve the cost, build the graph for DP, select and print
+    (`state` given: replan from the subassemblies on hand)."""
     from hyperarc.plans.costs import resolve_cost
-    from hyperarc.plans.select import replan
+    from hyperarc.plans.select import replan, select_plans
 
     _check_search(search)
     assembly = open_product(file, contacts)
     chosen_cost = resolve_cost(cost, assembly)
     graph = build_graph(assembly, max_nodes) if search == "dp" else None
-    selection = replan(
-        assembly, chosen_cost, state, k=1 if k is None else k, search=search, graph=graph
-    )
-    _emit(selection, k, as_json, f"Plans finishing {assembly.name or Path(file).name}")
+    wanted = 1 if k is None else k
+    if state is None:
+        selection = select_plans(assembly, chosen_cost, k=wanted, search=search, graph=graph)
+        title = f"Cheapest plans of {assembly.name or file}"
+    else:
+        selection = replan(assembly, chosen_cost, state, k=wanted, search=search, graph=graph)
+        title = f"Plans finishing {assembly.name or Path(file).name}"
+    _emit(selection, k, as_json, title)
