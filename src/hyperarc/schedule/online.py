@@ -215,7 +215,7 @@ class ScheduleSetup:
     def of(
         cls,
         graph: AndOrGraph,
-        fixture_slots: int = 1,
+        fixture_slots: int = 2,
         *,
         candidates: int = 24,
         pilot_runs: int = 200,
