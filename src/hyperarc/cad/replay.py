@@ -134,4 +134,6 @@ def replay_cad(
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the import reported open bodies already
         bodies = read_bodies(path, split=options.split)
+    kept = set(model.parts)  # without the bodies `drop_small` left out
+    bodies = tuple(b for b in bodies if b.name in kept)
     return CadReplay(model, graph, tree, bodies, replay_plan(bodies, model, graph, tree))

@@ -30,9 +30,9 @@ _MAX_FACES_PER_PART = 6000
 
 
 def _colours(names: Sequence[str]) -> dict[str, tuple[float, float, float]]:
-    """A colour per part from tab20 without its two greys (grey is the base side's)."""
+    """A colour per part from tab20 without its greys (the base side's) and reds (a collision)."""
     cmap = plt.get_cmap("tab20")
-    palette = [to_rgb(cmap(k)) for k in range(20) if k not in (14, 15)]
+    palette = [to_rgb(cmap(k)) for k in range(20) if k not in (6, 7, 14, 15)]
     return {name: palette[k % len(palette)] for k, name in enumerate(names)}
 
 
