@@ -15,7 +15,10 @@ from hyperarc.cli.common import build_graph, open_product, print_json
 from hyperarc.errors import InputError, excerpt
 
 FileArg = Annotated[
-    Path, typer.Argument(help="Native assembly file (.yaml/.json) or a folder of blocking graphs.")
+    Path,
+    typer.Argument(
+        help="Native assembly file (.yaml/.json), a folder of blocking graphs, or a CAD model."
+    ),
 ]
 ContactsOpt = Annotated[
     Path | None,
@@ -234,7 +237,7 @@ def draw_command(
     contacts: ContactsOpt = None,
     max_nodes: MaxNodesOpt = None,
 ) -> None:
-    """Draw the AND/OR graph like the seed's Figs. 1 and 4 (needs Graphviz `dot`)."""
+    """Draw the AND/OR graph like the seed's figures 1 and 4 (needs Graphviz `dot`)."""
     from hyperarc.drawing.andor import READABLE_NODES, draw_graph
 
     if out.suffix.lower() not in {".svg", ".png", ".pdf"}:

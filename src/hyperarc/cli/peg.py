@@ -134,7 +134,7 @@ def peg_command(
         Path | None, typer.Option("--draw", help="Folder for the Fig. 8 / Fig. 9 pictures.")
     ] = None,
 ) -> None:
-    """Configuration map of a compliant peg-insertion move (seed Figs. 8 and 9)."""
+    """Configuration map of a compliant peg-insertion move (seed figures 8 and 9)."""
     from hyperarc.manipulation import peg as pegmod
     from hyperarc.readwrite.output import ensure_directory, write_with
 

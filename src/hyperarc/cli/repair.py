@@ -98,7 +98,8 @@ def _check_options(limit: int | None, direction_change: float, fmt: str, name: s
 @app.command("repair")
 def repair(
     file: Annotated[
-        Path, typer.Argument(help="Product: native YAML/JSON file or blocking-graph folder.")
+        Path,
+        typer.Argument(help="Product: native YAML/JSON file, blocking-graph folder or CAD model."),
     ],
     replace: Annotated[
         str, typer.Option("--replace", help="Defective part(s) to replace: PART[,PART...].")
