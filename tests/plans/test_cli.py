@@ -66,3 +66,11 @@ def test_bad_input_is_one_line_and_exit_2(args: list[str], message: str) -> None
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and message in lines[0], result.stderr
+
+
+def test_best_without_a_plan_says_why() -> None:
+    result = run("best", str(ROOT / "examples" / "boxed_part.yaml"), "--json")
+    assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data["cost"] is None and data["plan"] is None
+    assert any("blocked along every direction" in line for line in data["no_plan_reasons"])

@@ -60,14 +60,22 @@ def plan_record(selection: Selection, rank: int) -> dict[str, Any]:
     return record
 
 
-def _human(selection: Selection, records: list[dict[str, Any]], title: str) -> str:
+def _plural(count: int, word: str) -> str:
+    return f"{count} {word}" + ("" if count == 1 else "s")
+
+
+def _human(selection: Selection, records: list[dict[str, Any]], title: str, why: list[str]) -> str:
     cost = selection.cost.name
     if selection.search == "aostar":
-        effort = f"AO*: {selection.expanded} nodes expanded, {selection.hyperarcs} hyperarcs"
+        effort = (
+            f"AO*: {_plural(selection.expanded, 'node')} expanded, "
+            f"{_plural(selection.hyperarcs, 'hyperarc')}"
+        )
     else:
         effort = (
-            f"dynamic programming over the complete graph: {selection.graph_nodes} nodes, "
-            f"{selection.hyperarcs} hyperarcs"
+            "dynamic programming over the complete graph: "
+            f"{_plural(selection.graph_nodes or 0, 'node')}, "
+            f"{_plural(selection.hyperarcs, 'hyperarc')}"
         )
     lines = [f"{title} under cost '{cost}' ({effort})"]
     if selection.on_hand:
@@ -75,7 +83,13 @@ def _human(selection: Selection, records: list[dict[str, Any]], title: str) -> s
         loose = ", ".join(records[0]["loose"]) if records and records[0]["loose"] else "none"
         lines.append(f"on hand: {names}; loose parts: {loose}")
     if not records:
-        lines.append("no plan: the product cannot be completed from here")
+        if selection.on_hand:
+            lines.append("no plan finishes the product from these subassemblies")
+        else:
+            lines.append(
+                "no assembly plan: every way of taking the product apart ends in a dead end"
+            )
+        lines += [f"  dead end       {line}" for line in why]
         return "\n".join(lines)
     if len(records) > 1:
         lines += ["", f"{'rank':>4}  {'cost':>10}  {'ops':>3}  {'sequences':>9}  plan"]
@@ -87,8 +101,8 @@ def _human(selection: Selection, records: list[dict[str, Any]], title: str) -> s
     for r in records:
         lines += [
             "",
-            f"plan {r['rank']}: cost {r['cost']:.6g}, {r['operations']} operations, "
-            f"{r['sequences']} linear sequences",
+            f"plan {r['rank']}: cost {r['cost']:.6g}, {_plural(r['operations'], 'operation')}, "
+            f"{_plural(r['sequences'], 'linear sequence')}",
             f"  {r['plan']}",
             f"  {'task':<30} {'dir':>4} {'weight':>8} {'dir.change':>10}",
         ]
@@ -101,15 +115,18 @@ def _human(selection: Selection, records: list[dict[str, Any]], title: str) -> s
     return "\n".join(lines)
 
 
-def _emit(selection: Selection, k: int | None, as_json: bool, title: str) -> None:
+def _emit(selection: Selection, k: int | None, as_json: bool, title: str, why: list[str]) -> None:
     records = [plan_record(selection, r) for r in range(len(selection.plans))]
     if as_json:
         if k is None:
-            print_json(records[0] if records else {"cost": None, "plan": None})
+            empty: dict[str, Any] = {"cost": None, "plan": None}
+            if why:
+                empty["no_plan_reasons"] = why
+            print_json(records[0] if records else empty)
         else:
             print_json(records)
         return
-    typer.echo(_human(selection, records, title))
+    typer.echo(_human(selection, records, title, why))
 
 
 def _check_search(search: str) -> None:
@@ -180,4 +197,10 @@ def _choose(
     else:
         selection = replan(assembly, chosen_cost, state, k=wanted, search=search, graph=graph)
         title = f"Plans finishing {assembly.name or Path(file).name}"
-    _emit(selection, k, as_json, title)
+    why: list[str] = []
+    if not selection.plans and graph is not None and len(graph.dead_ends):
+        from hyperarc.andor.explain import explain_dead_ends
+
+        # Why there is no plan, as `plans` and `graph` say it (the product's dead ends first).
+        why = [e.summary() for e in explain_dead_ends(graph, limit=3)]
+    _emit(selection, k, as_json, title, why)
