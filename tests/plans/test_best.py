@@ -171,3 +171,18 @@ def test_replan_names_the_piece_that_is_no_subassembly() -> None:
         replan(assembly, cost, "FP,P,M")
     selection = replan(assembly, cost, "FP,M,A,B")
     assert selection.plans[0].cost == 3 and selection.loose == ()
+
+
+@pytest.mark.parametrize("n", [8, 12])
+def test_ao_star_on_the_row_on_base_expands_one_plan(n: int) -> None:
+    from hyperarc.synthetic import row_on_base
+
+    assembly = row_on_base(n)
+    graph = generate(assembly)
+    assert graph.n_nodes > 2 ** (n - 1)  # every base-holding subset is a node
+    cost = COSTS["operations"]()
+    result = ao_star(assembly, cost)
+    plan = best_plan(graph, cost)
+    assert plan is not None and result.plan is not None
+    assert result.plan.cost == plan.cost == n - 1
+    assert result.expanded == n - 1  # the exact bound expands the nodes of one plan only
