@@ -246,6 +246,7 @@ ASSEMBLY_COMMANDS = [
     ("plans", "--json", "--limit", "2"),
     ("explain", "--json"),
     ("best", "--json"),
+    ("schedule", "--runs", "4", "--json"),
     ("repair", "--replace", "A", "--json"),
     ("graph", "--out", "{out}/g.graphml"),
     ("graph", "--out", "{out}/g.dot"),
@@ -341,6 +342,8 @@ ASSEMBLY_OPTIONS = [
     ("repair", "--cost"),
     ("repair", "--name"),
     ("repair", "--format"),
+    ("schedule", "--fixture-slots"),
+    ("schedule", "--seed"),
 ]
 
 
@@ -349,7 +352,11 @@ ASSEMBLY_OPTIONS = [
 def test_fuzz_assembly_options(cli, option, value) -> None:
     command, flag = option
     file = ROOT / "examples" / "satellite.yaml"
-    extra = {"repair": ("--replace", "M"), "replan": ("--state", "F,P,M,A,B")}.get(command, ())
+    extra = {
+        "repair": ("--replace", "M"),
+        "replan": ("--state", "F,P,M,A,B"),
+        "schedule": ("--runs", "4"),
+    }.get(command, ())
     if flag in extra:
         extra = ()
     with scratch() as folder:
@@ -360,6 +367,7 @@ def test_fuzz_assembly_options(cli, option, value) -> None:
 
 
 MANIPULATION_OPTIONS = [
+    ("schedule", "--runs"),
     ("feeder", "--fence-length"),
     ("feeder", "--angles"),
     ("feeder", "--tolerance"),
@@ -378,14 +386,18 @@ MANIPULATION_OPTIONS = [
 @FUZZ
 @given(
     option=st.sampled_from(MANIPULATION_OPTIONS),
-    value=st.sampled_from(["nan", "inf", "-inf", "-1", "0", "1e308", "abc", "9" * 5000, ""]),
+    value=st.sampled_from(
+        ["nan", "inf", "-inf", "-1", "0", "1e308", "abc", "9" * 5000, "9" * 25, ""]
+    ),
 )
-def test_fuzz_manipulation_options_refuse_nonsense(cli, option, value) -> None:
+def test_fuzz_options_refuse_nonsense(cli, option, value) -> None:
     command, flag = option
     part = ROOT / "examples" / "parts" / "rectangle.yaml"
     with scratch() as folder:
         if command == "peg":
             args: tuple = (flag, value, "--json")
+        elif command == "schedule":
+            args = (ROOT / "examples" / "satellite.yaml", flag, value, "--json")
         elif command == "configmap":
             rest = ("--push-angle", "150") if flag != "--push-angle" else ()
             args = (part, *rest, flag, value, "--out", folder / "m.png")

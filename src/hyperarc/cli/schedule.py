@@ -14,7 +14,7 @@ import typer
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import build_graph, open_product, print_json
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_integer
 from hyperarc.schedule import (
     SEED_IMPROVEMENT,
     STRATEGIES,
@@ -22,6 +22,7 @@ from hyperarc.schedule import (
     ScheduleSetup,
     monte_carlo,
 )
+from hyperarc.schedule.online import MAX_RUNS
 
 
 def _tree_text(report: ScheduleReport) -> str:
@@ -108,8 +109,7 @@ def schedule_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Fixed sequence vs precedence diagram vs AND/OR graph with random part presentation."""
-    if runs < 2:
-        raise InputError("--runs", None, f"expected at least 2 runs, got {runs}")
+    check_integer(runs, "runs", low=2, high=MAX_RUNS)  # the library's range, before any work
     if seed < 0:
         raise InputError("--seed", None, f"expected a seed >= 0, got {seed}")
     if plot is not None and plot.suffix.lower() not in {".png", ".svg", ".pdf"}:

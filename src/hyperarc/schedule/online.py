@@ -46,7 +46,7 @@ from math import comb
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_integer
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.best import TIP, Goal
 from hyperarc.plans.trees import solution_trees
@@ -496,13 +496,16 @@ def _stats(operations: np.ndarray) -> tuple[StrategyStats, ...]:
     return tuple(out)
 
 
+#: The most Monte Carlo runs one call takes (chunk lists and counts stay machine-sized).
+MAX_RUNS = 10**9
+
+
 def monte_carlo(
     setup: ScheduleSetup, runs: int = 10_000, seed: int = 0, chunk_runs: int = 1000
 ) -> ScheduleReport:
     """Seeded Monte Carlo over random presentations: chunks of `chunk_runs` (chunk k is
     ``run_chunk(setup, size_k, seed, k)``), so a distributed run gives the same numbers."""
-    if runs < 2:
-        raise InputError(None, None, f"expected at least 2 runs, got {runs}", parameter="runs")
+    check_integer(runs, "runs", low=2, high=MAX_RUNS)
     parts = [
         run_chunk(setup, size, seed, k).operations
         for k, size in enumerate(chunk_sizes(runs, chunk_runs))
