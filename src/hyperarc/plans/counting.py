@@ -76,9 +76,24 @@ def _interleavings(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     out = np.empty(len(p), dtype=object)
     if len(p) == 0:
         return out
-    pairs, inverse = np.unique(np.stack([p, q], axis=1), axis=0, return_inverse=True)
-    values = np.empty(len(pairs), dtype=object)
-    values[:] = [comb(int(a) + int(b), int(a)) for a, b in pairs]
+    # One integer key per pair, and the pairs that occur found by marking a flat table (or a
+    # flat sort when the table would be large): far faster than np.unique over rows (shear
+    # mold, 3 million hyperarcs: 9 s before).
+    span = int(q.max()) + 1
+    key = p.astype(np.int64) * span + q
+    size = (int(p.max()) + 1) * span
+    if size <= 4 * len(key) + 1024:
+        present = np.zeros(size, dtype=bool)
+        present[key] = True
+        table = np.empty(size, dtype=object)
+        table[present] = [
+            comb(int(k) // span + int(k) % span, int(k) // span) for k in np.flatnonzero(present)
+        ]
+        out[:] = table[key]
+        return out
+    keys, inverse = np.unique(key, return_inverse=True)
+    values = np.empty(len(keys), dtype=object)
+    values[:] = [comb(int(k) // span + int(k) % span, int(k) // span) for k in keys]
     out[:] = values[inverse.reshape(-1)]
     return out
 
