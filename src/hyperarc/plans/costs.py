@@ -487,7 +487,12 @@ def resolve_cost(
                     )
         return factory(**keywords)
     path = Path(spec)
-    if path.is_file():
+    looks_like_file = (
+        "/" in spec or "\\" in spec or path.suffix.lower() in {".yaml", ".yml", ".json"}
+    )
+    if looks_like_file and not path.exists():
+        raise InputError(spec, None, "weights file not found", parameter=None)
+    if path.is_file() or (looks_like_file and path.exists()):
         if assembly is None:
             raise InputError(
                 None,
