@@ -79,7 +79,7 @@ def test_registry_takes_a_users_cost_and_settings() -> None:
         resolve_cost("complexity:foo=1")
     with pytest.raises(InputError, match="unknown cost"):
         resolve_cost("cheapest")
-    with pytest.raises(InputError, match="missing/w.yaml: weights file not found"):
+    with pytest.raises(InputError, match=r"missing/w\.yaml: weights file not found"):
         resolve_cost("missing/w.yaml", read_product(SATELLITE))
 
 
