@@ -9,9 +9,11 @@ import tracemalloc
 import pytest
 import yaml
 
-from hyperarc.andor import generate
+from hyperarc.andor import Expander, generate
+from hyperarc.andor.bruteforce import brute_force_graph
 from hyperarc.errors import LimitExceeded
 from hyperarc.readwrite import assembly_from_document
+from hyperarc.synthetic import row_on_base
 
 
 def _loose(n: int) -> dict:
@@ -54,3 +56,20 @@ def test_the_cli_says_it_in_one_line(tmp_path) -> None:
     assert result.returncode == 2
     assert len(result.stderr.strip().splitlines()) == 1
     assert "memory budget" in result.stderr and "Traceback" not in result.stderr
+
+
+@pytest.mark.parametrize("n", [40, 120])
+def test_a_row_on_a_base_expands_within_the_budget(n: int) -> None:
+    # Every part touches the base (a frontier as wide as the product in the reverse sweep):
+    # the budget must see the pruned enumeration, not 2^(n-1) candidates. The moving sets
+    # are the contiguous runs of the n-1 parts on the base: n(n-1)/2 of them.
+    assembly = row_on_base(n)
+    splits = Expander(assembly)([assembly.product])
+    assert len(splits) == n * (n - 1) // 2
+
+
+def test_a_small_row_on_a_base_equals_brute_force() -> None:
+    assembly = row_on_base(7)
+    nodes, arcs = brute_force_graph(assembly)
+    graph = generate(assembly)
+    assert graph.node_set() == nodes and graph.hyperarc_set() == arcs

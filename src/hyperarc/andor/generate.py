@@ -415,7 +415,11 @@ class _Enumeration:
         graph = pruning.connected_through[0] if pruning.connected_through else None
         self.forward = _Frontier(self.order, graph, n)
         self.backward = _Frontier(self.order[::-1], graph, n) if graph is not None else None
-        if max(self.forward.width, self.backward.width if self.backward else 0) > MAX_FRONTIER:
+        if self.backward is not None and self.backward.width > MAX_FRONTIER:
+            # The reverse sweep only tells early-settled splits apart; without it they get
+            # a flood fill (a part touching every other one makes it as wide as the product).
+            self.backward = None
+        if self.forward.width > MAX_FRONTIER:
             # State keys pack the open slots into one integer: wider frontiers (rare: a
             # product whose contact graph has no narrow ordering) leave it to the checkers.
             graph, self.backward = None, None
@@ -436,8 +440,8 @@ class _Enumeration:
 def _refuse(needed_bytes: int, budget: int, what: str) -> LimitExceeded:
     return LimitExceeded(
         f"generation stopped: {what} needs at least {needed_bytes / 2**20:,.0f} MB, more than "
-        f"the memory budget of {budget / 2**20:,.0f} MB; raise {{memory_budget}}",
-        parameters=("memory_budget",),
+        f"the memory budget of {budget / 2**20:,.0f} MB (the memory_budget of "
+        "hyperarc.andor.generate)",
     )
 
 
@@ -628,8 +632,9 @@ def closed_sets(
             accept = complete & ~dead & (facts[:, 9] != 0)
             pool = np.zeros(len(a_at), dtype=bool)
             if to_o.any() or to_i.any():
-                assert uconn is not None
-                rest_connected = uconn[a_owner, k]
+                rest_connected = (
+                    uconn[a_owner, k] if uconn is not None else np.zeros(len(a_at), dtype=bool)
+                )
                 one_i = facts[:, 4] == 1
                 one_o = facts[:, 5] == 1
                 accept |= to_o & one_i & rest_connected

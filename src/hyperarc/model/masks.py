@@ -29,10 +29,11 @@ def mask_dtype(n_parts: int) -> np.dtype:
 
 def words_of_ints(values: Sequence[int], words: int) -> np.ndarray:
     """Python-integer masks as rows of `words` 64-bit words: shape (len(values), words)."""
-    out = np.empty((len(values), words), dtype=np.uint64)
-    for w in range(words):
-        out[:, w] = [(int(v) >> (64 * w)) & _WORD for v in values]
-    return out
+    if words == 1:
+        return np.array([int(v) for v in values], dtype=np.uint64).reshape(-1, 1)
+    size = 8 * words  # one little-endian byte string per mask: no Python loop over words
+    raw = b"".join(int(v).to_bytes(size, "little") for v in values)
+    return np.frombuffer(raw, dtype="<u8").astype(np.uint64).reshape(len(values), words)
 
 
 def as_masks(values: Sequence[int], n_parts: int) -> np.ndarray:
