@@ -57,15 +57,17 @@ def test_random_setups_every_execution_lies_in_the_rectangular_map(
         return  # an invalid combination (the constructors name the parameter)
     symbolic = peg.peg_map(setup, move, grid=61)
     # the input bands partition the workspace
-    assert symbolic.input_bands[0].low == -setup.half_span
-    assert symbolic.input_bands[-1].high == setup.half_span
-    for left, right in zip(symbolic.input_bands, symbolic.input_bands[1:], strict=False):
-        assert left.high == right.low and left.outputs != right.outputs
+    assert peg.ends(symbolic.inputs[0])[0] == -setup.half_span
+    assert peg.ends(symbolic.inputs[-1])[1] == setup.half_span
+    for left, right in zip(symbolic.inputs, symbolic.inputs[1:], strict=False):
+        assert peg.ends(left)[1] == peg.ends(right)[0]
+        assert symbolic.codes(left) != symbolic.codes(right)
     rng = np.random.default_rng(seed)
     for x0, u in zip(rng.uniform(-2.99, 2.99, 60), rng.uniform(-1, 1, 60), strict=True):
         rest = peg.simulate_direction(setup, x0, height, move.direction + u * move.cone)
-        band = next(b for b in symbolic.input_bands if b.low <= x0 <= b.high)
-        near_end = min(abs(x0 - band.low), abs(x0 - band.high)) < 1e-6
-        assert near_end or rest.label in band.outputs
-        out = symbolic.output(rest.label)
-        assert out.low - 1e-9 <= rest.x <= out.high + 1e-9
+        band = next(b for b in symbolic.inputs if b.set.contains(x0))
+        low, high = peg.ends(band)
+        near_end = min(abs(x0 - low), abs(x0 - high)) < 1e-6
+        assert near_end or rest.label in symbolic.codes(band)
+        out_low, out_high = peg.ends(symbolic.output(rest.label))
+        assert out_low - 1e-9 <= rest.x <= out_high + 1e-9

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hyperarc.configmap.discrete import Grid, compose
-from hyperarc.configmap.symbolic import product
+from hyperarc.configmap.symbolic import product, rectangular_product
 from hyperarc.errors import ParameterError
 from hyperarc.manipulation import peg
 
@@ -25,7 +25,7 @@ def default_map() -> peg.PegMap:
 
 def test_default_map_has_three_output_and_five_input_bands(default_map: peg.PegMap) -> None:
     assert peg.band_counts(default_map) == (5, 3)
-    assert [b.label for b in default_map.output_bands] == list(peg.LABELS)
+    assert list(default_map.output_labels()) == list(peg.LABELS)
     assert default_map.structure() == peg.DEFAULT_STRUCTURE
 
 
@@ -33,23 +33,23 @@ def test_default_band_ends_are_the_sight_lines_of_the_cone(default_map: peg.PegM
     # vertical move, sticking landings: the labels change where a cone edge meets a chamfer top
     edge = SETUP.clearance + SETUP.chamfer
     reach = MOVE.start_height * math.tan(MOVE.cone)
-    ends = [b.high for b in default_map.input_bands[:-1]]
+    ends = [peg.ends(b)[1] for b in default_map.inputs[:-1]]
     assert ends == pytest.approx(
         [-edge - reach, -edge + reach, edge - reach, edge + reach], abs=1e-6
     )
-    left, inserted, right = default_map.output_bands
-    assert left.high == pytest.approx(-edge) and right.low == pytest.approx(edge)
-    assert (inserted.low, inserted.high) == pytest.approx((-SETUP.clearance, SETUP.clearance))
+    left, inserted, right = (peg.ends(b) for b in default_map.outputs)
+    assert left[1] == pytest.approx(-edge) and right[0] == pytest.approx(edge)
+    assert inserted == pytest.approx((-SETUP.clearance, SETUP.clearance))
 
 
 def test_every_simulated_rest_lies_in_the_map(default_map: peg.PegMap) -> None:
     rng = np.random.default_rng(3)
     for x0, u in zip(rng.uniform(-2.99, 2.99, 300), rng.uniform(-1, 1, 300), strict=True):
         rest = peg.simulate_direction(SETUP, x0, MOVE.start_height, MOVE.direction + u * MOVE.cone)
-        band = next(b for b in default_map.input_bands if b.low <= x0 <= b.high)
-        assert rest.label in band.outputs
-        out = default_map.output(rest.label)
-        assert out.low - 1e-9 <= rest.x <= out.high + 1e-9
+        band = next(b for b in default_map.inputs if b.set.contains(x0))
+        assert rest.label in default_map.codes(band)
+        out_low, out_high = peg.ends(default_map.output(rest.label))
+        assert out_low - 1e-9 <= rest.x <= out_high + 1e-9
 
 
 def test_contact_rules_of_the_generalized_damper() -> None:
@@ -103,17 +103,19 @@ def aligned_grid(setup: peg.PegSetup, cells: int = 120) -> Grid:
 def test_symbolic_products_agree_with_discretised_products(first, second) -> None:
     a = peg.peg_map(SETUP, first)
     b = peg.sequel_map(SETUP, peg.peg_map(SETUP, second))
-    ours = peg.rectangular_product(a, b)
-    exact = product(peg.to_symbolic(a), peg.to_symbolic(b))
+    ours = peg.sequence_product(a, b)
+    exact = product(a, b)
+    seed_rule = rectangular_product(a, b)
     # the seed's code-set rule gives every input band the labels of the exact symbolic product
-    for k, band in enumerate(a.input_bands):
-        labels = {j for i, j in exact.pairs if i == f"A{k}"}
-        mid = 0.5 * (band.low + band.high)
-        assert next(p for p in ours.input_bands if p.low <= mid <= p.high).outputs == labels
+    for band in a.inputs:
+        labels = {j for i, j in exact.pairs if i == band.label}
+        mid = 0.5 * sum(peg.ends(band))
+        assert ours.codes(next(p for p in ours.inputs if p.set.contains(mid))) == labels
+        assert {j.label for j in seed_rule.inputs if j.set.contains(mid)} == labels
     # on a fine grid the symbolic product is exactly the discretised product of the two maps
     grid = aligned_grid(SETUP)
-    m1 = peg.to_symbolic(a).to_grid_map(grid, grid)
-    m2 = peg.to_symbolic(b).to_grid_map(grid, grid)
+    m1 = a.to_grid_map(grid, grid)
+    m2 = b.to_grid_map(grid, grid)
     assert np.array_equal(exact.to_grid_map(grid, grid).relation, compose(m1, m2).relation)
 
 
@@ -129,10 +131,10 @@ def test_simulated_two_move_executions_lie_in_the_product(first, second) -> None
             r = peg.simulate_direction(
                 SETUP, r.x, second.start_height, second.direction + u2 * second.cone
             )
-        band = next(b for b in prod.input_bands if b.low <= x0 <= b.high)
-        assert r.label in band.outputs
-        out = prod.output(r.label)
-        assert out.low - 1e-9 <= r.x <= out.high + 1e-9
+        band = next(b for b in prod.inputs if b.set.contains(x0))
+        assert r.label in prod.codes(band)
+        out_low, out_high = peg.ends(prod.output(r.label))
+        assert out_low - 1e-9 <= r.x <= out_high + 1e-9
 
 
 CANDIDATES = peg.candidate_moves([-30, 0, 30], [0.5, 1.5], math.radians(10))
@@ -177,7 +179,7 @@ def test_a_jam_on_the_far_chamfer_defeats_two_tilted_moves() -> None:
     # the right chamfer: the product says so, and so does the mechanics
     left, right = TILT_LEFT, TILT_RIGHT
     prod = peg.sequence_map(SETUP, [left, right])
-    assert peg.MISSED_RIGHT in prod.input_bands[0].outputs
+    assert peg.MISSED_RIGHT in prod.codes(prod.inputs[0])
     jammed = [
         r
         for x0 in np.linspace(-0.4, 0.4, 81)

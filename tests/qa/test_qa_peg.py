@@ -91,10 +91,10 @@ def test_peg_map_keeps_a_band_narrower_than_its_sampling_grid(direction, x0, the
     assert reached == {"inserted", "missed-right"}  # the mechanics, independent of the map
     for grid in (61, 121):
         symbolic = peg.peg_map(setup, move, grid=grid)
-        band = next(b for b in symbolic.input_bands if b.low <= x0 <= b.high)
-        assert reached <= band.outputs, grid
+        band = next(b for b in symbolic.inputs if b.set.contains(x0))
+        assert reached <= symbolic.codes(band), grid
         edge = setup.clearance + setup.chamfer - math.tan(move.direction + move.cone)
-        assert any(abs(b.low - edge) < 1e-6 for b in symbolic.input_bands), grid
+        assert any(abs(peg.ends(b)[0] - edge) < 1e-6 for b in symbolic.inputs), grid
 
 
 @pytest.mark.parametrize(

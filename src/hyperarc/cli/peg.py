@@ -94,16 +94,16 @@ def peg_report(
         },
         "input_bands": [
             {
-                "interval": [_rounded(b.low), _rounded(b.high)],
+                "interval": [_rounded(x) for x in pegmod.ends(b)],
                 "label": f"A{k + 1}",
-                "code": b.label,
-                "outputs": [x for x in pegmod.LABELS if x in b.outputs],
+                "code": symbolic.code(b),
+                "outputs": [x for x in pegmod.LABELS if x in symbolic.codes(b)],
             }
-            for k, b in enumerate(symbolic.input_bands)
+            for k, b in enumerate(symbolic.inputs)
         ],
         "output_bands": [
-            {"interval": [_rounded(b.low), _rounded(b.high)], "label": b.label}
-            for b in symbolic.output_bands
+            {"interval": [_rounded(x) for x in pegmod.ends(b)], "label": b.label}
+            for b in symbolic.outputs
         ],
     }
 

@@ -50,11 +50,9 @@ def draw_cspace(
 ) -> None:
     """Fig. 8: C-space of the peg with a velocity cone and sample paths from each start."""
     if starts is None:
-        band = next(
-            (b for b in pegmod.peg_map(setup, move, grid=61).input_bands if len(b.outputs) > 1),
-            None,
-        )
-        starts = (0.5 * (band.low + band.high),) if band else (0.0,)
+        symbolic = pegmod.peg_map(setup, move, grid=61)
+        band = next((b for b in symbolic.inputs if len(symbolic.codes(b)) > 1), None)
+        starts = (0.5 * sum(pegmod.ends(band)),) if band else (0.0,)
     z0 = move.start_height
     top = z0 + 0.5
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
@@ -107,26 +105,29 @@ def draw_map(
     for x0 in np.linspace(-span + 1e-6, span - 1e-6, samples):
         for a, b, label in pegmod.final_positions(setup, move, float(x0)).intervals:
             ax.plot([x0, x0], [a, b + 1e-3], color=COLOURS[label], lw=1.4, solid_capstyle="butt")
-    for k, band in enumerate(symbolic.input_bands):
-        for out in symbolic.output_bands:
-            if out.label in band.outputs:
+    for k, band in enumerate(symbolic.inputs):
+        low, high = pegmod.ends(band)
+        for out in symbolic.outputs:
+            if out.label in symbolic.codes(band):
+                out_low, out_high = pegmod.ends(out)
                 ax.add_patch(
-                    Rectangle((band.low, out.low - 0.03), band.high - band.low,
-                              out.high - out.low + 0.06, fill=False, ls=":", lw=1.2,
+                    Rectangle((low, out_low - 0.03), high - low,
+                              out_high - out_low + 0.06, fill=False, ls=":", lw=1.2,
                               edgecolor="#333333")
                 )  # fmt: skip
-        ax.axvline(band.high, color="#999999", lw=0.5)
-        ax.text(0.5 * (band.low + band.high), -span - 0.25, f"A{k + 1}", ha="center", va="top")
-    for out in symbolic.output_bands:
-        ax.text(span + 0.1, 0.5 * (out.low + out.high), out.label, va="center", fontsize=8,
-                color=COLOURS[out.label])  # fmt: skip
+        ax.axvline(high, color="#999999", lw=0.5)
+        ax.text(0.5 * (low + high), -span - 0.25, f"A{k + 1}", ha="center", va="top")
+    for out in symbolic.outputs:
+        out_low, out_high = pegmod.ends(out)
+        ax.text(span + 0.1, 0.5 * (out_low + out_high), str(out.label), va="center", fontsize=8,
+                color=COLOURS[str(out.label)])  # fmt: skip
     ax.set_xlim(-span, span)
     ax.set_ylim(-span - 0.6, span)
     ax.set_xlabel("initial x0")
     ax.set_ylabel("final x")
     ax.set_title(
-        f"Configuration map: {len(symbolic.input_bands)} input bands, "
-        f"{len(symbolic.output_bands)} output bands",
+        f"Configuration map: {len(symbolic.inputs)} input bands, "
+        f"{len(symbolic.outputs)} output bands",
         fontsize=10,
     )
     fig.tight_layout()

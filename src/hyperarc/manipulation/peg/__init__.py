@@ -4,21 +4,20 @@
           execution of one velocity direction (``simulate_direction``) and the forward projection
           of a start under the velocity cone (``final_positions``).
 `maps`    the rectangularised map of one move (``peg_map``), of a later move (``sequel_map``),
-          their product, the discretised map (``grid_map``) and the `SymbolicMap` view.
+          their product (``sequence_product``) and the discretised map (``grid_map``); a
+          ``PegMap`` is a `configmap.symbolic.SymbolicMap` (``ends`` reads a band's interval).
 `plans`   band structure over parameters (``sweep``, ``structure_change``) and the search for
           insertion strategies (``plan_insertion``).
 """
 
 from hyperarc.manipulation.peg.maps import (
-    Band,
-    InputBand,
     PegMap,
+    ends,
     grid_map,
     peg_map,
     position_grid,
-    rectangular_product,
     sequel_map,
-    to_symbolic,
+    sequence_product,
 )
 from hyperarc.manipulation.peg.motion import (
     INSERTED,
@@ -52,10 +51,8 @@ __all__ = [
     "LABELS",
     "MISSED_LEFT",
     "MISSED_RIGHT",
-    "Band",
     "CompliantMove",
     "FinalSet",
-    "InputBand",
     "InsertionPlan",
     "PegMap",
     "PegSetup",
@@ -63,18 +60,18 @@ __all__ = [
     "band_counts",
     "candidate_moves",
     "critical_directions",
+    "ends",
     "final_positions",
     "grid_map",
     "inserted_range",
     "peg_map",
     "plan_insertion",
     "position_grid",
-    "rectangular_product",
     "sequel_map",
     "sequence_map",
+    "sequence_product",
     "short_structure",
     "simulate_direction",
     "structure_change",
     "sweep",
-    "to_symbolic",
 ]

@@ -14,14 +14,14 @@ The executions behind the maps are `hyperarc.manipulation.peg.motion`.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
 from hyperarc.configmap.bounding import IntervalSet
 from hyperarc.configmap.discrete import Grid, GridMap
-from hyperarc.configmap.symbolic import Band as LabelledBand
-from hyperarc.configmap.symbolic import SymbolicMap
+from hyperarc.configmap.symbolic import Band, SymbolicMap, product
 from hyperarc.manipulation.peg.motion import (
     INSERTED,
     LABELS,
@@ -38,52 +38,54 @@ from hyperarc.manipulation.peg.motion import (
 # --------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Band:
-    """An interval ``[low, high]`` of x with a label."""
-
-    low: float
-    high: float
-    label: str
-
-    def meets(self, low: float, high: float) -> bool:
-        return self.low <= high and low <= self.high
+def ends(band: Band) -> tuple[float, float]:
+    """``(low, high)`` of a peg band: every band of a peg map is one closed interval of x."""
+    assert isinstance(band.set, IntervalSet) and len(band.set.intervals) == 1
+    return band.set.intervals[0]
 
 
 @dataclass(frozen=True)
-class InputBand:
-    """An input band and the labels of the output bands it maps into (its code set)."""
+class PegMap(SymbolicMap):
+    """The configuration map of one move or sequence, as a `configmap.symbolic.SymbolicMap`.
 
-    low: float
-    high: float
-    outputs: frozenset[str]
+    What makes it a peg map: input bands ``A0, A1, ...`` are intervals of x0 left to right, each
+    paired with its code set (the labels of the output bands it can end in); output bands are
+    labelled by outcome (`LABELS`) in that order.
+    """
 
-    @property
-    def label(self) -> str:
-        return "+".join(x for x in LABELS if x in self.outputs)
+    @classmethod
+    def from_bands(
+        cls,
+        inputs: Sequence[tuple[float, float, frozenset[str]]],
+        outputs: Sequence[tuple[float, float, str]],
+    ) -> PegMap:
+        """Input bands ``(low, high, code set)`` left to right; outputs ``(low, high, label)``."""
+        return cls(
+            tuple(Band(f"A{k}", IntervalSet.of((lo, hi))) for k, (lo, hi, _) in enumerate(inputs)),
+            tuple(Band(label, IntervalSet.of((lo, hi))) for lo, hi, label in outputs),
+            frozenset((f"A{k}", j) for k, (*_, codes) in enumerate(inputs) for j in codes),
+        )
 
+    def codes(self, band: Band) -> frozenset[str]:
+        """The code set of an input band: the outcomes it can end in."""
+        return frozenset(str(j) for i, j in self.pairs if i == band.label)
 
-@dataclass(frozen=True)
-class PegMap:
-    """Rectangular configuration map of one move: input bands -> code sets of output bands."""
-
-    input_bands: tuple[InputBand, ...]
-    output_bands: tuple[Band, ...]
+    def code(self, band: Band) -> str:
+        """The code set written as a label, in outcome order (e.g. ``missed-left+inserted``)."""
+        codes = self.codes(band)
+        return "+".join(x for x in LABELS if x in codes)
 
     def output(self, label: str) -> Band:
-        return next(b for b in self.output_bands if b.label == label)
+        return next(b for b in self.outputs if b.label == label)
 
-    def image(self, low: float, high: float) -> tuple[Band, ...]:
+    def band_image(self, low: float, high: float) -> tuple[Band, ...]:
         """Output bands reachable from any start in ``[low, high]`` (the seed's code-set rule)."""
-        codes: set[str] = set()
-        for band in self.input_bands:
-            if band.low <= high and low <= band.high:
-                codes |= band.outputs
-        return tuple(b for b in self.output_bands if b.label in codes)
+        codes = self.code_image(IntervalSet.of((low, high)))
+        return tuple(b for b in self.outputs if b.label in codes)
 
     def structure(self) -> tuple[str, ...]:
         """The band structure: the code-set labels of the input bands, left to right."""
-        return tuple(band.label for band in self.input_bands)
+        return tuple(self.code(band) for band in self.inputs)
 
 
 def _bisect_change(
@@ -116,7 +118,7 @@ def peg_map(setup: PegSetup, move: CompliantMove, grid: int = 121) -> PegMap:
                 xs_set.update(v for v in (x - 1e-7, x + 1e-7) if inside[0] <= v <= inside[1])
     xs = np.array(sorted(xs_set))
     finals = [final_positions(setup, move, float(x)) for x in xs]
-    bands: list[InputBand] = []
+    bands: list[tuple[float, float, frozenset[str]]] = []
     start = -span
     hull: dict[str, list[float]] = {}
 
@@ -131,56 +133,54 @@ def peg_map(setup: PegSetup, move: CompliantMove, grid: int = 121) -> PegMap:
             edge = _bisect_change(setup, move, float(xs[k]), float(xs[k + 1]), fs.labels)
             extend(final_positions(setup, move, edge - 1e-9))
             extend(final_positions(setup, move, edge + 1e-9))
-            bands.append(InputBand(start, edge, fs.labels))
+            bands.append((start, edge, fs.labels))
             start = edge
-    bands.append(InputBand(start, span, finals[-1].labels))
-    outputs = tuple(Band(hull[x][0], hull[x][1], x) for x in LABELS if x in hull)
-    return PegMap(tuple(bands), outputs)
+    bands.append((start, span, finals[-1].labels))
+    return PegMap.from_bands(bands, [(hull[x][0], hull[x][1], x) for x in LABELS if x in hull])
 
 
 def sequel_map(setup: PegSetup, first: PegMap) -> PegMap:
     """The map of a move made after another: an inserted peg (``|x| <= c``) stays where it is."""
     c = setup.clearance
-    bands: list[InputBand] = []
+    bands: list[tuple[float, float, frozenset[str]]] = []
     gap = 1e-10  # resting positions outside the clearance are never this close to it
-    for band in first.input_bands:
-        for lo, hi in ((band.low, min(band.high, -c - gap)), (max(band.low, c + gap), band.high)):
+    for band in first.inputs:
+        low, high = ends(band)
+        for lo, hi in ((low, min(high, -c - gap)), (max(low, c + gap), high)):
             if hi - lo > 1e-12 and not (lo >= -c - 1e-12 and hi <= c + 1e-12):
-                bands.append(InputBand(lo, hi, band.outputs))
-    bands.append(InputBand(-c, c, frozenset({INSERTED})))
-    bands.sort(key=lambda b: b.low)
+                bands.append((lo, hi, first.codes(band)))
+    bands.append((-c, c, frozenset({INSERTED})))
+    bands.sort(key=lambda b: b[0])
     outputs = []
-    for out in first.output_bands:
+    for out in first.outputs:
+        low, high = ends(out)
         if out.label == INSERTED:
-            out = Band(min(out.low, -c), max(out.high, c), INSERTED)
-        outputs.append(out)
-    if not any(b.label == INSERTED for b in outputs):
-        outputs.append(Band(-c, c, INSERTED))
-    return PegMap(tuple(bands), tuple(sorted(outputs, key=lambda b: LABELS.index(b.label))))
+            low, high = min(low, -c), max(high, c)
+        outputs.append((low, high, str(out.label)))
+    if not any(label == INSERTED for *_, label in outputs):
+        outputs.append((-c, c, INSERTED))
+    return PegMap.from_bands(bands, sorted(outputs, key=lambda b: LABELS.index(b[2])))
 
 
-def rectangular_product(first: PegMap, second: PegMap) -> PegMap:
-    """Product M1 M2 of rectangular maps by the seed's code-set rule.
+def sequence_product(first: PegMap, second: PegMap) -> PegMap:
+    """The map of ``first`` then ``second``: `configmap.symbolic.product`, read as a peg map.
 
-    An input band of M1 maps to the output bands of M2 whose input bands meet one of its own
-    output bands (``C_j = {k : A2_j meets B1_k}``).
+    The product keeps the input bands of ``first`` and gives each the seed's code set
+    (``C_j = {k : A2_j meets B1_k}``); neighbouring bands with the same code set are one band of
+    the sequence, and output bands no input reaches are dropped.
     """
-    bands = []
-    for band in first.input_bands:
-        codes: set[str] = set()
-        for out in first.output_bands:
-            if out.label in band.outputs:
-                codes |= {b.label for b in second.image(out.low, out.high)}
-        bands.append(InputBand(band.low, band.high, frozenset(codes)))
-    # neighbouring bands with the same code set are one band of the product
-    merged: list[InputBand] = []
-    for band in bands:
-        if merged and merged[-1].outputs == band.outputs:
-            merged[-1] = InputBand(merged[-1].low, band.high, band.outputs)
+    exact_product = product(first, second)
+    exact = PegMap(exact_product.inputs, exact_product.outputs, exact_product.pairs)
+    merged: list[tuple[float, float, frozenset[str]]] = []
+    for band in exact.inputs:
+        (low, high), codes = ends(band), exact.codes(band)
+        if merged and merged[-1][2] == codes:
+            merged[-1] = (merged[-1][0], high, codes)
         else:
-            merged.append(band)
-    used = set().union(*(b.outputs for b in merged))
-    return PegMap(tuple(merged), tuple(b for b in second.output_bands if b.label in used))
+            merged.append((low, high, codes))
+    used = {j for _, j in exact.pairs}
+    outputs = [(*ends(b), str(b.label)) for b in exact.outputs if b.label in used]
+    return PegMap.from_bands(merged, outputs)
 
 
 # --------------------------------------------------------------------------------------------
@@ -215,18 +215,3 @@ def grid_map(
         return IntervalSet.of(*pieces)
 
     return GridMap.from_function(grid, grid, outcomes)
-
-
-def to_symbolic(symbolic: PegMap) -> SymbolicMap:
-    """The map as a `configmap.symbolic.SymbolicMap`: input bands A0.. paired with their codes."""
-    inputs = tuple(
-        LabelledBand(f"A{k}", IntervalSet.of((b.low, b.high)))
-        for k, b in enumerate(symbolic.input_bands)
-    )
-    outputs = tuple(
-        LabelledBand(b.label, IntervalSet.of((b.low, b.high))) for b in symbolic.output_bands
-    )
-    pairs = frozenset(
-        (f"A{k}", label) for k, b in enumerate(symbolic.input_bands) for label in b.outputs
-    )
-    return SymbolicMap(inputs, outputs, pairs)

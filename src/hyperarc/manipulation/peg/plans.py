@@ -15,9 +15,10 @@ from hyperarc.configmap.search import breadth_first_plan
 from hyperarc.errors import ParameterError, check_integer
 from hyperarc.manipulation.peg.maps import (
     PegMap,
+    ends,
     peg_map,
-    rectangular_product,
     sequel_map,
+    sequence_product,
 )
 from hyperarc.manipulation.peg.motion import (
     INSERTED,
@@ -43,7 +44,7 @@ DEFAULT_STRUCTURE = (
 
 def band_counts(symbolic: PegMap) -> tuple[int, int]:
     """(number of input bands, number of output bands)."""
-    return len(symbolic.input_bands), len(symbolic.output_bands)
+    return len(symbolic.inputs), len(symbolic.outputs)
 
 
 def sweep(
@@ -86,13 +87,14 @@ def sequence_map(
 
     product = of(moves[0])
     for move in moves[1:]:
-        product = rectangular_product(product, sequel_map(setup, of(move)))
+        product = sequence_product(product, sequel_map(setup, of(move)))
     return product
 
 
 def inserted_range(product: PegMap) -> tuple[tuple[float, float], ...]:
     """The x0 intervals from which the sequence is guaranteed to insert."""
-    return tuple((b.low, b.high) for b in product.input_bands if b.outputs == frozenset({INSERTED}))
+    inserted = frozenset({INSERTED})
+    return tuple(ends(b) for b in product.inputs if product.codes(b) == inserted)
 
 
 def plan_insertion(
@@ -129,7 +131,9 @@ def plan_insertion(
         table = maps[move] if any(lab == "start" for *_, lab in node) else sequels[move]
         out = set()
         for lo, hi, _ in node:
-            out |= {(round(b.low, 9), round(b.high, 9), b.label) for b in table.image(lo, hi)}
+            for band in table.band_image(lo, hi):
+                low, high = ends(band)
+                out.add((round(low, 9), round(high, 9), band.label))
         return frozenset(out)
 
     result = breadth_first_plan(
