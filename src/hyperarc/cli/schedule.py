@@ -13,7 +13,8 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
-from hyperarc.cli.common import build_graph, open_product, print_json
+from hyperarc.cli.batch import SchedulerOpt, WorkersOpt, check_dask_options, optional_dask_client
+from hyperarc.cli.common import build_graph, open_product, print_json, terminal_progress
 from hyperarc.errors import InputError, check_integer
 from hyperarc.schedule import (
     SEED_IMPROVEMENT,
@@ -107,6 +108,8 @@ def schedule_command(
     ] = None,
     contacts: ContactsOpt = None,
     max_nodes: MaxNodesOpt = None,
+    scheduler: SchedulerOpt = None,
+    workers: WorkersOpt = None,
 ) -> None:
     """Fixed sequence vs precedence diagram vs AND/OR graph with random part presentation."""
     check_integer(runs, "runs", low=2, high=MAX_RUNS)  # the library's range, before any work
@@ -114,10 +117,16 @@ def schedule_command(
         raise InputError("--seed", None, f"expected a seed >= 0, got {seed}")
     if plot is not None and plot.suffix.lower() not in {".png", ".svg", ".pdf"}:
         raise InputError(str(plot), None, "expected a .png, .svg or .pdf file name")
+    check_dask_options(scheduler, workers)
     assembly = open_product(file, contacts)
     graph = build_graph(assembly, max_nodes)
     setup = ScheduleSetup.of(graph, fixture_slots)
-    report = monte_carlo(setup, runs, seed)
+    # Seeded chunks: the same report here, on one Dask worker or on many.
+    with (
+        optional_dask_client(scheduler, workers) as client,
+        terminal_progress(f"scheduling {runs} presentations") as progress,
+    ):
+        report = monte_carlo(setup, runs, seed, client=client, progress=progress)
     doc = schedule_document(report)
     if plot is not None:
         from hyperarc.drawing.schedule import draw_schedule

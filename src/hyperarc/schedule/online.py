@@ -42,6 +42,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from math import comb
+from typing import Any
 
 import numpy as np
 
@@ -501,17 +502,40 @@ MAX_RUNS = 10**9
 
 
 def monte_carlo(
-    setup: ScheduleSetup, runs: int = 10_000, seed: int = 0, chunk_runs: int = 1000
+    setup: ScheduleSetup,
+    runs: int = 10_000,
+    seed: int = 0,
+    chunk_runs: int = 1000,
+    *,
+    client: Any | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> ScheduleReport:
     """Seeded Monte Carlo over random presentations: chunks of `chunk_runs` (chunk k is
-    ``run_chunk(setup, size_k, seed, k)``), so a distributed run gives the same numbers."""
+    ``run_chunk(setup, size_k, seed, k)``), so a distributed run gives the same numbers.
+
+    With `client` (a `distributed.Client`, see `hyperarc.parallel.dask_client`) the chunks
+    run on its workers, the set-up sent to each worker once; the chunk seeds and sizes do
+    not depend on the workers, so the report is the same as in this process. `progress`
+    hears ``(chunks done, chunks)``.
+    """
     check_integer(runs, "runs", low=2, high=MAX_RUNS)
-    parts = [
-        run_chunk(setup, size, seed, k).operations
-        for k, size in enumerate(chunk_sizes(runs, chunk_runs))
+    check_integer(chunk_runs, "chunk_runs", low=1, high=MAX_RUNS)
+    sizes = chunk_sizes(runs, chunk_runs)
+    if client is None:
+        parts = []
+        for k, size in enumerate(sizes):
+            parts.append(run_chunk(setup, size, seed, k).operations)
+            if progress is not None:
+                progress(k + 1, len(sizes))
+        operations = np.concatenate(parts)
+        return ScheduleReport(setup, runs, seed, operations, _stats(operations))
+    from hyperarc.parallel import gather_in_order
+
+    [shared] = client.scatter([setup], broadcast=True)
+    futures = [
+        client.submit(run_chunk, shared, size, seed, k, pure=False) for k, size in enumerate(sizes)
     ]
-    operations = np.concatenate(parts)
-    return ScheduleReport(setup, runs, seed, operations, _stats(operations))
+    return report_from_chunks(setup, seed, gather_in_order(futures, progress))
 
 
 def report_from_chunks(
