@@ -7,7 +7,7 @@ over all enumerated sequences, each costed along its explicit list of steps.
 
 from __future__ import annotations
 
-from itertools import combinations
+from itertools import combinations, pairwise
 
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
@@ -229,7 +229,9 @@ def test_disassemblies_come_cheapest_first(problem: RepairProblem, cost: str) ->
     ordered = list(disassemblies_by_cost(problem, model))
     assert sorted(map(repr, (t for t, _ in ordered))) == sorted(map(repr, everything))
     costs = [c for _, c in ordered]
-    assert costs == sorted(costs)
+    # Non-decreasing up to float summation order: 'complexity' has fractional weights, and a
+    # tree's cost summed in another order can differ in the last bit (5.833...3 vs 5.833...2).
+    assert all(later >= earlier - 1e-9 for earlier, later in pairwise(costs))
     for tree, c in ordered:
         assert (
             abs(
