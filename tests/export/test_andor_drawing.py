@@ -117,7 +117,7 @@ def test_too_large_graphs_are_refused(satellite: AndOrGraph, tmp_path: Path) -> 
     message = str(caught.value)
     assert message.startswith(f"{out}: ")
     assert "too large to draw" in message
-    assert "--out x.dot" in message
+    assert "a .dot file" in message and "--" not in message  # the library names no flag
     assert list(tmp_path.iterdir()) == []
 
 

@@ -77,7 +77,7 @@ def draw_graph(
             None,
             f"the AND/OR graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, "
             f"too large to draw (at most {max_nodes} nodes and {max_hyperarcs} hyperarcs); "
-            "export it as Graphviz text with `hyperarc graph FILE --out x.dot` instead",
+            "export it as Graphviz text (a .dot file, hyperarc.export.write_graph) instead",
         )
     if shutil.which("dot") is None:
         raise MissingTool(MISSING_DOT)
