@@ -228,3 +228,21 @@ def test_no_edge_crosses_a_box_it_does_not_join() -> None:
                     continue
                 inside = (np.abs(curve[:, 0] - x) < 0.45 * w) & (np.abs(curve[:, 1] - y) < 0.45 * h)
                 assert not inside.any(), (product, tail, head, name)
+
+
+def test_draw_command_points_to_report_and_dot_export_for_a_large_graph(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from hyperarc.cli import main
+
+    root = Path(__file__).resolve().parents[2]
+    pump = root.parent / "shared" / "data" / "aplan-benchmark" / "005_centrifugal_pump"
+    out = tmp_path / "pump.png"
+    with pytest.raises(SystemExit) as stop:
+        main(["draw", str(pump), "--out", str(out)])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "too large to draw" in err
+    assert f"hyperarc report {pump} --out report.html" in err
+    assert f"hyperarc graph {pump} --out graph.dot" in err
+    assert not out.exists()

@@ -238,12 +238,27 @@ def draw_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Draw the AND/OR graph like the seed's figures 1 and 4 (needs Graphviz `dot`)."""
-    from hyperarc.drawing.andor import READABLE_NODES, draw_graph
+    from hyperarc.drawing.andor import (
+        MAX_DRAWN_HYPERARCS,
+        MAX_DRAWN_NODES,
+        READABLE_NODES,
+        draw_graph,
+    )
 
     if out.suffix.lower() not in {".svg", ".png", ".pdf"}:
         raise InputError(str(out), None, "expected a .svg, .png or .pdf file name")
     assembly = open_product(file, contacts)
     graph = build_graph(assembly, max_nodes)
+    if graph.n_nodes > MAX_DRAWN_NODES or graph.n_hyperarcs > MAX_DRAWN_HYPERARCS:
+        # Said here rather than by the library so that the line can name the commands.
+        raise InputError(
+            str(out),
+            None,
+            f"the AND/OR graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, "
+            f"too large to draw (at most {MAX_DRAWN_NODES} nodes and {MAX_DRAWN_HYPERARCS} "
+            f"hyperarcs); explore it with `hyperarc report {file} --out report.html`, or "
+            f"export it with `hyperarc graph {file} --out graph.dot`",
+        )
     draw_graph(graph, out)
     typer.echo(f"wrote {out}")
     if graph.n_nodes > READABLE_NODES:

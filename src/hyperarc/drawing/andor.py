@@ -45,6 +45,9 @@ PICTURE_SPACING = {"nodesep": "0.12", "ranksep": "0.6"}
 # Past this many nodes a static picture is no longer readable (the CLI says so and points to
 # `hyperarc report` and the DOT export).
 READABLE_NODES = 60
+# Past these sizes dot takes minutes and the picture cannot be read.
+MAX_DRAWN_NODES = 400
+MAX_DRAWN_HYPERARCS = 1000
 
 MISSING_DOT = (
     "the Graphviz 'dot' program is not installed; install the Debian package graphviz "
@@ -57,8 +60,8 @@ def draw_graph(
     path: str | os.PathLike[str],
     *,
     highlight: SolutionTree | None = None,
-    max_nodes: int = 400,
-    max_hyperarcs: int = 1000,
+    max_nodes: int = MAX_DRAWN_NODES,
+    max_hyperarcs: int = MAX_DRAWN_HYPERARCS,
 ) -> None:
     """Draw `graph` to `path` (.svg, .png or .pdf by suffix) with Graphviz ``dot``.
 
