@@ -17,6 +17,7 @@ from __future__ import annotations
 import os
 import time
 import tracemalloc
+import warnings
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -39,6 +40,8 @@ class ProductRow:
     (tracemalloc, which numpy reports its arrays to). A failed product has `error` set and
     the fields it did not reach left empty. `best_cost` is the cheapest plan's cost under
     the batch's cost (`hyperarc.plans.best.best_plan`), empty when the product has no plan.
+    `warnings` joins, with " | ", what reading the product warned of (a CAD body that is not
+    watertight, say), so that a warning raised on a worker is not lost in its log.
     """
 
     path: str
@@ -53,6 +56,7 @@ class ProductRow:
     seconds: float = 0.0
     peak_memory_bytes: int = 0
     error: str | None = None
+    warnings: str | None = None
 
     @property
     def ok(self) -> bool:
@@ -120,20 +124,42 @@ def plan_product(
     becomes the row's error, and so does any other failure, marked as internal, so that one
     product can never end a batch.
     """
+    path = Path(path)
+    values: dict[str, Any] = {}
+    tracing = not tracemalloc.is_tracing()
+    if tracing:
+        tracemalloc.start()
+    tracemalloc.reset_peak()
+    start = time.perf_counter()
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        error = _plan_into(values, path, max_nodes, cost)
+    seconds = time.perf_counter() - start
+    _, peak = tracemalloc.get_traced_memory()
+    if tracing:
+        tracemalloc.stop()
+    said = [_one_line(str(w.message)) for w in caught if issubclass(w.category, UserWarning)]
+    return ProductRow(
+        path=str(path),
+        seconds=seconds,
+        peak_memory_bytes=int(peak),
+        error=error,
+        warnings=" | ".join(said) or None,
+        **values,
+    )
+
+
+def _plan_into(
+    values: dict[str, Any], path: Path, max_nodes: int | None, cost: str
+) -> str | None:
+    """Fill `values` with what planning `path` gives; the one-line error, if any."""
     from hyperarc.andor import generate
     from hyperarc.inputs import load_assembly
     from hyperarc.plans.best import best_plan
     from hyperarc.plans.costs import resolve_cost
     from hyperarc.plans.counting import count_sequences, count_solution_trees
 
-    path = Path(path)
-    values: dict[str, Any] = {}
     error = None
-    tracing = not tracemalloc.is_tracing()
-    if tracing:
-        tracemalloc.start()
-    tracemalloc.reset_peak()
-    start = time.perf_counter()
     try:
         assembly = load_assembly(path)
         values.update(name=assembly.name, parts=assembly.n_parts)
@@ -151,13 +177,7 @@ def plan_product(
         error = f"{path}: out of memory"
     except Exception as exc:  # a bug must still be a row, not the end of the batch
         error = _one_line(f"{path}: internal error: {type(exc).__name__}: {exc}")
-    seconds = time.perf_counter() - start
-    _, peak = tracemalloc.get_traced_memory()
-    if tracing:
-        tracemalloc.stop()
-    return ProductRow(
-        path=str(path), seconds=seconds, peak_memory_bytes=int(peak), error=error, **values
-    )
+    return error
 
 
 def _one_line(message: str) -> str:
@@ -249,6 +269,7 @@ _TYPES = {
     "seconds": "float64",
     "peak_memory_bytes": "int64",
     "error": "string",
+    "warnings": "string",
 }
 
 

@@ -190,3 +190,20 @@ def test_a_cad_model_is_a_product():
     result = plan_batch([CAD_PEN / "asm_bourjault_ballpoint.stp"], workers=0)
     [row] = result.rows
     assert row.error is None and row.parts == 6 and row.best_cost == 5
+    # The pen's head is an open mesh: the warning travels with the row (from any worker)
+    # instead of reaching the terminal as a raw Python warning.
+    assert row.warnings is not None and "'head_001' is not watertight" in row.warnings
+
+
+@pytest.mark.slow
+def test_cli_prints_a_cad_warning_once_as_one_line(tmp_path, capsys):
+    pytest.importorskip("trimesh", reason="the mesh extra is not installed")
+    model = CAD_PEN / "asm_bourjault_ballpoint.stp"
+    with pytest.raises(SystemExit) as stop:
+        main(["report", str(model), "--out", str(tmp_path / "pen.html")])
+    assert stop.value.code == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        f"hyperarc: warning: {model}: body 'head_001' is not watertight; its blocking is "
+        "computed from its outer surface"
+    ]

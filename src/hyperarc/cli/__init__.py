@@ -11,6 +11,7 @@ import contextlib
 import signal
 import sys
 import threading
+import warnings
 from collections.abc import Iterator
 from typing import Any
 
@@ -29,7 +30,7 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
     simulate,
 )
 from hyperarc.cli.app import app
-from hyperarc.cli.common import flag_of
+from hyperarc.cli.common import SAID_WARNINGS, flag_of, print_warning
 from hyperarc.errors import HyperarcError, printable_line
 
 EXIT_BAD_INPUT = 2
@@ -72,6 +73,27 @@ def _signals_as_exceptions() -> Iterator[None]:
             signal.signal(sig, handler)
 
 
+@contextlib.contextmanager
+def _warnings_as_lines() -> Iterator[None]:
+    """hyperarc's own warnings (a CAD body that is not watertight, say) as one line
+    ``hyperarc: warning: ...`` on stderr, wherever in the library they are raised, instead of
+    Python's two lines with a source excerpt; other warnings are shown as usual."""
+    shown = warnings.showwarning
+    SAID_WARNINGS.clear()
+
+    def show(message: Any, category: type[Warning], *args: Any, **kwargs: Any) -> None:
+        if category.__module__.startswith("hyperarc"):
+            print_warning(message)
+        else:
+            shown(message, category, *args, **kwargs)
+
+    warnings.showwarning = show
+    try:
+        yield
+    finally:
+        warnings.showwarning = shown
+
+
 def main(argv: list[str] | None = None) -> None:
     """Run the CLI and exit with its status: 0 on success, 2 on bad input.
 
@@ -81,7 +103,7 @@ def main(argv: list[str] | None = None) -> None:
     from hyperarc.readwrite.output import remove_pending_outputs
 
     try:
-        with _signals_as_exceptions():
+        with _signals_as_exceptions(), _warnings_as_lines():
             result = app(args=argv, prog_name="hyperarc", standalone_mode=False)
     except Interrupted as stop:
         remove_pending_outputs()

@@ -48,7 +48,7 @@ def open_cad(
     """Import a CAD file for a command, printing each warning (open bodies) as one line."""
     from hyperarc.cad.bodies import CadWarning
     from hyperarc.cad.model import import_cad
-    from hyperarc.cli.common import terminal_progress
+    from hyperarc.cli.common import print_warning, terminal_progress
 
     with (
         warnings.catch_warnings(record=True) as caught,
@@ -58,7 +58,7 @@ def open_cad(
         model = import_cad(file, options, use_cache=use_cache, progress=progress)
     for warning in caught:
         if issubclass(warning.category, CadWarning):
-            typer.echo(f"hyperarc: warning: {warning.message}", err=True)
+            print_warning(warning.message)
     return model
 
 

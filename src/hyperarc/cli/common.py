@@ -121,3 +121,18 @@ def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:
 def print_json(data: Any) -> None:
     """Print exactly one JSON object on stdout."""
     sys.stdout.write(json.dumps(data, indent=2) + "\n")
+
+
+# Warning lines already printed by this command: a model read twice in one command (imported,
+# then replayed) warns once. Emptied when a command starts (`hyperarc.cli.main`).
+SAID_WARNINGS: set[str] = set()
+
+
+def print_warning(message: object) -> None:
+    """One line ``hyperarc: warning: ...`` on stderr, once per command."""
+    from hyperarc.errors import printable_line
+
+    line = printable_line(f"hyperarc: warning: {message}")
+    if line not in SAID_WARNINGS:
+        SAID_WARNINGS.add(line)
+        print(line, file=sys.stderr)
