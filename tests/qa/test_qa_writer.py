@@ -121,13 +121,16 @@ def test_defect_12_signal_during_a_write_removes_the_temporary_file(
         real_replace(src, dst)
 
     monkeypatch.setattr(output.os, "replace", interrupted_replace)
+    # Not default_int_handler itself: a process started in the background with SIGINT
+    # ignored (a CI runner's, say) keeps SIG_IGN, and the CLI must give that back too.
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     run = cli("graph", SATELLITE, "--out", target)
     assert run.code == status
     assert run.err.strip() == f"hyperarc: error: {word}"
     assert target.read_text() == "old"
     assert leftovers(tmp_path) == ["g.json"]
     # The CLI puts the previous handlers back (the test process keeps its own).
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
 
 
 def test_sigterm_in_a_real_process_mid_write(tmp_path) -> None:
