@@ -119,8 +119,19 @@ def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:
 
 
 def print_json(data: Any) -> None:
-    """Print exactly one JSON object on stdout."""
-    sys.stdout.write(json.dumps(data, indent=2) + "\n")
+    """Print exactly one JSON object on stdout.
+
+    Exact counts are integers of any size (a node of 15,000 parts has about 2^15000
+    candidate splits). Python refuses to print an int of more than 4300 digits, a guard
+    against parsing hostile input, so the guard is lifted while our own numbers are written.
+    """
+    limit = sys.get_int_max_str_digits()
+    sys.set_int_max_str_digits(0)
+    try:
+        text = json.dumps(data, indent=2)
+    finally:
+        sys.set_int_max_str_digits(limit)
+    sys.stdout.write(text + "\n")
 
 
 # Warning lines already printed by this command: a model read twice in one command (imported,
