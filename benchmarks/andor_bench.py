@@ -73,12 +73,10 @@ print(json.dumps([g.n_nodes, g.n_hyperarcs, time.perf_counter() - t]))
 """
 
 
-def previous_seconds(source: Path, expression: str, limit: float) -> tuple[float, int] | None:
-    """Seconds and hyperarcs of the code in `source` (a source tree) on the same case."""
-    code = _MEASURE.format(bench=str(ROOT / "benchmarks"), expression=expression)
-    env = {**os.environ, "PYTHONPATH": str(source / "src")}
+def _run_python(code: str, limit: float, env: dict[str, str] | None = None) -> str | None:
+    """Standard output of `code` run by this Python from the checkout, or None past `limit`."""
     try:
-        out = subprocess.run(
+        done = subprocess.run(
             [sys.executable, "-c", code],
             capture_output=True,
             text=True,
@@ -89,7 +87,16 @@ def previous_seconds(source: Path, expression: str, limit: float) -> tuple[float
         )
     except subprocess.TimeoutExpired:
         return None
-    _, arcs, seconds = json.loads(out.stdout.strip().splitlines()[-1])
+    return done.stdout
+
+
+def previous_seconds(source: Path, expression: str, limit: float) -> tuple[float, int] | None:
+    """Seconds and hyperarcs of the code in `source` (a source tree) on the same case."""
+    code = _MEASURE.format(bench=str(ROOT / "benchmarks"), expression=expression)
+    out = _run_python(code, limit, env={**os.environ, "PYTHONPATH": str(source / "src")})
+    if out is None:
+        return None
+    _, arcs, seconds = json.loads(out.splitlines()[-1])
     return seconds, arcs
 
 
@@ -100,18 +107,10 @@ def brute_force_seconds(expression: str, limit: float) -> float | None:
         f"a = build({expression!r}); t = time.perf_counter(); brute_force_graph(a);"
         "print(time.perf_counter() - t)"
     )
-    try:
-        out = subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True,
-            text=True,
-            timeout=limit,
-            check=True,
-            cwd=ROOT,
-        )
-    except subprocess.TimeoutExpired:
+    out = _run_python(code, limit)
+    if out is None:
         return None
-    return float(out.stdout.strip())
+    return float(out.strip())
 
 
 def _limited(value: float | None, limit: float) -> str:

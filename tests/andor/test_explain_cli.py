@@ -6,8 +6,7 @@ import json
 from pathlib import Path
 
 import pytest
-
-from hyperarc.cli import main
+from tests.cli_run import run
 
 ROOT = Path(__file__).resolve().parents[2]
 SATELLITE = ROOT / "examples" / "satellite.yaml"
@@ -16,16 +15,6 @@ STUCK = (
     "HS: no split \u2014 S is blocked along every direction: "
     "+x by H, -x by H, +y by H, -y by H, +z by H, -z by H"
 )
-
-
-def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    try:
-        main(argv)
-        code = 0
-    except SystemExit as exit_:
-        code = int(exit_.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 @pytest.fixture

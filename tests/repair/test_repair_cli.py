@@ -8,23 +8,12 @@ import sys
 from pathlib import Path
 
 import pytest
-
-from hyperarc.cli import main
+from tests.cli_run import run
 
 SATELLITE = Path(__file__).resolve().parents[2] / "examples" / "satellite.yaml"
 
 
 FIG5 = "(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP) (M)) (B)) (A))"
-
-
-def run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    try:
-        main(argv)
-        code = 0
-    except SystemExit as exit_:
-        code = int(exit_.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def run_json(argv: list[str], capsys: pytest.CaptureFixture[str]) -> dict:
