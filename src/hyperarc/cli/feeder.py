@@ -115,9 +115,11 @@ def _conveyor(belt: float, friction: float, min_angle: float, max_angle: float) 
     return conveyor
 
 
-def _length(
-    part: Part, fence_length: float | None, ideal: bool, conveyor: Conveyor
+def fence_length_option(
+    part: Part, fence_length: float | None, ideal: bool, friction_angle: float = 0.0
 ) -> float | None:
+    """--fence-length / --ideal: None for ideal fences, else the length given or the default
+    (`DEFAULT_LENGTH_RADII` part radii), long enough to turn the part at that friction."""
     from hyperarc.manipulation.fences.feeder import check_fence_length
 
     if ideal:
@@ -125,8 +127,14 @@ def _length(
             raise InputError("--ideal", None, "uses infinitely long fences; drop --fence-length")
         return None
     length = DEFAULT_LENGTH_RADII * part.radius if fence_length is None else fence_length
-    check_fence_length(part, length, "--fence-length", conveyor.friction_angle)
+    check_fence_length(part, length, "--fence-length", friction_angle)
     return length
+
+
+def check_tolerance_option(tolerance: float) -> None:
+    """--tolerance: the widest final band, in degrees."""
+    if not (math.isfinite(tolerance) and 0 < tolerance < 360):
+        raise InputError("--tolerance", None, f"expected degrees in (0, 360), got {tolerance}")
 
 
 def _print_design(design: FeederDesign) -> None:
@@ -224,10 +232,9 @@ def feeder_command(
 
     part = load_part(part_file)
     conveyor = _conveyor(belt_angle, friction_angle, min_angle, max_angle)
-    length = _length(part, fence_length, ideal, conveyor)
+    length = fence_length_option(part, fence_length, ideal, conveyor.friction_angle)
     check_candidate_angles(angles)
-    if not (math.isfinite(tolerance) and 0 < tolerance < 360):
-        raise InputError("--tolerance", None, f"expected degrees in (0, 360), got {tolerance}")
+    check_tolerance_option(tolerance)
     if max_fences < 1:
         raise InputError("--max-fences", None, f"expected at least 1, got {max_fences}")
     if draw is not None and draw.exists() and not draw.is_dir():
@@ -337,7 +344,7 @@ def configmap_command(
         )
     part = load_part(part_file)
     conveyor = _conveyor(belt_angle, friction_angle, min_angle, max_angle)
-    length = _length(part, fence_length, ideal, conveyor)
+    length = fence_length_option(part, fence_length, ideal, conveyor.friction_angle)
     psi = push_angle_option(push_angle, conveyor)
     if not 8 <= cells <= 4000:
         raise InputError("--cells", None, f"expected 8..4000 cells, got {cells}")
