@@ -38,64 +38,102 @@ def _levels(graph: AndOrGraph) -> list[tuple[int, int, int]]:
     return out[::-1]
 
 
+# Counts grow fast (a product's sequences pass 2^63 from about 17 parts), but most nodes are
+# small and their counts are not. Each size level is summed in the cheapest exact arithmetic:
+# float64 while every value stays below 2^53, int64 while they stay below 2^62 (the float
+# sums say which), and Python integers beyond.
+EXACT_FLOAT = 2.0**53
+"""Below this, float64 products and sums of integers are exact: every step is an integer
+float64 represents, and rounding is monotonic, so a float sum past it is past it exactly."""
+
+INT64_SAFE = 2.0**62
+"""A level whose float estimate stays below this cannot overflow int64 (the estimate is off
+by far less than the factor 2 left to 2^63)."""
+
+
 def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
-    n = graph.n_nodes
-    counts = np.empty(n, dtype=object)
-    counts[:] = 0
     sizes = graph.node_sizes
-    counts[sizes == 1] = 1
     offsets = graph.arc_offsets
+    counts = np.zeros(graph.n_nodes, dtype=object)  # exact Python integers
+    estimate = np.zeros(graph.n_nodes, dtype=np.float64)  # as floats (inf when too large)
+    small = np.zeros(graph.n_nodes, dtype=np.int64)  # as int64 while they fit, else 0
+    leaves = sizes == 1
+    counts[leaves], estimate[leaves], small[leaves] = 1, 1.0, 1
     ways = (
-        _interleavings(sizes[graph.arc_base] - 1, sizes[graph.arc_moving] - 1)
+        _Interleavings(sizes[graph.arc_base] - 1, sizes[graph.arc_moving] - 1)
         if interleave
         else None
     )
-    for size, lo, hi in _levels(graph):
-        if size == 1:
-            continue
-        a0, a1 = int(offsets[lo]), int(offsets[hi])
-        if a0 == a1:
-            continue
-        product = counts[graph.arc_base[a0:a1]] * counts[graph.arc_moving[a0:a1]]
-        if ways is not None:
-            product = product * ways[a0:a1]
-        starts = offsets[lo:hi] - a0
-        has_arcs = offsets[lo + 1 : hi + 1] > offsets[lo:hi]
-        sums = np.add.reduceat(product, starts[has_arcs])
-        idx = np.arange(lo, hi)[has_arcs]
-        counts[idx] = sums
+    with np.errstate(over="ignore", invalid="ignore"):  # inf and nan only send a level on
+        for size, lo, hi in _levels(graph):
+            a0, a1 = int(offsets[lo]), int(offsets[hi])
+            if size == 1 or a0 == a1:
+                continue
+            base, moving = graph.arc_base[a0:a1], graph.arc_moving[a0:a1]
+            has_arcs = offsets[lo + 1 : hi + 1] > offsets[lo:hi]
+            starts = (offsets[lo:hi] - a0)[has_arcs]
+            idx = np.arange(lo, hi)[has_arcs]
+            product = estimate[base] * estimate[moving]
+            if ways is not None:
+                product *= ways.floats(a0, a1)
+            sums = np.add.reduceat(product, starts)
+            estimate[idx] = sums
+            largest = sums.max()
+            if largest < EXACT_FLOAT:
+                small[idx] = sums.astype(np.int64)
+            elif largest < INT64_SAFE:
+                product_int = small[base] * small[moving]
+                if ways is not None:
+                    product_int *= ways.ints(a0, a1)
+                small[idx] = np.add.reduceat(product_int, starts)
+            else:
+                exact = counts[base] * counts[moving]
+                if ways is not None:
+                    exact *= ways.exact(a0, a1)
+                exact = np.add.reduceat(exact, starts)
+                counts[idx] = exact
+                fits = sums < INT64_SAFE  # nan (inf times a dead end's 0) does not
+                small[idx[fits]] = np.array(exact[fits].tolist(), dtype=np.int64)
+                continue
+            counts[idx] = small[idx].tolist()
     return counts
 
 
-def _interleavings(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+class _Interleavings:
     """Per hyperarc, C(p + q, p): the ways to interleave p and q operations.
 
     Each binomial is computed once per distinct (p, q) pair that occurs, so the work is sized
-    to the graph's hyperarcs, never to a table over every pair of sizes up to the part count.
+    to the graph's hyperarcs, never to a table over every pair of sizes up to the part count;
+    hyperarcs read them by one integer key per pair, as floats, int64 (0 where too large) or
+    exact integers.
     """
-    out = np.empty(len(p), dtype=object)
-    if len(p) == 0:
-        return out
-    # One integer key per pair, and the pairs that occur found by marking a flat table (or a
-    # flat sort when the table would be large): far faster than np.unique over rows (shear
-    # mold, 3 million hyperarcs: 9 s before).
-    span = int(q.max()) + 1
-    key = p.astype(np.int64) * span + q
-    size = (int(p.max()) + 1) * span
-    if size <= 4 * len(key) + 1024:
-        present = np.zeros(size, dtype=bool)
-        present[key] = True
-        table = np.empty(size, dtype=object)
-        table[present] = [
-            comb(int(k) // span + int(k) % span, int(k) // span) for k in np.flatnonzero(present)
-        ]
-        out[:] = table[key]
-        return out
-    keys, inverse = np.unique(key, return_inverse=True)
-    values = np.empty(len(keys), dtype=object)
-    values[:] = [comb(int(k) // span + int(k) % span, int(k) // span) for k in keys]
-    out[:] = values[inverse.reshape(-1)]
-    return out
+
+    def __init__(self, p: np.ndarray, q: np.ndarray) -> None:
+        self.span = int(q.max()) + 1 if len(q) else 1
+        self.key = p.astype(np.int64) * self.span + q
+        size = (int(p.max()) + 1) * self.span if len(p) else 1
+        if size <= 4 * len(self.key) + 1024:  # mark a flat table: faster than a sort
+            present = np.zeros(size, dtype=bool)
+            present[self.key] = True
+            pairs = np.flatnonzero(present)
+        else:
+            pairs = np.unique(self.key)
+        values = [comb(k // self.span + k % self.span, k // self.span) for k in pairs.tolist()]
+        self.table = np.zeros(size, dtype=object)
+        self.table[pairs] = values
+        self.float_table = np.zeros(size, dtype=np.float64)
+        self.float_table[pairs] = [float(v) if v.bit_length() < 1000 else np.inf for v in values]
+        self.int_table = np.zeros(size, dtype=np.int64)
+        self.int_table[pairs] = [v if v < 2**63 else 0 for v in values]
+
+    def floats(self, a0: int, a1: int) -> np.ndarray:
+        return self.float_table[self.key[a0:a1]]
+
+    def ints(self, a0: int, a1: int) -> np.ndarray:
+        return self.int_table[self.key[a0:a1]]
+
+    def exact(self, a0: int, a1: int) -> np.ndarray:
+        return self.table[self.key[a0:a1]]
 
 
 def tree_counts(graph: AndOrGraph) -> list[int]:
