@@ -423,8 +423,12 @@ def _merge_directions(
     """
     if not len(owner):
         return owner, moving, bits_
-    key = row_keys(moving)
     owner_bits = int(owner.max()).bit_length()
+    if moving.shape[1] == 1:
+        packed = _merge_packed(owner, moving[:, 0], bits_, owner_bits)
+        if packed is not None:
+            return packed
+    key = row_keys(moving)
     if moving.shape[1] > 1:
         # Beyond one word the key is a hash anyway: keep its top bits beside the owner, so
         # one integer sort groups the rows (equal rows stay adjacent; the check below is
@@ -444,6 +448,28 @@ def _merge_directions(
         same = (owner[1:] == owner[:-1]) & (moving[1:] == moving[:-1]).all(axis=1)
     first = np.flatnonzero(np.r_[True, ~same])
     return owner[first], moving[first], np.bitwise_or.reduceat(bits_, first)
+
+
+def _merge_packed(
+    owner: np.ndarray, moving: np.ndarray, bits_: np.ndarray, owner_bits: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """`_merge_directions` for one-word masks whose owner, mask and direction bits fit in
+    one 64-bit word together (None otherwise): sorting those words by value, with nothing
+    to carry along, is several times faster than an argsort and the gathers after it."""
+    mask_bits = int(moving.max()).bit_length()
+    dir_bits = int(bits_.max()).bit_length()
+    if owner_bits + mask_bits + dir_bits > 64:
+        return None
+    shift_d, shift_o = np.uint64(dir_bits), np.uint64(mask_bits + dir_bits)
+    packed = (owner.astype(np.uint64) << shift_o) | (moving << shift_d) | bits_
+    packed.sort()
+    split = packed >> shift_d  # owner and mask
+    first = np.flatnonzero(np.r_[True, split[1:] != split[:-1]])
+    split = split[first]
+    merged = np.bitwise_or.reduceat(packed & np.uint64((1 << dir_bits) - 1), first)
+    owners = (split >> np.uint64(mask_bits)).astype(owner.dtype)
+    masks = split & np.uint64((1 << mask_bits) - 1)
+    return owners, masks.reshape(-1, 1), merged.astype(bits_.dtype)
 
 
 def separable_splits(
