@@ -122,3 +122,40 @@ def test_weights_file_errors_name_the_task(tmp_path: Path, text: str, message: s
     with pytest.raises(InputError, match=message) as info:
         read_task_weights(assembly, path).check_against(generate(assembly))
     assert str(path) in str(info.value)
+
+
+@pytest.mark.parametrize("value", ["-1", "inf", "nan", "1e308", "2e6"])
+@pytest.mark.parametrize("weight", ["operation", "contact", "direction_change"])
+def test_complexity_weights_out_of_range_name_the_weight(weight: str, value: str) -> None:
+    with pytest.raises(InputError) as info:
+        resolve_cost(f"complexity:{weight}={value}")
+    message = str(info.value)
+    assert message.startswith(f"cost: complexity weight '{weight}': expected a finite number")
+    assert ">= 0 and <= 1e+06" in message and "\n" not in message
+
+
+def test_cost_constructors_check_their_weights() -> None:
+    for bad in (float("inf"), float("nan"), -0.5, 1e7, 10**400):
+        with pytest.raises(ValueError, match=r"^contact: expected a finite number >= 0"):
+            Complexity(contact=bad)
+    with pytest.raises(ValueError, match=r"^direction_change: expected a number"):
+        Operations(direction_change="1")  # type: ignore[arg-type]
+    assert Complexity(contact=1e6).contact == 1e6 and Complexity(contact=0).contact == 0
+
+
+def test_cli_cost_weight_out_of_range_is_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    from tests.cli_run import run
+
+    code, out, err = run(["best", str(SATELLITE), "--cost", "complexity:contact=1e308"], capsys)
+    assert code == 2 and out == ""
+    assert err == (
+        "hyperarc: error: --cost: complexity weight 'contact': expected a finite number >= 0 "
+        "and <= 1e+06, got 1e+308\n"
+    )
+
+
+def test_weights_file_weight_above_the_bound(tmp_path: Path) -> None:
+    path = tmp_path / "w.yaml"
+    path.write_text("F|P: 1.0e+300\n")
+    with pytest.raises(InputError, match=r"w\.yaml: F\|P: expected a finite number >= 0 and <= 1e"):
+        read_task_weights(read_product(SATELLITE), path)

@@ -37,7 +37,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, ParameterError, excerpt
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import any_bits, mask_constant, popcounts, same_masks
@@ -149,8 +149,36 @@ def operations_inside(nodes: np.ndarray) -> np.ndarray:
     return np.maximum(popcounts(nodes) - 1, 0).astype(np.float64)
 
 
+#: The largest weight a cost accepts (per operation, fastener, contact, constraint, change of
+#: direction or task). Plans have far fewer than 10**9 operations, so every total stays below
+#: 2**53 and finite, and two totals that differ by one operation stay distinct.
+MAX_WEIGHT = 1e6
+WEIGHT_RANGE = f"a finite number >= 0 and <= {MAX_WEIGHT:g}"
+
+
+def check_weight(value: object, parameter: str) -> float:
+    """`value` as a float if it is a number from 0 to `MAX_WEIGHT`, else `ParameterError`.
+
+    >>> check_weight(2, "contact")
+    2.0
+    >>> check_weight(-1, "contact")
+    Traceback (most recent call last):
+    hyperarc.errors.ParameterError: contact: expected a finite number >= 0 and <= 1e+06, got -1
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ParameterError(parameter, f"expected a number, got {excerpt(value)}")
+    try:
+        number = float(value)
+    except OverflowError:  # an integer beyond the float range
+        number = math.inf
+    if not (math.isfinite(number) and 0.0 <= number <= MAX_WEIGHT):
+        raise ParameterError(parameter, f"expected {WEIGHT_RANGE}, got {excerpt(value)}")
+    return number
+
+
 class _Base:
-    """Shared plumbing: `arc_weights` through `split_weights`, a zero bound, no directions."""
+    """Shared plumbing: `arc_weights` through `split_weights`, a zero bound, no directions;
+    every numeric field (a weight) is checked by `check_weight` when the cost is made."""
 
     name = "cost"
     direction_change = 0.0
@@ -161,6 +189,12 @@ class _Base:
     # The bound is a sum of totals every complete disassembly pays, so for pieces P_i inside
     # a node, bound(node) - sum bound(P_i) bounds the cost of joining them (AO* replanning).
     additive_bound: ClassVar[bool] = False
+
+    def __post_init__(self) -> None:
+        # Bounded so sums of weights stay finite and exact enough to rank (no inf or nan ties).
+        for item in fields(self):  # type: ignore[arg-type]  # every subclass is a dataclass
+            if item.type in ("float", float):
+                check_weight(getattr(self, item.name), item.name)
 
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         raise NotImplementedError
@@ -417,8 +451,8 @@ def read_task_weights(assembly: Assembly, path: str | Path) -> TaskWeights:
             raise InputError(source, place, "expected two non-empty sides without common parts")
         if isinstance(value, bool) or not isinstance(value, int | float):
             raise InputError(source, place, f"expected a number, got {value!r}")
-        if not math.isfinite(value) or value < 0:
-            raise InputError(source, place, f"expected a finite number >= 0, got {value}")
+        if not (math.isfinite(value) and 0 <= value <= MAX_WEIGHT):
+            raise InputError(source, place, f"expected {WEIGHT_RANGE}, got {excerpt(value)}")
         parent = first | second
         key_masks = (parent, min(first, second))
         if key_masks in tasks:
@@ -447,17 +481,16 @@ def register_cost(name: str, factory: CostFactory) -> None:
 
 
 def _parse_settings(text: str, parameter: str) -> dict[str, float]:
+    """``key=number,...`` as a dict; the numbers' ranges are the cost's to check."""
     settings: dict[str, float] = {}
     for item in text.split(","):
         key, sep, value = item.partition("=")
         try:
             number = float(value)
         except ValueError:
-            number = math.nan
-        if not sep or not key.strip() or not math.isfinite(number) or number < 0:
-            raise InputError(
-                None, None, f"expected key=number (number >= 0), got '{item}'", parameter=parameter
-            )
+            sep = ""
+        if not sep or not key.strip():
+            raise InputError(None, None, f"expected key=number, got '{item}'", parameter=parameter)
         settings[key.strip()] = number
     return settings
 
@@ -485,7 +518,11 @@ def resolve_cost(
                         f"{', '.join(allowed) or 'none'})",
                         parameter=parameter,
                     )
-        return factory(**keywords)
+        try:
+            return factory(**keywords)
+        except ParameterError as exc:  # a weight out of range: name the cost and the weight
+            place = f"{name} weight '{exc.parameter}'"
+            raise InputError(None, place, exc.message, parameter=parameter) from None
     path = Path(spec)
     looks_like_file = (
         "/" in spec or "\\" in spec or path.suffix.lower() in {".yaml", ".yml", ".json"}

@@ -38,7 +38,7 @@ import numpy as np
 from hyperarc.andor.graph import AndOrGraph, Hyperarc
 from hyperarc.errors import check_number
 from hyperarc.feasibility.checkers import SplitBatch
-from hyperarc.plans.costs import COSTS, Operations, PlanCost
+from hyperarc.plans.costs import COSTS, MAX_WEIGHT, Operations, PlanCost
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.progress import StepProgress, report
 from hyperarc.repair.replace import (
@@ -60,9 +60,9 @@ OperationCost = Callable[[Hyperarc, str], float]
 "reassembly" (one Python call per hyperarc; the costs of `hyperarc.plans.costs` are vectorised)."""
 
 
-#: The largest weight per change of direction: sequences have far fewer than 10**9 steps, so
-#: every total stays below 2**53 and two totals that differ by one operation stay distinct.
-MAX_DIRECTION_CHANGE = 1e6
+#: The largest weight per change of direction: the shared costs' bound (`MAX_WEIGHT`, sequences
+#: have far fewer than 10**9 steps, so totals stay exact enough to rank).
+MAX_DIRECTION_CHANGE = MAX_WEIGHT
 
 
 @dataclass(frozen=True)
