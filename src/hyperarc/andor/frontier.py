@@ -106,6 +106,54 @@ def step_bits(part: int, placed: int, words: int) -> Step:
     return Step(part, w, np.uint64(1 << b), words_of_ints([placed], words)[0])
 
 
+class _Moves:
+    """One step's moves, key -> next state: a dense table while the keys span little, sorted
+    arrays beyond, so a look-up is one gather (or one binary search) for all rows."""
+
+    def __init__(self) -> None:
+        self.table: np.ndarray | None = None
+        self.keys = np.empty(0, dtype=np.int64)
+        self.values = np.empty(0, dtype=np.int32)
+
+    def lookup(self, key: np.ndarray, span: int) -> np.ndarray:
+        """The next state of each key, -1 where not met before (keys lie in [0, span))."""
+        if span <= DENSE_MOVES:
+            if self.table is None or len(self.table) < span:
+                grown = np.full(
+                    max(span, 2 * len(self.table) if self.table is not None else 0),
+                    -1,
+                    dtype=np.int32,
+                )
+                if self.table is not None:
+                    grown[: len(self.table)] = self.table
+                self.table = grown
+            return self.table[key]
+        if self.table is not None:  # outgrown: keep what it knows as sorted arrays
+            known = np.flatnonzero(self.table >= 0)
+            self.keys, self.values, self.table = known, self.table[known], None
+        at = np.searchsorted(self.keys, key)
+        found = np.full(len(key), -1, dtype=np.int32)
+        inside = at < len(self.keys)
+        hit = inside.copy()
+        hit[inside] = self.keys[at[inside]] == key[inside]
+        found[hit] = self.values[at[hit]]
+        return found
+
+    def insert(self, key: np.ndarray, value: np.ndarray) -> None:
+        """Record moves for distinct sorted keys not met before."""
+        if self.table is not None:
+            self.table[key] = value
+            return
+        at = np.searchsorted(self.keys, key)
+        self.keys = np.insert(self.keys, at, key)
+        self.values = np.insert(self.values, at, value)
+
+
+# ``_BEFORE[u, v]``: slot v comes before slot u (to find the first slot of each component).
+def _before(width: int) -> np.ndarray:
+    return np.arange(width)[None, :] < np.arange(width)[:, None]
+
+
 class FrontierStates:
     """Frontier states along one `Frontier`, numbered as they are met, with their moves.
 
@@ -114,91 +162,39 @@ class FrontierStates:
     components have closed (no unplaced neighbour left in the node), counted up to 2. Rows
     of partial splits carry only a state number: a placing step maps (state, side of the new
     part, which slots still have unplaced neighbours in the node) to the next state through a
-    table filled on first use, so the cost per row is a few array look-ups whatever the
-    frontier's width. Distinct states stay few (partitions of a narrow frontier).
+    table per step. The moves not met before are computed together as array operations on
+    the states' label rows (a part touching every other one makes states as many as nodes, so
+    one Python call per move would dominate), and new states are numbered through a
+    dictionary keyed by their canonical row.
+
+    Labels are canonical: the k-th component met from slot 0 on is labelled 2k (inside) or
+    2k + 1 (outside), -1 marks an empty slot.
     """
 
     def __init__(self, frontier: Frontier) -> None:
         self.frontier = frontier
-        self.width = frontier.width
-        empty = (-1,) * self.width + (0, 0)
-        self.states: list[tuple[int, ...]] = [empty]
-        self.number: dict[tuple[int, ...], int] = {empty: 0}
-        self.moves: list[dict[int, int]] = [{} for _ in frontier.steps]
-        self.frees: list[dict[int, int]] = [{} for _ in frontier.steps]
-        self._facts = np.zeros((0, 11), dtype=np.int64)
-        self._luts: list[np.ndarray | None] = [None for _ in frontier.steps]
-
-    def _id(self, slots: list[int], closed_in: int, closed_out: int) -> int:
-        relabel: dict[int, int] = {}
-        canon = []
-        for e in slots:
-            if e < 0:
-                canon.append(-1)
-                continue
-            label = relabel.setdefault(e >> 1, len(relabel))
-            canon.append(2 * label + (e & 1))
-        key = (*canon, min(closed_in, 2), min(closed_out, 2))
-        found = self.number.get(key)
-        if found is None:
-            found = self.number[key] = len(self.states)
-            self.states.append(key)
-        return found
-
-    def _place(self, state: int, k: int, side: int, open_slots: int) -> int:
-        step = self.frontier.steps[k]
-        w = self.width
-        slots = list(self.states[state][:w])
-        closed = list(self.states[state][w:])
-        fresh = 2 * (w + 1) + side  # a label no slot uses yet
-        merged = {slots[t] for t in step.joins if slots[t] >= 0 and slots[t] & 1 == side}
-        slots = [fresh if e in merged else e for e in slots]
-        slots[step.slot] = fresh
-        for label in {e for e in slots if e >= 0}:
-            members = [u for u in range(w) if slots[u] == label]
-            if not any(open_slots >> u & 1 for u in members):
-                closed[label & 1] += 1
-                for u in members:
-                    slots[u] = -1
-        for u in step.freed:
-            slots[u] = -1
-        return self._id(slots, *closed)
-
-    def _free(self, state: int, k: int) -> int:
-        w = self.width
-        slots = list(self.states[state][:w])
-        for u in self.frontier.steps[k].freed:
-            slots[u] = -1
-        return self._id(slots, *self.states[state][w:])
+        self.width = w = frontier.width
+        self._labels = np.full((1, w), -1, dtype=np.int8)
+        self._closed = np.zeros((1, 2), dtype=np.int8)
+        self._facts = np.zeros((1, 11), dtype=np.int64)
+        self._count = 1
+        self._number: dict[bytes, int] = {
+            self._row_bytes(self._labels, self._closed).tolist()[0]: 0
+        }
+        self._place_moves = [_Moves() for _ in frontier.steps]
+        self._free_moves = [_Moves() for _ in frontier.steps]
+        self._before = _before(w)
 
     def place(
         self, k: int, state: np.ndarray, side: np.ndarray, open_slots: np.ndarray
     ) -> np.ndarray:
         """Next state of each row once step k's part joins `side` (0 inside, 1 outside)."""
-        key = (state.astype(np.int64) * 2 + side) << np.int64(self.width)
-        key |= open_slots.astype(np.int64)
-        span = len(self.states) * (2 << self.width)
-        if span > DENSE_MOVES:
-            return self._apply(key, self.moves[k], lambda c: self._move(k, c))
-        # A dense table per step, grown with the states: one gather per row, and Python only
-        # for the (state, side, open slots) combinations not met before.
-        lut = self._luts[k]
-        if lut is None or len(lut) < span:
-            grown = np.full(max(span, 2 * len(lut) if lut is not None else span), -1, np.int32)
-            if lut is not None:
-                grown[: len(lut)] = lut
-            lut = self._luts[k] = grown
-        found = lut[key]
-        missing = found < 0
-        if missing.any():
-            for c in np.unique(key[missing]).tolist():
-                lut[c] = self._move(k, c)
-            found = lut[key]
-        return found
-
-    def _move(self, k: int, c: int) -> int:
         w = self.width
-        return self._place(c >> (w + 1), k, c >> w & 1, c & ((1 << w) - 1))
+        key = (state.astype(np.int64) * 2 + side) << np.int64(w)
+        key |= open_slots.astype(np.int64)
+        return self._moved(
+            self._place_moves[k], key, self._count * (2 << w), lambda c: self._placed(k, c)
+        )
 
     def free(self, k: int, state: np.ndarray) -> np.ndarray:
         """Each row's state once step k's leaving slots are forgotten (its part not placed).
@@ -209,48 +205,149 @@ class FrontierStates:
         if not freed or not len(state):
             return state
         gone = sum(1 << u for u in freed)
-        touched = np.flatnonzero(self.facts()[state, 10] & gone)
+        touched = np.flatnonzero(self._facts[state, 10] & gone)
         if not len(touched):
             return state
         out = state.copy()
-        out[touched] = self._apply(
-            state[touched].astype(np.int64), self.frees[k], lambda c: self._free(int(c), k)
+        out[touched] = self._moved(
+            self._free_moves[k],
+            state[touched].astype(np.int64),
+            self._count,
+            lambda c: self._freed(k, c),
         )
         return out
 
     @staticmethod
-    def _apply(key: np.ndarray, cache: dict[int, int], move) -> np.ndarray:
-        distinct, inverse = np.unique(key, return_inverse=True)
-        result = np.empty(len(distinct), dtype=np.int32)
-        for j, c in enumerate(distinct.tolist()):
-            found = cache.get(c)
+    def _moved(moves: _Moves, key: np.ndarray, span: int, compute) -> np.ndarray:
+        found = moves.lookup(key, span)
+        missing = np.flatnonzero(found < 0)
+        if len(missing):
+            new = np.unique(key[missing])
+            value = compute(new)
+            moves.insert(new, value)
+            found[missing] = value[np.searchsorted(new, key[missing])]
+        return found
+
+    def _placed(self, k: int, key: np.ndarray) -> np.ndarray:
+        """States reached by placing step k's part, for distinct (state, side, open) keys.
+
+        The part's slot and the components of its own side that it touches merge under a
+        fresh label; a component none of whose slots is open closes (counted on its side,
+        its slots emptied); slots whose part has no unplaced neighbour at all are emptied.
+        """
+        step = self.frontier.steps[k]
+        w = self.width
+        state = key >> np.int64(w + 1)
+        side = ((key >> np.int64(w)) & 1).astype(np.int16)
+        labels = self._labels[state].astype(np.int16)
+        closed = self._closed[state].astype(np.int16)
+        fresh = 2 * (w + 1) + side  # a label no slot uses yet
+        joined = np.zeros(labels.shape, dtype=bool)
+        for t in step.joins:
+            lt = labels[:, t]
+            ours = (lt >= 0) & ((lt & 1) == side)
+            joined |= ours[:, None] & (labels == lt[:, None])
+        labels = np.where(joined, fresh[:, None], labels)
+        labels[:, step.slot] = fresh
+        same = self._same(labels)
+        is_open = ((key[:, None] >> np.arange(w, dtype=np.int64)) & 1).astype(bool)
+        closing = (labels >= 0) & ~(same & is_open[:, None, :]).any(axis=2)
+        leaders = closing & ~(same & self._before).any(axis=2)
+        odd = (labels & 1) == 1
+        closed[:, 0] += (leaders & ~odd).sum(axis=1)
+        closed[:, 1] += (leaders & odd).sum(axis=1)
+        labels[closing] = -1
+        labels[:, list(step.freed)] = -1
+        return self._intern(labels, closed)
+
+    def _freed(self, k: int, state: np.ndarray) -> np.ndarray:
+        labels = self._labels[state].astype(np.int16)
+        labels[:, list(self.frontier.steps[k].freed)] = -1
+        return self._intern(labels, self._closed[state].astype(np.int16))
+
+    @staticmethod
+    def _same(labels: np.ndarray) -> np.ndarray:
+        """``S[r, u, v]``: slots u and v of row r hold the same component (u occupied)."""
+        return (labels[:, :, None] == labels[:, None, :]) & (labels >= 0)[:, :, None]
+
+    @staticmethod
+    def _row_bytes(labels: np.ndarray, closed: np.ndarray) -> np.ndarray:
+        rows = np.ascontiguousarray(np.concatenate([labels, closed], axis=1), dtype=np.int8)
+        return rows.view(np.dtype((np.void, rows.shape[1]))).ravel()
+
+    def _intern(self, labels: np.ndarray, closed: np.ndarray) -> np.ndarray:
+        """The numbers of the states given as label rows (any labels) and closed counts."""
+        w = self.width
+        occupied = labels >= 0
+        same = self._same(labels)
+        leaders = occupied & ~(same & self._before).any(axis=2)
+        rank = np.cumsum(leaders, axis=1) - leaders  # components met before each slot
+        first = np.argmax(same, axis=2) if w else np.zeros(labels.shape, dtype=np.intp)
+        canon = np.where(occupied, 2 * np.take_along_axis(rank, first, axis=1) + (labels & 1), -1)
+        closed = np.minimum(closed, 2)
+        distinct, inverse = np.unique(self._row_bytes(canon, closed), return_inverse=True)
+        ids = np.empty(len(distinct), dtype=np.int32)
+        fresh = []
+        for j, row in enumerate(distinct.tolist()):
+            found = self._number.get(row)
             if found is None:
-                found = cache[c] = move(c)
-            result[j] = found
-        return result[inverse.reshape(-1)]
+                found = self._number[row] = self._count + len(fresh)
+                fresh.append(j)
+            ids[j] = found
+        if fresh:
+            first_row = np.zeros(len(distinct), dtype=np.intp)
+            first_row[inverse.reshape(-1)[::-1]] = np.arange(len(inverse))[::-1]
+            pick = first_row[fresh]
+            self._append(canon[pick].astype(np.int8), closed[pick].astype(np.int8))
+        return ids[inverse.reshape(-1)]
+
+    def _append(self, labels: np.ndarray, closed: np.ndarray) -> None:
+        """Number new states: their rows go after the others (arrays grown by doubling)."""
+        end = self._count + len(labels)
+        if end > len(self._labels):
+            cap = max(end, 2 * len(self._labels))
+            for name in ("_labels", "_closed", "_facts"):
+                old = getattr(self, name)
+                grown = np.zeros((cap, old.shape[1]), dtype=old.dtype)
+                grown[: self._count] = old[: self._count]
+                setattr(self, name, grown)
+        self._labels[self._count : end] = labels
+        self._closed[self._count : end] = closed
+        self._facts[self._count : end] = self._facts_of(labels, closed)
+        self._count = end
+
+    def _facts_of(self, labels: np.ndarray, closed: np.ndarray) -> np.ndarray:
+        occupied = labels >= 0
+        leaders = occupied & ~(self._same(labels) & self._before).any(axis=2)
+        odd = (labels & 1) == 1
+        li = (leaders & ~odd).sum(axis=1)
+        lo = (leaders & odd).sum(axis=1)
+        ci, co = closed[:, 0].astype(np.int64), closed[:, 1].astype(np.int64)
+        dead = (ci >= 2) | (co >= 2) | ((ci == 1) & (li > 0)) | ((co == 1) & (lo > 0))
+        slot_bits = (occupied.astype(np.int64) << np.arange(self.width, dtype=np.int64)).sum(1)
+        return np.stack(
+            [
+                ci,
+                co,
+                li > 0,
+                lo > 0,
+                ci + li,
+                co + lo,
+                dead,
+                (ci == 1) & (li == 0),
+                (co == 1) & (lo == 0),
+                (ci == 1) & (co == 1),
+                slot_bits,
+            ],
+            axis=1,
+        ).astype(np.int64)
 
     def facts(self) -> np.ndarray:
         """Per state: closed inside, closed outside, open inside, open outside, components
         inside, components outside (closed plus distinct frontier labels), dead (a closed
         component beside another of its side), inside complete, outside complete, and both
         sides one closed component, and the bits of the occupied slots."""
-        if len(self._facts) < len(self.states):
-            w = self.width
-            rows = []
-            for st in self.states[len(self._facts) :]:
-                slots, (ci, co) = st[:w], st[w:]
-                labels = {e for e in slots if e >= 0}
-                li = sum(1 for e in labels if e & 1 == 0)
-                lo = len(labels) - li
-                dead = ci >= 2 or co >= 2 or (ci == 1 and li > 0) or (co == 1 and lo > 0)
-                full_i = ci == 1 and li == 0
-                full_o = co == 1 and lo == 0
-                both_one = ci == 1 and co == 1
-                occupied = sum(1 << u for u, e in enumerate(slots) if e >= 0)
-                fact = [ci, co, li > 0, lo > 0, ci + li, co + lo, dead, full_i, full_o, both_one]
-                rows.append((*fact, occupied))
-            self._facts = np.concatenate([self._facts, np.array(rows, dtype=np.int64)])
-        return self._facts
+        return self._facts[: self._count]
 
 
 def open_slot_bits(nodes: np.ndarray, step: Step) -> np.ndarray:
