@@ -25,6 +25,7 @@ from hyperarc.andor.frontier import (
     MAX_FRONTIER,
     Frontier,
     FrontierStates,
+    Step,
     open_slot_bits,
     unplaced_connected,
 )
@@ -141,6 +142,16 @@ class Enumeration:
         self.back_states = FrontierStates(self.backward) if self.backward else None
         self.never_cut = [words_of_ints([m], self.words)[0] for m in pruning.never_cut]
         self.n_directions = max(1, len(assembly.directions.representatives()))
+        # Per step, the first word still holding an unplaced part: checks on unplaced parts
+        # read the words from there on (with the parts in mask order, the later words only).
+        full = words_of_ints([(1 << n) - 1], self.words)[0]
+        self.first_open_word = [
+            int(np.flatnonzero(step.placed != full)[0])
+            if (step.placed != full).any()
+            else self.words
+            for step in self.forward.steps
+        ]
+        self.flags = np.zeros(0, dtype=np.uint8)  # `_state_flags`, filled as states appear
         # A partial split: owner, inside, outside, frontier state, and room to grow (x2).
         self.row_bytes = 2 * (8 + 2 * 8 * self.words + 4 + 1)
         # A finished split on its way out: owner and inside, then parent, moving and the
@@ -196,47 +207,139 @@ def _deal_out(
     return np.concatenate(owners), np.concatenate(insides)
 
 
-class _Rows:
-    """Partial splits stored in place with spare room: a step touches only the rows whose
-    node holds the part being placed; settled rows are marked and swept out now and then."""
+def _nonempty(masks: np.ndarray) -> np.ndarray:
+    """`any_bits` for rows of a few words: OR the columns (faster than a reduction)."""
+    if masks.shape[1] <= 1:
+        return masks[:, 0] != 0 if masks.shape[1] else np.zeros(len(masks), dtype=bool)
+    acc = masks[:, 0] | masks[:, 1]
+    for w in range(2, masks.shape[1]):
+        acc |= masks[:, w]
+    return acc != 0
 
-    def __init__(self, m: int, words: int) -> None:
-        cap = max(1024, 2 * m)
+
+# Bits of `_state_flags`, one small integer per frontier state.
+_DEAD, _FULL_IN, _FULL_OUT, _BOTH_ONE, _ONE_IN, _ONE_OUT = (1 << b for b in range(6))
+
+
+class _Chunk:
+    """What one call of `closed_sets` reads per node rather than per partial split.
+
+    The rows of the enumeration are virtual nodes: row ``v`` is node ``v % m`` along the
+    ``v // m``-th direction class. Per node, `first`/`last` are the steps placing its first
+    and last part (a node's partial splits start at the first, all are settled at the last);
+    `holders[k]` are the nodes holding step k's part; `open_now` the frontier slots whose part
+    still has an unplaced neighbour in the node, refreshed for the holders at each step.
+    """
+
+    def __init__(self, nodes: np.ndarray, copies: int, plan: Enumeration) -> None:
+        m = len(nodes)
+        self.m, self.copies = m, copies
+        self.nodes = np.tile(nodes, (copies, 1)) if copies > 1 else nodes
+        steps = plan.forward.steps
+        first = np.full(m, len(steps), dtype=np.int64)
+        last = np.full(m, -1, dtype=np.int64)
+        self.holders: list[np.ndarray] = []
+        for k, step in enumerate(steps):
+            held_by = np.flatnonzero((nodes[:, step.word] & step.bit) != 0)
+            self.holders.append(held_by)
+            first[held_by] = np.minimum(first[held_by], k)
+            last[held_by] = k
+        self.last = np.tile(last, copies)
+        # Virtual rows grouped by the step that starts them.
+        first_v = np.tile(first, copies)
+        by_first = np.argsort(first_v, kind="stable")
+        bounds = np.searchsorted(first_v[by_first], np.arange(len(steps) + 1))
+        self.starts = [by_first[bounds[k] : bounds[k + 1]] for k in range(len(steps))]
+        self.open_now = np.zeros(m * copies, dtype=np.int64)
+        self._nodes_m = nodes
+
+    def refresh_open(self, k: int, step: Step) -> None:
+        """Set `open_now` for the nodes holding step k's part (every copy)."""
+        held_by = self.holders[k]
+        if not len(held_by):
+            return
+        slots = open_slot_bits(self._nodes_m[held_by], step)
+        for c in range(self.copies):
+            self.open_now[held_by + c * self.m] = slots
+
+
+class _Rows:
+    """Partial splits stored in place: a step reads only the rows whose node holds the part
+    being placed and writes its survivors back into their slots (extra ones appended), so
+    untouched rows are never copied; freed slots are swept out once they are the majority."""
+
+    def __init__(self, words: int, cap: int) -> None:
+        cap = max(1024, cap)
         self.owner = np.zeros(cap, dtype=np.int64)
         self.inside = np.zeros((cap, words), dtype=np.uint64)
         self.outside = np.zeros((cap, words), dtype=np.uint64)
         self.state = np.zeros(cap, dtype=np.int32)
         self.alive = np.zeros(cap, dtype=bool)
-        self.owner[:m] = np.arange(m)
-        self.alive[:m] = True
-        self.size = m
-        self.live = m
+        self.size = 0
+        self.live = 0
 
-    def append(
-        self, owner: np.ndarray, inside: np.ndarray, outside: np.ndarray, state: np.ndarray
-    ) -> np.ndarray:
-        k = len(owner)
-        if self.size + k > len(self.owner):
-            cap = max(2 * len(self.owner), self.size + k)
-            for name in ("owner", "inside", "outside", "state", "alive"):
-                old = getattr(self, name)
-                grown = np.zeros((cap, *old.shape[1:]), dtype=old.dtype)
-                grown[: self.size] = old[: self.size]
-                setattr(self, name, grown)
-        at = np.arange(self.size, self.size + k)
-        self.owner[at], self.inside[at], self.outside[at], self.state[at] = (
-            owner,
-            inside,
-            outside,
-            state,
-        )
+    def _grow(self, k: int) -> None:
+        if self.size + k <= len(self.owner):
+            return
+        cap = max(2 * len(self.owner), self.size + k)
+        for name in ("owner", "inside", "outside", "state", "alive"):
+            old = getattr(self, name)
+            grown = np.zeros((cap, *old.shape[1:]), dtype=old.dtype)
+            grown[: self.size] = old[: self.size]
+            setattr(self, name, grown)
+
+    def start(self, owners: np.ndarray) -> None:
+        """One empty partial split (nothing placed) for each of `owners`."""
+        k = len(owners)
+        if not k:
+            return
+        self._grow(k)
+        at = slice(self.size, self.size + k)
+        self.owner[at] = owners
+        self.inside[at] = 0
+        self.outside[at] = 0
+        self.state[at] = 0
         self.alive[at] = True
         self.size += k
         self.live += k
-        return at
 
-    def sweep(self) -> None:
-        """Drop settled rows once they are the majority."""
+    def holding(self, nodes: np.ndarray, step: Step) -> tuple[np.ndarray, np.ndarray]:
+        """Live rows whose node holds the step's part, and the other live rows."""
+        size = self.size
+        alive = self.alive[:size]
+        has = (nodes[self.owner[:size], step.word] & step.bit) != 0
+        return np.flatnonzero(alive & has), np.flatnonzero(alive & ~has)
+
+    def store(
+        self,
+        at: np.ndarray,
+        keep: np.ndarray,
+        owner: np.ndarray,
+        inside: np.ndarray,
+        outside: np.ndarray,
+        state: np.ndarray,
+    ) -> None:
+        """Write the rows `keep` of the step's results into the slots `at` it read (appending
+        what does not fit); slots left over are freed."""
+        idx = np.flatnonzero(keep)
+        n_keep, n_at = len(idx), len(at)
+        if n_keep <= n_at:
+            slots = at[:n_keep]
+            self.alive[at[n_keep:]] = False
+        else:
+            self._grow(n_keep - n_at)
+            slots = np.concatenate([at, np.arange(self.size, self.size + n_keep - n_at)])
+            self.alive[self.size : self.size + n_keep - n_at] = True
+            self.size += n_keep - n_at
+        self.owner[slots] = owner[idx]
+        self.inside[slots] = inside[idx]
+        self.outside[slots] = outside[idx]
+        self.state[slots] = state[idx]
+        self.live += n_keep - n_at
+        self._sweep()
+
+    def _sweep(self) -> None:
+        """Drop freed slots once they are the majority."""
         if self.live * 2 >= self.size or self.size < 4096:
             return
         keep = np.flatnonzero(self.alive[: self.size])
@@ -246,6 +349,209 @@ class _Rows:
         self.alive[: len(keep)] = True
         self.alive[len(keep) : self.size] = False
         self.size = self.live = len(keep)
+
+
+class _Placed:
+    """The partial splits of one step after its part is placed: the rows read (their part
+    inside, or where it was forced) followed by a copy of the free ones with it outside."""
+
+    def __init__(
+        self,
+        rows: _Rows,
+        at: np.ndarray,
+        step: Step,
+        down: np.ndarray,
+        up: np.ndarray,
+        keep_forced: bool,
+    ) -> None:
+        inc, exc = rows.inside[at], rows.outside[at]
+        in_o = (exc[:, step.word] & step.bit) != 0
+        free = ((inc[:, step.word] & step.bit) == 0) & ~in_o
+        if not keep_forced:  # without connectivity, a forced part changes nothing
+            at, inc, exc, in_o = at[free], inc[free], exc[free], in_o[free]
+            free = np.ones(len(at), dtype=bool)
+        fr = np.flatnonzero(free)
+        o = rows.owner[at]
+        of = o[fr]
+        n = len(at)
+        self.at = at
+        self.n_read = n
+        self.n_new = len(fr)
+        self.owner = np.concatenate([o, of])
+        self.inside = np.concatenate([inc, inc[fr]])
+        self.inside[fr] |= down[of, step.part]
+        self.outside = np.concatenate([exc, exc[fr]])
+        self.outside[n:] |= up[of, step.part]
+        state = rows.state[at]
+        self.state = np.concatenate([state, state[fr]])
+        # The side the part is on in each row: 1 outside, 0 inside.
+        self.side = np.concatenate([in_o.astype(np.int64), np.ones(len(fr), dtype=np.int64)])
+
+    def __len__(self) -> int:
+        return len(self.owner)
+
+
+def _state_flags(plan: Enumeration) -> np.ndarray:
+    """The frontier states' facts as bit flags (`_DEAD` …), extended as states appear."""
+    assert plan.states is not None
+    facts = plan.states.facts()
+    have = len(plan.flags)
+    if have < len(facts):
+        f = facts[have:]
+        more = (
+            (f[:, 6] != 0) * _DEAD
+            | (f[:, 7] != 0) * _FULL_IN
+            | (f[:, 8] != 0) * _FULL_OUT
+            | (f[:, 9] != 0) * _BOTH_ONE
+            | (f[:, 4] == 1) * _ONE_IN
+            | (f[:, 5] == 1) * _ONE_OUT
+        ).astype(np.uint8)
+        plan.flags = np.concatenate([plan.flags, more])
+    return plan.flags
+
+
+def _track_connectivity(
+    plan: Enumeration, k: int, chunk: _Chunk, placed: _Placed, unplaced: np.ndarray, w0: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Move each row's frontier state past step k; returns ``(flags, dead)``.
+
+    A side whose only component has closed is complete: its unplaced parts would be cut
+    off, so a row with one of them inside it dies, and otherwise every unplaced part joins
+    the other side (written into the row). `unplaced` holds words `w0:` of each row's
+    unplaced parts.
+    """
+    assert plan.states is not None
+    step = plan.forward.steps[k]
+    placed.state = plan.states.place(k, placed.state, placed.side, chunk.open_now[placed.owner])
+    flags = _state_flags(plan)[placed.state]
+    dead = (flags & _DEAD) != 0
+    inside, outside = placed.inside[:, w0:], placed.outside[:, w0:]
+    full_i = np.flatnonzero(flags & _FULL_IN)
+    if len(full_i):
+        dead[full_i] |= _nonempty(inside[full_i] & unplaced[full_i])
+        outside[full_i] |= unplaced[full_i] & ~inside[full_i]
+    full_o = np.flatnonzero(flags & _FULL_OUT)
+    if len(full_o):
+        dead[full_o] |= _nonempty(outside[full_o] & unplaced[full_o])
+        inside[full_o] |= unplaced[full_o] & ~outside[full_o]
+    del step
+    return flags, dead
+
+
+def _never_cut_dead(plan: Enumeration, placed: _Placed) -> np.ndarray | None:
+    """Rows that split one of the plan's never-cut groups (None if it has none)."""
+    if not plan.never_cut:
+        return None
+    dead = np.zeros(len(placed), dtype=bool)
+    for m in plan.never_cut:
+        dead |= _nonempty(placed.inside & m) & _nonempty(placed.outside & m)
+    return dead
+
+
+class _Settled:
+    """What one step decides about its rows: accepted splits, splits for the flood-fill pool,
+    and which rows retire (accepted, pooled, dead or complete)."""
+
+    def __init__(self, n: int) -> None:
+        self.accept = np.zeros(n, dtype=bool)
+        self.pool = np.zeros(n, dtype=bool)
+        self.retire = np.zeros(n, dtype=bool)
+
+
+def _settle_connected(
+    k: int,
+    chunk: _Chunk,
+    placed: _Placed,
+    flags: np.ndarray,
+    dead: np.ndarray,
+    unplaced: np.ndarray,
+    w0: int,
+    uconn: np.ndarray | None,
+) -> _Settled:
+    """Settle rows under connectivity tracking (frontier states).
+
+    A row is complete once its node has no unplaced part: it is a split when each side is
+    one component. A row whose unplaced parts are all forced to one side (`to_out`,
+    `to_in`) is a split when the other side is one component and those unplaced parts are
+    connected among themselves (`uconn`, from the reverse sweep; without it, or when they
+    are not, the split goes to the pool for one flood fill — then the side may still connect
+    through its placed parts). A row settled by blocking with unplaced parts on both sides
+    also goes to the pool: one flood fill is cheaper than the remaining steps.
+    """
+    inside, outside = placed.inside[:, w0:], placed.outside[:, w0:]
+    not_in = unplaced & ~inside
+    not_out = unplaced & ~outside
+    complete = chunk.last[placed.owner] == k
+    live = ~dead & ~complete
+    to_out = live & ~_nonempty(not_out)
+    to_in = live & ~_nonempty(not_in)
+    out = _Settled(len(placed))
+    out.accept = complete & ~dead & ((flags & _BOTH_ONE) != 0)
+    forced = to_out | to_in
+    if forced.any():
+        one_side = to_out & ((flags & _ONE_IN) != 0) | to_in & ((flags & _ONE_OUT) != 0)
+        if uconn is not None:
+            rest_connected = uconn[placed.owner, k]
+            out.accept |= one_side & rest_connected
+            out.pool = one_side & ~rest_connected
+        else:
+            out.pool = one_side
+    by_blocking = live & ~forced & ~_nonempty(not_in & not_out)
+    out.pool |= by_blocking
+    out.retire = dead | complete | forced | by_blocking
+    return out
+
+
+def _settle_blocking(
+    k: int,
+    chunk: _Chunk,
+    placed: _Placed,
+    dead: np.ndarray | None,
+    unplaced: np.ndarray,
+    w0: int,
+    unrelated: np.ndarray,
+    limits: tuple[Enumeration, int | None, int],
+    done: list[tuple[np.ndarray, np.ndarray]],
+) -> tuple[_Settled, int]:
+    """Settle rows without connectivity: a row whose parts are all decided is a split when
+    both sides are non-empty; a row whose undecided parts are unrelated by blocking
+    (`_unrelated_after`) is completed in every way at once (`_deal_out`, appended to `done`;
+    the count is returned). `limits` is the plan, the memory budget and the bytes held.
+    """
+    plan, budget, held = limits
+    inside, outside = placed.inside, placed.outside
+    undecided = unplaced & ~inside[:, w0:] & ~outside[:, w0:]
+    settled = ~_nonempty(undecided)
+    out = _Settled(len(placed))
+    ok = settled if dead is None else settled & ~dead
+    s = np.flatnonzero(ok)
+    out.accept[s] = _nonempty(inside[s]) & _nonempty(outside[s])
+    out.retire = settled if dead is None else settled | dead
+    deal = np.flatnonzero(~out.retire & unrelated[placed.owner, k])
+    if not len(deal):
+        return out, 0
+    a_node = chunk.nodes[placed.owner[deal]]
+    rest_free = a_node & ~(inside[deal] | outside[deal])
+    count = int((np.int64(1) << popcounts(rest_free)).sum())
+    if budget is not None:
+        need = count * plan.split_bytes + held
+        if need > budget:
+            raise _refuse(
+                need,
+                budget,
+                f"splitting {chunk.m} nodes ({count:,} candidate "
+                f"splits along {plan.n_directions} directions)",
+            )
+    d_owner, d_in = _deal_out(placed.owner[deal], inside[deal], rest_free)
+    d_node = chunk.nodes[d_owner]
+    proper = _nonempty(d_in) & ~same_masks(d_in, d_node)
+    if plan.never_cut:
+        d_out = d_node & ~d_in
+        for m in plan.never_cut:
+            proper &= ~(_nonempty(d_in & m) & _nonempty(d_out & m))
+    done.append((d_owner[proper], d_in[proper]))
+    out.retire[deal] = True
+    return out, int(proper.sum())
 
 
 def closed_sets(
@@ -259,158 +565,93 @@ def closed_sets(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The proper closed sets (moving sets along one direction) of each node of `nodes`.
 
-    `down[s, i]` / `up[s, i]` are the parts that part i reaches / that reach it within node s.
-    Returns ``(owner, inside, pool_owner, pool_inside)``: splits known to satisfy the plan's
+    `nodes` are m distinct nodes (rows of words); `down[v, i]` / `up[v, i]` are the parts
+    that part i reaches / that reach it within node ``v % m`` along the ``v // m``-th
+    direction (class), and the owners returned index these virtual rows. Returns
+    ``(owner, inside, pool_owner, pool_inside)``: splits known to satisfy the plan's
     connectivity, and splits whose connectivity still needs a flood fill (settled early, with
     disconnected unplaced parts). `budget` bounds the bytes of the partial splits plus `held`.
-    `uconn` is `unplaced_connected` of `nodes` (needed with a connectivity graph).
+    `uconn` is `unplaced_connected` of `nodes` (with a connectivity graph; without it, splits
+    settled early all go to the pool).
+
+    Each step places one part in every partial split of a node holding it (`_Placed`), moves
+    the frontier states (`_track_connectivity`), and settles what it can (`_settle_connected`
+    or `_settle_blocking`); the survivors stay in `_Rows`.
     """
-    m0, words = nodes.shape
+    m, words = nodes.shape
+    copies = len(down) // m if m else 1
+    chunk = _Chunk(nodes, copies, plan)
     states = plan.states
-    rows = _Rows(m0, words)
-    unrelated = _unrelated_after(nodes, down, up, plan) if states is None else None
-    done_o: list[np.ndarray] = []
-    done_i: list[np.ndarray] = []
-    pool_o: list[np.ndarray] = []
-    pool_i: list[np.ndarray] = []
+    if uconn is not None and copies > 1:
+        uconn = np.tile(uconn, (copies, 1))
+    rows = _Rows(words, 2 * m * copies)
+    unrelated = _unrelated_after(chunk.nodes, down, up, plan) if states is None else None
+    done: list[tuple[np.ndarray, np.ndarray]] = []
+    pool: list[tuple[np.ndarray, np.ndarray]] = []
     done_rows = 0
-    for k, step in enumerate(plan.forward.steps):
+    steps = plan.forward.steps
+    for k, step in enumerate(steps):
+        rows.start(chunk.starts[k])
         if not rows.live:
-            break
-        size = rows.size
-        has = rows.alive[:size] & ((nodes[rows.owner[:size], step.word] & step.bit) != 0)
-        if states is not None and step.freed:
-            rest = np.flatnonzero(rows.alive[:size] & ~has)
-            rows.state[rest] = states.free(k, rows.state[rest])
-        at = np.flatnonzero(has)
-        inc, exc = rows.inside[at], rows.outside[at]
-        in_o = (exc[:, step.word] & step.bit) != 0
-        free = ((inc[:, step.word] & step.bit) == 0) & ~in_o
-        if states is None:  # without connectivity, a forced part changes nothing
-            at, inc, exc, in_o = at[free], inc[free], exc[free], in_o[free]
-            free = np.ones(len(at), dtype=bool)
+            continue
+        at, rest = rows.holding(chunk.nodes, step)
+        if states is not None:
+            if step.freed and len(rest):
+                rows.state[rest] = states.free(k, rows.state[rest])
+            chunk.refresh_open(k, step)
         if not len(at):
             continue
-        fr = np.flatnonzero(free)
+        placed = _Placed(rows, at, step, down, up, keep_forced=states is not None)
+        if not len(placed):
+            continue
         if budget is not None:
-            need = (rows.live + len(fr)) * plan.row_bytes + held + done_rows * plan.split_bytes
+            growing = rows.live + placed.n_new
+            need = growing * plan.row_bytes + held + done_rows * plan.split_bytes
             if need > budget:
                 raise _refuse(
                     need,
                     budget,
-                    f"splitting {m0 // plan.n_directions} nodes ({rows.live + len(fr):,} "
-                    f"partial splits after placing {k + 1} of {plan.n_parts} parts)",
+                    f"splitting {m} nodes ({growing:,} partial splits after placing "
+                    f"{k + 1} of {plan.n_parts} parts)",
                 )
-        o = rows.owner[at]
-        joined = inc.copy()
-        joined[fr] |= down[o[fr], step.part]
-        stay_out = exc[fr] | up[o[fr], step.part]
-        new_at = rows.append(o[fr], inc[fr], stay_out, rows.state[at[fr]])
-        a_at = np.concatenate([at, new_at])
-        a_owner = np.concatenate([o, o[fr]])
-        a_node = nodes[a_owner]
-        a_in = np.concatenate([joined, inc[fr]])
-        a_out = np.concatenate([exc, stay_out])
-        dead = np.zeros(len(a_at), dtype=bool)
+        w0 = plan.first_open_word[k]
+        unplaced = chunk.nodes[:, w0:][placed.owner] & ~step.placed[w0:]
         if states is not None:
-            side = np.concatenate([in_o.astype(np.int64), np.ones(len(fr), dtype=np.int64)])
-            open_slots = open_slot_bits(a_node[: len(at)], step)
-            a_state = states.place(
-                k,
-                rows.state[a_at],
-                side,
-                np.concatenate([open_slots, open_slots[fr]]),
-            )
-            facts = states.facts()[a_state]
-            unplaced = a_node & ~step.placed
-            dead |= facts[:, 6] != 0
-            # A side whose only component is closed is complete: the rest goes to the other.
-            full_i = np.flatnonzero(facts[:, 7] != 0)
-            if len(full_i):
-                dead[full_i] |= any_bits(a_in[full_i] & unplaced[full_i])
-                a_out[full_i] = a_node[full_i] & ~a_in[full_i]
-            full_o = np.flatnonzero(facts[:, 8] != 0)
-            if len(full_o):
-                dead[full_o] |= any_bits(a_out[full_o] & unplaced[full_o])
-                a_in[full_o] = a_node[full_o] & ~a_out[full_o]
-        for m in plan.never_cut:
-            dead |= any_bits(a_in & m) & any_bits(a_out & m)
-        settled = same_masks(a_in | a_out, a_node)
-        if states is not None:
-            complete = ~any_bits(unplaced)
-            to_o = ~any_bits(unplaced & ~a_out) & ~complete & ~dead
-            to_i = ~any_bits(unplaced & ~a_in) & ~complete & ~dead
-            accept = complete & ~dead & (facts[:, 9] != 0)
-            pool = np.zeros(len(a_at), dtype=bool)
-            if to_o.any() or to_i.any():
-                rest_connected = (
-                    uconn[a_owner, k] if uconn is not None else np.zeros(len(a_at), dtype=bool)
-                )
-                one_i = facts[:, 4] == 1
-                one_o = facts[:, 5] == 1
-                accept |= to_o & one_i & rest_connected
-                accept |= to_i & one_o & rest_connected
-                pool = (to_o & one_i | to_i & one_o) & ~rest_connected
-            # Settled by blocking alone, with unplaced parts on both sides: cheaper to test
-            # with one flood fill than to carry through the remaining steps.
-            settled &= ~(dead | complete | to_o | to_i)
-            pool |= settled
-            retire = dead | complete | to_o | to_i | settled
-            rows.state[a_at] = a_state
+            flags, dead = _track_connectivity(plan, k, chunk, placed, unplaced, w0)
+            never = _never_cut_dead(plan, placed)
+            if never is not None:
+                dead |= never
+            settled = _settle_connected(k, chunk, placed, flags, dead, unplaced, w0, uconn)
         else:
-            accept = settled & ~dead & any_bits(a_in) & ~same_masks(a_in, a_node)
-            retire = dead | settled
-            pool = np.zeros(len(a_at), dtype=bool)
             assert unrelated is not None
-            deal = np.flatnonzero(~retire & unrelated[a_owner, k])
-            if len(deal):
-                rest_free = a_node[deal] & ~(a_in[deal] | a_out[deal])
-                count = int((np.int64(1) << popcounts(rest_free)).sum())
-                if budget is not None:
-                    need = (count + done_rows) * plan.split_bytes + held
-                    if need > budget:
-                        raise _refuse(
-                            need,
-                            budget,
-                            f"splitting {m0 // plan.n_directions} nodes ({count:,} candidate "
-                            f"splits along {plan.n_directions} directions)",
-                        )
-                d_owner, d_in = _deal_out(a_owner[deal], a_in[deal], rest_free)
-                proper = any_bits(d_in) & ~same_masks(d_in, nodes[d_owner])
-                if never_cut_rows := plan.never_cut:
-                    d_out = nodes[d_owner] & ~d_in
-                    for m in never_cut_rows:
-                        proper &= ~(any_bits(d_in & m) & any_bits(d_out & m))
-                done_o.append(d_owner[proper])
-                done_i.append(d_in[proper])
-                done_rows += int(proper.sum())
-                retire[deal] = True
-        if accept.any():
-            done_o.append(a_owner[accept])
-            done_i.append(a_in[accept])
-            done_rows += int(accept.sum())
-        if pool.any():
-            pool_o.append(a_owner[pool])
-            pool_i.append(a_in[pool])
-        rows.inside[a_at], rows.outside[a_at] = a_in, a_out
-        rows.alive[a_at[retire]] = False
-        rows.live -= int(retire.sum())
-        rows.sweep()
+            settled, dealt = _settle_blocking(
+                k,
+                chunk,
+                placed,
+                _never_cut_dead(plan, placed),
+                unplaced,
+                w0,
+                unrelated,
+                (plan, budget, held + done_rows * plan.split_bytes),
+                done,
+            )
+            done_rows += dealt
+        if settled.accept.any():
+            done.append((placed.owner[settled.accept], placed.inside[settled.accept]))
+            done_rows += int(settled.accept.sum())
+        if settled.pool.any():
+            pool.append((placed.owner[settled.pool], placed.inside[settled.pool]))
+        rows.store(
+            placed.at, ~settled.retire, placed.owner, placed.inside, placed.outside, placed.state
+        )
     assert not rows.live, "every partial split ends settled"
-    return (
-        _cat_index(done_o),
-        _cat_words(done_i, words),
-        _cat_index(pool_o),
-        _cat_words(pool_i, words),
-    )
+    return (*_cat(done, words), *_cat(pool, words))
 
 
-def _cat_index(arrays: list[np.ndarray]) -> np.ndarray:
-    return np.concatenate(arrays) if arrays else np.empty(0, dtype=np.int64)
-
-
-def _cat_words(arrays: list[np.ndarray], words: int) -> np.ndarray:
-    return np.concatenate(arrays) if arrays else np.empty((0, words), dtype=np.uint64)
+def _cat(pairs: list[tuple[np.ndarray, np.ndarray]], words: int) -> tuple[np.ndarray, np.ndarray]:
+    if not pairs:
+        return np.empty(0, dtype=np.int64), np.empty((0, words), dtype=np.uint64)
+    return np.concatenate([p[0] for p in pairs]), np.concatenate([p[1] for p in pairs])
 
 
 def _merge_directions(
@@ -513,8 +754,7 @@ def separable_splits(
     if plan.backward is not None:
         assert plan.back_states is not None
         uconn = unplaced_connected(words, plan.order, plan.back_states)
-        uconn = np.tile(uconn, (len(reps), 1))
-    owner, sets, pool_owner, pool_sets = closed_sets(virtual, down, up, plan, budget, held, uconn)
+    owner, sets, pool_owner, pool_sets = closed_sets(words, down, up, plan, budget, held, uconn)
     del down, up
     if len(pool_owner):
         assert plan.table is not None
