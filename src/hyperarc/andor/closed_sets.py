@@ -141,7 +141,15 @@ class Enumeration:
         self.states = FrontierStates(self.forward) if graph is not None else None
         self.back_states = FrontierStates(self.backward) if self.backward else None
         self.never_cut = [words_of_ints([m], self.words)[0] for m in pruning.never_cut]
-        self.n_directions = max(1, len(assembly.directions.representatives()))
+        reps = assembly.directions.representatives()
+        self.n_directions = max(1, len(reps))
+        # Representative directions with the same blocking both ways have the same splits:
+        # each class is enumerated once (e.g. +y and +z of a tube, both free or both blocked).
+        hits, opposite = assembly.hits, assembly.directions.opposite
+        classes: dict[tuple, list[int]] = {}
+        for d in reps:
+            classes.setdefault((hits[d], hits[opposite[d]]), []).append(d)
+        self.classes = tuple(tuple(c) for c in classes.values())
         # Per step, the first word still holding an unplaced part: checks on unplaced parts
         # read the words from there on (with the parts in mask order, the later words only).
         full = words_of_ints([(1 << n) - 1], self.words)[0]
@@ -167,9 +175,7 @@ def _refuse(needed_bytes: int, budget: int, what: str) -> LimitExceeded:
     )
 
 
-def _unrelated_after(
-    nodes: np.ndarray, down: np.ndarray, up: np.ndarray, plan: Enumeration
-) -> np.ndarray:
+def _unrelated_after(nodes: np.ndarray, reach: Reach, plan: Enumeration) -> np.ndarray:
     """``F[s, k]``: whether no part of node s placed after step k reaches another of them.
 
     Then every way of dealing those parts out is a closed set, so a partial split that
@@ -182,7 +188,9 @@ def _unrelated_after(
         step = steps[k + 1]
         rows = np.flatnonzero((nodes[:, step.word] & step.bit) != 0)
         out[:, k] = out[:, k + 1]
-        related = any_bits((down[rows, step.part] | up[rows, step.part]) & later[rows])
+        node_rows = nodes[rows]
+        around = reach.down(rows, step.part, node_rows) | reach.up(rows, step.part, node_rows)
+        related = any_bits(around & later[rows])
         out[rows, k] &= ~related
         later[rows, step.word] |= step.bit
     return out
@@ -219,6 +227,47 @@ def _nonempty(masks: np.ndarray) -> np.ndarray:
 
 # Bits of `_state_flags`, one small integer per frontier state.
 _DEAD, _FULL_IN, _FULL_OUT, _BOTH_ONE, _ONE_IN, _ONE_OUT = (1 << b for b in range(6))
+
+
+class Reach:
+    """The parts each part reaches, and is reached from, within a node, per direction class.
+
+    Row v of an enumeration is node ``v % m`` along class ``v // m``. For a transitive
+    relation (every synthetic family, most real blocking) the parts i reaches within node s
+    are the node's parts among i's direct hits, so they are read per step from the node's
+    row (`direct`: ``(2, classes, parts, words)``, the hits along the class's direction and
+    its opposite, each with the part itself) and no per-node table is built; otherwise the
+    ``(rows, parts, words)`` tables of `reach_within` (`tables`: down, up).
+    """
+
+    def __init__(
+        self,
+        m: int,
+        direct: np.ndarray | None = None,
+        tables: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> None:
+        assert (direct is None) != (tables is None)
+        self.m = m
+        self.direct = direct
+        self.tables = tables
+        self.copies = len(direct[0]) if direct is not None else len(tables[0]) // max(m, 1)
+
+    def down(self, owner: np.ndarray, part: int, node_rows: np.ndarray) -> np.ndarray:
+        """What `part` reaches within each row's node (`node_rows`: the rows' nodes)."""
+        return self._get(0, owner, part, node_rows)
+
+    def up(self, owner: np.ndarray, part: int, node_rows: np.ndarray) -> np.ndarray:
+        """What reaches `part` within each row's node."""
+        return self._get(1, owner, part, node_rows)
+
+    def _get(self, which: int, owner: np.ndarray, part: int, node_rows: np.ndarray) -> np.ndarray:
+        if self.tables is not None:
+            return self.tables[which][owner, part]
+        assert self.direct is not None
+        per_class = self.direct[which, :, part]
+        if len(per_class) == 1:
+            return node_rows & per_class[0]
+        return node_rows & per_class[owner // self.m]
 
 
 class _Chunk:
@@ -360,8 +409,8 @@ class _Placed:
         rows: _Rows,
         at: np.ndarray,
         step: Step,
-        down: np.ndarray,
-        up: np.ndarray,
+        nodes: np.ndarray,
+        reach: Reach,
         keep_forced: bool,
     ) -> None:
         inc, exc = rows.inside[at], rows.outside[at]
@@ -378,10 +427,13 @@ class _Placed:
         self.n_read = n
         self.n_new = len(fr)
         self.owner = np.concatenate([o, of])
+        node_rows = nodes[o]
+        self.node = np.concatenate([node_rows, node_rows[fr]])
+        node_fr = self.node[n:]
         self.inside = np.concatenate([inc, inc[fr]])
-        self.inside[fr] |= down[of, step.part]
+        self.inside[fr] |= reach.down(of, step.part, node_fr)
         self.outside = np.concatenate([exc, exc[fr]])
-        self.outside[n:] |= up[of, step.part]
+        self.outside[n:] |= reach.up(of, step.part, node_fr)
         state = rows.state[at]
         self.state = np.concatenate([state, state[fr]])
         # The side the part is on in each row: 1 outside, 0 inside.
@@ -530,8 +582,7 @@ def _settle_blocking(
     deal = np.flatnonzero(~out.retire & unrelated[placed.owner, k])
     if not len(deal):
         return out, 0
-    a_node = chunk.nodes[placed.owner[deal]]
-    rest_free = a_node & ~(inside[deal] | outside[deal])
+    rest_free = placed.node[deal] & ~(inside[deal] | outside[deal])
     count = int((np.int64(1) << popcounts(rest_free)).sum())
     if budget is not None:
         need = count * plan.split_bytes + held
@@ -556,8 +607,7 @@ def _settle_blocking(
 
 def closed_sets(
     nodes: np.ndarray,
-    down: np.ndarray,
-    up: np.ndarray,
+    reach: Reach,
     plan: Enumeration,
     budget: int | None = None,
     held: int = 0,
@@ -565,9 +615,9 @@ def closed_sets(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The proper closed sets (moving sets along one direction) of each node of `nodes`.
 
-    `nodes` are m distinct nodes (rows of words); `down[v, i]` / `up[v, i]` are the parts
-    that part i reaches / that reach it within node ``v % m`` along the ``v // m``-th
-    direction (class), and the owners returned index these virtual rows. Returns
+    `nodes` are m distinct nodes (rows of words); `reach` says which parts each part reaches
+    (and is reached from) within node ``v % m`` along the ``v // m``-th direction class, and
+    the owners returned index these virtual rows. Returns
     ``(owner, inside, pool_owner, pool_inside)``: splits known to satisfy the plan's
     connectivity, and splits whose connectivity still needs a flood fill (settled early, with
     disconnected unplaced parts). `budget` bounds the bytes of the partial splits plus `held`.
@@ -579,13 +629,13 @@ def closed_sets(
     or `_settle_blocking`); the survivors stay in `_Rows`.
     """
     m, words = nodes.shape
-    copies = len(down) // m if m else 1
+    copies = reach.copies
     chunk = _Chunk(nodes, copies, plan)
     states = plan.states
     if uconn is not None and copies > 1:
         uconn = np.tile(uconn, (copies, 1))
     rows = _Rows(words, 2 * m * copies)
-    unrelated = _unrelated_after(chunk.nodes, down, up, plan) if states is None else None
+    unrelated = _unrelated_after(chunk.nodes, reach, plan) if states is None else None
     done: list[tuple[np.ndarray, np.ndarray]] = []
     pool: list[tuple[np.ndarray, np.ndarray]] = []
     done_rows = 0
@@ -601,7 +651,7 @@ def closed_sets(
             chunk.refresh_open(k, step)
         if not len(at):
             continue
-        placed = _Placed(rows, at, step, down, up, keep_forced=states is not None)
+        placed = _Placed(rows, at, step, chunk.nodes, reach, keep_forced=states is not None)
         if not len(placed):
             continue
         if budget is not None:
@@ -615,7 +665,7 @@ def closed_sets(
                     f"{k + 1} of {plan.n_parts} parts)",
                 )
         w0 = plan.first_open_word[k]
-        unplaced = chunk.nodes[:, w0:][placed.owner] & ~step.placed[w0:]
+        unplaced = placed.node[:, w0:] & ~step.placed[w0:]
         if states is not None:
             flags, dead = _track_connectivity(plan, k, chunk, placed, unplaced, w0)
             never = _never_cut_dead(plan, placed)
@@ -737,25 +787,38 @@ def separable_splits(
     hits = assembly.hits
     opposite = assembly.directions.opposite
     low = lowest_bit(words)
-    reps = assembly.directions.representatives()
+    classes = plan.classes
     m = len(words)
-    if not reps or not m:
+    if not classes or not m:
         return (
             np.empty(0, dtype=np.int64),
             np.empty((0, words.shape[1]), np.uint64),
             np.empty(0, dtype=np.uint64),
         )
-    # All directions in one enumeration: row v is node v % m along direction reps[v // m],
-    # so each placing step costs one round of array operations for every direction.
-    down = np.concatenate([reach_within(words, hits[d], n) for d in reps])
-    up = np.concatenate([reach_within(words, hits[opposite[d]], n) for d in reps])
-    virtual = np.tile(words, (len(reps), 1))
+    # All direction classes in one enumeration: row v is node v % m along classes[v // m],
+    # so each placing step costs one round of array operations for every class.
+    along_d = [hits[c[0]] for c in classes]
+    along_o = [hits[opposite[c[0]]] for c in classes]
+    if all(_transitive(tuple(h)) for h in along_d + along_o):
+        width = words.shape[1]
+        direct = np.stack(
+            [
+                [words_of_ints([h | 1 << i for i, h in enumerate(hs)], width) for hs in side]
+                for side in (along_d, along_o)
+            ]
+        )
+        reach = Reach(m, direct=direct)
+    else:
+        down = np.concatenate([reach_within(words, h, n) for h in along_d])
+        up = np.concatenate([reach_within(words, h, n) for h in along_o])
+        reach = Reach(m, tables=(down, up))
+    virtual = np.tile(words, (len(classes), 1))
     uconn = None
     if plan.backward is not None:
         assert plan.back_states is not None
         uconn = unplaced_connected(words, plan.order, plan.back_states)
-    owner, sets, pool_owner, pool_sets = closed_sets(words, down, up, plan, budget, held, uconn)
-    del down, up
+    owner, sets, pool_owner, pool_sets = closed_sets(words, reach, plan, budget, held, uconn)
+    del reach
     if len(pool_owner):
         assert plan.table is not None
         ok = connected(pool_sets, plan.table)
@@ -766,6 +829,6 @@ def separable_splits(
     parent = words[owner]
     holds_low = any_bits(sets & low[owner])
     moving = np.where(holds_low[:, None], parent ^ sets, sets)
-    bit_d = np.array([1 << d for d in reps], dtype=np.uint64)[along]
-    bit_o = np.array([1 << opposite[d] for d in reps], dtype=np.uint64)[along]
+    bit_d = np.array([sum(1 << d for d in c) for c in classes], dtype=np.uint64)[along]
+    bit_o = np.array([sum(1 << opposite[d] for d in c) for c in classes], dtype=np.uint64)[along]
     return _merge_directions(owner, moving, np.where(holds_low, bit_o, bit_d))
