@@ -56,7 +56,7 @@ def is_cad_path(path: str | Path) -> bool:
     if path.is_dir():
         from hyperarc.readwrite.blocking_graphs import find_blocking_folder
 
-        return find_blocking_folder(path) is None and bool(_mesh_files(path))
+        return find_blocking_folder(path) is None and bool(mesh_files(path))
     return path.suffix.lower() in CAD_SUFFIXES
 
 
@@ -71,7 +71,7 @@ def warn_open_bodies(source: str, names: Sequence[str]) -> None:
         )
 
 
-def _mesh_files(folder: Path) -> list[Path]:
+def mesh_files(folder: Path) -> list[Path]:
     return sorted(p for p in folder.iterdir() if p.is_file() and p.suffix.lower() in MESH_SUFFIXES)
 
 
@@ -113,7 +113,7 @@ def read_bodies(
     trimesh = _trimesh()
     raw: list[tuple[str, Any]] = []
     if path.is_dir():
-        files = _mesh_files(path)
+        files = mesh_files(path)
         if not files:
             raise InputError(source, None, "expected a folder of mesh files (.stl .obj .glb .ply)")
         for file in files:

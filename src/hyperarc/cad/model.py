@@ -1,4 +1,4 @@
-"""From CAD bodies to the native assembly document: the derived model, its file and cache.
+"""From CAD bodies to the native assembly document: the derived model and `import_cad`.
 
 `derive_model` runs the local and global analyses of `geometry` and returns a `CadModel`:
 parts named as in the CAD file, contacts with their ``free`` lists, and the global blocking
@@ -8,11 +8,8 @@ reader turns into an `Assembly`, so nothing downstream knows the product came fr
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
-import os
-import stat
 import time
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
@@ -27,9 +24,9 @@ from hyperarc.cad.bodies import (
     Body,
     Split,
     read_bodies,
-    read_cad_bytes,
     warn_open_bodies,
 )
+from hyperarc.cad.cache import CACHE_VERSION, cache_path, damaged, read_cache, write_cache
 from hyperarc.cad.geometry import (
     DEFAULT_RESOLUTION,
     DEFAULT_TOLERANCE,
@@ -38,13 +35,11 @@ from hyperarc.cad.geometry import (
     free_directions,
     model_size,
 )
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, printable_line
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import AXIS_DIRECTIONS, DirectionSet, make_direction_set
 from hyperarc.progress import StepProgress, report
 
-#: Bump when the derivation changes, so that old cache files are not reused.
-CACHE_VERSION = 2
 DIRECTION_COUNTS = (6, 14, 26)
 
 
@@ -325,45 +320,7 @@ def _bits(indices: frozenset[int]) -> int:
     return out
 
 
-# ---------------------------------------------------------------------------- the cache
-def content_hash(path: Path) -> str:
-    """SHA-256 of a CAD file, or of a folder's mesh files (names and bytes, in name order)."""
-    from hyperarc.cad.bodies import _mesh_files
-
-    digest = hashlib.sha256()
-    files = _mesh_files(path) if path.is_dir() else [path]
-    for file in files:
-        digest.update(file.name.encode() + b"\0")
-        digest.update(read_cad_bytes(file))
-    return digest.hexdigest()
-
-
-def cache_path(path: Path, options: ImportOptions) -> Path:
-    """Where the derived model of `path` is cached: beside it, else in the user's cache.
-
-    The name holds the first 16 hex digits of SHA-256 over the content hash, the options and
-    the derivation's version; any change to one of them is a different file.
-    """
-    key = hashlib.sha256(
-        f"{content_hash(path)}|{options.key()}|{CACHE_VERSION}".encode()
-    ).hexdigest()[:16]
-    name = f".{path.name}.hyperarc-{key}.json"
-    beside = path.parent if path.is_file() else path
-    if _writable(beside):
-        return beside / name
-    home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "hyperarc"
-    return home / name
-
-
-def _writable(folder: Path) -> bool:
-    """Writable by us and not marked read-only (root may write anywhere; shared data says no)."""
-    try:
-        mode = folder.stat().st_mode
-    except OSError:
-        return False
-    return bool(mode & stat.S_IWUSR) and os.access(folder, os.W_OK)
-
-
+# --------------------------------------------------------------------------- the import
 def import_cad(
     path: str | Path,
     options: ImportOptions | None = None,
@@ -376,31 +333,35 @@ def import_cad(
     options = (options or ImportOptions()).checked()
     if not path.exists():
         raise InputError(str(path), None, "no such file or folder")
-    target = cache_path(path, options) if use_cache else None
-    if target is not None and target.is_file():
-        try:
-            data = json.loads(target.read_text(encoding="utf-8"))
-            if data.get("cache_version") == CACHE_VERSION:
-                model = CadModel.from_json(data)
-                warn_open_bodies(str(path), model.open_bodies)
-                return model
-        except (OSError, ValueError, KeyError, TypeError):
-            pass  # a damaged cache file is recomputed and replaced
+    target = cache_path(path, options.key()) if use_cache else None
+    cached = _cached_model(target) if target is not None else None
+    if cached is not None:
+        warn_open_bodies(str(path), cached.open_bodies)
+        return cached
     report(progress, 0, None)
     bodies = read_bodies(path, split=options.split)
     model = derive_model(bodies, options, source=str(path), progress=progress)
     warn_open_bodies(str(path), model.open_bodies)
     if target is not None:
-        _write_cache(target, model)
+        write_cache(target, model.to_json())
     return model
 
 
-def _write_cache(target: Path, model: CadModel) -> None:
-    """Best effort: a cache that cannot be written only costs the next run its time."""
-    import contextlib
-
-    from hyperarc.readwrite.output import write_text_atomically
-
-    with contextlib.suppress(OSError, InputError):
-        target.parent.mkdir(parents=True, exist_ok=True)
-        write_text_atomically(target, json.dumps(model.to_json()))
+def _cached_model(target: Path) -> CadModel | None:
+    """The model cached at `target`, if there is one of this version that still reads."""
+    data = read_cache(target)
+    if data is None:
+        return None
+    try:
+        model = CadModel.from_json(data)
+        model.assembly()  # the document every planner reads from it must be valid
+    except (KeyError, TypeError, ValueError, IndexError, AttributeError, InputError) as exc:
+        if isinstance(exc, InputError):
+            detail = exc.message
+        elif isinstance(exc, KeyError):
+            detail = f"no {exc}"
+        else:
+            detail = f"{type(exc).__name__}: {exc}"
+        damaged(target, f"{target}: not a derived model ({printable_line(detail, 200)})")
+        return None
+    return model

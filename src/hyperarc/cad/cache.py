@@ -1,0 +1,96 @@
+"""The cache of derived CAD models: where a model is kept, and reading and writing it.
+
+Deriving a model sweeps every part against every other along every direction, which takes
+seconds to minutes; the result is kept as JSON beside the input (or in the user's cache when
+that folder is read-only), under a name keyed by the content, the options and
+`CACHE_VERSION`. A cache file is input like any other: it is read through
+`hyperarc.readwrite.reader` (regular file, size limit, checked JSON), and one that cannot be
+read or does not hold a model is reported as a `CadWarning` and derived again.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import stat
+import warnings
+from pathlib import Path
+from typing import Any
+
+from hyperarc.cad.bodies import CadWarning, mesh_files, read_cad_bytes
+from hyperarc.errors import InputError
+
+#: Bump when the derivation changes, so that old cache files are not reused.
+CACHE_VERSION = 2
+
+
+def content_hash(path: Path) -> str:
+    """SHA-256 of a CAD file, or of a folder's mesh files (names and bytes, in name order)."""
+    digest = hashlib.sha256()
+    files = mesh_files(path) if path.is_dir() else [path]
+    for file in files:
+        digest.update(file.name.encode() + b"\0")
+        digest.update(read_cad_bytes(file))
+    return digest.hexdigest()
+
+
+def cache_path(path: Path, options_key: str) -> Path:
+    """Where the derived model of `path` is cached: beside it, else in the user's cache.
+
+    The name holds the first 16 hex digits of SHA-256 over the content hash, the options
+    (`ImportOptions.key`) and the derivation's version; any change to one of them is a
+    different file.
+    """
+    key = hashlib.sha256(f"{content_hash(path)}|{options_key}|{CACHE_VERSION}".encode()).hexdigest()
+    name = f".{path.name}.hyperarc-{key[:16]}.json"
+    beside = path.parent if path.is_file() else path
+    if _writable(beside):
+        return beside / name
+    home = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "hyperarc"
+    return home / name
+
+
+def _writable(folder: Path) -> bool:
+    """Writable by us and not marked read-only (root may write anywhere; shared data says no)."""
+    try:
+        mode = folder.stat().st_mode
+    except OSError:
+        return False
+    return bool(mode & stat.S_IWUSR) and os.access(folder, os.W_OK)
+
+
+def read_cache(target: Path) -> dict[str, Any] | None:
+    """The cached model document at `target` (`CadModel.to_json`), or None when there is
+    none, it is of another version, or it cannot be read (then a `CadWarning` says why)."""
+    from hyperarc.readwrite.reader import read_document
+
+    if not target.is_file():
+        return None
+    try:
+        data = read_document(target, json_only=True)
+    except InputError as exc:
+        damaged(target, str(exc))
+        return None
+    if not isinstance(data, dict):
+        damaged(target, f"{target}: expected a JSON object")
+        return None
+    if data.get("cache_version") != CACHE_VERSION:
+        return None
+    return data
+
+
+def damaged(target: Path, reason: str) -> None:
+    """Say that the cache file `target` is not used (it is derived again and replaced)."""
+    warnings.warn(f"damaged cache file, derived again: {reason}", CadWarning, stacklevel=3)
+
+
+def write_cache(target: Path, data: dict[str, Any]) -> None:
+    """Best effort: a cache that cannot be written only costs the next run its time."""
+    import contextlib
+
+    from hyperarc.readwrite.output import write_text_atomically
+
+    with contextlib.suppress(OSError, InputError):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomically(target, json.dumps(data))
