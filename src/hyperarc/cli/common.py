@@ -147,3 +147,27 @@ def print_warning(message: object) -> None:
     if line not in SAID_WARNINGS:
         SAID_WARNINGS.add(line)
         print(line, file=sys.stderr)
+
+
+#: Angles the manipulation commands print in radians under names without a unit (kept as
+#: they are: scripts read them); `with_radian_keys` adds a ``NAME_rad`` twin beside each.
+RADIAN_KEYS = frozenset({"push_angle", "final_orientation", "symmetry_period", "friction_angle"})
+
+
+def with_radian_keys(record: Any, keys: frozenset[str] = RADIAN_KEYS) -> Any:
+    """A copy of the JSON `record` with ``KEY_rad`` (the same value) right after each KEY of
+    `keys`, at any depth, unless the record already has it.
+
+    >>> with_radian_keys({"push_angle": 3.14, "side": "left", "fences": [{"push_angle": 1.0}]})
+    {'push_angle': 3.14, 'push_angle_rad': 3.14, 'side': 'left', 'fences': [{'push_angle': 1.0, 'push_angle_rad': 1.0}]}
+    """  # noqa: E501
+    if isinstance(record, list):
+        return [with_radian_keys(item, keys) for item in record]
+    if not isinstance(record, dict):
+        return record
+    out: dict[str, Any] = {}
+    for key, value in record.items():
+        out[key] = with_radian_keys(value, keys)
+        if key in keys and f"{key}_rad" not in record:
+            out[f"{key}_rad"] = out[key]
+    return out

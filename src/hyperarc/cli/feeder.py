@@ -1,9 +1,9 @@
 """CLI: `hyperarc feeder` (fence parts-feeder design) and `hyperarc configmap` (one fence's map).
 
 Angles on the command line are in degrees (labelled); the JSON output is in radians, with
-``*_deg`` companions. Bad input — a self-intersecting or degenerate polygon, a fence too short to
-ever rotate the part, impossible angle limits — is one line on stderr and exit status 2, with no
-output file written.
+``*_deg`` companions and ``*_rad`` twins of the radian keys that name no unit. Bad input — a
+self-intersecting or degenerate polygon, a fence too short to ever rotate the part, impossible
+angle limits — is one line on stderr and exit status 2, with no output file written.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from hyperarc.cli.app import app
+from hyperarc.cli.common import with_radian_keys
 from hyperarc.errors import InputError
 
 if TYPE_CHECKING:
@@ -251,7 +252,7 @@ def feeder_command(
     folder = ensure_directory(draw) if draw is not None else None
     written = _draw(design, folder) if folder is not None else []
     if as_json:
-        out = design.as_dict()
+        out = with_radian_keys(design.as_dict())
         out["drawings"] = written
         typer.echo(json.dumps(out))
         return

@@ -23,7 +23,7 @@ from hyperarc.cli.batch import (
     check_dask_options,
     optional_dask_client,
 )
-from hyperarc.cli.common import terminal_progress
+from hyperarc.cli.common import terminal_progress, with_radian_keys
 from hyperarc.cli.feeder import (
     FenceLengthOpt,
     IdealOpt,
@@ -129,7 +129,7 @@ def simulate_command(
     if drawing is not None and design is not None:
         _draw(drawing, part, design)
     if as_json:
-        typer.echo(json.dumps(_record(run, drawing)))
+        typer.echo(json.dumps(with_radian_keys(_record(run, drawing))))
     else:
         _print(run, drawing)
     if one.outside > 0 or (whole is not None and whole.outside > 0):
