@@ -127,3 +127,22 @@ def test_turning_the_belt_turns_the_design():
         assert math.isclose((b.push_angle - a.push_angle) % (2 * math.pi), beta, abs_tol=1e-9)
     shift = (turned.final_orientation[0] - base.final_orientation[0]) % (2 * math.pi)
     assert math.isclose(shift, beta, abs_tol=math.radians(0.3))
+
+
+def test_search_states_are_code_set_states_carrying_the_last_fence_side():
+    """The feeder searches on configmap's `CodeSetState`: ``set`` is the orientations, ``codes``
+    the flush edges, ``context`` the side of the fence that made the state."""
+    from hyperarc.configmap import CodeSetState
+
+    part = load_part(EXAMPLES / "l_bracket.yaml")
+    design = design_feeder(part, angles=60)
+    nodes = design.search.nodes
+    assert all(isinstance(n.state, CodeSetState) for n in nodes)
+    root = nodes[0].state
+    assert root.set.is_full() and root.context is None and str(root) == "all"
+    for n in nodes[1:]:
+        assert n.state.context == n.operation.fence.side
+        assert n.state.codes and str(n.state).startswith("{")
+        parent = nodes[n.parent].state
+        assert n.state.context != parent.context
+    assert design.states == tuple(n.state.set for n in design.search.path())

@@ -151,3 +151,22 @@ def test_one_candidate_rotation_stands_for_its_whole_group(action: str) -> None:
         assert len(match) == 1
         for subset in (states, frozenset({0, f.size - 1}), frozenset({f.size // 2})):
             assert sq.transition(f, subset, beta) == sq.transition(f, subset, match[0])
+
+
+@pytest.mark.parametrize("action", sq.ACTIONS)
+def test_plan_search_states_are_code_set_states(action: str) -> None:
+    """`act` is `transition` on configmap's `CodeSetState`; its set is the stable orientations
+    of its codes, as points on the step function's circle."""
+    from hyperarc.configmap import CodeSetState
+
+    part = load_part(next(p for p in PARTS if p.stem == "l_bracket"))
+    f = sq.action_function(part, action)
+    everything = frozenset(range(f.size))
+    start = CodeSetState(f.orientations(everything), everything)
+    for rotation in sq.candidate_rotations(f):
+        state = sq.act(f, start, rotation)
+        assert state.codes == sq.transition(f, everything, rotation)
+        assert state.set.period == f.period
+        for k in range(f.size):
+            assert state.set.contains(f.values[k]) == (k in state.codes)
+        assert state.set.measure() == 0.0

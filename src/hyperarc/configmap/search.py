@@ -44,6 +44,8 @@ from hyperarc.configmap.bounding import BoundingSet, CircleSet, IntervalSet
 
 S = TypeVar("S")
 Op = TypeVar("Op")
+SetT = TypeVar("SetT", bound=BoundingSet)
+CodeT = TypeVar("CodeT", bound=Hashable)
 
 
 class CodeSetMap(Protocol):
@@ -55,13 +57,25 @@ class CodeSetMap(Protocol):
 
 
 @dataclass(frozen=True)
-class CodeSetState:
-    """A search node's state: the possible configurations and the band labels they form."""
+class CodeSetState(Generic[SetT, CodeT]):
+    """A search node's state: the possible configurations and the band labels they form.
 
-    set: BoundingSet
-    codes: frozenset[Hashable] = frozenset()
+    ``set`` holds every configuration the system may be in; ``codes`` labels the bands of the
+    last operation's map that ``set`` meets (its code set; empty before any operation).
+    ``context`` is what else the operation sequence so far decides about the next operation,
+    and belongs to the state's identity: a fence feeder's fences alternate sides, so its states
+    carry the last fence's side. Most searches leave it ``None``. The type parameters are the
+    set's type and the codes' type (``CodeSetState[CircleSet, str]`` for the feeder).
+    """
+
+    set: SetT
+    codes: frozenset[CodeT] = frozenset()
+    context: Hashable = None
 
     def __str__(self) -> str:
+        # A state without codes has not been sorted into bands yet (a search's start).
+        if not self.codes:
+            return "all"
         shown = ",".join(sorted(map(str, self.codes)))
         return "{" + shown + "}"
 
@@ -79,7 +93,7 @@ class MapOperation:
     map: CodeSetMap = field(compare=False)
     exact_sets: bool = False
 
-    def apply(self, state: CodeSetState) -> CodeSetState | None:
+    def apply(self, state: CodeSetState[Any, Any]) -> CodeSetState[Any, Any] | None:
         codes = self.map.code_image(state.set)
         if not codes:
             return None

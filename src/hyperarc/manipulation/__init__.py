@@ -20,5 +20,7 @@ One part type and three applications, each importing only `geometry` and `hypera
 A new manipulation primitive goes into the application it serves (or a new subpackage beside
 them): its mechanics as functions of a `Part`, its map as a `hyperarc.configmap` type
 (``SymbolicMap``, ``FenceMap``-like objects with ``code_image`` / ``band_set``), and its plans
-through `hyperarc.configmap.search.breadth_first_plan` (docs/ARCHITECTURE.md).
+through `hyperarc.configmap.search.breadth_first_plan` on ``CodeSetState`` nodes (the possible
+configurations, their code set, and a ``context`` such as the feeder's last fence side), as
+the feeder and the squeeze plans do (docs/ARCHITECTURE.md).
 """

@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
-from hyperarc.configmap.search import SearchResult, breadth_first_plan, set_key
+from hyperarc.configmap.search import CodeSetState, SearchResult, breadth_first_plan, set_key
 from hyperarc.errors import HyperarcError, InputError, check_integer
 from hyperarc.manipulation.fences.conveyor import (
     SIDES,
@@ -59,16 +59,9 @@ class NoDesign(HyperarcError):
     """No fence sequence within the limits aligns the part."""
 
 
-@dataclass(frozen=True)
-class FeederState:
-    """A search node: the possible orientations, their code set and the last fence's side."""
-
-    orientations: CircleSet
-    codes: frozenset[str]
-    last_side: Side | None
-
-    def __str__(self) -> str:
-        return "{" + ",".join(sorted(self.codes)) + "}" if self.codes else "all"
+#: The search's nodes: configmap's code-set state over orientations, labelled by hull edges,
+#: with the last fence's side as its context.
+FeederState = CodeSetState[CircleSet, str]
 
 
 @dataclass(frozen=True)
@@ -186,12 +179,15 @@ def design_feeder(
     ``fence_length=None`` uses ideal (infinitely long) fences. ``grouping=False`` follows every
     candidate angle (exact but slower). ``pruning="code set"`` (the seed's rule) prunes a node
     whose code set was reached at a shorter depth after a fence on the same side; if that finds
-    nothing the search is repeated with ``pruning="exact"`` (prune only repeated sets). Raises
+    nothing the search is repeated with ``pruning="exact"`` (prune only repeated sets).
     ``max_nodes=None`` bounds the search by its work instead: at most 50,000 nodes, fewer for a
     part with many basins (each node maps every candidate through every basin), so that a
-    noisy circle ends in seconds rather than hours. Raises
-    `NoDesign` when no sequence of at most ``max_fences`` fences (or within ``max_nodes`` search
-    nodes) reaches the goal.
+    noisy circle ends in seconds rather than hours. Raises `NoDesign` when no sequence of at
+    most ``max_fences`` fences (or within ``max_nodes`` search nodes) reaches the goal.
+
+    The search's states are `hyperarc.configmap.search.CodeSetState`: the possible
+    orientations (``set``, a `CircleSet`), the hull edges that may lie flush against the last
+    fence (``codes``) and that fence's side (``context``; the next fence is on the other side).
     """
     started = time.perf_counter()
     conveyor = conveyor or Conveyor()
@@ -203,9 +199,53 @@ def design_feeder(
     if not tolerance > 0:
         raise InputError("tolerance", None, "expected a positive tolerance")
     check_fence_length(part, fence_length, friction_angle=conveyor.friction_angle)
-    candidates = candidate_fences(conveyor, angles, fence_length)
-    # One family per side: a frictional fence's force leans towards its upstream end, which is
-    # opposite for the two sides. Without friction both sides share the rotation tables.
+    families = side_families(
+        part, conveyor, candidate_fences(conveyor, angles, fence_length), cells
+    )
+    if max_nodes is None:
+        basins = families["left"].bounds.push.basins
+        max_nodes = min(50_000, max(500, int(FEEDER_WORK // (angles * basins))))
+    check_integer(max_nodes, "max_nodes", low=1)
+    check_integer(max_fences, "max_fences", low=1)
+    eps = max(exclusion or 0.0, 2.0 * families["left"].bounds.width)
+    if pruning not in ("code set", "exact"):
+        raise ValueError("pruning must be 'code set' or 'exact'")
+    search = _FenceSearch(families, eps, grouping, tolerance)
+    modes = ["code set", "exact"] if pruning == "code set" else ["exact"]
+    for mode in modes:
+        result = search.run(mode, max_fences, max_nodes)
+        if result.found:
+            break
+    if not result.found:
+        raise NoDesign(
+            _no_design_message(part, result, max_fences, max_nodes, fence_length, tolerance, angles)
+        )
+    path = result.path()
+    final = path[-1].state.set.hull_arc()
+    pf = families[result.plan[0].fence.side].bounds.push if result.plan else None
+    return FeederDesign(
+        part=part,
+        conveyor=conveyor,
+        fences=tuple(op.fence for op in result.plan or ()),
+        final_orientation=(float(final[0]), float(final[1])),
+        states=tuple(n.state.set for n in path),
+        excluded_fraction=2 * eps * pf.basins / search.period if pf is not None else 0.0,
+        search=result,
+        families=families,
+        tolerance=tolerance,
+        seconds=time.perf_counter() - started,
+        pruning=mode,
+    )
+
+
+def side_families(
+    part: Part, conveyor: Conveyor, candidates: tuple[Fence, ...], cells: int | None
+) -> dict[str, FenceFamily]:
+    """The candidate fences' family of each side.
+
+    A frictional fence's force leans towards its upstream end, which is opposite for the two
+    sides. Without friction both sides share the rotation tables.
+    """
     families: dict[str, FenceFamily] = {}
     shared = None
     for side in SIDES:
@@ -214,45 +254,96 @@ def design_feeder(
         if conveyor.friction_angle == 0:
             shared = fam.bounds
         families[side] = fam
-    period = families["left"].period
-    if max_nodes is None:
-        basins = families["left"].bounds.push.basins
-        max_nodes = min(50_000, max(500, int(FEEDER_WORK // (angles * basins))))
-    check_integer(max_nodes, "max_nodes", low=1)
-    check_integer(max_fences, "max_fences", low=1)
-    eps = max(exclusion or 0.0, 2.0 * families["left"].bounds.width)
-    root = FeederState(CircleSet.full(period), frozenset(), None)
-    successors: dict[tuple[Any, str, int], FeederState] = {}
+    return families
 
+
+class _FenceSearch:
+    """The fence-sequence search's callables for `breadth_first_plan` (module docstring).
+
+    Each node's successors are made once, for both sides at a time, when the engine asks which
+    fences may follow (`options`); `apply` looks them up.
+    """
+
+    def __init__(
+        self, families: dict[str, FenceFamily], eps: float, grouping: bool, tolerance: float
+    ) -> None:
+        self.families = families
+        self.eps = eps
+        self.grouping = grouping
+        self.tolerance = tolerance
+        self.period = families["left"].period
+        self.successors: dict[tuple[Any, str, int], FeederState] = {}
+
+    def run(
+        self, pruning: str, max_fences: int, max_nodes: int
+    ) -> SearchResult[FeederState, FenceChoice]:
+        root: FeederState = CodeSetState(CircleSet.full(self.period), frozenset(), None)
+        return breadth_first_plan(
+            root,
+            self.options,
+            apply=self.apply,
+            goal=self.goal,
+            key=self.code_key if pruning == "code set" else self.key,
+            group=self.group,
+            max_depth=max_fences,
+            max_nodes=max_nodes,
+        )
+
+    @staticmethod
     def key(s: FeederState) -> Any:
-        return (set_key(s.orientations, 9), s.last_side)
+        """Exact identity: the set of orientations (rounded) and the last fence's side."""
+        return (set_key(s.set, 9), s.context)
 
-    def code_key(s: FeederState) -> Any:
-        return (s.codes, s.last_side) if s.codes else key(s)
+    def code_key(self, s: FeederState) -> Any:
+        """The seed's identity: the code set and the last fence's side."""
+        return (s.codes, s.context) if s.codes else self.key(s)
 
-    def side_options(state: FeederState, side: Side, skey: Any) -> list[tuple[float, FenceChoice]]:
-        family = families[side]
+    def group(self, op: FenceChoice, s: FeederState) -> Any:
+        return (s.codes, s.context) if self.grouping else self.key(s)
+
+    def goal(self, s: FeederState) -> bool:
+        # One band: the shortest arc covering every possible orientation is narrow enough.
+        return s.set.hull_width() <= self.tolerance
+
+    def apply(self, op: FenceChoice, s: FeederState) -> FeederState:
+        return self.successors[(self.key(s), op.fence.side, op.index)]
+
+    def options(self, state: FeederState, depth: int) -> list[FenceChoice]:
+        """The fences that may follow ``state``, smallest resulting set first."""
+        skey = self.key(state)
+        choices = []
+        for side in SIDES:
+            if side != state.context:
+                choices.extend(self._side_options(state, side, skey))
+        choices.sort(key=lambda c: c[0])
+        return [c for _, c in choices]
+
+    def _side_options(
+        self, state: FeederState, side: Side, skey: Any
+    ) -> list[tuple[float, FenceChoice]]:
+        """One fence per group of one side's candidates, with the measure of its result."""
+        family = self.families[side]
         labels = family.edge_labels()
         psi = family.push_angles
         allowed = np.arange(len(psi))
-        if state.orientations.is_full():
+        if state.set.is_full():
             rel = np.broadcast_to(
-                family.excluded_inputs(eps), (len(allowed), family.bounds.push.basins, 2)
+                family.excluded_inputs(self.eps), (len(allowed), family.bounds.push.basins, 2)
             )
         else:
-            arcs = np.array(state.orientations.arcs(), dtype=float)
+            arcs = np.array(state.set.arcs(), dtype=float)
             rel = arcs[None, :, :] - psi[:, None, None]
         low, high = family.images(rel, allowed)
         hit = np.isfinite(low)
         masks = hit @ (1 << np.arange(hit.shape[1], dtype=np.int64))
         measure = np.where(hit, high - low, 0.0).sum(axis=1)
         # One group per code set (same flush edges possible), within this side.
-        groups = masks if grouping else allowed
+        groups = masks if self.grouping else allowed
         out = []
         for m in np.unique(groups):
             members = np.flatnonzero(groups == m)
             best = int(members[np.argmin(measure[members])])
-            successors[(skey, side, best)] = FeederState(
+            self.successors[(skey, side, best)] = CodeSetState(
                 family.to_set(low[best], high[best], float(psi[best])),
                 frozenset(labels[k] for k in np.flatnonzero(hit[best])),
                 side,
@@ -261,60 +352,24 @@ def design_feeder(
             out.append((float(measure[best]), FenceChoice(family.fences[best], best, group)))
         return out
 
-    def options(state: FeederState, depth: int) -> list[FenceChoice]:
-        skey = key(state)
-        choices = []
-        for side in SIDES:
-            if side != state.last_side:
-                choices.extend(side_options(state, side, skey))
-        choices.sort(key=lambda c: c[0])
-        return [c for _, c in choices]
 
-    def goal(s: FeederState) -> bool:
-        # One band: the shortest arc covering every possible orientation is narrow enough.
-        return s.orientations.hull_width() <= tolerance
-
-    if pruning not in ("code set", "exact"):
-        raise ValueError("pruning must be 'code set' or 'exact'")
-    modes = ["code set", "exact"] if pruning == "code set" else ["exact"]
-    for mode in modes:
-        result = breadth_first_plan(
-            root,
-            options,
-            apply=lambda op, s: successors[(key(s), op.fence.side, op.index)],
-            goal=goal,
-            key=code_key if mode == "code set" else key,
-            group=(lambda op, s: (s.codes, s.last_side)) if grouping else (lambda op, s: key(s)),
-            max_depth=max_fences,
-            max_nodes=max_nodes,
-        )
-        if result.found:
-            break
-    if not result.found:
-        why = {
-            "depth limit": f"searched every sequence of up to {max_fences} fences",
-            "node limit": f"stopped at {max_nodes} search nodes",
-            "exhausted": "explored every reachable set of orientations",
-        }.get(result.reason, result.reason)
-        mode = "ideal fences" if fence_length is None else f"fences of length {fence_length:g}"
-        raise NoDesign(
-            f"no feeder design within the limits for '{part.name}': {why}, and none aligns it "
-            f"to within {math.degrees(tolerance):g} deg with {mode} and {angles} candidate angles "
-            f"(try longer fences, more angles or a wider tolerance)"
-        )
-    path = result.path()
-    final = path[-1].state.orientations.hull_arc()
-    pf = families[result.plan[0].fence.side].bounds.push if result.plan else None
-    return FeederDesign(
-        part=part,
-        conveyor=conveyor,
-        fences=tuple(op.fence for op in result.plan or ()),
-        final_orientation=(float(final[0]), float(final[1])),
-        states=tuple(n.state.orientations for n in path),
-        excluded_fraction=2 * eps * pf.basins / period if pf is not None else 0.0,
-        search=result,
-        families=families,
-        tolerance=tolerance,
-        seconds=time.perf_counter() - started,
-        pruning=mode,
+def _no_design_message(
+    part: Part,
+    result: SearchResult,
+    max_fences: int,
+    max_nodes: int,
+    fence_length: float | None,
+    tolerance: float,
+    angles: int,
+) -> str:
+    why = {
+        "depth limit": f"searched every sequence of up to {max_fences} fences",
+        "node limit": f"stopped at {max_nodes} search nodes",
+        "exhausted": "explored every reachable set of orientations",
+    }.get(result.reason, result.reason)
+    mode = "ideal fences" if fence_length is None else f"fences of length {fence_length:g}"
+    return (
+        f"no feeder design within the limits for '{part.name}': {why}, and none aligns it "
+        f"to within {math.degrees(tolerance):g} deg with {mode} and {angles} candidate angles "
+        f"(try longer fences, more angles or a wider tolerance)"
     )

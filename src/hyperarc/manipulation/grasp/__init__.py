@@ -17,6 +17,7 @@ from hyperarc.manipulation.grasp.goldberg import GoldbergPlan, goldberg_plan
 from hyperarc.manipulation.grasp.plans import (
     ACTIONS,
     OrientingPlan,
+    act,
     action_function,
     candidate_rotations,
     orienting_plan,
@@ -38,6 +39,7 @@ __all__ = [
     "GoldbergPlan",
     "OrientingPlan",
     "StepFunction",
+    "act",
     "action_function",
     "candidate_rotations",
     "circular_difference",

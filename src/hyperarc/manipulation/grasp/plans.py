@@ -2,7 +2,8 @@
 
 The planning search is the seed paper's (section V): a tree of operations whose nodes are code
 sets of stable orientations relative to the gripper, pruned and grouped, run by the same engine
-as the fence feeder (`hyperarc.configmap.search.breadth_first_plan`). A plan is a list of gripper
+and on the same states as the fence feeder (`hyperarc.configmap.search.breadth_first_plan` over
+`hyperarc.configmap.search.CodeSetState`). A plan is a list of gripper
 rotations: before action ``i`` the gripper turns by ``beta_i`` (counter-clockwise, relative to
 its previous pose; ``beta_1 = 0``), so the part's orientation relative to the gripper becomes
 ``theta - beta_i``, then the action is applied.
@@ -13,7 +14,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from hyperarc.configmap.search import breadth_first_plan
+from hyperarc.configmap.bounding import CircleSet
+from hyperarc.configmap.search import CodeSetState, breadth_first_plan
 from hyperarc.manipulation.geometry import Part
 from hyperarc.manipulation.grasp.steps import (
     ANGLE_TOLERANCE,
@@ -46,6 +48,18 @@ def transition(f: StepFunction, states: frozenset[int], rotation: float) -> froz
     for i in states:
         out |= f.steps_of(f.values[i] - rotation)
     return frozenset(out)
+
+
+def act(
+    f: StepFunction, state: CodeSetState[CircleSet, int], rotation: float
+) -> CodeSetState[CircleSet, int]:
+    """The search state after turning the gripper by ``rotation`` and acting (`transition`).
+
+    The state's ``codes`` are indices of stable orientations relative to the gripper and its
+    ``set`` those orientations (`StepFunction.orientations`).
+    """
+    codes = transition(f, state.codes, rotation)
+    return CodeSetState(f.orientations(codes), codes)
 
 
 def candidate_rotations(f: StepFunction) -> tuple[float, ...]:
@@ -118,10 +132,12 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
     max_nodes = min(100_000, max(50, int(PLAN_WORK // (len(rotations) * f.size))))
     # the root stands for "any orientation": after the first action every code is possible
     result = breadth_first_plan(
-        start=everything,
+        start=CodeSetState(f.orientations(everything), everything),
         operations=rotations,
-        apply=lambda rotation, codes: transition(f, codes, rotation),
-        goal=lambda codes: len(codes) == 1,
+        apply=lambda rotation, state: act(f, state, rotation),
+        goal=lambda state: len(state.codes) == 1,
+        # the code set decides every later outcome: states with equal codes are one state
+        key=lambda state: state.codes,
         max_depth=max_length - 1,
         max_nodes=max_nodes,
         record_pruned=False,
@@ -144,7 +160,7 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
             f"{margin:.1e} rad of a critical rotation (the part has features below "
             f"{MIN_ROTATION_MARGIN:g} rad, e.g. a hull angle this sharp)"
         )
-    code_sets = tuple(node.state for node in result.path()[1:])
+    code_sets = tuple(node.state.codes for node in result.path()[1:])
     (final,) = code_sets[-1]
     return OrientingPlan(
         action, (0.0, *sequence), f.values[final] % f.period, f.period, (everything, *code_sets)

@@ -42,6 +42,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hyperarc.configmap.bounding import CircleSet
 from hyperarc.manipulation.geometry import TWO_PI, Part
 
 # Two angles closer than this are one angle: it absorbs floating-point noise in the extrema and
@@ -86,6 +87,10 @@ class StepFunction:
         if abs(circular_difference(self.boundaries[nxt], t, self.period)) <= ANGLE_TOLERANCE:
             found.add(nxt)
         return frozenset(found)
+
+    def orientations(self, codes: frozenset[int]) -> CircleSet:
+        """The stable orientations of the steps ``codes``, as points on the circle of `period`."""
+        return CircleSet.from_arcs(((self.values[k], self.values[k]) for k in codes), self.period)
 
     def __call__(self, theta: float) -> float:
         """The stable orientation reached from `theta` (lowest step index on a boundary)."""
