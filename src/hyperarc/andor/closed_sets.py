@@ -225,6 +225,11 @@ def _nonempty(masks: np.ndarray) -> np.ndarray:
     return acc != 0
 
 
+def _row_masks(chosen: np.ndarray) -> np.ndarray:
+    """A column of all-ones words where `chosen`, zero words elsewhere (to OR rows at once)."""
+    return (np.uint64(0) - chosen.astype(np.uint64))[:, None]
+
+
 # Bits of `_state_flags`, one small integer per frontier state.
 _DEAD, _FULL_IN, _FULL_OUT, _BOTH_ONE, _ONE_IN, _ONE_OUT = (1 << b for b in range(6))
 
@@ -413,29 +418,30 @@ class _Placed:
         reach: Reach,
         keep_forced: bool,
     ) -> None:
-        inc, exc = rows.inside[at], rows.outside[at]
-        in_o = (exc[:, step.word] & step.bit) != 0
-        free = ((inc[:, step.word] & step.bit) == 0) & ~in_o
+        w, bit = step.word, step.bit
+        in_o = (rows.outside[at, w] & bit) != 0
+        free = ((rows.inside[at, w] & bit) == 0) & ~in_o
         if not keep_forced:  # without connectivity, a forced part changes nothing
-            at, inc, exc, in_o = at[free], inc[free], exc[free], in_o[free]
-            free = np.ones(len(at), dtype=bool)
-        fr = np.flatnonzero(free)
-        o = rows.owner[at]
-        of = o[fr]
+            at = at[free]
+            in_o = np.zeros(len(at), dtype=bool)
+            fr = at
+        else:
+            fr = at[free]
         n = len(at)
+        # One gather per field: the rows read, then the free ones again (their copy).
+        both = np.concatenate([at, fr])
         self.at = at
-        self.n_read = n
         self.n_new = len(fr)
-        self.owner = np.concatenate([o, of])
-        node_rows = nodes[o]
-        self.node = np.concatenate([node_rows, node_rows[fr]])
-        node_fr = self.node[n:]
-        self.inside = np.concatenate([inc, inc[fr]])
-        self.inside[fr] |= reach.down(of, step.part, node_fr)
-        self.outside = np.concatenate([exc, exc[fr]])
-        self.outside[n:] |= reach.up(of, step.part, node_fr)
-        state = rows.state[at]
-        self.state = np.concatenate([state, state[fr]])
+        self.owner = rows.owner[both]
+        self.state = rows.state[both]
+        self.node = nodes[self.owner]
+        self.inside = rows.inside[both]
+        self.outside = rows.outside[both]
+        joins = reach.down(self.owner[:n], step.part, self.node[:n])
+        if keep_forced and not free.all():
+            joins[~free] = 0  # a forced part's side is already decided
+        self.inside[:n] |= joins
+        self.outside[n:] |= reach.up(self.owner[n:], step.part, self.node[n:])
         # The side the part is on in each row: 1 outside, 0 inside.
         self.side = np.concatenate([in_o.astype(np.int64), np.ones(len(fr), dtype=np.int64)])
 
@@ -473,20 +479,18 @@ def _track_connectivity(
     unplaced parts.
     """
     assert plan.states is not None
-    step = plan.forward.steps[k]
     placed.state = plan.states.place(k, placed.state, placed.side, chunk.open_now[placed.owner])
     flags = _state_flags(plan)[placed.state]
     dead = (flags & _DEAD) != 0
     inside, outside = placed.inside[:, w0:], placed.outside[:, w0:]
-    full_i = np.flatnonzero(flags & _FULL_IN)
-    if len(full_i):
-        dead[full_i] |= _nonempty(inside[full_i] & unplaced[full_i])
-        outside[full_i] |= unplaced[full_i] & ~inside[full_i]
-    full_o = np.flatnonzero(flags & _FULL_OUT)
-    if len(full_o):
-        dead[full_o] |= _nonempty(outside[full_o] & unplaced[full_o])
-        inside[full_o] |= unplaced[full_o] & ~outside[full_o]
-    del step
+    full_i = (flags & _FULL_IN) != 0
+    if full_i.any():
+        dead |= full_i & _nonempty(inside & unplaced)
+        outside |= unplaced & ~inside & _row_masks(full_i)
+    full_o = (flags & _FULL_OUT) != 0
+    if full_o.any():
+        dead |= full_o & _nonempty(outside & unplaced)
+        inside |= unplaced & ~outside & _row_masks(full_o)
     return flags, dead
 
 
