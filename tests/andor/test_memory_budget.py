@@ -21,7 +21,7 @@ def _loose(n: int) -> dict:
     return {"parts": [f"p{k}" for k in range(n)], "all_in_contact": True}
 
 
-@pytest.mark.parametrize("n", [24, 30])
+@pytest.mark.parametrize("n", [26, 30])
 def test_a_root_with_two_to_the_n_splits_is_refused_early_with_the_number(n: int) -> None:
     assembly = assembly_from_document(_loose(n))
     tracemalloc.start()

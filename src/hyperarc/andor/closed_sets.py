@@ -150,6 +150,10 @@ class Enumeration:
         for d in reps:
             classes.setdefault((hits[d], hits[opposite[d]]), []).append(d)
         self.classes = tuple(tuple(c) for c in classes.values())
+        # A class whose blocking is the same along d and -d has closed sets closed under
+        # complement (so are connectivity and never-cut): each node's first part is then
+        # only placed inside, and every split found also moves along -d.
+        self.symmetric = tuple(key[0] == key[1] for key in classes)
         # Per step, the first word still holding an unplaced part: checks on unplaced parts
         # read the words from there on (with the parts in mask order, the later words only).
         full = words_of_ints([(1 << n) - 1], self.words)[0]
@@ -304,6 +308,9 @@ class _Chunk:
         by_first = np.argsort(first_v, kind="stable")
         bounds = np.searchsorted(first_v[by_first], np.arange(len(steps) + 1))
         self.starts = [by_first[bounds[k] : bounds[k + 1]] for k in range(len(steps))]
+        # Rows of symmetric classes: the step placing their node's first part (else -1).
+        symmetric = np.repeat(np.array(plan.symmetric[:copies], dtype=bool), m)
+        self.halve_at = np.where(symmetric, first_v, -1) if symmetric.any() else None
         self.open_now = np.zeros(m * copies, dtype=np.int64)
         self._nodes_m = nodes
 
@@ -413,8 +420,9 @@ class _Placed:
         self,
         rows: _Rows,
         at: np.ndarray,
+        k: int,
         step: Step,
-        nodes: np.ndarray,
+        chunk: _Chunk,
         reach: Reach,
         keep_forced: bool,
     ) -> None:
@@ -424,9 +432,12 @@ class _Placed:
         if not keep_forced:  # without connectivity, a forced part changes nothing
             at = at[free]
             in_o = np.zeros(len(at), dtype=bool)
-            fr = at
-        else:
-            fr = at[free]
+            free = np.ones(len(at), dtype=bool)
+        copy = free
+        if chunk.halve_at is not None and len(chunk.starts[k]):
+            # A symmetric class's first part goes inside only (see `Enumeration.symmetric`).
+            copy = free & (chunk.halve_at[rows.owner[at]] != k)
+        fr = at[copy]
         n = len(at)
         # One gather per field: the rows read, then the free ones again (their copy).
         both = np.concatenate([at, fr])
@@ -434,11 +445,11 @@ class _Placed:
         self.n_new = len(fr)
         self.owner = rows.owner[both]
         self.state = rows.state[both]
-        self.node = nodes[self.owner]
+        self.node = chunk.nodes[self.owner]
         self.inside = rows.inside[both]
         self.outside = rows.outside[both]
         joins = reach.down(self.owner[:n], step.part, self.node[:n])
-        if keep_forced and not free.all():
+        if not free.all():
             joins[~free] = 0  # a forced part's side is already decided
         self.inside[:n] |= joins
         self.outside[n:] |= reach.up(self.owner[n:], step.part, self.node[n:])
@@ -655,7 +666,7 @@ def closed_sets(
             chunk.refresh_open(k, step)
         if not len(at):
             continue
-        placed = _Placed(rows, at, step, chunk.nodes, reach, keep_forced=states is not None)
+        placed = _Placed(rows, at, k, step, chunk, reach, keep_forced=states is not None)
         if not len(placed):
             continue
         if budget is not None:
@@ -833,6 +844,11 @@ def separable_splits(
     parent = words[owner]
     holds_low = any_bits(sets & low[owner])
     moving = np.where(holds_low[:, None], parent ^ sets, sets)
-    bit_d = np.array([sum(1 << d for d in c) for c in classes], dtype=np.uint64)[along]
-    bit_o = np.array([sum(1 << opposite[d] for d in c) for c in classes], dtype=np.uint64)[along]
+    along_d_bits = [sum(1 << d for d in c) for c in classes]
+    along_o_bits = [sum(1 << opposite[d] for d in c) for c in classes]
+    for c, symmetric in enumerate(plan.symmetric):
+        if symmetric:  # each split of the class was found once, with either side inside
+            along_d_bits[c] = along_o_bits[c] = along_d_bits[c] | along_o_bits[c]
+    bit_d = np.array(along_d_bits, dtype=np.uint64)[along]
+    bit_o = np.array(along_o_bits, dtype=np.uint64)[along]
     return _merge_directions(owner, moving, np.where(holds_low, bit_o, bit_d))
