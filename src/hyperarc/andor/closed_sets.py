@@ -49,38 +49,43 @@ from hyperarc.model.masks import (
 
 
 @lru_cache(maxsize=64)
-def _transitive(successors: tuple[int, ...]) -> bool:
-    """Whether "i reaches j" is already "i hits j" (self-loops aside)."""
-    for i, succ in enumerate(successors):
-        for j in bits(succ):
-            if j != i and successors[j] & ~(succ | (1 << i)):
-                return False
-    return True
+def _bridges(successors: tuple[int, ...]) -> tuple[int, ...]:
+    """The parts k with some i hitting k but not everything k hits (k, i aside).
+
+    A path i -> k -> j through any other part can be shortened to i -> j, so the closure
+    within a node needs intermediate steps through these parts only (none: "i reaches j" is
+    already "i hits j", as in every synthetic family).
+    """
+    out = []
+    for k, succ_k in enumerate(successors):
+        if any(
+            i != k and succ >> k & 1 and succ_k & ~(succ | (1 << i))
+            for i, succ in enumerate(successors)
+        ):
+            out.append(k)
+    return tuple(out)
 
 
 def reach_within(nodes: np.ndarray, successors: Sequence[int], n_parts: int) -> np.ndarray:
     """``R[s, i]``: the parts reachable from part i inside node s (i itself included).
 
-    `nodes` are rows of words; the result has shape (nodes, parts, words). Paths may only pass
-    through parts of the node: a part outside it is not there to push. When the relation is
-    transitive (every synthetic family, most real blocking) the direct hits are the answer;
-    otherwise a bitset Floyd–Warshall over all nodes at once.
+    `nodes` are rows of words; the result has shape (nodes, parts, words), empty rows for
+    parts outside the node. Paths may only pass through parts of the node: a part outside
+    it is not there to push. A bitset Floyd–Warshall over all nodes at once, its steps
+    limited to the `_bridges` of the relation.
     """
     words = nodes.shape[1]
-    own = words_of_ints([1 << i for i in range(n_parts)], words)
-    holds = _part_bits(nodes, n_parts)
-    reach = np.where(
-        holds[:, :, None],
-        nodes[:, None, :] & words_of_ints(list(successors), words)[None, :, :],
-        np.uint64(0),
-    )
-    if not _transitive(tuple(successors)):
-        for k in range(n_parts):
-            w, b = divmod(k, 64)
-            has_k = (reach[:, :, w] & np.uint64(1 << b)) != 0
-            if has_k.any():
-                reach |= np.where(has_k[:, :, None], reach[:, k : k + 1, :], np.uint64(0))
-    reach |= np.where(holds[:, :, None], own[None, :, :], np.uint64(0))
+    relation = tuple(successors)
+    # All ones where node s holds part i: masks rather than booleans, so every step below
+    # is a plain bitwise operation.
+    held = np.uint64(0) - _part_bits(nodes, n_parts).astype(np.uint64)
+    hits_self = words_of_ints([succ | (1 << i) for i, succ in enumerate(relation)], words)
+    reach = nodes[:, None, :] & hits_self[None, :, :]
+    reach &= held[:, :, None]
+    for k in _bridges(relation):
+        w, b = divmod(k, 64)
+        has_k = np.uint64(0) - ((reach[:, :, w] >> np.uint64(b)) & np.uint64(1))
+        reach |= reach[:, k : k + 1, :] & has_k[:, :, None]
     return reach
 
 

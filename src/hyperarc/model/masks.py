@@ -210,7 +210,7 @@ def unique_masks(masks: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def lowest_bit(masks: np.ndarray) -> np.ndarray:
     """The lowest set bit of each mask (0 for an empty mask)."""
-    if masks.ndim == 1:
+    if masks.ndim == 1 or masks.shape[1] == 1:  # one word: two's complement isolates it
         return masks & (~masks + np.uint64(1))
     out = np.zeros_like(masks)
     nonzero = masks != 0
