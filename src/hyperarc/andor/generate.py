@@ -122,6 +122,8 @@ class Expander:
         )
         dirs = self.chain.admit(self.assembly, batch)
         keep = dirs != 0
+        if keep.all():  # often so: the enumeration already met the pruned rules
+            return owner, parent, base, moving, dirs
         return owner[keep], parent[keep], base[keep], moving[keep], dirs[keep]
 
     def __call__(self, nodes: np.ndarray | Sequence[int]) -> Splits:
@@ -176,69 +178,102 @@ def generate(
     expander = Expander(
         assembly, checkers, replace_defaults=replace_defaults, memory_budget=memory_budget
     )
+    direction_dtype = _direction_dtype(len(assembly.directions))
     seen = words_of_ints([assembly.product], words)  # provisional id = row in `seen`
+    # Up to DENSE_INDEX_PARTS parts a child is kept as its mask (an int32), and the nodes
+    # found are flags in a table of 2^n; beyond, children are looked up by sorted keys once
+    # a wave has named its new nodes, and kept as provisional ids.
+    dense = n <= DENSE_INDEX_PARTS
+    found = np.zeros(1 << n if dense else 0, dtype=bool)
+    known = np.zeros_like(found)
+    if dense:
+        found[assembly.product] = known[assembly.product] = True
     frontier_ids = np.zeros(1, dtype=np.int64)
-    arcs: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
-    expanded = 0
+    chunks: list[_Chunk] = []
+    held = 0  # bytes of the hyperarcs kept so far
     n_arcs = 0
-    dense = np.full(1 << n, -1, dtype=np.int32) if n <= DENSE_INDEX_PARTS else None
-    if dense is not None:
-        dense[assembly.product] = 0
-    # Bytes per stored hyperarc: three int32 node ids and the direction bits (uint64 until
-    # the end); while a wave runs, two child masks as well.
-    per_arc = 3 * 4 + 8
+    n_expanded = 0
     while len(frontier_ids):
         frontier = seen[frontier_ids]
         splittable = popcounts(frontier) >= 2
         frontier, frontier_ids = frontier[splittable], frontier_ids[splittable]
-        wave: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
-        found = 0
+        wave: list[_Chunk] = []
+        wave_arcs = 0
         for start in range(0, len(frontier), CHUNK_NODES):
-            chunk = frontier[start : start + CHUNK_NODES]
-            held = n_arcs * per_arc + sum(len(w[0]) for w in wave) * 16 * words
-            owner, _, base, moving, dirs = expander.split_words(chunk, held)
-            parent_ids = frontier_ids[start : start + CHUNK_NODES][owner].astype(np.int32)
-            wave.append((parent_ids, base, moving, dirs))
+            nodes = frontier[start : start + CHUNK_NODES]
+            owner, _, base, moving, dirs = expander.split_words(nodes, held)
+            if dense:
+                base, moving = base[:, 0].astype(np.int32), moving[:, 0].astype(np.int32)
+                found[base] = True
+                found[moving] = True
+            chunk = _Chunk(
+                frontier_ids[start : start + CHUNK_NODES],
+                np.bincount(owner, minlength=len(nodes)),
+                base,
+                moving,
+                dirs.astype(direction_dtype),
+            )
+            wave.append(chunk)
+            held += chunk.nbytes()
             n_arcs += len(owner)
-            found += len(owner)
-            expanded += len(chunk)
+            wave_arcs += len(owner)
+            n_expanded += len(nodes)
             if progress is not None:
-                progress(expanded, len(seen) + found, n_arcs)
-            if max_nodes is not None and _distinct_children(base) > max_nodes:
-                raise _too_many(max_nodes, expanded, n_arcs)
+                progress(n_expanded, len(seen) + wave_arcs, n_arcs)
+            if max_nodes is not None and _distinct_children(chunk.base) > max_nodes:
+                raise _too_many(max_nodes, n_expanded, n_arcs)
         # New nodes: the children not seen before get the next provisional ids.
-        children = np.concatenate(
-            [np.concatenate([w[1], w[2]]) for w in wave] or [np.empty((0, words), dtype=np.uint64)]
-        )
-        if dense is not None:
-            flat = children[:, 0].astype(np.int64)
-            fresh = np.unique(flat[dense[flat] < 0])
-            dense[fresh] = np.arange(len(seen), len(seen) + len(fresh), dtype=np.int32)
+        if dense:
+            fresh = np.flatnonzero(found & ~known)
+            known[fresh] = True
             new = fresh.astype(np.uint64).reshape(-1, 1)
         else:
+            children = np.concatenate(
+                [np.concatenate([c.base, c.moving]) for c in wave]
+                or [np.empty((0, words), dtype=np.uint64)]
+            )
             order, starts = group_rows(children)
             candidates = children[order[starts]]
-            index = MaskIndex(seen)
-            new = candidates[index.find(candidates) < 0]
+            new = candidates[MaskIndex(seen).find(candidates) < 0]
         frontier_ids = np.arange(len(seen), len(seen) + len(new), dtype=np.int64)
         seen = np.concatenate([seen, new])
-        lookup = (
-            (lambda w: dense[w[:, 0].astype(np.int64)])
-            if dense is not None
-            else (MaskIndex(seen).find)
-        )
-        for parent_ids, base, moving, dirs in wave:
-            arcs.append(
-                (parent_ids, lookup(base).astype(np.int32), lookup(moving).astype(np.int32), dirs)
-            )
+        if not dense:
+            index = MaskIndex(seen)
+            for chunk in wave:
+                held -= chunk.nbytes()
+                chunk.base = index.find(chunk.base).astype(np.int32)
+                chunk.moving = index.find(chunk.moving).astype(np.int32)
+                held += chunk.nbytes()
+        chunks.extend(wave)
         if max_nodes is not None and len(seen) > max_nodes:
-            raise _too_many(max_nodes, expanded, n_arcs)
-    return _build_graph(assembly, seen, arcs)
+            raise _too_many(max_nodes, n_expanded, n_arcs)
+    return _build_graph(assembly, seen, chunks, dense)
+
+
+@dataclass(eq=False)
+class _Chunk:
+    """The hyperarcs of one batch of expanded nodes, each node's as one run in batch order.
+
+    `nodes` are provisional ids, `degree` the hyperarcs of each; `base` and `moving` are the
+    children as masks (int32, dense index) or provisional ids (int32, once the wave is over;
+    rows of words until then).
+    """
+
+    nodes: np.ndarray
+    degree: np.ndarray
+    base: np.ndarray
+    moving: np.ndarray
+    directions: np.ndarray
+
+    def nbytes(self) -> int:
+        return sum(a.nbytes for a in (self.degree, self.base, self.moving, self.directions))
 
 
 def _distinct_children(base: np.ndarray) -> int:
     """A lower bound on the nodes of the graph from one batch of splits: its distinct bases
     (each is a node), so `max_nodes` can stop a search before the wave ends."""
+    if base.ndim == 1:
+        return len(np.unique(base))
     return len(group_rows(base)[1]) if len(base) else 0
 
 
@@ -250,24 +285,6 @@ def _too_many(max_nodes: int, expanded: int, n_arcs: int) -> LimitExceeded:
     )
 
 
-def _group_by_parent(parent: np.ndarray) -> np.ndarray:
-    """A permutation putting hyperarcs in parent order, keeping each parent's own order.
-
-    The generator emits each parent's hyperarcs as one contiguous run, so it is enough to
-    order the runs, not the hyperarcs.
-    """
-    if not len(parent):
-        return np.arange(0)
-    starts = np.flatnonzero(np.r_[True, parent[1:] != parent[:-1]])
-    lengths = np.diff(np.r_[starts, len(parent)])
-    if len(np.unique(parent[starts])) != len(starts):  # runs split: fall back to a sort
-        return np.argsort(parent, kind="stable")
-    run_order = np.argsort(parent[starts], kind="stable")
-    sorted_starts, sorted_lengths = starts[run_order], lengths[run_order]
-    run_begin = np.cumsum(sorted_lengths) - sorted_lengths
-    return np.repeat(sorted_starts - run_begin, sorted_lengths) + np.arange(len(parent))
-
-
 def _direction_dtype(n_directions: int) -> np.dtype:
     for dtype in (np.uint8, np.uint16, np.uint32):
         if n_directions <= 8 * np.dtype(dtype).itemsize:
@@ -276,9 +293,7 @@ def _direction_dtype(n_directions: int) -> np.dtype:
 
 
 def _build_graph(
-    assembly: Assembly,
-    seen: np.ndarray,
-    arcs: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]],
+    assembly: Assembly, seen: np.ndarray, chunks: list[_Chunk], dense: bool
 ) -> AndOrGraph:
     # Product first, then decreasing size, ties by mask value: every hyperarc points to
     # higher indices.
@@ -286,25 +301,39 @@ def _build_graph(
     final = np.empty(len(seen), dtype=np.int32)
     final[order] = np.arange(len(seen), dtype=np.int32)
     node_masks = public_masks(np.ascontiguousarray(seen[order]))
-    if arcs:
-        p_id = final[np.concatenate([a[0] for a in arcs])]
-        b_id = final[np.concatenate([a[1] for a in arcs])]
-        m_id = final[np.concatenate([a[2] for a in arcs])]
-        dirs = np.concatenate([a[3] for a in arcs])
+    if dense:  # children are masks: their final ids by mask
+        child_ids = np.zeros(1 << assembly.n_parts, dtype=np.int32)
+        child_ids[seen[:, 0].astype(np.int64)] = final
     else:
-        p_id = b_id = m_id = np.empty(0, dtype=np.int32)
-        dirs = np.empty(0, dtype=np.uint64)
-    arc_order = _group_by_parent(p_id)
-    p_id, b_id, m_id = p_id[arc_order], b_id[arc_order], m_id[arc_order]
-    dirs = dirs[arc_order].astype(_direction_dtype(len(assembly.directions)))
-    offsets = np.zeros(len(node_masks) + 1, dtype=np.int64)
-    np.cumsum(np.bincount(p_id, minlength=len(node_masks)), out=offsets[1:])
+        child_ids = final
+    degree = np.zeros(len(seen), dtype=np.int64)
+    for chunk in chunks:
+        degree[final[chunk.nodes]] = chunk.degree
+    offsets = np.zeros(len(seen) + 1, dtype=np.int64)
+    np.cumsum(degree, out=offsets[1:])
+    n_arcs = int(offsets[-1])
+    base = np.empty(n_arcs, dtype=np.int32)
+    moving = np.empty(n_arcs, dtype=np.int32)
+    directions = np.empty(n_arcs, dtype=_direction_dtype(len(assembly.directions)))
+    # Each chunk's runs go straight to their parents' places in CSR order (no concatenation
+    # and no sort); chunks are released as they are written.
+    chunks.reverse()
+    while chunks:
+        chunk = chunks.pop()
+        if not len(chunk.base):
+            continue
+        run_start = np.cumsum(chunk.degree) - chunk.degree
+        shift = offsets[final[chunk.nodes]] - run_start
+        at = np.repeat(shift, chunk.degree) + np.arange(len(chunk.base))
+        base[at] = child_ids[chunk.base]
+        moving[at] = child_ids[chunk.moving]
+        directions[at] = chunk.directions
     return AndOrGraph(
         assembly=assembly,
         node_masks=node_masks,
-        arc_parent=p_id,
-        arc_base=b_id,
-        arc_moving=m_id,
-        arc_directions=dirs,
+        arc_parent=np.repeat(np.arange(len(seen), dtype=np.int32), degree),
+        arc_base=base,
+        arc_moving=moving,
+        arc_directions=directions,
         arc_offsets=offsets,
     )
