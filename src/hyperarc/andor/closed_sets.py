@@ -819,7 +819,7 @@ def separable_splits(
     # so each placing step costs one round of array operations for every class.
     along_d = [hits[c[0]] for c in classes]
     along_o = [hits[opposite[c[0]]] for c in classes]
-    if all(_transitive(tuple(h)) for h in along_d + along_o):
+    if not any(_bridges(tuple(h)) for h in along_d + along_o):  # all transitive
         width = words.shape[1]
         direct = np.stack(
             [
