@@ -11,7 +11,7 @@ from typing import Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import build_graph, open_product, print_json
+from hyperarc.cli.common import JsonOpt, build_graph, open_product, print_json
 from hyperarc.errors import InputError, excerpt
 
 FileArg = Annotated[
@@ -34,7 +34,7 @@ MaxNodesOpt = Annotated[
 @app.command("graph")
 def graph_command(
     file: FileArg,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     out: Annotated[
         Path | None, typer.Option("--out", help="Export the graph: .json, .graphml or .dot.")
     ] = None,
@@ -107,7 +107,7 @@ def plans_command(
     sequences: Annotated[
         int, typer.Option("--sequences", help="Also print up to this many linear sequences each.")
     ] = 0,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     contacts: ContactsOpt = None,
     max_nodes: MaxNodesOpt = None,
 ) -> None:
@@ -169,7 +169,7 @@ def explain_command(
         typer.Option("--node", help="Subassembly, named like FPM or a+b (default: the product)."),
     ] = None,
     limit: Annotated[int, typer.Option("--limit", help="Candidate splits to list.")] = 50,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     contacts: ContactsOpt = None,
 ) -> None:
     """List every candidate split of a node and the first precondition that rejects it."""
@@ -238,25 +238,19 @@ def draw_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Draw the AND/OR graph like the seed's figures 1 and 4 (needs Graphviz `dot`)."""
-    from hyperarc.drawing.andor import (
-        MAX_DRAWN_HYPERARCS,
-        MAX_DRAWN_NODES,
-        READABLE_NODES,
-        draw_graph,
-    )
+    from hyperarc.drawing.andor import READABLE_NODES, draw_graph, too_large_to_draw
 
     if out.suffix.lower() not in {".svg", ".png", ".pdf"}:
         raise InputError(str(out), None, "expected a .svg, .png or .pdf file name")
     assembly = open_product(file, contacts)
     graph = build_graph(assembly, max_nodes)
-    if graph.n_nodes > MAX_DRAWN_NODES or graph.n_hyperarcs > MAX_DRAWN_HYPERARCS:
+    too_large = too_large_to_draw(graph)
+    if too_large is not None:
         # Said here rather than by the library so that the line can name the commands.
         raise InputError(
             str(out),
             None,
-            f"the AND/OR graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, "
-            f"too large to draw (at most {MAX_DRAWN_NODES} nodes and {MAX_DRAWN_HYPERARCS} "
-            f"hyperarcs); explore it with `hyperarc report {file} --out report.html`, or "
+            f"{too_large}; explore it with `hyperarc report {file} --out report.html`, or "
             f"export it with `hyperarc graph {file} --out graph.dot`",
         )
     draw_graph(graph, out)

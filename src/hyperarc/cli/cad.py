@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from hyperarc.cli.app import app
+from hyperarc.cli.common import JsonOpt
 from hyperarc.errors import InputError
 
 if TYPE_CHECKING:  # importing hyperarc.cad pulls in numpy/scipy: only when a command runs
@@ -174,7 +175,7 @@ def verify_command(
         Path | None,
         typer.Option("--draw", help="Folder for pictures: exploded view, one PNG per step, a GIF."),
     ] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     tolerance: ToleranceOpt = 5e-4,
     directions: DirectionsOpt = "6",
     split: SplitOpt = "auto",

@@ -7,7 +7,9 @@ import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
 
 from hyperarc.errors import InputError, check_integer
 
@@ -15,6 +17,9 @@ if TYPE_CHECKING:
     from hyperarc.andor import AndOrGraph
     from hyperarc.model.assembly import Assembly
     from hyperarc.progress import StepProgress
+
+#: The ``--json`` flag of every command that prints a report.
+JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object.")]
 
 # Suffixes of native assembly files (start-up: they need no CAD importer, issue 12).
 NATIVE_SUFFIXES = (".yaml", ".yml", ".json")

@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import with_radian_keys
+from hyperarc.cli.common import JsonOpt, with_radian_keys
 from hyperarc.errors import InputError
 
 if TYPE_CHECKING:
@@ -48,6 +48,13 @@ FenceLengthOpt = Annotated[
 ]
 IdealOpt = Annotated[
     bool, typer.Option("--ideal", help="Infinitely long fences (ideal push function).")
+]
+# The design's options (feeder, simulate).
+AnglesOpt = Annotated[
+    int, typer.Option("--angles", help="Candidate push angles of the design (half per side).")
+]
+ToleranceOpt = Annotated[
+    float, typer.Option("--tolerance", help="Widest final band of the design, degrees.")
 ]
 
 # The conveyor's options (see `hyperarc.manipulation.fences.Conveyor`), in degrees.
@@ -209,14 +216,10 @@ def _draw(design: FeederDesign, folder: Path) -> list[str]:
 def feeder_command(
     part_file: PartFileArg,
     fence_length: FenceLengthOpt = None,
-    angles: Annotated[
-        int, typer.Option("--angles", help="Candidate push angles (half per side).")
-    ] = 180,
-    tolerance: Annotated[
-        float, typer.Option("--tolerance", help="Widest final band, degrees.")
-    ] = 5.0,
+    angles: AnglesOpt = 180,
+    tolerance: ToleranceOpt = 5.0,
     ideal: IdealOpt = False,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     draw: Annotated[
         Path | None, typer.Option("--draw", metavar="DIR", help="Write pictures into DIR.")
     ] = None,

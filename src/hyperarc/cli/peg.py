@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import terminal_progress
+from hyperarc.cli.common import JsonOpt, terminal_progress
 from hyperarc.errors import InputError, ParameterError
 
 if TYPE_CHECKING:
@@ -129,7 +129,7 @@ def peg_command(
     plan: Annotated[
         bool, typer.Option("--plan", help="Also search for the shortest inserting sequence.")
     ] = False,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     draw: Annotated[
         Path | None, typer.Option("--draw", help="Folder for the Fig. 8 / Fig. 9 pictures.")
     ] = None,
@@ -231,7 +231,7 @@ def orient_report(part: Part, by: str, plan: sq.OrientingPlan) -> dict[str, Any]
 def orient_command(
     part_file: Annotated[Path, typer.Argument(metavar="PART.yaml", help="Part file.")],
     by: Annotated[OrientBy, typer.Option("--by", help="Operation family.")] = OrientBy.squeeze,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     draw: Annotated[
         Path | None, typer.Option("--draw", help="Folder for the plan picture.")
     ] = None,

@@ -16,7 +16,7 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
-from hyperarc.cli.common import build_graph, flag_of, open_product, terminal_progress
+from hyperarc.cli.common import JsonOpt, build_graph, flag_of, open_product, terminal_progress
 from hyperarc.errors import InputError, check_number, excerpt
 from hyperarc.repair.replace import DEFAULT_MAX_STATES
 
@@ -117,7 +117,7 @@ def repair(
     best: Annotated[
         bool, typer.Option("--best", help="List only the best sequence under the cost.")
     ] = False,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     draw: Annotated[
         Path | None,
         typer.Option("--draw", help="Folder for pictures of the first listed sequence's trees."),

@@ -14,7 +14,7 @@ import typer
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.batch import SchedulerOpt, WorkersOpt, check_dask_options, optional_dask_client
-from hyperarc.cli.common import build_graph, open_product, print_json, terminal_progress
+from hyperarc.cli.common import JsonOpt, build_graph, open_product, print_json, terminal_progress
 from hyperarc.errors import InputError, check_integer
 from hyperarc.schedule import (
     SEED_IMPROVEMENT,
@@ -101,7 +101,7 @@ def schedule_command(
     fixture_slots: Annotated[
         int, typer.Option("--fixture-slots", help="Subassemblies the fixture holds at once.")
     ] = 2,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     plot: Annotated[
         Path | None,
         typer.Option("--plot", help="Histogram of operations per strategy (.png/.svg)."),

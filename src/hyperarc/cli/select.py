@@ -12,7 +12,7 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
-from hyperarc.cli.common import build_graph, open_product, print_json
+from hyperarc.cli.common import JsonOpt, build_graph, open_product, print_json
 
 if TYPE_CHECKING:
     from hyperarc.plans.select import Selection
@@ -31,7 +31,6 @@ KOpt = Annotated[
 SearchOpt = Annotated[
     str, typer.Option("--search", help="dp (complete graph, k best) | aostar (implicit graph).")
 ]
-JsonOpt = Annotated[bool, typer.Option("--json", help="Print JSON.")]
 
 
 def plan_record(selection: Selection, rank: int) -> dict[str, Any]:

@@ -23,11 +23,13 @@ from hyperarc.cli.batch import (
     check_dask_options,
     optional_dask_client,
 )
-from hyperarc.cli.common import terminal_progress, with_radian_keys
+from hyperarc.cli.common import JsonOpt, terminal_progress, with_radian_keys
 from hyperarc.cli.feeder import (
+    AnglesOpt,
     FenceLengthOpt,
     IdealOpt,
     PartFileArg,
+    ToleranceOpt,
     check_candidate_angles,
     check_tolerance_option,
     fence_length_option,
@@ -75,12 +77,8 @@ def simulate_command(
     seed: Annotated[int, typer.Option("--seed", help="Random seed (inputs and supports).")] = 0,
     fence_length: FenceLengthOpt = None,
     ideal: IdealOpt = False,
-    angles: Annotated[
-        int, typer.Option("--angles", help="Candidate push angles for the design.")
-    ] = 180,
-    tolerance: Annotated[
-        float, typer.Option("--tolerance", help="Widest final band of the design, degrees.")
-    ] = 5.0,
+    angles: AnglesOpt = 180,
+    tolerance: ToleranceOpt = 5.0,
     push_angle: Annotated[
         float | None,
         typer.Option(
@@ -101,7 +99,7 @@ def simulate_command(
         Path | None,
         typer.Option("--draw", metavar="FILE.png", help="Draw the feeder with simulated parts."),
     ] = None,
-    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    as_json: JsonOpt = False,
     scheduler: SchedulerOpt = None,
     workers: WorkersOpt = None,
 ) -> None:

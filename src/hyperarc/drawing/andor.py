@@ -55,6 +55,18 @@ MISSING_DOT = (
 )
 
 
+def too_large_to_draw(
+    graph: AndOrGraph, max_nodes: int = MAX_DRAWN_NODES, max_hyperarcs: int = MAX_DRAWN_HYPERARCS
+) -> str | None:
+    """Why `graph` is not drawn (the start of the refusal; callers add the way out), or None."""
+    if graph.n_nodes <= max_nodes and graph.n_hyperarcs <= max_hyperarcs:
+        return None
+    return (
+        f"the AND/OR graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, "
+        f"too large to draw (at most {max_nodes} nodes and {max_hyperarcs} hyperarcs)"
+    )
+
+
 def draw_graph(
     graph: AndOrGraph,
     path: str | os.PathLike[str],
@@ -74,13 +86,13 @@ def draw_graph(
     fmt = DRAWING_FORMATS.get(Path(path).suffix.lower())
     if fmt is None:
         raise InputError(str(path), None, "expected a .svg, .png or .pdf file name")
-    if graph.n_nodes > max_nodes or graph.n_hyperarcs > max_hyperarcs:
+    too_large = too_large_to_draw(graph, max_nodes, max_hyperarcs)
+    if too_large is not None:
         raise InputError(
             str(path),
             None,
-            f"the AND/OR graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, "
-            f"too large to draw (at most {max_nodes} nodes and {max_hyperarcs} hyperarcs); "
-            "export it as Graphviz text (a .dot file, hyperarc.export.write_graph) instead",
+            f"{too_large}; export it as Graphviz text (a .dot file, "
+            "hyperarc.export.write_graph) instead",
         )
     if shutil.which("dot") is None:
         raise MissingTool(MISSING_DOT)

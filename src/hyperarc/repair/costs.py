@@ -372,6 +372,22 @@ def _improve_with_tree(
     return best
 
 
+def _sequence_of(
+    problem: RepairProblem,
+    re_tables: dict[frozenset[int], dict[int, dict[State, Entry]]],
+    best: _Best,
+) -> RepairSequence:
+    """The repair sequence `best` stands for: its disassembly tree with the directions chosen
+    in its fixed table, then the reassembly rebuilt from the kept tips' table."""
+    _, tree, kept, fixed, d_state, r_state = best
+    graph = problem.graph
+    chosen: list[tuple[tuple[str, int], str]] = []
+    _fixed_choices(graph, fixed, d_state, DISASSEMBLY, chosen)
+    reassembly = _rebuild(graph, re_tables[kept], 0, r_state, REASSEMBLY, chosen)
+    terminals = problem.reassembly_terminals(kept)
+    return RepairSequence(tree, reassembly, kept, terminals, tuple(chosen))
+
+
 def best_sequence_among(
     problem: RepairProblem,
     model: CostModel = FEWEST_OPERATIONS,
@@ -389,7 +405,7 @@ def best_sequence_among(
     graph = problem.graph
     costs = _Costs(graph, model)
     re_tables: dict[frozenset[int], dict[int, dict[State, Entry]]] = {}
-    best: tuple[float, SolutionTree, frozenset[int], _Fixed, State, State] | None = None
+    best: _Best | None = None
     seen = 0
     trees = (
         [disassembly]
@@ -403,13 +419,7 @@ def best_sequence_among(
         best = _improve_with_tree(problem, tree, model, costs, re_tables, best)
     if best is None:
         return None
-    total, chosen_tree, kept, fixed, d_state, r_state = best
-    chosen: list[tuple[tuple[str, int], str]] = []
-    _fixed_choices(graph, fixed, d_state, DISASSEMBLY, chosen)
-    reassembly = _rebuild(graph, re_tables[kept], 0, r_state, REASSEMBLY, chosen)
-    terminals = problem.reassembly_terminals(kept)
-    sequence = RepairSequence(chosen_tree, reassembly, kept, terminals, tuple(chosen))
-    return sequence, total, seen <= disassemblies
+    return _sequence_of(problem, re_tables, best), best[0], seen <= disassemblies
 
 
 # ------------------------------------------------------ best-first (big products)
@@ -501,7 +511,7 @@ def best_sequence_best_first(
     # Direction changes only add (weight >= 0), so the bound holds with them too.
     monotone = model.monotone
     re_tables: dict[frozenset[int], dict[int, dict[State, Entry]]] = {}
-    best: tuple[float, SolutionTree, frozenset[int], _Fixed, State, State] | None = None
+    best: _Best | None = None
     proven = False
     for seen, (tree, d_cost) in enumerate(disassemblies_by_cost(problem, model), start=1):
         if monotone and best is not None and 2 * d_cost >= best[0]:
@@ -515,9 +525,4 @@ def best_sequence_best_first(
         proven = True  # every disassembly tree was tried, each with its exact best reassembly
     if best is None:
         return None
-    total, tree, kept, fixed, d_state, r_state = best
-    chosen: list[tuple[tuple[str, int], str]] = []
-    _fixed_choices(graph, fixed, d_state, DISASSEMBLY, chosen)
-    reassembly = _rebuild(graph, re_tables[kept], 0, r_state, REASSEMBLY, chosen)
-    terminals = problem.reassembly_terminals(kept)
-    return RepairSequence(tree, reassembly, kept, terminals, tuple(chosen)), total, proven
+    return _sequence_of(problem, re_tables, best), best[0], proven
