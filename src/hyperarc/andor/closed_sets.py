@@ -42,6 +42,7 @@ from hyperarc.model.masks import (
     lowest_bit,
     n_words,
     popcounts,
+    reaches_all,
     row_keys,
     same_masks,
     words_of_ints,
@@ -136,9 +137,14 @@ class Enumeration:
             # The reverse sweep only tells early-settled splits apart; without it they get
             # a flood fill (a part touching every other one makes it as wide as the product).
             self.backward = None
+        # With a frontier too wide for states, partial splits are pruned by flood fills.
+        self.wide: UnionTable | None = None
         if self.forward.width > MAX_FRONTIER:
             # State keys pack the open slots into one integer: wider frontiers (rare: a
-            # product whose contact graph has no narrow ordering) leave it to the checkers.
+            # product whose contact graph has no narrow ordering) leave the final test to
+            # the checkers, and each step prunes by a flood fill instead (`_may_connect`).
+            assert graph is not None
+            self.wide = UnionTable(graph, n)
             graph, self.backward = None, None
             self.forward = Frontier(self.order, None, n)
         self.graph = graph
@@ -581,14 +587,16 @@ def _settle_blocking(
     dead: np.ndarray | None,
     unplaced: np.ndarray,
     w0: int,
-    unrelated: np.ndarray,
+    unrelated: np.ndarray | None,
     limits: tuple[Enumeration, int | None, int],
     done: list[tuple[np.ndarray, np.ndarray]],
 ) -> tuple[_Settled, int]:
     """Settle rows without connectivity: a row whose parts are all decided is a split when
     both sides are non-empty; a row whose undecided parts are unrelated by blocking
-    (`_unrelated_after`) is completed in every way at once (`_deal_out`, appended to `done`;
-    the count is returned). `limits` is the plan, the memory budget and the bytes held.
+    (`_unrelated_after`; None when the plan prunes by flood fills, which a completion in
+    2^r ways would bypass) is completed in every way at once (`_deal_out`, appended to
+    `done`; the count is returned). `limits` is the plan, the memory budget and the bytes
+    held.
     """
     plan, budget, held = limits
     inside, outside = placed.inside, placed.outside
@@ -599,6 +607,11 @@ def _settle_blocking(
     s = np.flatnonzero(ok)
     out.accept[s] = _nonempty(inside[s]) & _nonempty(outside[s])
     out.retire = settled if dead is None else settled | dead
+    if plan.wide is not None:
+        going = np.flatnonzero(~out.retire)
+        out.retire[going[~_may_connect(plan.wide, placed, going)]] = True
+    if unrelated is None:
+        return out, 0
     deal = np.flatnonzero(~out.retire & unrelated[placed.owner, k])
     if not len(deal):
         return out, 0
@@ -623,6 +636,22 @@ def _settle_blocking(
     done.append((d_owner[proper], d_in[proper]))
     out.retire[deal] = True
     return out, int(proper.sum())
+
+
+def _may_connect(table: UnionTable, placed: _Placed, rows: np.ndarray) -> np.ndarray:
+    """Whether each of `rows` can still end with both sides connected through `table`.
+
+    Each side ends between its decided parts and all but the other side's decided parts,
+    so its decided parts must lie in one connected piece of the latter (a flood fill).
+    """
+    if not len(rows):
+        return np.zeros(0, dtype=bool)
+    node, inside, outside = placed.node[rows], placed.inside[rows], placed.outside[rows]
+    ok = reaches_all(inside, node & ~outside, table)
+    sub = np.flatnonzero(ok)
+    if len(sub):
+        ok[sub] = reaches_all(outside[sub], node[sub] & ~inside[sub], table)
+    return ok
 
 
 def closed_sets(
@@ -655,7 +684,9 @@ def closed_sets(
     if uconn is not None and copies > 1:
         uconn = np.tile(uconn, (copies, 1))
     rows = _Rows(words, 2 * m * copies)
-    unrelated = _unrelated_after(chunk.nodes, reach, plan) if states is None else None
+    unrelated = (
+        _unrelated_after(chunk.nodes, reach, plan) if states is None and plan.wide is None else None
+    )
     done: list[tuple[np.ndarray, np.ndarray]] = []
     pool: list[tuple[np.ndarray, np.ndarray]] = []
     done_rows = 0
@@ -693,7 +724,6 @@ def closed_sets(
                 dead |= never
             settled = _settle_connected(k, chunk, placed, flags, dead, unplaced, w0, uconn)
         else:
-            assert unrelated is not None
             settled, dealt = _settle_blocking(
                 k,
                 chunk,
