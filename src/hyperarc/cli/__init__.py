@@ -22,6 +22,7 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
     batch,
     cad,
     feeder,
+    orient,
     peg,
     repair,
     report,

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -121,6 +122,15 @@ def build_graph(assembly: Assembly, max_nodes: int | None = None) -> AndOrGraph:
             )
 
         return generate(assembly, max_nodes=max_nodes, progress=report)
+
+
+def json_degrees(x: float) -> float:
+    """An angle in degrees for the JSON, without float noise (30.0, not 29.999999999999996).
+
+    >>> json_degrees(0.5235987755982988)
+    30.0
+    """
+    return round(math.degrees(x), 9)
 
 
 def print_json(data: Any) -> None:

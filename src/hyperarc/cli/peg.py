@@ -1,29 +1,24 @@
-"""CLI: `hyperarc peg` (peg-insertion configuration map) and `hyperarc orient` (orienting plans).
+"""CLI: `hyperarc peg` (peg-insertion configuration map).
 
 `peg` prints the rectangularised map of one compliant move (seed section V, Figs. 8-9) and, with
-``--plan``, the shortest sequence of moves found by the configuration-map search. `orient` prints
-the shortest sensorless plan that orients a polygonal part by parallel-jaw squeezes or
-push-grasps (Goldberg 1993) or by fences on a conveyor (the feeder design of issue 4).
+``--plan``, the shortest sequence of moves found by the configuration-map search.
 """
 
 from __future__ import annotations
 
 import json
 import math
-from enum import StrEnum
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, terminal_progress
+from hyperarc.cli.common import JsonOpt, json_degrees, terminal_progress
 from hyperarc.errors import InputError, ParameterError
 
 if TYPE_CHECKING:
-    from hyperarc.manipulation import grasp as sq
     from hyperarc.manipulation import peg as pegmod
-    from hyperarc.manipulation.geometry import Part
 
 _FLAG_OF_FIELD = {
     "width": "--width",
@@ -64,11 +59,6 @@ def _rounded(x: float) -> float:
     return round(float(x), 8)
 
 
-def _degrees(x: float) -> float:
-    """An angle in degrees for the JSON, without float noise (30.0, not 29.999999999999996)."""
-    return round(math.degrees(x), 9)
-
-
 def peg_report(
     setup: pegmod.PegSetup, move: pegmod.CompliantMove, symbolic: pegmod.PegMap
 ) -> dict[str, Any]:
@@ -87,9 +77,9 @@ def peg_report(
         },
         "move": {
             "direction": move.direction,
-            "direction_deg": _degrees(move.direction),
+            "direction_deg": json_degrees(move.direction),
             "cone": move.cone,
-            "cone_deg": _degrees(move.cone),
+            "cone_deg": json_degrees(move.cone),
             "start_height": move.start_height,
         },
         "input_bands": [
@@ -159,7 +149,7 @@ def peg_command(
             found = pegmod.plan_insertion(setup, candidates, max_moves=3, progress=progress)
         report["plan"] = {
             "moves": [
-                {"direction": m.direction, "direction_deg": _degrees(m.direction),
+                {"direction": m.direction, "direction_deg": json_degrees(m.direction),
                  "start_height": m.start_height}
                 for m in found.moves
             ],
@@ -194,90 +184,3 @@ def peg_command(
         typer.echo(f"plan ({len(found.moves)} moves): {steps}; inserts from {ranges}")
     for path in report.get("drawings", []):
         typer.echo(f"wrote {path}")
-
-
-class OrientBy(StrEnum):
-    squeeze = "squeeze"
-    push_grasp = "push-grasp"
-    fence = "fence"
-
-
-def orient_report(part: Part, by: str, plan: sq.OrientingPlan) -> dict[str, Any]:
-    from hyperarc.manipulation import grasp as sq
-
-    reference = sq.goldberg_plan(sq.action_function(part, by))
-    angles, total = [], 0.0
-    for r in plan.rotations:
-        total = (total + r) % (2 * math.pi)
-        angles.append(total)
-    # Angles in radians, as in every JSON output; each has a rounded `_deg` companion.
-    return {
-        "by": by,
-        "plan_length": plan.length,
-        "rotations": list(plan.rotations),
-        "rotations_deg": [_degrees(r) for r in plan.rotations],
-        "gripper_angles": angles,
-        "gripper_angles_deg": [_degrees(a) for a in angles],
-        "final_orientation": plan.final_orientation,
-        "final_orientation_deg": _degrees(plan.final_orientation),
-        "symmetry_period": plan.period,
-        "symmetry_period_deg": _degrees(plan.period),
-        "code_sets": [sorted(c) for c in plan.code_sets],
-        "goldberg_length": None if reference is None else reference.length,
-    }
-
-
-@app.command("orient")
-def orient_command(
-    part_file: Annotated[Path, typer.Argument(metavar="PART.yaml", help="Part file.")],
-    by: Annotated[OrientBy, typer.Option("--by", help="Operation family.")] = OrientBy.squeeze,
-    as_json: JsonOpt = False,
-    draw: Annotated[
-        Path | None, typer.Option("--draw", help="Folder for the plan picture.")
-    ] = None,
-) -> None:
-    """Shortest sensorless plan orienting a polygonal part (Goldberg 1993; seed section V)."""
-    from hyperarc.manipulation import grasp as sq
-    from hyperarc.readwrite.output import ensure_directory, write_with
-    from hyperarc.readwrite.part_file import load_part
-
-    if by is OrientBy.fence:
-        _orient_by_fence(part_file, as_json, draw)
-        return
-    part = load_part(part_file)
-    folder = ensure_directory(draw) if draw is not None else None
-    try:
-        plan = sq.orienting_plan(part, by.value)
-    except ValueError as exc:
-        raise InputError(str(part_file), None, str(exc)) from exc
-    report = {"part": part.name, **orient_report(part, by.value, plan)}
-    if folder is not None:
-        from hyperarc.drawing import peg as pegdraw
-
-        target = folder / f"squeeze_plan_{by.value}.png"
-        write_with(target, lambda p: pegdraw.draw_squeeze_plan(part, plan, p))
-        report["drawings"] = [str(target)]
-    if as_json:
-        typer.echo(json.dumps(report))
-        return
-    typer.echo(
-        f"{part.name}: {plan.length} {by.value} action(s) orient the part up to a symmetry of "
-        f"{math.degrees(plan.period):g} deg (Goldberg's algorithm: {report['goldberg_length']})"
-    )
-    for k, (rot, ang) in enumerate(zip(plan.rotations, report["gripper_angles"], strict=True)):
-        typer.echo(
-            f"  {k + 1}. turn the gripper by {math.degrees(rot):7.2f} deg "
-            f"(to {math.degrees(ang):7.2f} deg), {by.value}"
-        )
-    typer.echo(
-        f"final orientation: {math.degrees(plan.final_orientation):.2f} deg (part vs gripper)"
-    )
-    for path in report.get("drawings", []):
-        typer.echo(f"wrote {path}")
-
-
-def _orient_by_fence(part_file: Path, as_json: bool, draw: Path | None) -> None:
-    """Delegate to the fence-feeder design of issue 4: exactly `hyperarc feeder PART.yaml`."""
-    from hyperarc.cli.feeder import feeder_command
-
-    feeder_command(part_file=part_file, as_json=as_json, draw=draw)
