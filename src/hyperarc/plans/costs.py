@@ -426,42 +426,6 @@ def parse_side(assembly: Assembly, text: str) -> int:
     return mask
 
 
-def read_task_weights(assembly: Assembly, path: str | Path) -> TaskWeights:
-    """A weights file: a YAML/JSON mapping of tasks ``X|Y`` to numbers >= 0."""
-    from hyperarc.readwrite.assembly_file import load_document
-
-    source = str(path)
-    document = load_document(path)
-    if isinstance(document, dict) and set(document) == {"weights"}:
-        document = document["weights"]
-    if not isinstance(document, dict) or not document:
-        raise InputError(source, None, "expected a mapping of tasks 'X|Y' to numbers")
-    tasks: dict[tuple[int, int], float] = {}
-    names: dict[tuple[int, int], str] = {}
-    for key, value in document.items():
-        place = str(key)
-        sides = place.split("|")
-        if len(sides) != 2:
-            raise InputError(source, place, "expected a task 'X|Y' (two sides joined by '|')")
-        try:
-            first, second = (parse_side(assembly, s) for s in sides)
-        except KeyError as exc:
-            raise InputError(source, place, f"unknown part or subassembly {exc}") from None
-        if first == 0 or second == 0 or first & second:
-            raise InputError(source, place, "expected two non-empty sides without common parts")
-        if isinstance(value, bool) or not isinstance(value, int | float):
-            raise InputError(source, place, f"expected a number, got {value!r}")
-        if not (math.isfinite(value) and 0 <= value <= MAX_WEIGHT):
-            raise InputError(source, place, f"expected {WEIGHT_RANGE}, got {excerpt(value)}")
-        parent = first | second
-        key_masks = (parent, min(first, second))
-        if key_masks in tasks:
-            raise InputError(source, place, "task given twice")
-        tasks[key_masks] = float(value)
-        names[key_masks] = place
-    return TaskWeights(tasks, source, names)
-
-
 # ------------------------------------------------------------------ registry
 CostFactory = Callable[..., PlanCost]
 COSTS: dict[str, CostFactory] = {
@@ -537,6 +501,8 @@ def resolve_cost(
                 "a weights file needs the product to read its tasks",
                 parameter=parameter,
             )
+        from hyperarc.readwrite.weights_file import read_task_weights
+
         return read_task_weights(assembly, path)
     raise InputError(
         None,
@@ -575,3 +541,13 @@ def describe(cost: PlanCost) -> dict[str, Any]:
     if isinstance(cost, TaskWeights):
         out["file"] = cost.source
     return out
+
+
+def __getattr__(name: str) -> Any:
+    # `read_task_weights` moved to `hyperarc.readwrite.weights_file` (file reading lives in
+    # readwrite); the old import path keeps working without importing it eagerly (a cycle).
+    if name == "read_task_weights":
+        from hyperarc.readwrite.weights_file import read_task_weights
+
+        return read_task_weights
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
