@@ -14,6 +14,7 @@ from pathlib import Path
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.drawing.labels import PartLabels, part_labels
 from hyperarc.errors import LimitExceeded
+from hyperarc.model.assembly import Assembly
 from hyperarc.plans.costs import PlanCost
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.trees import SolutionTree, format_tree
@@ -235,22 +236,11 @@ def _view_layout(graph: AndOrGraph, labels: PartLabels) -> GraphLayout:
     return layout_graph(graph, lambda n: labels.node_label(graph.node_mask(n)))
 
 
-def assembly_report(
-    graph: AndOrGraph,
-    *,
-    source: str = "",
-    plans: int = DEFAULT_PLANS,
-    cost: str | PlanCost = "operations",
-    replace: str | Iterable[str] | None = None,
-    pictures: Iterable[Picture] = (),
-    cad_source: str | Path | None = None,
-) -> AssemblyReport:
-    """Build the report of `graph`'s product: counts, graph view (when small enough to
-    read), the `plans` cheapest plans under `cost` (a `hyperarc.plans.costs` name or cost)
-    with their steps, and the repair of `replace`. When the model came from the CAD file
-    `cad_source`, its pictures (exploded view, one per step) replay the cheapest plan."""
-    a = graph.assembly
-    labels = part_labels(a.parts)
+def _model_rows(
+    a: Assembly,
+) -> tuple[tuple[tuple[str, str, str], ...], tuple[tuple[str, str, str], ...]]:
+    """The product's tables: contacts (first, second, free directions) and attachments
+    (name, kind, parts)."""
     names = a.directions.names
     contacts = tuple(
         (
@@ -268,7 +258,13 @@ def assembly_report(
         )
         for t in a.attachments
     )
-    counts = {
+    return contacts, attachments
+
+
+def _counts(graph: AndOrGraph) -> dict[str, int]:
+    """The summary's numbers."""
+    a = graph.assembly
+    return {
         "parts": a.n_parts,
         "contacts": len(a.contacts),
         "attachments": len(a.attachments),
@@ -278,17 +274,38 @@ def assembly_report(
         "solution_trees": count_solution_trees(graph),
         "sequences": count_sequences(graph),
     }
+
+
+def _too_large_note(graph: AndOrGraph) -> str:
+    """The note shown instead of the graph view of a graph too large to read."""
+    return (
+        f"The graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, more than "
+        f"the view shows readably ({MAX_VIEW_NODES} nodes, {MAX_VIEW_ARCS} hyperarcs); "
+        "export it with `hyperarc graph FILE --out graph.dot` to explore it elsewhere."
+    )
+
+
+def assembly_report(
+    graph: AndOrGraph,
+    *,
+    source: str = "",
+    plans: int = DEFAULT_PLANS,
+    cost: str | PlanCost = "operations",
+    replace: str | Iterable[str] | None = None,
+    pictures: Iterable[Picture] = (),
+    cad_source: str | Path | None = None,
+) -> AssemblyReport:
+    """Build the report of `graph`'s product: counts, graph view (when small enough to
+    read), the `plans` cheapest plans under `cost` (a `hyperarc.plans.costs` name or cost)
+    with their steps, and the repair of `replace`. When the model came from the CAD file
+    `cad_source`, its pictures (exploded view, one per step) replay the cheapest plan."""
+    a = graph.assembly
+    labels = part_labels(a.parts)
+    contacts, attachments = _model_rows(a)
+    counts = _counts(graph)
     small = graph.n_nodes <= MAX_VIEW_NODES and graph.n_hyperarcs <= MAX_VIEW_ARCS
-    if small:
-        layout = _view_layout(graph, labels)
-        view_note = ""
-    else:
-        layout = None
-        view_note = (
-            f"The graph has {graph.n_nodes} nodes and {graph.n_hyperarcs} hyperarcs, more than "
-            f"the view shows readably ({MAX_VIEW_NODES} nodes, {MAX_VIEW_ARCS} hyperarcs); "
-            "export it with `hyperarc graph FILE --out graph.dot` to explore it elsewhere."
-        )
+    layout = _view_layout(graph, labels) if small else None
+    view_note = "" if small else _too_large_note(graph)
     views = tuple(cheapest_plan_views(graph, cost, plans))
     total = counts["solution_trees"]
     cost_name = cost if isinstance(cost, str) else cost.name

@@ -22,14 +22,14 @@ from hyperarc.manipulation.fences import Conveyor
 from hyperarc.manipulation.fences.feeder import FeederDesign, design_feeder
 from hyperarc.manipulation.fences.push import push_parts
 from hyperarc.manipulation.fences.supports import random_supports
-from hyperarc.manipulation.fences.verify import arc_excess
+from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess
 from hyperarc.manipulation.geometry import Part
 from hyperarc.report.assembly import Picture
 from hyperarc.report.html import picture_from_bytes
 
-# Simulated outcomes within this angle (radians) of the final band count as inside, as in
-# `hyperarc.manipulation.fences.verify` (the simulator integrates with a finite step).
-OUTCOME_TOLERANCE = 2e-3
+# Simulated outcomes within this angle (radians) of the final band count as inside: the
+# simulator integrates with a finite step; the same margin as `hyperarc simulate`'s checks.
+OUTCOME_TOLERANCE = DEFAULT_TOLERANCE
 HISTOGRAM_BIN_DEG = 2.0
 
 
@@ -161,30 +161,13 @@ def _histogram(design: FeederDesign, final: np.ndarray) -> bytes:
     return _figure_png(fig)
 
 
-def feeder_report(
-    part: Part,
-    *,
-    source: str = "",
-    conveyor: Conveyor | None = None,
-    fence_length: float | None = None,
-    angles: int = 180,
-    tolerance: float = math.radians(5.0),
-    samples: int = 1000,
-    seed: int = 0,
-) -> FeederReport:
-    """Design the feeder of `part` (`design_feeder`), simulate `samples` parts through it and
-    draw the pictures the page inlines. `fence_length=None` means ideal fences."""
+def _pictures(design: FeederDesign, final: np.ndarray) -> list[Picture]:
+    """The page's pictures, in order: the part, the first map and the product of the first
+    two, the layout on the belt, the histogram of `final` orientations, the search tree."""
     from hyperarc.drawing.configmap import draw_fence_map, draw_map_product, draw_search_tree
     from hyperarc.drawing.feeder import draw_feeder
 
-    design = design_feeder(
-        part, conveyor, fence_length=fence_length, angles=angles, tolerance=tolerance
-    )
-    _, final = simulate_outcomes(design, samples, seed)
-    lo, hi = design.final_orientation
-    excess = arc_excess(final, np.array(lo), np.array(hi), part.period)
-    inside = int((excess <= OUTCOME_TOLERANCE).sum())
-
+    part = design.part
     pictures = [picture_from_bytes("the part", _part_picture(part))]
     maps = design.fence_maps()
     if maps:
@@ -221,6 +204,31 @@ def feeder_report(
             _png(lambda p: draw_search_tree(design.search, p, title=f"{part.name}: search")),
         )
     )
+    return pictures
+
+
+def feeder_report(
+    part: Part,
+    *,
+    source: str = "",
+    conveyor: Conveyor | None = None,
+    fence_length: float | None = None,
+    angles: int = 180,
+    tolerance: float = math.radians(5.0),
+    samples: int = 1000,
+    seed: int = 0,
+) -> FeederReport:
+    """Design the feeder of `part` (`design_feeder`), simulate `samples` parts through it and
+    draw the pictures the page inlines. `fence_length=None` means ideal fences."""
+    design = design_feeder(
+        part, conveyor, fence_length=fence_length, angles=angles, tolerance=tolerance
+    )
+    _, final = simulate_outcomes(design, samples, seed)
+    lo, hi = design.final_orientation
+    excess = arc_excess(final, np.array(lo), np.array(hi), part.period)
+    inside = int((excess <= OUTCOME_TOLERANCE).sum())
+
+    pictures = _pictures(design, final)
     return FeederReport(
         title=part.name,
         source=source,

@@ -60,14 +60,33 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
     `label(node)` is the text drawn in node `node`'s box; it sets the box's width.
     """
     n = graph.n_nodes
+    rank, ranks = _ranks(graph)
+    widths = [len(label(node)) * CHAR_WIDTH + BOX_PADDING for node in range(n)]
+    _order_ranks(graph, ranks)
+    x, width = _pack(ranks, widths)
+    y = [MARGIN + BOX_HEIGHT / 2 + rank[node] * RANK_GAP for node in range(n)]
+    boxes = tuple(NodeBox(node, x[node], y[node], widths[node]) for node in range(n))
+    paths = _arc_paths(graph, x, y, widths)
+    height = MARGIN * 2 + BOX_HEIGHT + (len(ranks) - 1) * RANK_GAP
+    return GraphLayout(width + 2 * MARGIN, height, boxes, paths)
+
+
+def _ranks(graph: AndOrGraph) -> tuple[list[int], list[list[int]]]:
+    """Each node's rank (one per subassembly size, the product first) and the ranks' nodes."""
     sizes = [int(s) for s in graph.node_sizes]
     levels = sorted(set(sizes), reverse=True)
     rank_of = {size: r for r, size in enumerate(levels)}
     rank = [rank_of[s] for s in sizes]
     ranks: list[list[int]] = [[] for _ in levels]
-    for node in range(n):
+    for node in range(graph.n_nodes):
         ranks[rank[node]].append(node)
+    return rank, ranks
 
+
+def _order_ranks(graph: AndOrGraph, ranks: list[list[int]]) -> None:
+    """Reorder each rank in place by the barycentre of its neighbours, `SWEEPS` times down
+    (by parents) and up (by children)."""
+    n = graph.n_nodes
     parents: list[list[int]] = [[] for _ in range(n)]
     children: list[list[int]] = [[] for _ in range(n)]
     for arc in range(graph.n_hyperarcs):
@@ -75,8 +94,6 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
         for c in (int(graph.arc_base[arc]), int(graph.arc_moving[arc])):
             parents[c].append(p)
             children[p].append(c)
-
-    widths = [len(label(node)) * CHAR_WIDTH + BOX_PADDING for node in range(n)]
     order = [0.0] * n
     for row in ranks:
         _place(row, order)
@@ -96,8 +113,11 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
         sweep(ranks[1:], parents)
         sweep(list(reversed(ranks[:-1])), children)
 
-    # x: pack each rank left to right, then centre it under the widest rank.
-    x = [0.0] * n
+
+def _pack(ranks: list[list[int]], widths: list[float]) -> tuple[list[float], float]:
+    """x of each node: each rank packed left to right, then centred under the widest rank
+    (whose width is returned too)."""
+    x = [0.0] * len(widths)
     rank_width = []
     for row in ranks:
         cursor = 0.0
@@ -110,11 +130,16 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
         shift = MARGIN + (width - w) / 2
         for node in row:
             x[node] += shift
-    y = [MARGIN + BOX_HEIGHT / 2 + rank[node] * RANK_GAP for node in range(n)]
-    boxes = tuple(NodeBox(node, x[node], y[node], widths[node]) for node in range(n))
+    return x, width
 
+
+def _arc_paths(
+    graph: AndOrGraph, x: list[float], y: list[float], widths: list[float]
+) -> tuple[ArcPath, ...]:
+    """Each hyperarc's junction under its parent (spread along the box's bottom in the
+    order of its children's centres) and its three strokes."""
     paths: list[ArcPath | None] = [None] * graph.n_hyperarcs
-    for node in range(n):
+    for node in range(graph.n_nodes):
         arcs = list(graph.arcs_of(node))
         if not arcs:
             continue
@@ -133,8 +158,7 @@ def layout_graph(graph: AndOrGraph, label: Callable[[int], str]) -> GraphLayout:
                 _curve(jx, jy, x[base], y[base] - BOX_HEIGHT / 2),
                 _curve(jx, jy, x[moving], y[moving] - BOX_HEIGHT / 2),
             )
-    height = MARGIN * 2 + BOX_HEIGHT + (len(levels) - 1) * RANK_GAP
-    return GraphLayout(width + 2 * MARGIN, height, boxes, tuple(p for p in paths if p is not None))
+    return tuple(p for p in paths if p is not None)
 
 
 def graphviz_layout(graph: AndOrGraph) -> GraphLayout:
