@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -152,103 +153,13 @@ def draw_search_tree(
     Big trees are cut to the first ``max_nodes`` nodes in breadth-first order plus the path to
     the goal; the title says how many were left out.
     """
-    nodes = list(result.nodes)
-    keep = set(range(min(len(nodes), max_nodes)))
-    on_path = {n.index for n in result.path()}
-    keep |= on_path
-    # Keep parents of kept nodes so every drawn node hangs from the root.
-    for i in sorted(keep):
-        p = nodes[i].parent
-        while p is not None and p not in keep:
-            keep.add(p)
-            p = nodes[p].parent
-    shown = [n for n in nodes if n.index in keep]
-    levels: dict[int, list[Any]] = {}
-    for n in shown:
-        levels.setdefault(n.depth, []).append(n)
-    # Leaves get consecutive slots; a parent sits over its children (a tidy tree).
-    children: dict[int, list[Any]] = {}
-    for n in shown:
-        if n.parent is not None:
-            children.setdefault(n.parent, []).append(n)
-    x: dict[int, float] = {}
-    slot = [0.0]
-
-    def place(n: Any) -> float:
-        kids = children.get(n.index, [])
-        if not kids:
-            x[n.index] = slot[0]
-            slot[0] += 1.0
-        else:
-            xs = [place(k) for k in kids]
-            x[n.index] = 0.5 * (min(xs) + max(xs))
-        return x[n.index]
-
-    place(nodes[0])
-    width = max(slot[0], 1.0)
-    depth = max(levels)
-    sibling_rank = {k.index: r for kids in children.values() for r, k in enumerate(kids)}
-
-    def labelled(n: Any) -> bool:
-        """Pruned branches go unlabelled (their marker says enough) unless the tree is small:
-        at depth 3 and beyond their labels were what overlapped."""
-        return n.index in on_path or n.status != "pruned" or len(shown) <= 25
+    tree = _TreeLayout.of(result, max_nodes)
 
     def writer(tmp: Path) -> None:
-        fig, ax = plt.subplots(figsize=(min(2 + 0.55 * width, 40), 1.6 + 1.5 * depth), dpi=110)
-        for n in shown:
-            if n.parent is None:
-                continue
-            px, py = x[n.parent], -nodes[n.parent].depth
-            cx, cy = x[n.index], -n.depth
-            style = "-" if n.status != "pruned" else ":"
-            lw = 2.2 if n.index in on_path else 0.8
-            ax.plot(
-                [px, cx],
-                [py, cy],
-                style,
-                color="#444444" if n.status != "pruned" else "#aaaaaa",
-                lw=lw,
-            )
-            op = str(n.operation)
-            # Operations grouped with this one (same code set), by the engine or the caller.
-            others = len(n.alternatives) or len(getattr(n.operation, "group", ()) or ())
-            if others:
-                op += f" +{others}"
-            if labelled(n):
-                # Siblings' labels alternate along their edges so neighbours do not collide.
-                t = 0.38 if sibling_rank[n.index] % 2 else 0.62
-                ax.text(
-                    px + t * (cx - px),
-                    py + t * (cy - py),
-                    op,
-                    fontsize=6,
-                    ha="center",
-                    va="center",
-                    bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8},
-                )
-        for n in shown:
-            colour = _COLOURS.get(n.status, "#ffffff")
-            marker = "X" if n.status == "pruned" else "o"
-            ax.scatter(
-                [x[n.index]],
-                [-n.depth],
-                s=90 if n.index in on_path else 40,
-                c=colour,
-                marker=marker,
-                edgecolors="#222222",
-                linewidths=0.6,
-                zorder=3,
-            )
-            if labelled(n):
-                ax.text(
-                    x[n.index],
-                    -n.depth - 0.18,
-                    describe(n.state),
-                    fontsize=6,
-                    ha="center",
-                    va="top",
-                )
+        depth = tree.depth
+        fig, ax = plt.subplots(figsize=(min(2 + 0.55 * tree.width, 40), 1.6 + 1.5 * depth), dpi=110)
+        _draw_tree_edges(ax, tree)
+        _draw_tree_nodes(ax, tree, describe)
         for status, colour in _COLOURS.items():
             ax.scatter(
                 [],
@@ -258,11 +169,13 @@ def draw_search_tree(
                 label=status,
                 marker="X" if status == "pruned" else "o",
             )
-        left_out = len(nodes) - len(shown)
+        left_out = len(tree.nodes) - len(tree.shown)
         note = f" ({left_out} more nodes not drawn)" if left_out else ""
-        if len(shown) > 25:
+        if len(tree.shown) > 25:
             note += "; pruned branches unlabelled"
-        ax.set_title(f"{title}: {len(nodes)} nodes, {result.expanded} expanded{note}", fontsize=9)
+        ax.set_title(
+            f"{title}: {len(tree.nodes)} nodes, {result.expanded} expanded{note}", fontsize=9
+        )
         ax.legend(loc="lower left", fontsize=7, ncol=4)
         ax.set_yticks([-d for d in range(depth + 1)])
         ax.set_yticklabels([f"depth {d}" for d in range(depth + 1)], fontsize=7)
@@ -275,7 +188,125 @@ def draw_search_tree(
         plt.close(fig)
 
     write_with(path, writer)
-    return len(shown)
+    return len(tree.shown)
+
+
+@dataclass(frozen=True)
+class _TreeLayout:
+    """The nodes of a search tree that are drawn and where: leaves get consecutive slots and a
+    parent sits over its children (a tidy tree); ``x`` by node index, depth downwards."""
+
+    nodes: list[Any]
+    shown: list[Any]
+    on_path: set[int]
+    x: dict[int, float]
+    width: float
+    depth: int
+    sibling_rank: dict[int, int]
+
+    @classmethod
+    def of(cls, result: SearchResult[Any, Any], max_nodes: int) -> _TreeLayout:
+        nodes = list(result.nodes)
+        keep = set(range(min(len(nodes), max_nodes)))
+        on_path = {n.index for n in result.path()}
+        keep |= on_path
+        # Keep parents of kept nodes so every drawn node hangs from the root.
+        for i in sorted(keep):
+            p = nodes[i].parent
+            while p is not None and p not in keep:
+                keep.add(p)
+                p = nodes[p].parent
+        shown = [n for n in nodes if n.index in keep]
+        levels: dict[int, list[Any]] = {}
+        for n in shown:
+            levels.setdefault(n.depth, []).append(n)
+        children: dict[int, list[Any]] = {}
+        for n in shown:
+            if n.parent is not None:
+                children.setdefault(n.parent, []).append(n)
+        x: dict[int, float] = {}
+        slot = [0.0]
+
+        def place(n: Any) -> float:
+            kids = children.get(n.index, [])
+            if not kids:
+                x[n.index] = slot[0]
+                slot[0] += 1.0
+            else:
+                xs = [place(k) for k in kids]
+                x[n.index] = 0.5 * (min(xs) + max(xs))
+            return x[n.index]
+
+        place(nodes[0])
+        rank = {k.index: r for kids in children.values() for r, k in enumerate(kids)}
+        return cls(nodes, shown, on_path, x, max(slot[0], 1.0), max(levels), rank)
+
+    def labelled(self, n: Any) -> bool:
+        """Pruned branches go unlabelled (their marker says enough) unless the tree is small:
+        at depth 3 and beyond their labels were what overlapped."""
+        return n.index in self.on_path or n.status != "pruned" or len(self.shown) <= 25
+
+
+def _draw_tree_edges(ax: Any, tree: _TreeLayout) -> None:
+    """One line per drawn arc, labelled with its operation (``+k``: k grouped with it)."""
+    x, nodes = tree.x, tree.nodes
+    for n in tree.shown:
+        if n.parent is None:
+            continue
+        px, py = x[n.parent], -nodes[n.parent].depth
+        cx, cy = x[n.index], -n.depth
+        style = "-" if n.status != "pruned" else ":"
+        lw = 2.2 if n.index in tree.on_path else 0.8
+        ax.plot(
+            [px, cx],
+            [py, cy],
+            style,
+            color="#444444" if n.status != "pruned" else "#aaaaaa",
+            lw=lw,
+        )
+        op = str(n.operation)
+        # Operations grouped with this one (same code set), by the engine or the caller.
+        others = len(n.alternatives) or len(getattr(n.operation, "group", ()) or ())
+        if others:
+            op += f" +{others}"
+        if tree.labelled(n):
+            # Siblings' labels alternate along their edges so neighbours do not collide.
+            t = 0.38 if tree.sibling_rank[n.index] % 2 else 0.62
+            ax.text(
+                px + t * (cx - px),
+                py + t * (cy - py),
+                op,
+                fontsize=6,
+                ha="center",
+                va="center",
+                bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none", "alpha": 0.8},
+            )
+
+
+def _draw_tree_nodes(ax: Any, tree: _TreeLayout, describe: Callable[[Any], str]) -> None:
+    """One marker per drawn node, coloured by status, labelled with its state."""
+    for n in tree.shown:
+        colour = _COLOURS.get(n.status, "#ffffff")
+        marker = "X" if n.status == "pruned" else "o"
+        ax.scatter(
+            [tree.x[n.index]],
+            [-n.depth],
+            s=90 if n.index in tree.on_path else 40,
+            c=colour,
+            marker=marker,
+            edgecolors="#222222",
+            linewidths=0.6,
+            zorder=3,
+        )
+        if tree.labelled(n):
+            ax.text(
+                tree.x[n.index],
+                -n.depth - 0.18,
+                describe(n.state),
+                fontsize=6,
+                ha="center",
+                va="top",
+            )
 
 
 def _arcs(band: BoundingSet) -> tuple[tuple[float, float], ...]:

@@ -20,7 +20,9 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
@@ -62,90 +64,17 @@ def draw_feeder(
         raise ValueError("a feeder needs at least one fence to draw")
     if initial_orientations is None:
         initial_orientations = tuple(np.linspace(0.0, 2.0 * math.pi, 4, endpoint=False) + 0.3)
-    poses = simulate_feeder_paths(
-        part, fences, conveyor, initial_orientations, supports, outlines_per_fence
-    )
+    starts = initial_orientations
+    poses = simulate_feeder_paths(part, fences, conveyor, starts, supports, outlines_per_fence)
     segments = feeder_layout(part, fences, conveyor)
-    belt = conveyor.belt_direction()
-    across = np.array([-belt[1], belt[0]])
-
-    points = [np.asarray(p) for seg in segments for p in (seg.upstream, seg.downstream)]
-    points += [c for track in poses for _, c in track]
-    cloud = np.array(points)
-    a = part.radius
-    along_span = cloud @ belt
-    across_span = cloud @ across
-    b_lo, b_hi = along_span.min() - 3 * a, along_span.max() + 2 * a
-    c_lo, c_hi = across_span.min() - 2 * a, across_span.max() + 2 * a
+    frame = _BeltFrame.around(conveyor, segments, poses, part.radius)
 
     def writer(tmp: Path) -> None:
         fig, ax = plt.subplots(figsize=(11, 5.5))
-        corners = np.array(
-            [
-                b_lo * belt + c_lo * across,
-                b_hi * belt + c_lo * across,
-                b_hi * belt + c_hi * across,
-                b_lo * belt + c_hi * across,
-            ]
-        )
-        ax.add_patch(plt.Polygon(corners, closed=True, facecolor="#f1f1ec", edgecolor="#888"))
-        start = (b_lo + a) * belt + (c_hi - 0.8 * a) * across
-        ax.annotate(
-            "belt",
-            xy=start + 4 * a * belt,
-            xytext=start,
-            arrowprops={"arrowstyle": "-|>", "color": "#666"},
-            color="#666",
-            va="center",
-        )
-        for k, seg in enumerate(segments, start=1):
-            u = np.asarray(seg.upstream)
-            d = np.asarray(seg.downstream)
-            ax.plot([u[0], d[0]], [u[1], d[1]], color="#222", linewidth=3.5, solid_capstyle="butt")
-            f = seg.fence
-            normal = fence_normal(f.push_angle)
-            label_at = 0.5 * (u + d) - 1.2 * a * normal
-            length = "ideal" if f.length is None else f"L={f.length:.3g}"
-            ax.text(
-                label_at[0],
-                label_at[1],
-                f"{k}: {f.side}\n\u03c8={math.degrees(f.push_angle):.1f}\u00b0, {length}",
-                ha="center",
-                va="center",
-                fontsize=8,
-                bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "#aaa"},
-            )
-        for s, track in enumerate(poses):
-            colour = _COLOURS[s % len(_COLOURS)]
-            centres = np.array([c for _, c in track])
-            ax.plot(centres[:, 0], centres[:, 1], color=colour, linewidth=0.7, alpha=0.6)
-            for i, (theta, centre) in enumerate(track):
-                outline = part.outline_at(theta, (float(centre[0]), float(centre[1])))
-                first = i == 0
-                # Filled where the part comes in and goes out, outlines in between.
-                ends = first or i == len(track) - 1
-                ax.add_patch(
-                    plt.Polygon(
-                        outline,
-                        closed=True,
-                        facecolor=colour if ends else "none",
-                        alpha=0.45 if ends else 0.5,
-                        edgecolor=colour,
-                        linewidth=1.2 if ends else 0.6,
-                        label=(
-                            f"\u03b8\u2080 = {math.degrees(initial_orientations[s]):.0f}\u00b0"
-                            if first
-                            else None
-                        ),
-                    )
-                )
-        heading = title or f"Fence feeder for '{part.name}' (simulated, quasi-static)"
-        if final_orientation is not None:
-            lo, hi = (math.degrees(v) for v in final_orientation)
-            heading += f" \u2014 final orientation [{lo:.1f}\u00b0, {hi:.1f}\u00b0]"
-            if part.symmetry_order > 1:
-                heading += f" mod {math.degrees(part.period):.0f}\u00b0"
-        ax.set_title(heading, fontsize=10)
+        frame.draw(ax)
+        _draw_fences(ax, segments, part.radius)
+        _draw_parts(ax, part, poses, starts)
+        ax.set_title(_heading(part, title, final_orientation), fontsize=10)
         ax.set_aspect("equal")
         ax.autoscale_view()
         ax.legend(loc="lower right", fontsize=8)
@@ -156,3 +85,121 @@ def draw_feeder(
         plt.close(fig)
 
     write_with(path, writer)
+
+
+@dataclass(frozen=True)
+class _BeltFrame:
+    """The stretch of belt drawn: its direction, the across direction and the extents along
+    (``b``) and across (``c``) it, a margin of part radii ``a`` around fences and parts."""
+
+    belt: np.ndarray
+    across: np.ndarray
+    b_lo: float
+    b_hi: float
+    c_lo: float
+    c_hi: float
+    a: float
+
+    @classmethod
+    def around(
+        cls, conveyor: Conveyor, segments: Sequence[Any], poses: Sequence[Any], a: float
+    ) -> _BeltFrame:
+        belt = conveyor.belt_direction()
+        across = np.array([-belt[1], belt[0]])
+        points = [np.asarray(p) for seg in segments for p in (seg.upstream, seg.downstream)]
+        points += [c for track in poses for _, c in track]
+        cloud = np.array(points)
+        along_span = cloud @ belt
+        across_span = cloud @ across
+        return cls(
+            belt,
+            across,
+            along_span.min() - 3 * a,
+            along_span.max() + 2 * a,
+            across_span.min() - 2 * a,
+            across_span.max() + 2 * a,
+            a,
+        )
+
+    def draw(self, ax: Any) -> None:
+        """The belt as a grey band with its direction arrowed."""
+        belt, across, a = self.belt, self.across, self.a
+        corners = np.array(
+            [
+                self.b_lo * belt + self.c_lo * across,
+                self.b_hi * belt + self.c_lo * across,
+                self.b_hi * belt + self.c_hi * across,
+                self.b_lo * belt + self.c_hi * across,
+            ]
+        )
+        ax.add_patch(plt.Polygon(corners, closed=True, facecolor="#f1f1ec", edgecolor="#888"))
+        start = (self.b_lo + a) * belt + (self.c_hi - 0.8 * a) * across
+        ax.annotate(
+            "belt",
+            xy=start + 4 * a * belt,
+            xytext=start,
+            arrowprops={"arrowstyle": "-|>", "color": "#666"},
+            color="#666",
+            va="center",
+        )
+
+
+def _draw_fences(ax: Any, segments: Sequence[Any], a: float) -> None:
+    """Each fence as a thick segment, labelled with its number, side, push angle and length."""
+    for k, seg in enumerate(segments, start=1):
+        u = np.asarray(seg.upstream)
+        d = np.asarray(seg.downstream)
+        ax.plot([u[0], d[0]], [u[1], d[1]], color="#222", linewidth=3.5, solid_capstyle="butt")
+        f = seg.fence
+        normal = fence_normal(f.push_angle)
+        label_at = 0.5 * (u + d) - 1.2 * a * normal
+        length = "ideal" if f.length is None else f"L={f.length:.3g}"
+        ax.text(
+            label_at[0],
+            label_at[1],
+            f"{k}: {f.side}\n\u03c8={math.degrees(f.push_angle):.1f}\u00b0, {length}",
+            ha="center",
+            va="center",
+            fontsize=8,
+            bbox={"boxstyle": "round", "facecolor": "white", "edgecolor": "#aaa"},
+        )
+
+
+def _draw_parts(
+    ax: Any, part: Part, poses: Sequence[Any], initial_orientations: Sequence[float]
+) -> None:
+    """Each simulated part's track and outlines, one colour per initial orientation."""
+    for s, track in enumerate(poses):
+        colour = _COLOURS[s % len(_COLOURS)]
+        centres = np.array([c for _, c in track])
+        ax.plot(centres[:, 0], centres[:, 1], color=colour, linewidth=0.7, alpha=0.6)
+        for i, (theta, centre) in enumerate(track):
+            outline = part.outline_at(theta, (float(centre[0]), float(centre[1])))
+            first = i == 0
+            # Filled where the part comes in and goes out, outlines in between.
+            ends = first or i == len(track) - 1
+            ax.add_patch(
+                plt.Polygon(
+                    outline,
+                    closed=True,
+                    facecolor=colour if ends else "none",
+                    alpha=0.45 if ends else 0.5,
+                    edgecolor=colour,
+                    linewidth=1.2 if ends else 0.6,
+                    label=(
+                        f"\u03b8\u2080 = {math.degrees(initial_orientations[s]):.0f}\u00b0"
+                        if first
+                        else None
+                    ),
+                )
+            )
+
+
+def _heading(part: Part, title: str | None, final_orientation: tuple[float, float] | None) -> str:
+    heading = title or f"Fence feeder for '{part.name}' (simulated, quasi-static)"
+    if final_orientation is not None:
+        lo, hi = (math.degrees(v) for v in final_orientation)
+        heading += f" \u2014 final orientation [{lo:.1f}\u00b0, {hi:.1f}\u00b0]"
+        if part.symmetry_order > 1:
+            heading += f" mod {math.degrees(part.period):.0f}\u00b0"
+    return heading

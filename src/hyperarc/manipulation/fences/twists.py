@@ -12,6 +12,7 @@ is set out in `hyperarc.manipulation.fences.push`, which integrates these twists
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -30,52 +31,53 @@ class Twists:
     omega: np.ndarray
 
 
-def solve_twists(
-    points: np.ndarray,
-    pressures: np.ndarray,
-    contact: np.ndarray,
-    *,
-    tilt: np.ndarray | float = 0.0,
-    initial: np.ndarray | None = None,
-    iterations: int = 40,
-) -> Twists:
-    """Minimum-power twist of each part for a push at one contact point (Mason 1986).
+# Velocities below this are zero (a support point at the rotation centre).
+_FLOOR = 1e-100
+# Fractions of the Newton step tried beside the full one: near a kink of P the quadratic model
+# holds only very close by.
+_DAMPING = np.array([1.0, 0.5, 0.2, 0.05])
+# Iterations after which samples are tested for a minimum at a kink (rotation about a support).
+_SNAP_AFTER = (2, 6, 12, 24)
 
-    ``points`` ``(S, K, 2)`` and ``contact`` ``(S, 2)`` are in the fence frame relative to the
-    centre of mass; the force acts at the contact along ``f = (tilt, 1) / |(tilt, 1)|`` (tilt 0:
-    frictionless fence). Minimises ``P = sum_i p_i |u_i|`` over ``x = (vx, omega)`` after
-    eliminating ``vy`` by ``f . v_contact = const``; lengths should be of order one.
-    ``initial`` ``(S, 2)`` warm-starts ``x`` (a previous step's answer).
 
-    Each iteration tries a Newton step and, where it does not decrease ``P``, falls back on the
-    majorise-minimise (iteratively reweighted least squares) step, which always does: Newton
-    converges fast at a smooth minimum, the fallback makes steady progress near the cone-like
-    kinks of ``P``. A final exact subgradient test snaps samples whose minimum is a rotation
-    about a support point.
+@dataclass(frozen=True)
+class _Power:
+    """The frictional power ``P(x) = sum_i p_i |u_i|`` of a batch, ``x = (vx, omega)``.
+
+    ``u_i = A_i x + (0, 1)`` with ``A_i = [[1, alpha_i], [-k, beta_i]]``: the velocity of
+    support point i, scaled so that the force direction's component of the contact velocity is
+    fixed. Arrays are ``(S, K)`` (``k``: ``(S, 1)``); ``rows`` picks samples.
     """
-    count = pressures.shape[0]
-    k = np.broadcast_to(np.asarray(tilt, dtype=float), (count,))[:, None]
-    cx = contact[:, 0][:, None]
-    cy = contact[:, 1][:, None]
-    # u_i = A_i x + (0, 1) with A_i = [[1, alpha_i], [-k, beta_i]]: the velocity of support
-    # point i, scaled so that the force direction's component of the contact velocity is fixed.
-    alpha = -points[..., 1]
-    beta = points[..., 0] - cx + k * cy
-    x = np.zeros((count, 2)) if initial is None else np.array(initial, dtype=float)
-    floor = 1e-100
 
-    def velocities(xv: np.ndarray, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
+    pressures: np.ndarray
+    alpha: np.ndarray
+    beta: np.ndarray
+    k: np.ndarray
+
+    @classmethod
+    def at_contact(
+        cls, points: np.ndarray, pressures: np.ndarray, contact: np.ndarray, tilt: Any
+    ) -> _Power:
+        count = pressures.shape[0]
+        k = np.broadcast_to(np.asarray(tilt, dtype=float), (count,))[:, None]
+        cx = contact[:, 0][:, None]
+        cy = contact[:, 1][:, None]
+        return cls(pressures, -points[..., 1], points[..., 0] - cx + k * cy, k)
+
+    def velocities(self, xv: np.ndarray, rows: np.ndarray | slice) -> tuple[np.ndarray, np.ndarray]:
         vx = xv[:, 0][:, None]
         w = xv[:, 1][:, None]
-        return vx + alpha[rows] * w, 1.0 - k[rows] * vx + beta[rows] * w
+        return vx + self.alpha[rows] * w, 1.0 - self.k[rows] * vx + self.beta[rows] * w
 
-    def power(xv: np.ndarray, rows: np.ndarray | slice) -> np.ndarray:
-        ux, uy = velocities(xv, rows)
-        return np.einsum("sk,sk->s", pressures[rows], np.hypot(ux, uy))
+    def power(self, xv: np.ndarray, rows: np.ndarray | slice) -> np.ndarray:
+        ux, uy = self.velocities(xv, rows)
+        return np.einsum("sk,sk->s", self.pressures[rows], np.hypot(ux, uy))
 
-    def kink(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Rotation about the support point nearest to x, and whether it is the minimum."""
-        ux, uy = velocities(x[rows], rows)
+    def kink(self, xr: np.ndarray, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Rotation about the support point nearest to ``xr`` (the rows' current x), and
+        whether it is the minimum (an exact subgradient test)."""
+        alpha, beta, k = self.alpha, self.beta, self.k
+        ux, uy = self.velocities(xr, rows)
         j = np.argmin(np.hypot(ux, uy), axis=1)
         local = np.arange(len(rows))
         aj = alpha[rows, j]
@@ -85,12 +87,12 @@ def solve_twists(
         ok = np.abs(det_j) > 1e-12
         w = np.where(ok, -1.0 / np.where(ok, det_j, 1.0), 0.0)
         xj = np.stack([-aj * w, w], axis=1)
-        ux, uy = velocities(xj, rows)
+        ux, uy = self.velocities(xj, rows)
         norm = np.hypot(ux, uy)
         norm[local, j] = np.inf  # point j leaves the smooth part of the gradient
-        ex = ux / np.maximum(norm, floor)
-        ey = uy / np.maximum(norm, floor)
-        pr = pressures[rows]
+        ex = ux / np.maximum(norm, _FLOOR)
+        ey = uy / np.maximum(norm, _FLOOR)
+        pr = self.pressures[rows]
         gx = np.einsum("sk,sk->s", pr, ex - k[rows] * ey)
         gw = np.einsum("sk,sk->s", pr, alpha[rows] * ex + beta[rows] * ey)
         # Sticking iff A_j^T y = -g has a solution with |y| <= p_j (A_j^T = [[1, -k], [a_j, b_j]]).
@@ -100,30 +102,15 @@ def solve_twists(
         stuck = ok & (pj > 0) & (np.hypot(y1, y2) <= pj * (1.0 + 1e-9))
         return xj, stuck
 
-    damping = np.array([1.0, 0.5, 0.2, 0.05])
-    active = np.ones(count, dtype=bool)
-    stuck_any = np.zeros(count, dtype=bool)
-
-    def snap(rows: np.ndarray) -> None:
-        xj, stuck = kink(rows)
-        x[rows[stuck]] = xj[stuck]
-        active[rows[stuck]] = False
-        stuck_any[rows[stuck]] = True
-
-    if initial is not None:
-        snap(np.arange(count))  # a part pivoting on a support point mostly keeps pivoting on it
-    current = power(x, slice(None))
-    for iteration in range(iterations):
-        idx = np.flatnonzero(active)
-        if len(idx) == 0:
-            break
-        xa = x[idx]
-        pa = pressures[idx]
-        al = alpha[idx]
-        be = beta[idx]
-        ka = k[idx]
-        ux, uy = velocities(xa, idx)
-        n = np.maximum(np.hypot(ux, uy), floor)
+    def candidates(self, xa: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        """``(len(idx), 5, 2)`` trial points: damped Newton steps, then the majorise-minimise
+        step, from ``xa`` (the current x of samples ``idx``)."""
+        pa = self.pressures[idx]
+        al = self.alpha[idx]
+        be = self.beta[idx]
+        ka = self.k[idx]
+        ux, uy = self.velocities(xa, idx)
+        n = np.maximum(np.hypot(ux, uy), _FLOOR)
         ex = ux / n
         ey = uy / n
         q = pa / n
@@ -141,7 +128,6 @@ def solve_twists(
                 [(hww * gx - hxw * gw) / det, (-hxw * gx + hxx * gw) / det], axis=1
             )
         newton = np.where(np.isfinite(newton), newton, xa)
-        # Damped Newton steps too: near a kink the quadratic model holds only very close by.
         step = newton - xa
         # Majorise-minimise: minimise sum q_i |A_i x + (0, 1)|^2 / 2, a 2 x 2 linear system.
         mxx = np.einsum("sk,sk->s", q, 1.0 + ka * ka)
@@ -153,34 +139,101 @@ def solve_twists(
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             mm = np.stack([(mww * rx - mxw * rw) / mdet, (-mxw * rx + mxx * rw) / mdet], axis=1)
         mm = np.where(np.isfinite(mm), mm, xa)
-        candidates = np.concatenate(
-            [xa[:, None, :] + damping[None, :, None] * step[:, None, :], mm[:, None, :]], axis=1
+        return np.concatenate(
+            [xa[:, None, :] + _DAMPING[None, :, None] * step[:, None, :], mm[:, None, :]], axis=1
         )
+
+    def trial_powers(self, candidates: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        """``P`` at each candidate of `candidates` (samples ``idx``)."""
         cx_ = candidates[..., 0][..., None]
         cw_ = candidates[..., 1][..., None]
-        tx = cx_ + al[:, None, :] * cw_
-        ty = 1.0 - ka[:, None, :] * cx_ + be[:, None, :] * cw_
-        trial_power = np.einsum("sk,sck->sc", pa, np.hypot(tx, ty))
+        tx = cx_ + self.alpha[idx][:, None, :] * cw_
+        ty = 1.0 - self.k[idx][:, None, :] * cx_ + self.beta[idx][:, None, :] * cw_
+        return np.einsum("sk,sck->sc", self.pressures[idx], np.hypot(tx, ty))
+
+
+@dataclass
+class _Descent:
+    """The state of the minimisation: ``x`` per sample, which samples still move (``active``)
+    and which were found at a kink (``stuck``), and each sample's current power."""
+
+    power: _Power
+    x: np.ndarray
+    active: np.ndarray
+    stuck: np.ndarray
+    current: np.ndarray
+
+    def snap(self, rows: np.ndarray) -> None:
+        """Move the samples ``rows`` whose minimum is a rotation about a support point there."""
+        xj, stuck = self.power.kink(self.x[rows], rows)
+        self.x[rows[stuck]] = xj[stuck]
+        self.active[rows[stuck]] = False
+        self.stuck[rows[stuck]] = True
+
+    def iterate(self, idx: np.ndarray) -> None:
+        """One step of the active samples ``idx``: the best candidate if it lowers ``P``."""
+        xa = self.x[idx]
+        candidates = self.power.candidates(xa, idx)
+        trial_power = self.power.trial_powers(candidates, idx)
         best = np.argmin(trial_power, axis=1)
         local = np.arange(len(idx))
         take_newton = best == 0
         new_x = candidates[local, best]
         new_power = trial_power[local, best]
-        improved = new_power < current[idx]
+        improved = new_power < self.current[idx]
         new_x = np.where(improved[:, None], new_x, xa)
-        new_power = np.where(improved, new_power, current[idx])
-        x[idx] = new_x
-        gain = (current[idx] - new_power) / np.maximum(current[idx], floor)
-        current[idx] = new_power
+        new_power = np.where(improved, new_power, self.current[idx])
+        self.x[idx] = new_x
+        gain = (self.current[idx] - new_power) / np.maximum(self.current[idx], _FLOOR)
+        self.current[idx] = new_power
         # Newton steps converge quadratically; a tiny gain means done.
-        active[idx[(gain < 1e-13) | (take_newton & (gain < 1e-9))]] = False
-        if iteration in (2, 6, 12, 24):
-            snap(np.flatnonzero(active))
+        self.active[idx[(gain < 1e-13) | (take_newton & (gain < 1e-9))]] = False
+
+
+def solve_twists(
+    points: np.ndarray,
+    pressures: np.ndarray,
+    contact: np.ndarray,
+    *,
+    tilt: np.ndarray | float = 0.0,
+    initial: np.ndarray | None = None,
+    iterations: int = 40,
+) -> Twists:
+    """Minimum-power twist of each part for a push at one contact point (Mason 1986).
+
+    ``points`` ``(S, K, 2)`` and ``contact`` ``(S, 2)`` are in the fence frame relative to the
+    centre of mass; the force acts at the contact along ``f = (tilt, 1) / |(tilt, 1)|`` (tilt 0:
+    frictionless fence). Minimises ``P = sum_i p_i |u_i|`` over ``x = (vx, omega)`` after
+    eliminating ``vy`` by ``f . v_contact = const`` (`_Power`); lengths should be of order one.
+    ``initial`` ``(S, 2)`` warm-starts ``x`` (a previous step's answer).
+
+    Each iteration tries a Newton step and, where it does not decrease ``P``, falls back on the
+    majorise-minimise (iteratively reweighted least squares) step, which always does: Newton
+    converges fast at a smooth minimum, the fallback makes steady progress near the cone-like
+    kinks of ``P``. A final exact subgradient test snaps samples whose minimum is a rotation
+    about a support point.
+    """
+    count = pressures.shape[0]
+    power = _Power.at_contact(points, pressures, contact, tilt)
+    x = np.zeros((count, 2)) if initial is None else np.array(initial, dtype=float)
+    descent = _Descent(
+        power, x, np.ones(count, dtype=bool), np.zeros(count, dtype=bool), np.zeros(count)
+    )
+    if initial is not None:
+        descent.snap(np.arange(count))  # a part pivoting on a support point mostly keeps pivoting
+    descent.current = power.power(x, slice(None))
+    for iteration in range(iterations):
+        idx = np.flatnonzero(descent.active)
+        if len(idx) == 0:
+            break
+        descent.iterate(idx)
+        if iteration in _SNAP_AFTER:
+            descent.snap(np.flatnonzero(descent.active))
 
     # The minimum may be a kink (rotation about a support point): test the nearest one exactly.
-    snap(np.flatnonzero(~stuck_any))
+    descent.snap(np.flatnonzero(~descent.stuck))
 
-    kj = k[:, 0]
+    kj = power.k[:, 0]
     vx = x[:, 0]
     omega = x[:, 1]
     vy = 1.0 - kj * vx - omega * (contact[:, 0] - kj * contact[:, 1])

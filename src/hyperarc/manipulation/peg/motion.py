@@ -211,28 +211,37 @@ def _outcome_label(setup: PegSetup, x: float, z: float) -> str:
     return MISSED_LEFT if x < 0 else MISSED_RIGHT
 
 
-def simulate_direction(
-    setup: PegSetup, x0: float, start_height: float, theta: float, keep_path: bool = False
-) -> Rest:
-    """Compliant motion of the peg from ``(x0, z0)`` with actual velocity direction `theta`."""
-    g = boundary_geometry(setup)
-    poly, tangents, normals = g.vertices, g.tangents, g.normals
-    vx, vz = math.sin(theta), -math.cos(theta)
-    friction = setup.mu
-    n_edges = len(tangents)
+@dataclass(frozen=True)
+class _Motion:
+    """The peg moving along the unit direction ``(vx, vz)`` over a C-space boundary.
 
-    def vn(e: int) -> float:
-        return vx * normals[e][0] + vz * normals[e][1]
+    The contact rules of the seed's generalized damper with friction ``mu``: against an edge
+    the peg sticks when the velocity lies inside the friction cone, else it slides along.
+    """
 
-    def vt(e: int) -> float:
-        return vx * tangents[e][0] + vz * tangents[e][1]
+    g: _Geometry
+    vx: float
+    vz: float
+    friction: float
 
-    def sticks(e: int) -> bool:
-        return abs(vt(e)) <= friction * (-vn(e)) + 1e-12
+    def vn(self, e: int) -> float:
+        """Velocity along edge ``e``'s normal (negative: into the edge)."""
+        n = self.g.normals[e]
+        return self.vx * n[0] + self.vz * n[1]
 
-    def fly(px: float, pz: float, from_vertex: bool) -> tuple[float, float, int, float]:
+    def vt(self, e: int) -> float:
+        """Velocity along edge ``e``'s tangent."""
+        t = self.g.tangents[e]
+        return self.vx * t[0] + self.vz * t[1]
+
+    def sticks(self, e: int) -> bool:
+        return abs(self.vt(e)) <= self.friction * (-self.vn(e)) + 1e-12
+
+    def fly(self, px: float, pz: float, from_vertex: bool) -> tuple[float, float, int, float]:
+        """The first edge the free-flying peg hits: the point, the edge, where along it (0..1)."""
+        vx, vz, poly = self.vx, self.vz, self.g.vertices
         best_t, best_edge, best_s = math.inf, -1, 0.0
-        for e in range(n_edges):
+        for e in range(len(self.g.tangents)):
             (ax, az), (bx, bz) = poly[e], poly[e + 1]
             dx, dz = bx - ax, bz - az
             den = -vx * dz + vz * dx
@@ -243,12 +252,56 @@ def simulate_direction(
             s = (vx * rz - vz * rx) / den
             if t <= 1e-12 or s < -1e-12 or s > 1 + 1e-12 or (from_vertex and t < 1e-9):
                 continue
-            if t < best_t - 1e-12 or (abs(t - best_t) <= 1e-12 and vn(e) < vn(best_edge)):
+            if t < best_t - 1e-12 or (abs(t - best_t) <= 1e-12 and self.vn(e) < self.vn(best_edge)):
                 best_t, best_edge, best_s = t, e, s
         if best_edge < 0:
             raise RuntimeError("the peg left the workspace")
         return px + best_t * vx, pz + best_t * vz, best_edge, best_s
 
+    def landing(self, edge: int, s: float) -> tuple[str, int]:
+        """What a hit at ``s`` along ``edge`` leads to: ``("contact", edge)`` with the edge that
+        takes the load, ``("graze", vertex)`` (fly on past a convex vertex) or
+        ``("corner", vertex)`` (trapped in a concave corner)."""
+        if not (s <= 1e-12 or s >= 1 - 1e-12):
+            return "contact", edge
+        # landed on a vertex: which surface takes the load?
+        vertex = edge if s <= 1e-12 else edge + 1
+        n_edges = len(self.g.tangents)
+        pressed = [e for e in (vertex - 1, vertex) if 0 <= e < n_edges and self.vn(e) < -1e-12]
+        if not pressed:
+            return "graze", vertex
+        if len(pressed) == 2 and _concave(self.g, vertex):
+            return "corner", vertex
+        # on a convex tip the surface that opposes the motion most takes the load
+        return "contact", min(pressed, key=self.vn)
+
+    def slide(self, edge: int) -> tuple[int, str, int]:
+        """Slide along ``edge`` to its end: ``(vertex reached, what next, next edge)`` where
+        next is ``"leave"`` (fly off), ``"corner"`` (rest there) or ``"slide"`` (on ``nxt``)."""
+        forward = self.vt(edge) > 0
+        vertex = edge + 1 if forward else edge
+        nxt = edge + 1 if forward else edge - 1
+        if not 0 <= nxt < len(self.g.tangents):
+            raise RuntimeError("the peg slid off the workspace")
+        if self.vn(nxt) > 1e-12:
+            return vertex, "leave", nxt
+        along = self.vt(nxt)
+        away = along > 0 if forward else along < 0
+        if self.sticks(nxt) or not away:
+            return vertex, "corner", nxt
+        return vertex, "slide", nxt
+
+
+def simulate_direction(
+    setup: PegSetup, x0: float, start_height: float, theta: float, keep_path: bool = False
+) -> Rest:
+    """Compliant motion of the peg from ``(x0, z0)`` with actual velocity direction `theta`.
+
+    The peg flies until it hits the boundary (`_Motion.fly`), then sticks, slides to the
+    edge's end (`_Motion.slide`), flies off again, or rests in a corner.
+    """
+    g = boundary_geometry(setup)
+    motion = _Motion(g, math.sin(theta), -math.cos(theta), setup.mu)
     # a start on (or past) a wall is a peg resting against it
     px = min(max(float(x0), -setup.half_span + 1e-9), setup.half_span - 1e-9)
     pz = float(start_height)
@@ -259,42 +312,33 @@ def simulate_direction(
     edge = -1
     for _ in range(200):
         if state == "fly":
-            px, pz, edge, s = fly(px, pz, from_vertex)
+            px, pz, edge, s = motion.fly(px, pz, from_vertex)
             path.append((px, pz))
             events.append(("hit", edge))
             from_vertex = False
-            if s <= 1e-12 or s >= 1 - 1e-12:  # landed on a vertex: which surface takes the load?
-                vertex = edge if s <= 1e-12 else edge + 1
-                pressed = [e for e in (vertex - 1, vertex) if 0 <= e < n_edges and vn(e) < -1e-12]
-                if not pressed:
-                    from_vertex = True
-                    continue  # grazing a convex vertex: fly on
-                if len(pressed) == 2 and _concave(g, vertex):
-                    events.append(("corner", vertex))
-                    break
-                # on a convex tip the surface that opposes the motion most takes the load
-                edge = min(pressed, key=vn)
+            outcome, where = motion.landing(edge, s)
+            if outcome == "graze":
+                from_vertex = True
+                continue
+            if outcome == "corner":
+                events.append(("corner", where))
+                break
+            edge = where
             state = "contact"
         if state == "contact":
-            if sticks(edge):
+            if motion.sticks(edge):
                 events.append(("stick", edge))
                 break
-            forward = vt(edge) > 0
-            vertex = edge + 1 if forward else edge
-            px, pz = poly[vertex]
+            vertex, outcome, nxt = motion.slide(edge)
+            px, pz = g.vertices[vertex]
             path.append((px, pz))
             events.append(("slide", edge))
-            nxt = edge + 1 if forward else edge - 1
-            if not 0 <= nxt < n_edges:
-                raise RuntimeError("the peg slid off the workspace")
-            if vn(nxt) > 1e-12:
+            if outcome == "leave":
                 events.append(("leave", vertex))
                 state = "fly"
                 from_vertex = True
                 continue
-            along = vt(nxt)
-            away = along > 0 if forward else along < 0
-            if sticks(nxt) or not away:
+            if outcome == "corner":
                 events.append(("corner", vertex))
                 break
             edge = nxt
