@@ -13,8 +13,8 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
-from hyperarc.cli.batch import SchedulerOpt, WorkersOpt, check_dask_options, optional_dask_client
 from hyperarc.cli.common import JsonOpt, build_graph, open_product, print_json, terminal_progress
+from hyperarc.cli.parallel import SchedulerOpt, WorkersOpt, check_dask_options, optional_dask_client
 from hyperarc.errors import InputError, check_integer
 from hyperarc.schedule import (
     SEED_IMPROVEMENT,

@@ -17,12 +17,6 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.batch import (
-    SchedulerOpt,
-    WorkersOpt,
-    check_dask_options,
-    optional_dask_client,
-)
 from hyperarc.cli.common import JsonOpt, terminal_progress, with_radian_keys
 from hyperarc.cli.feeder import (
     AnglesOpt,
@@ -34,6 +28,12 @@ from hyperarc.cli.feeder import (
     check_tolerance_option,
     fence_length_option,
     push_angle_option,
+)
+from hyperarc.cli.parallel import (
+    SchedulerOpt,
+    WorkersOpt,
+    check_dask_options,
+    optional_dask_client,
 )
 from hyperarc.errors import InputError
 
