@@ -30,3 +30,7 @@ if [ ! -x .venv/bin/python ]; then
   python3 -m venv .venv
 fi
 .venv/bin/python -m pip install -q --disable-pip-version-check -e '.[dev,dask,mesh]'
+
+# Bytecode for hyperarc's own modules now: the editable install has none, and where
+# PYTHONDONTWRITEBYTECODE is set every command would compile them again (~0.1 s of start-up).
+.venv/bin/python -m compileall -q src >/dev/null

@@ -47,9 +47,21 @@ def test_help_loads_no_library_layer() -> None:
     modules = _loaded_after("--help")
     assert not _lazy_loaded(modules)
     assert not {"pydantic", "yaml", "hyperarc.readwrite.assembly_file"} & modules
+    # The command list needs no numerical code: no numpy, no planner behind an option default.
+    assert not {"numpy", "hyperarc.andor", "hyperarc.repair.replace", "hyperarc.schedule"} & modules
 
 
 def test_graph_of_an_assembly_file_loads_no_manipulation_or_drawing() -> None:
     modules = _loaded_after("graph", str(SATELLITE))
     assert "hyperarc.andor.generate" in modules  # it did run
     assert not _lazy_loaded(modules)
+    # Writers load for --out, explanations for dead ends (the satellite has none); the other
+    # commands' libraries not at all.
+    unused = {
+        "hyperarc.export",
+        "hyperarc.andor.explain",
+        "hyperarc.repair.replace",
+        "hyperarc.schedule",
+        "hyperarc.plans.best",
+    }
+    assert not unused & modules

@@ -8,6 +8,7 @@ with exit status 2 (the architecture notes: errors are part of the interface).
 from __future__ import annotations
 
 import contextlib
+import copy
 import signal
 import sys
 import threading
@@ -15,7 +16,7 @@ import warnings
 from collections.abc import Iterator
 from typing import Any
 
-from typer import Abort
+from typer import Abort, Typer
 
 from hyperarc.cli import (  # noqa: F401  (register commands)
     assembly,
@@ -105,7 +106,7 @@ def main(argv: list[str] | None = None) -> None:
 
     try:
         with _signals_as_exceptions(), _warnings_as_lines():
-            result = app(args=argv, prog_name="hyperarc", standalone_mode=False)
+            result = _app_for(argv)(args=argv, prog_name="hyperarc", standalone_mode=False)
     except Interrupted as stop:
         remove_pending_outputs()
         _fail(_SIGNAL_WORDS.get(stop.signum, "stopped"), _SIGNAL_STATUS_BASE + stop.signum)
@@ -127,6 +128,26 @@ def main(argv: list[str] | None = None) -> None:
         # Typer turns a KeyboardInterrupt it catches into this status without a word.
         _fail("interrupted", result)
     sys.exit(result if isinstance(result, int) else 0)
+
+
+def _app_for(argv: list[str] | None) -> Typer:
+    """The app with only the command that `argv` names registered.
+
+    On every run Typer reads the signature of each registered command and builds a converter
+    for each of its parameters, a good part of a short command's time (start-up, issue 12).
+    Without a command name first (no arguments, ``--help``, ``--version``) or with a name
+    that is none of ours, the whole app runs, so the command list and the errors are Typer's
+    usual ones; a command's own ``--help`` reads the same either way.
+    """
+    args = sys.argv[1:] if argv is None else argv
+    if not args or args[0].startswith("-"):
+        return app
+    chosen = [c for c in app.registered_commands if c.name == args[0]]
+    if len(chosen) != 1:
+        return app
+    narrow = copy.copy(app)
+    narrow.registered_commands = chosen
+    return narrow
 
 
 # Typer raises click's exception classes for bad command lines but does not export them, so

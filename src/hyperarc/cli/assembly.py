@@ -42,12 +42,13 @@ def graph_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Generate the complete AND/OR graph and print its size and plan counts."""
-    from hyperarc.andor.explain import explain_dead_ends
-    from hyperarc.export import GRAPH_SUFFIXES
     from hyperarc.plans.counting import count_sequences, count_solution_trees
 
-    if out is not None and out.suffix.lower() not in GRAPH_SUFFIXES:
-        raise InputError(str(out), None, "expected a .json, .graphml or .dot file name")
+    if out is not None:  # the writers load only when a file is asked for (start-up time)
+        from hyperarc.export import GRAPH_SUFFIXES
+
+        if out.suffix.lower() not in GRAPH_SUFFIXES:
+            raise InputError(str(out), None, "expected a .json, .graphml or .dot file name")
     assembly = open_product(file, contacts)
     start = time.perf_counter()
     graph = build_graph(assembly, max_nodes)
@@ -66,7 +67,7 @@ def graph_command(
         "seconds": round(seconds, 3),
     }
     # Why nodes have no feasible split (the product first): actionable lines, a few at most.
-    why = [e.summary() for e in explain_dead_ends(graph, limit=DEAD_ENDS_EXPLAINED)]
+    why = _dead_end_reasons(graph) if len(graph.dead_ends) else []
     if why:
         summary["dead_end_reasons"] = why
     if out is not None:
@@ -93,6 +94,13 @@ def graph_command(
 DEAD_ENDS_EXPLAINED = 3
 
 
+def _dead_end_reasons(graph: Any) -> list[str]:
+    """Why nodes have no feasible split (the product first): a few actionable lines."""
+    from hyperarc.andor.explain import explain_dead_ends
+
+    return [e.summary() for e in explain_dead_ends(graph, limit=DEAD_ENDS_EXPLAINED)]
+
+
 def _echo_dead_ends(why: list[str], n_dead: int, file: Path) -> None:
     for line in why:
         typer.echo(f"  dead end       {line}")
@@ -112,7 +120,6 @@ def plans_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Print solution trees (assembly plans) in the seed's list syntax."""
-    from hyperarc.andor.explain import explain_dead_ends
     from hyperarc.plans.counting import count_solution_trees
     from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
 
@@ -138,11 +145,7 @@ def plans_command(
                 for seq in linear_sequences(tree, limit=sequences)
             ]
         plans.append(entry)
-    why = (
-        [e.summary() for e in explain_dead_ends(graph, limit=DEAD_ENDS_EXPLAINED)]
-        if total == 0
-        else []
-    )
+    why = _dead_end_reasons(graph) if total == 0 else []
     if as_json:
         document: dict[str, Any] = {"solution_trees": total, "shown": len(plans), "plans": plans}
         if why:

@@ -18,7 +18,7 @@ from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import JsonOpt, build_graph, flag_of, open_product, terminal_progress
 from hyperarc.errors import InputError, check_number, excerpt
-from hyperarc.repair.replace import DEFAULT_MAX_STATES
+from hyperarc.repair.limits import DEFAULT_MAX_STATES
 
 if TYPE_CHECKING:
     from hyperarc.plans.trees import SolutionTree

@@ -7,7 +7,7 @@ prints and draws.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -16,14 +16,9 @@ from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import JsonOpt, build_graph, open_product, print_json, terminal_progress
 from hyperarc.cli.parallel import SchedulerOpt, WorkersOpt, check_dask_options, optional_dask_client
 from hyperarc.errors import InputError, check_integer
-from hyperarc.schedule import (
-    SEED_IMPROVEMENT,
-    STRATEGIES,
-    ScheduleReport,
-    ScheduleSetup,
-    monte_carlo,
-)
-from hyperarc.schedule.online import MAX_RUNS
+
+if TYPE_CHECKING:  # the library loads when a command runs, not for --help
+    from hyperarc.schedule import ScheduleReport
 
 
 def _tree_text(report: ScheduleReport) -> str:
@@ -42,6 +37,8 @@ def _tree_text(report: ScheduleReport) -> str:
 
 def schedule_document(report: ScheduleReport) -> dict[str, Any]:
     """The JSON object: `strategies` -> each with `mean_operations` and `improvement`."""
+    from hyperarc.schedule import SEED_IMPROVEMENT
+
     assembly = report.setup.graph.assembly
     return {
         "product": assembly.name,
@@ -70,6 +67,8 @@ def schedule_document(report: ScheduleReport) -> dict[str, Any]:
 
 
 def _human(doc: dict[str, Any]) -> str:
+    from hyperarc.schedule import STRATEGIES
+
     lines = [
         f"{doc['product'] or 'product'}: {doc['parts']} parts, {doc['runs']} random "
         f"presentations (seed {doc['seed']}), {doc['fixture_slots']} fixture slot(s)",
@@ -112,6 +111,9 @@ def schedule_command(
     workers: WorkersOpt = None,
 ) -> None:
     """Fixed sequence vs precedence diagram vs AND/OR graph with random part presentation."""
+    from hyperarc.schedule import ScheduleSetup, monte_carlo
+    from hyperarc.schedule.online import MAX_RUNS
+
     check_integer(runs, "runs", low=2, high=MAX_RUNS)  # the library's range, before any work
     if seed < 0:
         raise InputError("--seed", None, f"expected a seed >= 0, got {seed}")

@@ -51,14 +51,12 @@ from hyperarc.errors import InputError, LimitExceeded
 from hyperarc.model.assembly import Assembly, Attachment, bits
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.trees import SolutionTree, solution_trees
+from hyperarc.repair.limits import DEFAULT_MAX_STATES
 
 Phase = Literal["disassembly", "reassembly"]
 """The two halves of a repair: taking the product apart, and putting it back together."""
 DISASSEMBLY: Phase = "disassembly"
 REASSEMBLY: Phase = "reassembly"
-
-# Guard on the dynamic programmes: partial states (node, kept-tip set) kept in memory at once.
-DEFAULT_MAX_STATES = 200_000
 
 
 def check_states(states: int, max_states: int | None) -> None:

@@ -1,0 +1,6 @@
+"""Limits of repair planning that the command line shows as defaults, in a module that loads
+nothing else (so `hyperarc --help` does not load the planner)."""
+
+DEFAULT_MAX_STATES = 200_000
+"""Guard on the dynamic programmes: partial states (node, kept-tip set) kept in memory at
+once; past it they raise `LimitExceeded`."""
