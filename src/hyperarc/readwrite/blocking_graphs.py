@@ -87,6 +87,25 @@ def read_blocking_graphs(
         raise InputError(
             str(path), None, "expected a folder with GeomConstraints_POS_{X,Y,Z}.json files"
         )
+    graphs = _axis_graphs(folder)
+    parts, index = _parts(folder, graphs)
+    pairs = _blocking_pairs(folder, graphs, index)
+    contact_list = () if contacts is None else _contacts(contacts, index, contacts_source)
+    n = len(parts)
+    return Assembly(
+        parts=tuple(parts),
+        contacts=contact_list,
+        directions=AXES,
+        declared_hits=complete_hits(n, AXES, pairs),
+        contact_hits=tuple((0,) * n for _ in AXES),
+        stability="contacts",
+        name=name or (folder.parent.name if folder.name == "GroundTruth" else folder.name),
+        all_in_contact=contacts is None,
+    )
+
+
+def _axis_graphs(folder: Path) -> dict[str, dict[str, Any]]:
+    """The node-link document of each positive axis; every axis must have one."""
     graphs: dict[str, dict[str, Any]] = {}
     for direction, filename in AXIS_FILES.items():
         file = folder / filename
@@ -96,7 +115,12 @@ def read_blocking_graphs(
                 str(file), None, f"missing: every axis needs a blocking graph ({direction})"
             )
         graphs[direction] = _load(file)
-    # Parts in first-seen order across the files, so node names are stable.
+    return graphs
+
+
+def _parts(folder: Path, graphs: dict[str, dict[str, Any]]) -> tuple[list[str], dict[str, int]]:
+    """Parts in first-seen order across the files (so node names are stable), and their
+    indices."""
     parts: list[str] = []
     index: dict[str, int] = {}
     for direction, graph in graphs.items():
@@ -108,6 +132,13 @@ def read_blocking_graphs(
                 parts.append(pid)
     if not parts:
         raise InputError(str(folder / AXIS_FILES["+x"]), "nodes", "expected at least one part")
+    return parts, index
+
+
+def _blocking_pairs(
+    folder: Path, graphs: dict[str, dict[str, Any]], index: dict[str, int]
+) -> list[tuple[int, int, int]]:
+    """``(direction, i, j)`` for every link "i hits j translating along the direction"."""
     pairs: list[tuple[int, int, int]] = []
     for direction, graph in graphs.items():
         file = folder / AXIS_FILES[direction]
@@ -125,35 +156,27 @@ def read_blocking_graphs(
             if s == t:
                 raise InputError(str(file), f"links[{k}]", "a part cannot hit itself")
             pairs.append((d, index[s], index[t]))
-    contact_list: tuple[Contact, ...] = ()
-    if contacts is not None:
-        resolved = []
-        seen: dict[frozenset[int], int] = {}
-        for k, (a, b) in enumerate(contacts):
-            for pid in (a, b):
-                if pid not in index:
-                    raise InputError(contacts_source, f"[{k}]", f"unknown part {excerpt(pid)}")
-            if a == b:
-                raise InputError(contacts_source, f"[{k}]", f"part '{a}' is in contact with itself")
-            key = frozenset((index[a], index[b]))
-            if key in seen:
-                raise InputError(
-                    contacts_source, f"[{k}]", f"contact {a}-{b} already listed at [{seen[key]}]"
-                )
-            seen[key] = k
-            resolved.append(Contact(index[a], index[b]))
-        contact_list = tuple(resolved)
-    n = len(parts)
-    return Assembly(
-        parts=tuple(parts),
-        contacts=contact_list,
-        directions=AXES,
-        declared_hits=complete_hits(n, AXES, pairs),
-        contact_hits=tuple((0,) * n for _ in AXES),
-        stability="contacts",
-        name=name or (folder.parent.name if folder.name == "GroundTruth" else folder.name),
-        all_in_contact=contacts is None,
-    )
+    return pairs
+
+
+def _contacts(
+    contacts: list[tuple[str, str]], index: dict[str, int], source: str
+) -> tuple[Contact, ...]:
+    """The liaison graph's pairs as contacts: known parts, no self-contact, none twice."""
+    resolved = []
+    seen: dict[frozenset[int], int] = {}
+    for k, (a, b) in enumerate(contacts):
+        for pid in (a, b):
+            if pid not in index:
+                raise InputError(source, f"[{k}]", f"unknown part {excerpt(pid)}")
+        if a == b:
+            raise InputError(source, f"[{k}]", f"part '{a}' is in contact with itself")
+        key = frozenset((index[a], index[b]))
+        if key in seen:
+            raise InputError(source, f"[{k}]", f"contact {a}-{b} already listed at [{seen[key]}]")
+        seen[key] = k
+        resolved.append(Contact(index[a], index[b]))
+    return tuple(resolved)
 
 
 def read_contacts(path: str | Path) -> list[tuple[str, str]]:
