@@ -190,25 +190,37 @@ def _refuse(needed_bytes: int, budget: int, what: str) -> LimitExceeded:
     )
 
 
-def _unrelated_after(nodes: np.ndarray, reach: Reach, plan: Enumeration) -> np.ndarray:
-    """``F[s, k]``: whether no part of node s placed after step k reaches another of them.
+def _unrelated_after(chunk: _Chunk, reach: Reach, plan: Enumeration) -> np.ndarray:
+    """``K[v]``: the first step k such that no two parts of row v's node placed after step k
+    reach one another (the row's direction class), so for every step from K[v] on.
 
     Then every way of dealing those parts out is a closed set, so a partial split that
     reaches step k can be completed in all 2^r ways at once instead of in r more steps.
+    A backward sweep; a row drops out of it once two of its later parts are related.
     """
     steps = plan.forward.steps
-    out = np.ones((len(nodes), len(steps)), dtype=bool)
-    later = np.zeros_like(nodes)  # the parts of each node placed after step k
+    nodes = chunk.nodes
+    first = np.zeros(len(nodes), dtype=np.int64)
+    pending = np.ones(len(nodes), dtype=bool)  # rows with every later part unrelated so far
+    later = np.zeros_like(nodes)  # the parts of each row's node placed after step k
+    m = chunk.m
     for k in range(len(steps) - 2, -1, -1):
         step = steps[k + 1]
-        rows = np.flatnonzero((nodes[:, step.word] & step.bit) != 0)
-        out[:, k] = out[:, k + 1]
+        held_by = chunk.holders[k + 1]
+        rows = np.concatenate([held_by + c * m for c in range(chunk.copies)])
+        rows = rows[pending[rows]]
+        if not len(rows):
+            if not pending.any():
+                break
+            continue
         node_rows = nodes[rows]
         around = reach.down(rows, step.part, node_rows) | reach.up(rows, step.part, node_rows)
-        related = any_bits(around & later[rows])
-        out[rows, k] &= ~related
-        later[rows, step.word] |= step.bit
-    return out
+        related = _nonempty(around & later[rows])
+        gone = rows[related]
+        first[gone] = k + 1
+        pending[gone] = False
+        later[rows[~related], step.word] |= step.bit
+    return first
 
 
 def _deal_out(
@@ -238,11 +250,6 @@ def _nonempty(masks: np.ndarray) -> np.ndarray:
     for w in range(2, masks.shape[1]):
         acc |= masks[:, w]
     return acc != 0
-
-
-def _row_masks(chosen: np.ndarray) -> np.ndarray:
-    """A column of all-ones words where `chosen`, zero words elsewhere (to OR rows at once)."""
-    return (np.uint64(0) - chosen.astype(np.uint64))[:, None]
 
 
 # Bits of `_state_flags`, one small integer per frontier state.
@@ -490,30 +497,11 @@ def _state_flags(plan: Enumeration) -> np.ndarray:
     return plan.flags
 
 
-def _track_connectivity(
-    plan: Enumeration, k: int, chunk: _Chunk, placed: _Placed, unplaced: np.ndarray, w0: int
-) -> tuple[np.ndarray, np.ndarray]:
-    """Move each row's frontier state past step k; returns ``(flags, dead)``.
-
-    A side whose only component has closed is complete: its unplaced parts would be cut
-    off, so a row with one of them inside it dies, and otherwise every unplaced part joins
-    the other side (written into the row). `unplaced` holds words `w0:` of each row's
-    unplaced parts.
-    """
+def _track_connectivity(plan: Enumeration, k: int, chunk: _Chunk, placed: _Placed) -> np.ndarray:
+    """Move each row's frontier state past step k; returns the new states' `_state_flags`."""
     assert plan.states is not None
     placed.state = plan.states.place(k, placed.state, placed.side, chunk.open_now[placed.owner])
-    flags = _state_flags(plan)[placed.state]
-    dead = (flags & _DEAD) != 0
-    inside, outside = placed.inside[:, w0:], placed.outside[:, w0:]
-    full_i = (flags & _FULL_IN) != 0
-    if full_i.any():
-        dead |= full_i & _nonempty(inside & unplaced)
-        outside |= unplaced & ~inside & _row_masks(full_i)
-    full_o = (flags & _FULL_OUT) != 0
-    if full_o.any():
-        dead |= full_o & _nonempty(outside & unplaced)
-        inside |= unplaced & ~outside & _row_masks(full_o)
-    return flags, dead
+    return _state_flags(plan)[placed.state]
 
 
 def _never_cut_dead(plan: Enumeration, placed: _Placed) -> np.ndarray | None:
@@ -528,12 +516,14 @@ def _never_cut_dead(plan: Enumeration, placed: _Placed) -> np.ndarray | None:
 
 class _Settled:
     """What one step decides about its rows: accepted splits, splits for the flood-fill pool,
-    and which rows retire (accepted, pooled, dead or complete)."""
+    which rows retire (accepted, pooled, dead or complete), and which rows' unplaced parts
+    all join the inside (their splits' inside sets get them, see `_emit`)."""
 
     def __init__(self, n: int) -> None:
         self.accept = np.zeros(n, dtype=bool)
         self.pool = np.zeros(n, dtype=bool)
         self.retire = np.zeros(n, dtype=bool)
+        self.fill_in = np.zeros(n, dtype=bool)
 
 
 def _settle_connected(
@@ -557,12 +547,25 @@ def _settle_connected(
     also goes to the pool: one flood fill is cheaper than the remaining steps.
     """
     inside, outside = placed.inside[:, w0:], placed.outside[:, w0:]
-    not_in = unplaced & ~inside
-    not_out = unplaced & ~outside
+    # Whether each row has unplaced parts already inside, already outside, or undecided.
+    has_in = _nonempty(unplaced & inside)
+    has_out = _nonempty(unplaced & outside)
+    has_free = _nonempty(unplaced & ~(inside | outside))
+    # A side whose only component has closed is complete: its unplaced parts would be cut
+    # off (the row dies), and every other unplaced part goes to the other side. Such a row
+    # always retires below, so the move is only recorded in these flags.
+    full_i = (flags & _FULL_IN) != 0
+    dead = dead | full_i & has_in
+    has_out |= full_i & has_free
+    has_free &= ~full_i
+    full_o = (flags & _FULL_OUT) != 0
+    dead |= full_o & has_out
+    has_in |= full_o & has_free
+    has_free &= ~full_o
     complete = chunk.last[placed.owner] == k
     live = ~dead & ~complete
-    to_out = live & ~_nonempty(not_out)
-    to_in = live & ~_nonempty(not_in)
+    to_out = live & ~has_in & ~has_free
+    to_in = live & ~has_out & ~has_free
     out = _Settled(len(placed))
     out.accept = complete & ~dead & ((flags & _BOTH_ONE) != 0)
     forced = to_out | to_in
@@ -574,10 +577,36 @@ def _settle_connected(
             out.pool = one_side & ~rest_connected
         else:
             out.pool = one_side
-    by_blocking = live & ~forced & ~_nonempty(not_in & not_out)
+    by_blocking = live & ~forced & ~has_free
     out.pool |= by_blocking
     out.retire = dead | complete | forced | by_blocking
+    out.fill_in = to_in
     return out
+
+
+def _emit(
+    plan: Enumeration,
+    placed: _Placed,
+    chosen: np.ndarray,
+    fill_in: np.ndarray,
+    unplaced: np.ndarray,
+    w0: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(owner, inside)`` of the splits of rows `chosen`: the rows in `fill_in` get their
+    unplaced parts inside. With never-cut groups, splits cutting one are left out (tested on
+    the finished sides: the unplaced parts just added were not tested before)."""
+    rows = np.flatnonzero(chosen)
+    owner, inside = placed.owner[rows], placed.inside[rows]
+    fill = np.flatnonzero(fill_in[rows])
+    if len(fill):
+        inside[fill, w0:] |= unplaced[rows[fill]]
+    if plan.never_cut:
+        outside = placed.node[rows] & ~inside
+        keep = np.ones(len(rows), dtype=bool)
+        for m in plan.never_cut:
+            keep &= ~(_nonempty(inside & m) & _nonempty(outside & m))
+        owner, inside = owner[keep], inside[keep]
+    return owner, inside
 
 
 def _settle_blocking(
@@ -612,7 +641,7 @@ def _settle_blocking(
         out.retire[going[~_may_connect(plan.wide, placed, going)]] = True
     if unrelated is None:
         return out, 0
-    deal = np.flatnonzero(~out.retire & unrelated[placed.owner, k])
+    deal = np.flatnonzero(~out.retire & (unrelated[placed.owner] <= k))
     if not len(deal):
         return out, 0
     rest_free = placed.node[deal] & ~(inside[deal] | outside[deal])
@@ -685,7 +714,7 @@ def closed_sets(
         uconn = np.tile(uconn, (copies, 1))
     rows = _Rows(words, 2 * m * copies)
     unrelated = (
-        _unrelated_after(chunk.nodes, reach, plan) if states is None and plan.wide is None else None
+        _unrelated_after(chunk, reach, plan) if states is None and plan.wide is None else None
     )
     done: list[tuple[np.ndarray, np.ndarray]] = []
     pool: list[tuple[np.ndarray, np.ndarray]] = []
@@ -718,7 +747,8 @@ def closed_sets(
         w0 = plan.first_open_word[k]
         unplaced = placed.node[:, w0:] & ~step.placed[w0:]
         if states is not None:
-            flags, dead = _track_connectivity(plan, k, chunk, placed, unplaced, w0)
+            flags = _track_connectivity(plan, k, chunk, placed)
+            dead = (flags & _DEAD) != 0
             never = _never_cut_dead(plan, placed)
             if never is not None:
                 dead |= never
@@ -737,10 +767,10 @@ def closed_sets(
             )
             done_rows += dealt
         if settled.accept.any():
-            done.append((placed.owner[settled.accept], placed.inside[settled.accept]))
-            done_rows += int(settled.accept.sum())
+            done.append(_emit(plan, placed, settled.accept, settled.fill_in, unplaced, w0))
+            done_rows += len(done[-1][0])
         if settled.pool.any():
-            pool.append((placed.owner[settled.pool], placed.inside[settled.pool]))
+            pool.append(_emit(plan, placed, settled.pool, settled.fill_in, unplaced, w0))
         rows.store(
             placed.at, ~settled.retire, placed.owner, placed.inside, placed.outside, placed.state
         )
