@@ -27,15 +27,11 @@ from hyperarc.errors import check_integer
 def _levels(graph: AndOrGraph) -> list[tuple[int, int, int]]:
     """``(size, first node, end node)`` per size, smallest first (nodes are sorted by size)."""
     sizes = graph.node_sizes
-    out = []
-    start = 0
-    while start < len(sizes):
-        end = start
-        while end < len(sizes) and sizes[end] == sizes[start]:
-            end += 1
-        out.append((int(sizes[start]), start, end))
-        start = end
-    return out[::-1]
+    if not len(sizes):
+        return []
+    starts = np.flatnonzero(np.r_[True, sizes[1:] != sizes[:-1]])
+    ends = np.r_[starts[1:], len(sizes)]
+    return [(int(sizes[s]), int(s), int(e)) for s, e in zip(starts, ends, strict=True)][::-1]
 
 
 # Counts grow fast (a product's sequences pass 2^63 from about 17 parts), but most nodes are
@@ -59,11 +55,6 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
     small = np.zeros(graph.n_nodes, dtype=np.int64)  # as int64 while they fit, else 0
     leaves = sizes == 1
     counts[leaves], estimate[leaves], small[leaves] = 1, 1.0, 1
-    ways = (
-        _Interleavings(sizes[graph.arc_base] - 1, sizes[graph.arc_moving] - 1)
-        if interleave
-        else None
-    )
     with np.errstate(over="ignore", invalid="ignore"):  # inf and nan only send a level on
         for size, lo, hi in _levels(graph):
             a0, a1 = int(offsets[lo]), int(offsets[hi])
@@ -73,9 +64,10 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
             has_arcs = offsets[lo + 1 : hi + 1] > offsets[lo:hi]
             starts = (offsets[lo:hi] - a0)[has_arcs]
             idx = np.arange(lo, hi)[has_arcs]
+            ways = _Interleavings(size, sizes[base]) if interleave else None
             product = estimate[base] * estimate[moving]
             if ways is not None:
-                product *= ways.floats(a0, a1)
+                product *= ways.floats()
             sums = np.add.reduceat(product, starts)
             estimate[idx] = sums
             largest = sums.max()
@@ -84,12 +76,12 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
             elif largest < INT64_SAFE:
                 product_int = small[base] * small[moving]
                 if ways is not None:
-                    product_int *= ways.ints(a0, a1)
+                    product_int *= ways.ints()
                 small[idx] = np.add.reduceat(product_int, starts)
             else:
                 exact = counts[base] * counts[moving]
                 if ways is not None:
-                    exact *= ways.exact(a0, a1)
+                    exact *= ways.exact()
                 exact = np.add.reduceat(exact, starts)
                 counts[idx] = exact
                 fits = sums < INT64_SAFE  # nan (inf times a dead end's 0) does not
@@ -100,40 +92,36 @@ def _count(graph: AndOrGraph, interleave: bool) -> np.ndarray:
 
 
 class _Interleavings:
-    """Per hyperarc, C(p + q, p): the ways to interleave p and q operations.
+    """Per hyperarc of one level (parents of `size` parts), the ways to interleave the
+    operations of its two sides: C(size - 2, |base| - 1), as the base's |base| - 1 and the
+    moving side's |moving| - 1 = size - |base| - 1 operations interleave freely.
 
-    Each binomial is computed once per distinct (p, q) pair that occurs, so the work is sized
-    to the graph's hyperarcs, never to a table over every pair of sizes up to the part count;
-    hyperarcs read them by one integer key per pair, as floats, int64 (0 where too large) or
-    exact integers.
+    Each binomial is computed once per base size that occurs, and read by the base sizes as
+    floats, int64 (0 where too large; such a level is summed exactly) or exact integers.
     """
 
-    def __init__(self, p: np.ndarray, q: np.ndarray) -> None:
-        self.span = int(q.max()) + 1 if len(q) else 1
-        self.key = p.astype(np.int64) * self.span + q
-        size = (int(p.max()) + 1) * self.span if len(p) else 1
-        if size <= 4 * len(self.key) + 1024:  # mark a flat table: faster than a sort
-            present = np.zeros(size, dtype=bool)
-            present[self.key] = True
-            pairs = np.flatnonzero(present)
-        else:
-            pairs = np.unique(self.key)
-        values = [comb(k // self.span + k % self.span, k // self.span) for k in pairs.tolist()]
-        self.table = np.zeros(size, dtype=object)
-        self.table[pairs] = values
-        self.float_table = np.zeros(size, dtype=np.float64)
-        self.float_table[pairs] = [float(v) if v.bit_length() < 1000 else np.inf for v in values]
-        self.int_table = np.zeros(size, dtype=np.int64)
-        self.int_table[pairs] = [v if v < 2**63 else 0 for v in values]
+    def __init__(self, size: int, base_sizes: np.ndarray) -> None:
+        self.size = size
+        self.base_sizes = base_sizes
+        present = np.zeros(size, dtype=bool)
+        present[base_sizes] = True
+        self.which = np.flatnonzero(present)
+        self.values = [comb(size - 2, k - 1) for k in self.which.tolist()]
 
-    def floats(self, a0: int, a1: int) -> np.ndarray:
-        return self.float_table[self.key[a0:a1]]
+    def _table(self, dtype: type, values: list) -> np.ndarray:
+        table = np.zeros(self.size, dtype=dtype)
+        table[self.which] = values
+        return table[self.base_sizes]
 
-    def ints(self, a0: int, a1: int) -> np.ndarray:
-        return self.int_table[self.key[a0:a1]]
+    def floats(self) -> np.ndarray:
+        big = [float(v) if v.bit_length() < 1000 else np.inf for v in self.values]
+        return self._table(np.float64, big)
 
-    def exact(self, a0: int, a1: int) -> np.ndarray:
-        return self.table[self.key[a0:a1]]
+    def ints(self) -> np.ndarray:
+        return self._table(np.int64, [v if v < 2**63 else 0 for v in self.values])
+
+    def exact(self) -> np.ndarray:
+        return self._table(object, self.values)
 
 
 def tree_counts(graph: AndOrGraph) -> list[int]:
