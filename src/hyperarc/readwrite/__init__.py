@@ -1,4 +1,4 @@
-"""Reading and writing files: native assembly files, blocking graphs, parts, outputs.
+"""Reading and writing files: native assembly files, blocking graphs, parts, weights, outputs.
 
 `hyperarc.load` picks among these readers by what a path is; `read_product` is the native
 part of it (an assembly file or a blocking-graph folder, no CAD).
@@ -24,7 +24,9 @@ if TYPE_CHECKING:
         read_blocking_graphs,
         read_contacts,
     )
+    from hyperarc.readwrite.part_file import load_part, part_from_document
     from hyperarc.readwrite.products import read_product
+    from hyperarc.readwrite.weights_file import read_task_weights
 
 __getattr__, __dir__ = lazy_exports(
     __name__,
@@ -36,6 +38,9 @@ __getattr__, __dir__ = lazy_exports(
         "read_blocking_graphs": "hyperarc.readwrite.blocking_graphs",
         "read_contacts": "hyperarc.readwrite.blocking_graphs",
         "read_product": "hyperarc.readwrite.products",
+        "load_part": "hyperarc.readwrite.part_file",
+        "part_from_document": "hyperarc.readwrite.part_file",
+        "read_task_weights": "hyperarc.readwrite.weights_file",
     },
     globals(),
 )
@@ -44,8 +49,11 @@ __all__ = [
     "assembly_from_document",
     "assembly_schema",
     "find_blocking_folder",
+    "load_part",
+    "part_from_document",
     "read_assembly",
     "read_blocking_graphs",
     "read_contacts",
     "read_product",
+    "read_task_weights",
 ]
