@@ -71,3 +71,20 @@ def test_random_setups_every_execution_lies_in_the_rectangular_map(
         assert near_end or rest.label in symbolic.codes(band)
         out_low, out_high = peg.ends(symbolic.output(rest.label))
         assert out_low - 1e-9 <= rest.x <= out_high + 1e-9
+
+
+def test_output_band_reaches_the_starts_whose_friction_cone_edge_meets_a_vertex() -> None:
+    """A found case: with ``mu`` below the cone's half-angle the peg sticks on the surface only
+    for directions within ``atan(mu)`` of its normal, so the highest missed-left rest comes from
+    the start whose ray at ``atan(mu)`` meets the hole's corner. The map sampled only the cone
+    edges' rays and ended the missed-left band at -0.66773 while a peg rests at -0.66445."""
+    setup = peg.PegSetup(hole_width=2.328125, chamfer=0.0, mu=0.03125)
+    move = peg.CompliantMove(0.0, math.radians(2.0), 1.0)
+    symbolic = peg.peg_map(setup, move, grid=61)
+    rest = peg.simulate_direction(setup, -0.7, 1.0, math.atan(setup.mu) * 0.999)
+    assert rest.label == peg.MISSED_LEFT and rest.contacts[-1][0] == "stick"
+    for x0 in np.linspace(-0.72, -0.66, 241):
+        for theta in np.linspace(-move.cone, move.cone, 41):
+            rest = peg.simulate_direction(setup, float(x0), 1.0, float(theta))
+            low, high = peg.ends(symbolic.output(rest.label))
+            assert low - 1e-9 <= rest.x <= high + 1e-9, (x0, theta, rest)

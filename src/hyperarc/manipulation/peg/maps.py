@@ -31,6 +31,7 @@ from hyperarc.manipulation.peg.motion import (
     PegSetup,
     boundary_geometry,
     final_positions,
+    fixed_critical_directions,
 )
 
 # --------------------------------------------------------------------------------------------
@@ -110,10 +111,15 @@ def peg_map(setup: PegSetup, move: CompliantMove, grid: int = 121) -> PegMap:
     # The reachable set changes where a cone edge's sight line crosses a C-space vertex; a
     # band between two such starts can be narrower than the grid, so sample either side of
     # each of them too (else a grid cell holding two changes loses the band between them).
+    # The same holds for the directions inside the cone where a contact changes whatever the
+    # start (a friction cone's edge: sticking against sliding): the highest final x of a band
+    # can come from the start whose such ray meets a vertex.
     z0 = move.start_height
+    low, high = move.direction - move.cone, move.direction + move.cone
+    rays = [low, high] + [d for d in fixed_critical_directions(setup) if low < d < high]
     for vx, vz in boundary_geometry(setup).vertices:
         if abs(vz) < WALL_TOP / 2:
-            for theta in (move.direction - move.cone, move.direction + move.cone):
+            for theta in rays:
                 x = vx - (z0 - vz) * math.tan(theta)  # start whose ray hits the vertex
                 xs_set.update(v for v in (x - 1e-7, x + 1e-7) if inside[0] <= v <= inside[1])
     xs = np.array(sorted(xs_set))

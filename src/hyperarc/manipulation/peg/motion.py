@@ -350,7 +350,7 @@ def simulate_direction(
 
 
 @functools.lru_cache(maxsize=4096)
-def _fixed_critical_directions(setup: PegSetup) -> tuple[float, ...]:
+def fixed_critical_directions(setup: PegSetup) -> tuple[float, ...]:
     """Critical directions that do not depend on the start: vertex to vertex, friction cones."""
     g = boundary_geometry(setup)
     finite = [p for p in g.vertices if abs(p[1]) < WALL_TOP / 2]
@@ -373,7 +373,7 @@ def critical_directions(setup: PegSetup, x0: float, start_height: float) -> list
     sight = [
         math.atan2(px - x0, start_height - pz) for px, pz in g.vertices if abs(pz) < WALL_TOP / 2
     ]
-    return sight + list(_fixed_critical_directions(setup))
+    return sight + list(fixed_critical_directions(setup))
 
 
 @dataclass(frozen=True)
