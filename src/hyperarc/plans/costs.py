@@ -184,7 +184,7 @@ class _Base:
     direction_change = 0.0
     exact_bound = False
     # Repair's best-first search may stop early under costs for which a reassembly never
-    # costs less than the disassembly before it (see hyperarc.repair.costs).
+    # costs less than the disassembly before it (see hyperarc.repair.best).
     repair_monotone: ClassVar[bool] = False
     # The bound is a sum of totals every complete disassembly pays, so for pieces P_i inside
     # a node, bound(node) - sum bound(P_i) bounds the cost of joining them (AO* replanning).

@@ -7,16 +7,14 @@ from typing import TYPE_CHECKING
 from hyperarc.lazy import lazy_exports
 
 if TYPE_CHECKING:
-    from hyperarc.repair.costs import (
-        COST_MODELS,
-        FEWEST_OPERATIONS,
-        CostModel,
+    from hyperarc.repair.best import (
         best_sequence,
         best_sequence_among,
         best_sequence_best_first,
         disassemblies_by_cost,
         sequence_cost,
     )
+    from hyperarc.repair.costs import COST_MODELS, FEWEST_OPERATIONS, CostModel
     from hyperarc.repair.replace import (
         DISASSEMBLY,
         REASSEMBLY,
@@ -48,11 +46,11 @@ __getattr__, __dir__ = lazy_exports(
         "COST_MODELS": "hyperarc.repair.costs",
         "FEWEST_OPERATIONS": "hyperarc.repair.costs",
         "CostModel": "hyperarc.repair.costs",
-        "best_sequence": "hyperarc.repair.costs",
-        "best_sequence_among": "hyperarc.repair.costs",
-        "best_sequence_best_first": "hyperarc.repair.costs",
-        "disassemblies_by_cost": "hyperarc.repair.costs",
-        "sequence_cost": "hyperarc.repair.costs",
+        "best_sequence": "hyperarc.repair.best",
+        "best_sequence_among": "hyperarc.repair.best",
+        "best_sequence_best_first": "hyperarc.repair.best",
+        "disassemblies_by_cost": "hyperarc.repair.best",
+        "sequence_cost": "hyperarc.repair.best",
         "DISASSEMBLY": "hyperarc.repair.replace",
         "REASSEMBLY": "hyperarc.repair.replace",
         "Mode": "hyperarc.repair.replace",

@@ -15,14 +15,13 @@ from dataclasses import dataclass
 from hyperarc.errors import LimitExceeded
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.progress import StepProgress
-from hyperarc.repair.costs import (
-    FEWEST_OPERATIONS,
-    CostModel,
+from hyperarc.repair.best import (
     best_sequence,
     best_sequence_among,
     best_sequence_best_first,
     sequence_cost,
 )
+from hyperarc.repair.costs import FEWEST_OPERATIONS, CostModel
 from hyperarc.repair.replace import (
     DEFAULT_MAX_STATES,
     ReassemblyCase,
