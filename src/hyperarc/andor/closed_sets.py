@@ -892,7 +892,6 @@ def separable_splits(
         down = np.concatenate([reach_within(words, h, n) for h in along_d])
         up = np.concatenate([reach_within(words, h, n) for h in along_o])
         reach = Reach(m, tables=(down, up))
-    virtual = np.tile(words, (len(classes), 1))
     uconn = None
     if plan.backward is not None:
         assert plan.back_states is not None
@@ -902,18 +901,21 @@ def separable_splits(
     if len(pool_owner):
         assert plan.table is not None
         ok = connected(pool_sets, plan.table)
-        ok &= connected(virtual[pool_owner] & ~pool_sets, plan.table)
+        ok &= connected(words[pool_owner % m] & ~pool_sets, plan.table)
         owner = np.concatenate([owner, pool_owner[ok]])
         sets = np.concatenate([sets, pool_sets[ok]])
     along, owner = np.divmod(owner, m)
     parent = words[owner]
+    # The moving side is the one without the parent's lowest part: the closed set itself,
+    # or its complement, which leaves along the opposite directions.
     holds_low = any_bits(sets & low[owner])
-    moving = np.where(holds_low[:, None], parent ^ sets, sets)
+    sets ^= np.where(holds_low[:, None], parent, np.uint64(0))
     along_d_bits = [sum(1 << d for d in c) for c in classes]
     along_o_bits = [sum(1 << opposite[d] for d in c) for c in classes]
     for c, symmetric in enumerate(plan.symmetric):
         if symmetric:  # each split of the class was found once, with either side inside
             along_d_bits[c] = along_o_bits[c] = along_d_bits[c] | along_o_bits[c]
-    bit_d = np.array(along_d_bits, dtype=np.uint64)[along]
-    bit_o = np.array(along_o_bits, dtype=np.uint64)[along]
-    return _merge_directions(owner, moving, np.where(holds_low, bit_o, bit_d))
+    # Row 2c + h of the table: class c's bits when the set holds the lowest part (h = 1) or not.
+    pairs = zip(along_d_bits, along_o_bits, strict=True)
+    table = np.array([b for pair in pairs for b in pair], dtype=np.uint64)
+    return _merge_directions(owner, sets, table[2 * along + holds_low])
