@@ -1,4 +1,5 @@
-"""Pieces shared by the CLI modules: reading a product, building its graph with progress."""
+"""Pieces shared by the CLI modules: reading a product, building its graph with progress,
+the ``--json`` option and JSON printing (exact counts, degrees, ``_rad`` twins), warnings."""
 
 from __future__ import annotations
 
