@@ -1,12 +1,13 @@
 """AND/OR-graph generation benchmark: real products and synthetic families.
 
-Prints one table: parts, nodes, hyperarcs, seconds for generation plus the two counts,
-hyperarcs per second, peak traced memory (numpy and Python allocations, from a second run
-under tracemalloc), and side by side the previous code's seconds on the same input (a source
-tree given with --previous, for example a worktree of an older commit, run in a subprocess
-with a time limit; '>' means it did not finish) and the brute-force reference's seconds.
-Every case runs in this one command, so the ratios compare like with like on a shared
-machine.
+Prints one table: parts, nodes, hyperarcs, seconds for generation plus the two counts (wall
+clock and CPU time of this process), hyperarcs per second (wall), peak traced memory (numpy
+and Python allocations, from a second run under tracemalloc), and side by side the previous
+code's CPU seconds on the same input (a source tree given with --previous, for example a
+worktree of an older commit, run in a subprocess with a time limit; '>' means it did not
+finish), the ratio of the two CPU times, and the brute-force reference's seconds. Every case
+runs in this one command, so the ratios compare like with like on a shared machine; CPU time
+moves less than wall time when other jobs share the cores.
 
     git worktree add /tmp/hyperarc-before 858f5fe
     .venv/bin/python benchmarks/andor_bench.py --previous /tmp/hyperarc-before [--quick]
@@ -22,6 +23,7 @@ import sys
 import time
 import tracemalloc
 from pathlib import Path
+from typing import NamedTuple
 
 from hyperarc.andor import generate
 from hyperarc.plans.counting import count_sequences, count_solution_trees
@@ -65,39 +67,54 @@ from andor_bench import build
 from hyperarc.andor import generate
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 a = build({expression!r})
-t = time.perf_counter()
+t, c = time.perf_counter(), time.process_time()
 g = generate(a)
 count_solution_trees(g)
 count_sequences(g)
-print(json.dumps([g.n_nodes, g.n_hyperarcs, time.perf_counter() - t]))
+print(json.dumps([g.n_nodes, g.n_hyperarcs, time.perf_counter() - t, time.process_time() - c]))
 """
 
 
-def _run_python(code: str, limit: float, env: dict[str, str] | None = None) -> str | None:
-    """Standard output of `code` run by this Python from the checkout, or None past `limit`."""
+class Unfinished(NamedTuple):
+    """A subprocess stopped at the time limit, with the CPU seconds it had used by then."""
+
+    cpu: float
+
+
+def _run_python(code: str, limit: float, env: dict[str, str] | None = None) -> str | Unfinished:
+    """Standard output of `code` run by this Python from the checkout, or `Unfinished` past
+    `limit` seconds of wall time."""
+    child = subprocess.Popen(
+        [sys.executable, "-c", code],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        env=env,
+        cwd=ROOT,
+    )
     try:
-        done = subprocess.run(
-            [sys.executable, "-c", code],
-            capture_output=True,
-            text=True,
-            timeout=limit,
-            check=True,
-            env=env,
-            cwd=ROOT,
-        )
+        out, err = child.communicate(timeout=limit)
     except subprocess.TimeoutExpired:
-        return None
-    return done.stdout
+        child.kill()
+        usage = os.wait4(child.pid, 0)[2]  # reaped here, so its CPU time can be read
+        child.returncode = -9
+        for pipe in (child.stdout, child.stderr):
+            if pipe is not None:
+                pipe.close()
+        return Unfinished(usage.ru_utime + usage.ru_stime)
+    if child.returncode:
+        raise subprocess.CalledProcessError(child.returncode, code, out, err)
+    return out
 
 
-def previous_seconds(source: Path, expression: str, limit: float) -> tuple[float, int] | None:
-    """Seconds and hyperarcs of the code in `source` (a source tree) on the same case."""
+def previous_seconds(source: Path, expression: str, limit: float) -> tuple[float, int] | Unfinished:
+    """CPU seconds and hyperarcs of the code in `source` (a source tree) on the same case."""
     code = _MEASURE.format(bench=str(ROOT / "benchmarks"), expression=expression)
     out = _run_python(code, limit, env={**os.environ, "PYTHONPATH": str(source / "src")})
-    if out is None:
-        return None
-    _, arcs, seconds = json.loads(out.splitlines()[-1])
-    return seconds, arcs
+    if isinstance(out, Unfinished):
+        return out
+    _, arcs, _, cpu = json.loads(out.splitlines()[-1])
+    return cpu, arcs
 
 
 def brute_force_seconds(expression: str, limit: float) -> float | None:
@@ -108,7 +125,7 @@ def brute_force_seconds(expression: str, limit: float) -> float | None:
         "print(time.perf_counter() - t)"
     )
     out = _run_python(code, limit)
-    if out is None:
+    if isinstance(out, Unfinished):
         return None
     return float(out.strip())
 
@@ -131,18 +148,18 @@ def main() -> None:
     )
     args = parser.parse_args()
     header = (
-        f"{'case':<26}{'parts':>6}{'nodes':>8}{'hyperarcs':>11}{'seconds':>9}{'arcs/s':>11}"
-        f"{'peak MB':>9}{'prev s':>9}{'prev/new':>9}{'brute s':>9}"
+        f"{'case':<26}{'parts':>6}{'nodes':>8}{'hyperarcs':>11}{'seconds':>9}{'cpu s':>8}"
+        f"{'arcs/s':>11}{'peak MB':>9}{'prev cpu':>9}{'prev/new':>9}{'brute s':>9}"
     )
     print(header)
     print("-" * len(header))
     for label, expression in cases(args.quick):
         assembly = build(expression)
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         graph = generate(assembly)
         count_solution_trees(graph)
         count_sequences(graph)
-        seconds = time.perf_counter() - start
+        seconds, cpu = time.perf_counter() - start, time.process_time() - start_cpu
         tracemalloc.start()
         graph = generate(assembly)
         count_solution_trees(graph)
@@ -152,16 +169,16 @@ def main() -> None:
         prev_text, ratio = "-", "-"
         if args.previous is not None:
             previous = previous_seconds(args.previous, expression, args.previous_limit)
-            prev_text = _limited(previous[0] if previous else None, args.previous_limit)
-            if previous is None:
-                ratio = f">{args.previous_limit / seconds:.0f}x"
+            if isinstance(previous, Unfinished):  # it had used this much when it was stopped
+                prev_text, ratio = f">{previous.cpu:.0f}", f">{previous.cpu / cpu:.0f}x"
             else:
+                prev_text = f"{previous[0]:.3f}"
                 assert previous[1] == graph.n_hyperarcs, "the two codes disagree"
-                ratio = f"{previous[0] / seconds:.1f}x"
+                ratio = f"{previous[0] / cpu:.1f}x"
         brute = brute_force_seconds(expression, args.brute_limit)
         print(
             f"{label:<26}{assembly.n_parts:>6}{graph.n_nodes:>8}{graph.n_hyperarcs:>11}"
-            f"{seconds:>9.3f}{graph.n_hyperarcs / seconds:>11,.0f}{peak:>9.1f}"
+            f"{seconds:>9.3f}{cpu:>8.3f}{graph.n_hyperarcs / seconds:>11,.0f}{peak:>9.1f}"
             f"{prev_text:>9}{ratio:>9}{_limited(brute, args.brute_limit):>9}",
             flush=True,
         )

@@ -2,7 +2,9 @@
 
 For each family (chain, stack, grid, star) the sizes grow until a run takes a minute (or the
 next one is expected to, from the growth of the last two, or the memory budget refuses it);
-prints one row per run and draws seconds against hyperarcs as one line per family.
+prints one row per run (wall and CPU seconds) and draws CPU seconds against hyperarcs as one
+line per family: on a machine shared with other jobs CPU time moves much less than wall time,
+and on a quiet one they agree.
 
     .venv/bin/python benchmarks/andor_scaling.py --out out/andor_scaling.png
 """
@@ -37,7 +39,10 @@ def main() -> None:
     parser.add_argument("--out", type=Path, default=Path("out/andor_scaling.png"))
     parser.add_argument("--limit", type=float, default=60.0, help="seconds per run at most")
     args = parser.parse_args()
-    print(f"{'family':<12}{'case':<14}{'nodes':>9}{'hyperarcs':>12}{'seconds':>9}{'arcs/s':>12}")
+    print(
+        f"{'family':<12}{'case':<14}{'nodes':>9}{'hyperarcs':>12}{'seconds':>9}{'cpu s':>8}"
+        f"{'arcs/s':>12}"
+    )
     series: dict[str, list[tuple[int, float]]] = {}
     for family, sizes in FAMILIES.items():
         points: list[tuple[int, float]] = []
@@ -48,17 +53,17 @@ def main() -> None:
                     print(f"{family:<12}{label:<14} skipped: about {expected:.0f} s expected")
                     break
             assembly = make()
-            start = time.perf_counter()
+            start, start_cpu = time.perf_counter(), time.process_time()
             try:
                 graph = generate(assembly)
             except LimitExceeded as error:
                 print(f"{family:<12}{label:<14} refused: {error}")
                 break
-            seconds = time.perf_counter() - start
-            points.append((graph.n_hyperarcs, seconds))
+            seconds, cpu = time.perf_counter() - start, time.process_time() - start_cpu
+            points.append((graph.n_hyperarcs, cpu))
             print(
                 f"{family:<12}{label:<14}{graph.n_nodes:>9}{graph.n_hyperarcs:>12}"
-                f"{seconds:>9.3f}{graph.n_hyperarcs / max(seconds, 1e-9):>12,.0f}",
+                f"{seconds:>9.3f}{cpu:>8.3f}{graph.n_hyperarcs / max(seconds, 1e-9):>12,.0f}",
                 flush=True,
             )
             if seconds > args.limit:
@@ -79,7 +84,7 @@ def draw(series: dict[str, list[tuple[int, float]]], out: Path) -> None:
         arcs = [max(a, 1) for a, _ in points]
         ax.loglog(arcs, [s for _, s in points], marker=marker, label=family)
     ax.set_xlabel("hyperarcs")
-    ax.set_ylabel("generation time (s)")
+    ax.set_ylabel("generation time, CPU (s)")
     ax.set_title("AND/OR graph generation: time against hyperarcs")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()

@@ -108,8 +108,8 @@ class _Interleavings:
         self.which = np.flatnonzero(present)
         self.values = [comb(size - 2, k - 1) for k in self.which.tolist()]
 
-    def _table(self, dtype: type, values: list) -> np.ndarray:
-        table = np.zeros(self.size, dtype=dtype)
+    def _table(self, dtype: type, values: list[float] | list[int]) -> np.ndarray:
+        table: np.ndarray = np.zeros(self.size, dtype=dtype)
         table[self.which] = values
         return table[self.base_sizes]
 
