@@ -683,6 +683,28 @@ def _may_connect(table: UnionTable, placed: _Placed, rows: np.ndarray) -> np.nda
     return ok
 
 
+def _place_step(
+    plan: Enumeration, rows: _Rows, chunk: _Chunk, reach: Reach, k: int
+) -> _Placed | None:
+    """Start the rows of the nodes whose first part step k places, bring the frontier states
+    of the rows not holding its part up to date, and place it in the rows holding it (None
+    when there are none)."""
+    step = plan.forward.steps[k]
+    rows.start(chunk.starts[k])
+    if not rows.live:
+        return None
+    at, rest = rows.holding(chunk.nodes, step)
+    states = plan.states
+    if states is not None:
+        if step.freed and len(rest):
+            rows.state[rest] = states.free(k, rows.state[rest])
+        chunk.refresh_open(k, step)
+    if not len(at):
+        return None
+    placed = _Placed(rows, at, k, step, chunk, reach, keep_forced=states is not None)
+    return placed if len(placed) else None
+
+
 def closed_sets(
     nodes: np.ndarray,
     reach: Reach,
@@ -702,9 +724,10 @@ def closed_sets(
     `uconn` is `unplaced_connected` of `nodes` (with a connectivity graph; without it, splits
     settled early all go to the pool).
 
-    Each step places one part in every partial split of a node holding it (`_Placed`), moves
-    the frontier states (`_track_connectivity`), and settles what it can (`_settle_connected`
-    or `_settle_blocking`); the survivors stay in `_Rows`.
+    Each step places one part in every partial split of a node holding it (`_place_step`,
+    `_Placed`), moves the frontier states (`_track_connectivity`), settles what it can
+    (`_settle_connected` or `_settle_blocking`) and emits the splits found (`_emit`); the
+    survivors stay in `_Rows`.
     """
     m, words = nodes.shape
     copies = reach.copies
@@ -721,29 +744,15 @@ def closed_sets(
     done_rows = 0
     steps = plan.forward.steps
     for k, step in enumerate(steps):
-        rows.start(chunk.starts[k])
-        if not rows.live:
-            continue
-        at, rest = rows.holding(chunk.nodes, step)
-        if states is not None:
-            if step.freed and len(rest):
-                rows.state[rest] = states.free(k, rows.state[rest])
-            chunk.refresh_open(k, step)
-        if not len(at):
-            continue
-        placed = _Placed(rows, at, k, step, chunk, reach, keep_forced=states is not None)
-        if not len(placed):
+        placed = _place_step(plan, rows, chunk, reach, k)
+        if placed is None:
             continue
         if budget is not None:
             growing = rows.live + placed.n_new
             need = growing * plan.row_bytes + held + done_rows * plan.split_bytes
             if need > budget:
-                raise _refuse(
-                    need,
-                    budget,
-                    f"splitting {m} nodes ({growing:,} partial splits after placing "
-                    f"{k + 1} of {plan.n_parts} parts)",
-                )
+                what = f"{growing:,} partial splits after placing {k + 1} of {plan.n_parts} parts"
+                raise _refuse(need, budget, f"splitting {m} nodes ({what})")
         w0 = plan.first_open_word[k]
         unplaced = placed.node[:, w0:] & ~step.placed[w0:]
         if states is not None:
