@@ -273,11 +273,15 @@ class Reach:
         direct: np.ndarray | None = None,
         tables: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> None:
-        assert (direct is None) != (tables is None)
         self.m = m
         self.direct = direct
         self.tables = tables
-        self.copies = len(direct[0]) if direct is not None else len(tables[0]) // max(m, 1)
+        if direct is not None:
+            assert tables is None
+            self.copies = len(direct[0])
+        else:
+            assert tables is not None
+            self.copies = len(tables[0]) // max(m, 1)
 
     def down(self, owner: np.ndarray, part: int, node_rows: np.ndarray) -> np.ndarray:
         """What `part` reaches within each row's node (`node_rows`: the rows' nodes)."""
