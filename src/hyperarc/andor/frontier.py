@@ -60,6 +60,9 @@ class Frontier:
         self, order: Sequence[int], neighbours: Sequence[int] | None, n_parts: int
     ) -> None:
         words = n_words(n_parts)
+        self.order = tuple(order)
+        self.neighbours = tuple(neighbours) if neighbours is not None else None
+        self.n_parts = n_parts
         steps: list[Step] = []
         placed = 0
         if neighbours is None:
@@ -184,6 +187,30 @@ class FrontierStates:
         self._place_moves = [_Moves() for _ in frontier.steps]
         self._free_moves = [_Moves() for _ in frontier.steps]
         self._before = _before(w)
+        self._hubless: tuple[int, FrontierStates] | None = None
+
+    def hubless(self) -> tuple[int, FrontierStates]:
+        """The hubs (parts touching every other part) and states along the same order over
+        the graph without them (without their contacts too), built once.
+
+        A set holding a hub is connected; one without is connected exactly when it is
+        connected without the hubs. A hub makes every part it touches stay on the frontier
+        until the hub is placed — a star's reverse sweep would carry one state per subset of
+        satellites — while the graph without it is often narrow (a star's is empty).
+        """
+        if self._hubless is None:
+            frontier = self.frontier
+            graph, n = frontier.neighbours, frontier.n_parts
+            assert graph is not None, "frontier states need a neighbour graph"
+            everyone = (1 << n) - 1
+            hubs = sum(1 << p for p in range(n) if graph[p] | 1 << p == everyone)
+            if hubs:
+                rest = [0 if hubs >> p & 1 else graph[p] & ~hubs for p in range(n)]
+                reduced = FrontierStates(Frontier(frontier.order, rest, n))
+            else:
+                reduced = self
+            self._hubless = (hubs, reduced)
+        return self._hubless
 
     def place(
         self, k: int, state: np.ndarray, side: np.ndarray, open_slots: np.ndarray
@@ -364,20 +391,27 @@ def unplaced_connected(
 ) -> np.ndarray:
     """``C[s, k]``: whether the parts of node s placed after step k induce a connected graph.
 
-    One frontier sweep in the reverse order over the nodes (not over partial splits).
+    One frontier sweep in the reverse order over the nodes (not over partial splits), over
+    the graph without its hubs (`FrontierStates.hubless`): a suffix holding a hub is
+    connected.
     """
     n = len(order)
+    hubs, sweep = states.hubless()
     out = np.ones((len(nodes), n), dtype=bool)
     state = np.zeros(len(nodes), dtype=np.int32)
-    for j, step in enumerate(states.frontier.steps):
+    has_hub = np.zeros(len(nodes), dtype=bool)
+    for j, step in enumerate(sweep.frontier.steps):
         has = (nodes[:, step.word] & step.bit) != 0
+        if hubs >> step.part & 1:
+            has_hub |= has
+            has = np.zeros(len(nodes), dtype=bool)  # not a part of the reduced graph
         rows = np.flatnonzero(has)
         rest = np.flatnonzero(~has)
         if len(rows):
             zero = np.zeros(len(rows), dtype=np.int64)
-            state[rows] = states.place(j, state[rows], zero, open_slot_bits(nodes[rows], step))
-        state[rest] = states.free(j, state[rest])
+            state[rows] = sweep.place(j, state[rows], zero, open_slot_bits(nodes[rows], step))
+        state[rest] = sweep.free(j, state[rest])
         k = n - 2 - j
         if k >= 0:
-            out[:, k] = states.facts()[state, 4] <= 1
+            out[:, k] = has_hub | (sweep.facts()[state, 4] <= 1)
     return out

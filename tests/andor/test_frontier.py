@@ -1,0 +1,105 @@
+"""Frontier states against flood fills and the brute force, with and without hubs.
+
+The reverse sweep (`unplaced_connected`) runs over the graph without its hubs (parts touching
+every other part); these tests check that path against a plain connectivity test, and the
+generator on products with a hub against the brute-force reference.
+"""
+
+from __future__ import annotations
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from hyperarc.andor import generate
+from hyperarc.andor.bruteforce import brute_force_graph
+from hyperarc.andor.frontier import Frontier, FrontierStates, unplaced_connected
+from hyperarc.model.masks import words_of_ints
+from hyperarc.readwrite import assembly_from_document
+from hyperarc.synthetic import star
+
+from .strategies import assembly_documents
+
+
+def induces_connected(mask: int, graph: list[int]) -> bool:
+    """Breadth-first search over the parts of `mask` (the empty set counts as connected)."""
+    if not mask:
+        return True
+    reach = mask & -mask
+    while True:
+        grown = reach
+        for p in range(len(graph)):
+            if reach >> p & 1:
+                grown |= graph[p] & mask
+        if grown == reach:
+            return reach == mask
+        reach = grown
+
+
+@st.composite
+def graphs_with_hubs(draw) -> tuple[list[int], list[int], list[int]]:
+    """(neighbours, order, nodes): a random graph, some parts joined to every other."""
+    n = draw(st.integers(1, 10))
+    graph = [0] * n
+    for i in range(n):
+        for j in range(i + 1, n):
+            if draw(st.booleans()):
+                graph[i] |= 1 << j
+                graph[j] |= 1 << i
+    for h in draw(st.lists(st.integers(0, n - 1), unique=True, max_size=min(n, 3))):
+        for p in range(n):
+            if p != h:
+                graph[h] |= 1 << p
+                graph[p] |= 1 << h
+    order = draw(st.permutations(range(n)))
+    nodes = draw(st.lists(st.integers(1, (1 << n) - 1), min_size=1, max_size=12))
+    return graph, list(order), nodes
+
+
+@settings(max_examples=200, deadline=None)
+@given(graphs_with_hubs())
+def test_unplaced_connected_equals_a_flood_fill_of_each_suffix(case) -> None:
+    graph, order, nodes = case
+    n = len(graph)
+    states = FrontierStates(Frontier(order[::-1], graph, n))
+    found = unplaced_connected(words_of_ints(nodes, 1), order, states)
+    for s, node in enumerate(nodes):
+        for k in range(n - 1):
+            after = sum(1 << p for p in order[k + 1 :])
+            assert found[s, k] == induces_connected(node & after, graph), (node, k)
+
+
+def test_hubs_are_the_parts_touching_every_other_part() -> None:
+    graph = [0b1110, 0b0101, 0b0011, 0b0001]  # part 0 touches 1, 2, 3; 1 and 2 each other
+    hubs, reduced = FrontierStates(Frontier([0, 1, 2, 3], graph, 4)).hubless()
+    assert hubs == 0b0001
+    assert reduced.frontier.neighbours == (0, 0b0100, 0b0010, 0)
+    # Without hubs the sweep runs over the graph itself.
+    path = [0b10, 0b101, 0b1010, 0b0100]
+    states = FrontierStates(Frontier([0, 1, 2, 3], path, 4))
+    assert states.hubless() == (0, states)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(min_parts=3, max_parts=8), st.data())
+def test_graph_of_a_product_with_a_hub_equals_brute_force(document: dict, data) -> None:
+    """A part touching every other one (a base plate, a star's hub), stability by contacts."""
+    parts = document["parts"]
+    hub = data.draw(st.sampled_from(parts))
+    touching = {frozenset(c if isinstance(c, list) else c["parts"]) for c in document["contacts"]}
+    for p in parts:
+        if p != hub and frozenset((p, hub)) not in touching:
+            document["contacts"].append([hub, p])
+    document["stability"] = "contacts"
+    document["all_in_contact"] = False
+    assembly = assembly_from_document(document)
+    graph = generate(assembly)
+    nodes, arcs = brute_force_graph(assembly)
+    assert graph.node_set() == nodes
+    assert graph.hyperarc_set() == arcs
+
+
+def test_star_graph_equals_brute_force() -> None:
+    assembly = star(7)
+    graph = generate(assembly)
+    nodes, arcs = brute_force_graph(assembly)
+    assert graph.node_set() == nodes and graph.hyperarc_set() == arcs
