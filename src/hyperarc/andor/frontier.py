@@ -15,13 +15,12 @@ side's unplaced parts are; that is read from a second frontier sweep in the reve
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from hyperarc.model.assembly import bits
 from hyperarc.model.masks import (
-    any_bits,
     n_words,
     words_of_ints,
 )
@@ -46,6 +45,9 @@ class Step:
     watched: tuple[int, ...] = ()  # slots occupied once it is placed
     later: np.ndarray | None = None  # (len(watched), words): their still unplaced neighbours
     freed: tuple[int, ...] = ()  # slots whose part has no unplaced neighbour left
+    # Per byte of a node mask that holds some of those neighbours: (word, shift, table of
+    # 256 open-slot bits), so the open slots of a node are a few table look-ups.
+    open_tables: tuple[tuple[int, int, np.ndarray], ...] = ()
 
 
 class Frontier:
@@ -76,6 +78,7 @@ class Frontier:
         slot: dict[int, int] = {}
         free: list[int] = []
         occupied: list[int] = []
+        watch: list[tuple[list[int], list[int]]] = []  # per step: unplaced neighbours, slots
         width = 0
         for k, p in enumerate(order):
             if free:
@@ -86,6 +89,8 @@ class Frontier:
             occupied.append(p)
             base = step_bits(p, placed, words)
             leaving = [q for q in occupied if last[q] == k]
+            later = [neighbours[q] & ~placed for q in occupied]
+            watch.append((later, [slot[q] for q in occupied]))
             steps.append(
                 Step(
                     base.part,
@@ -95,13 +100,42 @@ class Frontier:
                     slot=slot[p],
                     joins=tuple(slot[q] for q in bits(neighbours[p]) if pos[q] < k),
                     watched=tuple(slot[q] for q in occupied),
-                    later=words_of_ints([neighbours[q] & ~placed for q in occupied], words),
+                    later=words_of_ints(later, words),
                     freed=tuple(slot[q] for q in leaving),
                 )
             )
             occupied = [q for q in occupied if last[q] > k]
             free.extend(slot[q] for q in leaving)
+        if width <= 62:  # open-slot bits fit an int64 (wider frontiers are not tracked)
+            steps = [
+                replace(st, open_tables=_open_tables(*w))
+                for st, w in zip(steps, watch, strict=True)
+            ]
         self.steps, self.width = steps, width
+
+
+def _open_tables(
+    later: Sequence[int], slots: Sequence[int]
+) -> tuple[tuple[int, int, np.ndarray], ...]:
+    """Byte tables mapping the bits of a node mask to the slots with a neighbour among them
+    (the union-table idea of `hyperarc.model.masks.UnionTable`, one table per byte)."""
+    union = 0
+    for mask in later:
+        union |= mask
+    values = np.arange(256, dtype=np.int64)
+    tables = []
+    for start in range(0, union.bit_length(), 8):
+        if not union >> start & 255:
+            continue
+        table = np.zeros(256, dtype=np.int64)
+        for b in range(8):
+            hit = sum(
+                1 << s for mask, s in zip(later, slots, strict=True) if mask >> (start + b) & 1
+            )
+            if hit:
+                table |= np.where(values >> b & 1, hit, 0)
+        tables.append((start // 64, start % 64, table))
+    return tuple(tables)
 
 
 def step_bits(part: int, placed: int, words: int) -> Step:
@@ -175,11 +209,13 @@ class FrontierStates:
     """
 
     def __init__(self, frontier: Frontier) -> None:
+        assert frontier.width <= MAX_FRONTIER, "state keys pack the open slots in an int64"
         self.frontier = frontier
         self.width = w = frontier.width
         self._labels = np.full((1, w), -1, dtype=np.int8)
         self._closed = np.zeros((1, 2), dtype=np.int8)
-        self._facts = np.zeros((1, 11), dtype=np.int64)
+        self._facts = np.zeros((1, 10), dtype=np.int8)
+        self._occupied = np.zeros(1, dtype=np.int64)  # bits of each state's occupied slots
         self._count = 1
         self._number: dict[bytes, int] = {
             self._row_bytes(self._labels, self._closed).tolist()[0]: 0
@@ -232,7 +268,7 @@ class FrontierStates:
         if not freed or not len(state):
             return state
         gone = sum(1 << u for u in freed)
-        touched = np.flatnonzero(self._facts[state, 10] & gone)
+        touched = np.flatnonzero(self._occupied[state] & gone)
         if not len(touched):
             return state
         out = state.copy()
@@ -333,14 +369,17 @@ class FrontierStates:
         end = self._count + len(labels)
         if end > len(self._labels):
             cap = max(end, 2 * len(self._labels))
-            for name in ("_labels", "_closed", "_facts"):
+            for name in ("_labels", "_closed", "_facts", "_occupied"):
                 old = getattr(self, name)
-                grown = np.zeros((cap, old.shape[1]), dtype=old.dtype)
+                grown = np.zeros((cap, *old.shape[1:]), dtype=old.dtype)
                 grown[: self._count] = old[: self._count]
                 setattr(self, name, grown)
         self._labels[self._count : end] = labels
         self._closed[self._count : end] = closed
         self._facts[self._count : end] = self._facts_of(labels, closed)
+        self._occupied[self._count : end] = (
+            (labels >= 0).astype(np.int64) << np.arange(self.width, dtype=np.int64)
+        ).sum(axis=1)
         self._count = end
 
     def _facts_of(self, labels: np.ndarray, closed: np.ndarray) -> np.ndarray:
@@ -351,7 +390,6 @@ class FrontierStates:
         lo = (leaders & odd).sum(axis=1)
         ci, co = closed[:, 0].astype(np.int64), closed[:, 1].astype(np.int64)
         dead = (ci >= 2) | (co >= 2) | ((ci == 1) & (li > 0)) | ((co == 1) & (lo > 0))
-        slot_bits = (occupied.astype(np.int64) << np.arange(self.width, dtype=np.int64)).sum(1)
         return np.stack(
             [
                 ci,
@@ -364,25 +402,30 @@ class FrontierStates:
                 (ci == 1) & (li == 0),
                 (co == 1) & (lo == 0),
                 (ci == 1) & (co == 1),
-                slot_bits,
             ],
             axis=1,
-        ).astype(np.int64)
+        ).astype(np.int8)
 
     def facts(self) -> np.ndarray:
         """Per state: closed inside, closed outside, open inside, open outside, components
         inside, components outside (closed plus distinct frontier labels), dead (a closed
         component beside another of its side), inside complete, outside complete, and both
-        sides one closed component, and the bits of the occupied slots."""
+        sides one closed component.
+
+        Small integers (int8): the enumeration gathers one row per partial split per step.
+        """
         return self._facts[: self._count]
+
+    def facts_at(self, state: np.ndarray) -> np.ndarray:
+        """``facts()[state]``, gathered with `np.take` (a few times faster on rows)."""
+        return np.take(self._facts, state, axis=0)
 
 
 def open_slot_bits(nodes: np.ndarray, step: Step) -> np.ndarray:
     """Bits of the frontier slots whose part still has an unplaced neighbour in each node."""
     out = np.zeros(len(nodes), dtype=np.int64)
-    assert step.later is not None
-    for j, s in enumerate(step.watched):
-        out |= any_bits(nodes & step.later[j]).astype(np.int64) << np.int64(s)
+    for word, shift, table in step.open_tables:
+        out |= table[(nodes[:, word] >> np.uint64(shift)) & np.uint64(255)]
     return out
 
 
@@ -413,5 +456,5 @@ def unplaced_connected(
         state[rest] = sweep.free(j, state[rest])
         k = n - 2 - j
         if k >= 0:
-            out[:, k] = has_hub | (sweep.facts()[state, 4] <= 1)
+            out[:, k] = has_hub | (sweep.facts_at(state)[:, 4] <= 1)
     return out
