@@ -254,7 +254,10 @@ class FrontierStates:
         """Next state of each row once step k's part joins `side` (0 inside, 1 outside)."""
         w = self.width
         key = (state.astype(np.int64) * 2 + side) << np.int64(w)
-        key |= open_slots.astype(np.int64)
+        # Only the open bits of occupied slots matter: the others are dropped from the key,
+        # so rows differing there share one move.
+        own = np.int64(1 << self.frontier.steps[k].slot)
+        key |= open_slots.astype(np.int64) & (np.take(self._occupied, state) | own)
         return self._moved(
             self._place_moves[k], key, self._count * (2 << w), lambda c: self._placed(k, c)
         )
