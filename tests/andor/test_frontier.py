@@ -7,12 +7,16 @@ generator on products with a hub against the brute-force reference.
 
 from __future__ import annotations
 
+from unittest.mock import patch
+
+import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from hyperarc.andor import frontier as frontier_module
 from hyperarc.andor import generate
 from hyperarc.andor.bruteforce import brute_force_graph
-from hyperarc.andor.frontier import Frontier, FrontierStates, unplaced_connected
+from hyperarc.andor.frontier import Frontier, FrontierStates, open_slot_bits, unplaced_connected
 from hyperarc.model.masks import words_of_ints
 from hyperarc.readwrite import assembly_from_document
 from hyperarc.synthetic import star
@@ -66,6 +70,37 @@ def test_unplaced_connected_equals_a_flood_fill_of_each_suffix(case) -> None:
         for k in range(n - 1):
             after = sum(1 << p for p in order[k + 1 :])
             assert found[s, k] == induces_connected(node & after, graph), (node, k)
+
+
+@settings(max_examples=100, deadline=None)
+@given(graphs_with_hubs(), st.randoms(use_true_random=False))
+def test_moves_one_by_one_equal_moves_as_arrays(case, rnd) -> None:
+    """The Python path for a handful of new moves and the array path give the same states.
+
+    Every part of each node is placed on a random side (parts outside the node free their
+    slots), once with every new move computed in Python and once with all as arrays.
+    """
+    graph, order, nodes = case
+    n = len(graph)
+    frontier = Frontier(order, graph, n)
+    words = words_of_ints(nodes, 1)
+    sides = np.array([[rnd.randrange(2) for _ in range(n)] for _ in nodes], dtype=np.int64)
+    traces = []
+    for few in (10**9, 0):
+        with patch.object(frontier_module, "FEW_MOVES", few):
+            states = FrontierStates(frontier)
+            state = np.zeros(len(nodes), dtype=np.int32)
+            trace = []
+            for k, step in enumerate(frontier.steps):
+                has = (words[:, 0] & step.bit) != 0
+                at, rest = np.flatnonzero(has), np.flatnonzero(~has)
+                opened = open_slot_bits(words[at], step)
+                state[at] = states.place(k, state[at], sides[at, k], opened)
+                state[rest] = states.free(k, state[rest])
+                trace.append(np.concatenate([states._labels[state], states._closed[state]], 1))
+                assert (states.facts_at(state) == states.facts()[state]).all()
+            traces.append(np.stack(trace))
+    assert (traces[0] == traces[1]).all()
 
 
 def test_hubs_are_the_parts_touching_every_other_part() -> None:

@@ -31,6 +31,10 @@ DENSE_MOVES = 1 << 18
 # Widest frontier (parts placed with unplaced neighbours) tracked by frontier states.
 MAX_FRONTIER = 24
 
+# Up to this many new moves at once, they are computed one by one in Python: the array
+# version costs about a hundred numpy calls whatever the number of moves.
+FEW_MOVES = 8
+
 
 @dataclass(frozen=True, eq=False)
 class Step:
@@ -259,7 +263,10 @@ class FrontierStates:
         own = np.int64(1 << self.frontier.steps[k].slot)
         key |= open_slots.astype(np.int64) & (np.take(self._occupied, state) | own)
         return self._moved(
-            self._place_moves[k], key, self._count * (2 << w), lambda c: self._placed(k, c)
+            self._place_moves[k],
+            key,
+            self._count * (2 << w),
+            lambda c: self._placed(k, c) if len(c) > FEW_MOVES else self._placed_few(k, c),
         )
 
     def free(self, k: int, state: np.ndarray) -> np.ndarray:
@@ -279,7 +286,7 @@ class FrontierStates:
             self._free_moves[k],
             state[touched].astype(np.int64),
             self._count,
-            lambda c: self._freed(k, c),
+            lambda c: self._freed(k, c) if len(c) > FEW_MOVES else self._freed_few(k, c),
         )
         return out
 
@@ -325,6 +332,62 @@ class FrontierStates:
         labels[closing] = -1
         labels[:, list(step.freed)] = -1
         return self._intern(labels, closed)
+
+    def _placed_few(self, k: int, key: np.ndarray) -> np.ndarray:
+        """`_placed` one key at a time (same rules, same canonical rows)."""
+        step = self.frontier.steps[k]
+        w = self.width
+        rows = []
+        for c in key.tolist():
+            state, side, open_slots = c >> (w + 1), c >> w & 1, c
+            slots = self._labels[state].tolist()
+            closed = self._closed[state].tolist()
+            fresh = 2 * (w + 1) + side
+            merged = {slots[t] for t in step.joins if slots[t] >= 0 and slots[t] & 1 == side}
+            slots = [fresh if e in merged else e for e in slots]
+            slots[step.slot] = fresh
+            for label in {e for e in slots if e >= 0}:
+                members = [u for u in range(w) if slots[u] == label]
+                if not any(open_slots >> u & 1 for u in members):
+                    closed[label & 1] += 1
+                    for u in members:
+                        slots[u] = -1
+            for u in step.freed:
+                slots[u] = -1
+            rows.append((slots, closed))
+        return self._intern_few(rows)
+
+    def _freed_few(self, k: int, state: np.ndarray) -> np.ndarray:
+        freed = self.frontier.steps[k].freed
+        rows = []
+        for s in state.tolist():
+            slots = self._labels[s].tolist()
+            for u in freed:
+                slots[u] = -1
+            rows.append((slots, self._closed[s].tolist()))
+        return self._intern_few(rows)
+
+    def _intern_few(self, rows: list[tuple[list[int], list[int]]]) -> np.ndarray:
+        """`_intern` for a handful of (labels, closed counts) given as lists."""
+        ids = np.empty(len(rows), dtype=np.int32)
+        fresh: list[list[int]] = []
+        for j, (slots, closed) in enumerate(rows):
+            relabel: dict[int, int] = {}
+            canon = [
+                -1 if e < 0 else 2 * relabel.setdefault(e >> 1, len(relabel)) + (e & 1)
+                for e in slots
+            ]
+            canon += [min(closed[0], 2), min(closed[1], 2)]
+            key = bytes(e & 255 for e in canon)
+            found = self._number.get(key)
+            if found is None:
+                found = self._number[key] = self._count + len(fresh)
+                fresh.append(canon)
+            ids[j] = found
+        if fresh:
+            block = np.array(fresh, dtype=np.int8).reshape(len(fresh), self.width + 2)
+            self._append(block[:, : self.width], block[:, self.width :])
+        return ids
 
     def _freed(self, k: int, state: np.ndarray) -> np.ndarray:
         labels = self._labels[state].astype(np.int16)
