@@ -416,7 +416,7 @@ class FrontierStates:
         closed = np.minimum(closed, 2)
         distinct, inverse = np.unique(self._row_bytes(canon, closed), return_inverse=True)
         ids = np.empty(len(distinct), dtype=np.int32)
-        fresh = []
+        fresh: list[int] = []
         for j, row in enumerate(distinct.tolist()):
             found = self._number.get(row)
             if found is None:
