@@ -62,7 +62,15 @@ def _show_map(ax: Any, gm: GridMap, title: str, bands: bool = False, cuts: Any =
         ax.contour(xs, ys, padded.T, levels=[0.5], colors=BAND_EDGE, linewidths=BAND_LINE)
     if bands:
         sym = rectangularise(gm, cuts=cuts)
-        for i, j in sym.pairs:
+        # In band order: ``pairs`` is a set, whose order (and so the order the overlapping
+        # rectangles are painted in) changed with the hash seed from run to run.
+        ordered = [
+            (a.label, b.label)
+            for a in sym.inputs
+            for b in sym.outputs
+            if (a.label, b.label) in sym.pairs
+        ]
+        for i, j in ordered:
             for a0, a1 in _arcs(sym.input_band(i)):
                 for b0, b1 in _arcs(sym.output_band(j)):
                     for shift_a in (0.0, -gm.inputs.period):
