@@ -79,10 +79,10 @@ def orient_command(
         raise InputError(str(part_file), None, str(exc)) from exc
     report = {"part": part.name, **orient_report(part, by.value, plan)}
     if folder is not None:
-        from hyperarc.drawing import peg as pegdraw
+        from hyperarc.drawing import grasp as graspdraw
 
         target = folder / f"squeeze_plan_{by.value}.png"
-        write_with(target, lambda p: pegdraw.draw_squeeze_plan(part, plan, p))
+        write_with(target, lambda p: graspdraw.draw_squeeze_plan(part, plan, p))
         report["drawings"] = [str(target)]
     if as_json:
         typer.echo(json.dumps(report))

@@ -1,10 +1,10 @@
 """Pictures: one module per kind, each writing its file atomically (`readwrite.output`).
 
 `andor_dot` is the styled Graphviz text of an AND/OR graph and `andor` renders it (seed
-Figs. 1 and 4); `repair` draws repair trees, `configmap`, `feeder` and `peg` the
+Figs. 1 and 4); `repair` draws repair trees, `configmap`, `feeder`, `peg` and `grasp` the
 manipulation maps, plans and layouts, `cad` the bodies of a CAD import, and `labels` holds
 the short part labels the pictures share. The modules are imported on use (matplotlib and
 Graphviz load only for the pictures asked for).
 """
 
-__all__ = ["andor", "andor_dot", "cad", "configmap", "feeder", "labels", "peg", "repair"]
+__all__ = ["andor", "andor_dot", "cad", "configmap", "feeder", "grasp", "labels", "peg", "repair"]
