@@ -819,19 +819,27 @@ def _merge_directions(
         # exact).
         key >>= np.uint64(min(owner_bits, 63))
     width = int(key.max()).bit_length()
-    if owner_bits + width <= 63:
-        # One integer key per row sorts faster than a two-key lexsort.
-        order = np.argsort((owner.astype(np.uint64) << np.uint64(width)) | key)
-    else:
+    if owner_bits + width > 63:
         order = np.lexsort((key, owner))
-    owner, moving, bits_, key = owner[order], moving[order], bits_[order], key[order]
-    same = (owner[1:] == owner[:-1]) & (key[1:] == key[:-1])
-    if moving.shape[1] > 1 and (same & ~(moving[1:] == moving[:-1]).all(axis=1)).any():
-        order = np.lexsort((*moving.T, owner))  # a key collision: sort the words themselves
-        owner, moving, bits_ = owner[order], moving[order], bits_[order]
-        same = (owner[1:] == owner[:-1]) & (moving[1:] == moving[:-1]).all(axis=1)
+        same = (owner[order[1:]] == owner[order[:-1]]) & (key[order[1:]] == key[order[:-1]])
+    else:
+        # One integer key per row sorts faster than a two-key lexsort, and only the sorted
+        # keys and the rows kept are gathered, not every row.
+        packed = (owner.astype(np.uint64) << np.uint64(width)) | key
+        order = np.argsort(packed)
+        packed = packed[order]
+        same = packed[1:] == packed[:-1]
+    if moving.shape[1] > 1:
+        twins = np.flatnonzero(same)
+        if not same_masks(moving[order[twins]], moving[order[twins + 1]]).all():
+            order = np.lexsort((*moving.T, owner))  # a key collision: sort the words themselves
+            sorted_moving = moving[order]
+            same = (owner[order[1:]] == owner[order[:-1]]) & same_masks(
+                sorted_moving[1:], sorted_moving[:-1]
+            )
     first = np.flatnonzero(np.r_[True, ~same])
-    return owner[first], moving[first], np.bitwise_or.reduceat(bits_, first)
+    kept = order[first]
+    return owner[kept], moving[kept], np.bitwise_or.reduceat(bits_[order], first)
 
 
 def _merge_packed(
