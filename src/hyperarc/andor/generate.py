@@ -27,12 +27,13 @@ from hyperarc.feasibility.checkers import (
 )
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import (
-    MaskIndex,
     as_words,
-    group_rows,
+    mask_ints,
     n_words,
     popcounts,
     public_masks,
+    row_keys,
+    same_masks,
     words_of_ints,
 )
 
@@ -173,81 +174,195 @@ def generate(
     """
     if max_nodes is not None:
         check_integer(max_nodes, "max_nodes", low=1)  # ParameterError (a ValueError) if not
-    n = assembly.n_parts
-    words = n_words(n)
     expander = Expander(
         assembly, checkers, replace_defaults=replace_defaults, memory_budget=memory_budget
     )
     direction_dtype = _direction_dtype(len(assembly.directions))
-    seen = words_of_ints([assembly.product], words)  # provisional id = row in `seen`
-    # Up to DENSE_INDEX_PARTS parts a child is kept as its mask (an int32), and the nodes
-    # found are flags in a table of 2^n; beyond, children are looked up by sorted keys once
-    # a wave has named its new nodes, and kept as provisional ids.
-    dense = n <= DENSE_INDEX_PARTS
-    found = np.zeros(1 << n if dense else 0, dtype=bool)
-    known = np.zeros_like(found)
-    if dense:
-        found[assembly.product] = known[assembly.product] = True
-    frontier_ids = np.zeros(1, dtype=np.int64)
+    dense = assembly.n_parts <= DENSE_INDEX_PARTS
+    nodes: _DenseNodes | _HashedNodes = _DenseNodes(assembly) if dense else _HashedNodes(assembly)
+    frontier_ids = np.zeros(1, dtype=np.int64)  # provisional ids: rows of nodes.rows
     chunks: list[_Chunk] = []
     held = 0  # bytes of the hyperarcs kept so far
     n_arcs = 0
     n_expanded = 0
     while len(frontier_ids):
-        frontier = seen[frontier_ids]
+        frontier = nodes.rows[frontier_ids]
         splittable = popcounts(frontier) >= 2
         frontier, frontier_ids = frontier[splittable], frontier_ids[splittable]
-        wave: list[_Chunk] = []
-        wave_arcs = 0
         for start in range(0, len(frontier), CHUNK_NODES):
-            nodes = frontier[start : start + CHUNK_NODES]
-            owner, _, base, moving, dirs = expander.split_words(nodes, held)
-            if dense:
-                base, moving = base[:, 0].astype(np.int32), moving[:, 0].astype(np.int32)
-                found[base] = True
-                found[moving] = True
+            batch = frontier[start : start + CHUNK_NODES]
+            owner, _, base, moving, dirs = expander.split_words(batch, held)
             chunk = _Chunk(
                 frontier_ids[start : start + CHUNK_NODES],
-                np.bincount(owner, minlength=len(nodes)),
-                base,
-                moving,
+                np.bincount(owner, minlength=len(batch)),
+                nodes.keys(base),
+                nodes.keys(moving),
                 dirs.astype(direction_dtype),
             )
-            wave.append(chunk)
+            chunks.append(chunk)
             held += chunk.nbytes()
             n_arcs += len(owner)
-            wave_arcs += len(owner)
-            n_expanded += len(nodes)
+            n_expanded += len(batch)
+            found = nodes.found()
             if progress is not None:
-                progress(n_expanded, len(seen) + wave_arcs, n_arcs)
-            if max_nodes is not None and _distinct_children(chunk.base) > max_nodes:
+                progress(n_expanded, found, n_arcs)
+            if max_nodes is not None and found > max_nodes:
                 raise _too_many(max_nodes, n_expanded, n_arcs)
-        # New nodes: the children not seen before get the next provisional ids.
-        if dense:
-            fresh = np.flatnonzero(found & ~known)
-            known[fresh] = True
-            new = fresh.astype(np.uint64).reshape(-1, 1)
-        else:
-            children = np.concatenate(
-                [np.concatenate([c.base, c.moving]) for c in wave]
-                or [np.empty((0, words), dtype=np.uint64)]
-            )
-            order, starts = group_rows(children)
-            candidates = children[order[starts]]
-            new = candidates[MaskIndex(seen).find(candidates) < 0]
-        frontier_ids = np.arange(len(seen), len(seen) + len(new), dtype=np.int64)
-        seen = np.concatenate([seen, new])
-        if not dense:
-            index = MaskIndex(seen)
-            for chunk in wave:
-                held -= chunk.nbytes()
-                chunk.base = index.find(chunk.base).astype(np.int32)
-                chunk.moving = index.find(chunk.moving).astype(np.int32)
-                held += chunk.nbytes()
-        chunks.extend(wave)
-        if max_nodes is not None and len(seen) > max_nodes:
-            raise _too_many(max_nodes, n_expanded, n_arcs)
-    return _build_graph(assembly, seen, chunks, dense)
+        frontier_ids = nodes.next_frontier()
+    return _build_graph(assembly, nodes.rows, chunks, dense)
+
+
+class _DenseNodes:
+    """The nodes found so far, up to DENSE_INDEX_PARTS parts: flags in a table of 2^n.
+
+    A child is kept as its mask (an int32, its key); the nodes first found in a wave get
+    provisional ids (rows of `rows`) when it ends, in mask order.
+    """
+
+    def __init__(self, assembly: Assembly) -> None:
+        self.flags = np.zeros(1 << assembly.n_parts, dtype=bool)
+        self.named = np.zeros_like(self.flags)  # flags of the nodes with a provisional id
+        self.flags[assembly.product] = self.named[assembly.product] = True
+        self.rows = words_of_ints([assembly.product], 1)
+
+    def keys(self, rows: np.ndarray) -> np.ndarray:
+        masks = rows[:, 0].astype(np.int32)
+        self.flags[masks] = True
+        return masks
+
+    def found(self) -> int:
+        return int(np.count_nonzero(self.flags))
+
+    def next_frontier(self) -> np.ndarray:
+        fresh = np.flatnonzero(self.flags & ~self.named)
+        self.named[fresh] = True
+        ids = np.arange(len(self.rows), len(self.rows) + len(fresh), dtype=np.int64)
+        self.rows = np.concatenate([self.rows, fresh.astype(np.uint64).reshape(-1, 1)])
+        return ids
+
+
+_SPREAD = np.uint64(0x9E3779B97F4A7C15)  # Fibonacci hashing: the key's top bits pick a slot
+
+
+class _HashedNodes:
+    """The nodes found so far past DENSE_INDEX_PARTS parts: rows of words with provisional
+    ids (their positions in `rows`), found by one 64-bit key per row in an open-addressing
+    table probed for all rows of a batch at once.
+
+    A child's key is its provisional id, given when it is first found. Every row is then
+    compared word by word with the node its key names; the rare row whose key names another
+    node (a hash collision) is looked up in an exact dictionary instead.
+    """
+
+    def __init__(self, assembly: Assembly) -> None:
+        self.words = n_words(assembly.n_parts)
+        self._rows = words_of_ints([assembly.product], self.words)
+        self.count = 1
+        self.slots = np.zeros(0, dtype=np.uint64)
+        self.slot_ids = np.zeros(0, dtype=np.int64)
+        self.used = 0
+        self._grow(1 << 12)
+        self._insert(row_keys(self._rows), np.zeros(1, dtype=np.int64))
+        self.wave_start = 1
+        self.wave_keys: list[np.ndarray] = []  # keys of the rows appended in this wave
+        self.exact: dict[int, int] | None = None  # built at the first collision
+
+    @property
+    def rows(self) -> np.ndarray:
+        return self._rows[: self.count]
+
+    def found(self) -> int:
+        return self.count
+
+    def keys(self, rows: np.ndarray) -> np.ndarray:
+        keys = row_keys(rows)
+        ids = self._find(keys)
+        absent = np.flatnonzero(ids < 0)
+        if len(absent):
+            distinct, first = np.unique(keys[absent], return_index=True)
+            new_ids = self._append(rows[absent[first]], distinct)
+            self._insert(distinct, new_ids)
+            ids[absent] = new_ids[np.searchsorted(distinct, keys[absent])]
+        wrong = np.flatnonzero(~same_masks(self._rows[ids], rows))
+        if len(wrong):
+            ids[wrong] = self._exact_ids(rows[wrong])
+        return ids.astype(np.int32)
+
+    def next_frontier(self) -> np.ndarray:
+        """The nodes first found since the last call, in key order."""
+        ids = np.arange(self.wave_start, self.count, dtype=np.int64)
+        if self.wave_keys:
+            ids = ids[np.argsort(np.concatenate(self.wave_keys), kind="stable")]
+        self.wave_start, self.wave_keys = self.count, []
+        return ids
+
+    def _append(self, rows: np.ndarray, keys: np.ndarray) -> np.ndarray:
+        if self.count + len(rows) > len(self._rows):
+            grown = np.zeros((2 * (self.count + len(rows)), self.words), dtype=np.uint64)
+            grown[: self.count] = self._rows[: self.count]
+            self._rows = grown
+        ids = np.arange(self.count, self.count + len(rows), dtype=np.int64)
+        self._rows[ids] = rows
+        self.count += len(rows)
+        self.wave_keys.append(keys)
+        return ids
+
+    def _exact_ids(self, rows: np.ndarray) -> np.ndarray:
+        if self.exact is None:
+            self.exact = {m: k for k, m in enumerate(mask_ints(self.rows))}
+        out = np.empty(len(rows), dtype=np.int64)
+        for k, mask in enumerate(mask_ints(rows)):
+            if mask not in self.exact:
+                row = rows[k : k + 1]
+                self.exact[mask] = int(self._append(row, row_keys(row))[0])
+            out[k] = self.exact[mask]
+        return out
+
+    def _slot(self, keys: np.ndarray) -> np.ndarray:
+        with np.errstate(over="ignore"):
+            return ((keys * _SPREAD) >> np.uint64(self.shift)).astype(np.int64)
+
+    def _find(self, keys: np.ndarray) -> np.ndarray:
+        out = np.full(len(keys), -1, dtype=np.int64)
+        todo = np.arange(len(keys))
+        slot = self._slot(keys)
+        while len(todo):
+            ids = self.slot_ids[slot]
+            taken = ids >= 0
+            match = taken & (self.slots[slot] == keys[todo])
+            out[todo[match]] = ids[match]
+            probe = taken & ~match  # another key there: the next slot
+            todo, slot = todo[probe], (slot[probe] + 1) & (len(self.slots) - 1)
+        return out
+
+    def _insert(self, keys: np.ndarray, ids: np.ndarray) -> None:
+        """Keys absent from the table, distinct, with their ids."""
+        if 2 * (self.used + len(keys)) > len(self.slots):
+            self._grow(4 * len(self.slots))
+        self.used += len(keys)
+        todo = np.arange(len(keys))
+        slot = self._slot(keys)
+        while len(todo):
+            free = self.slot_ids[slot] < 0
+            claim = np.flatnonzero(free)
+            # Several keys may claim one slot: the last write wins, the others move on.
+            self.slot_ids[slot[claim]] = -2 - todo[claim]
+            won = claim[self.slot_ids[slot[claim]] == -2 - todo[claim]]
+            self.slots[slot[won]] = keys[todo[won]]
+            self.slot_ids[slot[won]] = ids[todo[won]]
+            again = np.ones(len(todo), dtype=bool)
+            again[won] = False
+            todo, slot = todo[again], (slot[again] + 1) & (len(self.slots) - 1)
+
+    def _grow(self, size: int) -> None:
+        keep = self.slot_ids >= 0
+        keys, ids = self.slots[keep], self.slot_ids[keep]
+        self.slots = np.zeros(size, dtype=np.uint64)
+        self.slot_ids = np.full(size, -1, dtype=np.int64)
+        self.shift = 64 - (size.bit_length() - 1)
+        self.used = 0
+        if len(keys):
+            self._insert(keys, ids)
 
 
 @dataclass(eq=False)
@@ -267,14 +382,6 @@ class _Chunk:
 
     def nbytes(self) -> int:
         return sum(a.nbytes for a in (self.degree, self.base, self.moving, self.directions))
-
-
-def _distinct_children(base: np.ndarray) -> int:
-    """A lower bound on the nodes of the graph from one batch of splits: its distinct bases
-    (each is a node), so `max_nodes` can stop a search before the wave ends."""
-    if base.ndim == 1:
-        return len(np.unique(base))
-    return len(group_rows(base)[1]) if len(base) else 0
 
 
 def _too_many(max_nodes: int, expanded: int, n_arcs: int) -> LimitExceeded:
