@@ -1,6 +1,7 @@
 """`hyperarc schedule`: on-line scheduling of a workstation, Monte Carlo over presentations.
 
-The model and the strategies are described in `hyperarc.schedule.online`; this module parses,
+The model and the strategies are described in `hyperarc.schedule.online`, the Monte Carlo in
+`hyperarc.schedule.analysis`; this module parses,
 prints and draws.
 """
 
@@ -112,7 +113,7 @@ def schedule_command(
 ) -> None:
     """Fixed sequence vs precedence diagram vs AND/OR graph with random part presentation."""
     from hyperarc.schedule import ScheduleSetup, monte_carlo
-    from hyperarc.schedule.online import MAX_RUNS
+    from hyperarc.schedule.analysis import MAX_RUNS
 
     check_integer(runs, "runs", low=2, high=MAX_RUNS)  # the library's range, before any work
     if seed < 0:

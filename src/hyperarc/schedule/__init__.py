@@ -1,18 +1,15 @@
 """On-line scheduling of a workstation with random presentation of parts (seed section II)."""
 
-from hyperarc.schedule.online import (
-    SEED_IMPROVEMENT,
-    STRATEGIES,
+from hyperarc.schedule.analysis import (
     ChunkResult,
     ScheduleReport,
-    ScheduleSetup,
     StrategyStats,
     chunk_sizes,
     monte_carlo,
     report_from_chunks,
     run_chunk,
-    run_once,
 )
+from hyperarc.schedule.online import SEED_IMPROVEMENT, STRATEGIES, ScheduleSetup, run_once
 
 __all__ = [
     "SEED_IMPROVEMENT",

@@ -31,23 +31,20 @@ parts." The seed gives no more detail of that workstation; this module is one co
   needs the fewest moves (retrieving its buffered items and, when the slots are full,
   buffering other slot items), then settle.
 
-`run_chunk(setup, runs, seed, chunk)` simulates one seeded chunk of presentations
-(numpy ``default_rng([seed, chunk])``), so chunks can run anywhere (Dask workers) and the
-concatenation is identical to `monte_carlo` run locally.
+`run_once` is one presentation under one strategy; the Monte Carlo over presentations and
+its statistics are in `hyperarc.schedule.analysis`.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from math import comb
-from typing import Any
 
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError, check_integer
+from hyperarc.errors import InputError
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.best import TIP, Goal
 from hyperarc.plans.trees import solution_trees
@@ -406,142 +403,3 @@ def run_once(
         _arrive(station, rules, 1 << part)
     _finish(station, rules, setup.graph.assembly.product)
     return station.operations
-
-
-# ------------------------------------------------------------------ Monte Carlo
-@dataclass(frozen=True)
-class ChunkResult:
-    """Operations per run (rows) and strategy (columns, in `STRATEGIES` order)."""
-
-    seed: int
-    chunk: int
-    operations: np.ndarray
-
-
-def run_chunk(setup: ScheduleSetup, runs: int, seed: int, chunk: int) -> ChunkResult:
-    """`runs` random presentations drawn from ``default_rng([seed, chunk])``, each run by
-    every strategy (paired: the same order for all three)."""
-    rng = np.random.default_rng([seed, chunk])
-    n = setup.graph.assembly.n_parts
-    completable = Completable(setup.graph)
-    out = np.empty((runs, len(STRATEGIES)), dtype=np.int64)
-    for r in range(runs):
-        order = rng.permutation(n).tolist()
-        for k, strategy in enumerate(STRATEGIES):
-            out[r, k] = run_once(setup, strategy, order, completable)
-    return ChunkResult(seed, chunk, out)
-
-
-def chunk_sizes(runs: int, chunk_runs: int) -> list[int]:
-    """Runs per chunk: full chunks of `chunk_runs`, the remainder last."""
-    full, rest = divmod(runs, chunk_runs)
-    return [chunk_runs] * full + ([rest] if rest else [])
-
-
-@dataclass(frozen=True)
-class StrategyStats:
-    name: str
-    mean_operations: float
-    ci95: tuple[float, float]
-    improvement: float
-    improvement_ci95: tuple[float, float]
-    minimum: int
-    maximum: int
-
-
-@dataclass(frozen=True)
-class ScheduleReport:
-    """Monte Carlo result: per-run operations and each strategy's statistics."""
-
-    setup: ScheduleSetup
-    runs: int
-    seed: int
-    operations: np.ndarray
-    strategies: tuple[StrategyStats, ...]
-
-    def stats(self, name: str) -> StrategyStats:
-        return next(s for s in self.strategies if s.name == name)
-
-
-def _stats(operations: np.ndarray) -> tuple[StrategyStats, ...]:
-    """Means with normal 95 % intervals; improvement = 1 - mean / mean(fixed), its interval
-    by the delta method on the paired runs."""
-    n = len(operations)
-    fixed = operations[:, 0].astype(np.float64)
-    out = []
-    for k, name in enumerate(STRATEGIES):
-        ops = operations[:, k].astype(np.float64)
-        mean = float(ops.mean())
-        half = 1.96 * float(ops.std(ddof=1)) / math.sqrt(n) if n > 1 else math.nan
-        saved = fixed - ops
-        ratio = float(saved.mean() / fixed.mean())
-        if n > 1:
-            cov = np.cov(saved, fixed, ddof=1)
-            var = (cov[0, 0] - 2 * ratio * cov[0, 1] + ratio**2 * cov[1, 1]) / (
-                n * fixed.mean() ** 2
-            )
-            rhalf = 1.96 * math.sqrt(max(float(var), 0.0))
-        else:
-            rhalf = math.nan
-        out.append(
-            StrategyStats(
-                name,
-                mean,
-                (mean - half, mean + half),
-                ratio,
-                (ratio - rhalf, ratio + rhalf),
-                int(ops.min()),
-                int(ops.max()),
-            )
-        )
-    return tuple(out)
-
-
-#: The most Monte Carlo runs one call takes (chunk lists and counts stay machine-sized).
-MAX_RUNS = 10**9
-
-
-def monte_carlo(
-    setup: ScheduleSetup,
-    runs: int = 10_000,
-    seed: int = 0,
-    chunk_runs: int = 1000,
-    *,
-    client: Any | None = None,
-    progress: Callable[[int, int], None] | None = None,
-) -> ScheduleReport:
-    """Seeded Monte Carlo over random presentations: chunks of `chunk_runs` (chunk k is
-    ``run_chunk(setup, size_k, seed, k)``), so a distributed run gives the same numbers.
-
-    With `client` (a `distributed.Client`, see `hyperarc.parallel.dask_client`) the chunks
-    run on its workers, the set-up sent to each worker once; the chunk seeds and sizes do
-    not depend on the workers, so the report is the same as in this process. `progress`
-    hears ``(chunks done, chunks)``.
-    """
-    check_integer(runs, "runs", low=2, high=MAX_RUNS)
-    check_integer(chunk_runs, "chunk_runs", low=1, high=MAX_RUNS)
-    sizes = chunk_sizes(runs, chunk_runs)
-    if client is None:
-        parts = []
-        for k, size in enumerate(sizes):
-            parts.append(run_chunk(setup, size, seed, k).operations)
-            if progress is not None:
-                progress(k + 1, len(sizes))
-        operations = np.concatenate(parts)
-        return ScheduleReport(setup, runs, seed, operations, _stats(operations))
-    from hyperarc.parallel import gather_in_order
-
-    [shared] = client.scatter([setup], broadcast=True)
-    futures = [
-        client.submit(run_chunk, shared, size, seed, k, pure=False) for k, size in enumerate(sizes)
-    ]
-    return report_from_chunks(setup, seed, gather_in_order(futures, progress))
-
-
-def report_from_chunks(
-    setup: ScheduleSetup, seed: int, chunks: list[ChunkResult]
-) -> ScheduleReport:
-    """The report of chunks computed elsewhere (ordered by chunk index)."""
-    ordered = sorted(chunks, key=lambda c: c.chunk)
-    operations = np.concatenate([c.operations for c in ordered])
-    return ScheduleReport(setup, len(operations), seed, operations, _stats(operations))
