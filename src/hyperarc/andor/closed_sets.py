@@ -33,7 +33,7 @@ from hyperarc.errors import LimitExceeded
 from hyperarc.feasibility.checkers import (
     Pruning,
 )
-from hyperarc.model.assembly import Assembly, bits
+from hyperarc.model.assembly import Assembly, bits, popcount
 from hyperarc.model.masks import (
     UnionTable,
     any_bits,
@@ -165,6 +165,25 @@ class Enumeration:
         # complement (so are connectivity and never-cut): each node's first part is then
         # only placed inside, and every split found also moves along -d.
         self.symmetric = tuple(key[0] == key[1] for key in classes)
+        # A class whose blocking is contained in every other class's (a free direction, say)
+        # has every other class's closed sets among its own. A class with sparse blocking
+        # (fewer than n/4 hits per part on average) then gets its bits from a blocking test
+        # of each split found (`_tested_bits`) instead of its own enumeration; a dense one
+        # is cheaper to enumerate (its closed sets are few, and most branches die at once).
+        keys = list(classes)
+        self.enumerated = tuple(range(len(keys)))
+        self.tested: tuple[int, ...] = ()
+        for c0, (weak, _) in enumerate(keys):
+            if all(_within(weak, d) or _within(weak, o) for d, o in keys):
+                sparse = {
+                    c
+                    for c, (d, _) in enumerate(keys)
+                    if c != c0 and 4 * sum(popcount(h) for h in d) < n * n
+                }
+                self.enumerated = tuple(c for c in range(len(keys)) if c not in sparse)
+                self.tested = tuple(sorted(sparse))
+                break
+        self._blocking: dict[int, UnionTable] = {}
         # Per step, the first word still holding an unplaced part: checks on unplaced parts
         # read the words from there on (with the parts in mask order, the later words only).
         full = words_of_ints([(1 << n) - 1], self.words)[0]
@@ -180,6 +199,32 @@ class Enumeration:
         # A finished split on its way out: owner and inside, then parent, moving and the
         # direction bits, and the sort that merges directions (about six copies in all).
         self.split_bytes = 6 * (8 + 8 * self.words)
+
+
+def _within(small: Sequence[int], large: Sequence[int]) -> bool:
+    """Whether relation `small` (per part, a mask) is contained in `large`."""
+    return all(a & ~b == 0 for a, b in zip(small, large, strict=True))
+
+
+def _tested_bits(
+    assembly: Assembly, plan: Enumeration, moving: np.ndarray, base: np.ndarray
+) -> np.ndarray:
+    """The bits of the directions of the plan's tested classes along which each `moving`
+    (rows of words) leaves its `base`: no part of it hits a part of the base."""
+    opposite = assembly.directions.opposite
+    out = np.zeros(len(moving), dtype=np.uint64)
+    for c in plan.tested:
+        members = plan.classes[c]
+        for d, bits_ in (
+            (members[0], sum(1 << e for e in members)),
+            (opposite[members[0]], sum(1 << opposite[e] for e in members)),
+        ):
+            table = plan._blocking.get(d)
+            if table is None:
+                table = plan._blocking[d] = UnionTable(assembly.hits[d], assembly.n_parts)
+            free = ~_nonempty(table.on_words(moving) & base)
+            out |= free.astype(np.uint64) * np.uint64(bits_)
+    return out
 
 
 def _refuse(needed_bytes: int, budget: int, what: str) -> LimitExceeded:
@@ -331,7 +376,8 @@ class _Chunk:
         bounds = np.searchsorted(first_v[by_first], np.arange(len(steps) + 1))
         self.starts = [by_first[bounds[k] : bounds[k + 1]] for k in range(len(steps))]
         # Rows of symmetric classes: the step placing their node's first part (else -1).
-        symmetric = np.repeat(np.array(plan.symmetric[:copies], dtype=bool), m)
+        symmetric = [plan.symmetric[c] for c in plan.enumerated]
+        symmetric = np.repeat(np.array(symmetric, dtype=bool), m)
         self.halve_at = np.where(symmetric, first_v, -1) if symmetric.any() else None
         self.open_now = np.zeros(m * copies, dtype=np.int64)
         self._nodes_m = nodes
@@ -888,7 +934,7 @@ def separable_splits(
     hits = assembly.hits
     opposite = assembly.directions.opposite
     low = lowest_bit(words)
-    classes = plan.classes
+    classes = [plan.classes[c] for c in plan.enumerated]
     m = len(words)
     if not classes or not m:
         return (
@@ -933,10 +979,13 @@ def separable_splits(
     sets ^= np.where(holds_low[:, None], parent, np.uint64(0))
     along_d_bits = [sum(1 << d for d in c) for c in classes]
     along_o_bits = [sum(1 << opposite[d] for d in c) for c in classes]
-    for c, symmetric in enumerate(plan.symmetric):
+    for c, symmetric in enumerate(plan.symmetric[c] for c in plan.enumerated):
         if symmetric:  # each split of the class was found once, with either side inside
             along_d_bits[c] = along_o_bits[c] = along_d_bits[c] | along_o_bits[c]
     # Row 2c + h of the table: class c's bits when the set holds the lowest part (h = 1) or not.
     pairs = zip(along_d_bits, along_o_bits, strict=True)
     table = np.array([b for pair in pairs for b in pair], dtype=np.uint64)
-    return _merge_directions(owner, sets, table[2 * along + holds_low])
+    dirs = table[2 * along + holds_low]
+    if plan.tested:
+        dirs |= _tested_bits(assembly, plan, sets, parent ^ sets)
+    return _merge_directions(owner, sets, dirs)
