@@ -376,8 +376,8 @@ class _Chunk:
         bounds = np.searchsorted(first_v[by_first], np.arange(len(steps) + 1))
         self.starts = [by_first[bounds[k] : bounds[k + 1]] for k in range(len(steps))]
         # Rows of symmetric classes: the step placing their node's first part (else -1).
-        symmetric = [plan.symmetric[c] for c in plan.enumerated]
-        symmetric = np.repeat(np.array(symmetric, dtype=bool), m)
+        per_class = np.array([plan.symmetric[c] for c in plan.enumerated], dtype=bool)
+        symmetric = np.repeat(per_class, m)
         self.halve_at = np.where(symmetric, first_v, -1) if symmetric.any() else None
         self.open_now = np.zeros(m * copies, dtype=np.int64)
         self._nodes_m = nodes
