@@ -13,17 +13,32 @@ from hyperarc.cad.cache import CACHE_VERSION, cache_path
 from .shapes import stack, write_scene
 
 
-@pytest.fixture
-def scene(tmp_path):
-    return write_scene(stack(), tmp_path / "stack.glb")
-
-
-def _derive_once(scene):
-    """Import, return (model, its cache file, the cache text)."""
+@pytest.fixture(scope="module")
+def derived(tmp_path_factory):
+    """A scene derived once: its bytes, its cache file's name and the good cache text."""
+    folder = tmp_path_factory.mktemp("derived")
+    scene = write_scene(stack(), folder / "stack.glb")
     model = import_cad(scene)
     target = cache_path(scene, ImportOptions().checked().key())
-    assert target.is_file() and not model.cached
-    return model, target, target.read_text(encoding="utf-8")
+    assert target.is_file() and not model.cached and target.parent == folder
+    return scene.read_bytes(), target.name, target.read_text(encoding="utf-8"), model
+
+
+@pytest.fixture
+def scene(tmp_path, derived):
+    data, _, _, _ = derived
+    path = tmp_path / "stack.glb"
+    path.write_bytes(data)
+    return path
+
+
+def _derive_once(scene, derived):
+    """The scene beside its good cache file: (model, cache file, cache text)."""
+    _, name, good, model = derived
+    target = scene.parent / name
+    target.write_text(good, encoding="utf-8")
+    assert import_cad(scene).cached  # the copied cache is the scene's
+    return model, target, good
 
 
 @pytest.mark.parametrize(
@@ -36,9 +51,9 @@ def _derive_once(scene):
         (b'{"cache_version": 2, "a": NaN}', "NaN"),
     ],
 )
-def test_a_damaged_cache_is_said_once_and_derived_again(scene, damage, reason) -> None:
+def test_a_damaged_cache_is_said_once_and_derived_again(scene, derived, damage, reason) -> None:
     assert CACHE_VERSION == 2  # the damaged texts claim this version
-    first, target, good = _derive_once(scene)
+    first, target, good = _derive_once(scene, derived)
     target.write_bytes(damage)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
@@ -51,8 +66,8 @@ def test_a_damaged_cache_is_said_once_and_derived_again(scene, damage, reason) -
     assert import_cad(scene).cached  # replaced by a good one
 
 
-def test_a_cache_whose_model_does_not_read_is_derived_again(scene) -> None:
-    first, target, good = _derive_once(scene)
+def test_a_cache_whose_model_does_not_read_is_derived_again(scene, derived) -> None:
+    first, target, good = _derive_once(scene, derived)
     data = json.loads(good)
     data["parts"] = ["base", "base", "cube"]  # valid JSON, not a valid assembly
     target.write_text(json.dumps(data), encoding="utf-8")
@@ -61,8 +76,8 @@ def test_a_cache_whose_model_does_not_read_is_derived_again(scene) -> None:
     assert not again.cached and again.parts == first.parts
 
 
-def test_another_version_is_ignored_without_a_warning(scene) -> None:
-    _, target, good = _derive_once(scene)
+def test_another_version_is_ignored_without_a_warning(scene, derived) -> None:
+    _, target, good = _derive_once(scene, derived)
     data = json.loads(good)
     data["cache_version"] = CACHE_VERSION - 1
     target.write_text(json.dumps(data), encoding="utf-8")
@@ -71,13 +86,12 @@ def test_another_version_is_ignored_without_a_warning(scene) -> None:
         assert not import_cad(scene).cached
 
 
-def test_the_cli_prints_one_warning_line_and_goes_on(cli, scene, tmp_path) -> None:
-    out = tmp_path / "a.yaml"
-    assert cli("import", scene, "--out", out).code == 0
-    (target,) = tmp_path.glob(".stack.glb.hyperarc-*.json")
-    target.write_text("{", encoding="utf-8")
-    run = cli("import", scene, "--out", out)
+def test_the_cli_prints_one_warning_line_and_goes_on(cli, scene, derived, tmp_path) -> None:
+    _, name, _, _ = derived
+    (tmp_path / name).write_text("{", encoding="utf-8")
+    run = cli("import", scene, "--out", tmp_path / "a.yaml")
     assert run.code == 0 and "derived in" in run.out
     lines = run.err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("hyperarc: warning: damaged cache file")
-    assert "Traceback" not in run.err
+    assert name in lines[0] and "Traceback" not in run.err
+    assert json.loads((tmp_path / name).read_text(encoding="utf-8"))["cache_version"] == 2
