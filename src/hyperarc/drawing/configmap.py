@@ -28,6 +28,7 @@ from hyperarc.configmap.bounding import BoundingSet, CircleSet
 from hyperarc.configmap.discrete import GridMap, compose
 from hyperarc.configmap.search import SearchResult
 from hyperarc.configmap.symbolic import rectangularise
+from hyperarc.drawing.figures import image_format, save_figure
 from hyperarc.readwrite.output import write_with
 
 # Feasible cells are shaded as an image and outlined by a contour drawn in points, so a band
@@ -114,9 +115,7 @@ def draw_fence_map(
         if bands:
             ax.plot([], [], ":", color="#b03030", label="rectangularised bands")
             ax.legend(loc="upper left", fontsize=7)
-        fig.tight_layout()
-        fig.savefig(tmp, format=Path(path).suffix.lstrip(".") or "png")
-        plt.close(fig)
+        save_figure(fig, tmp, image_format(path))
 
     write_with(path, writer)
     return gm
@@ -138,9 +137,7 @@ def draw_map_product(first: Any, second: Any, path: str | Path, cells: int = 360
         _show_map(axes[0], g1, name(first, 1))
         _show_map(axes[1], g2, name(second, 2))
         _show_map(axes[2], prod, "product M1 M2 = ∪α M2(α, θ) ∩ M1(θ₀, α)")
-        fig.tight_layout()
-        fig.savefig(tmp, format=Path(path).suffix.lstrip(".") or "png")
-        plt.close(fig)
+        save_figure(fig, tmp, image_format(path))
 
     write_with(path, writer)
     return prod
@@ -191,9 +188,7 @@ def draw_search_tree(
         ax.set_ylim(-depth - 0.6, 0.4)
         for side in ("top", "right", "bottom"):
             ax.spines[side].set_visible(False)
-        fig.tight_layout()
-        fig.savefig(tmp, format=Path(path).suffix.lstrip(".") or "png")
-        plt.close(fig)
+        save_figure(fig, tmp, image_format(path))
 
     write_with(path, writer)
     return len(tree.shown)

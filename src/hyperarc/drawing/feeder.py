@@ -30,6 +30,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
+from hyperarc.drawing.figures import image_format, save_figure
 from hyperarc.manipulation.fences.conveyor import Conveyor, Fence, feeder_layout, fence_normal
 from hyperarc.manipulation.fences.push import simulate_feeder_paths
 from hyperarc.manipulation.fences.supports import SupportBatch
@@ -80,9 +81,7 @@ def draw_feeder(
         ax.legend(loc="lower right", fontsize=8)
         ax.set_xticks([])
         ax.set_yticks([])
-        fig.tight_layout()
-        fig.savefig(tmp, dpi=130, format=Path(path).suffix.lstrip(".") or "png")
-        plt.close(fig)
+        save_figure(fig, tmp, image_format(path), dpi=130)
 
     write_with(path, writer)
 

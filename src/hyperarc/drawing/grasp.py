@@ -17,6 +17,7 @@ import numpy as np
 from matplotlib.patches import Polygon as PolygonPatch
 from matplotlib.patches import Rectangle
 
+from hyperarc.drawing.figures import save_figure
 from hyperarc.manipulation import grasp as sq
 from hyperarc.manipulation.geometry import Part, diameter_function, radius_function
 
@@ -130,6 +131,4 @@ def draw_squeeze_plan(part: Part, plan: sq.OrientingPlan, path: str | Path) -> N
     bottom.set_xticks(range(len(plan.code_sets)), [str(k + 1) for k in range(len(plan.code_sets))])
     bottom.set_xlabel("after action")
     bottom.set_ylabel("possible orientations (deg)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110, format="png")
-    plt.close(fig)
+    save_figure(fig, path, dpi=110)

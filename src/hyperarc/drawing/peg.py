@@ -20,6 +20,7 @@ import numpy as np
 from matplotlib.patches import Polygon as PolygonPatch
 from matplotlib.patches import Rectangle, Wedge
 
+from hyperarc.drawing.figures import save_figure
 from hyperarc.manipulation import peg as pegmod
 
 COLOURS = {
@@ -84,9 +85,7 @@ def draw_cspace(
     )
     handles = [plt.Line2D([], [], color=col, label=lab) for lab, col in COLOURS.items()]
     ax.legend(handles=handles, loc="upper right", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120, format="png")
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
 
 
 def draw_map(
@@ -127,6 +126,4 @@ def draw_map(
         f"{len(symbolic.outputs)} output bands",
         fontsize=10,
     )
-    fig.tight_layout()
-    fig.savefig(path, dpi=120, format="png")
-    plt.close(fig)
+    save_figure(fig, path, dpi=120)
