@@ -146,6 +146,12 @@ def main() -> None:
     parser.add_argument(
         "--brute-limit", type=float, default=10.0, help="seconds allowed to brute force"
     )
+    parser.add_argument(
+        "--only",
+        action="append",
+        metavar="TEXT",
+        help="run only the cases whose label contains TEXT (repeatable)",
+    )
     args = parser.parse_args()
     header = (
         f"{'case':<26}{'parts':>6}{'nodes':>8}{'hyperarcs':>11}{'seconds':>9}{'cpu s':>8}"
@@ -154,6 +160,8 @@ def main() -> None:
     print(header)
     print("-" * len(header))
     for label, expression in cases(args.quick):
+        if args.only and not any(text in label for text in args.only):
+            continue
         assembly = build(expression)
         start, start_cpu = time.perf_counter(), time.process_time()
         graph = generate(assembly)
