@@ -13,13 +13,13 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from hyperarc.andor import Expander, generate
 from hyperarc.andor import frontier as frontier_module
-from hyperarc.andor import generate
 from hyperarc.andor.bruteforce import brute_force_graph
 from hyperarc.andor.frontier import Frontier, FrontierStates, open_slot_bits, unplaced_connected
 from hyperarc.model.masks import words_of_ints
 from hyperarc.readwrite import assembly_from_document
-from hyperarc.synthetic import star
+from hyperarc.synthetic import chain, grid, star
 
 from .strategies import assembly_documents
 
@@ -101,6 +101,75 @@ def test_moves_one_by_one_equal_moves_as_arrays(case, rnd) -> None:
                 assert (states.facts_at(state) == states.facts()[state]).all()
             traces.append(np.stack(trace))
     assert (traces[0] == traces[1]).all()
+
+
+@settings(max_examples=100, deadline=None)
+@given(graphs_with_hubs())
+def test_a_sweep_that_gave_up_answers_only_what_it_knows(case) -> None:
+    """Given up at once: True exactly where the suffix holds a hub or at most one part."""
+    graph, order, nodes = case
+    n = len(graph)
+    states = FrontierStates(Frontier(order[::-1], graph, n))
+    hubs, _ = states.hubless()
+    with patch.multiple(frontier_module, SWEEP_STATES=0, SWEEP_NODES_PER_STATE=10**9):
+        found = unplaced_connected(words_of_ints(nodes, 1), order, states)
+    for s, node in enumerate(nodes):
+        for k in range(n - 1):
+            suffix = node & sum(1 << p for p in order[k + 1 :])
+            known = bool(suffix & hubs) or suffix.bit_count() <= 1
+            assert found[s, k] == known
+            assert not known or induces_connected(suffix, graph)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(assembly_documents(min_parts=3, max_parts=8))
+def test_graph_equals_brute_force_when_the_reverse_sweep_gives_up(document: dict) -> None:
+    """The splits the sweep would have accepted go through the flood fill instead."""
+    document["stability"] = "contacts"
+    document["all_in_contact"] = False
+    assembly = assembly_from_document(document)
+    with patch.multiple(frontier_module, SWEEP_STATES=0, SWEEP_NODES_PER_STATE=10**9):
+        graph = generate(assembly)
+    nodes, arcs = brute_force_graph(assembly)
+    assert graph.node_set() == nodes
+    assert graph.hyperarc_set() == arcs
+
+
+def two_hubs(k: int):
+    """Two touching hubs with k satellites each: no part touches every other one."""
+    names = ["+x", "-x", "+y", "-y", "+z", "-z"]
+    parts = ["A", "B"] + [f"a{i}" for i in range(k)] + [f"b{i}" for i in range(k)]
+    contacts = [{"parts": ["A", "B"], "free": ["+z"]}]
+    for i in range(k):
+        contacts.append({"parts": [f"a{i}", "A"], "free": [names[i % 6]]})
+        contacts.append({"parts": [f"b{i}", "B"], "free": [names[(i + 1) % 6]]})
+    return assembly_from_document({"parts": parts, "contacts": contacts})
+
+
+def sweep_gave_up(assembly) -> bool:
+    """Whether the reverse sweep gave up while every node of the graph was expanded."""
+    graph = generate(assembly)
+    expander = Expander(assembly)
+    nodes = np.array(sorted(graph.node_set()), dtype=np.uint64)
+    for start in range(0, len(nodes), 2048):  # in chunks, as generate does
+        expander(nodes[start : start + 2048])
+    back = expander.plan.back_states
+    assert back is not None
+    return back.hubless()[1].gave_up
+
+
+def test_the_reverse_sweep_gives_up_when_its_states_grow_with_the_nodes() -> None:
+    """Two hubs' satellites stay on the reverse frontier together: about one state per
+    node, so the sweep gives up; a chain's and a grid's do not."""
+    assert sweep_gave_up(two_hubs(7))
+    assert not sweep_gave_up(chain(30))
+    assert not sweep_gave_up(grid(3, 4))
+    assembly = two_hubs(3)
+    with patch.object(frontier_module, "SWEEP_STATES", 4):
+        assert sweep_gave_up(assembly)
+        graph = generate(assembly)
+    nodes, arcs = brute_force_graph(assembly)
+    assert graph.node_set() == nodes and graph.hyperarc_set() == arcs
 
 
 def test_hubs_are_the_parts_touching_every_other_part() -> None:

@@ -35,6 +35,13 @@ MAX_FRONTIER = 24
 # version costs about a hundred numpy calls whatever the number of moves.
 FEW_MOVES = 8
 
+# The reverse sweep gives up once it has met more than this many states and more than one
+# state per SWEEP_NODES_PER_STATE nodes swept: its states then grow with the nodes (parts
+# that stay on the frontier together without a common hub), so tracking them costs more
+# than the flood fills they save.
+SWEEP_STATES = 1024
+SWEEP_NODES_PER_STATE = 4
+
 
 @dataclass(frozen=True, eq=False)
 class Step:
@@ -228,6 +235,9 @@ class FrontierStates:
         self._free_moves = [_Moves() for _ in frontier.steps]
         self._before = _before(w)
         self._hubless: tuple[int, FrontierStates] | None = None
+        # As the reverse sweep's states: nodes swept so far, and whether it gave up.
+        self.swept_nodes = 0
+        self.gave_up = False
 
     def hubless(self) -> tuple[int, FrontierStates]:
         """The hubs (parts touching every other part) and states along the same order over
@@ -498,17 +508,22 @@ def open_slot_bits(nodes: np.ndarray, step: Step) -> np.ndarray:
 def unplaced_connected(
     nodes: np.ndarray, order: Sequence[int], states: FrontierStates
 ) -> np.ndarray:
-    """``C[s, k]``: whether the parts of node s placed after step k induce a connected graph.
+    """``C[s, k]``: True if the parts of node s placed after step k induce a connected graph.
 
     One frontier sweep in the reverse order over the nodes (not over partial splits), over
     the graph without its hubs (`FrontierStates.hubless`): a suffix holding a hub is
-    connected.
+    connected. False means disconnected, or not known once the sweep has given up (see
+    `SWEEP_STATES`): then only suffixes holding a hub or at most one part are known, and
+    the enumeration sends the others' splits to its flood fill.
     """
     n = len(order)
     hubs, sweep = states.hubless()
+    if sweep.gave_up:
+        return _hub_or_single(nodes, sweep.frontier, hubs)
     out = np.ones((len(nodes), n), dtype=bool)
     state = np.zeros(len(nodes), dtype=np.int32)
     has_hub = np.zeros(len(nodes), dtype=bool)
+    limit = max(SWEEP_STATES, (sweep.swept_nodes + len(nodes)) // SWEEP_NODES_PER_STATE)
     for j, step in enumerate(sweep.frontier.steps):
         has = (nodes[:, step.word] & step.bit) != 0
         if hubs >> step.part & 1:
@@ -520,7 +535,29 @@ def unplaced_connected(
             zero = np.zeros(len(rows), dtype=np.int64)
             state[rows] = sweep.place(j, state[rows], zero, open_slot_bits(nodes[rows], step))
         state[rest] = sweep.free(j, state[rest])
+        if len(sweep.facts()) > limit:
+            sweep.gave_up = True
+            return _hub_or_single(nodes, sweep.frontier, hubs)
         k = n - 2 - j
         if k >= 0:
             out[:, k] = has_hub | (sweep.facts_at(state)[:, 4] <= 1)
+    sweep.swept_nodes += len(nodes)
+    return out
+
+
+def _hub_or_single(nodes: np.ndarray, reverse: Frontier, hubs: int) -> np.ndarray:
+    """`unplaced_connected` without states: True where the suffix holds a hub or at most
+    one part (connected for sure), False elsewhere (not known)."""
+    n = len(reverse.steps)
+    out = np.ones((len(nodes), n), dtype=bool)
+    has_hub = np.zeros(len(nodes), dtype=bool)
+    count = np.zeros(len(nodes), dtype=np.int64)
+    for j, step in enumerate(reverse.steps):
+        has = (nodes[:, step.word] & step.bit) != 0
+        if hubs >> step.part & 1:
+            has_hub |= has
+        count += has
+        k = n - 2 - j
+        if k >= 0:
+            out[:, k] = has_hub | (count <= 1)
     return out
