@@ -22,5 +22,6 @@ them): its mechanics as functions of a `Part`, its map as a `hyperarc.configmap`
 (``SymbolicMap``, ``FenceMap``-like objects with ``code_image`` / ``band_set``), and its plans
 through `hyperarc.configmap.search.breadth_first_plan` on ``CodeSetState`` nodes (the possible
 configurations, their code set, and a ``context`` such as the feeder's last fence side), as
-the feeder and the squeeze plans do (docs/ARCHITECTURE.md).
+the feeder (``FeederState``), the squeeze plans and the peg insertion search (``PegState``)
+do (docs/ARCHITECTURE.md).
 """

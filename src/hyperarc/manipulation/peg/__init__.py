@@ -35,6 +35,7 @@ from hyperarc.manipulation.peg.motion import (
 from hyperarc.manipulation.peg.plans import (
     DEFAULT_STRUCTURE,
     InsertionPlan,
+    PegState,
     band_counts,
     candidate_moves,
     inserted_range,
@@ -56,6 +57,7 @@ __all__ = [
     "InsertionPlan",
     "PegMap",
     "PegSetup",
+    "PegState",
     "Rest",
     "band_counts",
     "candidate_moves",

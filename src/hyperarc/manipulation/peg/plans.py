@@ -8,10 +8,11 @@ moves for the shortest sequence that inserts from every start.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from hyperarc.configmap.search import breadth_first_plan
+from hyperarc.configmap.bounding import IntervalSet
+from hyperarc.configmap.search import CodeSetState, breadth_first_plan
 from hyperarc.errors import ParameterError, check_integer
 from hyperarc.manipulation.peg.maps import (
     PegMap,
@@ -97,6 +98,17 @@ def inserted_range(product: PegMap) -> tuple[tuple[float, float], ...]:
     return tuple(ends(b) for b in product.inputs if product.codes(b) == inserted)
 
 
+#: The insertion search's nodes: configmap's code-set state over the peg's x. Its codes are
+#: the pieces of output bands the peg may be in, ``(low, high, outcome)`` with the ends
+#: rounded to 1e-9 (the start: one piece labelled ``"start"``); its set is their union.
+PegState = CodeSetState[IntervalSet, tuple[float, float, str]]
+
+
+def _peg_state(pieces: Iterable[tuple[float, float, str]]) -> PegState:
+    codes = frozenset(pieces)
+    return CodeSetState(IntervalSet(tuple((lo, hi) for lo, hi, _ in codes)), codes)
+
+
 def plan_insertion(
     setup: PegSetup,
     candidates: Sequence[CompliantMove],
@@ -106,10 +118,11 @@ def plan_insertion(
 ) -> InsertionPlan:
     """Shortest sequence of candidate moves inserting from the widest range of x0.
 
-    First the configuration-map search (BFS over code sets, pruned and grouped) for a sequence
-    that inserts from every x0; if none exists within `max_moves`, the single move or pair with
-    the widest guaranteed range. `progress` hears ``(maps built, maps)`` while the two maps of
-    each candidate (first move, later move) are built, which is most of the time.
+    First the configuration-map search (BFS over code sets, pruned and grouped; nodes are
+    `PegState`s) for a sequence that inserts from every x0; if none exists within `max_moves`,
+    the single move or pair with the widest guaranteed range. `progress` hears
+    ``(maps built, maps)`` while the two maps of each candidate (first move, later move) are
+    built, which is most of the time.
     """
     if not candidates:
         raise ParameterError("candidates", "expected at least one candidate move")
@@ -124,23 +137,23 @@ def plan_insertion(
         sequels[m] = sequel_map(setup, maps[m])
         report(progress, len(candidates) + k, total)
     span = setup.half_span
-    # a node is the set of output bands (intervals with labels) the peg may be in
-    start = frozenset({(-span, span, "start")})
+    start: PegState = _peg_state({(-span, span, "start")})
 
-    def apply(move: CompliantMove, node: frozenset) -> frozenset:
-        table = maps[move] if any(lab == "start" for *_, lab in node) else sequels[move]
+    def apply(move: CompliantMove, node: PegState) -> PegState:
+        table = maps[move] if any(lab == "start" for *_, lab in node.codes) else sequels[move]
         out = set()
-        for lo, hi, _ in node:
+        for lo, hi, _ in node.codes:
             for band in table.band_image(lo, hi):
                 low, high = ends(band)
-                out.add((round(low, 9), round(high, 9), band.label))
-        return frozenset(out)
+                out.add((round(low, 9), round(high, 9), str(band.label)))
+        return _peg_state(out)
 
     result = breadth_first_plan(
         start=start,
         operations=list(candidates),
         apply=apply,
-        goal=lambda node: all(lab == INSERTED for *_, lab in node),
+        goal=lambda node: all(lab == INSERTED for *_, lab in node.codes),
+        key=lambda node: node.codes,
         max_depth=max_moves,
         record_pruned=False,
     )
