@@ -70,18 +70,19 @@ def read_cache(target: Path) -> dict[str, Any] | None:
     try:
         data = read_document(target, json_only=True)
     except InputError as exc:
-        damaged(target, str(exc))
+        damaged(str(exc))
         return None
     if not isinstance(data, dict):
-        damaged(target, f"{target}: expected a JSON object")
+        damaged(f"{target}: expected a JSON object")
         return None
     if data.get("cache_version") != CACHE_VERSION:
         return None
     return data
 
 
-def damaged(target: Path, reason: str) -> None:
-    """Say that the cache file `target` is not used (it is derived again and replaced)."""
+def damaged(reason: str) -> None:
+    """Say that a cache file is not used, and why (`reason` names the file); it is derived
+    again and replaced."""
     warnings.warn(f"damaged cache file, derived again: {reason}", CadWarning, stacklevel=3)
 
 

@@ -362,6 +362,6 @@ def _cached_model(target: Path) -> CadModel | None:
             detail = f"no {exc}"
         else:
             detail = f"{type(exc).__name__}: {exc}"
-        damaged(target, f"{target}: not a derived model ({printable_line(detail, 200)})")
+        damaged(f"{target}: not a derived model ({printable_line(detail, 200)})")
         return None
     return model
