@@ -40,3 +40,22 @@ def test_peg_json_degrees_and_band_ends_are_rounded() -> None:
     inserted = next(b for b in doc["output_bands"] if b["label"] == "inserted")
     right = next(b for b in doc["output_bands"] if b["label"] == "missed-right")
     assert inserted["interval"][1] == right["interval"][0] == 0.25
+
+
+def test_orient_json_gives_every_radian_key_a_rad_twin_and_keeps_the_old_key() -> None:
+    doc = run_json("orient", str(PARTS / "l_bracket.yaml"), "--by", "squeeze")
+    for key in ("rotations", "gripper_angles", "final_orientation", "symmetry_period"):
+        assert doc[f"{key}_rad"] == doc[key], key
+        keys = list(doc)
+        assert keys.index(f"{key}_rad") == keys.index(key) + 1  # right beside the old key
+    assert doc["symmetry_period_rad"] == math.pi
+
+
+def test_peg_json_gives_the_move_angles_rad_twins() -> None:
+    doc = run_json("peg", "--direction", "30", "--height", "0.5", "--plan")
+    assert doc["move"]["direction_rad"] == doc["move"]["direction"] == math.radians(30)
+    assert doc["move"]["cone_rad"] == doc["move"]["cone"]
+    assert "start_height_rad" not in doc["move"]  # a length, not an angle
+    for move in doc["plan"]["moves"]:
+        assert move["direction_rad"] == move["direction"]
+        assert move["direction_deg"] == round(math.degrees(move["direction"]), 9)

@@ -168,6 +168,11 @@ def print_warning(message: object) -> None:
 #: Angles the manipulation commands print in radians under names without a unit (kept as
 #: they are: scripts read them); `with_radian_keys` adds a ``NAME_rad`` twin beside each.
 RADIAN_KEYS = frozenset({"push_angle", "final_orientation", "symmetry_period", "friction_angle"})
+#: The same for `orient` (rotations, in radians) and `peg` (the move's direction and cone).
+ORIENT_RADIAN_KEYS = frozenset(
+    {"rotations", "gripper_angles", "final_orientation", "symmetry_period"}
+)
+PEG_RADIAN_KEYS = frozenset({"direction", "cone"})
 
 
 def with_radian_keys(record: Any, keys: frozenset[str] = RADIAN_KEYS) -> Any:

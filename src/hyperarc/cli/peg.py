@@ -14,7 +14,13 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, json_degrees, terminal_progress
+from hyperarc.cli.common import (
+    PEG_RADIAN_KEYS,
+    JsonOpt,
+    json_degrees,
+    terminal_progress,
+    with_radian_keys,
+)
 from hyperarc.errors import InputError, ParameterError
 
 if TYPE_CHECKING:
@@ -163,7 +169,7 @@ def peg_command(
         write_with(folder / "peg_map.png", lambda p: pegdraw.draw_map(setup, move, symbolic, p))
         report["drawings"] = [str(folder / "peg_cspace.png"), str(folder / "peg_map.png")]
     if as_json:
-        typer.echo(json.dumps(report))
+        typer.echo(json.dumps(with_radian_keys(report, PEG_RADIAN_KEYS)))
         return
     typer.echo(
         f"peg w={width:g} in hole W={hole:g} (clearance {setup.clearance:g}, chamfer {chamfer:g}),"
