@@ -25,3 +25,16 @@ def test_colliding_keys_give_the_same_graph(monkeypatch) -> None:
         assert graph.n_nodes == expected.n_nodes
         assert graph.node_set() == expected.node_set()
         assert graph.hyperarc_set() == expected.hyperarc_set()
+
+
+def test_one_batch_far_larger_than_the_table_gets_distinct_ids() -> None:
+    # chain(200)'s second wave finds 20,000 nodes in one batch: the table must grow to fit
+    # them at once (it once grew by a fixed factor and then probed a full table forever).
+    module = sys.modules["hyperarc.andor.generate"]
+    nodes = module._HashedNodes(stack(70))
+    rng = np.random.default_rng(7)
+    rows = np.unique(rng.integers(0, 2**63, size=(60_000, 2), dtype=np.uint64), axis=0)
+    ids = nodes.keys(np.concatenate([rows, rows[::-1]]))
+    assert len(np.unique(ids[: len(rows)])) == len(rows)
+    assert (ids[: len(rows)] == ids[len(rows) :][::-1]).all()  # the same row, the same id
+    assert (nodes.rows[ids[: len(rows)]] == rows).all()

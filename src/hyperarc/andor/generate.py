@@ -337,8 +337,8 @@ class _HashedNodes:
 
     def _insert(self, keys: np.ndarray, ids: np.ndarray) -> None:
         """Keys absent from the table, distinct, with their ids."""
-        if 2 * (self.used + len(keys)) > len(self.slots):
-            self._grow(4 * len(self.slots))
+        if 2 * (self.used + len(keys)) > len(self.slots):  # at most half full
+            self._grow(1 << (4 * (self.used + len(keys))).bit_length())
         self.used += len(keys)
         todo = np.arange(len(keys))
         slot = self._slot(keys)
