@@ -36,6 +36,7 @@ Model and conventions
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -89,8 +90,20 @@ class StepFunction:
         return frozenset(found)
 
     def orientations(self, codes: frozenset[int]) -> CircleSet:
-        """The stable orientations of the steps ``codes``, as points on the circle of `period`."""
-        return CircleSet.from_arcs(((self.values[k], self.values[k]) for k in codes), self.period)
+        """The stable orientations of the steps ``codes``, as points on the circle of `period`.
+
+        A plan search asks for the same code sets again and again: each set is built once.
+        """
+        known = self._orientation_sets
+        found = known.get(codes)
+        if found is None:
+            points = ((self.values[k], self.values[k]) for k in codes)
+            found = known[codes] = CircleSet.from_arcs(points, self.period)
+        return found
+
+    @functools.cached_property
+    def _orientation_sets(self) -> dict[frozenset[int], CircleSet]:
+        return {}
 
     def __call__(self, theta: float) -> float:
         """The stable orientation reached from `theta` (lowest step index on a boundary)."""
