@@ -271,7 +271,7 @@ class FrontierStates:
         # Only the open bits of occupied slots matter: the others are dropped from the key,
         # so rows differing there share one move.
         own = np.int64(1 << self.frontier.steps[k].slot)
-        key |= open_slots.astype(np.int64) & (np.take(self._occupied, state) | own)
+        key |= open_slots.astype(np.int64, copy=False) & (np.take(self._occupied, state) | own)
         return self._moved(
             self._place_moves[k],
             key,
@@ -288,7 +288,7 @@ class FrontierStates:
         if not freed or not len(state):
             return state
         gone = sum(1 << u for u in freed)
-        touched = np.flatnonzero(self._occupied[state] & gone)
+        touched = np.flatnonzero(np.take(self._occupied, state) & gone)
         if not len(touched):
             return state
         out = state.copy()
@@ -520,10 +520,10 @@ def unplaced_connected(
     hubs, sweep = states.hubless()
     if sweep.gave_up:
         return _hub_or_single(nodes, sweep.frontier, hubs)
-    out = np.ones((len(nodes), n), dtype=bool)
     state = np.zeros(len(nodes), dtype=np.int32)
     has_hub = np.zeros(len(nodes), dtype=bool)
     limit = max(SWEEP_STATES, (sweep.swept_nodes + len(nodes)) // SWEEP_NODES_PER_STATE)
+    by_step = np.ones((n, len(nodes)), dtype=bool)  # C transposed: one row written per step
     for j, step in enumerate(sweep.frontier.steps):
         has = (nodes[:, step.word] & step.bit) != 0
         if hubs >> step.part & 1:
@@ -540,16 +540,16 @@ def unplaced_connected(
             return _hub_or_single(nodes, sweep.frontier, hubs)
         k = n - 2 - j
         if k >= 0:
-            out[:, k] = has_hub | (sweep.facts_at(state)[:, 4] <= 1)
+            by_step[k] = has_hub | (np.take(sweep.facts()[:, 4], state) <= 1)
     sweep.swept_nodes += len(nodes)
-    return out
+    return by_step.T
 
 
 def _hub_or_single(nodes: np.ndarray, reverse: Frontier, hubs: int) -> np.ndarray:
     """`unplaced_connected` without states: True where the suffix holds a hub or at most
     one part (connected for sure), False elsewhere (not known)."""
     n = len(reverse.steps)
-    out = np.ones((len(nodes), n), dtype=bool)
+    by_step = np.ones((n, len(nodes)), dtype=bool)
     has_hub = np.zeros(len(nodes), dtype=bool)
     count = np.zeros(len(nodes), dtype=np.int64)
     for j, step in enumerate(reverse.steps):
@@ -559,5 +559,5 @@ def _hub_or_single(nodes: np.ndarray, reverse: Frontier, hubs: int) -> np.ndarra
         count += has
         k = n - 2 - j
         if k >= 0:
-            out[:, k] = has_hub | (count <= 1)
-    return out
+            by_step[k] = has_hub | (count <= 1)
+    return by_step.T
