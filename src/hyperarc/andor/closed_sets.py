@@ -57,14 +57,11 @@ def _bridges(successors: tuple[int, ...]) -> tuple[int, ...]:
     within a node needs intermediate steps through these parts only (none: "i reaches j" is
     already "i hits j", as in every synthetic family).
     """
-    out = []
-    for k, succ_k in enumerate(successors):
-        if any(
-            i != k and succ >> k & 1 and succ_k & ~(succ | (1 << i))
-            for i, succ in enumerate(successors)
-        ):
-            out.append(k)
-    return tuple(out)
+    out: set[int] = set()
+    for i, succ in enumerate(successors):  # over the hits only: O(edges), not O(parts^2)
+        direct = succ | (1 << i)
+        out.update(k for k in bits(succ) if k != i and successors[k] & ~direct)
+    return tuple(sorted(out))
 
 
 def reach_within(nodes: np.ndarray, successors: Sequence[int], n_parts: int) -> np.ndarray:
