@@ -388,16 +388,22 @@ class FrontierStates:
                 for e in slots
             ]
             canon += [min(closed[0], 2), min(closed[1], 2)]
-            key = bytes(e & 255 for e in canon)
-            found = self._number.get(key)
-            if found is None:
-                found = self._number[key] = self._count + len(fresh)
+            ids[j], new = self._numbered(bytes(e & 255 for e in canon), len(fresh))
+            if new:
                 fresh.append(canon)
-            ids[j] = found
         if fresh:
             block = np.array(fresh, dtype=np.int8).reshape(len(fresh), self.width + 2)
             self._append(block[:, : self.width], block[:, self.width :])
         return ids
+
+    def _numbered(self, row: bytes, pending: int) -> tuple[int, bool]:
+        """The number of the state whose canonical row is `row`, and whether it is new (then
+        numbered after the `pending` new states not yet appended)."""
+        found = self._number.get(row)
+        if found is not None:
+            return found, False
+        found = self._number[row] = self._count + pending
+        return found, True
 
     def _freed(self, k: int, state: np.ndarray) -> np.ndarray:
         labels = self._labels[state].astype(np.int16)
@@ -428,11 +434,9 @@ class FrontierStates:
         ids = np.empty(len(distinct), dtype=np.int32)
         fresh: list[int] = []
         for j, row in enumerate(distinct.tolist()):
-            found = self._number.get(row)
-            if found is None:
-                found = self._number[row] = self._count + len(fresh)
+            ids[j], new = self._numbered(row, len(fresh))
+            if new:
                 fresh.append(j)
-            ids[j] = found
         if fresh:
             first_row = np.zeros(len(distinct), dtype=np.intp)
             first_row[inverse.reshape(-1)[::-1]] = np.arange(len(inverse))[::-1]
