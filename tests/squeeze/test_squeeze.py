@@ -19,6 +19,7 @@ from hyperarc.manipulation.geometry import (
     radius_function,
 )
 from hyperarc.manipulation.grasp import goldberg_plan
+from hyperarc.manipulation.grasp.plans import MIN_ROTATION_MARGIN, _clearance
 from hyperarc.readwrite.part_file import load_part
 
 PARTS = sorted((Path(__file__).parents[2] / "examples" / "parts").glob("*.yaml"))
@@ -115,7 +116,17 @@ def test_search_equals_goldberg_on_random_convex_parts(points, action) -> None:
         return  # near-degenerate steps: both methods are within the angle tolerance
     reference = goldberg_plan(f)
     assert reference is not None
-    assert sq.orienting_plan(part, action).length == reference.length
+    try:
+        plan = sq.orienting_plan(part, action)
+    except ValueError as refusal:
+        # A deliberate refusal: the shortest plan turns the gripper to within the margin of a
+        # critical rotation. Only right if Goldberg's shortest plan needs such a turn too
+        # (hypothesis found a triangle with a 1e-6 rad corner where both do).
+        assert "no robust" in str(refusal)
+        margin = min(_clearance(f, r) for r in reference.rotations)
+        assert margin < MIN_ROTATION_MARGIN, (margin, str(refusal))
+        return
+    assert plan.length == reference.length
 
 
 def test_diameter_has_period_pi_and_radius_period_two_pi() -> None:
@@ -170,3 +181,14 @@ def test_plan_search_states_are_code_set_states(action: str) -> None:
         for k in range(f.size):
             assert state.set.contains(f.values[k]) == (k in state.codes)
         assert state.set.measure() == 0.0
+
+
+def test_a_needle_corner_is_refused_only_when_goldbergs_plan_needs_it_too() -> None:
+    """The example hypothesis found: a right triangle with a 1e-6 rad corner."""
+    part = part_from_vertices(convex_hull(np.array([(0.0, 0.0), (0.0, 1.0), (1e-6, 0.0)])).tolist())
+    f = sq.action_function(part, "push-grasp")
+    reference = goldberg_plan(f)
+    assert reference is not None and reference.length == 2
+    assert min(_clearance(f, r) for r in reference.rotations) < MIN_ROTATION_MARGIN
+    with pytest.raises(ValueError, match="no robust push-grasp plan"):
+        sq.orienting_plan(part, "push-grasp")
