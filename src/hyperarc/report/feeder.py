@@ -20,9 +20,7 @@ import numpy as np
 
 from hyperarc.manipulation.fences import Conveyor
 from hyperarc.manipulation.fences.feeder import FeederDesign, design_feeder
-from hyperarc.manipulation.fences.push import push_parts
-from hyperarc.manipulation.fences.supports import random_supports
-from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess
+from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess, feeder_outcomes
 from hyperarc.manipulation.geometry import Part
 from hyperarc.report.assembly import Picture
 from hyperarc.report.html import picture_from_bytes
@@ -68,28 +66,6 @@ class FeederReport:
     seconds: float
     outcomes: Outcomes
     pictures: tuple[Picture, ...]
-
-
-def simulate_outcomes(
-    design: FeederDesign, samples: int, seed: int
-) -> tuple[np.ndarray, np.ndarray]:
-    """Initial and final orientations of `samples` parts pushed through every fence of
-    `design`, from uniform random orientations on random supports (seeded)."""
-    part = design.part
-    rng = np.random.default_rng(seed)
-    supports = random_supports(part, samples, rng)
-    theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples)
-    theta = theta0.copy()
-    for fence in design.fences:
-        theta = push_parts(
-            part,
-            supports,
-            theta,
-            fence.push_angle,
-            fence_length=fence.length,
-            belt_angle=design.conveyor.belt_angle,
-        ).orientation
-    return theta0, theta
 
 
 def _png(draw: Callable[[Path], object]) -> bytes:
@@ -223,7 +199,7 @@ def feeder_report(
     design = design_feeder(
         part, conveyor, fence_length=fence_length, angles=angles, tolerance=tolerance
     )
-    _, final = simulate_outcomes(design, samples, seed)
+    _, final = feeder_outcomes(design, samples, seed)
     lo, hi = design.final_orientation
     excess = arc_excess(final, np.array(lo), np.array(hi), part.period)
     inside = int((excess <= OUTCOME_TOLERANCE).sum())
@@ -250,4 +226,4 @@ def feeder_report(
     )
 
 
-__all__ = ["FeederReport", "feeder_report", "simulate_outcomes"]
+__all__ = ["FeederReport", "feeder_report"]

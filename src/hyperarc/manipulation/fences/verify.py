@@ -32,7 +32,7 @@ from hyperarc.configmap.bounding import CircleSet
 from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
 from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.fence_map import single_fence_map
-from hyperarc.manipulation.fences.push import push_over_fence
+from hyperarc.manipulation.fences.push import push_over_fence, push_parts
 from hyperarc.manipulation.fences.supports import SupportBatch, random_supports
 from hyperarc.manipulation.geometry import Part
 
@@ -185,6 +185,27 @@ def check_fence(
             )
         ),
     )
+
+
+def feeder_outcomes(design: FeederDesign, samples: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """Initial and final orientations of `samples` parts pushed through every fence of
+    `design`, from uniform random orientations on random supports (seeded): the outcomes
+    the report's histogram shows, without the band checks of `check_feeder`."""
+    part = design.part
+    rng = np.random.default_rng(seed)
+    supports = random_supports(part, samples, rng)
+    theta0 = rng.uniform(0.0, 2.0 * math.pi, size=samples)
+    theta = theta0.copy()
+    for fence in design.fences:
+        theta = push_parts(
+            part,
+            supports,
+            theta,
+            fence.push_angle,
+            fence_length=fence.length,
+            belt_angle=design.conveyor.belt_angle,
+        ).orientation
+    return theta0, theta
 
 
 def feeder_exclusion(design: FeederDesign) -> float:
