@@ -1,7 +1,5 @@
 """The `hyperarc feeder` and `hyperarc configmap` commands: happy paths and error paths."""
 
-import contextlib
-import io
 import json
 import math
 import subprocess
@@ -9,8 +7,7 @@ import sys
 from pathlib import Path
 
 import pytest
-
-from hyperarc.cli import main
+from tests.cli_run import run_redirected
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples" / "parts"
 
@@ -22,14 +19,7 @@ class Result:
 
 def run(*args: str) -> Result:
     """Run the CLI in this process (fast); `test_error_in_a_real_process` checks a subprocess."""
-    out, err = io.StringIO(), io.StringIO()
-    code = 0
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            main(list(args))
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-    return Result(code, out.getvalue(), err.getvalue())
+    return Result(*run_redirected(list(args)))
 
 
 def test_error_in_a_real_process(tmp_path):

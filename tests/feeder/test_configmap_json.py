@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import math
 from pathlib import Path
 
-from hyperarc.cli import main
+from tests.cli_run import run_redirected
+
 from hyperarc.manipulation.fences import Conveyor, Fence, fence_family
 from hyperarc.readwrite.part_file import load_part
 
@@ -16,14 +15,7 @@ PART = Path(__file__).resolve().parents[2] / "examples" / "parts" / "l_bracket.y
 
 
 def run(*args: str) -> tuple[int, str, str]:
-    out, err = io.StringIO(), io.StringIO()
-    code = 0
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            main(list(args))
-        except SystemExit as exc:
-            code = int(exc.code or 0)
-    return code, out.getvalue(), err.getvalue()
+    return run_redirected(list(args))
 
 
 def _inside(angle: float, arcs: list[list[float]], slack: float = 1e-6) -> bool:

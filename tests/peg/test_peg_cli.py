@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import contextlib
-import io
 import itertools
 import json
 import math
@@ -12,22 +10,14 @@ import sys
 from pathlib import Path
 
 import pytest
-
-from hyperarc.cli import main
+from tests.cli_run import run_redirected
 
 EXAMPLES = Path(__file__).parents[2] / "examples" / "parts"
 
 
 def run(*args: str) -> subprocess.CompletedProcess[str]:
     """The CLI in-process (fast): `hyperarc.cli.main` with its exit status and output."""
-    out, err = io.StringIO(), io.StringIO()
-    code = 0
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            main(list(args))
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
+    return subprocess.CompletedProcess(list(args), *run_redirected(list(args)))
 
 
 def run_process(*args: str) -> subprocess.CompletedProcess[str]:
