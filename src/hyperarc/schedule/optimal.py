@@ -253,8 +253,21 @@ class Workstation:
         known = self.phases.get(key)
         if known is not None:
             return known
-        best = float("inf")
-        start = state
+        best = self._best_first(state, info, count=True)[0]
+        self.phases[key] = best
+        return best
+
+    def best_moves(self, state: State, info: object) -> tuple[int, State]:
+        """The optimal policy at an arrival: (operations, waiting state reached) of the
+        best moves from `state` (the same search as `phase`, keeping the way)."""
+        _, operations, exit_state = self._best_first(state, info, count=False)
+        return operations, exit_state
+
+    def _best_first(self, start: State, info: object, *, count: bool) -> tuple[float, int, State]:
+        """(best total, operations to the exit state, exit state) of the best-first search
+        over one arrival's states: `phase` and `best_moves` share it. `count` charges the
+        states to `max_states` (solving does; replaying the solved policy does not)."""
+        best, exit_state = float("inf"), start
         dist = {start: 0}
         heap: list[tuple[int, int, State]] = [(self._lower(start), 0, start)]
         while heap:
@@ -263,35 +276,13 @@ class Workstation:
                 break
             if cost > dist.get(s, cost):
                 continue
-            self.states += 1
-            if self.states > self.max_states:
-                raise StateSpaceTooLarge(self.max_states)
+            if count:
+                self.states += 1
+                if self.states > self.max_states:
+                    raise StateSpaceTooLarge(self.max_states)
             fx, buf, hand = s
             if hand == 0:
                 total = cost + self._after(fx, buf, info)
-                best = min(best, total)
-            for step, nxt in self._moves(s):
-                c = cost + step
-                if c < dist.get(nxt, c + 1):
-                    dist[nxt] = c
-                    heapq.heappush(heap, (c + self._lower(nxt), c, nxt))
-        self.phases[key] = best
-        return best
-
-    def best_moves(self, state: State, info: object) -> tuple[int, State]:
-        """The optimal policy at an arrival: (operations, waiting state reached) of the
-        best moves from `state` (the same search as `phase`, keeping the way)."""
-        best, exit_state = float("inf"), state
-        dist = {state: 0}
-        heap: list[tuple[int, int, State]] = [(self._lower(state), 0, state)]
-        while heap:
-            bound, cost, s = heapq.heappop(heap)
-            if bound >= best:
-                break
-            if cost > dist.get(s, cost):
-                continue
-            if s[2] == 0:
-                total = cost + self._after(s[0], s[1], info)
                 if total < best:
                     best, exit_state = total, s
             for step, nxt in self._moves(s):
@@ -299,7 +290,7 @@ class Workstation:
                 if c < dist.get(nxt, c + 1):
                     dist[nxt] = c
                     heapq.heappush(heap, (c + self._lower(nxt), c, nxt))
-        return dist[exit_state], exit_state
+        return best, dist[exit_state], exit_state
 
     def simulate(self, order: list[int]) -> int:
         """Operations of one run of the optimal policy when the parts come in `order` (kits:
