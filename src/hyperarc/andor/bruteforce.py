@@ -134,3 +134,6 @@ def brute_force_graph(
                 break
             sub = (sub - 1) & rest
     return frozenset(nodes), frozenset(arcs)
+
+
+__all__ = ["brute_force_graph", "cuts_permanent", "unscrew_directions"]

@@ -986,3 +986,13 @@ def separable_splits(
     if plan.tested:
         dirs |= _tested_bits(assembly, plan, sets, parent ^ sets)
     return _merge_directions(owner, sets, dirs)
+
+
+__all__ = [
+    "Enumeration",
+    "Reach",
+    "closed_sets",
+    "decision_order",
+    "reach_within",
+    "separable_splits",
+]

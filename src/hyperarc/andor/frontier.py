@@ -565,3 +565,18 @@ def _hub_or_single(nodes: np.ndarray, reverse: Frontier, hubs: int) -> np.ndarra
         if k >= 0:
             by_step[k] = has_hub | (count <= 1)
     return by_step.T
+
+
+__all__ = [
+    "DENSE_MOVES",
+    "FEW_MOVES",
+    "MAX_FRONTIER",
+    "SWEEP_NODES_PER_STATE",
+    "SWEEP_STATES",
+    "Frontier",
+    "FrontierStates",
+    "Step",
+    "open_slot_bits",
+    "step_bits",
+    "unplaced_connected",
+]

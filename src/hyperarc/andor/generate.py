@@ -444,3 +444,15 @@ def _build_graph(
         arc_directions=directions,
         arc_offsets=offsets,
     )
+
+
+__all__ = [
+    "CHUNK_NODES",
+    "DEFAULT_MEMORY_BUDGET",
+    "DENSE_INDEX_PARTS",
+    "Expander",
+    "ProgressCallback",
+    "Splits",
+    "expand",
+    "generate",
+]

@@ -230,3 +230,6 @@ class AndOrGraph:
             f"AND/OR graph of {self.assembly.name or 'product'}: {self.n_nodes} nodes, "
             f"{self.n_hyperarcs} hyperarcs, {len(self.dead_ends)} dead ends"
         )
+
+
+__all__ = ["AndOrGraph", "Hyperarc", "joint_phrase"]
