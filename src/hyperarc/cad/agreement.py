@@ -72,3 +72,6 @@ def compare_with_ground_truth(model: CadModel, folder: str | Path) -> Agreement:
             )
         )
     return Agreement(tuple(rows))
+
+
+__all__ = ["Agreement", "DirectionAgreement", "compare_with_ground_truth"]

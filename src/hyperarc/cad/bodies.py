@@ -512,3 +512,19 @@ def _inside(owner: Any, piece: Any) -> bool:
         return False
     probe = piece.vertices[:: max(1, len(piece.vertices) // 8)]
     return bool(np.all(owner.contains(probe)))
+
+
+__all__ = [
+    "CAD_MAX_BYTES",
+    "SPLIT_MODES",
+    "Body",
+    "CadWarning",
+    "Split",
+    "is_cad_path",
+    "part_name",
+    "read_bodies",
+    "read_cad_bytes",
+    "step_name",
+    "unique_part_names",
+    "warn_open_bodies",
+]

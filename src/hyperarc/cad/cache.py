@@ -89,3 +89,14 @@ def write_cache(target: Path, data: dict[str, Any]) -> None:
     with contextlib.suppress(OSError, InputError):
         target.parent.mkdir(parents=True, exist_ok=True)
         write_text_atomically(target, json.dumps(data))
+
+
+__all__ = [
+    "CACHE_VERSION",
+    "cache_folder",
+    "cache_path",
+    "content_hash",
+    "damaged",
+    "read_cache",
+    "write_cache",
+]

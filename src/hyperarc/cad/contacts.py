@@ -364,3 +364,24 @@ def local_freedom(
     )
     free = frozenset(int(k) for k in np.flatnonzero(~pushes)) | freed
     return LocalFreedom(free, freed)
+
+
+__all__ = [
+    "CLUSTER_BINS",
+    "FACING",
+    "MAX_BODY_SAMPLES",
+    "MAX_PAIR_SAMPLES",
+    "MAX_SWEEP_SAMPLES",
+    "MIN_CONTACT_SAMPLES",
+    "NORMAL_SLACK",
+    "SWEEP_STEP",
+    "ContactPatch",
+    "ContactSamples",
+    "LocalFreedom",
+    "contact_geometry",
+    "local_freedom",
+    "normal_clusters",
+    "orientation",
+    "pushing_directions",
+    "swept_clear",
+]

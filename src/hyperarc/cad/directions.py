@@ -99,3 +99,6 @@ def _canonical(vector: np.ndarray) -> np.ndarray:
     """The family's name-giving member: its largest component positive."""
     unit = vector / np.linalg.norm(vector)
     return unit if unit[int(np.argmax(np.abs(unit)))] > 0 else -unit
+
+
+__all__ = ["ANGLE", "CROSSED_NORMALS", "MAX_SUGGESTED", "suggested_directions"]

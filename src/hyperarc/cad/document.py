@@ -118,3 +118,6 @@ def native_text(
         for mover, hits in rows.items():
             lines.append(f"    {_flow(mover)}: {_flow(hits)}")
     return "\n".join(lines) + "\n"
+
+
+__all__ = ["native_text"]

@@ -675,3 +675,37 @@ def parse_group(text: str) -> tuple[str, list[str]]:
             None, None, f"expected NAME=PART,PART,... got {text!r}", parameter="groups"
         )
     return name.strip(), patterns
+
+
+__all__ = [
+    "BALL_SIZE",
+    "BALL_SPREAD",
+    "ELONGATED",
+    "FASTENER_KINDS",
+    "FASTENER_MODES",
+    "HEAD_RATIO",
+    "HEAD_SHARE",
+    "KIND_WORDS",
+    "PARALLEL",
+    "ROUND",
+    "ROUND_RIM",
+    "SQUAT",
+    "UP_LEAD",
+    "UP_SHARE",
+    "WIDE",
+    "FastenedImport",
+    "Fastener",
+    "FastenerMode",
+    "Recognition",
+    "Shape",
+    "Thread",
+    "apply_fasteners",
+    "fasten_cad",
+    "fasten_import",
+    "kind_from_name",
+    "parse_group",
+    "recognise",
+    "shape_of",
+    "trapped_groups",
+    "up_axis",
+]

@@ -456,3 +456,19 @@ def _refined(
         if region.any() and ndimage.distance_transform_edt(np.pad(region, 1)).max() * fine > length:
             return True
     return False
+
+
+__all__ = [
+    "DEFAULT_RESOLUTION",
+    "DEFAULT_TOLERANCE",
+    "MAX_COARSE_LINES",
+    "MAX_REFINED_RAYS",
+    "MAX_SCENES",
+    "MIN_LINES_ACROSS",
+    "ScenePool",
+    "SweepCheck",
+    "blocking",
+    "body_lengths",
+    "model_size",
+    "sweep_check",
+]

@@ -218,3 +218,6 @@ def _check_ply_header(data: bytes, source: str) -> None:
             f"its element counts need at least {minimum} bytes, the file has {len(body)} "
             "after the header",
         )
+
+
+__all__ = ["MAX_BODIES", "MAX_TRIANGLES", "check_finite", "load_mesh_file"]

@@ -567,3 +567,19 @@ def _cached_model(target: Path) -> CadModel | None:
         damaged(f"{target}: not a derived model ({printable_line(detail, 200)})")
         return None
     return model
+
+
+__all__ = [
+    "AUTO",
+    "DIRECTION_COUNTS",
+    "CadContact",
+    "CadModel",
+    "Directions",
+    "ImportOptions",
+    "contact_diagnostics",
+    "cube_directions",
+    "derive_model",
+    "direction_spec",
+    "import_cad",
+    "warn_contacts",
+]

@@ -183,3 +183,6 @@ def replay_cad(
     kept = set(assembly.expanded(assembly.product))  # without bodies left out of the plan
     bodies = tuple(b for b in bodies if b.name in kept)
     return CadReplay(model, graph, tree, bodies, replay_plan(bodies, model, graph, tree))
+
+
+__all__ = ["CadReplay", "Replay", "StepCheck", "replay_cad", "replay_plan"]

@@ -389,3 +389,19 @@ if __name__ == "__main__":
     except MemoryError:
         status = _EXIT_MEMORY
     raise SystemExit(status)
+
+
+__all__ = [
+    "ANGULAR_DEFLECTION",
+    "DEFAULT_DEFLECTION",
+    "DEFAULT_MEMORY_LIMIT_MB",
+    "DEFAULT_TIMEOUT",
+    "MAX_MEMORY_LIMIT_MB",
+    "MAX_TIMEOUT",
+    "StepMesh",
+    "absolute_deflection",
+    "check_limits",
+    "convert_step",
+    "model_size_mm",
+    "read_glb",
+]
