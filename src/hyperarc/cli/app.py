@@ -83,3 +83,6 @@ def _root(
     ] = False,
 ) -> None:
     """Options of `hyperarc` itself, before any command."""
+
+
+__all__ = ["app", "plain_arguments"]

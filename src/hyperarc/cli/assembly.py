@@ -364,3 +364,17 @@ def schema_command(
     from hyperarc.schemas import schema
 
     print_json(schema(output))
+
+
+__all__ = [
+    "DEAD_ENDS_EXPLAINED",
+    "ContactsOpt",
+    "FileArg",
+    "MaxNodesOpt",
+    "draw_command",
+    "echo_named",
+    "explain_command",
+    "graph_command",
+    "plans_command",
+    "schema_command",
+]

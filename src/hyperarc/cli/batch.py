@@ -76,3 +76,6 @@ def batch_command(
         f"{len(result.rows)} products ({result.failed} failed) on {result.workers} "
         f"worker{'' if result.workers == 1 else 's'}; wrote {', '.join(map(str, written))}"
     )
+
+
+__all__ = ["batch_command"]

@@ -339,3 +339,21 @@ def _replay_lines(plan: str, replay: Replay, names: SubassemblyNames) -> list[st
     outcome = "all collision-free" if replay.clear else f"{bad} colliding"
     lines.append(f"{len(replay.steps)} steps, {outcome}")
     return lines
+
+
+__all__ = [
+    "AllInContactOpt",
+    "CadFileArg",
+    "DeflectionOpt",
+    "DirectionsOpt",
+    "DropSmallOpt",
+    "MemoryLimitOpt",
+    "NoCacheOpt",
+    "SplitOpt",
+    "TimeoutOpt",
+    "ToleranceOpt",
+    "import_command",
+    "import_options",
+    "parse_directions",
+    "verify_command",
+]

@@ -284,3 +284,26 @@ def with_radian_keys(record: Any, keys: frozenset[str] = RADIAN_KEYS) -> Any:
         if key in keys and f"{key}_rad" not in record:
             out[f"{key}_rad"] = out[key]
     return out
+
+
+__all__ = [
+    "EXIT_NOTHING_FOUND",
+    "ORIENT_RADIAN_KEYS",
+    "PEG_RADIAN_KEYS",
+    "RADIAN_KEYS",
+    "SAID_WARNINGS",
+    "FullNamesOpt",
+    "JsonOpt",
+    "ReversibleOpt",
+    "build_graph",
+    "flag_of",
+    "generation_progress",
+    "json_degrees",
+    "open_cad",
+    "open_product",
+    "print_json",
+    "print_warning",
+    "terminal_progress",
+    "terminal_stages",
+    "with_radian_keys",
+]

@@ -339,3 +339,24 @@ def configmap_command(
         f"wrote {out}: {part.name}, push angle {push_angle:g} deg ({fence.side} side), "
         f"push distance {d_lo:.4g}..{d_hi:.4g}"
     )
+
+
+__all__ = [
+    "DEFAULT_LENGTH_RADII",
+    "MAX_CANDIDATE_ANGLES",
+    "AnglesOpt",
+    "BeltAngleOpt",
+    "FenceLengthOpt",
+    "FrictionAngleOpt",
+    "IdealOpt",
+    "MaxAngleOpt",
+    "MinAngleOpt",
+    "PartFileArg",
+    "ToleranceOpt",
+    "check_candidate_angles",
+    "check_tolerance_option",
+    "configmap_command",
+    "feeder_command",
+    "fence_length_option",
+    "push_angle_option",
+]

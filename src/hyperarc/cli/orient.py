@@ -113,3 +113,6 @@ def _orient_by_fence(part_file: Path, as_json: bool, draw: Path | None) -> None:
     from hyperarc.cli.feeder import feeder_command
 
     feeder_command(part_file=part_file, as_json=as_json, draw=draw)
+
+
+__all__ = ["OrientBy", "orient_command", "orient_report"]

@@ -53,3 +53,13 @@ def optional_dask_client(
         scheduler=scheduler, workers=workers, dashboard=dashboard, verbose=verbose
     ) as client:
         yield client
+
+
+__all__ = [
+    "DashboardOpt",
+    "SchedulerOpt",
+    "VerboseOpt",
+    "WorkersOpt",
+    "check_dask_options",
+    "optional_dask_client",
+]

@@ -190,3 +190,6 @@ def peg_command(
         typer.echo(f"plan ({len(found.moves)} moves): {steps}; inserts from {ranges}")
     for path in report.get("drawings", []):
         typer.echo(f"wrote {path}")
+
+
+__all__ = ["peg_command", "peg_report"]

@@ -354,3 +354,6 @@ def _human(problem: RepairProblem, doc: dict[str, Any], best: bool, limit: int |
     if "drawings" in doc and not doc["drawings"]:
         lines.append("nothing drawn: no sequence to picture")
     return "\n".join(lines)
+
+
+__all__ = ["DEFAULT_LIMIT", "MAX_CASES_SHOWN", "MAX_NAMES_SHOWN", "repair", "sequence_record"]

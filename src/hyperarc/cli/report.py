@@ -117,3 +117,6 @@ def report_command(
         f"wrote {out}: {graph.n_nodes} nodes, {graph.n_hyperarcs} hyperarcs, "
         f"{len(report.plans)} plans" + (", repair plan" if report.repair else "")
     )
+
+
+__all__ = ["report_command"]

@@ -235,3 +235,6 @@ def schedule_command(
     echo_named(_human(doc).splitlines(), subassembly_names(assembly, full_names=full_names))
     if plot is not None:
         typer.echo(f"wrote {plot}")
+
+
+__all__ = ["schedule_command", "schedule_document"]

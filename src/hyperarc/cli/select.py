@@ -177,3 +177,6 @@ def _choose(
         typer.echo(_human(selection, title, names))
     if not selection.plans:  # nothing found: said above; the status says it (cli docstring)
         raise typer.Exit(EXIT_NOTHING_FOUND)
+
+
+__all__ = ["CostOpt", "KOpt", "SearchOpt", "best_command", "replan_command"]

@@ -309,3 +309,6 @@ def _print(run: _Run, drawing: Path | None) -> None:
             )
     if drawing is not None:
         typer.echo(f"wrote {drawing}")
+
+
+__all__ = ["simulate_command"]
