@@ -512,3 +512,6 @@ class BoxSet:
 
     def __rmul__(self, c: float) -> BoxSet:
         return self.scaled(c)
+
+
+__all__ = ["TWO_PI", "BoundingSet", "Box", "BoxSet", "CircleSet", "IntervalSet"]

@@ -192,3 +192,6 @@ def compose(first: GridMap, second: GridMap) -> GridMap:
     # A boolean matrix product: (i, j) is set when some middle cell alpha links them.
     counts = first.relation.astype(np.float32) @ second.relation.astype(np.float32)
     return GridMap(first.inputs, second.outputs, counts > 0)
+
+
+__all__ = ["Grid", "GridMap", "GridSet", "compose"]

@@ -286,3 +286,14 @@ def _plan_to(nodes: Sequence[SearchNode[Any, Any]], index: int) -> tuple[Any, ..
         ops.append(node.operation)
         node = nodes[node.parent]
     return tuple(reversed(ops))
+
+
+__all__ = [
+    "CodeSetMap",
+    "CodeSetState",
+    "MapOperation",
+    "SearchNode",
+    "SearchResult",
+    "breadth_first_plan",
+    "set_key",
+]

@@ -260,3 +260,14 @@ def rectangularise(
         (f"A{n}", out_labels[k]) for n, (_, _, code) in enumerate(in_runs) for k in code
     )
     return SymbolicMap(inputs, outputs, pairs)
+
+
+__all__ = [
+    "Band",
+    "Label",
+    "SymbolicMap",
+    "code_sets",
+    "product",
+    "rectangular_product",
+    "rectangularise",
+]
