@@ -359,3 +359,15 @@ def write_replay_pictures(
     frames = [data for _, data in pictures[1:]] + [pictures[0][1]]
     written.append(disassembly_gif(frames, folder / "disassembly.gif"))
     return written
+
+
+__all__ = [
+    "FRAME_PX",
+    "MIN_OUTLINE_PX",
+    "disassembly_gif",
+    "exploded_view_png",
+    "replay_pictures",
+    "step_pngs",
+    "travel_offsets",
+    "write_replay_pictures",
+]

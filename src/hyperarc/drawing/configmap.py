@@ -317,3 +317,13 @@ def _arcs(band: BoundingSet) -> tuple[tuple[float, float], ...]:
     if not isinstance(band, CircleSet):
         raise TypeError(f"expected a band of orientations (a CircleSet), got {band!r}")
     return band.arcs()
+
+
+__all__ = [
+    "BAND_EDGE",
+    "BAND_FILL",
+    "BAND_LINE",
+    "draw_fence_map",
+    "draw_map_product",
+    "draw_search_tree",
+]

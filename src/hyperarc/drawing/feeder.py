@@ -263,3 +263,6 @@ def _heading(part: Part, title: str | None, final_orientation: tuple[float, floa
         if part.symmetry_order > 1:
             heading += f" mod {math.degrees(part.period):.0f}\u00b0"
     return heading
+
+
+__all__ = ["FeederPicture", "draw_feeder", "feeder_pictures"]

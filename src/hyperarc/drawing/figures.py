@@ -38,3 +38,6 @@ def save_figure(fig: Any, target: Any, image_format: str = "png", dpi: float | N
             fig.savefig(target, dpi=dpi, format=image_format)
     finally:
         plt.close(fig)
+
+
+__all__ = ["image_format", "save_figure"]

@@ -132,3 +132,6 @@ def draw_squeeze_plan(part: Part, plan: sq.OrientingPlan, path: str | Path) -> N
     bottom.set_xlabel("after action")
     bottom.set_ylabel("possible orientations (deg)")
     save_figure(fig, path, dpi=110)
+
+
+__all__ = ["MAX_ACTION_PANELS", "draw_squeeze_plan"]

@@ -127,3 +127,6 @@ def draw_map(
         fontsize=10,
     )
     save_figure(fig, path, dpi=120)
+
+
+__all__ = ["COLOURS", "draw_cspace", "draw_map"]

@@ -140,3 +140,6 @@ def draw_sequence(
         write_with(path, partial(Path.write_bytes, data=data))
         paths.append(path)
     return paths
+
+
+__all__ = ["FORMATS", "draw_sequence", "render", "require_dot", "tree_diagram"]

@@ -49,3 +49,6 @@ def draw_schedule(report: ScheduleReport, target: str | Path) -> None:
         write_with(target, lambda tmp: fig.savefig(tmp, format=suffix, dpi=110))
     finally:
         plt.close(fig)
+
+
+__all__ = ["COLOURS", "draw_schedule"]
