@@ -25,3 +25,6 @@ configurations, their code set, and a ``context`` such as the feeder's last fenc
 the feeder (``FeederState``), the squeeze plans and the peg insertion search (``PegState``)
 do (docs/ARCHITECTURE.md).
 """
+
+
+__all__: list[str] = []

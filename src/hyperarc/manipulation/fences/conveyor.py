@@ -253,3 +253,20 @@ def feeder_layout(
         out.append(Segment(f, (float(p[0]), float(p[1])), (float(q[0]), float(q[1]))))
         p = q + 3.0 * a * conveyor.belt_direction()
     return tuple(out)
+
+
+__all__ = [
+    "SIDES",
+    "Conveyor",
+    "Fence",
+    "Segment",
+    "Side",
+    "feeder_layout",
+    "fence_delta",
+    "fence_lean",
+    "fence_normal",
+    "fence_tangent",
+    "push_distance_bounds",
+    "shortest_useful_length",
+    "wrap_pi",
+]

@@ -373,3 +373,16 @@ def _no_design_message(
         f"to within {math.degrees(tolerance):g} deg with {mode} and {angles} candidate angles "
         f"(try longer fences, more angles or a wider tolerance)"
     )
+
+
+__all__ = [
+    "FEEDER_WORK",
+    "FeederDesign",
+    "FeederState",
+    "FenceChoice",
+    "NoDesign",
+    "candidate_fences",
+    "check_fence_length",
+    "design_feeder",
+    "side_families",
+]

@@ -262,3 +262,6 @@ def single_fence_map(
     """The configuration map of one fence."""
     conveyor = conveyor or Conveyor()
     return fence_family(part, conveyor, [fence], cells).fence_map(0)
+
+
+__all__ = ["FenceFamily", "FenceMap", "fence_family", "single_fence_map", "symbolic_fence_map"]

@@ -579,3 +579,16 @@ def _lowest_vertex(hull: np.ndarray, angle: np.ndarray) -> np.ndarray:
 def _height(hull: np.ndarray, angle: np.ndarray) -> np.ndarray:
     y = np.sin(angle)[:, None] * hull[None, :, 0] + np.cos(angle)[:, None] * hull[None, :, 1]
     return -y.min(axis=1)
+
+
+__all__ = [
+    "MAX_PUSH_STEPS",
+    "PushResult",
+    "PushTrace",
+    "default_step",
+    "fence_slide_rate",
+    "push_over_fence",
+    "push_parts",
+    "simulate_feeder_paths",
+    "slides_along_fence",
+]

@@ -434,3 +434,15 @@ class RotationBounds:
             lo_, hi_ = np.minimum(low, high), np.maximum(low, high)
             out.append((t.edges, lo_[0], hi_[0]) if scalar else (t.edges, lo_, hi_))
         return tuple(out)
+
+
+__all__ = [
+    "Piece",
+    "PushFunction",
+    "RotationBounds",
+    "contact_pieces",
+    "contact_vertex",
+    "moment_arm",
+    "push_function",
+    "rotation_rate_bounds",
+]

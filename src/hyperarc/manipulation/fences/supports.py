@@ -156,3 +156,6 @@ def _ray_reach(
     first_out = np.where(inside.all(axis=1), len(fractions), np.argmin(inside, axis=1))
     reach_fraction = np.where(first_out > 0, fractions[np.maximum(first_out - 1, 0)], 0.0)
     return np.maximum(reach_fraction * radius, 1e-6 * radius)
+
+
+__all__ = ["SupportBatch", "random_supports", "single_support", "uniform_support"]

@@ -321,3 +321,6 @@ def solve_fence_twists(
         vx[rest] = vcx + w * contact[rest, 1]
         vy[rest] = 1.0 - w * contact[rest, 0]
     return Twists(vx, vy, omega), stuck
+
+
+__all__ = ["Twists", "solve_fence_twists", "solve_twists"]

@@ -270,3 +270,16 @@ def check_feeder(
         worst_excess=float(worst.max(initial=0.0)),
         misses=tuple(misses),
     )
+
+
+__all__ = [
+    "DEFAULT_TOLERANCE",
+    "Containment",
+    "Miss",
+    "arc_excess",
+    "check_feeder",
+    "check_fence",
+    "feeder_exclusion",
+    "feeder_outcomes",
+    "set_excess",
+]

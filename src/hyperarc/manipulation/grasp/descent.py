@@ -129,3 +129,6 @@ def _distinct_orientations(theta: np.ndarray, period: float, tolerance: float = 
 def orientation_error(theta: np.ndarray, target: float, period: float) -> np.ndarray:
     """Distance of each orientation to `target` modulo `period` (the plan's symmetry)."""
     return np.abs((np.asarray(theta) - target + period / 2.0) % period - period / 2.0)
+
+
+__all__ = ["orientation_error", "shortest_plan_by_simulation", "simulate_action", "simulate_plan"]

@@ -102,3 +102,6 @@ def _rotations_along(
         rotations.append((centre_arc - centre_interval) % period)
         arc = (m[k], m[last])
     return tuple(rotations)
+
+
+__all__ = ["GoldbergPlan", "goldberg_plan"]

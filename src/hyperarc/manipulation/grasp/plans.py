@@ -165,3 +165,16 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
     return OrientingPlan(
         action, (0.0, *sequence), f.values[final] % f.period, f.period, (everything, *code_sets)
     )
+
+
+__all__ = [
+    "ACTIONS",
+    "MIN_ROTATION_MARGIN",
+    "PLAN_WORK",
+    "OrientingPlan",
+    "act",
+    "action_function",
+    "candidate_rotations",
+    "orienting_plan",
+    "transition",
+]

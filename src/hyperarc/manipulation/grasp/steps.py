@@ -369,3 +369,14 @@ def push_grasp_function(part: Part) -> StepFunction:
         TWO_PI,
         part.symmetry_order,
     )
+
+
+__all__ = [
+    "ANGLE_TOLERANCE",
+    "StepFunction",
+    "circular_difference",
+    "push_grasp_function",
+    "push_step_function",
+    "squeeze_function",
+    "step_function_of",
+]

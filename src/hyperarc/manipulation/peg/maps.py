@@ -221,3 +221,14 @@ def grid_map(
         return IntervalSet.of(*pieces)
 
     return GridMap.from_function(grid, grid, outcomes)
+
+
+__all__ = [
+    "PegMap",
+    "ends",
+    "grid_map",
+    "peg_map",
+    "position_grid",
+    "sequel_map",
+    "sequence_product",
+]

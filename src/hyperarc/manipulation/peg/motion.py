@@ -412,3 +412,21 @@ def final_positions(setup: PegSetup, move: CompliantMove, x0: float, samples: in
         else:
             merged.append((a, b, label))
     return FinalSet(tuple(sorted(merged)))
+
+
+__all__ = [
+    "INSERTED",
+    "LABELS",
+    "MISSED_LEFT",
+    "MISSED_RIGHT",
+    "WALL_TOP",
+    "CompliantMove",
+    "FinalSet",
+    "PegSetup",
+    "Rest",
+    "boundary_geometry",
+    "critical_directions",
+    "final_positions",
+    "fixed_critical_directions",
+    "simulate_direction",
+]

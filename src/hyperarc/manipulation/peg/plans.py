@@ -224,3 +224,18 @@ def short_structure(structure: Sequence[str]) -> str:
     """Band structure in letters: L missed-left, I inserted, R missed-right (e.g. L|LI|I|IR|R)."""
     letter = {MISSED_LEFT: "L", INSERTED: "I", MISSED_RIGHT: "R"}
     return "|".join("".join(letter[p] for p in code.split("+")) for code in structure)
+
+
+__all__ = [
+    "DEFAULT_STRUCTURE",
+    "InsertionPlan",
+    "PegState",
+    "band_counts",
+    "candidate_moves",
+    "inserted_range",
+    "plan_insertion",
+    "sequence_map",
+    "short_structure",
+    "structure_change",
+    "sweep",
+]
