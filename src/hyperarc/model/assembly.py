@@ -473,3 +473,22 @@ def complete_hits(
         table[d][i] |= 1 << j
         table[directions.opposite[d]][j] |= 1 << i
     return tuple(tuple(row) for row in table)
+
+
+__all__ = [
+    "PERMANENT_KINDS",
+    "RELEASABLE_KINDS",
+    "STABILITY_MODES",
+    "THREADED_KINDS",
+    "Assembly",
+    "Attachment",
+    "Contact",
+    "PartGroup",
+    "StabilityMode",
+    "bits",
+    "complete_hits",
+    "cuts",
+    "joins",
+    "mask_of",
+    "popcount",
+]

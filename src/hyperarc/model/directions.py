@@ -179,3 +179,13 @@ def _close(a: Sequence[float], b: Sequence[float]) -> bool:
 
 
 AXES = make_direction_set()
+
+
+__all__ = [
+    "AXES",
+    "AXIS_DIRECTIONS",
+    "MAX_DIRECTIONS",
+    "Direction",
+    "DirectionSet",
+    "make_direction_set",
+]

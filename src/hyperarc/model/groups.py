@@ -149,3 +149,6 @@ def _attachments(assembly: Assembly, to_new: list[int]) -> tuple[Attachment, ...
             continue
         out.append(Attachment(tuple(members), a.kind, a.releasable, a.name, a.axis))
     return tuple(out)
+
+
+__all__ = ["group_parts", "match_members", "resolve_groups"]

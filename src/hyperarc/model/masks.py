@@ -293,3 +293,31 @@ def reaches_all(targets: np.ndarray, regions: np.ndarray, neighbours: UnionTable
 def connected(masks: np.ndarray, neighbours: UnionTable) -> np.ndarray:
     """Whether each mask induces a connected subgraph of the neighbour relation."""
     return reaches_all(masks, masks, neighbours)
+
+
+__all__ = [
+    "WORD_BITS",
+    "MaskIndex",
+    "UnionTable",
+    "any_bits",
+    "as_masks",
+    "as_words",
+    "connected",
+    "distinct_rows",
+    "group_rows",
+    "lowest_bit",
+    "mask_constant",
+    "mask_dtype",
+    "mask_int",
+    "mask_ints",
+    "mask_scalar",
+    "n_words",
+    "popcounts",
+    "public_masks",
+    "reaches_all",
+    "row_keys",
+    "same_masks",
+    "unique_masks",
+    "words_of_ints",
+    "zeros",
+]

@@ -70,3 +70,14 @@ def check_part_name(name: Any, parameter: str = "part") -> str:
     if problem is not None:
         raise ParameterError(parameter, f"{excerpt(name)}: {problem}")
     return name
+
+
+__all__ = [
+    "MAX_NAME_LENGTH",
+    "PART_NAME",
+    "PART_NAME_RULE",
+    "check_name",
+    "check_part_name",
+    "name_problem",
+    "part_name_problem",
+]

@@ -59,3 +59,6 @@ def unscrew_of(assembly: Assembly, base: int, moving: int, direction: str | None
     if shown is None:
         shown = "along its axis" if attachment.axis is None else names[attachment.axis]
     return Unscrew(attachment, assembly.parts[part], assembly.parts[partner], shown)
+
+
+__all__ = ["Unscrew", "unscrew_of"]
