@@ -395,3 +395,6 @@ def ao_star(
         plan = Plan(total, search.plan_node(0, search.none))
     expanded = len(search.expanded)
     return AOStarResult(plan, expanded, len(search.masks), search.hyperarcs, rounds)
+
+
+__all__ = ["GROWTH", "LOOKAHEAD", "SLACK", "AOStarResult", "ao_star", "estimates"]

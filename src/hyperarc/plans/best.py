@@ -540,3 +540,23 @@ def best_plans(graph: AndOrGraph, cost: PlanCost, k: int, goal: Goal | None = No
         if len(out) == k:
             break
     return out
+
+
+__all__ = [
+    "DEAD",
+    "OPEN",
+    "TIP",
+    "Derivation",
+    "Goal",
+    "Plan",
+    "PlanNode",
+    "Table",
+    "attachment_record",
+    "best_plan",
+    "best_plans",
+    "cost_table",
+    "format_plan",
+    "iter_best_plans",
+    "operation_rows",
+    "plan_terms",
+]

@@ -927,3 +927,35 @@ def with_direction_change(cost: PlanCost, extra: float) -> PlanCost:
 def describe(cost: PlanCost) -> dict[str, Any]:
     """The cost's name and settings, for JSON output."""
     return {"name": cost.name, "direction_change": cost.direction_change, **cost.settings()}
+
+
+__all__ = [
+    "COSTS",
+    "MAX_WEIGHT",
+    "WEIGHT_RANGE",
+    "Attachments",
+    "Complexity",
+    "CostFactory",
+    "Freedom",
+    "Operations",
+    "PlanCost",
+    "PositionalEntropy",
+    "TaskWeights",
+    "attachments_cut",
+    "attachments_inside",
+    "check_weight",
+    "contacts_broken",
+    "contacts_inside",
+    "describe",
+    "direction_changes_needed",
+    "graph_batch",
+    "mating_bits",
+    "most_free_directions",
+    "operations_inside",
+    "parse_side",
+    "register_cost",
+    "resolve_cost",
+    "subassembly_freedom",
+    "task_weights_from_document",
+    "with_direction_change",
+]

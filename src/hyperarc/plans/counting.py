@@ -156,3 +156,13 @@ def count_sequences(graph: AndOrGraph, node: int = 0) -> int:
     """
     check_integer(node, "node", low=0, high=graph.n_nodes - 1)
     return sequence_counts(graph)[node]
+
+
+__all__ = [
+    "EXACT_FLOAT",
+    "INT64_SAFE",
+    "count_sequences",
+    "count_solution_trees",
+    "sequence_counts",
+    "tree_counts",
+]

@@ -311,3 +311,18 @@ def task_sequences(
     """
     for sequence in linear_sequences(tree, limit):
         yield tuple(task_name(graph, arc) for arc in sequence)
+
+
+__all__ = [
+    "ArcTest",
+    "SolutionTree",
+    "TerminalTest",
+    "format_tree",
+    "linear_sequences",
+    "parse_tree",
+    "precedence_graph",
+    "solution_trees",
+    "solvable_nodes",
+    "task_name",
+    "task_sequences",
+]
