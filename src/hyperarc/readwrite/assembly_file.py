@@ -444,3 +444,16 @@ def _unstable(spec: AssemblySpec, names: _Names) -> frozenset[int]:
             raise InputError(names.source, f"unstable[{k}]", "expected at least two parts")
         unstable.add(m)
     return frozenset(unstable)
+
+
+__all__ = [
+    "AssemblySpec",
+    "AttachmentSpec",
+    "ContactSpec",
+    "assembly_from_document",
+    "assembly_from_spec",
+    "assembly_schema",
+    "assembly_source",
+    "load_document",
+    "read_assembly",
+]

@@ -181,3 +181,6 @@ def read_contacts(path: str | Path) -> list[tuple[str, str]]:
         first = part_id(item[0], source, f"contacts[{k}][0]")
         pairs.append((first, part_id(item[1], source, f"contacts[{k}][1]")))
     return pairs
+
+
+__all__ = ["part_id", "read_blocking_graphs", "read_contacts"]

@@ -54,3 +54,6 @@ def part_from_document(doc: object, source: str, default_name: str = "part") -> 
             raise InputError(source, "name", f"{excerpt(name)}: {problem}")
         name = "part"  # the file's stem is no usable name; the part still is
     return part_from_vertices(doc["vertices"], doc.get("center_of_mass"), name=name, source=source)
+
+
+__all__ = ["PART_KEYS", "load_part", "part_from_document"]

@@ -18,3 +18,6 @@ def read_product(path: str | Path) -> Assembly:
     if not path.exists():
         raise InputError(str(path), None, "no such file or folder")
     return read_assembly(path)
+
+
+__all__ = ["read_product"]
