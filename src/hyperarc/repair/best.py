@@ -452,3 +452,14 @@ def best_sequence_best_first(
     if best is None:
         return None
     return _sequence_of(problem, re_tables, best), best[0], proven
+
+
+__all__ = [
+    "Entry",
+    "State",
+    "best_sequence",
+    "best_sequence_among",
+    "best_sequence_best_first",
+    "disassemblies_by_cost",
+    "sequence_cost",
+]

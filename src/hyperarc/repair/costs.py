@@ -89,3 +89,12 @@ class CostModel:
 FEWEST_OPERATIONS = CostModel()
 COST_MODELS = COSTS
 """The cost names repair accepts: the shared registry of `hyperarc.plans.costs`."""
+
+
+__all__ = [
+    "COST_MODELS",
+    "FEWEST_OPERATIONS",
+    "MAX_DIRECTION_CHANGE",
+    "CostModel",
+    "OperationCost",
+]

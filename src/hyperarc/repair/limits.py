@@ -4,3 +4,6 @@ nothing else (so `hyperarc --help` does not load the planner)."""
 DEFAULT_MAX_STATES = 200_000
 """Guard on the dynamic programmes: partial states (node, kept-tip set) kept in memory at
 once; past it they raise `LimitExceeded`."""
+
+
+__all__ = ["DEFAULT_MAX_STATES"]

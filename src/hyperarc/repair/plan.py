@@ -180,3 +180,6 @@ def plan_repair(
         best_note,
         why_no_repair(problem) if failed else None,
     )
+
+
+__all__ = ["BEST_SAMPLE", "BestRepair", "RepairReport", "best_repair", "plan_repair"]

@@ -584,3 +584,29 @@ def why_no_repair(problem: RepairProblem) -> str:
             f"no new parts{where}"
         )
     return "no reassembly rebuilds the product from the parts kept and the new parts"
+
+
+__all__ = [
+    "DISASSEMBLY",
+    "REASSEMBLY",
+    "Mode",
+    "Phase",
+    "ReassemblyCase",
+    "RepairProblem",
+    "RepairSequence",
+    "ReplacedTogether",
+    "all_reassembly_terminals",
+    "check_disassembly",
+    "check_states",
+    "count_repair_sequences",
+    "count_trees_with_terminals",
+    "kept_tip_table",
+    "reachable_nodes",
+    "reassembly_cases",
+    "repair_problem",
+    "replace_part",
+    "solve_assembly",
+    "solve_task",
+    "usable_arcs",
+    "why_no_repair",
+]

@@ -171,3 +171,13 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
         for phrase in graph.joint_phrases(arc):
             add(REASSEMBLY, "join", phrase)
     return steps
+
+
+__all__ = [
+    "REPLACEMENT",
+    "Step",
+    "StepPhase",
+    "attachment_label",
+    "operation_order",
+    "repair_steps",
+]
