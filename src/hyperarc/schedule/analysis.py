@@ -228,3 +228,15 @@ def schedule_report(
     if best is None:
         return replace(report, optimal_note=note)
     return replace(report, optimal=best)
+
+
+__all__ = [
+    "ChunkResult",
+    "ScheduleReport",
+    "StrategyStats",
+    "chunk_sizes",
+    "monte_carlo",
+    "report_from_chunks",
+    "run_chunk",
+    "schedule_report",
+]

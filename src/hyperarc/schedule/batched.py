@@ -469,3 +469,6 @@ def _andor_run(
     if fx != [product]:
         raise RuntimeError("scheduler ended without the product")
     return ops
+
+
+__all__ = ["NO_PARTNER", "Tree", "TreeTables", "andor_operations", "tree_operations"]

@@ -184,3 +184,6 @@ class Completable:
             return found
 
         return fits(self.product, listed)
+
+
+__all__ = ["Completable", "CompletableSweep"]

@@ -392,3 +392,17 @@ def run_once(
         _arrive(station, rules, 1 << part)
     _finish(station, rules, setup.graph.assembly.product)
     return station.operations
+
+
+__all__ = [
+    "PILOT_STREAM",
+    "SEED_IMPROVEMENT",
+    "STRATEGIES",
+    "Allowed",
+    "ScheduleSetup",
+    "Station",
+    "candidate_trees",
+    "first_sequence",
+    "most_flexible_tree",
+    "run_once",
+]

@@ -624,3 +624,27 @@ def sequence_shape(tree: Tree, sequence: tuple[int, ...]) -> Hashable:
         pair = sorted(made.get(child, -1) for child in tree[node])
         out.append((pair[0], pair[1]))
     return tuple(out)
+
+
+__all__ = [
+    "MAX_EXACT_PARTS",
+    "MAX_STATES",
+    "MAX_TREES",
+    "PRESENTATIONS",
+    "Arrivals",
+    "MateRule",
+    "OptimalStrategies",
+    "Presentation",
+    "State",
+    "StateSpaceTooLarge",
+    "Workstation",
+    "andor_rule",
+    "count_sequences",
+    "linear_extensions",
+    "optimal_strategies",
+    "sequence_rule",
+    "sequence_shape",
+    "tree_as_dict",
+    "tree_rule",
+    "tree_shape",
+]
