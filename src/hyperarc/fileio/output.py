@@ -165,3 +165,15 @@ def ensure_directory(path: str | os.PathLike[str]) -> Path:
     except OSError as exc:
         raise OutputError(str(path), f"cannot create folder: {_reason(exc)}") from None
     return path
+
+
+__all__ = [
+    "MAX_FILE_NAME_BYTES",
+    "atomic_path",
+    "check_output_target",
+    "ensure_directory",
+    "remove_pending_outputs",
+    "write_all_with",
+    "write_text_atomically",
+    "write_with",
+]

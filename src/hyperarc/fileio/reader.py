@@ -555,3 +555,18 @@ def _reason(exc: OSError) -> str:
 def _one_line(text: str) -> str:
     line = " ".join(str(text).split())
     return line if len(line) <= 200 else line[:197] + "..."
+
+
+__all__ = [
+    "DEFAULT_MAX_INPUT_BYTES",
+    "MAX_DEPTH",
+    "MAX_INPUT_BYTES_VARIABLE",
+    "MAX_INTEGER_DIGITS",
+    "YAML_LOADER",
+    "check_document",
+    "input_size_limit",
+    "parse_document",
+    "read_document",
+    "read_input_bytes",
+    "read_input_text",
+]
