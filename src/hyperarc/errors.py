@@ -207,3 +207,19 @@ def check_type(value: Any, types: type | tuple[type, ...], parameter: str) -> No
         wanted = types if isinstance(types, tuple) else (types,)
         names = " or ".join(t.__name__ for t in wanted)
         raise TypeError(f"{parameter}: expected {names}, got {type(value).__name__}")
+
+
+__all__ = [
+    "MAX_ERROR_LINE",
+    "HyperarcError",
+    "InputError",
+    "LimitExceeded",
+    "MissingTool",
+    "OutputError",
+    "ParameterError",
+    "check_integer",
+    "check_number",
+    "check_type",
+    "excerpt",
+    "printable_line",
+]

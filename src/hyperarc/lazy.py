@@ -32,3 +32,6 @@ def lazy_exports(
         return sorted(set(namespace) | set(homes))
 
     return __getattr__, __dir__
+
+
+__all__ = ["lazy_exports"]

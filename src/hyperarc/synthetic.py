@@ -86,3 +86,6 @@ def row_on_base(n: int) -> Assembly:
     return assembly_from_document(
         {"name": f"row-on-base-{n}", "parts": parts, "contacts": contacts}
     )
+
+
+__all__ = ["chain", "grid", "row_on_base", "stack", "star"]

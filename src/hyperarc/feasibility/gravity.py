@@ -162,3 +162,6 @@ def stands(assembly: Assembly, mask: int) -> bool:
     (True, False)
     """
     return bool(GravityCheck().stable(assembly, np.array([mask], dtype=np.uint64))[0])
+
+
+__all__ = ["GravityCheck", "resting_on", "stands"]
