@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import doctest
 import importlib
+import importlib.util
 import inspect
 import json
+import pkgutil
 from pathlib import Path
 
 import networkx as nx
@@ -135,3 +137,32 @@ def test_the_graph_comes_first_and_a_wrong_argument_is_a_type_error_naming_it() 
         hyperarc.precedence_graph(graph, "(d0d1d2)")  # type: ignore[arg-type]
     with pytest.raises(TypeError, match=r"^tree: "):
         list(linear_sequences([1, 2]))  # type: ignore[arg-type]
+
+
+PUBLIC_MODULES = sorted(
+    info.name
+    for info in pkgutil.walk_packages(hyperarc.__path__, prefix="hyperarc.")
+    if not any(part.startswith("_") for part in info.name.split("."))
+)
+
+
+@pytest.mark.parametrize("name", PUBLIC_MODULES)
+def test_every_public_module_says_what_it_exports(name: str) -> None:
+    module = importlib.import_module(name)
+    assert "__all__" in vars(module), f"{name} has no __all__"
+    assert len(set(module.__all__)) == len(module.__all__), f"{name}.__all__ repeats a name"
+    # A package may list its submodules (`from hyperarc.drawing import *` imports them).
+    missing = [
+        n
+        for n in module.__all__
+        if not hasattr(module, n) and importlib.util.find_spec(f"{name}.{n}") is None
+    ]
+    assert not missing, f"{name}.__all__ lists names it does not define: {missing}"
+
+
+def test_the_module_walk_finds_the_modules() -> None:
+    # The parametrised test above is only as good as the walk: it must reach nested packages.
+    assert {"hyperarc.errors", "hyperarc.manipulation.fences.push", "hyperarc.cli.common"} <= set(
+        PUBLIC_MODULES
+    )
+    assert not [m for m in PUBLIC_MODULES if m.endswith("__main__")]
