@@ -22,12 +22,13 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "hyperarc"
 
-_BASE = {"errors", "lazy", "progress", "limits"}
+_BASE = {"errors", "lazy", "progress", "limits", "docschema"}
 #: Package (or top-level module) -> the packages it may import. Read bottom-up: each entry
 #: names only entries above it in this table, so the table is the layer order.
 LAYERS: dict[str, set[str]] = {
     "errors": set(),
     "lazy": set(),
+    "docschema": set(),  # JSON Schema builders of the report documents
     "progress": {"errors"},
     "limits": {"errors"},  # the bounds of count options, checked where the count is taken
     "fileio": {"errors"},  # bytes in and out: below every domain type

@@ -50,14 +50,25 @@ def write_graph(
     >>> len(document["nodes"]), len(document["hyperarcs"]), document["counts"]
     (6, 4, {'solution_trees': 2})
     """
-    chunks = GRAPH_FORMATS.get(Path(path).suffix.lower())
-    if chunks is None:
+    chunks = GRAPH_FORMATS[check_graph_path(path)]
+    write_chunks(path, lambda: chunks(graph, counts))
+
+
+def check_graph_path(path: str | os.PathLike[str]) -> str:
+    """The export format of `path` (its suffix, one of `GRAPH_SUFFIXES`), else `InputError`
+    naming the file: the one check, made before the work by a command that exports.
+
+    >>> check_graph_path("out/graph.GraphML")
+    '.graphml'
+    """
+    suffix = Path(path).suffix.lower()
+    if suffix not in GRAPH_FORMATS:
         raise InputError(
             str(path),
             None,
             f"expected a {', '.join(GRAPH_SUFFIXES[:-1])} or {GRAPH_SUFFIXES[-1]} file name",
         )
-    write_chunks(path, lambda: chunks(graph, counts))
+    return suffix
 
 
-__all__ = ["GRAPH_FORMATS", "GRAPH_SUFFIXES", "ChunkWriter", "write_graph"]
+__all__ = ["GRAPH_FORMATS", "GRAPH_SUFFIXES", "ChunkWriter", "check_graph_path", "write_graph"]

@@ -19,6 +19,9 @@ SCHEMAS: dict[str, str] = {
     "assembly-file": "hyperarc.readwrite.assembly_file:assembly_schema",
     "best": "hyperarc.plans.select:BEST_SCHEMA",
     "replan": "hyperarc.plans.select:BEST_SCHEMA",
+    "graph": "hyperarc.plans.graph_reports:GRAPH_SCHEMA",
+    "plans": "hyperarc.plans.graph_reports:PLANS_SCHEMA",
+    "explain": "hyperarc.plans.graph_reports:EXPLAIN_SCHEMA",
 }
 
 

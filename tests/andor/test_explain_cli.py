@@ -52,7 +52,7 @@ def test_explain_limits_the_listing(capsys: pytest.CaptureFixture[str]) -> None:
     ("argv", "words"),
     [
         (["--node", "FQ"], "--node: 'FQ' names no subassembly"),
-        (["--limit", "-1"], "--limit: expected a number >= 0"),
+        (["--limit", "-1"], "--limit: expected a value >= 0"),
     ],
 )
 def test_explain_bad_options(

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import sys
-import time
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -16,10 +14,13 @@ from hyperarc.cli.common import (
     JsonOpt,
     ReversibleOpt,
     build_graph,
+    generation_progress,
+    json_text,
     open_product,
     print_json,
 )
-from hyperarc.errors import InputError, excerpt
+from hyperarc.errors import InputError
+from hyperarc.schemas import SCHEMAS
 
 if TYPE_CHECKING:  # the library loads when a command runs, not for --help
     from hyperarc.plans.labels import SubassemblyNames
@@ -42,15 +43,10 @@ MaxNodesOpt = Annotated[
 
 
 def echo_named(lines: list[str], names: SubassemblyNames, *, rewrite: bool = True) -> None:
-    """Print `lines` (built with full names, or already in `names` when not `rewrite`) in
-    `names`, the legend once after them, and no line past `MAX_LINE` characters (issue 22:
-    long names become the drawings' symbols)."""
-    from hyperarc.plans.labels import wrap_line
+    """Print `lines` in `names` (`plans.graph_reports.named_text`)."""
+    from hyperarc.plans.graph_reports import named_text
 
-    text = [names.text(line) for line in lines] if rewrite else list(lines)
-    if not rewrite or text != lines:  # a legend only when a symbol was printed
-        text += names.legend()
-    typer.echo("\n".join(piece for line in text for piece in wrap_line(line)))
+    typer.echo(named_text(lines, names, rewrite=rewrite))
 
 
 @app.command("graph")
@@ -66,90 +62,30 @@ def graph_command(
     full_names: FullNamesOpt = False,
 ) -> None:
     """Generate the complete AND/OR graph and print its size and plan counts."""
-    from hyperarc.plans.counting import count_sequences, count_solution_trees
+    from hyperarc.plans.graph_reports import graph_report
 
     if out is not None:  # the writers load only when a file is asked for (start-up time)
-        from hyperarc.export import GRAPH_SUFFIXES
+        from hyperarc.export import check_graph_path
 
-        if out.suffix.lower() not in GRAPH_SUFFIXES:
-            raise InputError(str(out), None, "expected a .json, .graphml or .dot file name")
+        check_graph_path(out)
     assembly = open_product(file, contacts)
-    start = time.perf_counter()
-    graph = build_graph(assembly, max_nodes, reversible_only)
-    trees = count_solution_trees(graph)
-    sequences = count_sequences(graph)
-    seconds = time.perf_counter() - start
-    summary = {
-        "name": assembly.name,
-        "parts": assembly.n_parts,
-        "nodes": graph.n_nodes,
-        "hyperarcs": graph.n_hyperarcs,
-        "permanent_hyperarcs": int(graph.arc_permanent.sum()),
-        "dead_ends": len(graph.dead_ends),
-        "solution_trees": trees,
-        "sequences": sequences,
-        "seconds": round(seconds, 3),
-    }
-    # Why nodes have no feasible split (the product first): actionable lines, a few at most.
-    why = _dead_end_reasons(graph, reversible_only) if len(graph.dead_ends) else []
-    if why:
-        summary["dead_end_reasons"] = why
-    if assembly.groups:  # each group planned as one part: what it stands for (issue 19)
-        summary["groups"] = {g.name: list(g.members) for g in assembly.groups}
+    with generation_progress() as progress:
+        report = graph_report(
+            assembly,
+            source=str(file),
+            max_nodes=max_nodes,
+            reversible_only=reversible_only,
+            progress=progress,
+        )
     if out is not None:
         from hyperarc.export import write_graph
 
-        write_graph(graph, out, counts={"solution_trees": trees, "sequences": sequences})
+        write_graph(report.graph, out, counts=report.counts)
     if as_json:
-        print_json(summary)
-        return
-    from hyperarc.plans.labels import subassembly_names
-
-    title = assembly.name or str(file)
-    lines = [f"{title}: {assembly.n_parts} parts"]
-    if assembly.groups:
-        lines.append(f"  groups         {assembly.group_note(assembly.product)}")
-    lines.append(f"  nodes          {graph.n_nodes}  (dead ends: {len(graph.dead_ends)})")
-    permanent = summary["permanent_hyperarcs"]
-    joints = f"  ({permanent} make a permanent joint: assembly only)" if permanent else ""
-    lines += [
-        f"  hyperarcs      {graph.n_hyperarcs}{joints}",
-        f"  solution trees {trees}",
-        f"  sequences      {sequences}",
-        f"  time           {seconds:.3f} s",
-        *_dead_end_lines(why, len(graph.dead_ends), file),
-    ]
-    if out is not None:
-        lines.append(f"  written        {out}")
-    echo_named(lines, subassembly_names(assembly, full_names=full_names))
-
-
-DEAD_ENDS_EXPLAINED = 3
-
-
-def _dead_end_reasons(graph: Any, reversible_only: bool = False) -> list[str]:
-    """Why nodes have no feasible split (the product first): a few actionable lines, under
-    the checkers the graph was built with."""
-    from hyperarc.andor.explain import explain_dead_ends
-    from hyperarc.plans.graphs import plan_checkers
-
-    checkers = plan_checkers(reversible_only=reversible_only)
-    found = explain_dead_ends(graph, checkers, limit=DEAD_ENDS_EXPLAINED)
-    return [e.summary() for e in found]
-
-
-def _no_plan_line() -> str:
-    from hyperarc.plans.select import NO_ASSEMBLY_PLAN  # only when there is no plan
-
-    return NO_ASSEMBLY_PLAN
-
-
-def _dead_end_lines(why: list[str], n_dead: int, file: Path) -> list[str]:
-    lines = [f"  dead end       {line}" for line in why]
-    if n_dead > len(why):
-        more = n_dead - len(why)
-        lines.append(f"  ... {more} more dead ends: hyperarc explain {file} --node NAME")
-    return lines
+        print_json(report.as_dict())
+    else:
+        written = None if out is None else str(out)
+        typer.echo(report.text(full_names=full_names, written=written))
 
 
 @app.command("plans")
@@ -166,61 +102,22 @@ def plans_command(
     full_names: FullNamesOpt = False,
 ) -> None:
     """Print solution trees (assembly plans) in the seed's list syntax (exit 1 if none)."""
-    from hyperarc.plans.counting import count_solution_trees
-    from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
+    from hyperarc.plans.graph_reports import plans_report
 
-    if limit < 0:
-        raise InputError("--limit", None, f"expected a number >= 0, got {limit}")
-    if sequences < 0:
-        raise InputError("--sequences", None, f"expected a number >= 0, got {sequences}")
-    # Python's islice takes at most sys.maxsize; anything larger already means "all".
-    limit, sequences = min(limit, sys.maxsize), min(sequences, sys.maxsize)
     assembly = open_product(file, contacts)
-    graph = build_graph(assembly, max_nodes, reversible_only)
-    total = count_solution_trees(graph)
-    plans = []
-    for tree in solution_trees(graph, limit=limit):
-        entry: dict[str, Any] = {"tree": format_tree(graph, tree)}
-        # Operations that make a permanent joint (weld, glue): assembly only, never undone.
-        joints = [p for arc in tree.arcs() for p in graph.joint_phrases(arc)]
-        if joints:
-            entry["permanent_joints"] = joints
-        if sequences:
-            entry["sequences"] = [
-                [task_name(graph, arc) for arc in seq]
-                for seq in linear_sequences(tree, limit=sequences)
-            ]
-        plans.append(entry)
-    why = _dead_end_reasons(graph, reversible_only) if total == 0 else []
-    if as_json:
-        document: dict[str, Any] = {"solution_trees": total, "shown": len(plans), "plans": plans}
-        if assembly.groups:
-            document["groups"] = {g.name: list(g.members) for g in assembly.groups}
-        if total == 0:
-            document["no_plan_reason"] = _no_plan_line()
-        if why:
-            document["no_plan_reasons"] = why
-        print_json(document)
-        if total == 0:
-            raise typer.Exit(EXIT_NOTHING_FOUND)
-        return
-    from hyperarc.plans.labels import subassembly_names
-
-    names = subassembly_names(assembly, full_names=full_names)
-    lines = [f"{total} solution trees; showing {len(plans)}"]
-    if assembly.groups:
-        lines.append(f"groups (each plans as one part): {assembly.group_note(assembly.product)}")
-    if total == 0:
-        lines += [_no_plan_line(), *_dead_end_lines(why, len(graph.dead_ends), file)]
-        echo_named(lines, names)
+    with generation_progress() as progress:
+        report = plans_report(
+            assembly,
+            limit=limit,
+            sequences=sequences,
+            source=str(file),
+            max_nodes=max_nodes,
+            reversible_only=reversible_only,
+            progress=progress,
+        )
+    typer.echo(json_text(report.as_dict()) if as_json else report.text(full_names=full_names))
+    if not report.found:
         raise typer.Exit(EXIT_NOTHING_FOUND)
-    for k, entry in enumerate(plans, 1):
-        lines.append(f"{k}. {entry['tree']}")
-        if "permanent_joints" in entry:
-            lines.append("     permanent joints made: " + "; ".join(entry["permanent_joints"]))
-        for seq in entry.get("sequences", []):
-            lines.append("     assembly order: " + " ; ".join(seq))
-    echo_named(lines, names)
 
 
 @app.command("explain")
@@ -236,82 +133,11 @@ def explain_command(
     full_names: FullNamesOpt = False,
 ) -> None:
     """List every candidate split of a node and the first precondition that rejects it."""
-    from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, bounded_name, explain_node
+    from hyperarc.plans.graph_reports import explain_report
 
-    if limit < 0:
-        raise InputError("--limit", None, f"expected a number >= 0, got {limit}")
     assembly = open_product(file, contacts)
-    mask = assembly.product
-    if node is not None:
-        try:
-            mask = assembly.parse_node(node)
-        except KeyError:
-            raise InputError(
-                "--node",
-                None,
-                f"{excerpt(node)} names no subassembly (expected part names of "
-                f"{assembly.name or file} joined as in FPM, or with + when names are longer)",
-            ) from None
-    explanation = explain_node(assembly, mask, max_candidates=DEFAULT_MAX_CANDIDATES)
-    shown = explanation.verdicts[: min(limit, sys.maxsize)]
-    if as_json:
-        print_json(
-            {
-                "node": explanation.name,
-                "parts": sorted(assembly.names(mask), key=assembly.parts.index),
-                "candidates": explanation.candidates,
-                "examined": explanation.examined,
-                "counts": dict(explanation.counts),
-                "summary": explanation.summary(),
-                "shown": len(shown),
-                "splits": [
-                    {
-                        "task": v.task(assembly),
-                        "base": assembly.node_name(v.base),
-                        "moving": assembly.node_name(v.moving),
-                        "verdict": v.rejected_by or "feasible",
-                        "reason": v.reason,
-                        "directions": list(v.directions),
-                    }
-                    for v in shown
-                ],
-            }
-        )
-        return
-    from hyperarc.plans.labels import subassembly_names
-
-    names = subassembly_names(assembly, full_names=full_names)
-
-    def named(text: str, *masks: int) -> str:
-        # The library cuts long names ('a+b+...+l+... (29 parts)'); with symbols the whole
-        # subassembly fits, so each cut name of this line's subassemblies (the node, the
-        # split's base and moving: distinct cut names) becomes its symbol name.
-        if names.short:
-            for mask in (explanation.node, *masks):
-                cut = bounded_name(assembly, mask)
-                if cut != assembly.node_name(mask):  # whole names: names.text's words
-                    text = text.replace(cut, names.name(mask))
-        return names.text(text)
-
-    lines = [named(explanation.summary())]
-    if assembly.group_note(explanation.node):
-        lines.append(names.text(f"  groups: {assembly.group_note(explanation.node)}"))
-    if explanation.only_single_parts:
-        lines.append(
-            f"  (too many candidates to test them all: the {explanation.examined} "
-            "one-part removals are shown)"
-        )
-    # Widths measured on the names printed, so the columns line up in either form.
-    tasks = [names.text(v.task(assembly)) for v in shown]
-    width = max((len(v.rejected_by or "feasible") for v in shown), default=8)
-    task_width = max((len(t) for t in tasks), default=4)
-    for v, task in zip(shown, tasks, strict=True):
-        label = v.rejected_by or "feasible"
-        reason = named(v.reason, v.base, v.moving)
-        lines.append(f"  {label:<{width}}  {task:<{task_width}}  {reason}")
-    if len(shown) < len(explanation.verdicts):
-        lines.append(f"  ... {len(explanation.verdicts) - len(shown)} more (--limit N)")
-    echo_named(lines, names, rewrite=False)  # rewritten field by field: columns line up
+    report = explain_report(assembly, node, limit=limit, source=str(file))
+    typer.echo(json_text(report.as_dict()) if as_json else report.text(full_names=full_names))
 
 
 @app.command("draw")
@@ -356,7 +182,7 @@ def schema_command(
             "--output",
             metavar="NAME",
             help="Whose schema: assembly-file (the native file) or a command's --json "
-            "document (best, replan).",
+            f"document ({', '.join(n for n in SCHEMAS if n != 'assembly-file')}).",
         ),
     ] = "assembly-file",
 ) -> None:

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from hyperarc.errors import InputError, check_integer
+from hyperarc.errors import InputError
 
 if TYPE_CHECKING:
     from hyperarc.andor import AndOrGraph
@@ -209,8 +209,6 @@ def build_graph(
     the plan searches are not loaded here: start-up)."""
     from hyperarc.plans.graphs import plan_graph
 
-    if max_nodes is not None:  # the library's range, checked before the progress bar starts
-        check_integer(max_nodes, "max_nodes", low=1)
     with generation_progress() as progress:
         return plan_graph(
             assembly, reversible_only=reversible_only, max_nodes=max_nodes, progress=progress
@@ -226,8 +224,8 @@ def json_degrees(x: float) -> float:
     return round(math.degrees(x), 9)
 
 
-def print_json(data: Any) -> None:
-    """Print exactly one JSON object on stdout.
+def json_text(data: Any) -> str:
+    """`data` as the JSON text every command prints (indent 2).
 
     Exact counts are integers of any size (a node of 15,000 parts has about 2^15000
     candidate splits). Python refuses to print an int of more than 4300 digits, a guard
@@ -236,10 +234,14 @@ def print_json(data: Any) -> None:
     limit = sys.get_int_max_str_digits()
     sys.set_int_max_str_digits(0)
     try:
-        text = json.dumps(data, indent=2)
+        return json.dumps(data, indent=2)
     finally:
         sys.set_int_max_str_digits(limit)
-    sys.stdout.write(text + "\n")
+
+
+def print_json(data: Any) -> None:
+    """Print exactly one JSON object on stdout (`json_text`)."""
+    sys.stdout.write(json_text(data) + "\n")
 
 
 # Warning lines already printed by this command: a model read twice in one command (imported,

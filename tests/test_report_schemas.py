@@ -1,0 +1,69 @@
+"""Each command's ``--json`` document validates against ``hyperarc schema --output NAME``
+(the report's own JSON Schema, `hyperarc.schemas`), on real runs of the command."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import jsonschema
+import pytest
+from tests.cli_run import run
+
+from hyperarc.schemas import SCHEMAS
+
+ROOT = Path(__file__).resolve().parents[1]
+SATELLITE = str(ROOT / "examples" / "satellite.yaml")
+GLUED = str(ROOT / "examples" / "glued_tile.yaml")
+AS1 = str(ROOT / "examples" / "as1_bolted" / "as1.yaml")
+
+#: (output name, command line, expected exit status): each optional part of a document
+#: (groups, no-plan reasons, dead-end reasons) is in at least one run.
+RUNS: list[tuple[str, list[str], int]] = [
+    ("graph", ["graph", SATELLITE], 0),
+    ("graph", ["graph", GLUED, "--reversible-only"], 0),
+    ("graph", ["graph", AS1], 0),
+    ("plans", ["plans", SATELLITE, "--limit", "2", "--sequences", "2"], 0),
+    ("plans", ["plans", GLUED], 0),
+    ("plans", ["plans", GLUED, "--reversible-only"], 1),
+    ("plans", ["plans", AS1, "--limit", "1"], 0),
+    ("explain", ["explain", SATELLITE], 0),
+    ("explain", ["explain", SATELLITE, "--node", "FPM", "--limit", "1"], 0),
+    ("best", ["best", SATELLITE, "--k", "2"], 0),
+    ("replan", ["replan", SATELLITE, "--state", "FP,M,A,B"], 0),
+]
+
+
+def _schema(name: str, capsys: pytest.CaptureFixture[str]) -> dict:
+    code, out, err = run(["schema", "--output", name], capsys)
+    assert code == 0, err
+    return json.loads(out)
+
+
+@pytest.mark.parametrize(("name", "argv", "status"), RUNS, ids=lambda x: str(x)[:60])
+def test_json_output_validates_against_its_schema(
+    name: str, argv: list[str], status: int, capsys: pytest.CaptureFixture[str]
+) -> None:
+    schema = _schema(name, capsys)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    code, out, err = run([*argv, "--json"], capsys)
+    assert code == status, err
+    jsonschema.validate(json.loads(out), schema)
+
+
+def test_every_command_schema_is_checked_on_a_run() -> None:
+    checked = {name for name, _, _ in RUNS}
+    assert set(SCHEMAS) - {"assembly-file"} <= checked
+
+
+def test_a_schema_refuses_a_document_with_a_key_it_does_not_name(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    _, out, _ = run(["graph", SATELLITE, "--json"], capsys)
+    document = json.loads(out)
+    schema = _schema("graph", capsys)
+    jsonschema.validate(document, schema)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({**document, "joints": 1}, schema)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({k: v for k, v in document.items() if k != "nodes"}, schema)
