@@ -11,20 +11,6 @@ from __future__ import annotations
 
 from typing import Any
 
-__all__ = [
-    "BOOLEAN",
-    "COUNT",
-    "GROUPS",
-    "INTEGER",
-    "NUMBER",
-    "STRING",
-    "STRINGS",
-    "array",
-    "document",
-    "nullable",
-    "obj",
-]
-
 Schema = dict[str, Any]
 
 STRING: Schema = {"type": "string"}
@@ -61,3 +47,18 @@ def obj(required: dict[str, Schema], optional: dict[str, Schema] | None = None) 
 def document(title: str, body: Schema) -> Schema:
     """The top-level schema of one command's ``--json`` document."""
     return {"$schema": "https://json-schema.org/draft/2020-12/schema", "title": title, **body}
+
+
+__all__ = [
+    "BOOLEAN",
+    "COUNT",
+    "GROUPS",
+    "INTEGER",
+    "NUMBER",
+    "STRING",
+    "STRINGS",
+    "array",
+    "document",
+    "nullable",
+    "obj",
+]

@@ -193,7 +193,6 @@ def schema_command(
 
 
 __all__ = [
-    "DEAD_ENDS_EXPLAINED",
     "ContactsOpt",
     "FileArg",
     "MaxNodesOpt",

@@ -33,17 +33,6 @@ if TYPE_CHECKING:
     from hyperarc.model.assembly import Assembly
     from hyperarc.plans.labels import SubassemblyNames
 
-__all__ = [
-    "EXPLAIN_SCHEMA",
-    "GRAPH_SCHEMA",
-    "PLANS_SCHEMA",
-    "ExplainReport",
-    "GraphReport",
-    "PlansReport",
-    "explain_report",
-    "graph_report",
-    "plans_report",
-]
 
 #: Dead ends a graph report explains (the product first), the rest only counted.
 DEAD_ENDS_EXPLAINED = 3
@@ -480,3 +469,15 @@ EXPLAIN_SCHEMA = document(
         }
     ),
 )
+
+__all__ = [
+    "EXPLAIN_SCHEMA",
+    "GRAPH_SCHEMA",
+    "PLANS_SCHEMA",
+    "ExplainReport",
+    "GraphReport",
+    "PlansReport",
+    "explain_report",
+    "graph_report",
+    "plans_report",
+]
