@@ -209,8 +209,10 @@ def _split_rule(attachment: Attachment, first: np.ndarray, second: np.ndarray) -
 class Assembly:
     """A product: parts, contacts, attachments and directional blocking.
 
-    Build one with `hyperarc.model.build_assembly` (names) or read it from a file with
-    `hyperarc.readwrite.read_assembly`; this constructor takes already-resolved indices.
+    Read one from a file with `hyperarc.readwrite.read_assembly` (or `hyperarc.load_assembly`
+    for any input kind), or build one from a parsed document with
+    `hyperarc.readwrite.assembly_file.assembly_from_document`; this constructor takes
+    already-resolved part indices.
     """
 
     parts: tuple[str, ...]
