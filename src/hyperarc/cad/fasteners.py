@@ -23,6 +23,14 @@ rod) has one principal axis of inertia whose moment differs from the two equal o
 hole: Euler number 0) is coaxial with a cylinder when the cylinder's axis runs through the
 hole; it is a nut when its rim is polygonal and a washer when it is round. A ball is a body
 whose samples all lie at one distance from its centre.
+
+A *modelled* thread (`helix_of`) is a helical surface: the distance of its surface from the
+axis is a periodic function of ``t / pitch - angle / 2 pi`` (``t`` along the axis), so the
+first harmonic of the radius in that phase carries most of its variation. Concentric grooves
+vary with ``t`` alone and a plain bore not at all; neither is a thread. In the mesh, the
+flanks of a modelled nut touch the flanks of its bolt, so the geometry blocks the nut along
+the axis both ways: the unscrew is a helical motion no translation models, and the import
+drops those flank hits along the unscrew direction (`apply_fasteners`).
 """
 
 from __future__ import annotations
@@ -76,6 +84,16 @@ SQUAT, WIDE = 1.0, 3.5
 #: Axes within this cosine are parallel; a direction within it names the axis.
 PARALLEL = 0.995
 _SAMPLES = 3000
+#: A modelled thread: the helix's first harmonic explains at least this share of the
+#: variance of the surface's distance from the axis...
+HELIX_SHARE = 0.5
+#: ...which spreads by at least this fraction of the mean radius (a faceted plain bore
+#: spreads far less; an ISO thread's depth is about 0.1 of its radius)...
+THREAD_DEPTH = 0.01
+#: ...with a pitch between these multiples of the radius (fine M64: 0.1; coarse M1: 0.5).
+PITCH_RANGE = (0.03, 2.0)
+#: Surface samples per body for the thread test (the engaged stretch is a share of it).
+_HELIX_SAMPLES = 12_000
 
 
 def _fold(text: str) -> str:
@@ -177,6 +195,110 @@ def _rim_roundness(points: np.ndarray, centre: np.ndarray, axis: np.ndarray) -> 
 
 
 @dataclass(frozen=True)
+class Helix:
+    """A modelled thread: `pitch` (file units per turn), its hand, and the share of the
+    radius's variance the helix explains (`helix_of`)."""
+
+    pitch: float
+    right_hand: bool
+    share: float
+
+    def __str__(self) -> str:
+        hand = "right" if self.right_hand else "left"
+        return f"modelled thread: {hand}-hand helix, pitch {self.pitch:.3g}"
+
+
+def helix_of(
+    points: np.ndarray, normals: np.ndarray, centre: np.ndarray, axis: np.ndarray, reach: float
+) -> Helix | None:
+    """The helix the surface samples `points` (with their face `normals`) follow around the
+    line through `centre` along the unit `axis`, within `reach` of it; None when they follow
+    none (module docstring).
+
+    The radius as a function of ``t`` is binned finely and, for each hand (and for none:
+    grooves), multiplied by ``exp(-i hand angle)``; an inverse FFT then gives the first
+    harmonic's amplitude at every axial frequency at once. Faces across the axis (end faces,
+    a head's underside) are left out: their distance from the axis says nothing of a thread.
+
+    >>> t = np.linspace(0, 3, 40_000); a = t * 2 * np.pi / 0.5 * 7.3  # scattered angles
+    >>> phase = np.mod(t / 0.5 - a / (2 * np.pi), 1.0); r = 1 - 0.2 * np.abs(2 * phase - 1)
+    >>> pts = np.c_[r * np.cos(a), r * np.sin(a), t]; nrm = np.c_[np.cos(a), np.sin(a), 0 * t]
+    >>> print(helix_of(pts, nrm, np.zeros(3), np.array([0.0, 0, 1]), 1.5))
+    modelled thread: right-hand helix, pitch 0.5
+    """
+    rel = points - centre
+    t = rel @ axis
+    radius = np.linalg.norm(rel - np.outer(t, axis), axis=1)
+    helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
+    e1 = np.cross(axis, helper)
+    e1 /= np.linalg.norm(e1)
+    angle = np.arctan2(rel @ np.cross(axis, e1), rel @ e1)
+    keep = (np.abs(normals @ axis) < 0.95) & (radius < reach)
+    t, radius, angle = t[keep], radius[keep], angle[keep]
+    if len(t) < 200 or float(np.ptp(t)) <= 0:
+        return None
+    mean = float(radius.mean())
+    wave = radius - mean
+    variance = float(wave.var())
+    if np.sqrt(variance) < THREAD_DEPTH * mean:
+        return None  # a plain (faceted) cylinder
+    bins, padded = 4096, 4 * 4096  # padding: frequency steps a quarter of 1 / length
+    step = float(np.ptp(t)) / bins
+    index = np.minimum(((t - t.min()) / step).astype(int), bins - 1)
+    frequency = np.arange(padded // 2) / (padded * step)
+    band = (frequency > 1 / (PITCH_RANGE[1] * mean)) & (frequency < 1 / (PITCH_RANGE[0] * mean))
+    if not band.any():
+        return None
+    best: dict[int, tuple[float, float]] = {}
+    for hand in (1, 0, -1):
+        binned = np.zeros(padded, dtype=complex)
+        np.add.at(binned, index, wave * np.exp(-1j * hand * angle))
+        amplitude = np.abs(np.fft.ifft(binned)[: padded // 2] * padded)[band] / len(t)
+        k = int(np.argmax(amplitude))
+        best[hand] = (2 * float(amplitude[k]) ** 2 / variance, 1 / float(frequency[band][k]))
+    hand = 1 if best[1][0] >= best[-1][0] else -1
+    share, pitch = best[hand]
+    if share < HELIX_SHARE or share <= best[0][0]:
+        return None
+    return Helix(pitch, hand == 1, share)
+
+
+def _near_axis(body: Body, centre: np.ndarray, axis: np.ndarray, reach: float, seed: int):
+    """Surface samples of `body` within `reach` of the axis: points, normals, axial t."""
+    import trimesh
+
+    points, faces = trimesh.sample.sample_surface(body.mesh, _HELIX_SAMPLES, seed=seed)
+    points = np.asarray(points, dtype=float)
+    normals = np.asarray(body.mesh.face_normals, dtype=float)[faces]
+    rel = points - centre
+    t = rel @ axis
+    near = np.linalg.norm(rel - np.outer(t, axis), axis=1) < reach
+    return points[near], normals[near], t[near]
+
+
+def thread_helix(
+    turning: Body, partner: Body, centre: np.ndarray, axis: np.ndarray, radius: float
+) -> Helix | None:
+    """The modelled thread between two coaxial bodies (a nut and its bolt, a screw and its
+    tapped hole), if either surface is a helix where both lie within 1.3 `radius` (the
+    thread's outer radius) of the axis: the engaged stretch."""
+    reach = 1.3 * radius
+    first = _near_axis(turning, centre, axis, reach, seed=1)
+    second = _near_axis(partner, centre, axis, reach, seed=2)
+    if not len(first[2]) or not len(second[2]):
+        return None
+    low = max(first[2].min(), second[2].min())
+    high = min(first[2].max(), second[2].max())
+    found = []
+    for points, normals, t in (first, second):
+        engaged = (t >= low) & (t <= high)
+        helix = helix_of(points[engaged], normals[engaged], centre, axis, reach)
+        if helix is not None:
+            found.append(helix)
+    return max(found, key=lambda h: h.share) if found else None
+
+
+@dataclass(frozen=True)
 class Fastener:
     """One recognised fastener: its part, kind and the evidence (`reason`)."""
 
@@ -194,6 +316,7 @@ class Thread:
     partner: str
     axis: str | None
     reason: str
+    helix: Helix | None = None  # a modelled thread: its flanks block no unscrew
 
 
 @dataclass(frozen=True)
@@ -254,8 +377,9 @@ def recognise(
         fastener = _classify(body.name, shapes[body.name], model_size)
         if fastener is not None:
             found[body.name] = fastener
-    # Rings around a cylinder: nuts (polygonal rim) and washers (round rim).
-    rings_on: dict[str, tuple[str, np.ndarray]] = {}
+    # Rings around a cylinder: nuts (polygonal rim or a modelled thread) and washers.
+    by_name = {b.name: b for b in bodies}
+    rings_on: dict[str, tuple[str, np.ndarray, Helix | None]] = {}
     for name, shape in shapes.items():
         named = found[name].kind if name in found else None
         if named not in (None, "nut", "washer") or (named is None and not shape.ring):
@@ -264,25 +388,30 @@ def recognise(
             axis = _through(shapes[other], samples[name], shape)
             if axis is None:
                 continue
+            cylinder = shapes[other]
+            helix = thread_helix(
+                by_name[name], by_name[other], cylinder.centre, axis, cylinder.shank
+            )
+            modelled = f", {helix}" if helix is not None else ""
             if name in found and "shape" not in found[name].reason:
                 found[name] = Fastener(
                     name,
                     found[name].kind,
-                    f"{found[name].reason} and shape: a ring around {other}'s axis",
+                    f"{found[name].reason} and shape: a ring around {other}'s axis{modelled}",
                 )
-            if name not in found and _squat(samples[name], shape.centre, axis, shapes[other].shank):
+            if name not in found and _squat(samples[name], shape.centre, axis, cylinder.shank):
                 roundness = _rim_roundness(samples[name], shape.centre, axis)
-                kind = "washer" if roundness >= ROUND_RIM else "nut"
+                kind = "washer" if roundness >= ROUND_RIM and helix is None else "nut"
+                rim = "round" if roundness >= ROUND_RIM else "polygonal"
                 found[name] = Fastener(
                     name,
                     kind,
-                    f"shape: a ring around {other}'s axis, "
-                    f"{'round' if kind == 'washer' else 'polygonal'} rim ({roundness:.2f})",
+                    f"shape: a ring around {other}'s axis, {rim} rim ({roundness:.2f}){modelled}",
                 )
             if name in found:
-                rings_on[name] = (other, axis)
+                rings_on[name] = (other, axis, helix)
             break
-    threads = _threads(bodies, found, shapes, samples, touching, rings_on, directions)
+    threads = _threads(by_name, found, shapes, samples, touching, rings_on, directions)
     ordered = tuple(found[b.name] for b in bodies if b.name in found)
     return Recognition(ordered, threads)
 
@@ -333,27 +462,28 @@ def _through(cylinder: Shape, ring_points: np.ndarray, ring: Shape) -> np.ndarra
 
 
 def _threads(
-    bodies: Sequence[Body],
+    bodies: dict[str, Body],
     found: dict[str, Fastener],
     shapes: dict[str, Shape],
     samples: dict[str, np.ndarray],
     touching: dict[str, set[str]],
-    rings_on: dict[str, tuple[str, np.ndarray]],
+    rings_on: dict[str, tuple[str, np.ndarray, Helix | None]],
     directions: DirectionSet,
 ) -> tuple[Thread, ...]:
     """Nuts on their cylinders; screws with no nut in the part their tip is driven into."""
     threads: list[Thread] = []
     with_nut: set[str] = set()
-    for name, (cylinder, axis) in rings_on.items():
+    for name, (cylinder, axis, helix) in rings_on.items():
         if name not in found or found[name].kind != "nut":
             continue
         # The nut comes off towards the cylinder's nearer end.
         t = (samples[cylinder] - shapes[name].centre) @ axis
         away = axis if abs(t.max()) < abs(t.min()) else -axis
-        threads.append(Thread(name, cylinder, _direction_name(away, directions), "a nut around it"))
+        why = "a nut around it" + (f"; {helix}" if helix is not None else "")
+        threads.append(Thread(name, cylinder, _direction_name(away, directions), why, helix))
         with_nut.add(cylinder)
-    for body in bodies:
-        name, shape = body.name, shapes[body.name]
+    for name, body in bodies.items():
+        shape = shapes[name]
         if found.get(name) is None or found[name].kind not in {"bolt", "screw"}:
             continue
         if name in with_nut or shape.axis is None or not shape.head:
@@ -368,9 +498,9 @@ def _threads(
                 best, gap = other, distance
         if best is not None:
             out = shape.head * shape.axis  # a screw leaves towards its head
-            threads.append(
-                Thread(name, best, _direction_name(out, directions), "its tip is in this part")
-            )
+            helix = thread_helix(body, bodies[best], shape.centre, shape.axis, shape.shank)
+            why = "its tip is in this part" + (f"; {helix}" if helix is not None else "")
+            threads.append(Thread(name, best, _direction_name(out, directions), why, helix))
     return tuple(threads)
 
 
@@ -391,6 +521,8 @@ def apply_fasteners(
     attachments = list(out.get("attachments", []))
     if mode == "keep":
         for t in recognition.threads:
+            if t.helix is not None and t.axis is not None:
+                out = _free_unscrew(out, t.turning, t.partner, t.axis)
             entry: dict[str, Any] = {"parts": [t.turning, t.partner], "kind": "thread"}
             if t.axis is not None:
                 entry["axis"] = t.axis
@@ -404,6 +536,37 @@ def apply_fasteners(
         out["attachments"] = attachments
         return out
     return _attach(out, recognition, attachments)
+
+
+def _free_unscrew(
+    document: dict[str, Any], turning: str, partner: str, axis: str
+) -> dict[str, Any]:
+    """`document` with `turning` free to leave `partner` along `axis`: the flanks of a
+    modelled thread block every translation along its axis, which the unscrew's helical
+    motion is not (module docstring). Only that pair and that sense change."""
+    from hyperarc.model.directions import make_direction_set
+
+    directions = make_direction_set(document.get("directions") or {})
+    names = directions.names
+    back = names[directions.opposite[names.index(axis)]]
+    out = dict(document)
+    contacts = []
+    for contact in document.get("contacts", []):
+        pair = contact["parts"] if isinstance(contact, dict) else contact
+        if set(pair) == {turning, partner} and isinstance(contact, dict) and "free" in contact:
+            leaves = axis if pair[0] == turning else back
+            if leaves not in contact["free"]:
+                contact = {**contact, "free": [*contact["free"], leaves]}
+        contacts.append(contact)
+    out["contacts"] = contacts
+    blocking = {d: dict(rows) for d, rows in document.get("blocking", {}).items()}
+    # Only one of each opposite pair is listed: turning hits partner along axis, or
+    # partner hits turning along the opposite direction.
+    for direction, moving, hit in ((axis, turning, partner), (back, partner, turning)):
+        if hit in blocking.get(direction, {}).get(moving, []):
+            blocking[direction][moving] = [h for h in blocking[direction][moving] if h != hit]
+    out["blocking"] = blocking
+    return out
 
 
 _MAIN_KIND = ("bolt", "screw", "rivet", "pin", "nut", "washer")
