@@ -29,6 +29,10 @@ RUNS: list[tuple[str, list[str], int]] = [
     ("plans", ["plans", AS1, "--limit", "1"], 0),
     ("explain", ["explain", SATELLITE], 0),
     ("explain", ["explain", SATELLITE, "--node", "FPM", "--limit", "1"], 0),
+    ("repair", ["repair", SATELLITE, "--replace", "M"], 0),
+    ("repair", ["repair", SATELLITE, "--replace", "M", "--best", "--direction-change", "1"], 0),
+    ("repair", ["repair", GLUED, "--replace", "T", "--limit", "0"], 1),
+    ("repair", ["repair", AS1, "--replace", "nut_3#1", "--limit", "1"], 0),
     ("best", ["best", SATELLITE, "--k", "2"], 0),
     ("replan", ["replan", SATELLITE, "--state", "FP,M,A,B"], 0),
 ]

@@ -44,6 +44,18 @@ class HyperarcError(Exception):
         return text
 
 
+def flag_of(parameter: str) -> str:
+    """The command-line flag of a library parameter: ``max_nodes`` -> ``--max-nodes``.
+
+    Library errors name parameters; the CLI prints them as its flags, which are named after
+    the parameters (and a command's document that quotes a guard says the flag too).
+
+    >>> flag_of("max_nodes")
+    '--max-nodes'
+    """
+    return "--" + parameter.replace("_", "-")
+
+
 class InputError(HyperarcError):
     """Bad input: names the file (or the parameter), the place in it and what was expected.
 
@@ -221,5 +233,6 @@ __all__ = [
     "check_number",
     "check_type",
     "excerpt",
+    "flag_of",
     "printable_line",
 ]

@@ -22,6 +22,7 @@ SCHEMAS: dict[str, str] = {
     "graph": "hyperarc.plans.graph_reports:GRAPH_SCHEMA",
     "plans": "hyperarc.plans.graph_reports:PLANS_SCHEMA",
     "explain": "hyperarc.plans.graph_reports:EXPLAIN_SCHEMA",
+    "repair": "hyperarc.repair.plan:REPAIR_SCHEMA",
 }
 
 

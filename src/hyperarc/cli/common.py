@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, flag_of
 
 if TYPE_CHECKING:
     from hyperarc.andor import AndOrGraph
@@ -45,15 +45,6 @@ ReversibleOpt = Annotated[
 #: printed first. Documented with the other statuses in `hyperarc.cli` (module docstring).
 EXIT_NOTHING_FOUND = 1
 
-
-
-def flag_of(parameter: str) -> str:
-    """The command-line flag of a library parameter: ``max_nodes`` -> ``--max-nodes``.
-
-    Library errors name parameters (`hyperarc.errors`); the CLI prints them as its flags,
-    which are named after the parameters.
-    """
-    return "--" + parameter.replace("_", "-")
 
 
 def open_product(file: Path, contacts: Path | None = None) -> Assembly:

@@ -32,6 +32,29 @@ _NEW = "#a8dba8"
 _KEPT = "#e4e4e4"
 
 
+def check_picture_options(name: str, fmt: str) -> None:
+    """`name` a plain file-name prefix and `fmt` one of `FORMATS`, else `InputError` naming
+    the parameter (``name``, ``format``): checked before the work, by a command that may draw.
+    """
+    from hyperarc.errors import InputError, excerpt
+    from hyperarc.model.names import name_problem
+
+    if fmt not in FORMATS:
+        raise InputError(
+            None,
+            None,
+            f"unknown format '{fmt}' (expected one of {', '.join(FORMATS)})",
+            parameter="format",
+        )
+    if not name or "/" in name or "\\" in name or name.startswith("."):
+        raise InputError(
+            None, None, "expected a plain file-name prefix such as 'repair'", parameter="name"
+        )
+    problem = name_problem(name)  # the one name rule: printable, at most MAX_NAME_LENGTH
+    if problem is not None:
+        raise InputError(None, None, f"{excerpt(name)}: {problem}", parameter="name")
+
+
 def require_dot() -> None:
     """Raise `MissingTool` when Graphviz's ``dot`` program is not installed."""
     if shutil.which("dot") is None:
@@ -125,6 +148,7 @@ def draw_sequence(
 
     Both pictures are rendered before either file is written, so a failure leaves neither.
     """
+    check_picture_options(prefix, fmt)
     require_dot()
     parts = problem.assembly.parts
     targets = ", ".join(p for k, p in enumerate(parts) if problem.targets >> k & 1)
@@ -142,4 +166,11 @@ def draw_sequence(
     return paths
 
 
-__all__ = ["FORMATS", "draw_sequence", "render", "require_dot", "tree_diagram"]
+__all__ = [
+    "FORMATS",
+    "check_picture_options",
+    "draw_sequence",
+    "render",
+    "require_dot",
+    "tree_diagram",
+]

@@ -10,9 +10,23 @@ trying disassembly trees cheapest first (proven optimal for monotone costs, see
 from __future__ import annotations
 
 import sys
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
-from hyperarc.errors import LimitExceeded
+from hyperarc.docschema import (
+    BOOLEAN,
+    COUNT,
+    GROUPS,
+    NUMBER,
+    STRING,
+    STRINGS,
+    array,
+    document,
+    nullable,
+    obj,
+)
+from hyperarc.errors import InputError, LimitExceeded, check_integer, check_number, flag_of
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.progress import StepProgress
 from hyperarc.repair.best import (
@@ -32,6 +46,9 @@ from hyperarc.repair.replace import (
     replace_part,
     why_no_repair,
 )
+
+if TYPE_CHECKING:
+    from hyperarc.model.assembly import Assembly
 
 BEST_SAMPLE = 500
 """Disassembly trees the best-first fallback tries when the exact programme is too big."""
@@ -62,6 +79,214 @@ class RepairReport:
     @property
     def count(self) -> int | None:
         return None if self.cases is None else sum(case.sequences for case in self.cases)
+
+    @property
+    def found(self) -> bool:
+        return self.no_sequence is None
+
+    def as_dict(self, drawings: list[str] | None = None) -> dict[str, Any]:
+        """The JSON document of ``repair --json`` (`REPAIR_SCHEMA`); `drawings`: the
+        pictures drawn of the first listed sequence, when they were asked for.
+
+        Top-level ``reassembly_terminals`` is the union of the reassembly terminal sets over
+        all disassembly trees (different disassembly trees keep different tips); each
+        sequence carries its own, and ``reassembly_cases`` lists every distinct set with the
+        number of disassembly and reassembly trees it accounts for (their products sum to
+        ``count``).
+        """
+        from hyperarc.plans.costs import PlanCost, describe
+        from hyperarc.repair.replace import all_reassembly_terminals
+
+        problem, model, cases = self.problem, self.model, self.cases
+        assembly = problem.assembly
+        records = [
+            _sequence_record(problem, s, c, k + 1) for k, (s, c) in enumerate(self.sequences)
+        ]
+        terminals = (
+            all_reassembly_terminals(problem)
+            if self.fixed is None
+            else (cases[0].reassembly_terminals if cases else ())
+        )
+        doc: dict[str, Any] = {
+            "product": assembly.name,
+            "replace": _parts(problem, problem.targets),
+            "spares": _parts(problem, problem.spares),
+            "spared": _parts(problem, problem.spared),
+            "disassembly_terminals": _names(problem, problem.disassembly_terminals()),
+            "reassembly_terminals": _names(problem, terminals),
+            "reassembly_cases": [
+                {
+                    "kept": _names(problem, case.kept),
+                    "reassembly_terminals": _names(problem, case.reassembly_terminals),
+                    "disassembly_trees": case.disassembly_trees,
+                    "reassembly_trees": case.reassembly_trees,
+                    "sequences": case.sequences,
+                }
+                for case in cases or ()
+            ],
+            "replaced_together": [
+                {
+                    "targets": _parts(problem, group.targets),
+                    "parts": _parts(problem, group.parts),
+                    "joints": [assembly.attachment_label(a) for a in group.joints],
+                    "text": group.describe(assembly),
+                }
+                for group in problem.replaced_together()
+            ],
+            "count": self.count,
+            "fixed_disassembly": self.fixed is not None,
+            "cost_model": {
+                "operation": model.name,
+                "direction_change": model.direction_change,
+                "cost": describe(model.operation)
+                if isinstance(model.operation, PlanCost)
+                else None,
+            },
+            "sequences": records,
+        }
+        if self.count_limit is not None:  # the guard's line, its parameter as a flag
+            doc["count_note"] = self.count_limit.describe(flag_of)
+        if self.no_sequence is not None:  # a failed search: why
+            doc["no_sequence_reason"] = self.no_sequence
+        if self.best_exact is not None:
+            doc["best"] = records[0] if records else None
+            doc["best_exact"] = self.best_exact
+            if not self.best_exact:
+                doc["best_note"] = (
+                    f"cheapest over the {BEST_SAMPLE} cheapest disassembly trees, each with its "
+                    "best reassembly; the exact search exceeded --max-states"
+                )
+        if assembly.groups:
+            doc["groups"] = {g.name: list(g.members) for g in assembly.groups}
+        if drawings is not None:
+            doc["drawings"] = drawings
+        return doc
+
+    def text(self, *, full_names: bool = False, drawings: list[str] | None = None) -> str:
+        """The report as text (rendered from `as_dict`), in `plans.labels` names."""
+        from hyperarc.plans.labels import subassembly_names, wrap_line
+
+        assembly = self.problem.assembly
+        names = subassembly_names(assembly, full_names=full_names)
+        lines = [names.text(line) for line in _text_lines(self.as_dict(drawings))]
+        lines += names.legend()
+        groups = assembly.group_note(assembly.product)
+        if groups:  # a group is replaced whole: say which parts it stands for (issue 19)
+            lines.append(f"groups (each handled as one part): {groups}")
+        return "\n".join(piece for line in lines for piece in wrap_line(line))
+
+
+MAX_CASES_SHOWN = 4
+MAX_NAMES_SHOWN = 40
+
+
+def _few(names: list[str]) -> str:
+    """Node names for a human, cut short on big products."""
+    if not names:
+        return "(none)"
+    shown: list[str] = []
+    for name in names:
+        if len(shown) == MAX_NAMES_SHOWN or sum(len(n) + 1 for n in shown) + len(name) > 400:
+            return " ".join(shown) + f" ... ({len(names)} in all)"
+        shown.append(name)
+    return " ".join(shown)
+
+
+def _names(problem: RepairProblem, masks: Iterable[int]) -> list[str]:
+    return [problem.assembly.node_name(m) for m in problem.in_graph_order(masks)]
+
+
+def _parts(problem: RepairProblem, mask: int) -> list[str]:
+    return [p for k, p in enumerate(problem.assembly.parts) if mask >> k & 1]
+
+
+def _sequence_record(
+    problem: RepairProblem, sequence: RepairSequence, cost: float, index: int
+) -> dict[str, Any]:
+    """The JSON object of one complete sequence."""
+    from hyperarc.plans.trees import format_tree
+    from hyperarc.repair.steps import repair_steps
+
+    graph = problem.graph
+    return {
+        "index": index,
+        "disassembly": format_tree(graph, sequence.disassembly),
+        "reassembly": format_tree(graph, sequence.reassembly),
+        "kept": _names(problem, sequence.kept),
+        "discarded": [
+            problem.assembly.node_name(m) for m in problem.discarded_tips(sequence.disassembly)
+        ],
+        "new_parts": _names(problem, sequence.new_parts()),
+        "reassembly_terminals": _names(problem, sequence.reassembly_terminals),
+        "operations": sequence.n_operations,
+        "cost": cost,
+        "steps": [step.as_dict() for step in repair_steps(problem, sequence)],
+    }
+
+
+def _count_line(doc: dict[str, Any]) -> str:
+    cases = doc["reassembly_cases"]
+    if doc["count"] is None:
+        return f"complete repair sequences: not counted ({doc['count_note']})"
+    if 0 < len(cases) <= MAX_CASES_SHOWN:
+        parts = [
+            f"{c['disassembly_trees']} x {c['reassembly_trees']} "
+            f"(kept {' '.join(c['kept']) or 'nothing'})"
+            for c in cases
+        ]
+        return f"complete repair sequences: {doc['count']} = {' + '.join(parts)}"
+    groups = f" (disassembly trees in {len(cases)} groups by kept tips)" if cases else ""
+    return f"complete repair sequences: {doc['count']}{groups}"
+
+
+def _outcome_line(doc: dict[str, Any]) -> list[str]:
+    if "no_sequence_reason" in doc:
+        return [f"no complete repair sequence: {doc['no_sequence_reason']}"]
+    if "best" in doc:
+        model = doc["cost_model"]
+        extra = (
+            f" + {model['direction_change']} per change of direction"
+            if model["direction_change"]
+            else ""
+        )
+        note = [] if doc["best_exact"] else [f"not proven optimal: {doc['best_note']}"]
+        return [*note, f"best sequence under cost '{model['operation']}'{extra}"]
+    shown = len(doc["sequences"])
+    total = "?" if doc["count"] is None else doc["count"]
+    hint = "" if shown == total else " (--limit N to list more, --best for the cheapest)"
+    return [f"listing {shown} of {total}{hint}"]
+
+
+def _text_lines(doc: dict[str, Any]) -> list[str]:
+    """The repair document as text lines (full names)."""
+    union = "" if doc["fixed_disassembly"] else " (union over disassembly trees)"
+    lines = [
+        f"Replace {', '.join(doc['replace'])} in {doc['product'] or 'the product'}; "
+        f"new parts for: {', '.join(doc['spared'])}",
+        f"disassembly terminals: {_few(doc['disassembly_terminals'])}",
+        f"reassembly terminals{union}: {_few(doc['reassembly_terminals'])}",
+    ]
+    if "no_sequence_reason" not in doc:  # otherwise the reason says it
+        lines += [f"replaced together: {g['text']}" for g in doc["replaced_together"]]
+    lines += [_count_line(doc), *_outcome_line(doc)]
+    for record in doc["sequences"]:
+        lines += [
+            "",
+            f"sequence {record['index']}: {record['operations']} operations "
+            f"(an operation is a split or a join; releases and fastenings are extra steps), "
+            f"cost {record['cost']:g}",
+            f"  disassembly: {record['disassembly']}",
+            f"  reassembly terminals: {' '.join(record['reassembly_terminals'])}",
+            f"  reassembly:  {record['reassembly']}",
+            "  steps:",
+        ]
+        width = len(str(len(record["steps"])))
+        lines += [f"  {s['number']:>{width}}. {s['text']}" for s in record["steps"]]
+    for path in doc.get("drawings", []):
+        lines.append(f"wrote {path}")
+    if "drawings" in doc and not doc["drawings"]:
+        lines.append("nothing drawn: no sequence to picture")
+    return lines
 
 
 def _fixed_cases(problem: RepairProblem, fixed: SolutionTree) -> tuple[ReassemblyCase, ...]:
@@ -118,9 +343,13 @@ def best_repair(
         pass
     sampled = best_sequence_best_first(problem, model, sample, progress=progress)
     exact = bool(sampled and sampled[2])
-    note = None if exact else (
-        f"cheapest over the {sample} cheapest disassembly trees, each with its best "
-        "reassembly; the exact search exceeded max_states"
+    note = (
+        None
+        if exact
+        else (
+            f"cheapest over the {sample} cheapest disassembly trees, each with its best "
+            "reassembly; the exact search exceeded max_states"
+        )
     )
     return BestRepair(None if sampled is None else sampled[:2], exact, note)
 
@@ -182,4 +411,148 @@ def plan_repair(
     )
 
 
-__all__ = ["BEST_SAMPLE", "BestRepair", "RepairReport", "best_repair", "plan_repair"]
+def repair_report(
+    assembly: Assembly,
+    replace: str | Iterable[str],
+    *,
+    spares: str | Iterable[str] | None = None,
+    cost: str | Any = "operations",
+    direction_change: float = 0.0,
+    best: bool = False,
+    limit: int = 10,
+    disassembly: str | None = None,
+    max_states: int = DEFAULT_MAX_STATES,
+    max_nodes: int | None = None,
+    progress: StepProgress | None = None,
+    generation_progress: Callable[[int, int, int], None] | None = None,
+) -> RepairReport:
+    """Replace-Part on a product (seed section III, Fig. 2): its AND/OR graph, the repair
+    problem of the `replace` parts (with `spares` at hand), the cost (`cost`, a registered
+    name, ``name:key=value`` or a weights file, plus `direction_change` per change of
+    direction), then `plan_repair` — `limit` sequences listed or, with `best`, the cheapest;
+    after `disassembly` (a tree in the seed's list syntax) only its reassemblies.
+
+    Every value is checked here, before the graph is generated. `generation_progress`
+    hears the graph's generation, `progress` the best-first search.
+
+    >>> from hyperarc.synthetic import chain
+    >>> report = repair_report(chain(3), "d1", best=True)
+    >>> report.as_dict()["best"]["cost"], report.best_exact
+    (4.0, True)
+    """
+    from hyperarc.plans.costs import TaskWeights, resolve_cost
+    from hyperarc.plans.graphs import plan_graph
+    from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
+    from hyperarc.repair.replace import repair_problem
+
+    check_integer(limit, "limit", low=0)
+    # The library's range (`CostModel` checks the total too), checked before any work.
+    check_number(direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
+    check_integer(max_states, "max_states", low=1)
+    graph = plan_graph(assembly, max_nodes=max_nodes, progress=generation_progress)
+    problem = repair_problem(graph, replace, spares)
+    model = CostModel.from_cost(resolve_cost(cost, assembly), direction_change)
+    if isinstance(model.operation, TaskWeights):
+        model.operation.check_against(graph)
+    fixed = None if disassembly is None else _fixed_disassembly(problem, disassembly)
+    return plan_repair(
+        problem,
+        model,
+        best=best,
+        limit=limit,
+        fixed=fixed,
+        max_states=max_states,
+        progress=progress,
+    )
+
+
+def _fixed_disassembly(problem: RepairProblem, text: str) -> SolutionTree:
+    """The disassembly tree `text` (list syntax), checked; errors name `disassembly`."""
+    from hyperarc.plans.trees import parse_tree
+    from hyperarc.repair.replace import check_disassembly
+
+    try:
+        return check_disassembly(problem, parse_tree(problem.graph, text), "disassembly")
+    except InputError as error:  # the tree is a parameter here, not a file
+        raise InputError(None, error.place, error.message, parameter="disassembly") from None
+
+
+#: One complete sequence of `RepairReport.as_dict`.
+_SEQUENCE = obj(
+    {
+        "index": COUNT,
+        "disassembly": STRING,
+        "reassembly": STRING,
+        "kept": STRINGS,
+        "discarded": STRINGS,
+        "new_parts": STRINGS,
+        "reassembly_terminals": STRINGS,
+        "operations": COUNT,
+        "cost": NUMBER,
+        "steps": array(
+            obj(
+                {"number": COUNT, "phase": STRING, "action": STRING, "text": STRING},
+                {"direction": STRING},
+            )
+        ),
+    }
+)
+
+#: The JSON Schema of `RepairReport.as_dict` (``hyperarc repair --json``).
+REPAIR_SCHEMA = document(
+    "hyperarc repair",
+    obj(
+        {
+            "product": STRING,
+            "replace": STRINGS,
+            "spares": STRINGS,
+            "spared": STRINGS,
+            "disassembly_terminals": STRINGS,
+            "reassembly_terminals": STRINGS,
+            "reassembly_cases": array(
+                obj(
+                    {
+                        "kept": STRINGS,
+                        "reassembly_terminals": STRINGS,
+                        "disassembly_trees": COUNT,
+                        "reassembly_trees": COUNT,
+                        "sequences": COUNT,
+                    }
+                )
+            ),
+            "replaced_together": array(
+                obj({"targets": STRINGS, "parts": STRINGS, "joints": STRINGS, "text": STRING})
+            ),
+            "count": nullable(COUNT),
+            "fixed_disassembly": BOOLEAN,
+            "cost_model": obj(
+                {
+                    "operation": STRING,
+                    "direction_change": NUMBER,
+                    "cost": nullable({"type": "object"}),
+                }
+            ),
+            "sequences": array(_SEQUENCE),
+        },
+        {
+            "count_note": STRING,
+            "no_sequence_reason": STRING,
+            "best": nullable(_SEQUENCE),
+            "best_exact": BOOLEAN,
+            "best_note": STRING,
+            "groups": GROUPS,
+            "drawings": STRINGS,
+        },
+    ),
+)
+
+
+__all__ = [
+    "BEST_SAMPLE",
+    "REPAIR_SCHEMA",
+    "BestRepair",
+    "RepairReport",
+    "best_repair",
+    "plan_repair",
+    "repair_report",
+]
