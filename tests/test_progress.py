@@ -88,3 +88,31 @@ def test_a_bar_is_drawn_on_a_terminal_and_nothing_off_it() -> None:
         check=False,
     )
     assert off.returncode == 0 and off.stderr == ""
+
+
+def test_ao_star_reports_each_round_and_select_plans_passes_it_on() -> None:
+    from hyperarc.plans.aostar import ao_star
+    from hyperarc.plans.costs import Complexity
+    from hyperarc.plans.select import plan_best
+    from hyperarc.readwrite import read_product
+
+    satellite = read_product(ROOT / "examples" / "satellite.yaml")
+    calls: list[tuple[int, int, int]] = []
+    result = ao_star(satellite, Complexity(), progress=lambda *c: calls.append(c))
+    assert len(calls) == result.rounds >= 2
+    assert calls[-1] == (result.expanded, result.generated, result.hyperarcs)
+    assert [c[0] for c in calls] == sorted({c[0] for c in calls})  # more expanded each round
+    heard: list[tuple[int, int, int]] = []
+    chosen = plan_best(
+        satellite, "complexity", search="aostar", progress=lambda *c: heard.append(c)
+    )
+    assert heard == calls and chosen.plans[0].cost == result.plan.cost
+    replanned: list[tuple[int, int, int]] = []
+    plan_best(
+        satellite,
+        "complexity",
+        search="aostar",
+        state="PM",
+        progress=lambda *c: replanned.append(c),
+    )
+    assert replanned and replanned[-1][0] <= result.expanded

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hyperarc.andor import Expander
+from hyperarc.andor.generate import ProgressCallback
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import as_masks, mask_ints, same_masks
@@ -356,11 +357,14 @@ def ao_star(
     *,
     expander: Expander | None = None,
     max_expanded: int | None = None,
+    progress: ProgressCallback | None = None,
 ) -> AOStarResult:
     """The cheapest plan of `assembly` under `cost` by AO* (module docstring).
 
     `expander` generates the splits of node batches (default: the assembly's own checkers);
-    `max_expanded` stops with `LimitExceeded` past that many expanded nodes.
+    `max_expanded` stops with `LimitExceeded` past that many expanded nodes. `progress` is
+    called after each round as ``progress(nodes_expanded, nodes_found, hyperarcs)``, the
+    shape `hyperarc.andor.generate` reports in.
     """
     from hyperarc.errors import LimitExceeded
 
@@ -374,6 +378,8 @@ def ao_star(
     search.expand([0])
     search.revise()
     rounds = 1
+    if progress is not None:
+        progress(len(search.expanded), len(search.masks), search.hyperarcs)
     while not search.solved[0, search.none]:
         tips = search.walk()
         if not tips:
@@ -389,6 +395,8 @@ def ao_star(
                 parameters=("max_expanded",),
             )
         search.revise()
+        if progress is not None:
+            progress(len(search.expanded), len(search.masks), search.hyperarcs)
     total = float(search.f[0, search.none])
     plan = None
     if math.isfinite(total):

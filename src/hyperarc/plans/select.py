@@ -170,9 +170,12 @@ def select_plans(
     max_nodes: int | None = None,
     checkers: Sequence[SplitChecker] | None = None,
     reversible_only: bool = False,
+    progress: ProgressCallback | None = None,
 ) -> Selection:
     """The `k` cheapest plans under `cost` (`search` dp: k-best over the complete graph,
-    given as `graph` or generated; aostar: AO*, k = 1 only).
+    given as `graph` or generated; aostar: AO*, k = 1 only). `progress` hears the graph's
+    generation (dp, when no `graph` is given) or AO*'s rounds, in the shape of
+    `hyperarc.andor.generate`'s.
 
     `cost` is a `PlanCost` or its text (``"complexity"``, ``"complexity:contact=2"``, a
     weights file: `resolve_cost`). `checkers` and `reversible_only` (`plan_checkers`) add
@@ -207,7 +210,7 @@ def select_plans(
         expander = Expander(assembly, extra)
         if isinstance(cost, TaskWeights):
             _check_tasks_implicit(assembly, cost, expander)
-        result = ao_star(assembly, cost, goal, expander=expander)
+        result = ao_star(assembly, cost, goal, expander=expander, progress=progress)
         plans = () if result.plan is None else (result.plan,)
         reason, stuck = (
             (None, ()) if plans else _why_none(assembly, goal, _expander_splits(expander))
@@ -224,7 +227,7 @@ def select_plans(
             stuck=stuck,
         )
     if graph is None:
-        graph = generate(assembly, extra, max_nodes=max_nodes)
+        graph = generate(assembly, extra, max_nodes=max_nodes, progress=progress)
     if isinstance(cost, TaskWeights):
         cost.check_against(graph)
     found = tuple(best_plans(graph, cost, k, goal))
@@ -368,8 +371,10 @@ def replan(
     max_nodes: int | None = None,
     checkers: Sequence[SplitChecker] | None = None,
     reversible_only: bool = False,
+    progress: ProgressCallback | None = None,
 ) -> Selection:
-    """The cheapest plans finishing the product from the subassemblies on hand.
+    """The cheapest plans finishing the product from the subassemblies on hand
+    (`progress` as in `select_plans`).
 
     Parts in no piece are loose single parts. Each piece of two or more parts must be a node
     of the AND/OR graph (a feasible subassembly); the error names the first that is not.
@@ -378,7 +383,7 @@ def replan(
     extra = plan_checkers(checkers, reversible_only=reversible_only) or None
     expander = Expander(assembly, extra) if search == "aostar" else None
     if search != "aostar" and graph is None and search in SEARCHES:
-        graph = generate(assembly, extra, max_nodes=max_nodes)
+        graph = generate(assembly, extra, max_nodes=max_nodes, progress=progress)
     for place, piece in enumerate(pieces):
         if piece.bit_count() < 2:
             continue
@@ -400,7 +405,14 @@ def replan(
     loose = tuple(1 << p for p in range(assembly.n_parts) if not covered >> p & 1)
     goal = Goal(frozenset(p for p in pieces if p.bit_count() >= 2))
     chosen = select_plans(
-        assembly, cost, k=k, search=search, graph=graph, goal=goal, checkers=extra
+        assembly,
+        cost,
+        k=k,
+        search=search,
+        graph=graph,
+        goal=goal,
+        checkers=extra,
+        progress=progress,
     )
     return replace(chosen, on_hand=pieces, loose=loose)
 
@@ -419,10 +431,10 @@ def plan_best(
 ) -> Selection:
     """`hyperarc best` (and, with `state`, `hyperarc replan`) as one call: resolve `cost`
     (a name, ``name:key=value``, a weights file or a `PlanCost`), build the complete graph
-    for ``dp`` (`max_nodes`, `progress`; `checkers` and `reversible_only` as in
-    `plan_checkers`), select the `k` cheapest plans (from the pieces
-    on hand when `state` is given) and, when there is none, say why from the graph's dead
-    ends (`Selection.no_plan_reasons`).
+    for ``dp`` (`max_nodes`; `checkers` and `reversible_only` as in `plan_checkers`),
+    select the `k` cheapest plans (from the pieces on hand when `state` is given) and, when
+    there is none, say why from the graph's dead ends (`Selection.no_plan_reasons`).
+    `progress` hears the generation of dp's graph, or AO*'s rounds.
 
     >>> from hyperarc.model.assembly import Assembly, Contact
     >>> chain = Assembly(("A", "B", "C"), (Contact(0, 1), Contact(1, 2)), name="chain")
@@ -454,6 +466,8 @@ def plan_best(
         "graph": graph,
         "checkers": checkers,
         "reversible_only": reversible_only,
+        # AO*'s rounds (the graph of dp is generated above, with its own progress).
+        "progress": progress if search == "aostar" else None,
     }
     if state is None:
         selection = select_plans(assembly, chosen, **options)
