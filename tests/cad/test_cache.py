@@ -48,14 +48,14 @@ def _derive_once(scene, derived):
     ("damage", "reason"),
     [
         (b"\x00\xff not json", "not UTF-8"),
-        (b'{"cache_version": 3, "parts": ', "line 1"),
+        (b'{"cache_version": 4, "parts": ', "line 1"),
         (b"[1, 2, 3]", "expected a JSON object"),
-        (b'{"cache_version": 3, "source": "x"}', "not a derived model"),
-        (b'{"cache_version": 3, "a": NaN}', "NaN"),
+        (b'{"cache_version": 4, "source": "x"}', "not a derived model"),
+        (b'{"cache_version": 4, "a": NaN}', "NaN"),
     ],
 )
 def test_a_damaged_cache_is_said_once_and_derived_again(scene, derived, damage, reason) -> None:
-    assert CACHE_VERSION == 3  # the damaged texts claim this version
+    assert CACHE_VERSION == 4  # the damaged texts claim this version
     first, target, good = _derive_once(scene, derived)
     target.write_bytes(damage)
     with warnings.catch_warnings(record=True) as caught:

@@ -42,6 +42,7 @@ from hyperarc.cad.step import (
     convert_step,
     read_glb,
 )
+from hyperarc.cad.stepstructure import solid_count
 from hyperarc.errors import InputError
 from hyperarc.fileio.kinds import CAD_SUFFIXES, MESH_SUFFIXES, STEP_SUFFIXES, input_kind
 from hyperarc.progress import StageProgress, report, stage
@@ -160,6 +161,7 @@ def read_bodies(
         "timeout": timeout,
         "memory_limit_mb": memory_limit_mb,
         "stages": stages,
+        "structure": None,
     }
     raw: list[tuple[str, Any]] = []
     if path.is_dir():
@@ -191,6 +193,13 @@ def read_bodies(
                 f"{source}: {before} bodies split by mesh connectivity into {len(raw)} parts "
                 f"(split {split})"
             )
+    structure = limits["structure"]
+    if structure is not None and structure.instances and len(raw) != structure.instances:
+        _note(
+            f"{source}: the file's product structure places {_count(structure.instances, 'solid')}"
+            f" ({structure.solids} of {_count(structure.definitions, 'product definition')}) "
+            f"and the import made {_count(len(raw), 'part')}"
+        )
     if len(raw) < 2:
         hint = " (a solid is split only when asked: split components)" if is_step else ""
         raise InputError(
@@ -200,6 +209,10 @@ def read_bodies(
         )
     names = unique_part_names([name for name, _ in raw])
     return tuple(Body(name, mesh) for name, (_, mesh) in zip(names, raw, strict=True))
+
+
+def _count(n: int, what: str) -> str:
+    return f"{n} {what}{'' if n == 1 else 's'}"
 
 
 def _check_body_count(source: str, count: int) -> None:
@@ -281,7 +294,8 @@ def _load_meshes(
 def _step_bodies(
     trimesh: Any, source: str, data: bytes, split: Split, limits: dict[str, Any]
 ) -> list[tuple[str | None, Any]]:
-    """One body per solid of every product instance of a STEP file."""
+    """One body per solid of every product instance of a STEP file; `limits["structure"]`
+    is set to what the file's product structure places (`stepstructure.solid_count`)."""
     glb = convert_step(
         data,
         source,
@@ -291,7 +305,8 @@ def _step_bodies(
     )
     meshes = read_glb(glb, source)
     _check_body_count(source, len(meshes))
-    solids = len(_SOLID_ENTITY.findall(data))  # solid definitions (an instance may repeat one)
+    structure = limits["structure"] = solid_count(data)
+    solids = structure.solids  # solid definitions (an instance may repeat one)
     out: list[tuple[str | None, Any]] = []
     merged: list[str] = []
     for shape in meshes:
@@ -310,21 +325,12 @@ def _step_bodies(
             merged.append(name)
         for k, (triangles, _) in enumerate(groups, 1):
             out.append((f"{name}.{k}", _welded(mesh.submesh([triangles], append=True))))
-    if not _USAGE_ENTITY.search(data) and solids and len(out) != solids:
-        _note(
-            f"{source}: the file defines {solids} solids and gives {len(out)} bodies "
-            + ("(split by connectivity: split components)" if split == "components" else "")
-        )
     if merged:
         _note(
             f"{source}: the solids of {', '.join(merged[:5])} could not all be told apart (their "
             "tessellation is not closed); the rest of each is one part"
         )
     return out
-
-
-_SOLID_ENTITY = re.compile(rb"=\s*(?:MANIFOLD_SOLID_BREP|BREP_WITH_VOIDS|FACETED_BREP)\s*\(", re.I)
-_USAGE_ENTITY = re.compile(rb"=\s*NEXT_ASSEMBLY_USAGE_OCCURRENCE\s*\(", re.I)
 
 
 def step_name(shape: StepMesh) -> str:

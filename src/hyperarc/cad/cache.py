@@ -23,7 +23,7 @@ from hyperarc.errors import InputError
 from hyperarc.fileio.kinds import mesh_files
 
 #: Bump when the derivation changes, so that old cache files are not reused.
-CACHE_VERSION = 3
+CACHE_VERSION = 4
 
 
 def content_hash(path: Path) -> str:

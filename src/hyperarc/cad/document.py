@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
@@ -31,6 +31,21 @@ def native_text(
     attachments for the user and says so; with it, it lists the fasteners recognised and
     why, their attachments, the groups and the gravity direction.
     """
+    doc = model.document() if fastened is None else fastened.document
+    lines = _header_lines(model, fastened)
+    lines.append(f"name: {_flow(doc['name'])}")
+    if source is not None:
+        lines.append(f"source: {_flow(source)}   # the meshes the report's 3D viewer draws")
+    lines.extend(_part_lines(doc))
+    lines.extend(_attachment_lines(doc))
+    lines.extend(_group_lines(doc, fastened))
+    lines.extend(_stability_lines(doc, fastened))
+    lines.extend(_blocking_lines(doc))
+    return "\n".join(lines) + "\n"
+
+
+def _header_lines(model: CadModel, fastened: FastenedImport | None) -> list[str]:
+    """The comments that say how the file was derived and how to read it."""
     opts = model.options
     if isinstance(opts.directions, str):  # "auto": the axes and what the contacts suggest
         suggested = ", ".join(model.directions) or "none"
@@ -56,15 +71,17 @@ def native_text(
             f"# left out (smaller than {opts.drop_small:g} of the model): "
             + ", ".join(model.dropped)
         )
-    doc = model.document() if fastened is None else fastened.document
+    lines.extend(f"# note: {note}" for note in model.notes)
     if fastened is not None:
         lines.extend(fastened.recognition.comments() if fastened.mode != "off" else [])
         if fastened.mode == "attach" and fastened.recognition.fasteners:
             lines.append("#   (--fasteners attach: left out of the parts, kept as attachments)")
-    lines.append(f"name: {_flow(doc['name'])}")
-    if source is not None:
-        lines.append(f"source: {_flow(source)}   # the meshes the report's 3D viewer draws")
-    lines.append(f"parts: {_flow(doc['parts'])}")
+    return lines
+
+
+def _part_lines(doc: dict[str, Any]) -> list[str]:
+    """Parts, the named extra directions and the contacts."""
+    lines = [f"parts: {_flow(doc['parts'])}"]
     if "directions" in doc:
         lines.append("directions:")
         for name, vector in doc["directions"].items():
@@ -74,30 +91,36 @@ def native_text(
         lines.append(f"  - {_flow(contact)}")
     if not doc["contacts"]:
         lines[-1] = "contacts: []"
+    return lines
+
+
+def _attachment_lines(doc: dict[str, Any]) -> list[str]:
     if doc.get("attachments"):
-        lines.append("# attachments: from the fasteners recognised (a thread unscrews along axis)")
+        lines = ["# attachments: from the fasteners recognised (a thread unscrews along axis)"]
         lines.append("attachments:")
         for attachment in doc["attachments"]:
             lines.append(f"  - {_flow(attachment)}")
-    else:
-        lines.append("# attachments: none derived from the geometry. Add them yourself, e.g.")
-        lines.append(
-            "#   - {parts: [A, B], kind: screw}     (kinds: bolt screw snap ... weld glue)"
-        )
-        lines.append("attachments: []")
-    if doc.get("groups"):
-        trapped = fastened.trapped if fastened is not None else ()
-        lines.append(
-            "# groups: parts that plan as one"
-            + (
-                f" ({', '.join(trapped)}: parts trapped inside others, found by the import)"
-                if trapped
-                else ""
-            )
-        )
-        lines.append("groups:")
-        for name, members in doc["groups"].items():
-            lines.append(f"  {_flow(name)}: {_flow(members)}")
+        return lines
+    return [
+        "# attachments: none derived from the geometry. Add them yourself, e.g.",
+        "#   - {parts: [A, B], kind: screw}     (kinds: bolt screw snap ... weld glue)",
+        "attachments: []",
+    ]
+
+
+def _group_lines(doc: dict[str, Any], fastened: FastenedImport | None) -> list[str]:
+    if not doc.get("groups"):
+        return []
+    trapped = fastened.trapped if fastened is not None else ()
+    why = f" ({', '.join(trapped)}: parts trapped inside others, found by the import)"
+    lines = ["# groups: parts that plan as one" + (why if trapped else ""), "groups:"]
+    for name, members in doc["groups"].items():
+        lines.append(f"  {_flow(name)}: {_flow(members)}")
+    return lines
+
+
+def _stability_lines(doc: dict[str, Any], fastened: FastenedImport | None) -> list[str]:
+    lines = []
     if fastened is not None:
         if fastened.gravity is not None:
             lines.append(f"# gravity: {fastened.gravity_reason}")
@@ -109,7 +132,11 @@ def native_text(
             )
     if doc.get("all_in_contact"):
         lines.append("all_in_contact: true   # every pair counts as touching (stability)")
-    lines.append("blocking:")
+    return lines
+
+
+def _blocking_lines(doc: dict[str, Any]) -> list[str]:
+    lines = ["blocking:"]
     for direction, rows in doc["blocking"].items():
         if not rows:
             lines.append(f"  {_flow(direction)}: {{}}")
@@ -117,7 +144,7 @@ def native_text(
         lines.append(f"  {_flow(direction)}:")
         for mover, hits in rows.items():
             lines.append(f"    {_flow(mover)}: {_flow(hits)}")
-    return "\n".join(lines) + "\n"
+    return lines
 
 
 __all__ = ["native_text"]

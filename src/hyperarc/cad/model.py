@@ -13,7 +13,7 @@ import math
 import time
 import warnings
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from itertools import product
 from pathlib import Path
 from typing import Any
@@ -212,7 +212,12 @@ class CadContact:
 
 @dataclass(frozen=True)
 class CadModel:
-    """The assembly model derived from a CAD file (plain data; JSON in the cache)."""
+    """The assembly model derived from a CAD file (plain data; JSON in the cache).
+
+    `notes`: what reading the file warned of (`CadWarning` s of `read_bodies`, without the
+    file's name: a solid count that differs from the part count, a split, a skipped mesh),
+    kept so that a cached import says them again and the native file's header lists them.
+    """
 
     source: str
     parts: tuple[str, ...]
@@ -224,6 +229,7 @@ class CadModel:
     length: float
     open_bodies: tuple[str, ...] = ()
     dropped: tuple[str, ...] = ()
+    notes: tuple[str, ...] = ()
     rays: int = 0
     seconds: float = 0.0
     cached: bool = field(default=False, compare=False)
@@ -322,6 +328,7 @@ class CadModel:
             length=data["length"],
             open_bodies=tuple(data["open_bodies"]),
             dropped=tuple(data["dropped"]),
+            notes=tuple(data["notes"]),
             rays=data["rays"],
             seconds=data["seconds"],
             cached=True,
@@ -498,19 +505,25 @@ def import_cad(
     target = cache_path(path, options.key()) if use_cache else None
     cached = _cached_model(target) if target is not None else None
     if cached is not None:
+        for note in cached.notes:
+            warnings.warn(f"{path}: {note}", CadWarning, stacklevel=2)
         warn_open_bodies(str(path), cached.open_bodies)
         warn_contacts(str(path), cached)
         return cached
     report(progress, 0, None)
-    bodies = read_bodies(
-        path,
-        split=options.split,
-        deflection=options.deflection,
-        timeout=timeout,
-        memory_limit_mb=memory_limit_mb,
-        stages=stages,
-    )
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        bodies = read_bodies(
+            path,
+            split=options.split,
+            deflection=options.deflection,
+            timeout=timeout,
+            memory_limit_mb=memory_limit_mb,
+            stages=stages,
+        )
+    notes = _reading_notes(str(path), caught)
     model = derive_model(bodies, options, source=str(path), progress=progress, stages=stages)
+    model = replace(model, notes=notes)
     warn_open_bodies(str(path), model.open_bodies)
     warn_contacts(str(path), model)
     if target is not None:
@@ -518,9 +531,22 @@ def import_cad(
     return model
 
 
+def _reading_notes(source: str, caught: Sequence[warnings.WarningMessage]) -> tuple[str, ...]:
+    """Say again what reading warned of (the caller hears it as before) and return the
+    `CadWarning` s among it without the file's name, for the model's `notes`."""
+    notes = []
+    for w in caught:
+        warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
+        if issubclass(w.category, CadWarning):
+            text = str(w.message)
+            notes.append(text[len(source) + 2 :] if text.startswith(f"{source}: ") else text)
+    return tuple(notes)
+
+
 def contact_diagnostics(model: CadModel) -> tuple[str, ...]:
     """What a user should know about the contacts (issue 18 items 3 and 6), one line each:
-    every overlapping pair with its depth, no contact at all, unconnected groups of parts."""
+    every overlapping pair with its depth, a pair no direction frees (then no plan exists),
+    no contact at all, unconnected groups of parts."""
     lines = []
     for c in model.overlaps:
         what = "coincide (the same body twice?)" if c.coincident else "overlap (interference)"
@@ -528,6 +554,13 @@ def contact_diagnostics(model: CadModel) -> tuple[str, ...]:
             f"parts '{c.first}' and '{c.second}' {what} by {c.depth:.4g} file units; "
             "counted as a contact"
         )
+    for c in model.contacts:
+        if not c.free:  # every split must free each contact it cuts: this one never is
+            how = f", overlapping by {c.depth:.4g} file units" if c.overlapping else ""
+            lines.append(
+                f"parts '{c.first}' and '{c.second}' cannot start to leave each other along "
+                f"any direction tried (free: []{how}): no plan takes them apart"
+            )
     if not model.contacts:
         lines.append(
             "no two parts touch (no contacts): check the units and the tolerance, or that the "
