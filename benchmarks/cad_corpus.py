@@ -6,11 +6,15 @@ freedom, blocking), the number of plans (solution trees of the AND/OR graph), an
 the first plan replays collision-free (`verify`). A model that fails says why in the last
 column. Timings depend on the machine's load; the counts do not.
 
-    .venv/bin/python benchmarks/cad_corpus.py [MODEL ...]
+    .venv/bin/python benchmarks/cad_corpus.py [--write] [MODEL ...]
+
+`--write` (all models only) puts the table between the markers ``<!-- corpus table: ... -->``
+and ``<!-- end of corpus table -->`` of tests/cad/corpus/README.md and docs/cad.md.
 """
 
 from __future__ import annotations
 
+import re
 import sys
 import time
 import warnings
@@ -18,6 +22,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 CORPUS = ROOT / "tests" / "cad" / "corpus"
+PAGES = (CORPUS / "README.md", ROOT / "docs" / "cad.md")
+TABLE = re.compile(
+    r"(<!-- corpus table: benchmarks/cad_corpus.py --write -->\n).*?(<!-- end of corpus table -->)",
+    flags=re.S,
+)
 
 
 def model_path(folder: Path) -> Path:
@@ -51,20 +60,38 @@ def row(folder: Path) -> tuple[str, str, str, str, str]:
     return folder.name, str(len(model.parts)), f"{seconds:.1f}", shown, verdict
 
 
-def main(argv: list[str]) -> int:
-    folders = sorted(p for p in CORPUS.iterdir() if (p / "SOURCE.md").is_file())
-    if argv:
-        folders = [f for f in folders if f.name in argv]
+def table(rows: list[tuple[str, str, str, str, str]]) -> str:
     header = ("model", "parts", "import s", "plans", "first plan")
-    rows = [header]
+    widths = [max(len(r[k]) for r in [header, *rows]) for k in range(len(header))]
+    lines = ["| " + " | ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)) + " |"]
+    lines.append("|" + "|".join("-" * (w + 2) for w in widths) + "|")
+    for r in rows:
+        lines.append("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str]) -> int:
+    write = "--write" in argv
+    names = [a for a in argv if a != "--write"]
+    if write and names:
+        sys.exit("--write makes the whole table: give no model names")
+    folders = sorted(p for p in CORPUS.iterdir() if (p / "SOURCE.md").is_file())
+    if names:
+        folders = [f for f in folders if f.name in names]
+    rows = []
     for folder in folders:
         rows.append(row(folder))
         print(f"  done {folder.name}", file=sys.stderr, flush=True)
-    widths = [max(len(r[k]) for r in rows) for k in range(len(header))]
-    print("| " + " | ".join(h.ljust(w) for h, w in zip(header, widths, strict=True)) + " |")
-    print("|" + "|".join("-" * (w + 2) for w in widths) + "|")
-    for r in rows[1:]:
-        print("| " + " | ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)) + " |")
+    text = table(rows)
+    print(text, end="")
+    if write:
+        for page in PAGES:
+            old = page.read_text(encoding="utf-8")
+            new, count = TABLE.subn(lambda m: m[1] + text + m[2], old)
+            if count != 1:
+                sys.exit(f"{page}: expected one corpus table marker pair, found {count}")
+            page.write_text(new, encoding="utf-8")
+            print(f"  wrote {page.relative_to(ROOT)}", file=sys.stderr)
     return 0
 
 

@@ -4,7 +4,8 @@ plan replays collision-free on the geometry (issue 18, item 8).
 Each folder of the corpus is one model: the CAD file in it (or, for a folder of meshes only,
 the folder itself) and a SOURCE.md saying where it comes from and under which licence.
 A model that does not pass yet is listed in `KNOWN_FAILURES` with the reason, as an xfail
-(strict: when it starts to pass, the entry must go).
+(strict: when it starts to pass, the entry must go). A model whose geometry has no plan at
+all is in `NO_PLAN`: its test is that the import says why, in one line.
 """
 
 from __future__ import annotations
@@ -14,17 +15,19 @@ from pathlib import Path
 import pytest
 
 import hyperarc
-from hyperarc.cad.bodies import CAD_SUFFIXES
+from hyperarc.cad.bodies import CAD_SUFFIXES, CadWarning
 from hyperarc.cad.model import import_cad
 from hyperarc.cad.replay import replay_cad
 
 CORPUS = Path(__file__).resolve().parent / "corpus"
 
 #: model folder -> why it does not pass yet (the issue item that fixes it).
-KNOWN_FAILURES: dict[str, str] = {
-    "multiple_shapes_at_root": "0 plans: the three root shapes overlap one another (the "
-    "import warns of each interference; Part_1 and Part_3 coincide), no split separates them",
-}
+KNOWN_FAILURES: dict[str, str] = {}
+
+#: model folder -> the pair the import names as locked (no direction frees it), so no plan
+#: exists. multiple_shapes_at_root: three separately modelled parts exported at their own
+#: origins, not an assembly; 84 % of Part_2's volume lies inside Part_3 (README.md).
+NO_PLAN: dict[str, tuple[str, str]] = {"multiple_shapes_at_root": ("Part_3", "Part_2")}
 
 #: Models that take more than a few seconds to import, plan and replay.
 SLOW = {
@@ -58,6 +61,8 @@ def model_path(folder: str) -> Path:
 def _params() -> list[object]:
     params = []
     for name in corpus_models():
+        if name in NO_PLAN:
+            continue
         marks = []
         if name in SLOW:
             marks.append(pytest.mark.slow)
@@ -86,6 +91,21 @@ def test_corpus_model_imports_plans_and_its_first_plan_replays_clear(name: str) 
     assert hyperarc.count_solution_trees(graph) >= 1
     done = replay_cad(path, model=model)
     assert done.replay.clear, [s.task for s in done.replay.steps if not s.clear]
+
+
+@pytest.mark.parametrize("name", sorted(NO_PLAN))
+def test_a_corpus_model_without_a_plan_is_named_by_the_import(name: str) -> None:
+    first, second = NO_PLAN[name]
+    with pytest.warns(CadWarning) as caught:
+        model = import_cad(model_path(name), use_cache=False)
+    locked = [
+        str(w.message) for w in caught if "cannot start to leave each other" in str(w.message)
+    ]
+    assert len(locked) == 1, [str(w.message) for w in caught]
+    assert f"'{first}' and '{second}'" in locked[0]
+    assert locked[0].endswith("no plan takes them apart")
+    assert "\n" not in locked[0]
+    assert hyperarc.count_solution_trees(hyperarc.generate(model.assembly())) == 0
 
 
 def test_the_synthetic_models_are_what_their_script_writes() -> None:
