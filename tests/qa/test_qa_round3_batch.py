@@ -31,8 +31,11 @@ from hyperarc.parallel import WORKER_DIED, dask_client, run_tasks
 ROOT = Path(__file__).resolve().parents[2]
 SATELLITE = ROOT / "examples/satellite.yaml"
 MOLD = ROOT.parent / "shared/data/aplan-benchmark/004_shear_mold"
-# The reproducers' 24 loose parts, all in contact: minutes of planning and gigabytes.
-BOMB = "name: t\nparts: [{}]\nall_in_contact: true\n".format(",".join(f"P{k}" for k in range(24)))
+# A product that keeps a worker busy and growing: loose parts, all in contact. The
+# reproducers' 24 parts are refused by the memory budget in about a second now (H5), so the
+# tests that kill or interrupt a busy worker use 22: half a minute of waves past 300 MB,
+# then the budget's refusal.
+BOMB = "name: t\nparts: [{}]\nall_in_contact: true\n".format(",".join(f"P{k}" for k in range(22)))
 WORKERS_1 = ("--workers", "1")
 WORKERS_2 = ("--out", "r.parquet", "--workers", "2")
 

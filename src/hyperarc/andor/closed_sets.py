@@ -16,7 +16,11 @@ word up to 64 parts), so products of any size take the same path.
 
 from __future__ import annotations
 
+import os
+import resource
+import sys
 from collections.abc import Sequence
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -196,6 +200,11 @@ class Enumeration:
         # A finished split on its way out: owner and inside, then parent, moving and the
         # direction bits, and the sort that merges directions (about six copies in all).
         self.split_bytes = 6 * (8 + 8 * self.words)
+        # The temporaries of one placing step, per partial split it reads or copies: the
+        # gathered owner, state, node, inside and outside, the joins, the side, the flags,
+        # the settling masks, the unplaced parts, the flood fill's gathers and the rows
+        # written back (`_Placed`, `_settle_*`, `_may_connect`, `_Rows.store`).
+        self.step_bytes = 64 + 128 * self.words
 
 
 def _within(small: Sequence[int], large: Sequence[int]) -> bool:
@@ -224,11 +233,60 @@ def _tested_bits(
     return out
 
 
+_PAGE_BYTES = os.sysconf("SC_PAGE_SIZE") if hasattr(os, "sysconf") else 4096
+
+
+def resident_bytes() -> int:
+    """The memory the process holds now (its resident set), in bytes.
+
+    Read from /proc/self/statm where there is one; elsewhere the peak from getrusage, which
+    is never less than the current figure, so a budget checked against it stays a bound.
+    """
+    try:
+        with open("/proc/self/statm", "rb") as statm:
+            return int(statm.read().split()[1]) * _PAGE_BYTES
+    except (OSError, ValueError, IndexError):
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        return peak if sys.platform == "darwin" else peak * 1024  # macOS: bytes; else KiB
+
+
+@dataclass(frozen=True)
+class MemoryBudget:
+    """The memory a generation may add to the process: `limit` bytes of resident memory
+    above `baseline`, what the process held when the generation started.
+
+    Memory held before (a CAD import's meshes, a batch worker's earlier products, the
+    caller's own data) is not charged: only the growth is, so the same product gets the same
+    answer in a fresh process and in a long-lived one.
+    """
+
+    limit: int
+    baseline: int
+
+    @classmethod
+    def starting_now(cls, limit: int) -> MemoryBudget:
+        """A budget of `limit` bytes counted from the process's resident memory now."""
+        return cls(limit, resident_bytes())
+
+    def gained(self) -> int:
+        """The resident bytes the process holds above its baseline now (0 if it shrank)."""
+        return max(0, resident_bytes() - self.baseline)
+
+    def check(self, pending: int, what: str) -> None:
+        """Refuse (`LimitExceeded`) when the growth so far plus `pending` more bytes would
+        pass the limit; `what` says what would need them."""
+        need = self.gained() + pending
+        if need > self.limit:
+            raise _refuse(need, self.limit, what)
+
+
 def _refuse(needed_bytes: int, budget: int, what: str) -> LimitExceeded:
+    # Rounded up, so a need just over the budget never reads as equal to it.
+    need_mb = -(-needed_bytes // 2**20)
     return LimitExceeded(
-        f"generation stopped: {what} needs at least {needed_bytes / 2**20:,.0f} MB, more than "
+        f"generation stopped: {what} needs at least {need_mb:,} MB, more than "
         f"the memory budget of {budget / 2**20:,.0f} MB (the memory_budget of "
-        "hyperarc.andor.generate)",
+        "hyperarc.andor.generate, counted from where the process stood when it started)",
     )
 
 
@@ -403,6 +461,17 @@ class _Rows:
         self.alive = np.zeros(cap, dtype=bool)
         self.size = 0
         self.live = 0
+
+    def growth_bytes(self, k: int) -> int:
+        """The bytes `_grow` would allocate to make room for `k` more rows (0 if they fit)."""
+        if self.size + k <= len(self.owner):
+            return 0
+        cap = max(2 * len(self.owner), self.size + k)
+        per_row = sum(a.itemsize * (a.size // max(len(a), 1)) for a in self._fields())
+        return cap * per_row
+
+    def _fields(self) -> tuple[np.ndarray, ...]:
+        return (self.owner, self.inside, self.outside, self.state, self.alive)
 
     def _grow(self, k: int) -> None:
         if self.size + k <= len(self.owner):
@@ -664,7 +733,7 @@ def _settle_blocking(
     unplaced: np.ndarray,
     w0: int,
     unrelated: np.ndarray | None,
-    limits: tuple[Enumeration, int | None, int],
+    limits: tuple[Enumeration, MemoryBudget | None, int],
     done: list[tuple[np.ndarray, np.ndarray]],
 ) -> tuple[_Settled, int]:
     """Settle rows without connectivity: a row whose parts are all decided is a split when
@@ -672,9 +741,9 @@ def _settle_blocking(
     (`_unrelated_after`; None when the plan prunes by flood fills, which a completion in
     2^r ways would bypass) is completed in every way at once (`_deal_out`, appended to
     `done`; the count is returned). `limits` is the plan, the memory budget and the bytes
-    held.
+    each split found will take until it is stored (`closed_sets`).
     """
-    plan, budget, held = limits
+    plan, budget, per_split = limits
     inside, outside = placed.inside, placed.outside
     undecided = unplaced & ~inside[:, w0:] & ~outside[:, w0:]
     settled = ~_nonempty(undecided)
@@ -694,14 +763,11 @@ def _settle_blocking(
     rest_free = placed.node[deal] & ~(inside[deal] | outside[deal])
     count = int((np.int64(1) << popcounts(rest_free)).sum())
     if budget is not None:
-        need = count * plan.split_bytes + held
-        if need > budget:
-            raise _refuse(
-                need,
-                budget,
-                f"splitting {chunk.m} nodes ({count:,} candidate "
-                f"splits along {plan.n_directions} directions)",
-            )
+        budget.check(
+            count * per_split,
+            f"splitting {chunk.m} nodes ({count:,} candidate "
+            f"splits along {plan.n_directions} directions)",
+        )
     d_owner, d_in = _deal_out(placed.owner[deal], inside[deal], rest_free)
     d_node = chunk.nodes[d_owner]
     proper = _nonempty(d_in) & ~same_masks(d_in, d_node)
@@ -756,8 +822,8 @@ def closed_sets(
     nodes: np.ndarray,
     reach: Reach,
     plan: Enumeration,
-    budget: int | None = None,
-    held: int = 0,
+    budget: MemoryBudget | None = None,
+    arc_bytes: int = 0,
     uconn: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """The proper closed sets (moving sets along one direction) of each node of `nodes`.
@@ -767,7 +833,11 @@ def closed_sets(
     the owners returned index these virtual rows. Returns
     ``(owner, inside, pool_owner, pool_inside)``: splits known to satisfy the plan's
     connectivity, and splits whose connectivity still needs a flood fill (settled early, with
-    disconnected unplaced parts). `budget` bounds the bytes of the partial splits plus `held`.
+    disconnected unplaced parts). `budget` bounds the process's memory growth (`MemoryBudget`):
+    before each step it must hold what the process gained since the budget's baseline, the
+    step's temporaries, and for every
+    split found so far its way out of `separable_splits` plus `arc_bytes` (what the caller
+    allocates per split it keeps, e.g. generate's node index).
     `uconn` is `unplaced_connected` of `nodes` (with a connectivity graph; without it, splits
     settled early all go to the pool).
 
@@ -789,17 +859,23 @@ def closed_sets(
     done: list[tuple[np.ndarray, np.ndarray]] = []
     pool: list[tuple[np.ndarray, np.ndarray]] = []
     done_rows = 0
+    per_split = plan.split_bytes + arc_bytes
     steps = plan.forward.steps
     for k, step in enumerate(steps):
         placed = _place_step(plan, rows, chunk, reach, k)
         if placed is None:
             continue
         if budget is not None:
+            # What the process holds (the live rows and the splits found among it), this
+            # step's temporaries, the rows' growth, and what the splits found will still cost.
             growing = rows.live + placed.n_new
-            need = growing * plan.row_bytes + held + done_rows * plan.split_bytes
-            if need > budget:
-                what = f"{growing:,} partial splits after placing {k + 1} of {plan.n_parts} parts"
-                raise _refuse(need, budget, f"splitting {m} nodes ({what})")
+            what = f"{growing:,} partial splits after placing {k + 1} of {plan.n_parts} parts"
+            budget.check(
+                len(placed) * plan.step_bytes
+                + rows.growth_bytes(placed.n_new)
+                + done_rows * per_split,
+                f"splitting {m} nodes ({what})",
+            )
         w0 = plan.first_open_word[k]
         unplaced = placed.node[:, w0:] & ~step.placed[w0:]
         if states is not None:
@@ -818,13 +894,18 @@ def closed_sets(
                 unplaced,
                 w0,
                 unrelated,
-                (plan, budget, held + done_rows * plan.split_bytes),
+                (plan, budget, per_split),
                 done,
             )
             done_rows += dealt
         if settled.accept.any():
             done.append(_emit(plan, placed, settled.accept, settled.fill_in, unplaced, w0))
             done_rows += len(done[-1][0])
+        if budget is not None and done_rows:
+            # The splits just found must still fit on their way out (the last step has no
+            # next check to catch them).
+            what = f"{done_rows:,} splits after placing {k + 1} of {plan.n_parts} parts"
+            budget.check(done_rows * per_split, f"splitting {m} nodes ({what})")
         if settled.pool.any():
             pool.append(_emit(plan, placed, settled.pool, settled.fill_in, unplaced, w0))
         rows.store(
@@ -913,8 +994,8 @@ def separable_splits(
     pruning: Pruning | None = None,
     *,
     plan: Enumeration | None = None,
-    budget: int | None = None,
-    held: int = 0,
+    budget: int | MemoryBudget | None = None,
+    arc_bytes: int = 0,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every split of each node that declared blocking allows along some direction.
 
@@ -922,8 +1003,14 @@ def separable_splits(
     directions)``: one row per distinct split, `parent` indexing `nodes`, `moving` (rows of
     words) excluding the parent's lowest part, `directions` the bits of the directions along
     which `moving` leaves the rest. With `pruning`, splits violating its first connectivity
-    graph or its never-cut groups are left out, and the others satisfy them.
+    graph or its never-cut groups are left out, and the others satisfy them. `budget` and
+    `arc_bytes` as in `closed_sets`; a number of bytes is a `MemoryBudget` counted from the
+    process's resident memory at this call.
     """
+    if isinstance(budget, bool):
+        raise TypeError("budget: expected a number of bytes or a MemoryBudget, got a bool")
+    if isinstance(budget, int):
+        budget = MemoryBudget.starting_now(budget)
     pruning = pruning or Pruning()
     plan = plan or Enumeration(assembly, pruning)
     n = assembly.n_parts
@@ -960,7 +1047,7 @@ def separable_splits(
     if plan.backward is not None:
         assert plan.back_states is not None
         uconn = unplaced_connected(words, plan.order, plan.back_states)
-    owner, sets, pool_owner, pool_sets = closed_sets(words, reach, plan, budget, held, uconn)
+    owner, sets, pool_owner, pool_sets = closed_sets(words, reach, plan, budget, arc_bytes, uconn)
     del reach
     if len(pool_owner):
         assert plan.table is not None

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hyperarc.andor.closed_sets import Enumeration, separable_splits
+from hyperarc.andor.closed_sets import Enumeration, MemoryBudget, separable_splits
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import LimitExceeded, check_integer
 from hyperarc.feasibility.checkers import (
@@ -45,7 +45,8 @@ ProgressCallback = Callable[[int, int, int], None]
 CHUNK_NODES = 2048
 
 DEFAULT_MEMORY_BUDGET = 2**30
-"""Bytes the generator may hold in partial splits and hyperarcs (1 GiB) unless told otherwise."""
+"""Bytes of resident memory the process may gain while generating (1 GiB) unless told
+otherwise; what it held before generation started is not counted."""
 
 
 # Up to this many parts, node indices are looked up in a dense table of 2^n entries (a few
@@ -81,7 +82,10 @@ class Expander:
     Building it once resolves the checkers, their pruning and the decision order; calling it
     on a batch of node masks returns their feasible `Splits`. For callers that expand nodes
     one batch at a time (best-first searches) instead of generating the whole graph.
-    `memory_budget` (bytes, None for no limit) bounds one call's partial splits.
+    `memory_budget` (bytes, None for no limit) bounds the resident memory the process gains
+    from the expander's construction on (a `MemoryBudget` for another baseline): each step of
+    the enumeration is refused before it would pass it. `arc_bytes` is what the caller
+    allocates per split it keeps, counted in that estimate.
     """
 
     def __init__(
@@ -90,19 +94,23 @@ class Expander:
         checkers: Sequence[SplitChecker] | None = None,
         *,
         replace_defaults: bool = False,
-        memory_budget: int | None = DEFAULT_MEMORY_BUDGET,
+        memory_budget: int | MemoryBudget | None = DEFAULT_MEMORY_BUDGET,
+        arc_bytes: int = 0,
     ) -> None:
+        if isinstance(memory_budget, int) and not isinstance(memory_budget, bool):
+            memory_budget = MemoryBudget.starting_now(memory_budget)
+        self.memory_budget = memory_budget
         self.assembly = assembly
+        self.arc_bytes = arc_bytes
         self.checkers = resolve_checkers(assembly, checkers, replace_defaults=replace_defaults)
         self.chain = CheckerChain(self.checkers)
         self.pruning = combined_pruning(assembly, self.checkers)
         self.plan = Enumeration(assembly, self.pruning)
-        self.memory_budget = memory_budget
         # Both sides of every split the enumeration returns are connected through this graph.
         graph = self.plan.graph
         self.known_connected = (graph,) if graph is not None else ()
 
-    def split_words(self, nodes: np.ndarray, held: int = 0) -> tuple[np.ndarray, ...]:
+    def split_words(self, nodes: np.ndarray) -> tuple[np.ndarray, ...]:
         """`Splits` fields as rows of words: ``(owner, parent, base, moving, directions)``."""
         owner, moving, dirs = separable_splits(
             self.assembly,
@@ -110,7 +118,7 @@ class Expander:
             self.pruning,
             plan=self.plan,
             budget=self.memory_budget,
-            held=held,
+            arc_bytes=self.arc_bytes,
         )
         parent = nodes[owner]
         base = parent ^ moving
@@ -164,8 +172,10 @@ def generate(
     `replace_defaults`, `checkers` are the only preconditions. `max_nodes` stops the search
     with `LimitExceeded` once more nodes than that have been found (checked after each batch
     of expanded nodes). `memory_budget` (bytes; None for no limit) stops it with
-    `LimitExceeded`, naming what it would need, before the partial splits and hyperarcs held
-    would pass it — for example a product whose root alone has 2^(n-1) splits.
+    `LimitExceeded`, naming what it would need, before the resident memory the process gained
+    since this call started (plus the estimated temporaries of the next step and the cost of
+    storing the splits found) would pass it — for example a product whose root alone has
+    2^(n-1) splits. Memory the process held before the call is not charged.
 
     >>> from hyperarc.synthetic import chain
     >>> graph = generate(chain(4))  # connected runs of discs: 4*5/2 nodes
@@ -174,15 +184,22 @@ def generate(
     """
     if max_nodes is not None:
         check_integer(max_nodes, "max_nodes", low=1)  # ParameterError (a ValueError) if not
+    if memory_budget is not None:
+        check_integer(memory_budget, "memory_budget", low=0)
+    # The baseline is taken first, so everything this call allocates is charged.
+    budget = None if memory_budget is None else MemoryBudget.starting_now(memory_budget)
+    dense = assembly.n_parts <= DENSE_INDEX_PARTS
     expander = Expander(
-        assembly, checkers, replace_defaults=replace_defaults, memory_budget=memory_budget
+        assembly,
+        checkers,
+        replace_defaults=replace_defaults,
+        memory_budget=budget,
+        arc_bytes=_arc_bytes(assembly.n_parts, dense),
     )
     direction_dtype = _direction_dtype(len(assembly.directions))
-    dense = assembly.n_parts <= DENSE_INDEX_PARTS
     nodes: _DenseNodes | _HashedNodes = _DenseNodes(assembly) if dense else _HashedNodes(assembly)
     frontier_ids = np.zeros(1, dtype=np.int64)  # provisional ids: rows of nodes.rows
     chunks: list[_Chunk] = []
-    held = 0  # bytes of the hyperarcs kept so far
     n_arcs = 0
     n_expanded = 0
     while len(frontier_ids):
@@ -191,7 +208,7 @@ def generate(
         frontier, frontier_ids = frontier[splittable], frontier_ids[splittable]
         for start in range(0, len(frontier), CHUNK_NODES):
             batch = frontier[start : start + CHUNK_NODES]
-            owner, _, base, moving, dirs = expander.split_words(batch, held)
+            owner, _, base, moving, dirs = expander.split_words(batch)
             chunk = _Chunk(
                 frontier_ids[start : start + CHUNK_NODES],
                 np.bincount(owner, minlength=len(batch)),
@@ -200,7 +217,6 @@ def generate(
                 dirs.astype(direction_dtype),
             )
             chunks.append(chunk)
-            held += chunk.nbytes()
             n_arcs += len(owner)
             n_expanded += len(batch)
             found = nodes.found()
@@ -210,6 +226,19 @@ def generate(
                 raise _too_many(max_nodes, n_expanded, n_arcs)
         frontier_ids = nodes.next_frontier()
     return _build_graph(assembly, nodes.rows, chunks, dense)
+
+
+def _arc_bytes(n_parts: int, dense: bool) -> int:
+    """The bytes `generate` allocates per split it keeps, beyond the enumeration's own.
+
+    Both children are looked up: with the dense table, a key and a flag each; with
+    `_HashedNodes`, the hash keys, the probe's index arrays, the sort of the new keys, the
+    rows appended (doubled on growth) and the hash table's growth. Then the chunk's fields.
+    Measured on 24 loose parts (8,388,607 root splits): about 180 bytes per split, one word.
+    """
+    words = n_words(n_parts)
+    lookup = 2 * (4 + 8) if dense else 2 * (80 + 32 * words)
+    return lookup + 16  # the chunk: base, moving (int32 each), directions and the degree
 
 
 class _DenseNodes:
@@ -379,9 +408,6 @@ class _Chunk:
     base: np.ndarray
     moving: np.ndarray
     directions: np.ndarray
-
-    def nbytes(self) -> int:
-        return sum(a.nbytes for a in (self.degree, self.base, self.moving, self.directions))
 
 
 def _too_many(max_nodes: int, expanded: int, n_arcs: int) -> LimitExceeded:
