@@ -239,28 +239,46 @@ class UnionTable:
 
     This is the workhorse of flood fills (neighbours of a set of parts) and of the blocking
     tests: eight table look-ups per word instead of a loop over bits.
+
+    Each byte of the mask has a table of the 256 unions of its eight parts, kept only over
+    the words those eight parts' sets touch (`columns`), and bytes whose parts have empty
+    sets have no table at all. Contacts are local, so on a large product a byte's parts
+    touch a few words of the mask: 10,000 parts without contacts used to build 1,250 full
+    tables of 157 words (400 MB) and gather all of them per flood-fill step.
     """
 
     def __init__(self, per_part: Sequence[int], n_parts: int) -> None:
         self.n_words = n_words(n_parts)
         self.n_bytes = max(1, (n_parts + 7) // 8)
-        tables = []
-        for k in range(self.n_bytes):
-            base = [int(per_part[8 * k + j]) if 8 * k + j < n_parts else 0 for j in range(8)]
-            row = [0] * 256
-            for b in range(1, 256):
-                low = b & -b
-                row[b] = row[b ^ low] | base[low.bit_length() - 1]
-            tables.append(words_of_ints(row, self.n_words))
-        self.tables = tables  # per byte of the mask: (256, n_words) words
+        padded = [int(per_part[i]) for i in range(n_parts)]
+        padded += [0] * (8 * self.n_bytes - n_parts)
+        sets: np.ndarray = words_of_ints(padded, self.n_words).reshape(
+            self.n_bytes, 8, self.n_words
+        )
+        self.bytes: list[int] = []  # the bytes of the mask that have a table
+        self.columns: list[np.ndarray] = []  # per such byte: the words its sets touch
+        self.tables: list[np.ndarray] = []  # per such byte: (256, len(columns)) words
+        touched: np.ndarray = np.any(sets != 0, axis=1)
+        for k in np.flatnonzero(touched.any(axis=1)):
+            columns = np.flatnonzero(touched[k])
+            base = sets[k][:, columns]
+            table = np.zeros((256, len(columns)), dtype=np.uint64)
+            for bit in range(8):  # the unions of bits below `bit`, then with it
+                table[1 << bit : 2 << bit] = table[: 1 << bit] | base[bit]
+            self.bytes.append(int(k))
+            self.columns.append(columns)
+            self.tables.append(table)
 
     def on_words(self, words: np.ndarray) -> np.ndarray:
         """The union for masks given as rows of words (shape (m, n_words))."""
         out = np.zeros((len(words), self.n_words), dtype=np.uint64)
-        for k, table in enumerate(self.tables):
+        for k, columns, table in zip(self.bytes, self.columns, self.tables, strict=True):
             w, shift = divmod(8 * k, 64)
             index = ((words[:, w] >> np.uint64(shift)) & np.uint64(255)).astype(np.intp)
-            out |= table[index]
+            if len(columns) == self.n_words:
+                out |= table[index]
+            else:
+                out[:, columns] |= table[index]
         return out
 
     def __call__(self, masks: np.ndarray) -> np.ndarray:
