@@ -32,6 +32,7 @@ LAYERS: dict[str, set[str]] = {
     "progress": {"errors"},
     "limits": {"errors"},  # the bounds of count options, checked where the count is taken
     "fileio": {"errors"},  # bytes in and out: below every domain type
+    "examples": {"errors"},  # the bundled example files (paths only)
     "model": {"errors", "fileio"},
     "feasibility": {"model", "errors"},
     "andor": {"model", "feasibility", *_BASE},
@@ -64,7 +65,8 @@ LAYERS: dict[str, set[str]] = {
     # Names where each report's schema is (``module:attribute`` strings, loaded on use).
     "schemas": {"errors"},
     "__init__": {
-        "andor", "export", "feasibility", "inputs", "model", "plans", "readwrite", *_BASE,
+        "andor", "examples", "export", "feasibility", "inputs", "model", "plans", "readwrite",
+        *_BASE,
     },
 }
 #: The command line and ``python -m hyperarc`` sit on top and may import anything.

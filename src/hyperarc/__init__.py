@@ -26,6 +26,7 @@ from hyperarc.lazy import lazy_exports
 
 if TYPE_CHECKING:
     from hyperarc.andor import AndOrGraph, Hyperarc, generate, to_networkx
+    from hyperarc.examples import example
     from hyperarc.export import write_graph
     from hyperarc.feasibility import (
         PredicateChecker,
@@ -54,6 +55,7 @@ _HOMES = {
     "Hyperarc": "hyperarc.andor",
     "generate": "hyperarc.andor",
     "to_networkx": "hyperarc.andor",
+    "example": "hyperarc.examples",
     "write_graph": "hyperarc.export",
     "PredicateChecker": "hyperarc.feasibility",
     "PruningChecker": "hyperarc.feasibility",
@@ -111,6 +113,7 @@ __all__ = [
     "count_sequences",
     "count_solution_trees",
     "default_checkers",
+    "example",
     "format_tree",
     "generate",
     "linear_sequences",
