@@ -166,3 +166,117 @@ def test_the_module_walk_finds_the_modules() -> None:
         PUBLIC_MODULES
     )
     assert not [m for m in PUBLIC_MODULES if m.endswith("__main__")]
+
+
+#: Every public entry point: the functions of `hyperarc.__all__` and each command's library
+#: call. (module, function, its first parameter).
+ENTRY_POINTS = [
+    *[("hyperarc", name, first) for name, first in [
+        ("count_sequences", "graph"),
+        ("count_solution_trees", "graph"),
+        ("default_checkers", "assembly"),
+        ("example", "name"),
+        ("format_tree", "graph"),
+        ("generate", "assembly"),
+        ("linear_sequences", "tree"),
+        ("load", "path"),
+        ("load_assembly", "path"),
+        ("parse_tree", "graph"),
+        ("precedence_graph", "graph"),
+        ("register_loader", "suffixes"),
+        ("solution_trees", "graph"),
+        ("task_sequences", "graph"),
+        ("to_networkx", "graph"),
+        ("write_graph", "graph"),
+    ]],
+    ("hyperarc.plans.select", "plan_best", "assembly"),
+    ("hyperarc.plans.select", "select_plans", "assembly"),
+    ("hyperarc.plans.select", "replan", "assembly"),
+    ("hyperarc.repair", "repair_problem", "graph"),
+    ("hyperarc.repair.plan", "plan_repair", "problem"),
+    ("hyperarc.repair.plan", "best_repair", "problem"),
+    ("hyperarc.schedule.analysis", "schedule_report", "graph"),
+    ("hyperarc.andor.explain", "explain_dead_ends", "graph"),
+    ("hyperarc.report", "assembly_report", "graph"),
+    ("hyperarc.report.feeder", "feeder_report", "part"),
+    ("hyperarc.manipulation.fences.feeder", "design_feeder", "part"),
+    ("hyperarc.manipulation.fences.verify", "check_feeder", "design"),
+    ("hyperarc.manipulation.grasp.plans", "orienting_plan", "part"),
+    ("hyperarc.manipulation.peg.plans", "plan_insertion", "setup"),
+    ("hyperarc.cad", "import_cad", "path"),
+    ("hyperarc.cad.replay", "replay_cad", "path"),
+    ("hyperarc.batch", "plan_batch", "paths"),
+]
+
+#: First parameters that take a path or a name: the wrong type is a number.
+_TAKES_TEXT = {"path", "name", "suffixes", "paths"}
+
+
+def _valid_rest(function: object, tmp_path: Path) -> list[object]:
+    """Good values for the required positional parameters after the first, so that only the
+    first argument is wrong."""
+    from hyperarc.manipulation.peg import CompliantMove
+
+    graph = hyperarc.generate(hyperarc.load(SATELLITE))
+    good: dict[str, object] = {
+        "tree": next(hyperarc.solution_trees(graph)),
+        "text": "(F)",
+        "path": tmp_path / "graph.json",
+        "loader": lambda path: path,
+        "cost": "operations",
+        "state": "FPM,A,B",
+        "replace": "M",
+        "candidates": [CompliantMove()],
+    }
+    params = list(inspect.signature(function).parameters.values())[1:]  # type: ignore[arg-type]
+    required = [p for p in params if p.default is p.empty and p.kind is p.POSITIONAL_OR_KEYWORD]
+    return [good[p.name] for p in required]
+
+
+@pytest.mark.parametrize(("module", "name", "parameter"), ENTRY_POINTS)
+def test_a_wrong_typed_first_argument_is_a_type_error_naming_it(
+    module: str, name: str, parameter: str, tmp_path: Path
+) -> None:
+    function = getattr(importlib.import_module(module), name)
+    assert next(iter(inspect.signature(function).parameters)) == parameter
+    wrong = 42 if parameter in _TAKES_TEXT else str(SATELLITE)  # a path for an object
+    with pytest.raises(TypeError, match=rf"^{parameter}: expected "):
+        function(wrong, *_valid_rest(function, tmp_path))  # raised on the call, not later
+
+
+def test_every_function_of_the_top_level_namespace_is_an_entry_point_above() -> None:
+    functions = {n for n in hyperarc.__all__ if inspect.isfunction(getattr(hyperarc, n))}
+    assert functions == {name for module, name, _ in ENTRY_POINTS if module == "hyperarc"}
+
+
+def test_a_single_path_where_a_list_of_them_is_expected_is_a_type_error() -> None:
+    from hyperarc.batch import plan_batch
+
+    with pytest.raises(TypeError, match=r"^paths: expected a list of paths, got str$"):
+        plan_batch(str(SATELLITE), workers=0)  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match=r"^suffixes: expected a list of suffixes"):
+        hyperarc.register_loader(".pairs", lambda path: path)
+
+
+@pytest.mark.parametrize(("module", "name", "parameter"), ENTRY_POINTS)
+def test_entry_points_document_parameters_returns_raises_and_examples(
+    module: str, name: str, parameter: str
+) -> None:
+    function = getattr(importlib.import_module(module), name)
+    doc = inspect.getdoc(function) or ""
+    sections = {"Parameters", "Raises", "Examples"}
+    if inspect.signature(function).return_annotation not in (None, "None"):
+        sections.add("Returns")
+    missing = [s for s in sorted(sections) if f"\n{s}\n{'-' * len(s)}\n" not in doc]
+    assert not missing, f"{module}.{name} lacks numpydoc sections {missing}"
+    assert f"\n{parameter} : " in doc, f"{module}.{name} does not document {parameter}"
+    raises = doc.split("\nRaises\n------\n")[1].split("\n\n")[0]
+    assert "TypeError" in raises
+    assert ">>> " in doc.split("\nExamples\n--------\n")[1]
+
+
+def test_the_bundled_examples_are_the_source_trees_examples() -> None:
+    assert hyperarc.example("satellite.yaml").read_bytes() == SATELLITE.read_bytes()
+    assert hyperarc.example("rectangle.yaml").read_bytes() == RECTANGLE.read_bytes()
+    with pytest.raises(InputError, match=r"^name: no example 'pump.yaml' \(expected one of"):
+        hyperarc.example("pump.yaml")

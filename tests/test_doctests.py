@@ -5,20 +5,41 @@ from __future__ import annotations
 import doctest
 import importlib
 import pkgutil
+from pathlib import Path
 
 import pytest
 
 import hyperarc
 
-MODULES = sorted(
+# The walk yields the subpackages and modules, not the package itself.
+MODULES = ["hyperarc"] + sorted(
     info.name
-    for info in pkgutil.walk_packages(hyperarc.__path__, prefix="hyperarc.")
+    for info in pkgutil.walk_packages(hyperarc.__path__, prefix="hyperarc.", onerror=print)
     if not info.name.endswith("__main__")
 )
 
+#: Modules whose examples take more than a few seconds (the feeder report draws its pictures).
+SLOW = {"hyperarc.report.feeder"}
 
-@pytest.mark.parametrize("name", MODULES)
+
+@pytest.mark.parametrize(
+    "name", [pytest.param(m, marks=pytest.mark.slow) if m in SLOW else m for m in MODULES]
+)
 def test_docstring_examples(name: str) -> None:
     module = importlib.import_module(name)
     result = doctest.testmod(module, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0, f"{result.failed} of {result.attempted} examples failed in {name}"
+
+
+def test_every_module_of_the_package_is_run() -> None:
+    # pkgutil skips nothing silently here (onerror=print), but a module the walk missed would
+    # never have its examples run: compare with the files.
+    package = Path(hyperarc.__file__).parent
+    files = {
+        ".".join(["hyperarc", *p.relative_to(package).with_suffix("").parts]).removesuffix(
+            ".__init__"
+        )
+        for p in package.rglob("*.py")
+        if "vendor" not in p.parts and p.name != "__main__.py"
+    }
+    assert files == set(MODULES)

@@ -268,7 +268,47 @@ def plan_batch(
     finish in. A product whose worker dies (killed, out of memory) becomes an error row
     ``worker died: ...``; the other rows are kept. `dashboard` and `verbose` are those of
     `hyperarc.parallel.dask_client`. The options are checked before a cluster starts.
+
+    Parameters
+    ----------
+    paths : sequence of str or PathLike
+        Product files and folders (a folder: every product in it).
+    scheduler : str, optional
+        Address of a running Dask scheduler.
+    workers : int, optional
+        Local worker processes (0: plan in this process).
+    max_nodes : int, optional
+        Per-product bound of the graph's nodes.
+    cost : str, optional
+        The cost of each product's best plan.
+    progress : callable, optional
+        ``progress(done, total)`` over the products.
+    dashboard : bool, optional
+        Serve the Dask dashboard.
+    verbose : bool, optional
+        Let Dask log to stderr.
+
+    Returns
+    -------
+    BatchResult
+        One row per product, in the order of `paths`.
+
+    Raises
+    ------
+    TypeError
+        `paths` is one path rather than a list of them.
+    InputError
+        No product in `paths`, or a bad option.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> row = plan_batch([hyperarc.example("satellite.yaml")], workers=0).rows[0]
+    >>> row.name, row.nodes, row.best_cost
+    ('Solar Max electrical module', 11, 4.0)
     """
+    if isinstance(paths, str | bytes | os.PathLike) or not isinstance(paths, Iterable):
+        raise TypeError(f"paths: expected a list of paths, got {type(paths).__name__}")
     from hyperarc.parallel import check_cluster_options
 
     if workers != 0 or scheduler is not None:

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_type
 from hyperarc.readwrite.graph_export import graphml_chunks, json_chunks, write_chunks
 
 ChunkWriter = Callable[[AndOrGraph, Mapping[str, Any] | None], Iterator[bytes]]
@@ -39,8 +39,26 @@ def write_graph(
     """Export `graph` to `path` as JSON, GraphML or DOT, chosen by the suffix.
 
     `counts` (such as ``{"solution_trees": 4, "sequences": 10}``) is stored with the graph.
-    Raises `InputError` for any other suffix; the file appears only once complete.
+    The file appears only once complete.
 
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph to write.
+    path : str or PathLike
+        The file: ``.json``, ``.graphml`` or ``.dot``.
+    counts : mapping, optional
+        Figures stored with the graph (JSON and GraphML).
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph` or `path` not a path.
+    InputError
+        `path` has another suffix, or cannot be written.
+
+    Examples
+    --------
     >>> import json, tempfile, pathlib
     >>> from hyperarc.andor import generate
     >>> from hyperarc.synthetic import chain
@@ -50,6 +68,8 @@ def write_graph(
     >>> len(document["nodes"]), len(document["hyperarcs"]), document["counts"]
     (6, 4, {'solution_trees': 2})
     """
+    check_type(graph, AndOrGraph, "graph")
+    check_type(path, (str, os.PathLike), "path")
     chunks = GRAPH_FORMATS[check_graph_path(path)]
     write_chunks(path, lambda: chunks(graph, counts))
 

@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_type, excerpt
 from hyperarc.fileio.kinds import InputKind, input_kind, native_kind
 from hyperarc.model.assembly import Assembly
 
@@ -33,6 +33,20 @@ LOADERS: dict[str, Loader] = {}
 def register_loader(suffixes: Iterable[str], loader: Loader) -> None:
     """Make `load` read files with these suffixes (``".step"``) through `loader`.
 
+    Parameters
+    ----------
+    suffixes : iterable of str
+        File suffixes with the dot (any case).
+    loader : callable
+        ``loader(path) -> value``; raises `InputError` naming the file for what it cannot read.
+
+    Raises
+    ------
+    TypeError
+        `suffixes` is a single string rather than a list of them, or `loader` is not callable.
+
+    Examples
+    --------
     >>> import tempfile, pathlib
     >>> register_loader([".pairs"], lambda path: path.read_text().split())
     >>> file = pathlib.Path(tempfile.mkdtemp()) / "x.pairs"
@@ -41,7 +55,13 @@ def register_loader(suffixes: Iterable[str], loader: Loader) -> None:
     ['A', 'B']
     >>> del LOADERS[".pairs"]
     """
+    if isinstance(suffixes, str):
+        raise TypeError(f"suffixes: expected a list of suffixes, got str {excerpt(suffixes)}")
+    check_type(suffixes, Iterable, "suffixes")  # type: ignore[type-abstract]
+    if not callable(loader):
+        raise TypeError(f"loader: expected a callable, got {type(loader).__name__}")
     for suffix in suffixes:
+        check_type(suffix, str, "suffixes")
         LOADERS[suffix.lower()] = loader
 
 
@@ -86,8 +106,32 @@ def load(
     part-name pairs) for its liaison graph, or as meshes when it holds mesh files and no
     blocking graphs; a file by the loader of its suffix (an `Assembly` for assembly and CAD
     files, a `hyperarc.manipulation.geometry.Part` for part files).
-    Raises `InputError` naming the path for anything it cannot read.
 
+    Parameters
+    ----------
+    path : str or PathLike
+        A native ``.yaml`` / ``.yml`` / ``.json`` file, a CAD file, a folder of blocking graphs
+        or of meshes, or a file of a registered suffix (`register_loader`).
+    contacts : str, PathLike or sequence of (str, str), optional
+        For a folder of blocking graphs: its contacts file, or the touching part pairs.
+
+    Returns
+    -------
+    Assembly or Part or object
+        What the path holds.
+
+    Raises
+    ------
+    TypeError
+        `path` is not a path.
+    InputError
+        The path cannot be read (the message names the file and the field).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> load(hyperarc.example("satellite.yaml")).name
+    'Solar Max electrical module'
     >>> import tempfile, pathlib
     >>> folder = pathlib.Path(tempfile.mkdtemp())
     >>> _ = (folder / "pair.yaml").write_text("{parts: [A, B], contacts: [[A, B]]}")
@@ -97,6 +141,7 @@ def load(
     >>> load(folder / "square.yaml").name
     'square'
     """
+    check_type(path, (str, os.PathLike), "path")
     path = Path(path)
     if path.is_dir():
         return _read_folder(path, contacts)
@@ -130,8 +175,32 @@ def load_assembly(
     *,
     contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None = None,
 ) -> Assembly:
-    """`load` for products only: raises `InputError` when `path` holds something else.
+    """`load` for products only.
 
+    Parameters
+    ----------
+    path : str or PathLike
+        An assembly file, a CAD file or a folder (as `load` reads them).
+    contacts : str, PathLike or sequence of (str, str), optional
+        For a folder of blocking graphs: its contacts file, or the touching part pairs.
+
+    Returns
+    -------
+    Assembly
+        The product.
+
+    Raises
+    ------
+    TypeError
+        `path` is not a path.
+    InputError
+        The path cannot be read, or holds something other than a product (a part file).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> load_assembly(hyperarc.example("satellite.yaml")).n_parts
+    5
     >>> import tempfile, pathlib
     >>> file = pathlib.Path(tempfile.mkdtemp()) / "pair.json"
     >>> _ = file.write_text('{"parts": ["A", "B"], "contacts": [["A", "B"]]}')

@@ -12,6 +12,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import check_type
 from hyperarc.model.assembly import bits
 
 if TYPE_CHECKING:
@@ -28,6 +29,23 @@ def to_networkx(graph: AndOrGraph) -> nx.MultiDiGraph:
     side leaves) and ``releases`` (names of the attachments undone first). Graph attributes:
     ``assembly`` (its name) and ``parts``.
 
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph of assembly plans.
+
+    Returns
+    -------
+    networkx.MultiDiGraph
+        Two edges per hyperarc, keyed by the hyperarc's index.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+
+    Examples
+    --------
     >>> from hyperarc.andor import generate
     >>> from hyperarc.synthetic import chain
     >>> g = to_networkx(generate(chain(3)))
@@ -38,6 +56,7 @@ def to_networkx(graph: AndOrGraph) -> nx.MultiDiGraph:
     >>> sorted({(d["hyperarc"], d["task"]) for _, _, d in g.out_edges(0, data=True)})
     [(0, 'd0+d1|d2'), (1, 'd0|d1+d2')]
     """
+    check_type(graph, AndOrGraph, "graph")
     import networkx as nx  # loaded on use: start-up time (issue 12)
 
     assembly = graph.assembly

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import ParameterError
+from hyperarc.errors import ParameterError, check_type
 from hyperarc.feasibility.checkers import (
     AttachmentCheck,
     SplitBatch,
@@ -410,7 +410,40 @@ def explain_dead_ends(
     feasible split): the product first if it is one, then the largest.
 
     Pass the `checkers` the graph was generated with, so the reasons are the graph's.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph whose dead ends to explain.
+    checkers : sequence of SplitChecker, optional
+        The checkers the graph was generated with.
+    replace_defaults : bool, optional
+        As in `hyperarc.generate`.
+    limit : int, optional
+        How many dead ends to explain.
+    max_candidates : int, optional
+        Splits examined per node at most.
+
+    Returns
+    -------
+    tuple of NodeExplanation
+        One per dead end, the product first; `NodeExplanation.summary` is one line.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.readwrite.assembly_file import assembly_from_document
+    >>> stuck = {"parts": ["peg", "ring"], "contacts": [{"parts": ["peg", "ring"], "free": []}]}
+    >>> graph = hyperarc.generate(assembly_from_document(stuck))
+    >>> [e.summary()[:38] for e in explain_dead_ends(graph)]
+    ['peg+ring: no split — ring cannot leave']
     """
+    check_type(graph, AndOrGraph, "graph")
     dead = [int(i) for i in graph.dead_ends]  # nodes come in decreasing size, product first
     return tuple(
         explain_node(

@@ -17,7 +17,7 @@ import numpy as np
 
 from hyperarc.andor.closed_sets import Enumeration, MemoryBudget, separable_splits
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import LimitExceeded, check_integer
+from hyperarc.errors import LimitExceeded, check_integer, check_type
 from hyperarc.feasibility.checkers import (
     CheckerChain,
     SplitBatch,
@@ -177,11 +177,48 @@ def generate(
     storing the splits found) would pass it — for example a product whose root alone has
     2^(n-1) splits. Memory the process held before the call is not charged.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product (`hyperarc.load`).
+    checkers : sequence of SplitChecker, optional
+        Preconditions added to the assembly's own (`hyperarc.default_checkers`).
+    replace_defaults : bool, optional
+        Apply only `checkers`, not the assembly's own rules.
+    max_nodes : int, optional
+        Stop with `LimitExceeded` beyond this many nodes.
+    progress : callable, optional
+        ``progress(expanded, found, hyperarcs)``, called after each batch of nodes.
+    memory_budget : int or None, optional
+        Bytes the search may hold (default 1 GiB; None: no limit).
+
+    Returns
+    -------
+    AndOrGraph
+        Every feasible subassembly (node) and operation (hyperarc) from the whole product down
+        to single parts.
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    LimitExceeded
+        `max_nodes` or `memory_budget` stopped the search.
+    ParameterError
+        `max_nodes` is not a positive integer.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> graph.n_nodes, graph.n_hyperarcs
+    (11, 8)
     >>> from hyperarc.synthetic import chain
     >>> graph = generate(chain(4))  # connected runs of discs: 4*5/2 nodes
     >>> graph.n_nodes, graph.n_hyperarcs
     (10, 10)
     """
+    check_type(assembly, Assembly, "assembly")
     if max_nodes is not None:
         check_integer(max_nodes, "max_nodes", low=1)  # ParameterError (a ValueError) if not
     if memory_budget is not None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import time
 import warnings
 from collections.abc import Sequence
@@ -44,7 +45,7 @@ from hyperarc.cad.step import (
     DEFAULT_TIMEOUT,
     check_limits,
 )
-from hyperarc.errors import InputError, printable_line
+from hyperarc.errors import InputError, check_type, printable_line
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import AXIS_DIRECTIONS, DirectionSet, make_direction_set
 from hyperarc.progress import StageProgress, StepProgress, report, stage
@@ -496,7 +497,52 @@ def import_cad(
     The cache lives in the user's cache folder (`hyperarc.cad.cache`), never beside the
     input. `timeout` (seconds) and `memory_limit_mb` bound a STEP file's conversion;
     `stages` hears each stage start (read, tessellate, contacts, local freedom, blocking).
+
+    Parameters
+    ----------
+    path : str or Path
+        A STEP, GLB, STL, OBJ, ... file, or a folder of mesh files (one body each).
+    options : ImportOptions, optional
+        Tolerances, directions, splitting (default: `ImportOptions()`).
+    use_cache : bool, optional
+        Reuse (and store) the derived model in the user's cache folder.
+    progress : callable, optional
+        Hears the blocking computation's steps.
+    stages : callable, optional
+        Hears each stage start.
+    timeout : float, optional
+        Seconds a STEP file's conversion may take.
+    memory_limit_mb : int, optional
+        Memory a STEP file's conversion may use.
+
+    Returns
+    -------
+    CadModel
+        Parts, contacts with their free directions, and blocking; `CadModel.assembly` is the
+        `Assembly`.
+
+    Raises
+    ------
+    TypeError
+        `path` is not a path or `options` not an `ImportOptions`.
+    InputError
+        The file cannot be read or converted (the message names it).
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> base = trimesh.creation.box(extents=(4, 4, 1))
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = base.export(folder / "base.stl"), lid.export(folder / "lid.stl")
+    >>> model = import_cad(folder, use_cache=False)
+    >>> model.parts, model.assembly().n_parts
+    (('base', 'lid'), 2)
     """
+    check_type(path, (str, os.PathLike), "path")
+    if options is not None:
+        check_type(options, ImportOptions, "options")
     check_limits(DEFAULT_DEFLECTION, timeout, memory_limit_mb)
     path = Path(path)
     options = (options or ImportOptions()).checked()

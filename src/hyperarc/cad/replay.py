@@ -12,6 +12,7 @@ a plan given as text is checked against the CAD model itself.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,7 +21,7 @@ from hyperarc.andor import AndOrGraph
 from hyperarc.cad.bodies import Body
 from hyperarc.cad.geometry import SweepCheck, sweep_check
 from hyperarc.cad.model import CadModel, ImportOptions
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_type
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import DirectionSet
 from hyperarc.model.threads import unscrew_of
@@ -152,7 +153,46 @@ def replay_cad(
     `plan`: a solution tree in the seed's list syntax (default: the graph's first one).
     `assembly`: plan from this model instead of the derived one (an edited native file);
     it must have the same parts. `model`: the already imported model, if the caller has it.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CAD file or folder of meshes.
+    options : ImportOptions, optional
+        As in `hyperarc.cad.import_cad`.
+    plan : str, optional
+        The plan to replay, in the seed's list syntax (default: the graph's first).
+    assembly : Assembly, optional
+        Plan from this product (same parts) instead of the derived one.
+    model : CadModel, optional
+        The model already imported from `path`.
+
+    Returns
+    -------
+    CadReplay
+        The model, graph, plan, bodies and the replay's step checks (`Replay.clear`).
+
+    Raises
+    ------
+    TypeError
+        `path` is not a path.
+    InputError
+        The file cannot be read, the product has no plan, or `plan` is not one of its plans.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> from hyperarc.cad import import_cad
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> base = trimesh.creation.box(extents=(4, 4, 1))
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))
+    >>> _ = base.export(folder / "base.stl"), lid.export(folder / "lid.stl")
+    >>> done = replay_cad(folder, model=import_cad(folder, use_cache=False))
+    >>> done.replay.clear
+    True
     """
+    check_type(path, (str, os.PathLike), "path")
     import warnings
 
     from hyperarc.andor import generate

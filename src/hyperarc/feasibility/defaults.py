@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from hyperarc.errors import check_type
 from hyperarc.feasibility.checkers import AttachmentCheck, SplitChecker, StabilityCheck
 from hyperarc.feasibility.gravity import GravityCheck
 from hyperarc.feasibility.threads import ThreadCheck
@@ -23,10 +24,28 @@ def default_checkers(assembly: Assembly) -> tuple[SplitChecker, ...]:
     (`GravityCheck` under ``stability: gravity``), then `ThreadCheck` when some attachment
     is threaded (its release is an unscrew).
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product whose attachments, stability mode and threads decide the checkers.
+
+    Returns
+    -------
+    tuple of SplitChecker
+        The checkers `hyperarc.generate` applies unless told to replace them.
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+
+    Examples
+    --------
     >>> from hyperarc.synthetic import chain
     >>> [checker.name for checker in default_checkers(chain(3))]
     ['attachments', 'stability']
     """
+    check_type(assembly, Assembly, "assembly")
     stability: SplitChecker = (
         GravityCheck(assembly.unstable)
         if assembly.stability == "gravity"

@@ -21,7 +21,7 @@ from math import comb
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import check_integer
+from hyperarc.errors import check_integer, check_type
 
 
 def _levels(graph: AndOrGraph) -> list[tuple[int, int, int]]:
@@ -135,25 +135,71 @@ def sequence_counts(graph: AndOrGraph) -> list[int]:
 
 
 def count_solution_trees(graph: AndOrGraph, node: int = 0) -> int:
-    """Solution trees of the AND/OR graph from `node` (default: the product).
+    """Solution trees of the AND/OR graph from `node` (default: the product), counted
+    without enumerating them (seed section II).
 
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph of assembly plans (`hyperarc.generate`).
+    node : int, optional
+        The index of the node to count from; 0 is the whole product.
+
+    Returns
+    -------
+    int
+        The exact number of complete disassembly plans (solution trees) from `node`.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+    ParameterError
+        `node` is not a node index of `graph`.
+
+    Examples
+    --------
     >>> from hyperarc.andor import generate
     >>> from hyperarc.synthetic import chain
     >>> count_solution_trees(generate(chain(5)))  # Catalan(4) ways to split a row of 5
     14
     """
+    check_type(graph, AndOrGraph, "graph")
     check_integer(node, "node", low=0, high=graph.n_nodes - 1)
     return tree_counts(graph)[node]
 
 
 def count_sequences(graph: AndOrGraph, node: int = 0) -> int:
-    """Linear assembly sequences (linear extensions of all solution trees) from `node`.
+    """Linear assembly sequences (linear extensions of all solution trees) from `node`,
+    counted without enumerating them (seed section II).
 
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph of assembly plans (`hyperarc.generate`).
+    node : int, optional
+        The index of the node to count from; 0 is the whole product.
+
+    Returns
+    -------
+    int
+        The exact number of linear assembly sequences from `node`.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+    ParameterError
+        `node` is not a node index of `graph`.
+
+    Examples
+    --------
     >>> from hyperarc.andor import generate
     >>> from hyperarc.synthetic import chain
     >>> count_sequences(generate(chain(5)))  # (n - 1)! for a row of n discs
     24
     """
+    check_type(graph, AndOrGraph, "graph")
     check_integer(node, "node", low=0, high=graph.n_nodes - 1)
     return sequence_counts(graph)[node]
 

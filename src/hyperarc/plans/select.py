@@ -14,7 +14,7 @@ from typing import Any
 
 from hyperarc.andor import AndOrGraph, Expander, generate
 from hyperarc.andor.generate import ProgressCallback
-from hyperarc.errors import InputError, check_integer, excerpt
+from hyperarc.errors import InputError, check_integer, check_type, excerpt
 from hyperarc.feasibility.checkers import SplitChecker
 from hyperarc.limits import MAX_PLANS, check_count
 from hyperarc.model.assembly import Assembly
@@ -182,10 +182,46 @@ def select_plans(
     preconditions to the product's own, for the graph generated here and for AO*'s
     expansions (a `graph` passed in was built with its own). No plan: `Selection.reason`.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    cost : PlanCost or str
+        The cost to minimise, or its text (`resolve_cost`).
+    k : int, optional
+        How many of the cheapest plans (at most `hyperarc.limits.MAX_PLANS`).
+    search : {"dp", "aostar"}, optional
+        k-best dynamic programming over the complete graph, or AO* (k = 1).
+    graph : AndOrGraph, optional
+        The complete graph of `assembly`, when the caller already has it.
+    goal : Goal, optional
+        Subassemblies already on hand (`replan`).
+    max_nodes : int, optional
+        Stop generating the graph beyond this many nodes (`LimitExceeded`).
+    checkers : sequence of SplitChecker, optional
+        Preconditions added to the product's own.
+    reversible_only : bool, optional
+        Refuse operations that cut a permanent attachment.
+
+    Returns
+    -------
+    Selection
+        The plans, cheapest first, with the search's figures; no plan: `Selection.reason`.
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    InputError
+        An unknown cost, search or weights file.
+
+    Examples
+    --------
     >>> from hyperarc.synthetic import chain
     >>> select_plans(chain(3), "complexity").plans[0].n_operations
     2
     """
+    check_type(assembly, Assembly, "assembly")
     if not isinstance(k, bool) and isinstance(k, int) and k > MAX_PLANS:
         check_count(k, "k", high=MAX_PLANS)  # k-best keeps every candidate: bounded memory
     cost = resolve_cost(cost, assembly)
@@ -378,7 +414,49 @@ def replan(
 
     Parts in no piece are loose single parts. Each piece of two or more parts must be a node
     of the AND/OR graph (a feasible subassembly); the error names the first that is not.
+
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    cost : PlanCost or str
+        The cost to minimise, or its text (`resolve_cost`).
+    state : str or sequence of str
+        The pieces on hand: ``"FPM,A,B"`` or ``["FPM", "A", "B"]``.
+    k : int, optional
+        How many of the cheapest plans.
+    search : {"dp", "aostar"}, optional
+        As in `select_plans`.
+    graph : AndOrGraph, optional
+        The complete graph of `assembly`, when the caller already has it.
+    max_nodes : int, optional
+        Stop generating the graph beyond this many nodes.
+    checkers : sequence of SplitChecker, optional
+        Preconditions added to the product's own.
+    reversible_only : bool, optional
+        Refuse operations that cut a permanent attachment.
+
+    Returns
+    -------
+    Selection
+        The plans finishing the product, with `Selection.on_hand` and `Selection.loose`.
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    InputError
+        A piece names an unknown part, a part twice, or is not a feasible subassembly.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> chosen = replan(satellite, "operations", "FPM,A,B")
+    >>> chosen.plans[0].n_operations  # two connectors left to plug in
+    2
     """
+    check_type(assembly, Assembly, "assembly")
     pieces = parse_state(assembly, state)
     extra = plan_checkers(checkers, reversible_only=reversible_only) or None
     expander = Expander(assembly, extra) if search == "aostar" else None
@@ -436,6 +514,43 @@ def plan_best(
     there is none, say why from the graph's dead ends (`Selection.no_plan_reasons`).
     `progress` hears the generation of dp's graph, or AO*'s rounds.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    cost : str or PlanCost, optional
+        The cost to minimise (default: the number of operations).
+    k : int, optional
+        How many of the cheapest plans.
+    search : {"dp", "aostar"}, optional
+        k-best over the complete graph, or AO*.
+    state : str or sequence of str, optional
+        Pieces on hand (`replan`); None plans from single parts.
+    max_nodes : int, optional
+        Stop generating the graph beyond this many nodes (`LimitExceeded`).
+    checkers : sequence of SplitChecker, optional
+        Preconditions added to the product's own.
+    reversible_only : bool, optional
+        Refuse operations that cut a permanent attachment.
+    progress : callable, optional
+        Hears the graph's generation (`hyperarc.generate`).
+
+    Returns
+    -------
+    Selection
+        The plans and the figures of the search; its `Selection.as_dict` is ``best --json``.
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    InputError
+        An unknown cost or search, or a bad `state`.
+    LimitExceeded
+        `max_nodes` stopped the graph's generation.
+
+    Examples
+    --------
     >>> from hyperarc.model.assembly import Assembly, Contact
     >>> chain = Assembly(("A", "B", "C"), (Contact(0, 1), Contact(1, 2)), name="chain")
     >>> best = plan_best(chain, "operations", k=2)
@@ -444,6 +559,7 @@ def plan_best(
     >>> plan_best(chain, state="AB,C").as_dict()["plans"][0]["operations"]
     1
     """
+    check_type(assembly, Assembly, "assembly")
     if search not in SEARCHES:
         raise InputError(
             None, None, f"unknown search '{search}' (expected dp or aostar)", parameter="search"

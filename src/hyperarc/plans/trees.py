@@ -97,18 +97,45 @@ def solution_trees(
     limit: int | None = None,
     usable: ArcTest | None = None,
 ) -> Iterator[SolutionTree]:
-    """Lazily enumerate the solution trees from `node` (seed Appendices I and II).
+    """Lazily enumerate the solution trees (plans) from `node` (seed Appendices I and II).
 
-    A node for which `terminal` holds is a tip (default: single parts). Branches that cannot
-    be completed are skipped before they are entered, so each tree costs time proportional
-    to its size. `limit` stops after that many trees; `usable` restricts the hyperarcs.
+    Branches that cannot be completed are skipped before they are entered, so each tree
+    costs time proportional to its size.
 
-    >>> from hyperarc.andor import generate
-    >>> from hyperarc.synthetic import chain
-    >>> graph = generate(chain(3))
-    >>> [tree.n_operations for tree in solution_trees(graph)]
-    [2, 2]
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph of assembly plans (`hyperarc.generate`).
+    node : int, optional
+        The index of the node to start from; 0 is the whole product.
+    terminal : callable, optional
+        ``terminal(node) -> bool``: the nodes that are tips (default: single parts).
+    limit : int, optional
+        Stop after this many trees.
+    usable : callable, optional
+        ``usable(arc) -> bool``: the hyperarcs a tree may use (default: all).
+
+    Returns
+    -------
+    Iterator[SolutionTree]
+        The trees, in the graph's order of hyperarcs.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+    ParameterError
+        `node` is not a node index, or `limit` is negative.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> trees = list(solution_trees(graph))
+    >>> len(trees), trees[0].n_operations
+    (4, 4)
     """
+    check_type(graph, AndOrGraph, "graph")
     check_integer(node, "node", low=0, high=graph.n_nodes - 1)
     if limit is not None:
         check_integer(limit, "limit", low=0)
@@ -142,14 +169,37 @@ def _trees(
 
 # ------------------------------------------------------------------ list syntax
 def format_tree(graph: AndOrGraph, tree: SolutionTree) -> str:
-    """The seed's solution-tree list: ``(FPMAB FPMA|B (FPMA ...) (B))``.
+    """The seed's list syntax of a solution tree: ``(FPMAB FPMA|B (FPMA ...) (B))``.
 
-    >>> from hyperarc.andor import generate
-    >>> from hyperarc.synthetic import chain
-    >>> graph = generate(chain(2))
+    Each node is written as its parts, each operation as ``base|moving`` (seed Appendix I);
+    `parse_tree` reads it back.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph `tree` comes from.
+    tree : SolutionTree
+        The plan to write.
+
+    Returns
+    -------
+    str
+        One line.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph` or `tree` not a `SolutionTree`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
     >>> format_tree(graph, next(solution_trees(graph)))
-    '(d0+d1 d0|d1 (d0) (d1))'
+    '(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP F|P (F) (P)) (M)) (B)) (A))'
     """
+    check_type(graph, AndOrGraph, "graph")
+    check_type(tree, SolutionTree, "tree")
     name = graph.assembly.node_name(tree.node)
     if tree.arc is None:
         return f"({name})"
@@ -158,14 +208,41 @@ def format_tree(graph: AndOrGraph, tree: SolutionTree) -> str:
 
 
 def parse_tree(graph: AndOrGraph, text: str, source: str | None = None) -> SolutionTree:
-    """Read a solution-tree list back (inverse of `format_tree`), checking it against `graph`.
+    """Read a solution tree in the seed's list syntax back (the inverse of `format_tree`),
+    checking every node and operation against `graph`.
 
-    >>> from hyperarc.andor import generate
-    >>> from hyperarc.synthetic import chain
-    >>> graph = generate(chain(2))
-    >>> parse_tree(graph, "(d0+d1 d0|d1 (d0) (d1))") == next(solution_trees(graph))
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph the tree must belong to.
+    text : str
+        The tree, as `format_tree` writes it.
+    source : str, optional
+        Where `text` came from (a file name), for error messages.
+
+    Returns
+    -------
+    SolutionTree
+        The tree, its operations as hyperarc indices of `graph`.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph` or `text` not a string.
+    InputError
+        `text` is not a tree of `graph` (the message names the token).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> text = "(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP F|P (F) (P)) (M)) (B)) (A))"
+    >>> tree = parse_tree(graph, text)
+    >>> tree == next(solution_trees(graph))
     True
     """
+    check_type(graph, AndOrGraph, "graph")
+    check_type(text, str, "text")
     tokens = text.replace("(", " ( ").replace(")", " ) ").split()
     pos = 0
 
@@ -230,16 +307,31 @@ def precedence_graph(graph: AndOrGraph | None, tree: SolutionTree) -> nx.DiGraph
     (``base|moving``), ``base`` and ``moving`` (tuples of part names); pass None for the
     bare order. The graph comes first, as in every function that takes one.
 
-    >>> from hyperarc.andor import generate
-    >>> from hyperarc.synthetic import chain
-    >>> graph = generate(chain(3))
-    >>> tree = next(solution_trees(graph))
-    >>> order = precedence_graph(graph, tree)
-    >>> sorted(order.nodes[arc]["task"] for arc in order)
-    ['d0+d1|d2', 'd0|d1']
-    >>> import networkx as nx
+    Parameters
+    ----------
+    graph : AndOrGraph or None
+        The graph `tree` comes from (None: no names on the nodes).
+    tree : SolutionTree
+        The plan.
+
+    Returns
+    -------
+    networkx.DiGraph
+        One node per operation (hyperarc index), an edge from each operation to the one that
+        mates its result.
+
+    Raises
+    ------
+    TypeError
+        `graph` is neither an `AndOrGraph` nor None, or `tree` is not a `SolutionTree`.
+
+    Examples
+    --------
+    >>> import hyperarc, networkx as nx
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> order = precedence_graph(graph, next(solution_trees(graph)))
     >>> [order.nodes[arc]["task"] for arc in nx.topological_sort(order)]
-    ['d0|d1', 'd0+d1|d2']
+    ['F|P', 'FP|M', 'FPM|B', 'FPMB|A']
     """
     if graph is not None:
         check_type(graph, AndOrGraph, "graph")
@@ -278,13 +370,32 @@ def _operation_names(graph: AndOrGraph, arc: int) -> dict[str, object]:
 def linear_sequences(tree: SolutionTree, limit: int | None = None) -> Iterator[tuple[int, ...]]:
     """The linear assembly sequences of a plan (its linear extensions), lazily.
 
-    Each sequence is a tuple of hyperarc indices; `task_sequences` names them.
+    Parameters
+    ----------
+    tree : SolutionTree
+        The plan.
+    limit : int, optional
+        Stop after this many sequences.
 
-    >>> from hyperarc.andor import generate
-    >>> from hyperarc.synthetic import star
-    >>> graph = generate(star(3))  # a hub and two satellites: either comes off first
-    >>> len(list(linear_sequences(next(solution_trees(graph)))))
-    1
+    Returns
+    -------
+    Iterator[tuple of int]
+        Each sequence as hyperarc indices in assembly order; `task_sequences` names them.
+
+    Raises
+    ------
+    TypeError
+        `tree` is not a `SolutionTree`.
+    ParameterError
+        `limit` is negative.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> tree = next(solution_trees(graph))
+    >>> [[graph.task_name(arc) for arc in s] for s in linear_sequences(tree)]
+    [['F|P', 'FP|M', 'FPM|B', 'FPMB|A']]
     """
     if limit is not None:
         check_integer(limit, "limit", low=0)
@@ -303,14 +414,37 @@ def task_sequences(
 ) -> Iterator[tuple[str, ...]]:
     """The linear assembly sequences of a plan as task names (``base|moving``), lazily.
 
-    >>> from hyperarc.andor import generate
-    >>> from hyperarc.synthetic import chain
-    >>> graph = generate(chain(3))
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph `tree` comes from.
+    tree : SolutionTree
+        The plan.
+    limit : int, optional
+        Stop after this many sequences.
+
+    Returns
+    -------
+    Iterator[tuple of str]
+        Each sequence as task names in assembly order.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph` or `tree` not a `SolutionTree`.
+    ParameterError
+        `limit` is negative.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
     >>> list(task_sequences(graph, next(solution_trees(graph))))
-    [('d0|d1', 'd0+d1|d2')]
+    [('F|P', 'FP|M', 'FPM|B', 'FPMB|A')]
     """
-    for sequence in linear_sequences(tree, limit):
-        yield tuple(task_name(graph, arc) for arc in sequence)
+    check_type(graph, AndOrGraph, "graph")
+    sequences = linear_sequences(tree, limit)  # checks `tree` now, not at the first item
+    return (tuple(task_name(graph, arc) for arc in sequence) for sequence in sequences)
 
 
 __all__ = [

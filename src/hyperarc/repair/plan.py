@@ -26,7 +26,14 @@ from hyperarc.docschema import (
     nullable,
     obj,
 )
-from hyperarc.errors import InputError, LimitExceeded, check_integer, check_number, flag_of
+from hyperarc.errors import (
+    InputError,
+    LimitExceeded,
+    check_integer,
+    check_number,
+    check_type,
+    flag_of,
+)
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.progress import StepProgress
 from hyperarc.repair.best import (
@@ -327,6 +334,33 @@ def best_repair(
     cheapest disassembly trees (exact when that search finishes); after a `fixed` tree,
     every reassembly is searched exactly.
 
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace.
+    model : CostModel, optional
+        The cost of operations and direction changes.
+    fixed : SolutionTree, optional
+        A checked disassembly tree: search only the reassemblies after it.
+    max_states : int, optional
+        Bound of the exact search.
+    sample : int, optional
+        How many of the cheapest disassembly trees the fallback tries.
+    progress : callable, optional
+        Hears the trees the fallback tried.
+
+    Returns
+    -------
+    BestRepair
+        The cheapest sequence found with its cost, whether it is exact, and a note on how.
+
+    Raises
+    ------
+    TypeError
+        `problem` is not a `RepairProblem`.
+
+    Examples
+    --------
     >>> from hyperarc.andor import generate
     >>> from hyperarc.repair import repair_problem
     >>> from hyperarc.synthetic import chain
@@ -334,6 +368,7 @@ def best_repair(
     >>> chosen.exact, chosen.found[1]
     (True, 4.0)
     """
+    check_type(problem, RepairProblem, "problem")
     if fixed is not None:
         sampled = best_sequence_among(problem, model, 1, fixed)
         return BestRepair(None if sampled is None else sampled[:2], True)
@@ -370,7 +405,48 @@ def plan_repair(
     `fixed` (a checked disassembly tree) restricts everything to the reassemblies after it.
     `max_states` guards the exact count and the exact best search; `sample` bounds the
     best-first fallback, whose trees tried `progress` hears.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`hyperarc.repair.repair_problem`).
+    model : CostModel, optional
+        The cost of operations and direction changes (default: count operations).
+    best : bool, optional
+        Find the cheapest repair instead of listing sequences.
+    limit : int, optional
+        How many sequences to list.
+    fixed : SolutionTree, optional
+        A checked disassembly tree: only the reassemblies after it.
+    max_states : int, optional
+        Bound of the exact count and of the exact best search.
+    sample : int, optional
+        How many of the cheapest disassembly trees the best-first fallback tries.
+    progress : callable, optional
+        Hears the trees the fallback tried.
+
+    Returns
+    -------
+    RepairReport
+        The count (or why it stopped), the listed or cheapest sequences and their costs.
+
+    Raises
+    ------
+    TypeError
+        `problem` is not a `RepairProblem`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = plan_repair(repair_problem(graph, "M"))  # replace the electrical box
+    >>> report.count, len(report.sequences)
+    (12, 10)
+    >>> plan_repair(repair_problem(graph, "M"), best=True).sequences[0][1]
+    6.0
     """
+    check_type(problem, RepairProblem, "problem")
     cases: tuple[ReassemblyCase, ...] | None
     count_limit = None
     if fixed is not None:

@@ -47,7 +47,7 @@ from itertools import islice
 from typing import Literal
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError, LimitExceeded
+from hyperarc.errors import InputError, LimitExceeded, check_type
 from hyperarc.model.assembly import Assembly, Attachment, bits
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.trees import SolutionTree, solution_trees
@@ -284,7 +284,36 @@ def repair_problem(
 
     Raises `InputError` naming the parameter `replace` or `spares` for an empty list, an
     empty or unknown name, or targets that make up the whole product.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The product's graph of assembly plans.
+    replace : str or iterable of str
+        The parts to replace: ``"M"``, ``"A,B"`` or ``["A", "B"]``.
+    spares : str or iterable of str, optional
+        Parts that may be replaced too if that makes the repair possible.
+
+    Returns
+    -------
+    RepairProblem
+        The graph with the targets and spares as part masks.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+    InputError
+        An empty or unknown part name, or targets that make up the whole product.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> repair_problem(graph, "M").targets == 1 << graph.assembly.part_index["M"]
+    True
     """
+    check_type(graph, AndOrGraph, "graph")
     assembly = graph.assembly
     targets = _part_list(assembly, replace, "replace")
     if targets == assembly.product:

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from hyperarc.andor.graph import AndOrGraph
-from hyperarc.errors import InputError, printable_line
+from hyperarc.errors import InputError, check_type, printable_line
 from hyperarc.limits import MAX_REPORT_PLANS, check_count
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.threads import unscrew_of
@@ -471,7 +471,50 @@ def assembly_report(
     with their steps, and the repair of `replace`. When the model came from the CAD file
     `cad_source`, its pictures (exploded view, one per step) replay the cheapest plan.
     `mesh_source`: the CAD file a native file names as its `source` (`source_views`): the
-    3D view draws its meshes; when it cannot, `AssemblyReport.viewer_warning` says why."""
+    3D view draws its meshes; when it cannot, `AssemblyReport.viewer_warning` says why.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The product's graph of assembly plans.
+    source : str, optional
+        The input's name, shown in the report.
+    plans : int, optional
+        How many of the cheapest plans to list.
+    cost : str or PlanCost, optional
+        The cost the plans are ranked by.
+    replace : str or iterable of str, optional
+        Parts to replace: adds the repair's view.
+    pictures : iterable of Picture, optional
+        Further pictures to include.
+    cad_source : str or Path, optional
+        The CAD file the model came from (replayed pictures).
+    full_names : bool, optional
+        Write subassemblies by their part names, never by symbols.
+    mesh_source : str or Path, optional
+        The CAD file a native file names as its ``source`` (the 3D view).
+
+    Returns
+    -------
+    AssemblyReport
+        What the page shows; `hyperarc.report.render_assembly_report` writes the HTML.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+    InputError
+        A bad `replace`, `cost` or `plans`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = assembly_report(graph, plans=2)
+    >>> report.counts["solution_trees"], len(report.plans)
+    (4, 2)
+    """
+    check_type(graph, AndOrGraph, "graph")
     check_count(plans, "plans", low=0, high=MAX_REPORT_PLANS)
     a = graph.assembly
     labels = part_labels(a.parts)

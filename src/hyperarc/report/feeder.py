@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from hyperarc.errors import check_type
 from hyperarc.limits import MAX_SAMPLES, check_count
 from hyperarc.manipulation.fences import Conveyor
 from hyperarc.manipulation.fences.feeder import FeederDesign, design_feeder
@@ -166,7 +167,47 @@ def feeder_report(
     seed: int = 0,
 ) -> FeederReport:
     """Design the feeder of `part` (`design_feeder`), simulate `samples` parts through it and
-    draw the pictures the page inlines. `fence_length=None` means ideal fences."""
+    draw the pictures the page inlines. `fence_length=None` means ideal fences.
+
+    Parameters
+    ----------
+    part : Part
+        The planar part (`hyperarc.load` of a part file).
+    source : str, optional
+        The input's name, shown in the report.
+    conveyor : Conveyor, optional
+        Belt and fence friction (default: `Conveyor()`).
+    fence_length : float, optional
+        Fence length in the part's units (None: ideal fences).
+    angles : int, optional
+        Candidate fence angles searched.
+    tolerance : float, optional
+        Angular tolerance of the goal (radians).
+    samples : int, optional
+        Parts simulated through the feeder.
+    seed : int, optional
+        Seed of the simulated parts.
+
+    Returns
+    -------
+    FeederReport
+        The design, the simulated outcome and the pictures.
+
+    Raises
+    ------
+    TypeError
+        `part` is not a `Part`.
+    NoDesign
+        No fence sequence aligns the part.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> report = feeder_report(hyperarc.load(hyperarc.example("rectangle.yaml")), samples=10)
+    >>> len(report.fences), [round(d, 1) for d in report.final_deg]
+    (2, [72.7, 72.7])
+    """
+    check_type(part, Part, "part")
     check_count(samples, "samples", high=MAX_SAMPLES)  # before the design search, not after
     design = design_feeder(
         part, conveyor, fence_length=fence_length, angles=angles, tolerance=tolerance

@@ -17,7 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from hyperarc.errors import check_integer
+from hyperarc.andor.graph import AndOrGraph
+from hyperarc.errors import check_integer, check_type
 from hyperarc.limits import MAX_RUNS  # the most runs one call takes (docs/limits.md)
 from hyperarc.schedule.batched import andor_operations, tree_operations
 from hyperarc.schedule.online import STRATEGIES, ScheduleSetup
@@ -195,7 +196,46 @@ def schedule_report(
     """`hyperarc schedule` as one call: the plans (`ScheduleSetup.of`), the greedy Monte
     Carlo (`monte_carlo`) and, for a product of at most `MAX_EXACT_PARTS` parts whose process
     has at most `max_states` states (0: none), each strategy's optimal policy under random
-    order (`optimal_strategies`)."""
+    order (`optimal_strategies`).
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The product's graph of assembly plans.
+    fixture_slots : int, optional
+        Places at the workstation for subassemblies waiting for a partner.
+    runs : int, optional
+        Monte Carlo runs (random orders in which the parts arrive).
+    seed : int, optional
+        Seed of the random presentations (same seed, same figures).
+    max_states : int, optional
+        Bound of the exact optimal-policy computation (0: skip it).
+    client : dask.distributed.Client, optional
+        Run the Monte Carlo chunks on this cluster.
+    progress : callable, optional
+        ``progress(done, total)`` over the chunks.
+
+    Returns
+    -------
+    ScheduleReport
+        Per-run operation counts and each strategy's statistics (and the optimal policies).
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`.
+    ParameterError
+        A count out of its range (`hyperarc.limits`).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = schedule_report(graph, runs=200, seed=0)
+    >>> [(s.name, round(s.mean_operations, 2)) for s in report.strategies][:3]
+    [('fixed', 7.99), ('precedence', 7.99), ('andor', 6.44)]
+    """
+    check_type(graph, AndOrGraph, "graph")
     check_integer(max_states, "max_states", low=0, high=MAX_RUNS)
     setup = ScheduleSetup.of(graph, fixture_slots)
     n = graph.assembly.n_parts

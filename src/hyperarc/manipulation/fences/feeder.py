@@ -42,7 +42,7 @@ import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
 from hyperarc.configmap.search import CodeSetState, SearchResult, breadth_first_plan, set_key
-from hyperarc.errors import HyperarcError, InputError, check_integer
+from hyperarc.errors import HyperarcError, InputError, check_integer, check_type
 from hyperarc.manipulation.fences.conveyor import (
     SIDES,
     Conveyor,
@@ -188,7 +188,52 @@ def design_feeder(
     The search's states are `hyperarc.configmap.search.CodeSetState`: the possible
     orientations (``set``, a `CircleSet`), the hull edges that may lie flush against the last
     fence (``codes``) and that fence's side (``context``; the next fence is on the other side).
+
+    Parameters
+    ----------
+    part : Part
+        The planar part.
+    conveyor : Conveyor, optional
+        Belt and fence friction (default: `Conveyor()`).
+    fence_length : float, optional
+        Fence length in the part's units (None: ideal fences).
+    angles : int, optional
+        Candidate fence angles.
+    tolerance : float, optional
+        Angular tolerance of the goal (radians).
+    max_fences : int, optional
+        Longest fence sequence searched.
+    max_nodes : int, optional
+        Bound of the search's nodes (None: bounded by its work).
+    exclusion : float, optional
+        Width excluded around unstable orientations (radians).
+    cells : int, optional
+        Resolution of the push functions.
+    grouping : bool, optional
+        Group equivalent candidate angles.
+    pruning : {"code set", "exact"}, optional
+        The seed's pruning rule, or prune only repeated sets.
+
+    Returns
+    -------
+    FeederDesign
+        The fences, the promised final orientation and the search's states.
+
+    Raises
+    ------
+    TypeError
+        `part` is not a `Part`.
+    NoDesign
+        No sequence of at most `max_fences` fences reaches the goal.
+
+    Examples
+    --------
+    >>> import hyperarc, math
+    >>> design = design_feeder(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> len(design.fences), [round(math.degrees(a), 1) for a in design.final_orientation]
+    (2, [72.7, 72.7])
     """
+    check_type(part, Part, "part")
     started = time.perf_counter()
     conveyor = conveyor or Conveyor()
     conveyor.check()

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
+from hyperarc.errors import check_type
 from hyperarc.limits import MAX_SAMPLES, check_count
 from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
 from hyperarc.manipulation.fences.feeder import FeederDesign
@@ -222,7 +223,44 @@ def check_feeder(
     A sample counts as inside only if it stays in the design's set after every fence and ends
     in ``final_orientation``. Inputs the design excludes (near the first fence's unstable
     orientations) are simulated but counted under ``excluded`` only.
+
+    Parameters
+    ----------
+    design : FeederDesign
+        The feeder (`design_feeder`).
+    samples : int, optional
+        Parts simulated.
+    seed : int, optional
+        Seed of their random initial orientations and supports.
+    tolerance : float, optional
+        Slack (radians) when comparing with the promised bands.
+    step : float, optional
+        Integration step of the push simulation.
+    keep_misses : int, optional
+        How many misses to keep for the report.
+    thetas : numpy.ndarray, optional
+        Initial orientations to simulate instead of random ones.
+
+    Returns
+    -------
+    Containment
+        How many samples ended inside, outside and excluded.
+
+    Raises
+    ------
+    TypeError
+        `design` is not a `FeederDesign`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.manipulation.fences.feeder import design_feeder
+    >>> design = design_feeder(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> result = check_feeder(design, samples=20, seed=0)
+    >>> result.inside, result.outside
+    (20, 0)
     """
+    check_type(design, FeederDesign, "design")
     part = design.part
     if not design.fences:
         # Aligned by symmetry alone (its period is within the tolerance): nothing to push.

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from hyperarc.configmap.bounding import CircleSet
 from hyperarc.configmap.search import CodeSetState, breadth_first_plan
+from hyperarc.errors import check_type
 from hyperarc.manipulation.geometry import Part
 from hyperarc.manipulation.grasp.steps import (
     ANGLE_TOLERANCE,
@@ -121,7 +122,36 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
     the code set of stable orientations reached; nodes already reached at a shorter depth are
     pruned; the goal is a single code. Raises ``ValueError`` when no plan exists within
     `max_length` actions.
+
+    Parameters
+    ----------
+    part : Part
+        The planar part.
+    action : {"squeeze", "push-grasp"}, optional
+        The gripper's action.
+    max_length : int, optional
+        Longest plan searched.
+
+    Returns
+    -------
+    OrientingPlan
+        The gripper rotations before each action and the promised orientation.
+
+    Raises
+    ------
+    TypeError
+        `part` is not a `Part`.
+    ValueError
+        No plan within `max_length` actions.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> plan = orienting_plan(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> len(plan.rotations), plan.final_orientation
+    (2, 1.5707963267948966)
     """
+    check_type(part, Part, "part")
     f = action_function(part, action)
     everything = frozenset(range(f.size))
     if f.size == 1:

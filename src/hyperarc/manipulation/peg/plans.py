@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from hyperarc.configmap.bounding import IntervalSet
 from hyperarc.configmap.search import CodeSetState, breadth_first_plan
-from hyperarc.errors import ParameterError, check_integer
+from hyperarc.errors import ParameterError, check_integer, check_type
 from hyperarc.manipulation.peg.maps import (
     PegMap,
     ends,
@@ -123,7 +123,39 @@ def plan_insertion(
     the single move or pair with the widest guaranteed range. `progress` hears
     ``(maps built, maps)`` while the two maps of each candidate (first move, later move) are
     built, which is most of the time.
+
+    Parameters
+    ----------
+    setup : PegSetup
+        Peg, hole and workspace.
+    candidates : sequence of CompliantMove
+        The moves the plan may use (`candidate_moves`).
+    max_moves : int, optional
+        Longest sequence searched.
+    progress : callable, optional
+        ``progress(maps built, maps)``.
+
+    Returns
+    -------
+    InsertionPlan
+        The moves and the ranges of x0 they insert from.
+
+    Raises
+    ------
+    TypeError
+        `setup` is not a `PegSetup`.
+    ParameterError
+        No candidates, or `max_moves` below 1.
+
+    Examples
+    --------
+    >>> import math
+    >>> moves = candidate_moves([-10, 0, 10], [1.0], cone=math.radians(10))
+    >>> plan = plan_insertion(PegSetup(), moves, 2)
+    >>> len(plan.moves), [tuple(round(x, 3) for x in r) for r in plan.inserted_from]
+    (1, [(-0.324, 0.324)])
     """
+    check_type(setup, PegSetup, "setup")
     if not candidates:
         raise ParameterError("candidates", "expected at least one candidate move")
     check_integer(max_moves, "max_moves", low=1)
