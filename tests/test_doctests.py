@@ -12,11 +12,8 @@ import pytest
 import hyperarc
 
 # The walk yields the subpackages and modules, not the package itself.
-MODULES = ["hyperarc"] + sorted(
-    info.name
-    for info in pkgutil.walk_packages(hyperarc.__path__, prefix="hyperarc.", onerror=print)
-    if not info.name.endswith("__main__")
-)
+_WALKED = pkgutil.walk_packages(hyperarc.__path__, prefix="hyperarc.", onerror=print)
+MODULES = ["hyperarc", *sorted(i.name for i in _WALKED if not i.name.endswith("__main__"))]
 
 #: Modules whose examples take more than a few seconds (the feeder report draws its pictures).
 SLOW = {"hyperarc.report.feeder"}
