@@ -82,3 +82,46 @@ def screwed_cover() -> tuple[Body, ...]:
     ball = trimesh.creation.icosphere(subdivisions=3, radius=0.5)
     ball.apply_translation((4, 2, 5.5))
     return (Body("a", block), Body("b", cover), Body("c", screw), Body("d", ball))
+
+
+def _plates_with_hole(radius: float, thickness: float = 1.0) -> tuple[trimesh.Trimesh, ...]:
+    """Two plates stacked (z 0..t, t..2t) with a coaxial hole of `radius` at the origin."""
+    hole = _at(trimesh.creation.cylinder(radius=radius, height=20, sections=48), 0, 0, 0)
+    return tuple(
+        trimesh.boolean.difference(
+            [_box((-6, -3, k * thickness), (6, 3, (k + 1) * thickness)), hole], engine="manifold"
+        )
+        for k in range(2)
+    )
+
+
+def pinned_plates() -> tuple[Body, ...]:
+    """Two plates located by a dowel pin (radius 0.5, 4 long: 4 diameters) in coaxial bores
+    through both, its ends sticking out 1 on each side; anonymous names."""
+    lower, upper = _plates_with_hole(0.5)
+    pin = _at(trimesh.creation.cylinder(radius=0.5, height=4.0, sections=48), 0, 0, 1.0)
+    return (Body("part_1", lower), Body("part_2", upper), Body("part_3", pin))
+
+
+def _round_head(z: float) -> trimesh.Trimesh:
+    return _at(trimesh.creation.cylinder(radius=1.5, height=0.6, sections=48), 0, 0, z)
+
+
+def set_rivet() -> tuple[Body, ...]:
+    """Two plates joined by a set rivet: a shank through both with a round head on each end
+    (the formed tail is a head too); anonymous names."""
+    lower, upper = _plates_with_hole(0.8)
+    shank = _at(trimesh.creation.cylinder(radius=0.8, height=2.2, sections=48), 0, 0, 1.0)
+    rivet = trimesh.boolean.union([shank, _round_head(2.3), _round_head(-0.3)], engine="manifold")
+    return (Body("part_1", lower), Body("part_2", upper), Body("part_3", rivet))
+
+
+def unset_rivet(sections: int = 48) -> tuple[Body, ...]:
+    """Two plates with a rivet before setting: a round head on top, the tail sticking out
+    1.2 below the lower plate with nothing on it. `sections=6` makes the head a hexagon: a
+    bolt whose nut is missing, not a rivet."""
+    lower, upper = _plates_with_hole(0.8)
+    shank = _at(trimesh.creation.cylinder(radius=0.8, height=3.2, sections=48), 0, 0, 0.4)
+    head = _at(trimesh.creation.cylinder(radius=1.5, height=0.6, sections=sections), 0, 0, 2.3)
+    rivet = trimesh.boolean.union([shank, head], engine="manifold")
+    return (Body("part_1", lower), Body("part_2", upper), Body("part_3", rivet))

@@ -21,8 +21,11 @@ Shape tests work on surface samples in the body's own frame. An elongated body (
 rod) has one principal axis of inertia whose moment differs from the two equal others; a
 *head* is a short stretch at one end of it much wider than the shank. A ring (one through
 hole: Euler number 0) is coaxial with a cylinder when the cylinder's axis runs through the
-hole; it is a nut when its rim is polygonal and a washer when it is round. A ball is a body
-whose samples all lie at one distance from its centre.
+hole; it is a nut when its rim is a hexagon (or its bore a modelled thread) and a washer
+when it is round. A ball is a body whose samples all lie at one distance from its centre. A
+pin is a straight headless solid cylinder in coaxial bores of two or more parts; a rivet a
+headed one through two or more plates, set (headed on both ends) or with a round head and a
+free tail (`_pins_and_rivets`).
 
 A *modelled* thread (`helix_of`) is a helical surface: the distance of its surface from the
 axis is a periodic function of ``t / pitch - angle / 2 pi`` (``t`` along the axis), so the
@@ -76,11 +79,22 @@ ELONGATED = 0.6
 #: length.
 HEAD_RATIO, HEAD_SHARE = 1.3, 0.4
 #: A rim whose narrowest angular sector reaches less than this share of its widest is
-#: polygonal (a nut); otherwise round (a washer).
-ROUND_RIM = 0.95
+#: polygonal; otherwise round (a washer). A nut's rim is a hexagon (cos 30 = 0.87) or an
+#: octagon (0.92): at least `HEX_RIM`. A square block around a shaft (0.71: a housing with a
+#: bore) is no nut unless its name or a modelled thread says so.
+ROUND_RIM, HEX_RIM = 0.95, 0.8
 #: A nut is at most this long along its axis, in outer diameters, and its outer radius at
 #: most this many times the shank's (an M8 nut's corners: 1.8; a wide washer: 3).
 SQUAT, WIDE = 1.0, 3.5
+#: A pin is at least this many diameters long (ISO 2338 dowels: 2.5 to 10), straight (its
+#: radius within this ratio along the shank, the ends' chamfers aside) and sits in coaxial
+#: bores of at least two parts.
+PIN_SLENDER, STRAIGHT = 2.5, 1.1
+#: A bore around a shank: samples of the other part within these multiples of the shank's
+#: radius from its axis cover at least this many of 24 sectors around it.
+BORE_REACH, BORE_SECTORS = (0.8, 1.25), 20
+#: A rivet's free tail sticks out at least this many shank radii past the parts it joins.
+TAIL = 0.5
 #: Axes within this cosine are parallel; a direction within it names the axis.
 PARALLEL = 0.995
 _SAMPLES = 3000
@@ -139,6 +153,9 @@ class Shape:
     head: int  # +1 / -1: the head is at the +axis / -axis end; 0: no head
     head_ratio: float
     size: float  # bounding-box diagonal
+    heads: int = 0  # ends with a head: 2 for a set rivet (its formed tail is a head too)
+    head_round: bool = False  # the (first) head's rim is round, not a hexagon
+    straight: bool = False  # the radius is the same along the shank (a pin, a plain rod)
 
 
 def shape_of(body: Body, *, seed: int = 0) -> Shape:
@@ -169,13 +186,26 @@ def shape_of(body: Body, *, seed: int = 0) -> Shape:
         index = np.clip(np.digitize(t, bins) - 1, 0, 19)
         profile = np.array([r[index == k].max() if (index == k).any() else 0.0 for k in range(20)])
         shank = float(np.median(profile[profile > 0]))
+        ends = []
         for sign, stretch in ((-1, profile), (1, profile[::-1])):
             wide = 0
             while wide < len(stretch) and stretch[wide] > HEAD_RATIO * shank:
                 wide += 1
             if 0 < wide <= HEAD_SHARE * len(stretch):
-                head, head_ratio = sign, float(stretch[:wide].max() / shank)
-                break
+                ends.append((sign, wide, float(stretch[:wide].max() / shank)))
+        heads = len(ends)
+        head_round = False
+        if ends:
+            head, wide, head_ratio = ends[0]
+            in_head = index < wide if head < 0 else index >= 20 - wide
+            head_round = _rim_roundness(points[in_head], centre, axis) >= ROUND_RIM
+        # Straight: the middle of the profile (ends left out: chamfers) within STRAIGHT.
+        middle = profile[2:18][profile[2:18] > 0]
+        straight = bool(len(middle)) and float(middle.max()) <= STRAIGHT * float(middle.min())
+        return Shape(
+            centre, axis, ring, ball, length, shank, head, head_ratio, size,
+            heads, head_round, straight,
+        )  # fmt: skip
     return Shape(centre, axis, ring, ball, length, shank, head, head_ratio, size)
 
 
@@ -401,19 +431,114 @@ def recognise(
                 )
             if name not in found and _squat(samples[name], shape.centre, axis, cylinder.shank):
                 roundness = _rim_roundness(samples[name], shape.centre, axis)
-                kind = "washer" if roundness >= ROUND_RIM and helix is None else "nut"
                 rim = "round" if roundness >= ROUND_RIM else "polygonal"
-                found[name] = Fastener(
-                    name,
-                    kind,
-                    f"shape: a ring around {other}'s axis, {rim} rim ({roundness:.2f}){modelled}",
-                )
+                if helix is not None or HEX_RIM <= roundness < ROUND_RIM:
+                    kind: str | None = "nut"
+                else:  # round: a washer; square or stranger: a block with a bore
+                    kind = "washer" if roundness >= ROUND_RIM else None
+                if kind is not None:
+                    found[name] = Fastener(
+                        name,
+                        kind,
+                        f"shape: a ring around {other}'s axis, {rim} rim ({roundness:.2f})"
+                        f"{modelled}",
+                    )
             if name in found:
                 rings_on[name] = (other, axis, helix)
             break
+    _pins_and_rivets(by_name, found, shapes, touching, rings_on)
     threads = _threads(by_name, found, shapes, samples, touching, rings_on, directions)
     ordered = tuple(found[b.name] for b in bodies if b.name in found)
     return Recognition(ordered, threads)
+
+
+def _bores(shank: Shape, body: Body) -> bool:
+    """`body` has a bore around `shank` (an elongated body): its surface within
+    `BORE_REACH` shank radii of the axis, alongside the shank, all around it."""
+    assert shank.axis is not None
+    reach = BORE_REACH[1] * shank.shank
+    points, _, t = _near_axis(body, shank.centre, shank.axis, reach, seed=3)
+    rel = points - shank.centre
+    radius = np.linalg.norm(rel - np.outer(t, shank.axis), axis=1)
+    wall = (radius >= BORE_REACH[0] * shank.shank) & (np.abs(t) <= shank.length / 2)
+    if wall.sum() < BORE_SECTORS:
+        return False
+    helper = np.eye(3)[int(np.argmin(np.abs(shank.axis)))]
+    e1 = np.cross(shank.axis, helper)
+    e1 /= np.linalg.norm(e1)
+    angle = np.arctan2(rel[wall] @ np.cross(shank.axis, e1), rel[wall] @ e1)
+    sectors = np.unique(((angle + np.pi) / (2 * np.pi) * 24).astype(int) % 24)
+    return len(sectors) >= BORE_SECTORS
+
+
+def _pins_and_rivets(
+    bodies: dict[str, Body],
+    found: dict[str, Fastener],
+    shapes: dict[str, Shape],
+    touching: dict[str, set[str]],
+    rings_on: dict[str, tuple[str, np.ndarray, Helix | None]],
+) -> None:
+    """Pins and rivets by shape, in `found` (module docstring of the rules' constants).
+
+    A *pin*: a straight headless solid cylinder (no through hole) at least `PIN_SLENDER`
+    diameters long in coaxial bores of two or more parts. A *rivet*: a cylinder with a head
+    through bores of two or more parts (the plates it joins), either set (a head on both
+    ends: the formed tail) or with a round head and a free tail sticking out past the
+    plates with nothing on it.
+    Cylinders that carry a nut are bolts, studs or threaded rods, never pins or rivets.
+    """
+    carrying = {cylinder for cylinder, _, _ in rings_on.values()}
+    for name, shape in shapes.items():
+        if shape.axis is None or name in carrying:
+            continue
+        current = found.get(name)
+        if current is not None and not (
+            current.kind == "bolt" and current.reason.startswith("shape")
+        ):
+            continue  # named fasteners are what their names say
+        # A pin is solid: a tube around something (a pen's barrel) is no pin.
+        pin = current is None and not shape.head and shape.straight and not shape.ring
+        pin = pin and shape.length >= PIN_SLENDER * 2 * shape.shank
+        if not pin and current is None:
+            continue
+        others = [o for o in sorted(touching.get(name, ())) if o not in found or o in carrying]
+        bored = [o for o in others if _bores(shape, bodies[o])]
+        if len(bored) < 2:
+            continue
+        through = ", ".join(bored)
+        if pin:
+            slender = shape.length / (2 * shape.shank)
+            found[name] = Fastener(
+                name,
+                "pin",
+                f"shape: a straight cylinder {slender:.1f} diameters long, no head, "
+                f"in coaxial bores of {through}",
+            )
+        elif shape.heads == 2:
+            found[name] = Fastener(
+                name, "rivet", f"shape: a cylinder with a head on both ends through {through}"
+            )
+        elif shape.head_round and _free_tail(shape, bodies[name], [bodies[o] for o in bored]):
+            found[name] = Fastener(
+                name,
+                "rivet",
+                f"shape: a cylinder with a round head through {through}, its tail free",
+            )
+
+
+def _free_tail(shape: Shape, body: Body, plates: list[Body]) -> bool:
+    """The end opposite the head sticks out at least `TAIL` shank radii past every plate."""
+    assert shape.axis is not None
+    tail = -shape.head * shape.axis
+    reach = 2 * shape.shank
+    tip = float(
+        np.max((_near_axis(body, shape.centre, shape.axis, reach, 4)[0] - shape.centre) @ tail)
+    )
+    far = max(
+        float(np.max((points - shape.centre) @ tail, initial=-np.inf))
+        for points, _, _ in (_near_axis(p, shape.centre, shape.axis, reach, 5) for p in plates)
+    )
+    return tip - far >= TAIL * shape.shank
 
 
 def _classify(name: str, shape: Shape, model_size: float) -> Fastener | None:
@@ -687,7 +812,9 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
 
     A part is trapped when it is blocked along every direction and the parts it touches
     and hits form, with it, a subassembly that has no feasible split (`explain_node`);
-    trapped sets that share parts merge while the union still has no split.
+    trapped sets that share parts merge while the union still has no split. A set with a
+    part that a permanent attachment holds (a set rivet between its plates) is none: the
+    attachment already says the parts stay together.
     """
     from hyperarc.andor.explain import explain_node
     from hyperarc.model.assembly import bits
@@ -697,6 +824,10 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
 
     found: list[int] = []
     nd = len(assembly.directions)
+    riveted = 0  # parts a permanent attachment holds: they stay together anyway
+    for p, joined in enumerate(assembly.permanent_neighbours):
+        if joined:
+            riveted |= 1 << p
     for p in range(assembly.n_parts):
         if any(assembly.hits[d][p] == 0 for d in range(nd)):
             continue
@@ -705,7 +836,7 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
             near |= assembly.hits[d][p]
         near &= assembly.contact_neighbours[p]
         mask = near | 1 << p
-        if near and no_split(mask):
+        if near and not mask & riveted and no_split(mask):
             found.append(mask)
     merged: list[int] = []
     for mask in found:
