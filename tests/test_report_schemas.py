@@ -56,7 +56,9 @@ def test_json_output_validates_against_its_schema(
 
 
 def test_every_command_schema_is_checked_on_a_run() -> None:
-    checked = {name for name, _, _ in RUNS}
+    from tests.cad.test_cad_schemas import CHECKED as CAD_CHECKED  # import, verify
+
+    checked = {name for name, _, _ in RUNS} | CAD_CHECKED
     assert set(SCHEMAS) - {"assembly-file"} <= checked
 
 

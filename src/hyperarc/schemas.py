@@ -23,6 +23,8 @@ SCHEMAS: dict[str, str] = {
     "plans": "hyperarc.plans.graph_reports:PLANS_SCHEMA",
     "explain": "hyperarc.plans.graph_reports:EXPLAIN_SCHEMA",
     "repair": "hyperarc.repair.plan:REPAIR_SCHEMA",
+    "import": "hyperarc.cad.commands:IMPORT_SCHEMA",
+    "verify": "hyperarc.cad.commands:VERIFY_SCHEMA",
 }
 
 

@@ -46,7 +46,6 @@ ReversibleOpt = Annotated[
 EXIT_NOTHING_FOUND = 1
 
 
-
 def open_product(file: Path, contacts: Path | None = None) -> Assembly:
     """Read FILE (a CAD file, or any product `hyperarc.load_assembly` reads), with contacts.
 
@@ -72,12 +71,8 @@ def open_cad(
     timeout: float | None = None,
     memory_limit_mb: int | None = None,
 ) -> CadModel:
-    """Import a CAD file for a command, printing each warning (open bodies) as one line, with
-    a progress line per stage on a terminal. `timeout` and `memory_limit_mb` bound a STEP
-    file's conversion (None: the library's defaults)."""
-    import warnings
-
-    from hyperarc.cad.bodies import CadWarning
+    """Import a CAD file for a command (`cad_console`). `timeout` and `memory_limit_mb`
+    bound a STEP file's conversion (None: the library's defaults)."""
     from hyperarc.cad.model import import_cad
 
     limits: dict[str, Any] = {}
@@ -85,16 +80,26 @@ def open_cad(
         limits["timeout"] = timeout
     if memory_limit_mb is not None:
         limits["memory_limit_mb"] = memory_limit_mb
-    with (
-        warnings.catch_warnings(record=True) as caught,
-        terminal_stages(file.name) as stages,
-    ):
+    with cad_console(file.name) as stages:
+        return import_cad(file, options, use_cache=use_cache, stages=stages, **limits)
+
+
+@contextmanager
+def cad_console(label: str) -> Iterator[StageProgress | None]:
+    """While a library call imports a CAD model: a progress line per stage on a terminal
+    (`terminal_stages`), and each of its warnings (open bodies, contacts) printed as one
+    line afterwards."""
+    import warnings
+
+    from hyperarc.cad.bodies import CadWarning
+
+    with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CadWarning)
-        model = import_cad(file, options, use_cache=use_cache, stages=stages, **limits)
-    for warning in caught:
+        with terminal_stages(label) as stages:
+            yield stages
+    for warning in caught:  # after a finished import (an error line says enough)
         if issubclass(warning.category, CadWarning):
             print_warning(warning.message)
-    return model
 
 
 @contextmanager
@@ -289,9 +294,11 @@ __all__ = [
     "JsonOpt",
     "ReversibleOpt",
     "build_graph",
+    "cad_console",
     "flag_of",
     "generation_progress",
     "json_degrees",
+    "json_text",
     "open_cad",
     "open_product",
     "print_json",

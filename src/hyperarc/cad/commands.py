@@ -1,0 +1,401 @@
+"""The CAD commands as library calls: `import_to_native` (a CAD model -> a native assembly
+file, ``hyperarc import``) and `verify_cad` (a plan replayed on the meshes, ``hyperarc
+verify``), each returning a report that owns its JSON document, its schema and its text.
+
+The options are checked here, before the (long) import: the import options by
+`import_options` (`ImportOptions.checked`), the fastener mode, the group texts and the
+output file's suffix.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from hyperarc.docschema import (
+    BOOLEAN,
+    COUNT,
+    STRING,
+    STRINGS,
+    array,
+    document,
+    nullable,
+    obj,
+)
+from hyperarc.errors import InputError
+
+if TYPE_CHECKING:
+    from hyperarc.cad.fasteners import FastenedImport
+    from hyperarc.cad.model import CadModel, ImportOptions
+    from hyperarc.cad.replay import CadReplay
+    from hyperarc.model.assembly import Assembly
+    from hyperarc.progress import StageProgress
+
+#: Suffixes of the native file an import writes.
+NATIVE_OUT_SUFFIXES = (".yaml", ".yml")
+
+Vectors = tuple[tuple[float, float, float], ...]
+
+
+def parse_directions(text: str) -> int | str | Vectors:
+    """``auto``, ``6``, ``14``, ``26``, or vectors ``"1,1,0; 0,1,1"`` (semicolon between).
+
+    >>> parse_directions("14"), parse_directions("1,0,0; 0 1 1")
+    (14, ((1.0, 0.0, 0.0), (0.0, 1.0, 1.0)))
+    """
+    text = text.strip()
+    if text == "auto":
+        return text
+    if text in {"6", "14", "26"}:
+        return int(text)
+    vectors = []
+    for k, chunk in enumerate(text.split(";"), 1):
+        parts = [p for p in chunk.replace(" ", ",").split(",") if p]
+        try:
+            values = tuple(float(p) for p in parts)
+        except ValueError:
+            values = ()
+        if len(values) != 3:
+            raise InputError(
+                None,
+                None,
+                f"expected auto, 6, 14, 26 or vectors like '1,1,0;0,1,1', got '{chunk.strip()}' "
+                f"as vector {k}",
+                parameter="directions",
+            )
+        vectors.append(values)
+    return tuple(vectors)  # type: ignore[return-value]
+
+
+def import_options(
+    *,
+    tolerance: float | None = None,
+    directions: str = "auto",
+    split: str = "auto",
+    drop_small: float = 0.0,
+    all_in_contact: bool = False,
+    deflection: float | None = None,
+) -> ImportOptions:
+    """The checked `ImportOptions` of these values, `directions` as text
+    (`parse_directions`); None: the library's default.
+
+    >>> import_options(directions="6").directions
+    6
+    """
+    from hyperarc.cad.model import ImportOptions
+
+    extra: dict[str, Any] = {}
+    if tolerance is not None:
+        extra["tolerance"] = tolerance
+    if deflection is not None:
+        extra["deflection"] = deflection
+    return ImportOptions(
+        directions=parse_directions(directions),
+        split=split,  # type: ignore[arg-type]
+        drop_small=drop_small,
+        all_in_contact=all_in_contact,
+        **extra,
+    ).checked()
+
+
+def _source_from(file: Path, out: Path) -> str:
+    """The CAD file as the native file `out` names it: relative to `out`'s folder (the
+    pair can move together), absolute when no relative path exists (another drive)."""
+    try:
+        return Path(os.path.relpath(file.resolve(), out.resolve().parent)).as_posix()
+    except ValueError:
+        return str(file.resolve())
+
+
+@dataclass(frozen=True)
+class ImportReport:
+    """A CAD model imported and written as a native file: the derived model, what the
+    fastener recognition added (`fastened`), the assembly as the file reads back, and
+    where it went."""
+
+    file: str
+    out: str
+    model: CadModel
+    fastened: FastenedImport
+    assembly: Assembly
+
+    def as_dict(self) -> dict[str, Any]:
+        """The import's summary as a JSON document (`IMPORT_SCHEMA`)."""
+        model, fastened = self.model, self.fastened
+        kinds: dict[str, int] = {}
+        for f in fastened.recognition.fasteners:
+            kinds[f.kind] = kinds.get(f.kind, 0) + 1
+        return {
+            "file": self.file,
+            "parts": self.assembly.n_parts,
+            "cached": model.cached,
+            "seconds": None if model.cached else round(model.seconds, 3),
+            "dropped": len(model.dropped),
+            "contacts": len(model.contacts),
+            "overlapping": len(model.overlaps),
+            "directions": len(self.assembly.directions),
+            "blocking_pairs": sum(
+                len(hits) for rows in model.blocking.values() for hits in rows.values()
+            ),
+            "tolerance": model.length,
+            "fasteners": kinds,
+            "fastener_mode": fastened.mode,
+            "threads": len(fastened.recognition.threads),
+            "groups": list(fastened.groups),
+            "gravity": fastened.gravity,
+            "gravity_reason": fastened.gravity_reason,
+            "sweep_freed": [
+                {"first": a, "second": b, "direction": d} for a, b, d in model.disagreements
+            ],
+            "written": self.out,
+        }
+
+    def text(self) -> str:
+        doc = self.as_dict()
+        how = "from the cache" if doc["cached"] else f"in {self.model.seconds:.2f} s"
+        lines = [f"{self.file}: {doc['parts']} parts, derived {how}"]
+        if doc["dropped"]:
+            lines.append(f"  left out        {doc['dropped']} small bodies")
+        overlaps = f" ({doc['overlapping']} overlapping)" if doc["overlapping"] else ""
+        found = (
+            ", ".join(f"{n} {k}{'s' if n > 1 else ''}" for k, n in doc["fasteners"].items())
+            or "none"
+        )
+        lines += [
+            f"  contacts        {doc['contacts']}{overlaps}",
+            f"  directions      {doc['directions']}",
+            f"  blocking pairs  {doc['blocking_pairs']} (listed directions; opposites implied)",
+            f"  tolerance       {doc['tolerance']:.4g} file units",
+            f"  fasteners       {found} ({doc['fastener_mode']}; threads {doc['threads']})",
+        ]
+        if doc["groups"]:
+            lines.append(f"  groups          {', '.join(doc['groups'])}")
+        gravity = doc["gravity"] or f"none ({doc['gravity_reason']})"
+        lines.append(f"  gravity         {gravity}")
+        if doc["sweep_freed"]:
+            lines.append(
+                f"  sweep freed     {len(doc['sweep_freed'])} locally blocked verdicts "
+                "(normals said blocked, the swept motion is clear):"
+            )
+            lines += [
+                f"    {d['first']} leaving {d['second']} along {d['direction']}"
+                for d in doc["sweep_freed"]
+            ]
+        lines.append(f"  written         {self.out}")
+        return "\n".join(lines)
+
+
+def import_to_native(
+    file: str | os.PathLike[str],
+    out: str | os.PathLike[str],
+    options: ImportOptions | None = None,
+    *,
+    fasteners: str = "keep",
+    groups: Iterable[str] = (),
+    use_cache: bool = True,
+    timeout: float | None = None,
+    memory_limit_mb: int | None = None,
+    stages: StageProgress | None = None,
+) -> ImportReport:
+    """Derive contacts, free lists and blocking from the CAD model `file`, recognise its
+    fasteners (`fasteners`: keep, attach or off), add the `groups` (``NAME=PART,...``
+    texts, globs allowed) and write the native file `out` (.yaml; written whole or not at
+    all). `timeout` and `memory_limit_mb` bound a STEP file's conversion (None: the
+    library's defaults); `stages` hears each stage of the import."""
+    from hyperarc.cad.document import native_text
+    from hyperarc.cad.fasteners import FASTENER_MODES, fasten_cad, parse_group
+    from hyperarc.cad.model import import_cad
+    from hyperarc.fileio.output import write_text_atomically
+    from hyperarc.readwrite import assembly_from_document
+
+    file, out = Path(file), Path(out)
+    if out.suffix.lower() not in NATIVE_OUT_SUFFIXES:
+        raise InputError(str(out), None, "expected a .yaml or .yml file name")
+    declared = dict(parse_group(text) for text in groups)
+    if fasteners not in FASTENER_MODES:  # before the (long) import, as every value
+        raise InputError(
+            None,
+            None,
+            f"expected one of {', '.join(FASTENER_MODES)}, got {fasteners}",
+            parameter="fasteners",
+        )
+    limits: dict[str, Any] = {}
+    if timeout is not None:
+        limits["timeout"] = timeout
+    if memory_limit_mb is not None:
+        limits["memory_limit_mb"] = memory_limit_mb
+    model = import_cad(file, options, use_cache=use_cache, stages=stages, **limits)
+    fastened = fasten_cad(str(file), model, fasteners=fasteners, groups=declared)  # type: ignore[arg-type]
+    assembly = assembly_from_document(fastened.document, source=str(file))  # reads back
+    write_text_atomically(out, native_text(model, fastened, _source_from(file, out)))
+    return ImportReport(str(file), str(out), model, fastened, assembly)
+
+
+@dataclass(frozen=True)
+class VerifyReport:
+    """A plan replayed on a CAD model's meshes (`cad.replay.replay_cad`)."""
+
+    done: CadReplay
+
+    @property
+    def plan(self) -> str:
+        from hyperarc.plans.trees import format_tree
+
+        return format_tree(self.done.graph, self.done.tree)
+
+    @property
+    def clear(self) -> bool:
+        return self.done.replay.clear
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON document of ``verify --json`` (`VERIFY_SCHEMA`)."""
+        replay = self.done.replay
+        return {
+            "plan": self.plan,
+            "clear": replay.clear,
+            "steps": [
+                {
+                    "step": s.step,
+                    "task": s.task,
+                    "moving": list(s.moving),
+                    "base": list(s.base),
+                    "clear": s.clear,
+                    "direction": s.direction,
+                    "unscrew": s.unscrew or None,
+                    "checks": [{"direction": c.direction, "hits": list(c.hits)} for c in s.checks],
+                }
+                for s in replay.steps
+            ],
+        }
+
+    def text(self, *, full_names: bool = False, pictures: str | None = None) -> str:
+        """One table per step: the verdict, both sides, and each direction's sweep; names
+        rewritten field by field (a part name may hold ':', so never the whole line).
+        `pictures`: the line saying where the pictures went, if they were drawn."""
+        from hyperarc.plans.graph_reports import named_text
+        from hyperarc.plans.labels import subassembly_names
+
+        names = subassembly_names(self.done.graph.assembly, full_names=full_names)
+        named = names.text
+        replay = self.done.replay
+        lines = [f"plan: {named(self.plan)}"]
+        for s in replay.steps:
+            verdict = f"clear along {s.direction}" if s.clear else "COLLIDES along every direction"
+            lines.append(f"step {s.step}  {named(s.task)}: {verdict}")
+            if s.unscrew:
+                lines.append(f"  {named(s.unscrew)}, after its release (the axial motion swept)")
+            lines.append(f"  moving  {named('+'.join(s.moving))}")
+            lines.append(f"  base    {named('+'.join(s.base))}")
+            for c in s.checks:
+                hits = "clear" if c.clear else "hits " + ", ".join(map(named, c.hits))
+                lines.append(f"  {c.direction:>8}  {hits}")
+        bad = sum(1 for s in replay.steps if not s.clear)
+        outcome = "all collision-free" if replay.clear else f"{bad} colliding"
+        lines.append(f"{len(replay.steps)} steps, {outcome}")
+        if pictures is not None:
+            lines.append(pictures)
+        return named_text(lines, names, rewrite=False)
+
+
+def verify_cad(
+    file: str | os.PathLike[str],
+    options: ImportOptions | None = None,
+    *,
+    plan: str | None = None,
+    model_file: str | os.PathLike[str] | None = None,
+    stages: StageProgress | None = None,
+) -> VerifyReport:
+    """Replay `plan` (the seed's list syntax; None: the first plan) on the meshes of the
+    CAD model `file`, sweeping each moving side against its base; with `model_file`, plan
+    from that native file (an edited import) instead of the derived model."""
+    from hyperarc.cad.model import import_cad
+    from hyperarc.cad.replay import replay_cad
+    from hyperarc.fileio.kinds import input_kind
+
+    file = Path(file)
+    if input_kind(file) != "cad":
+        raise InputError(str(file), None, "verify needs the CAD model (STEP or mesh files)")
+    model = import_cad(file, options, stages=stages)
+    assembly = None
+    if model_file is not None:
+        from hyperarc.readwrite import read_assembly
+
+        assembly = read_assembly(Path(model_file))
+    try:
+        done = replay_cad(file, options, plan=plan, assembly=assembly, model=model)
+    except InputError as error:
+        if error.source == "plan":  # the plan is a parameter here, not a file
+            raise InputError(None, error.place, error.message, parameter="plan") from None
+        if error.place == "parts" and model_file is not None:
+            raise InputError(str(model_file), error.place, error.message) from None
+        raise
+    return VerifyReport(done)
+
+
+#: The JSON Schema of `ImportReport.as_dict`.
+IMPORT_SCHEMA = document(
+    "hyperarc import",
+    obj(
+        {
+            "file": STRING,
+            "parts": COUNT,
+            "cached": BOOLEAN,
+            "seconds": nullable({"type": "number"}),
+            "dropped": COUNT,
+            "contacts": COUNT,
+            "overlapping": COUNT,
+            "directions": COUNT,
+            "blocking_pairs": COUNT,
+            "tolerance": {"type": "number"},
+            "fasteners": {"type": "object", "additionalProperties": COUNT},
+            "fastener_mode": STRING,
+            "threads": COUNT,
+            "groups": STRINGS,
+            "gravity": nullable(STRING),
+            "gravity_reason": STRING,
+            "sweep_freed": array(obj({"first": STRING, "second": STRING, "direction": STRING})),
+            "written": STRING,
+        }
+    ),
+)
+
+#: The JSON Schema of `VerifyReport.as_dict` (``hyperarc verify --json``).
+VERIFY_SCHEMA = document(
+    "hyperarc verify",
+    obj(
+        {
+            "plan": STRING,
+            "clear": BOOLEAN,
+            "steps": array(
+                obj(
+                    {
+                        "step": COUNT,
+                        "task": STRING,
+                        "moving": STRINGS,
+                        "base": STRINGS,
+                        "clear": BOOLEAN,
+                        "direction": nullable(STRING),
+                        "unscrew": nullable(STRING),
+                        "checks": array(obj({"direction": STRING, "hits": STRINGS})),
+                    }
+                )
+            ),
+        }
+    ),
+)
+
+
+__all__ = [
+    "IMPORT_SCHEMA",
+    "NATIVE_OUT_SUFFIXES",
+    "VERIFY_SCHEMA",
+    "ImportReport",
+    "VerifyReport",
+    "import_options",
+    "import_to_native",
+    "parse_directions",
+    "verify_cad",
+]
