@@ -280,3 +280,13 @@ def test_the_bundled_examples_are_the_source_trees_examples() -> None:
     assert hyperarc.example("rectangle.yaml").read_bytes() == RECTANGLE.read_bytes()
     with pytest.raises(InputError, match=r"^name: no example 'pump.yaml' \(expected one of"):
         hyperarc.example("pump.yaml")
+
+
+def test_functions_that_take_a_graph_take_it_first() -> None:
+    from hyperarc.cad.replay import replay_plan
+    from hyperarc.report.viewer import viewer_scene
+
+    for function in (replay_plan, viewer_scene):
+        assert next(iter(inspect.signature(function).parameters)) == "graph"
+    with pytest.raises(TypeError, match=r"^graph: expected AndOrGraph, got tuple$"):
+        viewer_scene((), hyperarc.generate(hyperarc.load(SATELLITE)), None, [])  # type: ignore[arg-type]

@@ -101,7 +101,7 @@ def test_the_plan_unscrews_the_nut_and_the_replay_follows_the_helix(joint) -> No
     unscrews = [s["unscrew"] for s in record["split"] if s["unscrew"]]
     assert len(unscrews) == 1 and unscrews[0].startswith("unscrew part_")
     graph = generate(assembly)
-    replay = replay_plan(bodies, model, graph, parse_tree(graph, record["plan"], source="plan"))
+    replay = replay_plan(graph, parse_tree(graph, record["plan"], source="plan"), bodies, model)
     assert replay.clear, [s.task for s in replay.steps if not s.clear]
     assert [s.unscrew for s in replay.steps if s.unscrew] == unscrews
 

@@ -70,7 +70,7 @@ def test_the_scene_moves_the_moving_side_along_its_direction():
     h = graph.hyperarc(arc)
     mover = graph.assembly.parts.index(graph.assembly.node_name(h.moving))
     direction = h.directions[0]
-    scene = viewer_scene(bodies, graph, labels, [("disassembly", arc, direction, "out", "in")])
+    scene = viewer_scene(graph, bodies, labels, [("disassembly", arc, direction, "out", "in")])
     data = scene.as_data()
     (move,) = data["plan"]
     start, end = (np.array(k) for k in move["keys"])
@@ -97,7 +97,7 @@ def test_a_reassembly_move_ends_where_its_base_is():
     arc = graph.arcs_of(0)[0]
     d = graph.hyperarc(arc).directions[0]
     ops = [("disassembly", arc, d, "remove", ""), ("reassembly", arc, d, "insert", "")]
-    scene = viewer_scene(bodies, graph, part_labels(graph.assembly.parts), [], ops)
+    scene = viewer_scene(graph, bodies, part_labels(graph.assembly.parts), [], ops)
     out, back = scene.repair
     assert len(back.keyframes) == 3  # from where it was, out along d, then in
     assert np.allclose(back.keyframes[0], out.keyframes[-1])
@@ -113,7 +113,7 @@ def test_the_page_inlines_three_js_or_says_it_has_none(monkeypatch):
     arc = graph.arcs_of(0)[0]
     d = graph.hyperarc(arc).directions[0]
     scene = viewer_scene(
-        bodies, graph, part_labels(graph.assembly.parts), [("disassembly", arc, d, "x", "y")]
+        graph, bodies, part_labels(graph.assembly.parts), [("disassembly", arc, d, "x", "y")]
     )
     report = assembly_report(graph, plans=1)
     report = type(report)(**{**report.__dict__, "viewer": scene})

@@ -60,9 +60,14 @@ class Replay:
 
 
 def replay_plan(
-    bodies: Sequence[Body], model: CadModel, graph: AndOrGraph, tree: SolutionTree
+    graph: AndOrGraph, tree: SolutionTree, bodies: Sequence[Body], model: CadModel
 ) -> Replay:
-    """Check every operation of `tree` on the meshes `bodies` (named as `model`'s parts)."""
+    """Check every operation of `tree` on the meshes `bodies` (named as `model`'s parts).
+
+    The graph comes first, then the plan, as in every function that takes them.
+    """
+    check_type(graph, AndOrGraph, "graph")
+    check_type(tree, SolutionTree, "tree")
     by_name = {b.name: b for b in bodies}
     planned = graph.assembly.expanded(graph.assembly.product)
     missing = [p for p in planned if p not in by_name]
@@ -222,7 +227,7 @@ def replay_cad(
         bodies = read_bodies(path, split=options.split, deflection=options.deflection)
     kept = set(assembly.expanded(assembly.product))  # without bodies left out of the plan
     bodies = tuple(b for b in bodies if b.name in kept)
-    return CadReplay(model, graph, tree, bodies, replay_plan(bodies, model, graph, tree))
+    return CadReplay(model, graph, tree, bodies, replay_plan(graph, tree, bodies, model))
 
 
 __all__ = ["CadReplay", "Replay", "StepCheck", "replay_cad", "replay_plan"]

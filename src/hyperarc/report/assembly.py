@@ -317,7 +317,7 @@ def cad_views(
             else f"insert {moving} into {base} along {back}"
         )
         repair_ops.append((phase, arc, leave, text, text))
-    scene = viewer_scene(done.bodies, graph, labels, operations, repair_ops)
+    scene = viewer_scene(graph, done.bodies, labels, operations, repair_ops)
     return pictures, scene
 
 
@@ -388,8 +388,8 @@ def source_views(
     arcs = list(tree.arcs())
     leaves = [graph.hyperarc(arc).directions[0] for arc in arcs]
     scene = viewer_scene(
-        part_bodies(bodies, graph.assembly),
         graph,
+        part_bodies(bodies, graph.assembly),
         part_labels(graph.assembly.parts),
         _operations(graph, arcs, leaves, names),
     )

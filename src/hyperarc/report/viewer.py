@@ -22,6 +22,7 @@ from hyperarc.andor.graph import AndOrGraph
 from hyperarc.cad.bodies import Body
 from hyperarc.drawing.cad import travel_offsets
 from hyperarc.drawing.meshes import face_budget, hex_colour, light_mesh, part_colours
+from hyperarc.errors import check_type
 from hyperarc.model.assembly import Assembly
 from hyperarc.plans.labels import PartLabels
 
@@ -206,17 +207,19 @@ def _timeline(
 
 
 def viewer_scene(
-    bodies: Sequence[Body],
     graph: AndOrGraph,
+    bodies: Sequence[Body],
     labels: PartLabels,
     plan: Sequence[Operation],
     repair: Sequence[Operation] = (),
 ) -> ViewerScene:
-    """The scene of `graph`'s product drawn from `bodies` (named as its parts).
+    """The scene of `graph`'s product drawn from `bodies` (named as its parts); the graph
+    comes first, as in every function that takes one.
 
     `plan` and `repair` are `Operation`s in the order they are done; where the plan's
     disassembly leaves the parts is the exploded view.
     """
+    check_type(graph, AndOrGraph, "graph")
     a = graph.assembly
     bodies = part_bodies(bodies, a)
     records, drawn, original = _part_records(bodies, graph, labels)
