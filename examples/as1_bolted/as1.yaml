@@ -2,7 +2,9 @@
 # tolerance 0.0005 of the model size (0.0001319 file units; model diagonal 0.2637), directions: auto (the axes; from the contacts: none)
 # contacts: parts whose surfaces touch (within the tolerance, facing) or overlap;
 #   free: directions along which the first part can start to leave the second;
-#   depth: how far the two overlap (interference, file units), when they do.
+#   depth: how far the two overlap (interference, file units), when they do;
+#   clearance: the measured gap of a fit (surfaces facing each other across a small gap
+#   on both sides of an axis: a shaft in a larger bore), file units; --cost entropy.
 # blocking: direction -> part -> the parts it hits translating along it to infinity;
 #   only one of each pair of opposite directions is listed, the reader adds the reverse.
 # fasteners recognised (part: kind, why):

@@ -1,7 +1,10 @@
 # Derived by hyperarc import from tests/cad/corpus/as1_oc_214/as1-oc-214.stp
-# tolerance 0.0005 of the model size (0.0001319 file units; model diagonal 0.2637), directions: vectors
-# contacts: parts whose surfaces come within the tolerance, facing each other;
-#   free: directions along which the first part can start to leave the second.
+# tolerance 0.0005 of the model size (0.0001319 file units; model diagonal 0.2637), directions: auto (the axes; from the contacts: none)
+# contacts: parts whose surfaces touch (within the tolerance, facing) or overlap;
+#   free: directions along which the first part can start to leave the second;
+#   depth: how far the two overlap (interference, file units), when they do;
+#   clearance: the measured gap of a fit (surfaces facing each other across a small gap
+#   on both sides of an axis: a shaft in a larger bore), file units; --cost entropy.
 # blocking: direction -> part -> the parts it hits translating along it to infinity;
 #   only one of each pair of opposite directions is listed, the reader adds the reverse.
 # fasteners recognised (part: kind, why):
@@ -29,6 +32,7 @@
 #   thread: nut_3#6 on bolt_1#6, unscrews along -z (a nut around it)
 #   (--fasteners attach: left out of the parts, kept as attachments)
 name: as1-oc-214
+source: ../../tests/cad/corpus/as1_oc_214/as1-oc-214.stp   # the meshes the report's 3D viewer draws
 parts: [rod_1, l-bracket_1#1, plate_1, l-bracket_1#2]
 contacts:
   - {parts: [rod_1, l-bracket_1#1], free: [+x, -x]}

@@ -136,6 +136,10 @@ class ImportReport:
             "dropped": len(model.dropped),
             "contacts": len(model.contacts),
             "overlapping": len(model.overlaps),
+            "clearance_fits": [
+                {"first": c.first, "second": c.second, "clearance": c.clearance}
+                for c in model.fits
+            ],
             "directions": len(self.assembly.directions),
             "blocking_pairs": sum(
                 len(hits) for rows in model.blocking.values() for hits in rows.values()
@@ -166,6 +170,17 @@ class ImportReport:
         )
         lines += [
             f"  contacts        {doc['contacts']}{overlaps}",
+        ]
+        if doc["clearance_fits"]:
+            lines.append(
+                f"  clearance fits  {len(doc['clearance_fits'])} "
+                "(the measured gap is the contact's clearance):"
+            )
+            lines += [
+                f"    {f['first']} in {f['second']}: clearance {f['clearance']:.4g} file units"
+                for f in doc["clearance_fits"]
+            ]
+        lines += [
             f"  directions      {doc['directions']}",
             f"  blocking pairs  {doc['blocking_pairs']} (listed directions; opposites implied)",
             f"  tolerance       {doc['tolerance']:.4g} file units",
@@ -347,6 +362,9 @@ IMPORT_SCHEMA = document(
             "dropped": COUNT,
             "contacts": COUNT,
             "overlapping": COUNT,
+            "clearance_fits": array(
+                obj({"first": STRING, "second": STRING, "clearance": {"type": "number"}})
+            ),
             "directions": COUNT,
             "blocking_pairs": COUNT,
             "tolerance": {"type": "number"},

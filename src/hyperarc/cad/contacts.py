@@ -50,6 +50,13 @@ CLUSTER_BINS = 20
 # The infinitesimal sweep's step, in tolerances: a sample moving along a face inclined by
 # more than about 6 degrees (tan = 1 / SWEEP_STEP) goes deeper than the tolerance.
 SWEEP_STEP = 10.0
+# Surfaces facing each other across a gap up to this fraction of the smaller body's
+# bounding-box diagonal (and more than the tolerance) may make a clearance fit: 2 % lets a
+# 20 mm shaft 40 mm long (diagonal 45 mm) have up to 0.9 mm of radial play, past any
+# ISO 286 running fit, while parts merely standing near each other are further apart.
+CLEARANCE_FRACTION = 0.02
+# Two gap normals face each other across an axis when their cosine is below this (~14°).
+FIT_OPPOSITE = -0.97
 # Surface samples of one body, at most.
 MAX_BODY_SAMPLES = 40_000
 # Samples of one body classified against another, at most (more stand for more area each).
@@ -73,9 +80,11 @@ class ContactPatch:
     """Bodies `first` and `second` touch or overlap; `normals` point out of `first`.
 
     `areas[k]` is the contact area behind `normals[k]` (slivers dropped); `area` the
-    contact's area (half of both sides' sampled surface); `depth` how far one surface
-    reaches into the other body (area-weighted median over the overlapping samples; 0 when
-    they only touch); `coincident` that some faces lie on each other with the same normal.
+    contact's area (half of both sides' sampled surface, the fit's included); `depth` how far
+    one surface reaches into the other body (area-weighted median over the overlapping
+    samples; 0 when they only touch); `coincident` that some faces lie on each other with the
+    same normal; `clearance` the gap of the pair's clearance fit (0: no fit measured) and
+    `fit_normals` / `fit_areas` that fit's normals out of `first` (module docstring).
     """
 
     first: int
@@ -88,10 +97,22 @@ class ContactPatch:
     coincident: bool
     tolerance: float
     sides: tuple[ContactSamples, ContactSamples] = field(repr=False)
+    clearance: float = 0.0
+    fit_normals: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)), repr=False)
+    fit_areas: np.ndarray = field(default_factory=lambda: np.zeros(0), repr=False)
 
     @property
     def overlapping(self) -> bool:
         return self.depth > 0.0
+
+    @property
+    def blocking_normals(self) -> tuple[np.ndarray, np.ndarray]:
+        """The normals that hold `first` locally (touching, overlapping and the fit's), with
+        their areas."""
+        return (
+            np.vstack([self.normals, self.fit_normals]),
+            np.concatenate([self.areas, self.fit_areas]),
+        )
 
 
 def contact_geometry(
@@ -117,15 +138,17 @@ def contact_geometry(
     scenes = scenes or ScenePool([b.mesh for b in bodies])
     lo = np.array([b.mesh.bounds[0] for b in bodies])
     hi = np.array([b.mesh.bounds[1] for b in bodies])
+    gaps = CLEARANCE_FRACTION * np.linalg.norm(hi - lo, axis=1)  # the widest gap of a fit
     patches = []
     for a in range(len(bodies)):
-        reach = np.maximum(lengths[a], lengths) * 2
+        reach = np.maximum(np.maximum(lengths[a], lengths) * 2, np.minimum(gaps[a], gaps))
         near = np.all((lo[a] - reach[:, None] <= hi) & (lo - reach[:, None] <= hi[a]), axis=1)
         for b in np.flatnonzero(near):
             if b <= a:
                 continue
             tol = float(min(lengths[a], lengths[b]))
-            patch = _pair_contact(bodies, clouds, scenes, int(a), int(b), tol, lo, hi)
+            widest = max(float(min(gaps[a], gaps[b])), tol)
+            patch = _pair_contact(bodies, clouds, scenes, int(a), int(b), (tol, widest), lo, hi)
             if patch is not None:
                 patches.append(patch)
     return tuple(patches)
@@ -137,41 +160,131 @@ def _pair_contact(
     scenes: ScenePool,
     a: int,
     b: int,
-    tol: float,
+    limits: tuple[float, float],
     lo: np.ndarray,
     hi: np.ndarray,
 ) -> ContactPatch | None:
+    tol, widest = limits
     side_a, deep_a, same_a = _side(clouds[a], bodies[b].mesh, scenes(b), tol, lo[b], hi[b])
     side_b, deep_b, same_b = _side(clouds[b], bodies[a].mesh, scenes(a), tol, lo[a], hi[a])
+    fit = _clearance_fit(
+        _gap_side(clouds[a], bodies[b].mesh, scenes(b), tol, widest, lo[b], hi[b]),
+        _gap_side(clouds[b], bodies[a].mesh, scenes(a), tol, widest, lo[a], hi[a]),
+        tol,
+    )
     count = len(side_a.points) + len(side_b.points)
-    if count < MIN_CONTACT_SAMPLES:
-        return None
     points = np.vstack([side_a.points, side_b.points])
     normals = np.vstack([side_a.normals, -side_b.normals])
     weights = np.concatenate(
         [np.full(len(side_a.points), side_a.area), np.full(len(side_b.points), side_b.area)]
     )
-    kept, areas = normal_clusters(normals, weights, points, tol)
-    if not len(kept):
-        return None  # slivers only: an edge grazing a face
-    depths = np.concatenate([deep_a, deep_b])
-    inside = depths > 0
+    if count >= MIN_CONTACT_SAMPLES:
+        kept, areas = normal_clusters(normals, weights, points, tol)
+    else:
+        kept, areas = np.zeros((0, 3)), np.zeros(0)
+    if not len(kept) and fit is None:
+        return None  # slivers only (an edge grazing a face), no fit across a gap
     depth = 0.0
-    if not _sliver(points[inside], weights[inside], tol):
-        depth = _weighted_median(depths[inside], weights[inside])
     coincident = np.concatenate([same_a, same_b])
+    if len(kept):
+        depths = np.concatenate([deep_a, deep_b])
+        inside = depths > 0
+        if not _sliver(points[inside], weights[inside], tol):
+            depth = _weighted_median(depths[inside], weights[inside])
+    if depth > 0:
+        fit = None  # interference (a press fit, a modelled thread): no clearance to measure
+    clearance, fit_normals, fit_areas, fit_area, fit_samples = (
+        fit if fit is not None else (0.0, np.zeros((0, 3)), np.zeros(0), 0.0, 0)
+    )
     return ContactPatch(
         a,
         b,
         kept,
         areas,
-        count,
-        float(weights.sum() / 2),
+        count + fit_samples,
+        float((weights.sum() + fit_area) / 2),
         depth,
         depth > 0 and not _sliver(points[coincident], weights[coincident], tol),
         tol,
         (_thinned(side_a), _thinned(side_b)),
+        clearance,
+        fit_normals,
+        fit_areas,
     )
+
+
+@dataclass(frozen=True, eq=False)
+class GapSamples:
+    """One side's samples facing the other body across a gap: points, normals out of the
+    sampled body, the gap each faces, and the area each stands for."""
+
+    points: np.ndarray
+    normals: np.ndarray
+    gaps: np.ndarray
+    area: float
+
+
+def _gap_side(
+    cloud: tuple[np.ndarray, np.ndarray, float],
+    other: object,
+    caster: object,
+    tol: float,
+    widest: float,
+    other_lo: np.ndarray,
+    other_hi: np.ndarray,
+) -> GapSamples:
+    """The samples of one body whose outward ray meets `other`'s face, facing back, after
+    more than `tol` and at most `widest` (module docstring)."""
+    points, normals, area = cloud
+    close = _near(points, other_lo, other_hi, widest)
+    if len(close) > MAX_PAIR_SAMPLES:
+        thinned = close[:: int(np.ceil(len(close) / MAX_PAIR_SAMPLES))]
+        area *= len(close) / len(thinned)
+        close = thinned
+    pts, nrm = points[close], normals[close]
+    if not len(pts):
+        return GapSamples(pts, nrm, np.zeros(0), area)
+    t, face = caster.first_hits(pts, nrm)  # type: ignore[attr-defined]
+    hit = face >= 0
+    facing = np.zeros(len(pts), dtype=bool)
+    outward = np.asarray(other.face_normals) * orientation(other)  # type: ignore[attr-defined]
+    facing[hit] = np.einsum("ij,ij->i", outward[face[hit]], nrm[hit]) < FACING
+    gap = hit & facing & (t > tol) & (t <= widest)
+    return GapSamples(pts[gap], nrm[gap], t[gap], area)
+
+
+def _clearance_fit(
+    side_a: GapSamples, side_b: GapSamples, tol: float
+) -> tuple[float, np.ndarray, np.ndarray, float, int] | None:
+    """The clearance fit of two sides' gap samples (module docstring): its clearance, its
+    normals out of the first body and their areas, its area and its sample count; None when
+    the gaps hold the part on no axis."""
+    points = np.vstack([side_a.points, side_b.points])
+    if len(points) < 2 * MIN_CONTACT_SAMPLES:
+        return None
+    normals = np.vstack([side_a.normals, -side_b.normals])
+    gaps = np.concatenate([side_a.gaps, side_b.gaps])
+    weights = np.concatenate(
+        [np.full(len(side_a.points), side_a.area), np.full(len(side_b.points), side_b.area)]
+    )
+    kept, areas = normal_clusters(normals, weights, points, tol)
+    if len(kept) < 2:
+        return None
+    opposed = (kept @ kept.T < FIT_OPPOSITE).any(axis=1)
+    if not opposed.any():
+        return None  # gaps on one side only: a part beside a wall, not in a fit
+    kept, areas = kept[opposed], areas[opposed]
+    member = (normals @ kept.T > -FIT_OPPOSITE).any(axis=1)
+    clearance = _weighted_median(gaps[member], weights[member])
+    return clearance, kept, areas, float(weights[member].sum()), int(member.sum())
+
+
+def _near(points: np.ndarray, lo: np.ndarray, hi: np.ndarray, margin: float) -> np.ndarray:
+    """Indices of the points (sorted by x) within `margin` of the box `lo`..`hi`."""
+    start, stop = np.searchsorted(points[:, 0], [lo[0] - margin, hi[0] + margin])
+    window = points[start:stop, 1:]
+    inside = np.all((window >= lo[1:] - margin) & (window <= hi[1:] + margin), axis=1)
+    return start + np.flatnonzero(inside)
 
 
 def _side(
@@ -185,10 +298,7 @@ def _side(
     """One body's samples in contact with `other`; their overlap depths; coincident ones."""
     points, normals, area = cloud
     # The samples are sorted by x: the other's box is a slice first, then a test.
-    start, stop = np.searchsorted(points[:, 0], [other_lo[0] - 2 * tol, other_hi[0] + 2 * tol])
-    window = points[start:stop, 1:]
-    inside = np.all((window >= other_lo[1:] - 2 * tol) & (window <= other_hi[1:] + 2 * tol), axis=1)
-    close = start + np.flatnonzero(inside)
+    close = _near(points, other_lo, other_hi, 2 * tol)
     if len(close) > MAX_PAIR_SAMPLES:
         # Every k-th along x: still uniform, each sample standing for more area.
         thinned = close[:: int(np.ceil(len(close) / MAX_PAIR_SAMPLES))]
@@ -357,12 +467,16 @@ def local_freedom(
     vectors: np.ndarray,
 ) -> LocalFreedom:
     """Free directions of `patch.first` leaving `patch.second`: by the normals, with every
-    blocked verdict checked by the sweep (the sweep wins)."""
+    blocked verdict of the touching ones checked by the sweep (the sweep wins); a clearance
+    fit's normals block without the sweep (module docstring)."""
     pushes = pushing_directions(patch.normals, vectors)
+    held = pushing_directions(patch.fit_normals, vectors)
     freed = frozenset(
-        int(k) for k in np.flatnonzero(pushes) if swept_clear(patch, bodies, scenes, vectors[k])
+        int(k)
+        for k in np.flatnonzero(pushes & ~held)
+        if swept_clear(patch, bodies, scenes, vectors[k])
     )
-    free = frozenset(int(k) for k in np.flatnonzero(~pushes)) | freed
+    free = frozenset(int(k) for k in np.flatnonzero(~pushes & ~held)) | freed
     return LocalFreedom(free, freed)
 
 

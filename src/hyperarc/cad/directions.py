@@ -62,14 +62,16 @@ def suggested_directions(patches: Sequence[ContactPatch]) -> dict[str, list[floa
 def _part_normals(
     patches: Sequence[ContactPatch],
 ) -> dict[int, tuple[np.ndarray, np.ndarray, float]]:
-    """Per body: its contacts' normals pointing out of it, their areas, its contact area."""
+    """Per body: its contacts' normals pointing out of it (a clearance fit's included: they
+    hold the part too), their areas, its contact area."""
     normals: dict[int, list[np.ndarray]] = {}
     areas: dict[int, list[np.ndarray]] = {}
     total: dict[int, float] = {}
     for p in patches:
+        held, held_areas = p.blocking_normals
         for body, sign in ((p.first, 1.0), (p.second, -1.0)):
-            normals.setdefault(body, []).append(sign * p.normals)
-            areas.setdefault(body, []).append(p.areas)
+            normals.setdefault(body, []).append(sign * held)
+            areas.setdefault(body, []).append(held_areas)
             total[body] = total.get(body, 0.0) + p.area
     return {k: (np.vstack(normals[k]), np.concatenate(areas[k]), total[k]) for k in sorted(normals)}
 

@@ -193,7 +193,9 @@ class CadContact:
     (interference; 0 when they only touch); `normals`: rows ``(x, y, z, area)``, the unit
     normals out of `first` into `second` weighted by the area behind them (slivers
     dropped); `swept`: the directions the normals blocked and the infinitesimal sweep found
-    clear (the sweep won); `coincident`: faces of the two lie on each other (a body twice).
+    clear (the sweep won); `coincident`: faces of the two lie on each other (a body twice);
+    `clearance`: the measured gap of the pair's clearance fit (file units; 0: no fit, see
+    `hyperarc.cad.contacts`), written as the contact's ``clearance`` key.
     """
 
     first: str
@@ -205,6 +207,7 @@ class CadContact:
     normals: tuple[tuple[float, float, float, float], ...] = ()
     swept: tuple[str, ...] = ()
     coincident: bool = False
+    clearance: float = 0.0
 
     @property
     def overlapping(self) -> bool:
@@ -246,6 +249,7 @@ class CadModel:
         doc["contacts"] = [
             {"parts": [c.first, c.second], "free": list(c.free)}
             | ({"depth": float(f"{c.depth:.4g}")} if c.overlapping else {})
+            | ({"clearance": float(f"{c.clearance:.4g}")} if c.clearance > 0 else {})
             for c in self.contacts
         ]
         doc["blocking"] = self.blocking
@@ -270,6 +274,11 @@ class CadModel:
     def overlaps(self) -> tuple[CadContact, ...]:
         """The contacts that are interference (the bodies overlap)."""
         return tuple(c for c in self.contacts if c.overlapping)
+
+    @property
+    def fits(self) -> tuple[CadContact, ...]:
+        """The contacts with a measured clearance (a clearance fit)."""
+        return tuple(c for c in self.contacts if c.clearance > 0)
 
     @property
     def disagreements(self) -> tuple[tuple[str, str, str], ...]:
@@ -320,6 +329,7 @@ class CadModel:
                     tuple(tuple(n) for n in c["normals"]),
                     tuple(c["swept"]),
                     bool(c["coincident"]),
+                    float(c.get("clearance", 0.0)),
                 )
                 for c in data["contacts"]
             ),
@@ -471,6 +481,7 @@ def _contact_record(
         ),
         directions.names_of(_bits(swept)),
         patch.coincident,
+        float(f"{patch.clearance:.6g}"),
     )
 
 

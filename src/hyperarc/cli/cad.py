@@ -185,9 +185,12 @@ def verify_command(
         report = verify_cad(file, options, plan=plan, model_file=model_file, stages=stages)
     pictures = None
     if draw is not None:
+        from hyperarc.cli.common import terminal_progress
         from hyperarc.drawing.cad import write_replay_pictures
 
-        written = write_replay_pictures(report.done, draw)
+        # One picture per step (and the exploded view): seconds on a large model.
+        with terminal_progress("verify: drawing the pictures") as progress:
+            written = write_replay_pictures(report.done, draw, progress)
         pictures = f"pictures: {len(written)} files in {draw}"
     if as_json:
         print_json(report.as_dict())
