@@ -155,10 +155,15 @@ def _empty_folder_error(path: Path) -> str | None:
 
 
 def plan_product(
-    path: str | os.PathLike[str], *, max_nodes: int | None = None, cost: str = "operations"
+    path: str | os.PathLike[str],
+    *,
+    max_nodes: int | None = None,
+    cost: str = "operations",
+    accuracy: float | None = None,
 ) -> ProductRow:
     """Read and plan one product: its graph size, plan counts, the cheapest plan's cost under
-    `cost` (a `hyperarc.plans.costs` name), time and peak memory.
+    `cost` (a `hyperarc.plans.costs` name; `accuracy` the device's for the entropy cost, see
+    `resolve_cost`), time and peak memory.
 
     Never raises for a bad product: a `HyperarcError` (bad file, `max_nodes` exceeded)
     becomes the row's error, and so does any other failure, marked as internal, so that one
@@ -173,7 +178,7 @@ def plan_product(
     start = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        error = _plan_into(values, path, max_nodes, cost)
+        error = _plan_into(values, path, max_nodes, cost, accuracy)
     seconds = time.perf_counter() - start
     _, peak = tracemalloc.get_traced_memory()
     if tracing:
@@ -189,7 +194,9 @@ def plan_product(
     )
 
 
-def _plan_into(values: dict[str, Any], path: Path, max_nodes: int | None, cost: str) -> str | None:
+def _plan_into(
+    values: dict[str, Any], path: Path, max_nodes: int | None, cost: str, accuracy: float | None
+) -> str | None:
     """Fill `values` with what planning `path` gives; the one-line error, if any."""
     from hyperarc.andor import generate
     from hyperarc.inputs import load_assembly
@@ -209,7 +216,7 @@ def _plan_into(values: dict[str, Any], path: Path, max_nodes: int | None, cost: 
         )
         values["solution_trees"] = str(count_solution_trees(graph))
         values["sequences"] = str(count_sequences(graph))
-        best = best_plan(graph, resolve_cost(cost, assembly))
+        best = best_plan(graph, resolve_cost(cost, assembly, accuracy=accuracy))
         values["best_cost"] = None if best is None else float(best.cost)
     except HyperarcError as exc:
         error = _one_line(str(exc))
@@ -258,6 +265,7 @@ def plan_batch(
     progress: Progress | None = None,
     dashboard: bool = False,
     verbose: bool = False,
+    accuracy: float | None = None,
 ) -> BatchResult:
     """Plan every product of `paths` (see `product_paths`) on Dask, one task per product.
 
@@ -267,7 +275,9 @@ def plan_batch(
     this process, without Dask. Rows keep the order of the products whatever order they
     finish in. A product whose worker dies (killed, out of memory) becomes an error row
     ``worker died: ...``; the other rows are kept. `dashboard` and `verbose` are those of
-    `hyperarc.parallel.dask_client`. The options are checked before a cluster starts.
+    `hyperarc.parallel.dask_client`. `accuracy` is the positioning device's for the entropy
+    cost (`hyperarc.plans.costs.resolve_cost`). The options are checked before a cluster
+    starts.
 
     Parameters
     ----------
@@ -287,6 +297,8 @@ def plan_batch(
         Serve the Dask dashboard.
     verbose : bool, optional
         Let Dask log to stderr.
+    accuracy : float, optional
+        The positioning device's accuracy of the entropy cost (``entropy:accuracy=``).
 
     Returns
     -------
@@ -310,6 +322,9 @@ def plan_batch(
     if isinstance(paths, str | bytes | os.PathLike) or not isinstance(paths, Iterable):
         raise TypeError(f"paths: expected a list of paths, got {type(paths).__name__}")
     from hyperarc.parallel import check_cluster_options
+    from hyperarc.plans.costs import check_accuracy
+
+    check_accuracy(cost, accuracy)  # for every product alike: refused once, not per row
 
     if workers != 0 or scheduler is not None:
         check_cluster_options(scheduler, workers)
@@ -319,7 +334,7 @@ def plan_batch(
     if workers == 0 and scheduler is None:
         rows = []
         for k, product in enumerate(products, 1):
-            rows.append(plan_product(product, max_nodes=max_nodes, cost=cost))
+            rows.append(plan_product(product, max_nodes=max_nodes, cost=cost, accuracy=accuracy))
             if progress is not None:
                 progress(k, len(products))
         return BatchResult(tuple(rows), workers=0)
@@ -336,7 +351,7 @@ def plan_batch(
             client,
             plan_product,
             [(str(p),) for p in products],
-            keywords={"max_nodes": max_nodes, "cost": cost},
+            keywords={"max_nodes": max_nodes, "cost": cost, "accuracy": accuracy},
             progress=progress,
             on_worker_death=died,
         )

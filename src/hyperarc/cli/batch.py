@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import terminal_progress
+from hyperarc.cli.common import AccuracyOpt, terminal_progress
 from hyperarc.cli.parallel import (
     DashboardOpt,
     SchedulerOpt,
@@ -42,6 +42,7 @@ def batch_command(
     ] = None,
     dashboard: DashboardOpt = False,
     verbose: VerboseOpt = False,
+    accuracy: AccuracyOpt = None,
 ) -> None:
     """Plan many products on Dask: one row per product (counts, time, peak memory, error)."""
     from hyperarc.batch import check_table_target, plan_batch, write_tables
@@ -70,6 +71,7 @@ def batch_command(
             progress=progress,
             dashboard=dashboard,
             verbose=verbose,
+            accuracy=accuracy,
         )
     write_tables(result, written)
     typer.echo(

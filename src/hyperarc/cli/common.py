@@ -23,6 +23,15 @@ if TYPE_CHECKING:
 
 #: The ``--json`` flag of every command that prints a report.
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object.")]
+#: The positioning device's accuracy of the entropy cost (`plans.costs.resolve_cost`).
+AccuracyOpt = Annotated[
+    float | None,
+    typer.Option(
+        "--accuracy",
+        help="The positioning device's accuracy (file units) for --cost entropy; the same as "
+        "entropy:accuracy=, which must not be given too (default 0.1).",
+    ),
+]
 FullNamesOpt = Annotated[
     bool,
     typer.Option(

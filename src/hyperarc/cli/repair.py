@@ -14,6 +14,7 @@ from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import (
     EXIT_NOTHING_FOUND,
+    AccuracyOpt,
     FullNamesOpt,
     JsonOpt,
     generation_progress,
@@ -59,6 +60,7 @@ def repair(
         float,
         typer.Option("--direction-change", help="Extra cost per change of direction."),
     ] = 0.0,
+    accuracy: AccuracyOpt = None,
     name: Annotated[str, typer.Option("--name", help="File-name prefix of the pictures.")] = (
         "repair"
     ),
@@ -101,6 +103,7 @@ def repair(
             max_nodes=max_nodes,
             progress=progress,
             generation_progress=generating,
+            accuracy=accuracy,
         )
     drawings = None
     if draw is not None:

@@ -9,7 +9,7 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
-from hyperarc.cli.common import ReversibleOpt, build_graph, open_product
+from hyperarc.cli.common import AccuracyOpt, ReversibleOpt, build_graph, open_product
 from hyperarc.cli.select import CostOpt
 from hyperarc.errors import InputError
 
@@ -42,6 +42,7 @@ def report_command(
         int, typer.Option("--plans", help="How many of the cheapest plans to list.")
     ] = 10,
     cost: CostOpt = "operations",
+    accuracy: AccuracyOpt = None,
     samples: Annotated[
         int, typer.Option("--samples", help="Part files: simulated parts in the histogram.")
     ] = 1000,
@@ -71,6 +72,8 @@ def report_command(
     if _is_part_file(file):
         if replace is not None:
             raise InputError("--replace", None, "applies to products, not to a part file")
+        if accuracy is not None:
+            raise InputError("--accuracy", None, "applies to products, not to a part file")
         if samples < 1:
             raise InputError("--samples", None, f"expected a positive number, got {samples}")
         from hyperarc.cli.feeder import DEFAULT_LENGTH_RADII
@@ -88,9 +91,12 @@ def report_command(
         typer.echo(f"wrote {out}")
         return
 
+    from hyperarc.plans.costs import check_accuracy, resolve_cost
     from hyperarc.report import assembly_report, render_assembly_report
 
+    check_accuracy(cost, accuracy)  # before the graph is built
     assembly = open_product(file, contacts)
+    chosen = cost if accuracy is None else resolve_cost(cost, assembly, accuracy=accuracy)
     graph = build_graph(assembly, max_nodes, reversible_only)
     from hyperarc.fileio.kinds import input_kind
 
@@ -104,7 +110,7 @@ def report_command(
         graph,
         source=str(file),
         plans=plans,
-        cost=cost,
+        cost=chosen,
         replace=replace,
         cad_source=file if kind == "cad" else None,
         full_names=full_names,

@@ -14,6 +14,7 @@ from hyperarc.cli.app import app
 from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import (
     EXIT_NOTHING_FOUND,
+    AccuracyOpt,
     FullNamesOpt,
     JsonOpt,
     ReversibleOpt,
@@ -110,9 +111,22 @@ def best_command(
     max_nodes: MaxNodesOpt = None,
     full_names: FullNamesOpt = False,
     reversible_only: ReversibleOpt = False,
+    accuracy: AccuracyOpt = None,
 ) -> None:
     """The cheapest plan (or the k cheapest) with its cost per operation (exit 1 if none)."""
-    _choose(file, contacts, max_nodes, cost, k, search, as_json, None, full_names, reversible_only)
+    _choose(
+        file,
+        contacts,
+        max_nodes,
+        cost,
+        k,
+        search,
+        as_json,
+        None,
+        full_names,
+        reversible_only,
+        accuracy,
+    )
 
 
 @app.command("replan")
@@ -131,10 +145,13 @@ def replan_command(
     contacts: ContactsOpt = None,
     max_nodes: MaxNodesOpt = None,
     full_names: FullNamesOpt = False,
+    accuracy: AccuracyOpt = None,
 ) -> None:
     """The cheapest plan to finish the product from the subassemblies on hand (exit 1 if
     none: the reason names the loose parts and the subassemblies no split gets past)."""
-    _choose(file, contacts, max_nodes, cost, k, search, as_json, state, full_names)
+    _choose(
+        file, contacts, max_nodes, cost, k, search, as_json, state, full_names, accuracy=accuracy
+    )
 
 
 def _choose(
@@ -148,6 +165,7 @@ def _choose(
     state: str | None,
     full_names: bool = False,
     reversible_only: bool = False,
+    accuracy: float | None = None,
 ) -> None:
     """Read the product, make the one library call (`plan_best`) and print its report."""
     from hyperarc.plans.select import plan_best
@@ -163,6 +181,7 @@ def _choose(
             max_nodes=max_nodes,
             progress=progress,
             reversible_only=reversible_only,
+            accuracy=accuracy,
         )
     if as_json:
         print_json(selection.as_dict())

@@ -31,7 +31,7 @@ from __future__ import annotations
 import math
 import weakref
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, field, fields, is_dataclass, replace
 from pathlib import Path
 from typing import Any, ClassVar, Protocol, runtime_checkable
 
@@ -857,16 +857,75 @@ def _parse_settings(text: str, parameter: str) -> dict[str, float]:
     return settings
 
 
+def _has_accuracy(factory: object) -> bool:
+    return (
+        isinstance(factory, type)
+        and is_dataclass(factory)
+        and "accuracy" in {f.name for f in fields(factory)}
+    )
+
+
+def check_accuracy(spec: str | PlanCost, accuracy: float | None) -> None:
+    """Refuse a device `accuracy` (`resolve_cost`) that is not a finite number > 0, that the
+    cost `spec` has no use for (only a cost with an ``accuracy`` setting, as ``entropy``,
+    takes one), or that the spec's own settings give too (``entropy:accuracy=...``): two
+    values, one of which would be silently dropped."""
+    if accuracy is None:
+        return
+    if isinstance(accuracy, bool) or not (
+        isinstance(accuracy, int | float) and math.isfinite(accuracy) and accuracy > 0
+    ):
+        expected = f"expected a finite number > 0, got {excerpt(accuracy)}"
+        raise InputError(None, None, expected, parameter="accuracy")
+    if not isinstance(spec, str):
+        if not _has_accuracy(type(spec)):
+            raise InputError(
+                None,
+                None,
+                f"the cost {excerpt(spec.name)} has no device accuracy (the entropy cost has)",
+                parameter="accuracy",
+            )
+        return
+    name, _, settings = spec.partition(":")
+    if name not in COSTS or not _has_accuracy(COSTS[name]):
+        raise InputError(
+            None,
+            None,
+            f"the cost {excerpt(name)} has no device accuracy (the entropy cost has)",
+            parameter="accuracy",
+        )
+    if settings and "accuracy" in _parse_settings(settings, "cost"):
+        raise InputError(
+            None,
+            None,
+            f"the device accuracy is given twice, here and in the cost {excerpt(spec)}; "
+            "give one of them",
+            parameter="accuracy",
+        )
+
+
 def resolve_cost(
-    spec: str | PlanCost, assembly: Assembly | None = None, parameter: str = "cost"
+    spec: str | PlanCost,
+    assembly: Assembly | None = None,
+    parameter: str = "cost",
+    *,
+    accuracy: float | None = None,
 ) -> PlanCost:
     """A cost from a name in `COSTS`, ``name:key=value,...`` (e.g. ``complexity:contact=2``),
-    or the path of a weights file (needs `assembly` to read the task names)."""
+    or the path of a weights file (needs `assembly` to read the task names).
+
+    `accuracy`, when given, is the positioning device's accuracy (file units) of a cost that
+    has one (``entropy``, Sanderson's positional entropy): the same as the setting
+    ``entropy:accuracy=...``, which must then not be given too (`check_accuracy`).
+    """
+    check_accuracy(spec, accuracy)
     if not isinstance(spec, str):
-        return spec
+        return spec if accuracy is None else replace(spec, accuracy=accuracy)  # type: ignore[type-var]
     name, _, settings = spec.partition(":")
     if name in COSTS:
         keywords = _parse_settings(settings, parameter) if settings else {}
+        if accuracy is not None:
+            keywords["accuracy"] = accuracy
         factory = COSTS[name]
         known = {f.name for f in fields(factory)} if isinstance(factory, type) else None
         if known is not None:

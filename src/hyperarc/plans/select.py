@@ -506,9 +506,11 @@ def plan_best(
     checkers: Sequence[SplitChecker] | None = None,
     reversible_only: bool = False,
     progress: ProgressCallback | None = None,
+    accuracy: float | None = None,
 ) -> Selection:
     """`hyperarc best` (and, with `state`, `hyperarc replan`) as one call: resolve `cost`
-    (a name, ``name:key=value``, a weights file or a `PlanCost`), build the complete graph
+    (a name, ``name:key=value``, a weights file or a `PlanCost`; `accuracy` the positioning
+    device's for the entropy cost, `resolve_cost`), build the complete graph
     for ``dp`` (`max_nodes`; `checkers` and `reversible_only` as in `plan_checkers`),
     select the `k` cheapest plans (from the pieces on hand when `state` is given) and, when
     there is none, say why from the graph's dead ends (`Selection.no_plan_reasons`).
@@ -534,6 +536,8 @@ def plan_best(
         Refuse operations that cut a permanent attachment.
     progress : callable, optional
         Hears the graph's generation (`hyperarc.generate`).
+    accuracy : float, optional
+        The positioning device's accuracy of the entropy cost (``entropy:accuracy=``).
 
     Returns
     -------
@@ -564,7 +568,7 @@ def plan_best(
         raise InputError(
             None, None, f"unknown search '{search}' (expected dp or aostar)", parameter="search"
         )
-    chosen = resolve_cost(cost, assembly)
+    chosen = resolve_cost(cost, assembly, accuracy=accuracy)
     graph = None
     if search == "dp":
         if max_nodes is not None:

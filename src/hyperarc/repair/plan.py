@@ -501,11 +501,13 @@ def repair_report(
     max_nodes: int | None = None,
     progress: StepProgress | None = None,
     generation_progress: Callable[[int, int, int], None] | None = None,
+    accuracy: float | None = None,
 ) -> RepairReport:
     """Replace-Part on a product (seed section III, Fig. 2): its AND/OR graph, the repair
     problem of the `replace` parts (with `spares` at hand), the cost (`cost`, a registered
     name, ``name:key=value`` or a weights file, plus `direction_change` per change of
-    direction), then `plan_repair` — `limit` sequences listed or, with `best`, the cheapest;
+    direction; `accuracy` the positioning device's for the entropy cost, `resolve_cost`),
+    then `plan_repair` — `limit` sequences listed or, with `best`, the cheapest;
     after `disassembly` (a tree in the seed's list syntax) only its reassemblies.
 
     Every value is checked here, before the graph is generated. `generation_progress`
@@ -516,7 +518,7 @@ def repair_report(
     >>> report.as_dict()["best"]["cost"], report.best_exact
     (4.0, True)
     """
-    from hyperarc.plans.costs import TaskWeights, resolve_cost
+    from hyperarc.plans.costs import TaskWeights, check_accuracy, resolve_cost
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
     from hyperarc.repair.replace import repair_problem
@@ -525,9 +527,10 @@ def repair_report(
     # The library's range (`CostModel` checks the total too), checked before any work.
     check_number(direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
     check_integer(max_states, "max_states", low=1)
+    check_accuracy(cost, accuracy)
     graph = plan_graph(assembly, max_nodes=max_nodes, progress=generation_progress)
     problem = repair_problem(graph, replace, spares)
-    model = CostModel.from_cost(resolve_cost(cost, assembly), direction_change)
+    model = CostModel.from_cost(resolve_cost(cost, assembly, accuracy=accuracy), direction_change)
     if isinstance(model.operation, TaskWeights):
         model.operation.check_against(graph)
     fixed = None if disassembly is None else _fixed_disassembly(problem, disassembly)
