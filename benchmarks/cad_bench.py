@@ -1,16 +1,22 @@
-"""CAD benchmark: `import` and `verify` (no pictures) in CPU seconds, against a reference build.
+"""CAD benchmark: `import`, `verify` and `verify --draw` in CPU seconds, against a reference build.
 
 Each job runs in a fresh subprocess, once with this checkout's `src` and once with the
 reference's (another checkout of the repository, e.g. the main this work started from:
 ``git worktree add /tmp/cad-before a2d85d9``), so both columns come from the same command on
 the same machine and the ratio means something on a shared machine. Times are the child's
-CPU seconds (user + system, all threads: the ray casting is multi-threaded) and its wall
+CPU seconds (user + system, all threads: the ray casting is multi-threaded; with the STEP
+conversion's own child process, which reads and tessellates the file) and its wall
 seconds; memory its peak resident set. Both sides run with their own defaults and no cache
 (`import_cad(path, use_cache=False)`; verify is `replay_cad`, the first plan swept on the
-meshes). The APLAN pump's STEP file is not in the public copy of the benchmark (only its
-ground truth is), so the 17-part shear mold and the toy truck stand in for its class.
+meshes; draw is verify and its pictures, `write_replay_pictures`: the exploded view, one
+PNG per step and the GIF, into a temporary folder; both timed after the import). The
+18-part as1 of the corpus (CAx-IF, 6 bolts and 8 nuts) is issue 21.3's 18-part model
+(targets: verify under 5 s, with pictures under 15 s). The APLAN pump's STEP file is not
+in the public copy of the benchmark (only its ground truth is), so the 17-part shear mold
+and the toy truck stand in for its class.
 
     .venv/bin/python benchmarks/cad_bench.py [--reference /tmp/cad-before] [--quick]
+        [--only LABEL-PREFIX]
 """
 
 from __future__ import annotations
@@ -29,18 +35,24 @@ CORPUS = REPO / "tests" / "cad" / "corpus"
 CASES = [
     ("pen simple", DATA / "001_bourjault_pen_simple/asm_bourjault_ballpoint.stp", "import"),
     ("pen complex", DATA / "002_bourjault_pen_complex/asm_bourjault_ballpoint.stp", "import"),
-    ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import verify"),
+    ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import verify draw"),
+    ("as1 (18 parts)", CORPUS / "as1_oc_214/as1-oc-214.stp", "import verify draw"),
     ("toy truck (STEP)", DATA / "008_toy_truck/asm_cement_mixer_truck.stp", "import"),
     ("press fit", CORPUS / "press_fit", "import verify"),
     ("inclined slots", CORPUS / "inclined_slots", "import verify"),
 ]
-QUICK = {"pen simple", "shear mold", "press fit"}
+QUICK = {"pen simple", "shear mold", "as1 (18 parts)", "press fit"}
 
 _CHILD = r"""
 import json, resource, sys, time, warnings
 warnings.simplefilter("ignore")
 from hyperarc.cad.model import import_cad
 path, job = sys.argv[1], sys.argv[2]
+def cpu_seconds():
+    # This process and the children it waited for (a STEP file is tessellated in one).
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 wall = time.perf_counter()
 if job == "import":
     model = import_cad(path, use_cache=False)
@@ -48,14 +60,19 @@ if job == "import":
 else:
     from hyperarc.cad.replay import replay_cad
     model = import_cad(path, use_cache=False)
-    cpu0 = resource.getrusage(resource.RUSAGE_SELF)
+    cpu0 = cpu_seconds()
     wall = time.perf_counter()
     done = replay_cad(path, model=model)
     parts, result = len(model.parts), int(done.replay.clear)
+    if job == "draw":
+        import tempfile
+        from hyperarc.drawing.cad import write_replay_pictures
+        with tempfile.TemporaryDirectory() as folder:
+            result = len(write_replay_pictures(done, folder))
 usage = resource.getrusage(resource.RUSAGE_SELF)
-cpu = usage.ru_utime + usage.ru_stime
-if job == "verify":
-    cpu -= cpu0.ru_utime + cpu0.ru_stime
+cpu = cpu_seconds()
+if job != "import":
+    cpu -= cpu0
 print(json.dumps({"parts": parts, "result": result, "cpu": cpu,
                   "wall": time.perf_counter() - wall, "rss_mb": usage.ru_maxrss / 1024}))
 """
@@ -81,7 +98,8 @@ def run(src: Path, path: Path, job: str) -> dict[str, float] | str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--reference", type=Path, default=Path("/tmp/cad-before"))
-    parser.add_argument("--quick", action="store_true", help="three cases only")
+    parser.add_argument("--quick", action="store_true", help="four cases only")
+    parser.add_argument("--only", help="the cases whose label starts with this")
     args = parser.parse_args()
     reference = args.reference / "src"
     if not (reference / "hyperarc").is_dir():
@@ -96,6 +114,8 @@ def main() -> None:
     for label, path, jobs in CASES:
         if args.quick and label not in QUICK:
             continue
+        if args.only and not label.startswith(args.only):
+            continue
         for job in jobs.split():
             before = run(reference, path, job)
             now = run(REPO / "src", path, job)
@@ -106,7 +126,7 @@ def main() -> None:
             ratio = (
                 f"{now['cpu'] / before['cpu']:>6.2f}" if not isinstance(before, str) else "     -"
             )
-            what = "contacts" if job == "import" else "clear"
+            what = {"import": "contacts", "verify": "clear", "draw": "files"}[job]
             print(
                 f"{label:<18} {job:<7} {now['parts']:>5.0f} {ref} {now['cpu']:>7.2f} {ratio} "
                 f"{now['wall']:>7.2f} {now['rss_mb']:>8.0f}  {what} {now['result']:.0f}"
