@@ -151,4 +151,18 @@ def _attachments(assembly: Assembly, to_new: list[int]) -> tuple[Attachment, ...
     return tuple(out)
 
 
-__all__ = ["group_parts", "match_members", "resolve_groups"]
+def members_note(assembly: Assembly, mask: int) -> str:
+    """`` (bearing = outer, inner, ball_1)`` for the groups among the parts of `mask`, to
+    follow a step that moves or joins them; "" when it holds no group. A technician handles
+    the members, so every output that names a group lists them (issue 19 item 3).
+
+    >>> from hyperarc.model.assembly import PartGroup
+    >>> a = Assembly(("ring", "lid"), groups=(PartGroup("ring", ("outer", "ball_1")),))
+    >>> "insert ring into lid" + members_note(a, 0b11), members_note(a, 0b10)
+    ('insert ring into lid (ring = outer, ball_1)', '')
+    """
+    note = assembly.group_note(mask)
+    return f" ({note})" if note else ""
+
+
+__all__ = ["group_parts", "match_members", "members_note", "resolve_groups"]

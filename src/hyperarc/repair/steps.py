@@ -16,6 +16,7 @@ from typing import Literal
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.model.assembly import Attachment
+from hyperarc.model.groups import members_note
 from hyperarc.model.threads import unscrew_of
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.repair.replace import (
@@ -125,12 +126,13 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
                 add(DISASSEMBLY, "release", f"release {attachment_label(graph, attachment)}")
         if screw is not None:
             # The release is the motion: the turning part leaves along the thread's axis.
-            add(DISASSEMBLY, "unscrew", str(screw), arc, d)
+            add(DISASSEMBLY, "unscrew", str(screw) + members_note(assembly, h.parent), arc, d)
             continue
         add(
             DISASSEMBLY,
             "remove",
-            f"remove {assembly.node_name(h.moving)} from {assembly.node_name(h.base)} along {d}",
+            f"remove {assembly.node_name(h.moving)} from {assembly.node_name(h.base)} along {d}"
+            + members_note(assembly, h.parent),
             arc,
             d,
         )
@@ -138,16 +140,23 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
     for tip in problem.discarded_tips(sequence.disassembly):
         defective = assembly.node_name(tip & problem.targets)
         note = "defective" if tip & problem.targets == tip else f"holds defective {defective}"
-        add(REPLACEMENT, "discard", f"discard {assembly.node_name(tip)} ({note})")
+        add(
+            REPLACEMENT,
+            "discard",
+            f"discard {assembly.node_name(tip)} ({note})" + members_note(assembly, tip),
+        )
     used = set(sequence.reassembly.tips())
     for tip in problem.in_graph_order(sequence.kept - used):
         add(
             REPLACEMENT,
             "set aside",
-            f"set aside {assembly.node_name(tip)} (rebuilt from new parts)",
+            f"set aside {assembly.node_name(tip)} (rebuilt from new parts)"
+            + members_note(assembly, tip),
         )
     for tip in problem.in_graph_order(new_parts):
-        add(REPLACEMENT, "take", f"take new {assembly.node_name(tip)}")
+        add(
+            REPLACEMENT, "take", f"take new {assembly.node_name(tip)}" + members_note(assembly, tip)
+        )
 
     for arc in operation_order(sequence.reassembly, REASSEMBLY):
         h = graph.hyperarc(arc)
@@ -156,12 +165,14 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
         screw = unscrew_of(assembly, h.base, h.moving, d)
         if screw is not None:
             turn_back = names[opposite[names.index(screw.direction)]]
-            add(REASSEMBLY, "screw", screw.screw_on(turn_back), arc, back)
+            text = screw.screw_on(turn_back) + members_note(assembly, h.parent)
+            add(REASSEMBLY, "screw", text, arc, back)
         else:
             add(
                 REASSEMBLY,
                 "insert",
-                f"insert {label(h.moving)} into {label(h.base)} along {back}",
+                f"insert {label(h.moving)} into {label(h.base)} along {back}"
+                + members_note(assembly, h.parent),
                 arc,
                 back,
             )

@@ -18,6 +18,7 @@ from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, check_type, printable_line
 from hyperarc.limits import MAX_REPORT_PLANS, check_count
 from hyperarc.model.assembly import Assembly
+from hyperarc.model.groups import members_note
 from hyperarc.model.threads import unscrew_of
 from hyperarc.plans.costs import PlanCost
 from hyperarc.plans.counting import count_sequences, count_solution_trees
@@ -65,6 +66,7 @@ class PlanView:
     steps: tuple[str, ...]
     cost: float | None = None
     full_tree: str = ""  # `tree` with full names (`format_tree`: it parses back)
+    groups: str = ""  # each part group the tree names, with its members ("" when none)
 
     @property
     def operations(self) -> int:
@@ -86,6 +88,7 @@ class RepairView:
     # The motions among the steps: (phase, hyperarc, direction the moving side leaves along,
     # sentence), in the order they are done.
     motions: tuple[tuple[str, int, str, str], ...] = ()
+    groups: str = ""  # each part group the trees name, with its members ("" when none)
 
 
 @dataclass(frozen=True)
@@ -110,6 +113,8 @@ class AssemblyReport:
     viewer: ViewerScene | None = None
     # Why a product with a `source` shows no 3D view (one line), empty when it does.
     viewer_warning: str = ""
+    # The part groups (`groups:`, `--group`, trapped parts): name -> its members, joined.
+    groups: dict[str, str] = field(default_factory=dict)
 
 
 def _node_records(graph: AndOrGraph, labels: PartLabels) -> tuple[dict[str, object], ...]:
@@ -170,9 +175,13 @@ def assembly_steps(
         back = towards[opposite[towards.index(out)]]
         screw = unscrew_of(a, h.base, h.moving, out)
         if screw is None:
-            steps.append(f"insert {names.name(h.moving)} into {names.name(h.base)} along {back}")
+            steps.append(
+                f"insert {names.name(h.moving)} into {names.name(h.base)} along {back}"
+                + members_note(a, h.parent)
+            )
         else:  # a thread is made by turning its part on, along the axis (issue 19)
-            steps.append(screw.screw_on(towards[opposite[towards.index(screw.direction)]]))
+            back_on = towards[opposite[towards.index(screw.direction)]]
+            steps.append(screw.screw_on(back_on) + members_note(a, h.parent))
         steps.extend(
             f"fasten {attachment_label(graph, r)}"
             for r in h.releases
@@ -199,7 +208,8 @@ def plan_view(
     steps = assembly_steps(graph, tree, directions, names)
     full = format_tree(graph, tree)
     short = full if not names.short else names.tree(graph, tree)
-    return PlanView(index, short, arcs, tuple(nodes), steps, cost, full)
+    groups = graph.assembly.group_note(graph.assembly.product)
+    return PlanView(index, short, arcs, tuple(nodes), steps, cost, full, groups)
 
 
 def cheapest_plan_views(
@@ -267,6 +277,7 @@ def repair_view(
         cost=float(cost),
         note=note,
         motions=motions,
+        groups=a.group_note(a.product),
     )
 
 
@@ -562,6 +573,7 @@ def assembly_report(
         pictures=pictures,
         viewer=viewer,
         viewer_warning=warning,
+        groups={g.name: ", ".join(g.members) for g in a.groups},
     )
 
 

@@ -119,6 +119,7 @@ def _part_records(
     a = graph.assembly
     names = a.directions.names
     by_name = {b.name: b for b in bodies}
+    members = a.group_members
     colours = part_colours(a.n_parts)
     budget = face_budget(a.n_parts)
     touching: list[list[list[str]]] = [[] for _ in a.parts]
@@ -143,6 +144,8 @@ def _part_records(
         records.append(
             {
                 "name": name,
+                # A part group is drawn as its members' meshes; the legend lists them.
+                "members": list(members.get(name, ())),
                 "symbol": labels.symbols[i],
                 "colour": hex_colour(colours[i]),
                 "positions": _b64(vertices, "<f4"),

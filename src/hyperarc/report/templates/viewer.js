@@ -193,6 +193,7 @@
       }
       var part = data.parts[index];
       info.appendChild(el("h3", null, part.name));
+      if (part.members.length) { info.appendChild(el("p", "members", "group of " + part.members.join(", "))); }
       info.appendChild(el("p", "sym", "symbol " + part.symbol));
       info.appendChild(el("h4", null, "free to leave along"));
       info.appendChild(el("p", "dirs", part.free.length ? part.free.join(" ") : "none: another part blocks every direction"));
@@ -225,8 +226,9 @@
       swatch.style.background = part.colour;
       item.appendChild(swatch);
       item.appendChild(el("span", "sym", part.symbol));
-      item.appendChild(el("span", "name", part.name));
-      item.title = part.name;
+      var label = part.members.length ? part.name + " (" + part.members.join(", ") + ")" : part.name;
+      item.appendChild(el("span", "name", label));
+      item.title = label;
       item.addEventListener("click", function () { select(index); });
       legend.appendChild(item);
     });
