@@ -230,6 +230,10 @@ def test_ao_star_estimates_never_exceed_the_dp_optimum_of_any_node(case) -> None
     from hyperarc.plans.aostar import estimates
     from hyperarc.plans.best import _Items, cost_table
 
+    from hyperarc.andor import Expander
+    from hyperarc.model.masks import UnionTable, connected
+    from hyperarc.plans.aostar import sides_connected
+
     graph, cost, _ = case
     best = cost_table(_Items(graph, cost, Goal()))[0]
     bound = estimates(graph.assembly, cost, graph.node_masks)
@@ -237,6 +241,14 @@ def test_ao_star_estimates_never_exceed_the_dp_optimum_of_any_node(case) -> None
     assert np.all(bound <= best + 1e-9)
     single = graph.node_sizes <= 1
     assert np.all(bound[single] == 0.0)
+    # The tighter bounds AO* uses when its expander keeps every split's sides connected
+    # (then every node but perhaps the product is), on the nodes connected themselves.
+    a = graph.assembly
+    if sides_connected(a, Expander(a)):
+        whole = connected(graph.node_masks, UnionTable(a.contact_neighbours, a.n_parts))
+        tight = estimates(a, cost, graph.node_masks[whole], connected=True)
+        assert np.all(tight <= best[whole] + 1e-9)
+        assert np.all(tight >= bound[whole] - 1e-9)
 
 
 def test_direction_change_bound_counts_the_turns_the_satellite_needs() -> None:

@@ -38,9 +38,9 @@ from hyperarc.andor import Expander
 from hyperarc.andor.generate import ProgressCallback
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import as_masks, mask_ints, same_masks
+from hyperarc.model.masks import UnionTable, as_masks, connected, mask_ints, same_masks
 from hyperarc.plans.best import DEAD, OPEN, TIP, Goal, Plan, PlanNode
-from hyperarc.plans.costs import PlanCost, direction_changes_needed
+from hyperarc.plans.costs import ConnectedBound, PlanCost, direction_changes_needed
 
 #: Nodes expanded per round at least (as many as are expanded already, so the rounds grow
 #: geometrically), when partial plans within `SLACK` of the best estimate offer them
@@ -80,7 +80,12 @@ def _pick(
 
 
 def estimates(
-    assembly: Assembly, cost: PlanCost, nodes: np.ndarray, goal: Goal | None = None
+    assembly: Assembly,
+    cost: PlanCost,
+    nodes: np.ndarray,
+    goal: Goal | None = None,
+    *,
+    connected: bool = False,
 ) -> np.ndarray:
     """AO*'s admissible estimates of `nodes` before they are expanded: one row per node, one
     column per state (the direction of the operation before, the last column none; a single
@@ -92,12 +97,20 @@ def estimates(
     bound(node) - sum bound(P_i), valid for costs whose bound is a sum of totals every
     complete disassembly pays (`PlanCost.additive_bound`); other costs get 0, and direction
     changes are not counted (the parts of a piece are never separated).
+
+    `connected`: each node is connected through the liaison graph and so is every
+    subassembly its disassemblies use (the expander keeps both sides of every split
+    connected); a cost offering `ConnectedBound` then gives its tighter bound (without pieces
+    on hand: that bound is no sum of totals).
     """
     goal = goal or Goal()
     tracks = cost.direction_change != 0.0
     states = len(assembly.directions) + 1 if tracks else 1
-    bound = np.asarray(cost.lower_bound(assembly, nodes), dtype=np.float64)
     pieces = sorted(goal.on_hand)
+    if connected and not pieces and isinstance(cost, ConnectedBound):
+        bound = np.asarray(cost.connected_lower_bound(assembly, nodes), dtype=np.float64)
+    else:
+        bound = np.asarray(cost.lower_bound(assembly, nodes), dtype=np.float64)
     if not pieces:
         out = np.repeat(bound[:, None], states, axis=1)
         if tracks:
@@ -111,6 +124,15 @@ def estimates(
         piece = piece_masks[k]
         bound = bound - np.where(same_masks(nodes & piece, piece), value, 0.0)
     return np.repeat(np.maximum(bound, 0.0)[:, None], states, axis=1)
+
+
+def sides_connected(assembly: Assembly, expander: Expander) -> bool:
+    """Whether `expander` keeps both sides of every split connected through the liaison
+    graph (its pruning says so, or every pair of parts touches): `estimates(connected=True)`
+    then holds for every split's side, and for the product when it is connected itself."""
+    return assembly.all_in_contact or (
+        assembly.contact_neighbours in expander.pruning.connected_through
+    )
 
 
 class _Search:
@@ -138,6 +160,10 @@ class _Search:
         self.choice = np.zeros((0, self.states), dtype=np.int64)  # split row, -1 for none
         self.choice_dir = np.zeros((0, self.states), dtype=np.int64)
         self.split_rows: tuple[np.ndarray, ...] = ()
+        # Every split's sides are connected through the liaison graph (or every pair of parts
+        # touches): the sides' tighter bounds hold (`estimates`); the product is checked.
+        self.liaison = assembly.contact_neighbours
+        self.connected_sides = sides_connected(assembly, expander)
 
     # ----------------------------------------------------------------- nodes
     def add_nodes(self, masks: list[int]) -> list[int]:
@@ -158,7 +184,10 @@ class _Search:
         return [self.index[m] for m in masks]
 
     def bounds(self, arr: np.ndarray) -> np.ndarray:
-        return estimates(self.assembly, self.cost, arr, self.goal)
+        sides = self.connected_sides
+        if sides and not self.masks:  # the product, the one node that is no split's side
+            sides = bool(connected(arr, UnionTable(self.liaison, self.assembly.n_parts)).all())
+        return estimates(self.assembly, self.cost, arr, self.goal, connected=sides)
 
     def expand(self, ids: list[int]) -> None:
         masks = [self.masks[i] for i in ids]
@@ -239,19 +268,24 @@ class _Search:
             solved[nodes, 0] = solved[base[first], 0] & solved[moving[first], 0]
             return
         nd = self.n_dirs
-        per_dir = np.full((len(nodes), nd), math.inf)
-        per_row = np.full((len(nodes), nd), -1, dtype=np.int64)
-        per_balance = np.full((len(nodes), nd), -1, dtype=np.int64)
-        for d in range(nd):
-            allowed = (dirs >> np.uint64(d)) & np.uint64(1) != 0
-            if not allowed.any():
-                continue
-            vals = np.where(allowed, w + f[base, d] + f[moving, d], math.inf)
-            mins, first = _pick(vals, np.where(allowed, balance, -1), starts)
-            ok = np.isfinite(mins)
-            per_dir[:, d] = mins
-            per_row[ok, d] = first[ok]
-            per_balance[ok, d] = balance[first[ok]]
+        # Every direction at once: per row and direction d, the split's value done along d
+        # (inf where d is not one of its directions), then per node and d the cheapest row,
+        # the most balanced among equal ones, then the first (`_pick`, column-wise).
+        shifts = np.arange(nd, dtype=np.uint64)
+        allowed = (dirs[:, None] >> shifts[None, :]) & np.uint64(1) != 0
+        vals = np.where(allowed, w[:, None] + f[base, :nd] + f[moving, :nd], math.inf)
+        lengths = np.diff(np.append(starts, len(vals)))
+        per_dir = np.minimum.reduceat(vals, starts, axis=0)
+        at_min = (vals == np.repeat(per_dir, lengths, axis=0)) & allowed
+        weighed = np.where(at_min, balance[:, None], -1)
+        best_balance = np.maximum.reduceat(weighed, starts, axis=0)
+        hit = at_min & (balance[:, None] == np.repeat(best_balance, lengths, axis=0))
+        last = len(vals)
+        index = np.where(hit, np.arange(last)[:, None], last)
+        first = np.minimum.reduceat(index, starts, axis=0)
+        found = first < last
+        per_row = np.where(found, first, -1)
+        per_balance = np.where(found, best_balance, -1)
         big = np.iinfo(np.int64).max
         for e in range(self.states):
             charged = per_dir + (0.0 if e == self.none else self.change)

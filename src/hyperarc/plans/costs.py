@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field, fields, is_dataclass, replace
 from pathlib import Path
 from typing import Any, ClassVar, Protocol, runtime_checkable
@@ -42,7 +42,7 @@ from hyperarc.errors import InputError, ParameterError, excerpt
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.fileio.kinds import NATIVE_SUFFIXES
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import any_bits, mask_constant, popcounts, same_masks
+from hyperarc.model.masks import UnionTable, any_bits, mask_constant, popcounts, same_masks
 
 
 @runtime_checkable
@@ -91,6 +91,20 @@ class PlanCost(Protocol):
 
     def settings(self) -> Mapping[str, Any]:
         """The cost's weights by name, for reports (``describe``)."""
+        ...
+
+
+@runtime_checkable
+class ConnectedBound(Protocol):
+    """A cost that bounds tighter when every subassembly a plan may use is connected through
+    the liaison graph (the default stability check, or every pair in contact): then the
+    operation that leaves a part single separates it from one of its contact neighbours, and
+    every operation breaks a contact (`singles_bound`). AO* asks for it when its expander
+    keeps both sides of every split connected (`hyperarc.plans.aostar.estimates`)."""
+
+    def connected_lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        """`PlanCost.lower_bound` for nodes each connected through the liaison graph, whose
+        disassemblies use only such subassemblies."""
         ...
 
 
@@ -201,6 +215,13 @@ class _PairTables:
     at_least: tuple[tuple[int, ...], ...]
     #: blocked_either[d][i]: parts j such that d is in neither sep(i, j) nor sep(j, i).
     blocked_either: tuple[tuple[int, ...], ...]
+    #: partner_free[i]: (v, contact neighbours j of i with max(|sep(i, j)|, |sep(j, i)|) = v),
+    #: v from the smallest up.
+    partner_free: tuple[tuple[tuple[float, int], ...], ...]
+    #: `at_least` and `blocked_either` as byte look-up tables (a node's union in a few
+    #: look-ups per word instead of a loop over its parts).
+    at_least_unions: tuple[UnionTable, ...]
+    blocked_unions: tuple[UnionTable, ...]
 
 
 _PAIR_TABLES: dict[int, tuple[weakref.ref[Assembly], _PairTables]] = {}
@@ -237,7 +258,22 @@ def _pair_tables(assembly: Assembly) -> _PairTables:
         tuple((hits[d][i] & ~(1 << i)) & _hit_by(hits[d], i, n) for i in range(n))
         for d in range(nd)
     )
-    tables = _PairTables(tuple(at_least), blocked)
+    partner_free = []
+    for i in range(n):
+        by_free: dict[int, int] = {}
+        word = assembly.contact_neighbours[i]
+        for j in range(n):
+            if word >> j & 1:
+                v = max(counts[i][j], counts[j][i])
+                by_free[v] = by_free.get(v, 0) | 1 << j
+        partner_free.append(tuple((float(v), by_free[v]) for v in sorted(by_free)))
+    tables = _PairTables(
+        tuple(at_least),
+        blocked,
+        tuple(partner_free),
+        tuple(UnionTable(masks, n) for masks in at_least),
+        tuple(UnionTable(masks, n) for masks in blocked),
+    )
     _PAIR_TABLES[id(assembly)] = (weakref.ref(assembly), tables)
     return tables
 
@@ -258,18 +294,13 @@ def most_free_directions(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
     """
     tables = _pair_tables(assembly)
     out = np.zeros(len(nodes), dtype=np.float64)
-    for part in range(assembly.n_parts):
-        rows = np.flatnonzero(_has(nodes, 1 << part))
-        if not len(rows):
-            continue
-        sub = nodes[rows]
-        best = out[rows]
-        for v, masks in enumerate(tables.at_least, start=1):
-            if not masks[part]:
-                break
-            hit = any_bits(sub & mask_constant(masks[part], sub))
-            best = np.where(hit, np.maximum(best, float(v)), best)
-        out[rows] = best
+    # at_least[v] shrinks as v grows: the node reaches level v when some part's partners at
+    # that level lie in it.
+    for v, union in enumerate(tables.at_least_unions, start=1):
+        hit = any_bits(union(nodes) & nodes)
+        if not hit.any():
+            break
+        out[hit] = float(v)
     return out
 
 
@@ -285,17 +316,10 @@ def direction_changes_needed(assembly: Assembly, nodes: np.ndarray) -> np.ndarra
     """
     tables = _pair_tables(assembly)
     nd = len(assembly.directions)
-    # common[:, d]: d separates every pair of the node.
+    # common[:, d]: d separates every pair of the node (no pair inside blocked both ways).
     common = np.ones((len(nodes), nd), dtype=bool)
-    for d in range(nd):
-        for part in range(assembly.n_parts):
-            blocked = tables.blocked_either[d][part]
-            if not blocked:
-                continue
-            rows = np.flatnonzero(_has(nodes, 1 << part))
-            if len(rows):
-                clash = any_bits(nodes[rows] & mask_constant(blocked, nodes[rows]))
-                common[rows[clash], d] = False
+    for d, union in enumerate(tables.blocked_unions):
+        common[:, d] = ~any_bits(union(nodes) & nodes)
     several = popcounts(nodes) >= 2
     out = np.zeros((len(nodes), nd + 1), dtype=np.float64)
     out[:, :nd] = several[:, None] & ~common
@@ -306,6 +330,77 @@ def direction_changes_needed(assembly: Assembly, nodes: np.ndarray) -> np.ndarra
 def operations_inside(nodes: np.ndarray) -> np.ndarray:
     """|node| - 1: the operations of every complete disassembly of the node."""
     return np.maximum(popcounts(nodes) - 1, 0).astype(np.float64)
+
+
+def singles_bound(per_part: np.ndarray, sizes: np.ndarray, floor: np.ndarray) -> np.ndarray:
+    """A lower bound on the sum over the operations of a node's complete disassembly of a
+    per-operation charge, from per-part charges: ``per_part[r, i]`` (-inf for parts not in
+    node r) bounds the charge of the operation that leaves part i single, ``floor[r]`` that
+    of any operation, and ``per_part >= floor`` where present.
+
+    Every part is left single by exactly one operation; an operation leaves two parts single
+    only when it splits a pair, and a disassembly of s parts with p such pair operations has
+    s - 2p operations leaving one part single and p - 1 leaving none. Its charge is thus at
+    least sum_i c_i - sum over pairs of min(c_a, c_b) + (p - 1) floor, least when the pairs
+    take the largest c two by two and p = floor(s / 2) (each further pair lowers it by some
+    c - floor >= 0): the sum of the c's of odd rank (c sorted from the largest) plus
+    (floor(s / 2) - 1) floor. 0 for single parts.
+
+    >>> singles_bound(np.asarray([[3.0, 2.0, 1.0]]), np.asarray([3]), np.asarray([1.0]))
+    array([4.])
+    """
+    ranked = -np.sort(-per_part, axis=1)
+    rank = np.arange(per_part.shape[1])
+    kept = (rank[None, :] < sizes[:, None]) & (rank[None, :] % 2 == 0)
+    odd = np.where(kept, ranked, 0.0).sum(axis=1)
+    pairs = sizes // 2
+    out = odd + np.maximum(pairs - 1, 0) * floor
+    return np.where(sizes >= 2, out, 0.0)
+
+
+def _per_part_dense(
+    nodes: np.ndarray, levels: Sequence[Sequence[tuple[float, int]]], n: int
+) -> np.ndarray:
+    """`_per_part_levels` of single-word masks over a (nodes, parts, parts) array."""
+    none = max((len(row) for row in levels), default=0)  # a column of value left nan
+    rank = np.full((n, n), none, dtype=np.int64)
+    value = np.full((n, n + 1), math.nan)
+    for i, row in enumerate(levels):
+        for k, (level, mask) in enumerate(row):
+            value[i, k] = level
+            for j in range(n):
+                if mask >> j & 1:
+                    rank[i, j] = k
+    bits = ((nodes[:, None] >> np.arange(n, dtype=np.uint64)) & np.uint64(1)).astype(bool)
+    out = np.full((len(nodes), n), -math.inf)
+    step = max(1, 2_000_000 // max(1, n * n))
+    for lo in range(0, len(nodes), step):
+        b = bits[lo : lo + step]
+        first = np.where(b[:, None, :], rank[None, :, :], none).min(axis=2)
+        out[lo : lo + step] = np.where(b, value[np.arange(n)[None, :], first], -math.inf)
+    return out
+
+
+def _per_part_levels(
+    assembly: Assembly, nodes: np.ndarray, levels: Sequence[Sequence[tuple[float, int]]]
+) -> np.ndarray:
+    """``out[r, i]``: for part i in node r, the first value of ``levels[i]`` (pairs (value,
+    mask of parts), in the order to try) whose mask meets the node; nan when none does;
+    -inf for parts not in the node."""
+    n = assembly.n_parts
+    if nodes.ndim == 1 and n <= 32:  # one word: every pair at once, in chunks of nodes
+        return _per_part_dense(nodes, levels, n)
+    out = np.full((len(nodes), n), -math.inf)
+    for part in range(n):
+        rows = np.flatnonzero(_has(nodes, 1 << part))
+        if not len(rows):
+            continue
+        sub = nodes[rows]
+        value = np.full(len(rows), math.nan)
+        for level, mask in reversed(levels[part]):
+            value = np.where(any_bits(sub & mask_constant(mask, sub)), level, value)
+        out[rows, part] = value
+    return out
 
 
 #: The largest weight a cost accepts (per operation, fastener, contact, constraint, change of
@@ -472,6 +567,16 @@ class Complexity(_Base):
         # `most_free_directions` directions; handling is at least 0. Direction changes:
         # `direction_changes_needed`, added by the searches (they depend on the operation
         # before).
+        return self._bound(assembly, nodes, connected=False)
+
+    def connected_lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        # As `lower_bound`, with the constraint term bounded per part (`ConnectedBound`): the
+        # operation leaving part i single separates it from a contact neighbour j inside the
+        # node, so it goes along at most max(|sep(i, j)|, |sep(j, i)|) directions for the
+        # freest such j (`singles_bound` sums these).
+        return self._bound(assembly, nodes, connected=True)
+
+    def _bound(self, assembly: Assembly, nodes: np.ndarray, connected: bool) -> np.ndarray:
         ops = operations_inside(nodes)
         h = self.operation * ops
         if self.attachment:
@@ -481,8 +586,16 @@ class Complexity(_Base):
         if self.contact:
             h += self.contact * contacts_inside(assembly, nodes)
         if self.constraint:
-            free = most_free_directions(assembly, nodes)
-            h += self.constraint * ops * (1.0 - free / len(assembly.directions))
+            nd = len(assembly.directions)
+            least = 1.0 - most_free_directions(assembly, nodes) / nd
+            if not connected:
+                return h + self.constraint * ops * least
+            levels = [tuple(reversed(t)) for t in _pair_tables(assembly).partner_free]
+            free = _per_part_levels(assembly, nodes, levels)
+            present = free != -math.inf
+            per_op = np.where(np.isnan(free), least[:, None], 1.0 - free / nd)
+            per_part = np.where(present, np.maximum(per_op, least[:, None]), -math.inf)
+            h += self.constraint * singles_bound(per_part, popcounts(nodes), least)
         return h
 
     def settings(self) -> dict[str, float]:
@@ -626,6 +739,14 @@ def _check_positive(value: float, parameter: str) -> None:
         raise ParameterError(parameter, f"expected a finite number > 0, got {excerpt(value)}")
 
 
+_AXIS_TABLES: dict[
+    tuple[int, float, float], tuple[weakref.ref[Assembly], list[list[tuple[float, UnionTable]]]]
+] = {}
+_PAIR_LEVELS: dict[
+    tuple[int, float, float], tuple[weakref.ref[Assembly], list[tuple[tuple[float, int], ...]]]
+] = {}
+
+
 @dataclass(frozen=True)
 class PositionalEntropy(_Base):
     """Positional (parts) entropy of the matings, after Sanderson (seed reference [10]: A. C.
@@ -658,42 +779,102 @@ class PositionalEntropy(_Base):
         _check_positive(self.accuracy, "accuracy")
         _check_positive(self.clearance, "clearance")
 
-    def _axis_bits(
-        self, assembly: Assembly, size: int, chosen: Callable[[int, int], np.ndarray]
-    ) -> np.ndarray:
-        """Per row, the sum over axes of the most bits asked on the axis by a contact (i, j)
-        for which ``chosen(1 << i, 1 << j)`` holds."""
-        per_axis: dict[int, np.ndarray] = {}
-        for first, second, axes, gap in _mating_constraints(assembly, self.clearance):
-            bits = mating_bits(self.accuracy, gap)
-            if not axes or bits == 0.0:
-                continue
-            selected = chosen(1 << first, 1 << second)
-            if not selected.any():
-                continue
-            asked = np.where(selected, bits, 0.0)
-            for axis in axes:
-                kept = per_axis.get(axis)
-                per_axis[axis] = asked if kept is None else np.maximum(kept, asked)
-        w = np.zeros(size, dtype=np.float64)
-        for asked in per_axis.values():
+    def _axis_bits(self, assembly: Assembly, first: np.ndarray, second: np.ndarray) -> np.ndarray:
+        """Per row, the sum over axes of the most bits asked on the axis by a contact between
+        a part of ``first[row]`` and a part of ``second[row]`` (`_axis_tables`)."""
+        w = np.zeros(len(first), dtype=np.float64)
+        for levels in self._axis_tables(assembly):
+            asked = np.zeros(len(first), dtype=np.float64)
+            open_ = np.ones(len(first), dtype=bool)  # rows whose axis has no level yet
+            for bits, union in levels:  # from the most bits down: the first hit is the most
+                hit = open_ & any_bits(union(first) & second)
+                asked[hit] = bits
+                open_ &= ~hit
+                if not open_.any():
+                    break
             w += asked
         return w
 
+    def _axis_tables(self, assembly: Assembly) -> list[list[tuple[float, UnionTable]]]:
+        """Per constrained axis, per level of bits (most first): the look-up table of each
+        part's partners in a contact asking those bits on the axis (the relation is
+        symmetric, so ``union(X) & Y`` meets iff some such contact joins X and Y). Computed
+        once per assembly and settings."""
+        key = (id(assembly), self.accuracy, self.clearance)
+        kept = _AXIS_TABLES.get(key)
+        if kept is not None and kept[0]() is assembly:
+            return kept[1]
+        n = assembly.n_parts
+        per_axis: dict[int, dict[float, list[int]]] = {}
+        for first, second, axes, gap in _mating_constraints(assembly, self.clearance):
+            bits = mating_bits(self.accuracy, gap)
+            if bits == 0.0:
+                continue
+            for axis in axes:
+                partners = per_axis.setdefault(axis, {}).setdefault(bits, [0] * n)
+                partners[first] |= 1 << second
+                partners[second] |= 1 << first
+        tables = [
+            [(bits, UnionTable(by_bits[bits], n)) for bits in sorted(by_bits, reverse=True)]
+            for _, by_bits in sorted(per_axis.items())
+        ]
+        _AXIS_TABLES[key] = (weakref.ref(assembly), tables)
+        return tables
+
     def split_weights(self, assembly: Assembly, batch: SplitBatch) -> np.ndarray:
         # Per axis, the most bits any contact crossing the split asks on it (its tightest fit).
-        def crossing(a: int, b: int) -> np.ndarray:
-            return (_has(batch.moving, a) & _has(batch.base, b)) | (
-                _has(batch.base, a) & _has(batch.moving, b)
-            )
-
-        return self._axis_bits(assembly, len(batch), crossing)
+        return self._axis_bits(assembly, batch.moving, batch.base)
 
     def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
         # Every contact inside the node is broken by one operation, which pays on each axis at
         # least that contact's bits; summed over operations, an axis thus costs at least the
         # most bits of any contact inside the node that fits it.
-        return self._axis_bits(assembly, len(nodes), lambda a, b: _holds(nodes, a | b))
+        return self._axis_bits(assembly, nodes, nodes)
+
+    def connected_lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        # Also (`ConnectedBound`): the operation leaving part i single breaks its contact with
+        # some neighbour j inside the node and pays at least that pair's bits summed over the
+        # axes it constrains, s_ij >= m_i = the least s_ij over i's neighbours inside; every
+        # operation breaks some contact inside, so pays at least the least m_i
+        # (`singles_bound`). The larger of the two bounds.
+        levels = self._pair_levels(assembly)
+        least_pair = _per_part_levels(assembly, nodes, levels)
+        present = least_pair != -math.inf
+        per_part = np.where(np.isnan(least_pair), 0.0, least_pair)
+        floor = np.where(present, per_part, math.inf).min(axis=1, initial=math.inf)
+        floor = np.where(np.isfinite(floor), floor, 0.0)
+        singles = singles_bound(np.where(present, per_part, -math.inf), popcounts(nodes), floor)
+        return np.maximum(self.lower_bound(assembly, nodes), singles)
+
+    def _pair_levels(self, assembly: Assembly) -> list[tuple[tuple[float, int], ...]]:
+        """Per part i: (s, contact neighbours j with s_ij = s), s from the smallest up, where
+        s_ij sums over axes the most bits any contact between i and j asks on the axis
+        (computed once per assembly and settings)."""
+        key = (id(assembly), self.accuracy, self.clearance)
+        kept = _PAIR_LEVELS.get(key)
+        if kept is not None and kept[0]() is assembly:
+            return kept[1]
+        levels = self._compute_pair_levels(assembly)
+        _PAIR_LEVELS[key] = (weakref.ref(assembly), levels)
+        return levels
+
+    def _compute_pair_levels(self, assembly: Assembly) -> list[tuple[tuple[float, int], ...]]:
+        per_pair: dict[tuple[int, int], dict[int, float]] = {}
+        for first, second, axes, gap in _mating_constraints(assembly, self.clearance):
+            bits = mating_bits(self.accuracy, gap)
+            kept = per_pair.setdefault((min(first, second), max(first, second)), {})
+            for axis in axes:
+                kept[axis] = max(kept.get(axis, 0.0), bits)
+        out = []
+        for i in range(assembly.n_parts):
+            by_bits: dict[float, int] = {}
+            word = assembly.contact_neighbours[i]
+            for j in range(assembly.n_parts):
+                if word >> j & 1:
+                    total = sum(per_pair.get((min(i, j), max(i, j)), {}).values())
+                    by_bits[total] = by_bits.get(total, 0) | 1 << j
+            out.append(tuple((b, by_bits[b]) for b in sorted(by_bits)))
+        return out
 
     def settings(self) -> dict[str, float]:
         return {"accuracy": self.accuracy, "clearance": self.clearance}
@@ -994,6 +1175,7 @@ __all__ = [
     "WEIGHT_RANGE",
     "Attachments",
     "Complexity",
+    "ConnectedBound",
     "CostFactory",
     "Freedom",
     "Operations",
@@ -1014,6 +1196,7 @@ __all__ = [
     "parse_side",
     "register_cost",
     "resolve_cost",
+    "singles_bound",
     "subassembly_freedom",
     "task_weights_from_document",
     "with_direction_change",
