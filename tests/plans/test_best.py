@@ -227,12 +227,10 @@ def test_ao_star_estimates_never_exceed_the_dp_optimum_of_any_node(case) -> None
     """Admissibility of every term: the estimate of each node and each state (direction of
     the operation before) is at most the cost of its cheapest complete disassembly, which
     the dynamic programme computes over the complete graph (inf where there is none)."""
-    from hyperarc.plans.aostar import estimates
-    from hyperarc.plans.best import _Items, cost_table
-
     from hyperarc.andor import Expander
     from hyperarc.model.masks import UnionTable, connected
-    from hyperarc.plans.aostar import sides_connected
+    from hyperarc.plans.aostar import estimates, sides_connected
+    from hyperarc.plans.best import _Items, cost_table
 
     graph, cost, _ = case
     best = cost_table(_Items(graph, cost, Goal()))[0]
