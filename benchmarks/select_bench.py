@@ -2,15 +2,17 @@
 
 Prints one table: per product and cost, the DP side (generation of the complete graph + the
 dynamic programme: seconds, nodes) and the AO* side (seconds, nodes expanded, rounds), the
-ratio AO*/DP, the two optimal costs and whether they agree. With ``--reference DIR`` (a
-checkout of another commit, e.g. ``git worktree add /tmp/plans-before a2d85d9``) the same
-AO* runs are made with that commit's code in a child process, in the same command, and the
-table adds its seconds and expansions and the ratio new/reference. '-' on the DP side: the
-complete graph is far too big (2^(n-1) nodes for row-on-base(n)) and is not attempted; '-'
-on the reference side: it ran past ``--reference-timeout`` seconds. The machine may be shared:
-compare within a row, not absolute times across runs.
+ratio AO*/DP, the two optimal costs and whether they agree. Every case runs in a child
+process (so one past ``--timeout`` seconds is cut off, shown '>T', without losing the
+others), and each time is the least of up to ``--repeats`` runs (fewer once a case has taken
+a second): the machine may be shared, and the least is the run least disturbed. With
+``--reference DIR`` (a checkout of another commit, e.g. ``git worktree add --detach
+/tmp/plans-ref main``) the same AO* runs are made with that commit's code in the same
+command, and the table adds its seconds and expansions and the ratio new/reference. '-' on
+the DP side: the complete graph is far too big (2^(n-1) nodes for row-on-base(n)) and is
+not attempted. Compare within a row, not absolute times across runs.
 
-    .venv/bin/python benchmarks/select_bench.py [--quick] [--reference /tmp/plans-before]
+    .venv/bin/python benchmarks/select_bench.py [--quick] [--only LABEL] [--reference DIR]
 """
 
 from __future__ import annotations
@@ -28,6 +30,9 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 APLAN = ROOT.parent / "shared" / "data" / "aplan-benchmark"
 BUILT_IN = ["operations", "attachments", "complexity", "freedom", "entropy"]
+# freedom's bound is weak on the stack (every subassembly keeps two free parts): AO* expands
+# its whole graph, as DP generates it; the other costs are bounded there.
+STACK_COSTS = ["operations", "attachments", "complexity", "entropy", "freedom"]
 
 
 def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
@@ -52,69 +57,75 @@ def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
     for n in (30, 60) if quick else (30, 60, 120):
         out.append((f"row-on-base {n}", lambda n=n: row_on_base(n), ["operations"], False))
     for n in (100,) if quick else (100, 200):
-        out.append((f"stack {n}", lambda n=n: stack(n), ["operations", "attachments"], False))
+        out.append((f"stack {n}", lambda n=n: stack(n), STACK_COSTS, n <= 100))
     return out
 
 
-def timed(run: Callable[[], Any]) -> tuple[Any, float]:
-    start = time.perf_counter()
-    result = run()
-    return result, time.perf_counter() - start
+def timed(
+    run: Callable[[Any], Any], setup: Callable[[], Any], repeats: int = 1
+) -> tuple[Any, float]:
+    """The result of ``run(setup())`` and the least of up to `repeats` timings of `run` (one
+    more run only while the runs so far took under a second in all). Each run gets a fresh
+    `setup()` (an assembly read again), so no run finds the tables an earlier one cached."""
+    best, spent, result = float("inf"), 0.0, None
+    for _ in range(max(1, repeats)):
+        given = setup()
+        start = time.perf_counter()
+        result = run(given)
+        took = time.perf_counter() - start
+        best, spent = min(best, took), spent + took
+        if spent >= 1.0:
+            break
+    return result, best
 
 
-def ao_rows(quick: bool, only: list[str], cost_only: str | None = None) -> list[dict[str, Any]]:
-    """AO* on every case (this process's code): one JSON-able row per product and cost
-    (`cost_only`: that cost only)."""
+def one_case(label: str, cost_name: str, quick: bool, repeats: int, dp: bool) -> dict[str, Any]:
+    """AO* (and DP when `dp`) on one case with the code on this process's path."""
+    from hyperarc.andor import generate
     from hyperarc.plans.aostar import ao_star
+    from hyperarc.plans.best import best_plan
     from hyperarc.plans.costs import resolve_cost
 
-    rows = []
-    for label, build, costs, _ in cases(quick):
-        if only and not any(o in label for o in only):
-            continue
-        assembly = build()
-        for name in costs:
-            if cost_only is not None and name != cost_only:
-                continue
-            cost = resolve_cost(name)
-            result, seconds = timed(lambda a=assembly, c=cost: ao_star(a, c))
-            plan = result.plan
-            rows.append(
-                {
-                    "label": label,
-                    "cost": name,
-                    "seconds": seconds,
-                    "expanded": result.expanded,
-                    "rounds": getattr(result, "rounds", None),
-                    "value": None if plan is None else plan.cost,
-                }
-            )
-    return rows
+    build = next(b for name, b, _, _ in cases(quick) if name == label)
+    cost = resolve_cost(cost_name)
+    result, seconds = timed(lambda a: ao_star(a, cost), build, repeats)
+    row: dict[str, Any] = {
+        "parts": build().n_parts,
+        "seconds": seconds,
+        "expanded": result.expanded,
+        "rounds": result.rounds,
+        "value": None if result.plan is None else result.plan.cost,
+    }
+    if dp:
+
+        def dp_run(assembly: Any) -> tuple[Any, Any]:
+            graph = generate(assembly)
+            return graph, best_plan(graph, cost)
+
+        (graph, plan), dp_seconds = timed(dp_run, build, repeats)
+        row |= {
+            "dp_seconds": dp_seconds,
+            "nodes": graph.n_nodes,
+            "dp_value": None if plan is None else plan.cost,
+        }
+    return row
 
 
-def reference_rows(
-    directory: Path, quick: bool, only: list[str], timeout: float
-) -> dict[tuple[str, str], dict[str, Any]]:
-    """`ao_rows` with the code of `directory` (a checkout), one child process per case so a
-    slow case can be cut off at `timeout` seconds without losing the others."""
-    out: dict[tuple[str, str], dict[str, Any]] = {}
-    env = {**os.environ, "PYTHONPATH": str(directory / "src")}
-    for label, _, costs, _ in cases(quick):
-        if only and not any(o in label for o in only):
-            continue
-        for name in costs:
-            command = [sys.executable, __file__, "--emit", label, name]
-            if quick:
-                command.append("--quick")
-            try:
-                done = subprocess.run(
-                    command, env=env, capture_output=True, text=True, timeout=timeout, check=True
-                )
-            except subprocess.TimeoutExpired:
-                continue
-            for row in json.loads(done.stdout):
-                out[(row["label"], row["cost"])] = row
-    return out
+def run_case(
+    checkout: Path, label: str, cost: str, args: argparse.Namespace, dp: bool
+) -> dict[str, Any] | None:
+    """`one_case` in a child process with the code of `checkout`; None past the timeout."""
+    command = [sys.executable, __file__, "--emit", label, cost, "--repeats", str(args.repeats)]
+    command += ["--quick"] if args.quick else []
+    command += ["--dp"] if dp else []
+    env = {**os.environ, "PYTHONPATH": str(checkout / "src")}
+    try:
+        done = subprocess.run(
+            command, env=env, capture_output=True, text=True, timeout=args.timeout, check=True
+        )
+    except subprocess.TimeoutExpired:
+        return None
+    return dict(json.loads(done.stdout))
 
 
 def main() -> None:
@@ -122,23 +133,15 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="fewer and smaller products")
     parser.add_argument("--only", action="append", default=[], help="labels containing TEXT")
     parser.add_argument("--reference", type=Path, help="checkout of the commit to compare with")
-    parser.add_argument("--reference-timeout", type=float, default=60.0)
+    parser.add_argument("--timeout", type=float, default=60.0, help="seconds per case and side")
+    parser.add_argument("--repeats", type=int, default=7, help="runs per timing at most")
     parser.add_argument("--emit", nargs=2, metavar=("LABEL", "COST"), help=argparse.SUPPRESS)
+    parser.add_argument("--dp", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
-    if args.emit:  # child of --reference: one case, AO* only, as JSON
-        label, cost = args.emit
-        rows = [r for r in ao_rows(args.quick, [label], cost) if r["label"] == label]
-        print(json.dumps(rows))
+    if args.emit:  # a child: one case as JSON
+        print(json.dumps(one_case(*args.emit, args.quick, args.repeats, args.dp)))
         return
-    from hyperarc.andor import generate
-    from hyperarc.plans.best import best_plan
-    from hyperarc.plans.costs import resolve_cost
-
-    reference = (
-        reference_rows(args.reference, args.quick, args.only, args.reference_timeout)
-        if args.reference
-        else {}
-    )
+    limit = f">{args.timeout:g}"
     header = (
         f"{'product':<16} {'parts':>5} {'cost':<11} | {'DP s':>7} {'nodes':>7} | "
         f"{'AO* s':>7} {'expanded':>8} {'rounds':>6} {'AO*/DP':>6} | {'ref s':>7} "
@@ -146,37 +149,34 @@ def main() -> None:
     )
     print(header)
     print("-" * len(header))
-    ao = {(r["label"], r["cost"]): r for r in ao_rows(args.quick, args.only)}
-    for label, build, costs, with_dp in cases(args.quick):
+    for label, _, costs, with_dp in cases(args.quick):
         if args.only and not any(o in label for o in args.only):
             continue
-        assembly = build()
         for name in costs:
-            cost = resolve_cost(name)
-            dp_text, dp_cost, dp_seconds = f"{'-':>7} {'-':>7}", None, None
-            if with_dp:
-                graph, gen_s = timed(lambda a=assembly: generate(a))
-                plan, best_s = timed(lambda g=graph, c=cost: best_plan(g, c))
-                dp_seconds = gen_s + best_s
-                dp_cost = None if plan is None else plan.cost
-                dp_text = f"{dp_seconds:>7.2f} {graph.n_nodes:>7}"
-            row = ao[(label, name)]
-            ratio = "-" if dp_seconds is None else f"{row['seconds'] / dp_seconds:>6.2f}"
-            ref = reference.get((label, name))
+            row = run_case(ROOT, label, name, args, with_dp)
+            ref = run_case(args.reference, label, name, args, False) if args.reference else None
+            if row is None:
+                print(f"{label:<16} {'':>5} {name:<11} | AO* past {limit} s", flush=True)
+                continue
+            dp_text, dp_cost, ratio = f"{'-':>7} {'-':>7}", None, "-"
+            if "dp_seconds" in row:
+                dp_text = f"{row['dp_seconds']:>7.3f} {row['nodes']:>7}"
+                dp_cost = row["dp_value"]
+                ratio = f"{row['seconds'] / row['dp_seconds']:>6.2f}"
             ref_text = f"{'-':>7} {'-':>7} {'-':>7}"
             if ref is not None:
                 ref_text = (
-                    f"{ref['seconds']:>7.2f} {ref['expanded']:>7} "
+                    f"{ref['seconds']:>7.3f} {ref['expanded']:>7} "
                     f"{row['seconds'] / ref['seconds']:>7.3f}"
                 )
             elif args.reference:
-                ref_text = f"{'>' + str(int(args.reference_timeout)):>7} {'-':>7} {'-':>7}"
+                ref_text = f"{limit:>7} {'-':>7} {'-':>7}"
             value = row["value"]
             agree = "-" if dp_cost is None else ("yes" if abs(dp_cost - value) < 1e-9 else "NO")
             dp_cost_text = "-" if dp_cost is None else f"{dp_cost:.4g}"
             print(
-                f"{label:<16} {assembly.n_parts:>5} {name:<11} | {dp_text} | "
-                f"{row['seconds']:>7.2f} {row['expanded']:>8} {row['rounds']:>6} {ratio:>6} | "
+                f"{label:<16} {row['parts']:>5} {name:<11} | {dp_text} | "
+                f"{row['seconds']:>7.3f} {row['expanded']:>8} {row['rounds']:>6} {ratio:>6} | "
                 f"{ref_text} | {dp_cost_text:>9} {value:>9.4g} {agree}",
                 flush=True,
             )
