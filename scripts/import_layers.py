@@ -52,11 +52,16 @@ LAYERS: dict[str, set[str]] = {
         "repair", "schedule", "fileio", *_BASE,
     },
     "export": {"andor", "drawing", "readwrite", "fileio", *_BASE},
+    # The manipulation commands as library calls: mechanics, Monte Carlo and pictures.
+    "sensorless": {
+        "configmap", "manipulation", "montecarlo", "parallel", "drawing", "readwrite",
+        "fileio", *_BASE,
+    },
     # Picks among the layers by what a path is.
     "inputs": {"cad", "model", "readwrite", "fileio", *_BASE},
     "report": {
         "andor", "cad", "drawing", "manipulation", "model", "plans", "repair", "readwrite",
-        "inputs", "montecarlo", "parallel", "schedule", "fileio", *_BASE,
+        "inputs", "montecarlo", "parallel", "schedule", "sensorless", "fileio", *_BASE,
     },
     "batch": {
         "andor", "cad", "inputs", "parallel", "plans", "readwrite", "repair", "report",

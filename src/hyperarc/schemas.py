@@ -25,6 +25,8 @@ SCHEMAS: dict[str, str] = {
     "repair": "hyperarc.repair.plan:REPAIR_SCHEMA",
     "import": "hyperarc.cad.commands:IMPORT_SCHEMA",
     "verify": "hyperarc.cad.commands:VERIFY_SCHEMA",
+    "feeder": "hyperarc.sensorless.feeder:FEEDER_SCHEMA",
+    "configmap": "hyperarc.sensorless.feeder:CONFIGMAP_SCHEMA",
 }
 
 

@@ -10,10 +10,10 @@ from pathlib import Path
 import pytest
 from tests.cli_run import run
 
-from hyperarc.cli.common import RADIAN_KEYS
 from hyperarc.manipulation.fences import Conveyor
 from hyperarc.manipulation.fences.feeder import design_feeder
 from hyperarc.readwrite.part_file import load_part
+from hyperarc.sensorless.angles import FEEDER_RADIAN_KEYS as RADIAN_KEYS
 
 PARTS = Path(__file__).resolve().parents[2] / "examples" / "parts"
 

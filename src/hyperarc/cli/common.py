@@ -4,7 +4,6 @@ the ``--json`` option and JSON printing (exact counts, degrees, ``_rad`` twins),
 from __future__ import annotations
 
 import json
-import math
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -160,13 +159,14 @@ def _rich_bar(*, transient: bool) -> Any:
 
 
 @contextmanager
-def terminal_progress(label: str) -> Iterator[StepProgress]:
+def terminal_progress(label: str, *, enabled: bool = True) -> Iterator[StepProgress]:
     """A rich progress bar on stderr while the block runs, on an interactive terminal only.
 
     Yields the callback that a library call's ``progress`` parameter takes; off a terminal
-    (pipes, files, tests) it does nothing, so output stays clean for scripts.
+    (pipes, files, tests) or when not `enabled` (``--json``) it does nothing, so output
+    stays clean for scripts.
     """
-    if not sys.stderr.isatty():
+    if not (enabled and sys.stderr.isatty()):
         yield lambda done, total: None
         return
     with _rich_bar(transient=True) as bar:
@@ -220,15 +220,6 @@ def build_graph(
         )
 
 
-def json_degrees(x: float) -> float:
-    """An angle in degrees for the JSON, without float noise (30.0, not 29.999999999999996).
-
-    >>> json_degrees(0.5235987755982988)
-    30.0
-    """
-    return round(math.degrees(x), 9)
-
-
 def json_text(data: Any) -> str:
     """`data` as the JSON text every command prints (indent 2).
 
@@ -264,40 +255,8 @@ def print_warning(message: object) -> None:
         print(line, file=sys.stderr)
 
 
-#: Angles the manipulation commands print in radians under names without a unit (kept as
-#: they are: scripts read them); `with_radian_keys` adds a ``NAME_rad`` twin beside each.
-RADIAN_KEYS = frozenset({"push_angle", "final_orientation", "symmetry_period", "friction_angle"})
-#: The same for `orient` (rotations, in radians) and `peg` (the move's direction and cone).
-ORIENT_RADIAN_KEYS = frozenset(
-    {"rotations", "gripper_angles", "final_orientation", "symmetry_period"}
-)
-PEG_RADIAN_KEYS = frozenset({"direction", "cone"})
-
-
-def with_radian_keys(record: Any, keys: frozenset[str] = RADIAN_KEYS) -> Any:
-    """A copy of the JSON `record` with ``KEY_rad`` (the same value) right after each KEY of
-    `keys`, at any depth, unless the record already has it.
-
-    >>> with_radian_keys({"push_angle": 3.14, "side": "left", "fences": [{"push_angle": 1.0}]})
-    {'push_angle': 3.14, 'push_angle_rad': 3.14, 'side': 'left', 'fences': [{'push_angle': 1.0, 'push_angle_rad': 1.0}]}
-    """  # noqa: E501
-    if isinstance(record, list):
-        return [with_radian_keys(item, keys) for item in record]
-    if not isinstance(record, dict):
-        return record
-    out: dict[str, Any] = {}
-    for key, value in record.items():
-        out[key] = with_radian_keys(value, keys)
-        if key in keys and f"{key}_rad" not in record:
-            out[f"{key}_rad"] = out[key]
-    return out
-
-
 __all__ = [
     "EXIT_NOTHING_FOUND",
-    "ORIENT_RADIAN_KEYS",
-    "PEG_RADIAN_KEYS",
-    "RADIAN_KEYS",
     "SAID_WARNINGS",
     "FullNamesOpt",
     "JsonOpt",
@@ -306,7 +265,6 @@ __all__ = [
     "cad_console",
     "flag_of",
     "generation_progress",
-    "json_degrees",
     "json_text",
     "open_cad",
     "open_product",
@@ -314,5 +272,4 @@ __all__ = [
     "print_warning",
     "terminal_progress",
     "terminal_stages",
-    "with_radian_keys",
 ]

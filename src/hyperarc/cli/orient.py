@@ -15,13 +15,11 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.common import (
-    ORIENT_RADIAN_KEYS,
     JsonOpt,
-    json_degrees,
     print_json,
-    with_radian_keys,
 )
 from hyperarc.errors import InputError
+from hyperarc.sensorless.angles import ORIENT_RADIAN_KEYS, json_degrees, with_radian_keys
 
 if TYPE_CHECKING:
     from hyperarc.manipulation import grasp as sq

@@ -14,14 +14,12 @@ import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.common import (
-    PEG_RADIAN_KEYS,
     JsonOpt,
-    json_degrees,
     print_json,
     terminal_progress,
-    with_radian_keys,
 )
 from hyperarc.errors import InputError, ParameterError
+from hyperarc.sensorless.angles import PEG_RADIAN_KEYS, json_degrees, with_radian_keys
 
 if TYPE_CHECKING:
     from hyperarc.manipulation import peg as pegmod

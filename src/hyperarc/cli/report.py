@@ -76,16 +76,13 @@ def report_command(
             raise InputError("--accuracy", None, "applies to products, not to a part file")
         if samples < 1:
             raise InputError("--samples", None, f"expected a positive number, got {samples}")
-        from hyperarc.cli.feeder import DEFAULT_LENGTH_RADII
         from hyperarc.readwrite.part_file import load_part
         from hyperarc.report.feeder import feeder_report
         from hyperarc.report.html import render_feeder_report
+        from hyperarc.sensorless.feeder import feeder_design_report
 
-        part = load_part(file)
-        length = DEFAULT_LENGTH_RADII * part.radius  # as `hyperarc feeder` by default
-        feeder = feeder_report(
-            part, source=str(file), fence_length=length, samples=samples, seed=seed
-        )
+        design = feeder_design_report(load_part(file))  # as `hyperarc feeder` by default
+        feeder = feeder_report(design, source=str(file), samples=samples, seed=seed)
         html = render_feeder_report(feeder)
         write_text_atomically(out, html)
         typer.echo(f"wrote {out}")

@@ -16,18 +16,8 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, print_json, terminal_progress, with_radian_keys
-from hyperarc.cli.feeder import (
-    AnglesOpt,
-    FenceLengthOpt,
-    IdealOpt,
-    PartFileArg,
-    ToleranceOpt,
-    check_candidate_angles,
-    check_tolerance_option,
-    fence_length_option,
-    push_angle_option,
-)
+from hyperarc.cli.common import JsonOpt, print_json, terminal_progress
+from hyperarc.cli.feeder import AnglesOpt, FenceLengthOpt, IdealOpt, PartFileArg, ToleranceOpt
 from hyperarc.cli.parallel import (
     DashboardOpt,
     SchedulerOpt,
@@ -107,16 +97,18 @@ def simulate_command(
 ) -> None:
     """Check a fence's configuration map and the designed feeder by quasi-static simulation."""
     from hyperarc.readwrite.part_file import load_part
+    from hyperarc.sensorless.angles import with_radian_keys
+    from hyperarc.sensorless.feeder import fence_length_of, push_angle_of
 
     check_dask_options(scheduler, workers)
     part = load_part(part_file)
     _check_run_options(samples, seed, step, angles, tolerance)
     # Checked frictionless here; design_feeder checks it again at the friction angle.
-    length = fence_length_option(part, fence_length, ideal)
+    length = fence_length_of(part, fence_length, ideal)
     if draw is not None:
         _check_picture_target(draw)
     conveyor = _conveyor(friction_angle)
-    psi = None if push_angle is None else push_angle_option(push_angle, conveyor)
+    psi = None if push_angle is None else push_angle_of(push_angle, conveyor)
     design, no_design = _design(part, conveyor, length, angles, tolerance)
     fence = _checked_fence(psi, design, conveyor, length)
     # Seeded chunks: the same counts here, on one Dask worker or on many.
@@ -144,8 +136,11 @@ def _check_run_options(samples: int, seed: int, step: float, angles: int, tolera
         raise InputError("--seed", None, f"expected a non-negative integer, got {seed}")
     if not (math.isfinite(step) and 0 < step <= 0.2):
         raise InputError("--step", None, f"expected a step in (0, 0.2] part radii, got {step}")
+    from hyperarc.manipulation.fences.feeder import check_candidate_angles
+
     check_candidate_angles(angles)
-    check_tolerance_option(tolerance)
+    if not (math.isfinite(tolerance) and 0 < tolerance < 360):
+        raise InputError("--tolerance", None, f"expected degrees in (0, 360), got {tolerance}")
 
 
 def _check_picture_target(draw: Path) -> None:
@@ -232,7 +227,7 @@ def _simulate(
                 samples=samples,
                 seed=seed + 1,
                 step=step_length,
-                    client=client,
+                client=client,
                 progress=bar,
             )
     return one, whole

@@ -20,12 +20,12 @@ import numpy as np
 
 from hyperarc.errors import check_type
 from hyperarc.limits import MAX_SAMPLES, check_count
-from hyperarc.manipulation.fences import Conveyor
-from hyperarc.manipulation.fences.feeder import FeederDesign, design_feeder
+from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess, feeder_outcomes
 from hyperarc.manipulation.geometry import Part
 from hyperarc.report.assembly import Picture
 from hyperarc.report.html import picture_from_bytes
+from hyperarc.sensorless.feeder import FeederDesignReport
 
 # Simulated outcomes within this angle (radians) of the final band count as inside: the
 # simulator integrates with a finite step; the same margin as `hyperarc simulate`'s checks.
@@ -139,13 +139,12 @@ def _histogram(design: FeederDesign, final: np.ndarray) -> bytes:
     return _figure_png(fig)
 
 
-def _pictures(design: FeederDesign, final: np.ndarray) -> list[Picture]:
+def _pictures(feeder: FeederDesignReport, final: np.ndarray) -> list[Picture]:
     """The page's pictures, in order: the part, the feeder's picture set
-    (`hyperarc.drawing.feeder.feeder_pictures`, as `feeder --draw` writes it) with the
-    histogram of `final` orientations before the search tree."""
-    from hyperarc.drawing.feeder import feeder_pictures
-
-    drawn = {p.file: picture_from_bytes(p.caption, _png(p.draw)) for p in feeder_pictures(design)}
+    (`FeederDesignReport.pictures`, as `feeder --draw` writes it) with the histogram of
+    `final` orientations before the search tree."""
+    design = feeder.design
+    drawn = {p.file: picture_from_bytes(p.caption, _png(p.draw)) for p in feeder.pictures()}
     search = drawn.pop("feeder_search_tree.png")
     return [
         picture_from_bytes("the part", _part_picture(design.part)),
@@ -156,33 +155,18 @@ def _pictures(design: FeederDesign, final: np.ndarray) -> list[Picture]:
 
 
 def feeder_report(
-    part: Part,
-    *,
-    source: str = "",
-    conveyor: Conveyor | None = None,
-    fence_length: float | None = None,
-    angles: int = 180,
-    tolerance: float = math.radians(5.0),
-    samples: int = 1000,
-    seed: int = 0,
+    feeder: FeederDesignReport, *, source: str = "", samples: int = 1000, seed: int = 0
 ) -> FeederReport:
-    """Design the feeder of `part` (`design_feeder`), simulate `samples` parts through it and
-    draw the pictures the page inlines. `fence_length=None` means ideal fences.
+    """The page of a designed feeder: `samples` parts simulated through it from random
+    orientations (`feeder_outcomes`, seeded) and the pictures the page inlines.
 
     Parameters
     ----------
-    part : Part
-        The planar part (`hyperarc.load` of a part file).
+    feeder : FeederDesignReport
+        The design as `hyperarc feeder` prints it
+        (`hyperarc.sensorless.feeder.feeder_design_report`).
     source : str, optional
         The input's name, shown in the report.
-    conveyor : Conveyor, optional
-        Belt and fence friction (default: `Conveyor()`).
-    fence_length : float, optional
-        Fence length in the part's units (None: ideal fences).
-    angles : int, optional
-        Candidate fence angles searched.
-    tolerance : float, optional
-        Angular tolerance of the goal (radians).
     samples : int, optional
         Parts simulated through the feeder.
     seed : int, optional
@@ -196,28 +180,27 @@ def feeder_report(
     Raises
     ------
     TypeError
-        `part` is not a `Part`.
-    NoDesign
-        No fence sequence aligns the part.
+        `feeder` is not a `FeederDesignReport`.
 
     Examples
     --------
     >>> import hyperarc
-    >>> report = feeder_report(hyperarc.load(hyperarc.example("rectangle.yaml")), samples=10)
+    >>> from hyperarc.sensorless.feeder import feeder_design_report
+    >>> design = feeder_design_report(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> report = feeder_report(design, samples=10)
     >>> len(report.fences), [round(d, 1) for d in report.final_deg]
     (2, [72.7, 72.7])
     """
-    check_type(part, Part, "part")
-    check_count(samples, "samples", high=MAX_SAMPLES)  # before the design search, not after
-    design = design_feeder(
-        part, conveyor, fence_length=fence_length, angles=angles, tolerance=tolerance
-    )
+    check_type(feeder, FeederDesignReport, "feeder")
+    check_count(samples, "samples", high=MAX_SAMPLES)
+    design = feeder.design
+    part = design.part
     _, final = feeder_outcomes(design, samples, seed)
     lo, hi = design.final_orientation
     excess = arc_excess(final, np.array(lo), np.array(hi), part.period)
     inside = int((excess <= OUTCOME_TOLERANCE).sum())
 
-    pictures = _pictures(design, final)
+    pictures = _pictures(feeder, final)
     return FeederReport(
         title=part.name,
         source=source,

@@ -93,14 +93,16 @@ class Conveyor:
         low = max(self.min_fence_angle, self.friction_angle + math.radians(0.5))
         return low, self.max_fence_angle
 
-    def check(self, names: dict[str, str] | None = None) -> None:
-        """Raise `InputError` for impossible limits; ``names`` maps fields to CLI flags."""
-        names = names or {}
+    def check(self, parameters: dict[str, str] | None = None) -> None:
+        """Raise `InputError` for impossible limits. ``parameters`` maps fields to the names
+        of the caller's parameters that set them (``min_fence_angle`` -> ``min_angle``): the
+        error is then a `ParameterError` naming that parameter."""
+        parameters = parameters or {}
 
         def fail(fieldname: str, message: str) -> None:
-            raise InputError(
-                names.get(fieldname, "conveyor"), None if fieldname in names else fieldname, message
-            )
+            if fieldname in parameters:
+                raise ParameterError(parameters[fieldname], message)
+            raise InputError("conveyor", fieldname, message)
 
         if not 0.0 <= self.friction_angle < math.pi / 2:
             fail("friction_angle", "the fence friction angle must be in [0, 90) degrees")

@@ -42,7 +42,13 @@ import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
 from hyperarc.configmap.search import CodeSetState, SearchResult, breadth_first_plan, set_key
-from hyperarc.errors import HyperarcError, InputError, check_integer, check_type
+from hyperarc.errors import (
+    HyperarcError,
+    ParameterError,
+    check_integer,
+    check_number,
+    check_type,
+)
 from hyperarc.manipulation.fences.conveyor import (
     SIDES,
     Conveyor,
@@ -53,6 +59,7 @@ from hyperarc.manipulation.fences.conveyor import (
 from hyperarc.manipulation.fences.fence_map import FenceFamily, FenceMap, fence_family
 from hyperarc.manipulation.fences.pushing import RotationBounds
 from hyperarc.manipulation.geometry import Part
+from hyperarc.progress import StepProgress
 
 
 class NoDesign(HyperarcError):
@@ -123,6 +130,23 @@ class FeederDesign:
         }
 
 
+#: Most candidate push angles of one design: one per 0.1 degree (memory grows by about
+#: 0.1 MB per candidate).
+MAX_CANDIDATE_ANGLES = 3600
+
+
+def check_candidate_angles(angles: int) -> None:
+    """``angles``: at least one candidate per side, at most `MAX_CANDIDATE_ANGLES`."""
+    check_integer(angles, "angles")
+    if angles < 2:
+        raise ParameterError("angles", f"expected at least 2 (one per side), got {angles}")
+    if angles > MAX_CANDIDATE_ANGLES:
+        raise ParameterError(
+            "angles",
+            f"expected at most {MAX_CANDIDATE_ANGLES} (one per 0.1 deg), got {angles}",
+        )
+
+
 #: Work budget of one design search without an explicit ``max_nodes`` (nodes x candidate
 #: fences x basins).
 FEEDER_WORK = 1e7
@@ -141,21 +165,21 @@ def candidate_fences(conveyor: Conveyor, angles: int, length: float | None) -> t
 
 
 def check_fence_length(
-    part: Part, length: float | None, source: str = "fence_length", friction_angle: float = 0.0
+    part: Part, length: float | None, parameter: str = "fence_length", friction_angle: float = 0.0
 ) -> None:
-    """Raise `InputError` for a fence too short to ever turn the part (slow bound: D_lo = 0)."""
+    """Raise `ParameterError` (naming `parameter`) for a fence too short to ever turn the
+    part (slow bound: D_lo = 0)."""
     if length is None:
         return
     if not (isinstance(length, int | float) and math.isfinite(length) and length > 0):
-        raise InputError(source, None, f"expected a positive length, got {length!r}")
+        raise ParameterError(parameter, f"expected a positive length, got {length!r}")
     turn = max(
         RotationBounds(part, 64, lean).push.max_turn() for lean in (friction_angle, -friction_angle)
     )
     need = shortest_useful_length(part, turn, friction_angle)
     if length <= need:
-        raise InputError(
-            source,
-            None,
+        raise ParameterError(
+            parameter,
             f"fence too short to ever rotate the part: a length of {length:g} may let it slide off "
             f"unturned; use more than {need:.4g} (part radius {part.radius:.4g})",
         )
@@ -173,6 +197,7 @@ def design_feeder(
     cells: int | None = None,
     grouping: bool = True,
     pruning: str = "code set",
+    progress: StepProgress | None = None,
 ) -> FeederDesign:
     """Search for the shortest fence sequence aligning ``part`` (see the module docstring).
 
@@ -213,6 +238,8 @@ def design_feeder(
         Group equivalent candidate angles.
     pruning : {"code set", "exact"}, optional
         The seed's pruning rule, or prune only repeated sets.
+    progress : StepProgress, optional
+        Hears ``(nodes expanded, None)`` as the search goes (the total is unknown).
 
     Returns
     -------
@@ -237,12 +264,14 @@ def design_feeder(
     started = time.perf_counter()
     conveyor = conveyor or Conveyor()
     conveyor.check()
-    if angles < 2:
-        raise InputError(
-            "angles", None, f"expected at least 2 candidate angles (one per side), got {angles}"
+    check_candidate_angles(angles)
+    check_number(tolerance, "tolerance")
+    if not 0 < tolerance < 2 * math.pi:
+        # Degrees in the message: the command line and the seed give tolerances in degrees.
+        raise ParameterError(
+            "tolerance", f"expected degrees in (0, 360), got {math.degrees(tolerance):g}"
         )
-    if not tolerance > 0:
-        raise InputError("tolerance", None, "expected a positive tolerance")
+    check_integer(max_fences, "max_fences", low=1)
     check_fence_length(part, fence_length, friction_angle=conveyor.friction_angle)
     families = side_families(
         part, conveyor, candidate_fences(conveyor, angles, fence_length), cells
@@ -251,11 +280,10 @@ def design_feeder(
         basins = families["left"].bounds.push.basins
         max_nodes = min(50_000, max(500, int(FEEDER_WORK // (angles * basins))))
     check_integer(max_nodes, "max_nodes", low=1)
-    check_integer(max_fences, "max_fences", low=1)
     eps = max(exclusion or 0.0, 2.0 * families["left"].bounds.width)
     if pruning not in ("code set", "exact"):
         raise ValueError("pruning must be 'code set' or 'exact'")
-    search = _FenceSearch(families, eps, grouping, tolerance)
+    search = _FenceSearch(families, eps, grouping, tolerance, progress)
     modes = ["code set", "exact"] if pruning == "code set" else ["exact"]
     for mode in modes:
         result = search.run(mode, max_fences, max_nodes)
@@ -310,9 +338,16 @@ class _FenceSearch:
     """
 
     def __init__(
-        self, families: dict[str, FenceFamily], eps: float, grouping: bool, tolerance: float
+        self,
+        families: dict[str, FenceFamily],
+        eps: float,
+        grouping: bool,
+        tolerance: float,
+        progress: StepProgress | None = None,
     ) -> None:
         self.families = families
+        self.progress = progress
+        self.expanded = 0  # nodes expanded over every run, for `progress`
         self.eps = eps
         self.grouping = grouping
         self.tolerance = tolerance
@@ -355,6 +390,9 @@ class _FenceSearch:
 
     def options(self, state: FeederState, depth: int) -> list[FenceChoice]:
         """The fences that may follow ``state``, smallest resulting set first."""
+        self.expanded += 1  # the engine asks once per node it expands
+        if self.progress is not None:
+            self.progress(self.expanded, None)
         skey = self.key(state)
         choices = []
         for side in SIDES:

@@ -1,0 +1,499 @@
+"""`hyperarc feeder` and `hyperarc configmap` as library calls returning reports (seed V).
+
+`feeder_design_report` designs the shortest fence sequence aligning a part (Figs. 11-12) and
+returns a `FeederDesignReport`; `fence_map_report` computes one fence's configuration map
+(Fig. 10) and returns a `FenceMapReport`. Each report owns its JSON document (``as_dict()``,
+whose schema is `FEEDER_SCHEMA` / `CONFIGMAP_SCHEMA`), its text lines (``lines()``) and its
+pictures.
+
+Angles are passed in degrees here, as on the command line and in the seed's figures, under
+the names of the command's options (``min_angle`` is ``--min-angle``), so an error names
+the option; the documents give radians, with ``*_deg`` companions
+(`hyperarc.sensorless.angles`). The mechanics below take radians.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from hyperarc.errors import (
+    HyperarcError,
+    InputError,
+    ParameterError,
+    check_integer,
+    check_number,
+    check_type,
+)
+from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
+from hyperarc.manipulation.fences.feeder import FeederDesign, check_fence_length, design_feeder
+from hyperarc.manipulation.geometry import Part
+from hyperarc.progress import StepProgress
+from hyperarc.sensorless.angles import with_radian_keys
+
+if TYPE_CHECKING:
+    from hyperarc.drawing.feeder import FeederPicture
+    from hyperarc.manipulation.fences.fence_map import FenceMap
+
+
+#: A finite fence's default contact length, in part radii.
+DEFAULT_LENGTH_RADII = 10.0
+#: Orientation cells per period in a configuration-map picture: at least enough to see the
+#: bands, at most what a picture shows.
+CELLS_RANGE = (8, 4000)
+
+# The conveyor's fields as the parameters (and options) that set them.
+_CONVEYOR_PARAMETERS = {
+    "friction_angle": "friction_angle",
+    "min_fence_angle": "min_angle",
+    "max_fence_angle": "max_angle",
+}
+
+
+def conveyor_of(
+    belt_angle: float = 0.0,
+    friction_angle: float = 0.0,
+    min_angle: float = 10.0,
+    max_angle: float = 75.0,
+) -> Conveyor:
+    """The `Conveyor` of angles in degrees, checked (an error names the parameter).
+
+    >>> round(conveyor_of(friction_angle=15).fence_friction, 4)
+    0.2679
+    """
+    for name, value in (
+        ("belt_angle", belt_angle),
+        ("friction_angle", friction_angle),
+        ("min_angle", min_angle),
+        ("max_angle", max_angle),
+    ):
+        if not (isinstance(value, int | float) and math.isfinite(value)):
+            raise ParameterError(name, f"expected a finite number of degrees, got {value}")
+    conveyor = Conveyor(
+        # Reduce whole turns in degrees first: radians of a huge angle lose the remainder.
+        belt_angle=math.radians(math.fmod(belt_angle, 360.0)),
+        friction_angle=math.radians(friction_angle),
+        min_fence_angle=math.radians(min_angle),
+        max_fence_angle=math.radians(max_angle),
+    )
+    conveyor.check(_CONVEYOR_PARAMETERS)
+    return conveyor
+
+
+def fence_length_of(
+    part: Part, fence_length: float | None, ideal: bool, friction_angle: float = 0.0
+) -> float | None:
+    """The fences' contact length: None for `ideal` fences, else `fence_length` or
+    `DEFAULT_LENGTH_RADII` part radii, long enough to turn the part at `friction_angle`
+    (radians).
+
+    >>> from hyperarc.manipulation.geometry import part_from_vertices
+    >>> square = part_from_vertices([(0, 0), (2, 0), (2, 2), (0, 2)])
+    >>> round(fence_length_of(square, None, False), 3), fence_length_of(square, None, True)
+    (14.142, None)
+    """
+    if ideal:
+        if fence_length is not None:
+            raise HyperarcError(
+                "{ideal}: uses infinitely long fences; drop {fence_length}",
+                parameters=("ideal", "fence_length"),
+            )
+        return None
+    length = DEFAULT_LENGTH_RADII * part.radius if fence_length is None else fence_length
+    check_fence_length(part, length, "fence_length", friction_angle)
+    return length
+
+
+def push_angle_of(push_angle: float, conveyor: Conveyor) -> float:
+    """`push_angle` (degrees) as radians in [0, 2 pi), if `conveyor` can use that fence.
+
+    >>> round(push_angle_of(200.0, Conveyor()), 4)
+    3.4907
+    """
+    if not (isinstance(push_angle, int | float) and math.isfinite(push_angle)):
+        raise ParameterError("push_angle", f"expected degrees, got {push_angle}")
+    psi = math.radians(math.fmod(push_angle, 360.0)) % (2 * math.pi)
+    if not conveyor.usable(psi):
+        low, high = conveyor.delta_limits
+        back = math.degrees(conveyor.belt_angle + math.pi) % 360
+        raise ParameterError(
+            "push_angle",
+            f"{push_angle:g} deg is not a usable fence: the push must be {math.degrees(low):.3g}-"
+            f"{math.degrees(high):.3g} deg either side of the reversed belt direction "
+            f"({back:g} deg)",
+        )
+    return psi
+
+
+def _check_folder(draw: Path | None) -> None:
+    if draw is not None and draw.exists() and not draw.is_dir():
+        raise InputError(str(draw), None, "expected a folder for the drawings, found a file")
+
+
+def _draw_pictures(pictures: Sequence[FeederPicture], folder: Path) -> tuple[str, ...]:
+    """Write each picture into `folder` (made now: no empty folder after a failure)."""
+    from hyperarc.fileio.output import ensure_directory
+
+    ensure_directory(folder)
+    written = []
+    for picture in pictures:
+        target = folder / picture.file
+        picture.draw(target)
+        written.append(str(target))
+    return tuple(written)
+
+
+@dataclass(frozen=True)
+class FeederDesignReport:
+    """`hyperarc feeder`: the design, and the pictures written of it."""
+
+    design: FeederDesign
+    drawings: tuple[str, ...] = ()
+
+    def pictures(self) -> list[FeederPicture]:
+        """The feeder's picture set (`hyperarc.drawing.feeder.feeder_pictures`): what
+        ``draw=`` writes and the feeder's HTML report shows."""
+        from hyperarc.drawing.feeder import feeder_pictures
+
+        return feeder_pictures(self.design)
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON document (`FEEDER_SCHEMA`): the design in radians, ``_rad`` twins of the
+        unit-less angle keys, ``*_deg`` companions, and the pictures written."""
+        document: dict[str, Any] = with_radian_keys(self.design.as_dict())
+        document["drawings"] = list(self.drawings)
+        return document
+
+    def lines(self) -> list[str]:
+        """The text report: the part, the fences, the final band, the search's effort."""
+        design = self.design
+        part = design.part
+        out = [
+            f"part {part.name}: {len(part.vertices)} vertices, hull {len(part.hull)}, "
+            f"radius {part.radius:.4g}"
+        ]
+        if part.symmetry_order > 1:
+            out.append(
+                f"  aligned up to its {part.symmetry_order}-fold symmetry "
+                f"(period {math.degrees(part.period):.4g} deg)"
+            )
+        out.append(f"feeder: {len(design.fences)} fences")
+        for k, f in enumerate(design.fences, 1):
+            length = "ideal" if f.length is None else f"{f.length:.4g}"
+            out.append(
+                f"  {k}. {f.side:5s} side  push angle {math.degrees(f.push_angle):7.2f} deg  "
+                f"length {length}"
+            )
+        lo, hi = design.final_orientation
+        out.append(
+            f"final orientation: [{math.degrees(lo):.3f}, {math.degrees(hi):.3f}] deg "
+            f"(width {math.degrees(hi - lo):.3f} deg, "
+            f"tolerance {math.degrees(design.tolerance):g} deg)"
+        )
+        out.append(
+            f"guaranteed for every initial orientation except "
+            f"{100 * design.excluded_fraction:.2g} % next to the first fence's unstable "
+            f"orientations"
+        )
+        out.append(
+            f"search: {len(design.search.nodes)} nodes, {design.search.expanded} expanded, "
+            f"{design.seconds:.3f} s"
+        )
+        out.extend(f"wrote {w}" for w in self.drawings)
+        return out
+
+
+def feeder_design_report(
+    part: Part,
+    *,
+    fence_length: float | None = None,
+    ideal: bool = False,
+    angles: int = 180,
+    tolerance: float = 5.0,
+    max_fences: int = 8,
+    min_angle: float = 10.0,
+    max_angle: float = 75.0,
+    friction_angle: float = 0.0,
+    belt_angle: float = 0.0,
+    draw: Path | None = None,
+    progress: StepProgress | None = None,
+) -> FeederDesignReport:
+    """`hyperarc feeder`: the shortest fence sequence aligning `part` from any orientation
+    (`hyperarc.manipulation.fences.feeder.design_feeder`; seed V, Figs. 11-12).
+
+    Angles in degrees (`tolerance`: the widest final band); `fence_length` defaults to
+    `DEFAULT_LENGTH_RADII` part radii, `ideal` uses infinitely long fences. `draw`: a folder
+    to write the pictures into (made once there is a design). `progress` hears the search's
+    ``(nodes expanded, None)``. Raises `NoDesign` when no sequence within `max_fences`
+    aligns the part.
+
+    >>> from hyperarc.manipulation.geometry import part_from_vertices
+    >>> bar = part_from_vertices([(0, 0), (4, 0), (4, 1), (0, 1)], name="bar")
+    >>> report = feeder_design_report(bar)
+    >>> report.as_dict()["part"], len(report.design.fences)
+    ('bar', 2)
+    """
+    check_type(part, Part, "part")
+    conveyor = conveyor_of(belt_angle, friction_angle, min_angle, max_angle)
+    length = fence_length_of(part, fence_length, ideal, conveyor.friction_angle)
+    check_number(tolerance, "tolerance")
+    _check_folder(draw)
+    design = design_feeder(
+        part,
+        conveyor,
+        fence_length=length,
+        angles=angles,
+        tolerance=math.radians(tolerance),
+        max_fences=max_fences,
+        progress=progress,
+    )
+    report = FeederDesignReport(design)
+    if draw is None:
+        return report
+    return FeederDesignReport(design, _draw_pictures(report.pictures(), draw))
+
+
+@dataclass(frozen=True)
+class FenceMapReport:
+    """`hyperarc configmap`: one fence and its configuration map."""
+
+    part: Part
+    push_angle_deg: float  # as given (the document keeps the caller's value)
+    fence: Fence
+    fence_map: FenceMap
+    drawing: str | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON document (`CONFIGMAP_SCHEMA`): the fence and its map's labelled bands,
+        in degrees (the keys say so)."""
+        from hyperarc.configmap.bounding import CircleSet
+        from hyperarc.manipulation.fences import symbolic_fence_map
+
+        fmap = self.fence_map
+        symbolic = symbolic_fence_map(fmap)
+
+        def arcs_deg(band_set: object) -> list[list[float]]:
+            assert isinstance(band_set, CircleSet)  # a fence map's bands are arcs
+            return [
+                [round(math.degrees(a), 6), round(math.degrees(b), 6)] for a, b in band_set.arcs()
+            ]
+
+        d_lo, d_hi = fmap.family.distance_bounds[0]
+        return {
+            "part": self.part.name,
+            "push_angle_deg": self.push_angle_deg,
+            "side": self.fence.side,
+            "fence_length": self.fence.length,
+            "push_distance": [round(float(d_lo), 9), round(float(d_hi), 9)],
+            "period_deg": round(math.degrees(fmap.period), 9),
+            "input_bands": [
+                {
+                    "label": band.label,
+                    "arcs_deg": arcs_deg(band.set),
+                    "outputs": sorted(str(j) for i, j in symbolic.pairs if i == band.label),
+                }
+                for band in symbolic.inputs
+            ],
+            "output_bands": [
+                {"label": band.label, "arcs_deg": arcs_deg(band.set)} for band in symbolic.outputs
+            ],
+            "drawing": self.drawing,
+        }
+
+    def lines(self) -> list[str]:
+        d_lo, d_hi = self.fence_map.family.distance_bounds[0]
+        return [
+            f"wrote {self.drawing}: {self.part.name}, push angle {self.push_angle_deg:g} deg "
+            f"({self.fence.side} side), push distance {d_lo:.4g}..{d_hi:.4g}"
+        ]
+
+
+def _check_picture_file(out: Path | None) -> None:
+    """A picture file name matplotlib can write, checked before any work."""
+    if out is None:
+        return
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    formats = FigureCanvasBase.get_supported_filetypes()
+    if out.suffix.lower().lstrip(".") not in formats:
+        raise InputError(
+            str(out),
+            None,
+            f"unknown picture format '{out.suffix or '(none)'}' "
+            f"(expected one of {', '.join(sorted(formats))})",
+        )
+
+
+def fence_map_report(
+    part: Part,
+    push_angle: float,
+    *,
+    fence_length: float | None = None,
+    ideal: bool = False,
+    cells: int = 360,
+    min_angle: float = 10.0,
+    max_angle: float = 75.0,
+    friction_angle: float = 0.0,
+    belt_angle: float = 0.0,
+    out: Path | None = None,
+) -> FenceMapReport:
+    """`hyperarc configmap`: the configuration map of the fence at `push_angle` (degrees,
+    belt frame) — input versus output orientation (seed V, Fig. 10); with `out`, drawn
+    there with `cells` orientation cells per period.
+
+    >>> from hyperarc.manipulation.geometry import part_from_vertices
+    >>> bar = part_from_vertices([(0, 0), (4, 0), (4, 1), (0, 1)], name="bar")
+    >>> document = fence_map_report(bar, 150.0).as_dict()
+    >>> document["side"], document["period_deg"], len(document["output_bands"])
+    ('right', 180.0, 3)
+    """
+    from hyperarc.manipulation.fences import fence_family
+
+    check_type(part, Part, "part")
+    _check_picture_file(out)
+    conveyor = conveyor_of(belt_angle, friction_angle, min_angle, max_angle)
+    length = fence_length_of(part, fence_length, ideal, conveyor.friction_angle)
+    psi = push_angle_of(push_angle, conveyor)
+    low, high = CELLS_RANGE
+    if not low <= check_integer(cells, "cells") <= high:
+        raise ParameterError("cells", f"expected {low}..{high} cells, got {cells}")
+    fence = Fence(psi, conveyor.side(psi), length)
+    fmap = fence_family(part, conveyor, [fence]).fence_map(0)
+    if out is not None:
+        from hyperarc.drawing.configmap import draw_fence_map
+
+        draw_fence_map(fmap, out, cells=cells)
+    return FenceMapReport(part, push_angle, fence, fmap, None if out is None else str(out))
+
+
+def _nullable(kind: str) -> dict[str, Any]:
+    return {"type": [kind, "null"]}
+
+
+_NUMBER_PAIR = {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}
+_FENCE = {
+    "type": "object",
+    "required": ["push_angle", "push_angle_rad", "push_angle_deg", "side", "length"],
+    "additionalProperties": False,
+    "properties": {
+        "push_angle": {"type": "number"},
+        "push_angle_rad": {"type": "number"},
+        "push_angle_deg": {"type": "number"},
+        "side": {"enum": ["left", "right"]},
+        "length": _nullable("number"),
+    },
+}
+
+#: The JSON Schema of `hyperarc feeder --json` (`FeederDesignReport.as_dict`).
+FEEDER_SCHEMA: dict[str, Any] = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": "hyperarc feeder",
+    "type": "object",
+    "required": [
+        "part",
+        "fences",
+        "final_orientation",
+        "final_orientation_rad",
+        "final_orientation_deg",
+        "final_width_deg",
+        "symmetry_period",
+        "symmetry_period_rad",
+        "tolerance_deg",
+        "excluded_fraction",
+        "friction_angle",
+        "friction_angle_rad",
+        "pruning",
+        "nodes",
+        "expanded",
+        "seconds",
+        "drawings",
+    ],
+    "additionalProperties": False,
+    "properties": {
+        "part": {"type": "string"},
+        "fences": {"type": "array", "items": _FENCE},
+        "final_orientation": _NUMBER_PAIR,
+        "final_orientation_rad": _NUMBER_PAIR,
+        "final_orientation_deg": _NUMBER_PAIR,
+        "final_width_deg": {"type": "number", "minimum": 0},
+        "symmetry_period": {"type": "number", "exclusiveMinimum": 0},
+        "symmetry_period_rad": {"type": "number", "exclusiveMinimum": 0},
+        "tolerance_deg": {"type": "number", "exclusiveMinimum": 0},
+        "excluded_fraction": {"type": "number", "minimum": 0, "maximum": 1},
+        "friction_angle": {"type": "number", "minimum": 0},
+        "friction_angle_rad": {"type": "number", "minimum": 0},
+        "pruning": {"enum": ["code set", "exact"]},
+        "nodes": {"type": "integer", "minimum": 1},
+        "expanded": {"type": "integer", "minimum": 0},
+        "seconds": {"type": "number", "minimum": 0},
+        "drawings": {"type": "array", "items": {"type": "string"}},
+    },
+}
+
+_ARCS = {"type": "array", "items": _NUMBER_PAIR}
+
+#: The JSON Schema of `hyperarc configmap --json` (`FenceMapReport.as_dict`).
+CONFIGMAP_SCHEMA: dict[str, Any] = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": "hyperarc configmap",
+    "type": "object",
+    "required": [
+        "part",
+        "push_angle_deg",
+        "side",
+        "fence_length",
+        "push_distance",
+        "period_deg",
+        "input_bands",
+        "output_bands",
+        "drawing",
+    ],
+    "additionalProperties": False,
+    "properties": {
+        "part": {"type": "string"},
+        "push_angle_deg": {"type": "number"},
+        "side": {"enum": ["left", "right"]},
+        "fence_length": _nullable("number"),
+        "push_distance": _NUMBER_PAIR,
+        "period_deg": {"type": "number", "exclusiveMinimum": 0},
+        "input_bands": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "required": ["label", "arcs_deg", "outputs"],
+                "additionalProperties": False,
+                "properties": {
+                    "label": {"type": "string"},
+                    "arcs_deg": _ARCS,
+                    "outputs": {"type": "array", "items": {"type": "string"}},
+                },
+            },
+        },
+        "output_bands": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "required": ["label", "arcs_deg"],
+                "additionalProperties": False,
+                "properties": {"label": {"type": "string"}, "arcs_deg": _ARCS},
+            },
+        },
+        "drawing": _nullable("string"),
+    },
+}
+
+__all__ = [
+    "CONFIGMAP_SCHEMA",
+    "DEFAULT_LENGTH_RADII",
+    "FEEDER_SCHEMA",
+    "FeederDesignReport",
+    "FenceMapReport",
+    "conveyor_of",
+    "feeder_design_report",
+    "fence_length_of",
+    "fence_map_report",
+    "push_angle_of",
+]
