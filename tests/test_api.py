@@ -198,7 +198,7 @@ ENTRY_POINTS = [
     ("hyperarc.schedule.analysis", "schedule_report", "graph"),
     ("hyperarc.andor.explain", "explain_dead_ends", "graph"),
     ("hyperarc.report", "assembly_report", "graph"),
-    ("hyperarc.report.feeder", "feeder_report", "part"),
+    ("hyperarc.report.feeder", "feeder_report", "feeder"),
     ("hyperarc.manipulation.fences.feeder", "design_feeder", "part"),
     ("hyperarc.manipulation.fences.verify", "check_feeder", "design"),
     ("hyperarc.manipulation.grasp.plans", "orienting_plan", "part"),
