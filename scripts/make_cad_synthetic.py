@@ -10,6 +10,9 @@ Each model is a folder of STL meshes (one part per file, millimetres) with a SOU
   same rounded section, tessellated differently; the rail leaves along +x only.
 * inclined_slots: a cabinet of two side panels on a base with two shelves in grooves
   inclined 24 degrees; a shelf leaves only along its groove (no axis direction does).
+* clearance_fit: two shafts of diameter 20 standing on a base plate, each through a housing
+  whose bore is wider: by 0.1 in radius (tight) and by 0.4 (loose); the import measures each
+  gap as the contact's clearance, and the entropy cost tells the two fits apart.
 
 The solids are built with manifold3d (exact booleans) and written with trimesh; the output
 is deterministic, so rerunning the script leaves the committed files unchanged.
@@ -102,10 +105,25 @@ def inclined_slots() -> dict[str, Manifold]:
     return parts
 
 
+def clearance_fit() -> dict[str, Manifold]:
+    base = box((-60, -30, -5), (60, 30, 0))
+    parts = {"base": base}
+    for name, x, gap in (("tight", -30.0, 0.1), ("loose", 30.0, 0.4)):
+        bore = Manifold.cylinder(40, 10.0 + gap, 10.0 + gap, quality=96).translate((x, 0, -10))
+        parts[f"housing_{name}"] = box((x - 20, -20, 0), (x + 20, 20, 20)) - bore
+        shaft = Manifold.cylinder(30, 10.0, 10.0, quality=64).translate((x, 0, 0))
+        parts[f"shaft_{name}"] = shaft
+    return parts
+
+
 MODELS = {
     "press_fit": (press_fit, "interference is contact (issue 18 item 3)"),
     "filleted_tenon": (filleted_tenon, "local freedom that survives fillets (item 4)"),
     "inclined_slots": (inclined_slots, "directions from the geometry, 24-degree slots (item 5)"),
+    "clearance_fit": (
+        clearance_fit,
+        "clearances measured by the import: radial gaps 0.1 and 0.4 (issue 23 item 2)",
+    ),
 }
 
 

@@ -65,7 +65,9 @@ def _figures():
 
 
 @pytest.mark.parametrize("figure", _figures())
-def test_a_figure_in_the_docs_is_what_its_script_prints(figure) -> None:
+def test_a_figure_in_the_docs_is_what_its_script_prints(figure, tmp_path, monkeypatch) -> None:
+    # A figure of a CAD model imports it: into a cache of the test's own, not the user's.
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     printed = _script("docs_figures").run_command(figure.command)
     assert printed == figure.shown, (
         f"{figure.page.name}: the figure of `{figure.command}` drifted; "

@@ -5,6 +5,7 @@ fit from a loose one."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,12 +16,13 @@ from hyperarc.andor import generate
 from hyperarc.cad.bodies import Body
 from hyperarc.cad.contacts import CLEARANCE_FRACTION
 from hyperarc.cad.document import native_text
-from hyperarc.cad.model import ImportOptions, derive_model
+from hyperarc.cad.model import ImportOptions, derive_model, import_cad
 from hyperarc.fileio.reader import read_document
 from hyperarc.plans.best import best_plan
 from hyperarc.plans.costs import PositionalEntropy
 from hyperarc.readwrite import assembly_from_document
 
+CORPUS = Path(__file__).resolve().parent / "corpus"
 SHAFT_RADIUS = 10.0
 SHAFT_SECTIONS = 64
 BORE_SECTIONS = 96
@@ -125,3 +127,31 @@ def test_entropy_tells_a_tight_fit_from_a_loose_one() -> None:
     error = _chordal_error(SHAFT_RADIUS, SHAFT_SECTIONS) + _chordal_error(10.1, BORE_SECTIONS)
     assert 2 * math.log2(0.4 / (0.1 + error)) <= costs[0.1] <= 4.0
     assert costs[0.4] < 0.1
+
+
+def test_the_corpus_fits_are_measured_and_priced_apart() -> None:
+    # tests/cad/corpus/clearance_fit (scripts/make_cad_synthetic.py): shafts of radius 10
+    # (64-gons) in bores 0.1 and 0.4 wider (96-gons), imported with the defaults.
+    model = import_cad(CORPUS / "clearance_fit", use_cache=False)
+    gaps = {frozenset((c.first, c.second)): c.clearance for c in model.fits}
+    for name, gap in (("tight", 0.1), ("loose", 0.4)):
+        error = _chordal_error(10, 64) + _chordal_error(10 + gap, 96)
+        assert gaps.pop(frozenset((f"housing_{name}", f"shaft_{name}"))) == pytest.approx(
+            gap, abs=error
+        )
+    assert not gaps
+    written = {
+        c["parts"][1]: c["clearance"] for c in model.document()["contacts"] if "clearance" in c
+    }
+    graph = generate(model.assembly())
+
+    def bits(accuracy: float) -> float:
+        return best_plan(graph, PositionalEntropy(accuracy=accuracy)).cost
+
+    # Sanderson's log2(accuracy / clearance) on the two axes across each shaft, never < 0:
+    # a device finer than both fits pays nothing, a coarser one pays for the tight fit first.
+    assert bits(0.05) == 0.0
+    assert bits(0.2) == pytest.approx(2 * math.log2(0.2 / written["shaft_tight"]))
+    assert bits(0.8) == pytest.approx(
+        2 * math.log2(0.8 / written["shaft_tight"]) + 2 * math.log2(0.8 / written["shaft_loose"])
+    )
