@@ -290,3 +290,53 @@ def test_functions_that_take_a_graph_take_it_first() -> None:
         assert next(iter(inspect.signature(function).parameters)) == "graph"
     with pytest.raises(TypeError, match=r"^graph: expected AndOrGraph, got tuple$"):
         viewer_scene((), hyperarc.generate(hyperarc.load(SATELLITE)), None, [])  # type: ignore[arg-type]
+
+
+def test_numpy_arrays_are_accepted_wherever_point_lists_are() -> None:
+    import numpy as np
+
+    from hyperarc.cad.model import ImportOptions, direction_spec
+    from hyperarc.manipulation import peg
+    from hyperarc.manipulation.fences.feeder import design_feeder
+    from hyperarc.manipulation.geometry import part_from_vertices
+    from hyperarc.manipulation.grasp.plans import orienting_plan
+    from hyperarc.model.directions import make_direction_set
+    from hyperarc.readwrite.part_file import part_from_document
+
+    # Polygons (orient, feeder, configmap and the report all take the Part made here).
+    outline = [[0, 0], [40, 0], [40, 20], [10, 30]]
+    listed = part_from_vertices(outline, [20, 10])
+    for vertices, centre in [
+        (np.array(outline), np.array([20, 10])),
+        (np.array(outline, dtype=np.float32), np.array([20.0, 10.0])),
+        ([np.array(p) for p in outline], (np.int64(20), np.int64(10))),
+    ]:
+        assert part_from_vertices(vertices, centre) == listed
+    from_array = part_from_document({"vertices": np.array(outline)}, "part")
+    from_list = part_from_document({"vertices": outline}, "part")
+    assert from_array == from_list
+    assert orienting_plan(from_array) == orienting_plan(from_list)
+    from_rows = part_from_vertices(np.array(outline))
+    assert design_feeder(from_rows).fences == design_feeder(part_from_vertices(outline)).fences
+    with pytest.raises(InputError, match=r"vertices\[0\]: expected a point \[x, y\]"):
+        part_from_vertices(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]]))
+
+    # CAD directions (vectors in space).
+    vectors = [[1, 1, 0], [0, 1, 1]]
+    as_array = ImportOptions(directions=np.array(vectors))
+    as_lists = ImportOptions(directions=vectors)
+    assert as_array == as_lists and as_array.key() == as_lists.key()
+    assert direction_spec(np.array(vectors)) == direction_spec(vectors)
+    assert ImportOptions(directions=np.int64(14)).directions == 14
+    diagonal = make_direction_set({"d": np.array([1.0, 1.0, 0.0])})
+    assert diagonal == make_direction_set({"d": [1, 1, 0]})
+
+    # Peg positions, directions and parameter values.
+    setup, move = peg.PegSetup(), peg.CompliantMove()
+    moves = peg.candidate_moves(np.array([-10, 0, 10]), np.array([1.0]), 0.17)
+    assert moves == peg.candidate_moves([-10, 0, 10], [1.0], 0.17)
+    final = peg.final_positions(setup, move, np.float64(0.1))
+    assert final == peg.final_positions(setup, move, 0.1)
+    swept = peg.sweep(setup, move, "mu", np.array([0.1, 0.3]), grid=21)
+    listed_sweep = peg.sweep(setup, move, "mu", [0.1, 0.3], grid=21)
+    assert [row[1:] for row in swept] == [row[1:] for row in listed_sweep]

@@ -85,12 +85,36 @@ Directions = int | str | tuple[tuple[float, float, float], ...]
 AUTO = "auto"
 
 
+def plain_directions(directions: Any) -> Any:
+    """`directions` with a numpy array (of vectors, or a 0-d count) or nested lists of
+    vectors turned into plain Python values (a tuple of float triples, an int); anything else
+    unchanged, for `direction_spec` to check.
+
+    >>> import numpy as np
+    >>> plain_directions(np.array([[1, 1, 0]]))
+    ((1.0, 1.0, 0.0),)
+    >>> plain_directions(np.int64(14)), plain_directions("auto")
+    (14, 'auto')
+    """
+    if isinstance(directions, np.ndarray):
+        directions = directions.tolist()
+    elif isinstance(directions, np.integer):
+        directions = int(directions)
+    if isinstance(directions, list | tuple):
+        try:
+            return tuple(tuple(float(v) for v in vector) for vector in directions)
+        except (TypeError, ValueError):
+            return directions  # not vectors of numbers: direction_spec says what is wrong
+    return directions
+
+
 def direction_spec(directions: Directions) -> dict[str, list[float]]:
     """Named extra directions for `directions`: a cube count, or vectors named d1, d2, ...
 
     ``"auto"`` has none of its own: its directions come from the contacts
     (`directions.suggested_directions`), once they are known.
     """
+    directions = plain_directions(directions)
     if directions == AUTO:
         return {}
     if isinstance(directions, str):
@@ -146,6 +170,11 @@ class ImportOptions:
     drop_small: float = 0.0
     all_in_contact: bool = False
     deflection: float = DEFAULT_DEFLECTION
+
+    def __post_init__(self) -> None:
+        # Vectors given as a numpy array (or lists) are kept as tuples: the options are a
+        # hashable value and part of the cache key.
+        object.__setattr__(self, "directions", plain_directions(self.directions))
 
     def checked(self) -> ImportOptions:
         check_limits(self.deflection, DEFAULT_TIMEOUT, DEFAULT_MEMORY_LIMIT_MB)
@@ -671,5 +700,6 @@ __all__ = [
     "derive_model",
     "direction_spec",
     "import_cad",
+    "plain_directions",
     "warn_contacts",
 ]

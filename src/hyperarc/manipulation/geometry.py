@@ -23,6 +23,7 @@ Public API: `Part` (frozen; ``vertices``, ``center_of_mass``, ``hull``, ``hull_a
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any, cast
@@ -174,11 +175,14 @@ MAX_VERTICES = 100_000
 
 
 def _point(value: Any, source: str, place: str) -> tuple[float, float]:
+    if isinstance(value, np.ndarray):  # a numpy point is a point
+        value = value.tolist()
     if not (isinstance(value, list | tuple) and len(value) == 2):
         raise InputError(source, place, f"expected a point [x, y], got {_short(value)}")
     out = []
     for v in value:
-        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
+        # numbers.Real: numpy's floats and integers count (a list of numpy rows).
+        if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
             raise InputError(source, place, f"expected two finite numbers, got {_short(value)}")
         if abs(v) > MAX_COORDINATE:
             raise InputError(
@@ -204,6 +208,8 @@ def part_from_vertices(
     vertex, a self-intersecting outline, zero area (collinear vertices), or a centre of mass not
     strictly inside the convex hull.
     """
+    if isinstance(vertices, np.ndarray):  # an (n, 2) array is the same list of points
+        vertices = vertices.tolist()
     if not isinstance(vertices, list | tuple):
         raise InputError(source, "vertices", "expected a list of points [[x, y], ...]")
     if len(vertices) > MAX_VERTICES:
