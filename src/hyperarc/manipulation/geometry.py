@@ -184,11 +184,12 @@ def _point(value: Any, source: str, place: str) -> tuple[float, float]:
         # numbers.Real: numpy's floats and integers count (a list of numpy rows).
         if isinstance(v, bool) or not isinstance(v, numbers.Real) or not math.isfinite(v):
             raise InputError(source, place, f"expected two finite numbers, got {_short(value)}")
-        if abs(v) > MAX_COORDINATE:
+        number = float(v)
+        if abs(number) > MAX_COORDINATE:
             raise InputError(
-                source, place, f"coordinates must lie within ±{MAX_COORDINATE:g}, got {v:g}"
+                source, place, f"coordinates must lie within ±{MAX_COORDINATE:g}, got {number:g}"
             )
-        out.append(float(v))
+        out.append(number)
     return out[0], out[1]
 
 
