@@ -12,17 +12,23 @@ enumeration and checkers as `generate`, through `hyperarc.andor.Expander`), and 
 estimates. It stops when the marked plan reaches only tips: with admissible bounds the plan is
 optimal (every estimate is a lower bound and the marked plan's cost equals the product's).
 
-The revision is the dynamic programme of `hyperarc.plans.best` over the explicit part, one
-vectorised pass per round (levels of equal size, smallest first, so a node's sides are done
-before it), over the same items ``(node, direction of the operation before)`` when the cost has
-a direction-change weight. A round's fixed cost (one generator call, one pass) dominates small
-batches, so besides the marked plan's tips a round also expands up to `LOOKAHEAD` unexpanded
-nodes one split away from the marked plan, those of the cheapest splits first — where the
-marked plan goes when a revision makes one of its nodes switch. Extra expansions never change
-the result; with the exact bound of `operations` (|node| - 1) none are made, and only the
-nodes of one plan are expanded. Among choices of equal estimate the most balanced split
-(largest smaller side, then the first) is marked, which keeps the depth of the marked plan, and
-so the number of rounds, near log2(parts) when many plans tie.
+The revision is the dynamic programme of `hyperarc.plans.best` over the explicit part, by
+levels of equal size, smallest first (a node's sides are settled before it), over the same
+items ``(node, direction of the operation before)`` when the cost has a direction-change
+weight, each level in one vectorised pass over its splits and every direction at once. It is
+incremental: a level is settled again only when it holds nodes expanded in the round or a
+level below changed its estimates or solved flags; with bounds that hold, an expansion
+changes nothing above it. A round's fixed cost (one generator call, the revision) dominates
+small batches, so besides the marked plan's tips a round also expands nodes that lie on a
+partial plan within `SLACK` of the product's estimate, those inside a tip first (largest
+first: nodes the tip's own disassembly likely holds, so one round goes down several levels of
+the marked plan), then the cheapest. While the product's estimate has not risen above its
+bound these extras are a fixed `LOOKAHEAD`; once it has (the bounds are loose) the batch grows
+with the explicit graph (`GROWTH`). Extra expansions never change the result; with the exact
+bound of `operations` (|node| - 1) none are made, and only the nodes of one plan are expanded.
+Among choices of equal estimate the most balanced split (largest smaller side, then the first)
+is marked, which keeps the depth of the marked plan, and so the number of rounds, near
+log2(parts) when many plans tie.
 
 `expanded` counts the nodes whose splits were generated.
 """
@@ -38,13 +44,21 @@ from hyperarc.andor import Expander
 from hyperarc.andor.generate import ProgressCallback
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
-from hyperarc.model.masks import UnionTable, as_masks, connected, mask_ints, same_masks
+from hyperarc.model.masks import (
+    UnionTable,
+    as_masks,
+    connected,
+    mask_ints,
+    popcounts,
+    same_masks,
+    unique_masks,
+)
 from hyperarc.plans.best import DEAD, OPEN, TIP, Goal, Plan, PlanNode
 from hyperarc.plans.costs import ConnectedBound, PlanCost, direction_changes_needed
 
-#: Nodes expanded per round at least (as many as are expanded already, so the rounds grow
-#: geometrically), when partial plans within `SLACK` of the best estimate offer them
-#: (`_Search.lookahead`).
+#: Nodes expanded per round at least (GROWTH times as many as are expanded already once the
+#: bounds prove loose, so the rounds grow geometrically), when partial plans within `SLACK` of
+#: the best estimate offer them (`_Search.lookahead`).
 LOOKAHEAD = 64
 SLACK = 0.3
 GROWTH = 2
@@ -150,38 +164,59 @@ class _Search:
         self.masks: list[int] = []
         self.sizes: list[int] = []
         self.status: list[int] = []
-        self.estimate: list[np.ndarray] = []  # per node: its bound per state (rows of states)
         self.expanded: set[int] = set()
-        # The explicit graph's splits, appended per round.
-        self.parts: list[tuple[np.ndarray, ...]] = []
-        self.hyperarcs = 0
-        self.f = np.zeros((0, self.states))
-        self.solved = np.zeros((0, self.states), dtype=bool)
-        self.choice = np.zeros((0, self.states), dtype=np.int64)  # split row, -1 for none
-        self.choice_dir = np.zeros((0, self.states), dtype=np.int64)
+        s = self.states
+        # Per node: its bound per state, then its estimate, solved flag and marked choice
+        # (a row of the splits, -1 for none) per state, kept from round to round.
+        self.estimate = np.zeros((0, s))
+        self.f = np.zeros((0, s))
+        self.solved = np.zeros((0, s), dtype=bool)
+        self.choice = np.zeros((0, s), dtype=np.int64)
+        self.choice_dir = np.zeros((0, s), dtype=np.int64)
+        # The explicit graph's splits, appended per round (owner, base, moving, directions,
+        # weight, balance), and per size of owner the rows of that level (each owner's rows
+        # contiguous: a node is expanded once).
         self.split_rows: tuple[np.ndarray, ...] = ()
+        self.level_rows: dict[int, np.ndarray] = {}
+        self.fresh_levels: set[int] = set()  # levels with nodes expanded since the revision
+        self.dead_levels: set[int] = set()  # ... and those of them without splits
+        self.hyperarcs = 0
         # Every split's sides are connected through the liaison graph (or every pair of parts
         # touches): the sides' tighter bounds hold (`estimates`); the product is checked.
         self.liaison = assembly.contact_neighbours
         self.connected_sides = sides_connected(assembly, expander)
 
     # ----------------------------------------------------------------- nodes
-    def add_nodes(self, masks: list[int]) -> list[int]:
-        """Ids of `masks`, creating records (estimate = bound) for new ones."""
-        fresh = [m for m in dict.fromkeys(masks) if m not in self.index]
-        if fresh:
-            arr = as_masks(fresh, self.assembly.n_parts)
+    def add_nodes(self, masks: np.ndarray) -> np.ndarray:
+        """Ids of the node masks `masks` (the public mask shape), creating records (estimate
+        = bound) for new ones; Python integers are made for distinct masks only."""
+        if not len(masks):
+            return np.zeros(0, dtype=np.int64)
+        unique, inverse = unique_masks(masks)
+        keys = mask_ints(unique)
+        known = np.fromiter((self.index.get(m, -1) for m in keys), np.int64, len(keys))
+        fresh = np.flatnonzero(known < 0)
+        if len(fresh):
+            arr = unique[fresh]
             status = self.goal.status(arr)
             bound = self.bounds(arr)
             bound[status == TIP] = 0.0
             bound[status == DEAD] = math.inf
-            for k, (m, s) in enumerate(zip(fresh, status.tolist(), strict=True)):
-                self.index[m] = len(self.masks)
-                self.masks.append(m)
-                self.sizes.append(m.bit_count())
-                self.status.append(s)
-                self.estimate.append(bound[k])
-        return [self.index[m] for m in masks]
+            first = len(self.masks)
+            for k, pos in enumerate(fresh.tolist()):
+                self.index[keys[pos]] = first + k
+                self.masks.append(keys[pos])
+            known[fresh] = np.arange(first, first + len(fresh))
+            self.sizes.extend(popcounts(arr).tolist())
+            self.status.extend(status.tolist())
+            open_ = (status != OPEN)[:, None]
+            self.estimate = np.concatenate([self.estimate, bound])
+            self.f = np.concatenate([self.f, bound])
+            self.solved = np.concatenate([self.solved, np.repeat(open_, self.states, axis=1)])
+            none = np.full((len(fresh), self.states), -1, dtype=np.int64)
+            self.choice = np.concatenate([self.choice, none])
+            self.choice_dir = np.concatenate([self.choice_dir, none])
+        return known[np.asarray(inverse).reshape(-1)]
 
     def bounds(self, arr: np.ndarray) -> np.ndarray:
         sides = self.connected_sides
@@ -205,45 +240,62 @@ class _Search:
             raise ValueError(
                 f"cost '{self.cost.name}' gave a weight that is negative or not finite"
             )
-        base = np.asarray(self.add_nodes(mask_ints(splits.base)), dtype=np.int64)
-        moving = np.asarray(self.add_nodes(mask_ints(splits.moving)), dtype=np.int64)
+        base = self.add_nodes(splits.base)
+        moving = self.add_nodes(splits.moving)
         owner = np.asarray(ids, dtype=np.int64)[np.asarray(splits.owner, dtype=np.int64)]
         sizes = np.asarray(self.sizes, dtype=np.int64)
         balance = np.minimum(sizes[base], sizes[moving])
         dirs = np.asarray(splits.directions, dtype=np.uint64)
-        self.parts.append((owner, base, moving, dirs, weights, balance))
+        first = len(self.split_rows[0]) if self.split_rows else 0
+        new = (owner, base, moving, dirs, weights, balance)
+        self.split_rows = (
+            new
+            if not self.split_rows
+            else tuple(np.concatenate([a, b]) for a, b in zip(self.split_rows, new, strict=True))
+        )
+        # The expanded nodes are settled afresh at the next revision, by their splits; one
+        # without splits is a dead end at inf now, a change its parents' levels must see.
+        self.fresh_levels.update(sizes[ids].tolist())
+        split_none = np.setdiff1d(np.asarray(ids, dtype=np.int64), owner)
+        if len(split_none):
+            self.f[split_none] = math.inf
+            self.solved[split_none] = False
+            self.dead_levels.update(sizes[split_none].tolist())
+        rows = np.arange(first, first + len(owner))
+        for size in np.unique(sizes[owner]).tolist():
+            level = rows[sizes[owner] == size]
+            kept = self.level_rows.get(size)
+            self.level_rows[size] = level if kept is None else np.concatenate([kept, level])
 
     # ----------------------------------------------------------------- revision
     def revise(self) -> None:
-        """Estimates, solved flags and marked choices of every node of the explicit graph:
-        bounds at unexpanded nodes, the best split at expanded ones (one pass, by level)."""
-        n, s = len(self.masks), self.states
-        status = np.asarray(self.status, dtype=np.int8)
-        f = np.vstack(self.estimate) if n else np.zeros((0, s))
-        solved = np.repeat((status != OPEN)[:, None], s, axis=1)
-        choice = np.full((n, s), -1, dtype=np.int64)
-        choice_dir = np.full((n, s), -1, dtype=np.int64)
-        expanded = np.zeros(n, dtype=bool)
-        expanded[list(self.expanded)] = True
-        # An expanded node is its best split's value; one without splits stays a dead end.
-        f[expanded] = math.inf
-        solved[expanded] = False
-        columns = [np.concatenate(c) for c in zip(*self.parts, strict=True)]
-        sizes = np.asarray(self.sizes, dtype=np.int64)
-        order = np.lexsort((columns[0], sizes[columns[0]]))
-        owner, base, moving, dirs, w, balance = (c[order] for c in columns)
-        self.split_rows = (owner, base, moving, dirs, w, balance)
-        level_sizes = sizes[owner]
-        for lo, hi in zip(*self._levels(level_sizes), strict=True):
-            self._revise_level(f, solved, choice, choice_dir, lo, hi)
+        """Estimates, solved flags and marked choices of the explicit graph's expanded nodes,
+        level by level from the smallest: a level is settled again when it holds nodes
+        expanded since the last revision or a level below changed (its nodes' estimates or
+        solved flags); the others keep theirs."""
+        changed_below = False
+        for size in sorted(set(self.level_rows) | self.dead_levels):
+            rows = self.level_rows.get(size)
+            if rows is None or not (changed_below or size in self.fresh_levels):
+                changed_below |= size in self.dead_levels
+                continue
+            owners = np.unique(self.split_rows[0][rows])
+            before_f = self.f[owners].copy()
+            before_solved = self.solved[owners].copy()
+            self.f[owners] = math.inf
+            self.solved[owners] = False
+            self.choice[owners] = -1
+            self.choice_dir[owners] = -1
+            self._revise_level(self.f, self.solved, self.choice, self.choice_dir, rows)
+            if not changed_below:
+                changed_below = size in self.dead_levels or not (
+                    np.array_equal(before_f, self.f[owners])
+                    and np.array_equal(before_solved, self.solved[owners])
+                )
+        self.fresh_levels.clear()
+        self.dead_levels.clear()
         # Expanded dead ends (no split): settled at inf.
-        solved |= ~np.isfinite(f)
-        self.f, self.solved, self.choice, self.choice_dir = f, solved, choice, choice_dir
-
-    @staticmethod
-    def _levels(level_sizes: np.ndarray) -> tuple[list[int], list[int]]:
-        starts = _segments(level_sizes).tolist()
-        return starts, [*starts[1:], len(level_sizes)]
+        self.solved |= ~np.isfinite(self.f)
 
     def _revise_level(
         self,
@@ -251,13 +303,12 @@ class _Search:
         solved: np.ndarray,
         choice: np.ndarray,
         choice_dir: np.ndarray,
-        lo: int,
-        hi: int,
+        rows: np.ndarray,
     ) -> None:
-        owner, base, moving, dirs, w, balance = (a[lo:hi] for a in self.split_rows)
+        """Settle the owners of the split `rows` (one level; each owner's rows contiguous)."""
+        owner, base, moving, dirs, w, balance = (a[rows] for a in self.split_rows)
         starts = _segments(owner)
         nodes = owner[starts]
-        rows = np.arange(lo, hi)
         if not self.tracks:
             vals = w + f[base, 0] + f[moving, 0]
             mins, first = _pick(vals, balance, starts)
@@ -333,9 +384,16 @@ class _Search:
             stack += [(m, t), (b, t)]
         return list(dict.fromkeys(tips))
 
-    def lookahead(self, budget: int) -> list[int]:
+    def lookahead(self, budget: int, tips: list[int]) -> list[int]:
         """Up to `budget` unexpanded open nodes that lie on a partial plan whose estimate is
-        within `SLACK` of the product's, cheapest first (module docstring).
+        within `SLACK` of the product's: first those inside a tip of the marked plan, largest
+        first, then the others, cheapest first (module docstring).
+
+        A known node inside a tip is likely a node of the tip's own disassembly, one the
+        marked plan reaches in a later round once the nodes between are expanded; taking the
+        largest first expands down the marked plan several levels per round (a plan that
+        peels one part at a time off a stack of 200 is 199 levels deep, all of whose nodes
+        the product's first expansion already finds).
 
         A node's outside cost is the least estimate of the rest of a partial plan through it
         (0 at the product; through a split of a parent: the parent's outside cost plus the
@@ -348,11 +406,10 @@ class _Search:
         f = self.f.min(axis=1)
         outside = np.full(len(f), math.inf)
         outside[0] = 0.0
-        sizes = np.asarray(self.sizes, dtype=np.int64)[owner]
-        starts, ends = self._levels(sizes)
-        for lo, hi in reversed(list(zip(starts, ends, strict=True))):
-            b, m = base[lo:hi], moving[lo:hi]
-            through = outside[owner[lo:hi]] + w[lo:hi]
+        for size in sorted(self.level_rows, reverse=True):
+            rows = self.level_rows[size]
+            b, m = base[rows], moving[rows]
+            through = outside[owner[rows]] + w[rows]
             # The rest of the plan beside each side (inf where the other side is dead).
             np.minimum.at(outside, b, through + f[m])
             np.minimum.at(outside, m, through + f[b])
@@ -362,7 +419,17 @@ class _Search:
         open_[list(self.expanded)] = False
         limit = float(self.f[0, self.none]) * (1.0 + SLACK) + 1e-9
         fresh = np.flatnonzero(open_ & (best <= limit))
-        return fresh[np.argsort(best[fresh], kind="stable")][:budget].tolist()
+        fresh = fresh[np.argsort(best[fresh], kind="stable")]
+        if len(fresh) <= budget or not tips:
+            return fresh[:budget].tolist()
+        n = self.assembly.n_parts
+        masks = as_masks([self.masks[i] for i in fresh.tolist()], n)
+        inside = np.zeros(len(fresh), dtype=bool)
+        for tip in as_masks([self.masks[t] for t in tips], n):
+            inside |= same_masks(masks & tip, masks)
+        sizes = np.asarray(self.sizes, dtype=np.int64)[fresh]
+        first = fresh[inside][np.argsort(-sizes[inside], kind="stable")]
+        return np.concatenate([first, fresh[~inside]])[:budget].tolist()
 
     def plan_node(self, node: int, e: int) -> PlanNode:
         mask = self.masks[node]
@@ -403,7 +470,7 @@ def ao_star(
     from hyperarc.errors import LimitExceeded
 
     search = _Search(assembly, cost, goal or Goal(), expander or Expander(assembly))
-    search.add_nodes([assembly.product])
+    search.add_nodes(as_masks([assembly.product], assembly.n_parts))
     rounds = 0
     if search.status[0] != OPEN:  # the product is a tip (one part, or on hand) or dead
         total = 0.0 if search.status[0] == TIP else math.inf
@@ -414,13 +481,19 @@ def ao_star(
     rounds = 1
     if progress is not None:
         progress(len(search.expanded), len(search.masks), search.hyperarcs)
+    # Whether the product's estimate has risen above its bound: the bounds are loose, and
+    # rounds grow with the explicit graph; while it has not, a fixed batch, mostly down the
+    # marked plan (`_Search.lookahead`).
+    start = float(search.estimate[0, search.none])
+    loose = False
     while not search.solved[0, search.none]:
         tips = search.walk()
         if not tips:
             break
         if not cost.exact_bound:  # an exact bound leads straight to the plan: nothing to add
-            budget = max(LOOKAHEAD, GROWTH * len(search.expanded)) - len(tips)
-            tips = list(dict.fromkeys([*tips, *search.lookahead(budget)]))
+            grown = GROWTH * len(search.expanded) if loose else 0
+            budget = max(LOOKAHEAD, grown) - len(tips)
+            tips = list(dict.fromkeys([*tips, *search.lookahead(budget, tips)]))
         rounds += 1
         search.expand(tips)
         if max_expanded is not None and len(search.expanded) > max_expanded:
@@ -429,6 +502,8 @@ def ao_star(
                 parameters=("max_expanded",),
             )
         search.revise()
+        now = float(search.f[0, search.none])
+        loose = loose or now > start + 1e-9 * max(1.0, abs(start))
         if progress is not None:
             progress(len(search.expanded), len(search.masks), search.hyperarcs)
     total = float(search.f[0, search.none])

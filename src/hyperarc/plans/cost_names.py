@@ -18,8 +18,7 @@ def cost_help(lead: str = "") -> str:
     """
     names = " | ".join(BUILT_IN_COSTS)
     return (
-        f"{lead}{names} | name:key=value,... | a weights file (task X|Y -> number, other "
-        "tasks 1)."
+        f"{lead}{names} | name:key=value,... | a weights file (task X|Y -> number, other tasks 1)."
     )
 
 

@@ -228,47 +228,28 @@ _PAIR_TABLES: dict[int, tuple[weakref.ref[Assembly], _PairTables]] = {}
 
 
 def _pair_tables(assembly: Assembly) -> _PairTables:
-    """`_PairTables` of `assembly`, computed once per assembly object."""
+    """`_PairTables` of `assembly`, computed once per assembly object (on n x n arrays)."""
     kept = _PAIR_TABLES.get(id(assembly))
     if kept is not None and kept[0]() is assembly:
         return kept[1]
-    n, nd = assembly.n_parts, len(assembly.directions)
-    hits = assembly.hits
-    every = (1 << n) - 1
-    # free[d][i]: parts that i, moving along d, does not hit.
-    free = [[every & ~hits[d][i] & ~(1 << i) for i in range(n)] for d in range(nd)]
-    counts = [[0] * n for _ in range(n)]
-    for i in range(n):
-        row = counts[i]
-        for d in range(nd):
-            word = free[d][i]
-            for j in range(n):
-                if word >> j & 1:
-                    row[j] += 1
-    at_least = []
-    for v in range(1, nd + 1):
-        at_least.append(
-            tuple(
-                sum(1 << j for j in range(n) if j != i and max(counts[i][j], counts[j][i]) >= v)
-                for i in range(n)
-            )
-        )
+    n = assembly.n_parts
+    other = ~np.eye(n, dtype=bool)
+    # hit[d, i, j]: i, moving along d, hits j.
+    hit = np.stack([_bit_rows(row, n) for row in assembly.hits]) & other
+    counts = (~hit & other).sum(axis=0)  # counts[i, j] = |sep(i, j)|
+    pair = np.maximum(counts, counts.T)
+    at_least = tuple(_row_words(pair >= v) for v in range(1, len(assembly.directions) + 1))
     # d blocked both ways between i and j: i hits j along d and j hits i along d.
-    blocked = tuple(
-        tuple((hits[d][i] & ~(1 << i)) & _hit_by(hits[d], i, n) for i in range(n))
-        for d in range(nd)
-    )
+    blocked = tuple(_row_words(h & h.T) for h in hit)
+    touching = _bit_rows(assembly.contact_neighbours, n) & other
     partner_free = []
     for i in range(n):
-        by_free: dict[int, int] = {}
-        word = assembly.contact_neighbours[i]
-        for j in range(n):
-            if word >> j & 1:
-                v = max(counts[i][j], counts[j][i])
-                by_free[v] = by_free.get(v, 0) | 1 << j
-        partner_free.append(tuple((float(v), by_free[v]) for v in sorted(by_free)))
+        levels = []
+        for v in np.unique(pair[i, touching[i]]).tolist():
+            levels.append((float(v), _row_words((touching[i] & (pair[i] == v))[None, :])[0]))
+        partner_free.append(tuple(levels))
     tables = _PairTables(
-        tuple(at_least),
+        at_least,
         blocked,
         tuple(partner_free),
         tuple(UnionTable(masks, n) for masks in at_least),
@@ -276,6 +257,20 @@ def _pair_tables(assembly: Assembly) -> _PairTables:
     )
     _PAIR_TABLES[id(assembly)] = (weakref.ref(assembly), tables)
     return tables
+
+
+def _bit_rows(words: Sequence[int], n: int) -> np.ndarray:
+    """Python-int masks as rows of bits: shape (len(words), n), bool."""
+    width = max(1, (n + 7) // 8)
+    raw = b"".join(int(w).to_bytes(width, "little") for w in words)
+    grid = np.frombuffer(raw, dtype=np.uint8).reshape(len(words), width)
+    return np.unpackbits(grid, axis=1, bitorder="little")[:, :n].astype(bool)
+
+
+def _row_words(rows: np.ndarray) -> tuple[int, ...]:
+    """Rows of bits as Python-int masks (the inverse of `_bit_rows`)."""
+    packed = np.packbits(rows, axis=1, bitorder="little")
+    return tuple(int.from_bytes(row.tobytes(), "little") for row in packed)
 
 
 def _hit_by(hits_d: tuple[int, ...], i: int, n: int) -> int:
