@@ -37,6 +37,8 @@ CASES = [
     ("pen complex", DATA / "002_bourjault_pen_complex/asm_bourjault_ballpoint.stp", "import"),
     ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import verify draw"),
     ("as1 (18 parts)", CORPUS / "as1_oc_214/as1-oc-214.stp", "import verify draw"),
+    # The truck STEP is one fused solid: it plans only split into its shells, the scraps of
+    # its fused screws left out (`OPTIONS`; tests/cad/test_toy_truck.py, docs/cad.md).
     ("toy truck (STEP)", DATA / "008_toy_truck/asm_cement_mixer_truck.stp", "import"),
     ("press fit", CORPUS / "press_fit", "import verify"),
     ("inclined slots", CORPUS / "inclined_slots", "import verify"),
@@ -48,6 +50,8 @@ import json, resource, sys, time, warnings
 warnings.simplefilter("ignore")
 from hyperarc.cad.model import import_cad
 path, job = sys.argv[1], sys.argv[2]
+from hyperarc.cad.model import ImportOptions
+options = ImportOptions(**json.loads(sys.argv[3]))
 def cpu_seconds():
     # This process and the children it waited for (a STEP file is tessellated in one).
     own = resource.getrusage(resource.RUSAGE_SELF)
@@ -55,14 +59,14 @@ def cpu_seconds():
     return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
 wall = time.perf_counter()
 if job == "import":
-    model = import_cad(path, use_cache=False)
+    model = import_cad(path, options, use_cache=False)
     parts, result = len(model.parts), len(model.contacts)
 else:
     from hyperarc.cad.replay import replay_cad
-    model = import_cad(path, use_cache=False)
+    model = import_cad(path, options, use_cache=False)
     cpu0 = cpu_seconds()
     wall = time.perf_counter()
-    done = replay_cad(path, model=model)
+    done = replay_cad(path, options, model=model)
     parts, result = len(model.parts), int(done.replay.clear)
     if job == "draw":
         import tempfile
@@ -78,10 +82,16 @@ print(json.dumps({"parts": parts, "result": result, "cpu": cpu,
 """
 
 
-def run(src: Path, path: Path, job: str) -> dict[str, float] | str:
+#: Import options of a case (keyword arguments of ImportOptions); others use the defaults.
+OPTIONS = {
+    "toy truck (STEP)": {"split": "components", "drop_small": 0.08, "all_in_contact": True},
+}
+
+
+def run(src: Path, path: Path, job: str, options: str = "{}") -> dict[str, float] | str:
     env = dict(os.environ, PYTHONPATH=str(src))
     done = subprocess.run(
-        [sys.executable, "-c", _CHILD, str(path), job],
+        [sys.executable, "-c", _CHILD, str(path), job, options],
         capture_output=True,
         text=True,
         env=env,
@@ -117,8 +127,9 @@ def main() -> None:
         if args.only and not label.startswith(args.only):
             continue
         for job in jobs.split():
-            before = run(reference, path, job)
-            now = run(REPO / "src", path, job)
+            options = json.dumps(OPTIONS.get(label, {}))
+            before = run(reference, path, job, options)
+            now = run(REPO / "src", path, job, options)
             if isinstance(now, str):
                 print(f"{label:<18} {job:<7} failed: {now}")
                 continue
