@@ -199,6 +199,10 @@ ENTRY_POINTS = [
     ("hyperarc.andor.explain", "explain_dead_ends", "graph"),
     ("hyperarc.report", "assembly_report", "graph"),
     ("hyperarc.report.feeder", "feeder_report", "feeder"),
+    ("hyperarc.sensorless.feeder", "feeder_design_report", "part"),
+    ("hyperarc.sensorless.feeder", "fence_map_report", "part"),
+    ("hyperarc.sensorless.simulation", "simulate_feeder", "part"),
+    ("hyperarc.sensorless.orienting", "orient_part", "part"),
     ("hyperarc.manipulation.fences.feeder", "design_feeder", "part"),
     ("hyperarc.manipulation.fences.verify", "check_feeder", "design"),
     ("hyperarc.manipulation.grasp.plans", "orienting_plan", "part"),
@@ -227,6 +231,7 @@ def _valid_rest(function: object, tmp_path: Path) -> list[object]:
         "state": "FPM,A,B",
         "replace": "M",
         "candidates": [CompliantMove()],
+        "push_angle": 150.0,
     }
     params = list(inspect.signature(function).parameters.values())[1:]  # type: ignore[arg-type]
     required = [p for p in params if p.default is p.empty and p.kind is p.POSITIONAL_OR_KEYWORD]

@@ -79,7 +79,11 @@ def check_workers(workers: Any) -> int:
 LIMITS: tuple[tuple[str, str, str], ...] = (
     ("plans ranked (best --k)", f"{MAX_PLANS:,}", "plans.select"),
     ("plans in a report (report --plans)", f"{MAX_REPORT_PLANS:,}", "report.assembly"),
-    ("Monte Carlo samples (simulate/report --samples)", f"{MAX_SAMPLES:,}", "report.feeder"),
+    (
+        "Monte Carlo samples (simulate/report --samples)",
+        f"{MAX_SAMPLES:,}",
+        "manipulation.fences.verify",
+    ),
     ("schedule runs (schedule --runs)", f"{MAX_RUNS:,}", "schedule.analysis"),
     ("local Dask workers (--workers)", "the usable cores (at least 2)", "parallel"),
 )

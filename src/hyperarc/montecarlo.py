@@ -19,7 +19,12 @@ from typing import Any
 
 from hyperarc.manipulation.fences import Conveyor, Fence
 from hyperarc.manipulation.fences.feeder import FeederDesign
-from hyperarc.manipulation.fences.verify import Containment, check_feeder, check_fence
+from hyperarc.manipulation.fences.verify import (
+    Containment,
+    check_feeder,
+    check_fence,
+    check_samples,
+)
 from hyperarc.manipulation.geometry import Part
 from hyperarc.parallel import DEFAULT_CHUNK_RUNS, Chunk, map_chunks, seeded_chunks
 from hyperarc.progress import StepProgress
@@ -65,6 +70,7 @@ def _run(
     client: Any | None,
     progress: StepProgress | None = None,
 ) -> Containment:
+    check_samples(samples, seed)
     chunks = seeded_chunks(samples, seed, chunk_runs)
     results = map_chunks(function, chunks, shared=shared, client=client, progress=progress)
     return merge_containments(chunks, results)
@@ -108,4 +114,9 @@ def check_feeder_chunked(
     return _run(function, design, samples, seed, chunk_runs, client, progress)
 
 
-__all__ = ["check_feeder_chunked", "check_fence_chunked", "merge_containments"]
+__all__ = [
+    "check_feeder_chunked",
+    "check_fence_chunked",
+    "check_samples",
+    "merge_containments",
+]

@@ -27,6 +27,9 @@ SCHEMAS: dict[str, str] = {
     "verify": "hyperarc.cad.commands:VERIFY_SCHEMA",
     "feeder": "hyperarc.sensorless.feeder:FEEDER_SCHEMA",
     "configmap": "hyperarc.sensorless.feeder:CONFIGMAP_SCHEMA",
+    "simulate": "hyperarc.sensorless.simulation:SIMULATE_SCHEMA",
+    "orient": "hyperarc.sensorless.orienting:ORIENT_SCHEMA",
+    "peg": "hyperarc.sensorless.peg:PEG_SCHEMA",
 }
 
 

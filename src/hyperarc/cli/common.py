@@ -111,11 +111,12 @@ def cad_console(label: str) -> Iterator[StageProgress | None]:
 
 
 @contextmanager
-def terminal_stages(label: str) -> Iterator[StageProgress | None]:
+def terminal_stages(label: str, *, enabled: bool = True) -> Iterator[StageProgress | None]:
     """One progress line per stage of a multi-stage library call (a CAD import: read,
     tessellate, contacts, local freedom, blocking) on an interactive terminal; None
-    elsewhere, so nothing is drawn for pipes, files and tests."""
-    if not sys.stderr.isatty():
+    elsewhere or when not `enabled` (``--json``), so nothing is drawn for pipes, files
+    and tests."""
+    if not (enabled and sys.stderr.isatty()):
         yield None
         return
     with _rich_bar(transient=False) as bar:

@@ -171,6 +171,7 @@ def breadth_first_plan(
     max_depth: int = 6,
     max_nodes: int = 100_000,
     record_pruned: bool = True,
+    progress: Callable[[int, int | None], None] | None = None,
 ) -> SearchResult[S, Op]:
     """Shortest sequence of operations from ``start`` to a goal state, breadth first.
 
@@ -179,7 +180,8 @@ def breadth_first_plan(
     ``operation.apply(state)``. Nodes deeper than ``max_depth`` are not made; the search stops
     with ``reason="node limit"`` once ``max_nodes`` nodes exist. Other reasons: ``"goal"``,
     ``"start is a goal"``, ``"exhausted"`` (every reachable state was seen: no plan of any
-    length), ``"depth limit"``.
+    length), ``"depth limit"``. ``progress(expanded, None)`` is called as each node is
+    expanded (the total is not known in advance).
     """
     apply_op: Callable[[Op, S], S | None] = apply or (lambda op, s: op.apply(s))  # type: ignore[attr-defined]
     key_of: Callable[[S], Hashable] = key or (lambda s: s)
@@ -206,6 +208,8 @@ def breadth_first_plan(
         next_frontier: list[int] = []
         for parent in frontier:
             expanded += 1
+            if progress is not None:
+                progress(expanded, None)
             state = nodes[parent].state
             followed: dict[Hashable, int] = {}
             for op in ops_at(state, depth):

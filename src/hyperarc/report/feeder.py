@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 
 from hyperarc.errors import check_type
-from hyperarc.limits import MAX_SAMPLES, check_count
 from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess, feeder_outcomes
 from hyperarc.manipulation.geometry import Part
@@ -192,7 +191,6 @@ def feeder_report(
     (2, [72.7, 72.7])
     """
     check_type(feeder, FeederDesignReport, "feeder")
-    check_count(samples, "samples", high=MAX_SAMPLES)
     design = feeder.design
     part = design.part
     _, final = feeder_outcomes(design, samples, seed)

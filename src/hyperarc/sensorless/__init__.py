@@ -9,7 +9,7 @@ pictures:
 * `fence_map_report` (``hyperarc configmap``) -> `FenceMapReport`
 * `simulate_feeder` (``hyperarc simulate``) -> `SimulationReport`
 * `orient_part` (``hyperarc orient``) -> `OrientReport` (or the feeder's report, by fence)
-* `peg_report` (``hyperarc peg``) -> `PegReport`
+* `peg_map_report` (``hyperarc peg``) -> `PegReport`
 
 This layer joins the mechanics (`hyperarc.manipulation`), the seeded Monte Carlo
 (`hyperarc.montecarlo`) and the pictures (`hyperarc.drawing`); the CLI, the HTML feeder
@@ -25,6 +25,12 @@ _HOMES = {
     "FenceMapReport": "hyperarc.sensorless.feeder",
     "feeder_design_report": "hyperarc.sensorless.feeder",
     "fence_map_report": "hyperarc.sensorless.feeder",
+    "SimulationReport": "hyperarc.sensorless.simulation",
+    "simulate_feeder": "hyperarc.sensorless.simulation",
+    "OrientReport": "hyperarc.sensorless.orienting",
+    "orient_part": "hyperarc.sensorless.orienting",
+    "PegReport": "hyperarc.sensorless.peg",
+    "peg_map_report": "hyperarc.sensorless.peg",
 }
 
 __all__ = sorted(_HOMES)

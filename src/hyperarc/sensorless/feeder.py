@@ -224,17 +224,51 @@ def feeder_design_report(
     """`hyperarc feeder`: the shortest fence sequence aligning `part` from any orientation
     (`hyperarc.manipulation.fences.feeder.design_feeder`; seed V, Figs. 11-12).
 
-    Angles in degrees (`tolerance`: the widest final band); `fence_length` defaults to
-    `DEFAULT_LENGTH_RADII` part radii, `ideal` uses infinitely long fences. `draw`: a folder
-    to write the pictures into (made once there is a design). `progress` hears the search's
-    ``(nodes expanded, None)``. Raises `NoDesign` when no sequence within `max_fences`
-    aligns the part.
+    Parameters
+    ----------
+    part : Part
+        The planar part (`hyperarc.load` of a part file).
+    fence_length : float, optional
+        Contact length of every fence (default `DEFAULT_LENGTH_RADII` part radii).
+    ideal : bool, optional
+        Infinitely long fences (the ideal push function).
+    angles : int, optional
+        Candidate push angles (half per side), 2 to 3,600.
+    tolerance : float, optional
+        Widest final band, degrees.
+    max_fences : int, optional
+        Longest sequence searched.
+    min_angle, max_angle : float, optional
+        Smallest and largest ``|fence angle to the belt normal|``, degrees.
+    friction_angle : float, optional
+        Fence friction angle, degrees.
+    belt_angle : float, optional
+        Belt direction of motion, degrees.
+    draw : Path, optional
+        A folder to write the pictures into (made once there is a design).
+    progress : StepProgress, optional
+        Hears the search's ``(nodes expanded, None)``.
 
-    >>> from hyperarc.manipulation.geometry import part_from_vertices
-    >>> bar = part_from_vertices([(0, 0), (4, 0), (4, 1), (0, 1)], name="bar")
-    >>> report = feeder_design_report(bar)
+    Returns
+    -------
+    FeederDesignReport
+        The design and the pictures written.
+
+    Raises
+    ------
+    TypeError
+        `part` is not a `Part`.
+    ParameterError
+        A value out of its range, named as the parameter.
+    NoDesign
+        No sequence of at most `max_fences` fences aligns the part.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> report = feeder_design_report(hyperarc.load(hyperarc.example("rectangle.yaml")))
     >>> report.as_dict()["part"], len(report.design.fences)
-    ('bar', 2)
+    ('rectangle', 2)
     """
     check_type(part, Part, "part")
     conveyor = conveyor_of(belt_angle, friction_angle, min_angle, max_angle)
@@ -340,15 +374,46 @@ def fence_map_report(
     belt_angle: float = 0.0,
     out: Path | None = None,
 ) -> FenceMapReport:
-    """`hyperarc configmap`: the configuration map of the fence at `push_angle` (degrees,
-    belt frame) — input versus output orientation (seed V, Fig. 10); with `out`, drawn
-    there with `cells` orientation cells per period.
+    """`hyperarc configmap`: the configuration map of one fence, input versus output
+    orientation (seed V, Fig. 10).
 
-    >>> from hyperarc.manipulation.geometry import part_from_vertices
-    >>> bar = part_from_vertices([(0, 0), (4, 0), (4, 1), (0, 1)], name="bar")
-    >>> document = fence_map_report(bar, 150.0).as_dict()
-    >>> document["side"], document["period_deg"], len(document["output_bands"])
-    ('right', 180.0, 3)
+    Parameters
+    ----------
+    part : Part
+        The planar part (`hyperarc.load` of a part file).
+    push_angle : float
+        The fence's push angle in the belt frame, degrees.
+    fence_length : float, optional
+        Contact length (default `DEFAULT_LENGTH_RADII` part radii).
+    ideal : bool, optional
+        An infinitely long fence.
+    cells : int, optional
+        Orientation cells per period in the picture (8 to 4,000).
+    min_angle, max_angle, friction_angle, belt_angle : float, optional
+        The conveyor, degrees (as `feeder_design_report`).
+    out : Path, optional
+        The picture to write (PNG, SVG or PDF).
+
+    Returns
+    -------
+    FenceMapReport
+        The fence and its map.
+
+    Raises
+    ------
+    TypeError
+        `part` is not a `Part`.
+    ParameterError
+        A value out of its range (a push angle the conveyor cannot use), named as the
+        parameter.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> rectangle = hyperarc.load(hyperarc.example("rectangle.yaml"))
+    >>> document = fence_map_report(rectangle, 150.0).as_dict()
+    >>> document["side"], document["period_deg"]
+    ('right', 180.0)
     """
     from hyperarc.manipulation.fences import fence_family
 

@@ -147,6 +147,19 @@ def check_candidate_angles(angles: int) -> None:
         )
 
 
+def check_design_options(angles: int, tolerance: float, max_fences: int = 1) -> None:
+    """The ranges of `design_feeder`'s options, checked once (callers that do other work
+    first, such as the simulation, check them before it)."""
+    check_candidate_angles(angles)
+    check_number(tolerance, "tolerance")
+    if not 0 < tolerance < 2 * math.pi:
+        # Degrees in the message: the command line and the seed give tolerances in degrees.
+        raise ParameterError(
+            "tolerance", f"expected degrees in (0, 360), got {math.degrees(tolerance):g}"
+        )
+    check_integer(max_fences, "max_fences", low=1)
+
+
 #: Work budget of one design search without an explicit ``max_nodes`` (nodes x candidate
 #: fences x basins).
 FEEDER_WORK = 1e7
@@ -264,14 +277,7 @@ def design_feeder(
     started = time.perf_counter()
     conveyor = conveyor or Conveyor()
     conveyor.check()
-    check_candidate_angles(angles)
-    check_number(tolerance, "tolerance")
-    if not 0 < tolerance < 2 * math.pi:
-        # Degrees in the message: the command line and the seed give tolerances in degrees.
-        raise ParameterError(
-            "tolerance", f"expected degrees in (0, 360), got {math.degrees(tolerance):g}"
-        )
-    check_integer(max_fences, "max_fences", low=1)
+    check_design_options(angles, tolerance, max_fences)
     check_fence_length(part, fence_length, friction_angle=conveyor.friction_angle)
     families = side_families(
         part, conveyor, candidate_fences(conveyor, angles, fence_length), cells
@@ -347,7 +353,6 @@ class _FenceSearch:
     ) -> None:
         self.families = families
         self.progress = progress
-        self.expanded = 0  # nodes expanded over every run, for `progress`
         self.eps = eps
         self.grouping = grouping
         self.tolerance = tolerance
@@ -367,6 +372,7 @@ class _FenceSearch:
             group=self.group,
             max_depth=max_fences,
             max_nodes=max_nodes,
+            progress=self.progress,
         )
 
     @staticmethod
@@ -390,9 +396,6 @@ class _FenceSearch:
 
     def options(self, state: FeederState, depth: int) -> list[FenceChoice]:
         """The fences that may follow ``state``, smallest resulting set first."""
-        self.expanded += 1  # the engine asks once per node it expands
-        if self.progress is not None:
-            self.progress(self.expanded, None)
         skey = self.key(state)
         choices = []
         for side in SIDES:

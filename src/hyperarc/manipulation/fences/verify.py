@@ -29,8 +29,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
-from hyperarc.errors import check_type
-from hyperarc.limits import MAX_SAMPLES, check_count
+from hyperarc.errors import ParameterError, check_integer, check_type
+from hyperarc.limits import MAX_SAMPLES
 from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
 from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.fence_map import single_fence_map
@@ -186,12 +186,23 @@ def check_fence(
     )
 
 
+def check_samples(samples: int, seed: int = 0) -> None:
+    """A Monte Carlo check's size and seed: 1 to `MAX_SAMPLES` samples (arrays of `samples`
+    rows each), a seed >= 0 (numpy's seed sequences take no negative seed)."""
+    check_integer(samples, "samples")
+    if not 1 <= samples <= MAX_SAMPLES:
+        raise ParameterError("samples", f"expected 1..{MAX_SAMPLES}, got {samples}")
+    check_integer(seed, "seed")
+    if seed < 0:
+        raise ParameterError("seed", f"expected a non-negative integer, got {seed}")
+
+
 def feeder_outcomes(design: FeederDesign, samples: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """Initial and final orientations of `samples` parts pushed through every fence of
     `design`, from uniform random orientations on random supports (seeded): the outcomes
     the report's histogram shows, without the band checks of `check_feeder` (the fence
     contacts with the design conveyor's friction, as every simulation)."""
-    check_count(samples, "samples", high=MAX_SAMPLES)  # arrays of `samples` rows each
+    check_samples(samples, seed)
     part = design.part
     rng = np.random.default_rng(seed)
     supports = random_supports(part, samples, rng)

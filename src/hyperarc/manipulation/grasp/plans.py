@@ -25,6 +25,7 @@ from hyperarc.manipulation.grasp.steps import (
     push_grasp_function,
     squeeze_function,
 )
+from hyperarc.progress import StepProgress
 
 ACTIONS = ("squeeze", "push-grasp")
 
@@ -114,7 +115,13 @@ class OrientingPlan:
         return len(self.rotations)
 
 
-def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) -> OrientingPlan:
+def orienting_plan(
+    part: Part,
+    action: str = "squeeze",
+    max_length: int = 32,
+    *,
+    progress: StepProgress | None = None,
+) -> OrientingPlan:
     """Shortest plan that orients the part up to symmetry, by the configuration-map search.
 
     The root is "any orientation"; the first action maps it onto every stable orientation (all
@@ -171,6 +178,7 @@ def orienting_plan(part: Part, action: str = "squeeze", max_length: int = 32) ->
         max_depth=max_length - 1,
         max_nodes=max_nodes,
         record_pruned=False,
+        progress=progress,
     )
     if result.plan is None:
         why = result.reason

@@ -1,0 +1,208 @@
+"""`hyperarc orient` as one library call: the shortest sensorless plan orienting a polygonal
+part by parallel-jaw squeezes or push-grasps (Goldberg 1993, seed section V; the planner is
+`hyperarc.manipulation.grasp`), or by fences on a conveyor (exactly `hyperarc feeder`).
+
+`orient_part` returns an `OrientReport` (squeeze, push-grasp) or the feeder's
+`FeederDesignReport` (fence); each owns its JSON document (`ORIENT_SCHEMA` covers both),
+its text lines and its picture.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from hyperarc.errors import ParameterError, check_type, excerpt
+from hyperarc.manipulation.geometry import Part
+from hyperarc.progress import StepProgress
+from hyperarc.sensorless.angles import ORIENT_RADIAN_KEYS, json_degrees, with_radian_keys
+from hyperarc.sensorless.feeder import FEEDER_SCHEMA, FeederDesignReport, feeder_design_report
+
+if TYPE_CHECKING:
+    from hyperarc.manipulation.grasp import OrientingPlan
+
+#: The operation families of `orient_part` (``by``).
+ORIENT_BY = ("squeeze", "push-grasp", "fence")
+
+
+@dataclass(frozen=True)
+class OrientReport:
+    """`hyperarc orient --by squeeze | push-grasp`: the plan, Goldberg's plan length for the
+    same action (the reference), and the picture written."""
+
+    part: Part
+    by: str
+    plan: OrientingPlan
+    goldberg_length: int | None
+    drawings: tuple[str, ...] | None = None  # None: no picture asked for
+
+    @property
+    def gripper_angles(self) -> list[float]:
+        """The gripper's angle before each action (the rotations added up, mod 2 pi)."""
+        angles, total = [], 0.0
+        for r in self.plan.rotations:
+            total = (total + r) % (2 * math.pi)
+            angles.append(total)
+        return angles
+
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON document (`ORIENT_SCHEMA`): angles in radians, each with a rounded
+        ``_deg`` companion and a ``_rad`` twin."""
+        plan = self.plan
+        angles = self.gripper_angles
+        document: dict[str, Any] = {
+            "part": self.part.name,
+            "by": self.by,
+            "plan_length": plan.length,
+            "rotations": list(plan.rotations),
+            "rotations_deg": [json_degrees(r) for r in plan.rotations],
+            "gripper_angles": angles,
+            "gripper_angles_deg": [json_degrees(a) for a in angles],
+            "final_orientation": plan.final_orientation,
+            "final_orientation_deg": json_degrees(plan.final_orientation),
+            "symmetry_period": plan.period,
+            "symmetry_period_deg": json_degrees(plan.period),
+            "code_sets": [sorted(c) for c in plan.code_sets],
+            "goldberg_length": self.goldberg_length,
+        }
+        if self.drawings is not None:
+            document["drawings"] = list(self.drawings)
+        return with_radian_keys(document, ORIENT_RADIAN_KEYS)
+
+    def lines(self) -> list[str]:
+        plan, by = self.plan, self.by
+        out = [
+            f"{self.part.name}: {plan.length} {by} action(s) orient the part up to a symmetry "
+            f"of {math.degrees(plan.period):g} deg (Goldberg's algorithm: {self.goldberg_length})"
+        ]
+        for k, (rot, ang) in enumerate(zip(plan.rotations, self.gripper_angles, strict=True)):
+            out.append(
+                f"  {k + 1}. turn the gripper by {math.degrees(rot):7.2f} deg "
+                f"(to {math.degrees(ang):7.2f} deg), {by}"
+            )
+        out.append(
+            f"final orientation: {math.degrees(plan.final_orientation):.2f} deg (part vs gripper)"
+        )
+        out.extend(f"wrote {path}" for path in self.drawings or ())
+        return out
+
+
+def orient_part(
+    part: Part,
+    by: str = "squeeze",
+    *,
+    draw: Path | None = None,
+    progress: StepProgress | None = None,
+) -> OrientReport | FeederDesignReport:
+    """`hyperarc orient`: the shortest sensorless plan orienting `part`.
+
+    Parameters
+    ----------
+    part : Part
+        The planar part (`hyperarc.load` of a part file).
+    by : {"squeeze", "push-grasp", "fence"}, optional
+        The operation family; ``"fence"`` is exactly `feeder_design_report` with its
+        defaults.
+    draw : Path, optional
+        A folder for the plan's picture.
+    progress : StepProgress, optional
+        Hears the plan search's ``(nodes expanded, None)``.
+
+    Returns
+    -------
+    OrientReport or FeederDesignReport
+        The plan (by fence: the feeder design).
+
+    Raises
+    ------
+    TypeError
+        `part` is not a `Part`.
+    ValueError
+        No plan within the search's limits (a part whose stable orientations the action
+        cannot tell apart).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> report = orient_part(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> report.as_dict()["plan_length"], report.goldberg_length
+    (2, 2)
+    """
+    check_type(part, Part, "part")
+    if by not in ORIENT_BY:
+        raise ParameterError("by", f"expected one of {', '.join(ORIENT_BY)}, got {excerpt(by)}")
+    if by == "fence":
+        return feeder_design_report(part, draw=draw, progress=progress)
+    from hyperarc.fileio.output import ensure_directory, write_with
+    from hyperarc.manipulation import grasp
+
+    folder = ensure_directory(draw) if draw is not None else None
+    plan = grasp.orienting_plan(part, by, progress=progress)
+    reference = grasp.goldberg_plan(grasp.action_function(part, by))
+    drawings = None
+    if folder is not None:
+        from hyperarc.drawing.grasp import draw_squeeze_plan
+
+        target = folder / f"squeeze_plan_{by}.png"
+        write_with(target, lambda p: draw_squeeze_plan(part, plan, p))
+        drawings = (str(target),)
+    return OrientReport(part, by, plan, None if reference is None else reference.length, drawings)
+
+
+_ANGLES = {"type": "array", "items": {"type": "number"}}
+
+#: The JSON Schema of `hyperarc orient --json` by squeeze or push-grasp.
+_PLAN_SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "required": [
+        "part",
+        "by",
+        "plan_length",
+        "rotations",
+        "rotations_rad",
+        "rotations_deg",
+        "gripper_angles",
+        "gripper_angles_rad",
+        "gripper_angles_deg",
+        "final_orientation",
+        "final_orientation_rad",
+        "final_orientation_deg",
+        "symmetry_period",
+        "symmetry_period_rad",
+        "symmetry_period_deg",
+        "code_sets",
+        "goldberg_length",
+    ],
+    "additionalProperties": False,
+    "properties": {
+        "part": {"type": "string"},
+        "by": {"enum": ["squeeze", "push-grasp"]},
+        "plan_length": {"type": "integer", "minimum": 1},
+        **{f"{key}{unit}": _ANGLES for key in ("rotations", "gripper_angles")
+           for unit in ("", "_rad", "_deg")},
+        **{f"{key}{unit}": {"type": "number"} for key in ("final_orientation", "symmetry_period")
+           for unit in ("", "_rad", "_deg")},
+        "code_sets": {
+            "type": "array",
+            "items": {"type": "array", "items": {"type": "integer", "minimum": 0}},
+        },
+        "goldberg_length": {"type": ["integer", "null"]},
+        "drawings": {"type": "array", "items": {"type": "string"}},
+    },
+}  # fmt: skip
+
+#: The JSON Schema of `hyperarc orient --json`: a squeeze or push-grasp plan, or (``--by
+#: fence``) the feeder's document.
+ORIENT_SCHEMA: dict[str, Any] = {
+    "$schema": "https://json-schema.org/draft/2020-12/schema",
+    "title": "hyperarc orient",
+    "oneOf": [
+        _PLAN_SCHEMA,
+        {key: value for key, value in FEEDER_SCHEMA.items() if key not in ("$schema", "title")},
+    ],
+}
+
+
+__all__ = ["ORIENT_BY", "ORIENT_SCHEMA", "OrientReport", "orient_part"]
