@@ -1,7 +1,7 @@
 """Reading CAD files into named bodies in their assembled pose: one body per part.
 
 **STEP**: the file is tessellated by OpenCASCADE in a child process bounded in time and
-memory, with a deflection relative to each edge's and face's size (`hyperarc.cad.step`).
+memory, with a deflection relative to each solid's size (`hyperarc.cad.step`).
 One body per *solid* of every product instance, as the file's product structure says: a
 product made of several solids gives one body per solid (told apart by the B-rep faces of its
 triangles, never by mesh connectivity), named after the product. Names come from the file:
@@ -40,7 +40,7 @@ from hyperarc.cad.step import (
     DEFAULT_TIMEOUT,
     StepMesh,
     convert_step,
-    read_glb,
+    read_conversion,
 )
 from hyperarc.cad.stepstructure import solid_count
 from hyperarc.errors import InputError
@@ -296,14 +296,14 @@ def _step_bodies(
 ) -> list[tuple[str | None, Any]]:
     """One body per solid of every product instance of a STEP file; `limits["structure"]`
     is set to what the file's product structure places (`stepstructure.solid_count`)."""
-    glb = convert_step(
+    conversion = convert_step(
         data,
         source,
         deflection=limits["deflection"],
         timeout=limits["timeout"],
         memory_limit_mb=limits["memory_limit_mb"],
     )
-    meshes = read_glb(glb, source)
+    meshes = read_conversion(conversion, source)
     _check_body_count(source, len(meshes))
     structure = limits["structure"] = solid_count(data)
     solids = structure.solids  # solid definitions (an instance may repeat one)

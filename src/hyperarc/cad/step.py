@@ -4,16 +4,21 @@ OpenCASCADE (through ``cascadio``) tessellates every face of a STEP file. Its li
 deflection is an absolute length (the kernel's millimetres), and the default of 0.01 mm made a
 file with a body 1000× larger than the rest run for 22 minutes at 6.7 GB (issue 18): the
 huge body's faces were meshed to a hundredth of a millimetre. Here the deflection is
-*relative*: `deflection` times the model's size (the diagonal of the box of the file's points,
-in millimetres), so a body's triangle count depends on its shape and its share of the model,
-never on the model's absolute scale; the angular deflection (0.5 rad) keeps small bodies
-round (13 segments per circle at least). OpenCASCADE's own relative mode (deflection per edge)
-was tried and left: it changes the meshes of curved faces enough to put two extra blocking
-pairs into the APLAN shear mold's ground truth (measured; absolute deflections from 0.0003 to
-0.01 mm all agree). One call meshes the whole file, so the deflection follows the model's
-size rather than each solid's.
+*relative to each solid's size*, in two passes within the same process: the whole file is
+meshed at `deflection` times the model's size (the diagonal of the box of the file's points,
+in millimetres); then every leaf product whose mesh's box is smaller than half the model is
+meshed again, alone (its definition and the entities its shape needs,
+`stepstructure.definition_files`), at `deflection` times its own diagonal, and that mesh
+replaces the first at each of its instances (moved by the instance's placement, checked to
+cover the same box). So a solid's chord error is about `deflection` of its own size, and its
+triangle count depends on its shape, never on the model's scale or its share of the model;
+the angular deflection (0.5 rad) bounds every circle to at least 13 segments. A product that
+is an assembly, or whose name is not one definition's, keeps the whole file's mesh.
+OpenCASCADE's own relative mode (deflection per edge) was tried and left: it changes the
+meshes of curved faces enough to put two extra blocking pairs into the APLAN shear mold's
+ground truth (measured; absolute deflections from 0.0003 to 0.01 mm all agree).
 
-The conversion runs in a child Python process (``python -m hyperarc.cad.step``) with an
+Both passes run in a child Python process (``python -m hyperarc.cad.step``) with an
 address-space limit (``RLIMIT_AS``) and a CPU-time limit, and the parent waits at most
 `timeout` seconds: Ctrl-C and SIGTERM (which the CLI turns into exceptions) kill the child
 at once, since native code would not return to Python to notice them. The child writes the
@@ -35,12 +40,13 @@ import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from hyperarc.errors import InputError
 
-#: Linear deflection relative to the model's size (the diagonal of its points' box).
+#: Linear deflection relative to each solid's size (the diagonal of its box).
 DEFAULT_DEFLECTION = 1e-4
 #: The deflection when the file's points give no size (millimetres, the kernel's default).
 _FALLBACK_DEFLECTION_MM = 0.01
@@ -73,6 +79,26 @@ class StepMesh:
     vertices: np.ndarray
     faces: np.ndarray
     face_ids: np.ndarray | None
+    mesh: int = -1  # the GLB mesh it comes from
+    placement: np.ndarray | None = None  # 4x4: the mesh's coordinates to the assembly's
+
+
+@dataclass(frozen=True)
+class Refined:
+    """One product meshed again with a deflection of its own size: the GLB of the product
+    alone (its own coordinates) and the meshes of the whole file's GLB that it replaces."""
+
+    meshes: tuple[int, ...]
+    glb: bytes
+
+
+@dataclass(frozen=True)
+class Conversion:
+    """What the conversion process gives: the whole file's GLB (deflection of the model's
+    size) and the products meshed again at their own size."""
+
+    glb: bytes
+    refined: tuple[Refined, ...] = ()
 
 
 def check_limits(deflection: float, timeout: float, memory_limit_mb: int) -> None:
@@ -107,9 +133,11 @@ def convert_step(
     deflection: float = DEFAULT_DEFLECTION,
     timeout: float = DEFAULT_TIMEOUT,
     memory_limit_mb: int = DEFAULT_MEMORY_LIMIT_MB,
-) -> bytes:
-    """The GLB bytes of the STEP file `data` (named `source` in messages), made by a child
-    process that is stopped after `timeout` seconds or above `memory_limit_mb` MiB."""
+) -> Conversion:
+    """The meshes of the STEP file `data` (named `source` in messages), made by a child
+    process that is stopped after `timeout` seconds or above `memory_limit_mb` MiB: the
+    whole file at `deflection` of the model's size, then every leaf product smaller than
+    half the model again at `deflection` of its own size (`Conversion`, `read_conversion`)."""
     check_limits(deflection, timeout, memory_limit_mb)
     package_root = str(Path(__file__).resolve().parents[2])
     env = dict(os.environ)
@@ -122,6 +150,7 @@ def convert_step(
         repr(absolute_deflection(data, deflection)),
         repr(float(timeout)),
         str(int(memory_limit_mb)),
+        repr(float(deflection)),
     ]
     child = subprocess.Popen(
         command,
@@ -145,7 +174,12 @@ def convert_step(
             child.wait()
     code = child.returncode
     if code == 0 and glb:
-        return glb
+        try:
+            return _unframe(glb)
+        except (ValueError, struct.error):
+            raise InputError(
+                source, None, "the STEP conversion gave an unreadable mesh (its framing)"
+            ) from None
     if code == _EXIT_MEMORY or code in (-signal.SIGSEGV, -signal.SIGABRT, -signal.SIGBUS):
         raise InputError(
             source,
@@ -215,6 +249,7 @@ def _child_main(argv: Sequence[str]) -> int:
     signal.signal(signal.SIGINT, signal.SIG_DFL)  # Ctrl-C in native code: die at once
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     deflection, timeout, memory_mb = float(argv[0]), float(argv[1]), int(argv[2])
+    relative = float(argv[3]) if len(argv) > 3 else 0.0
     out = os.fdopen(os.dup(1), "wb")
     devnull = os.open(os.devnull, os.O_WRONLY)
     os.dup2(devnull, 1)  # OpenCASCADE prints to the standard streams: keep them quiet
@@ -230,26 +265,146 @@ def _child_main(argv: Sequence[str]) -> int:
     seconds = int(timeout) + 5
     resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 5))
     try:
-        glb = cascadio.load(
-            data,
-            file_type="step",
-            tol_linear=deflection,
-            tol_angular=ANGULAR_DEFLECTION,
-            tol_relative=False,
-            merge_primitives=True,
-            use_parallel=False,  # one core: the machine is shared, and memory stays bounded
-            include_brep=True,  # the B-rep face of every triangle
-            brep_types={"plane"},
-        )
+        glb = _mesh(cascadio, data, deflection)
     except MemoryError:
         return _EXIT_MEMORY
     except Exception:  # any failure of the kernel means: not a readable STEP file...
         glb = b""
     if not glb:  # ...unless it ran out of the address space it was given
         return _EXIT_MEMORY if _near_limit(limit) else _EXIT_UNREADABLE
-    out.write(glb)
+    try:
+        refined = _refine(cascadio, data, glb, relative, deflection) if relative else []
+    except MemoryError:
+        return _EXIT_MEMORY
+    out.write(_frame(Conversion(glb, tuple(refined))))
     out.flush()
     return 0
+
+
+def _mesh(cascadio: Any, data: bytes, deflection_mm: float) -> bytes:
+    glb: bytes = cascadio.load(
+        data,
+        file_type="step",
+        tol_linear=deflection_mm,
+        tol_angular=ANGULAR_DEFLECTION,
+        tol_relative=False,
+        merge_primitives=True,
+        use_parallel=False,  # one core: the machine is shared, and memory stays bounded
+        include_brep=True,  # the B-rep face of every triangle
+        brep_types={"plane"},
+    )
+    return glb
+
+
+def _refine(
+    cascadio: Any, data: bytes, glb: bytes, relative: float, model_mm: float
+) -> list[Refined]:
+    """Each leaf product at least twice smaller than the model, meshed alone at `relative`
+    of its own size (the diagonal of its mesh's box), where the new mesh has the old one's
+    box (the same product in the same coordinates); the others keep the whole file's mesh."""
+    from hyperarc.cad.stepstructure import definition_files
+
+    document, binary = _chunks(glb)
+    sizes: dict[str, list[tuple[int, np.ndarray]]] = {}
+    for k, mesh in enumerate(document.get("meshes", [])):
+        boxes = [
+            _box(_accessor(document, binary, p["attributes"]["POSITION"]))
+            for p in mesh.get("primitives", [])
+            if "POSITION" in p.get("attributes", {})
+        ]
+        if len(boxes) == 1:
+            sizes.setdefault(str(mesh.get("name", "")), []).append((k, boxes[0]))
+    small = {
+        name
+        for name, found in sizes.items()
+        if name
+        and relative * 1000 * max(float(np.linalg.norm(b[1] - b[0])) for _, b in found)
+        < model_mm / 2
+    }
+    refined = []
+    for name, sub in definition_files(data, small).items():
+        found = sizes[name]
+        size_mm = 1000 * max(float(np.linalg.norm(b[1] - b[0])) for _, b in found)
+        try:
+            alone = _mesh(cascadio, sub, max(relative * size_mm, 1e-7))
+            shapes = read_glb(alone, name) if alone else []
+        except (InputError, ValueError):
+            continue
+        if len(shapes) != 1 or not len(shapes[0].faces):
+            continue
+        box = _box(shapes[0].vertices)
+        slack = 2e-3 * model_mm + 1e-9  # metres: both meshes lie within a deflection of it
+        same = tuple(k for k, b in found if float(np.abs(b - box).max()) <= slack)
+        if same:
+            refined.append(Refined(same, alone))
+    return refined
+
+
+def _box(points: np.ndarray) -> np.ndarray:
+    values = np.asarray(points, float).reshape(-1, 3)
+    return np.stack([values.min(0), values.max(0)]) if len(values) else np.zeros((2, 3))
+
+
+_MAGIC = b"HYPERARC-STEP-1\n"
+
+
+def _frame(conversion: Conversion) -> bytes:
+    """The conversion as bytes: the whole GLB, then each refined product's meshes and GLB."""
+    parts = [
+        _MAGIC,
+        struct.pack("<QI", len(conversion.glb), len(conversion.refined)),
+        conversion.glb,
+    ]
+    for r in conversion.refined:
+        parts.append(struct.pack(f"<I{len(r.meshes)}IQ", len(r.meshes), *r.meshes, len(r.glb)))
+        parts.append(r.glb)
+    return b"".join(parts)
+
+
+def _unframe(raw: bytes) -> Conversion:
+    if not raw.startswith(_MAGIC):
+        raise ValueError("no framing")
+    at = len(_MAGIC)
+    size, count = struct.unpack_from("<QI", raw, at)
+    at += 12
+    glb = raw[at : at + size]
+    at += size
+    refined = []
+    for _ in range(count):
+        (n,) = struct.unpack_from("<I", raw, at)
+        meshes = struct.unpack_from(f"<{n}I", raw, at + 4)
+        (length,) = struct.unpack_from("<Q", raw, at + 4 + 4 * n)
+        at += 12 + 4 * n
+        refined.append(Refined(tuple(meshes), raw[at : at + length]))
+        at += length
+    if at != len(raw) or len(glb) != size:
+        raise ValueError("truncated")
+    return Conversion(glb, tuple(refined))
+
+
+def read_conversion(conversion: Conversion, source: str) -> list[StepMesh]:
+    """The placed meshes of a conversion: the whole file's (`read_glb`), each refined
+    product's mesh put in place of its instances' (moved by each instance's placement)."""
+    meshes = read_glb(conversion.glb, source)
+    by_mesh: dict[int, StepMesh] = {}
+    for r in conversion.refined:
+        alone = read_glb(r.glb, source)
+        if len(alone) == 1:
+            by_mesh.update((k, alone[0]) for k in r.meshes)
+    out = []
+    for shape in meshes:
+        fine = by_mesh.get(shape.mesh)
+        if fine is None or shape.placement is None:
+            out.append(shape)
+            continue
+        world = shape.placement
+        vertices = fine.vertices @ world[:3, :3].T + world[:3, 3]
+        out.append(
+            StepMesh(
+                shape.path, shape.product, vertices, fine.faces, fine.face_ids, shape.mesh, world
+            )
+        )
+    return out
 
 
 def _near_limit(limit: int) -> bool:
@@ -379,7 +534,9 @@ def _meshes(
             face_ids = _accessor(document, binary, brep["faceIndices"]).astype(np.int64)
             if len(face_ids) != len(triangles) // 3:
                 face_ids = None
-        out.append(StepMesh(path, product, vertices, triangles.reshape(-1, 3), face_ids))
+        out.append(
+            StepMesh(path, product, vertices, triangles.reshape(-1, 3), face_ids, index, world)
+        )
     return out
 
 
@@ -398,10 +555,13 @@ __all__ = [
     "DEFAULT_TIMEOUT",
     "MAX_MEMORY_LIMIT_MB",
     "MAX_TIMEOUT",
+    "Conversion",
+    "Refined",
     "StepMesh",
     "absolute_deflection",
     "check_limits",
     "convert_step",
     "model_size_mm",
+    "read_conversion",
     "read_glb",
 ]

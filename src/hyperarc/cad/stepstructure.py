@@ -170,4 +170,98 @@ class _RepresentationGroups:
         return len(found) + sum(self.count([r], depth + 1) for r in instances)
 
 
-__all__ = ["SolidCount", "solid_count"]
+
+def _blank(match: re.Match[bytes]) -> bytes:
+    """A string blanked to the same length, so offsets in the blanked text are the file's."""
+    return b"'" + b"x" * (len(match[0]) - 2) + b"'"
+
+
+def definition_files(data: bytes, names: set[str]) -> dict[str, bytes]:
+    """name -> a STEP file holding only that product: its definition and the entities its
+    shape needs (followed from its ``SHAPE_DEFINITION_REPRESENTATION``, with the plain
+    representation relationships that join its representations), under the file's header.
+
+    For each of `names` that is the name (or id) of exactly one product definition with no
+    components (a leaf of the assembly); others are left out. The tessellator meshes such a
+    file in the product's own coordinates, which is how `hyperarc.cad.step` meshes each
+    product with a deflection of its own size.
+    """
+    start = data.find(b"DATA;")
+    if start < 0 or not names:
+        return {}
+    start += 5
+    blanked = _STRING.sub(_blank, data[start:])
+    spans: dict[int, tuple[int, int]] = {}
+    records: dict[int, tuple[tuple[bytes, ...], list[int]]] = {}
+    offset = 0
+    for chunk in blanked.split(b";"):
+        match = _RECORD.search(chunk)
+        if match is not None:
+            k = int(match[1])
+            spans[k] = (start + offset + match.start(), start + offset + len(chunk))
+            text = match[2]
+            types = tuple(t.upper() for t in _TYPE.findall(text))
+            records[k] = (types, [int(r) for r in _REF.findall(text)])
+        offset += len(chunk) + 1
+    product_names: dict[int, set[str]] = {}
+    for k, (types, _) in records.items():
+        if types[:1] == (b"PRODUCT",):
+            a, b = spans[k]
+            fields = _STRING.findall(data[a:b])
+            product_names[k] = {f[1:-1].decode("utf-8", "replace") for f in fields[:2]}
+    definition_of: dict[str, list[int]] = {}
+    assemblies = set()
+    shape_of: dict[int, int] = {}
+    for k, (types, refs) in records.items():
+        if types[:1] == (b"PRODUCT_DEFINITION",) and refs:
+            formation = records.get(refs[0], ((), []))[1]
+            for name in product_names.get(formation[-1] if formation else -1, ()):
+                definition_of.setdefault(name, []).append(k)
+        elif b"NEXT_ASSEMBLY_USAGE_OCCURRENCE" in types and refs:
+            assemblies.add(refs[0])
+        elif b"PRODUCT_DEFINITION_SHAPE" in types and refs:
+            shape_of[k] = refs[-1]
+    sdr_of: dict[int, list[int]] = {}
+    for k, (types, refs) in records.items():
+        if b"SHAPE_DEFINITION_REPRESENTATION" in types and refs:
+            sdr_of.setdefault(shape_of.get(refs[0], -1), []).append(k)
+    joins = [
+        (k, refs[:2])
+        for k, (types, refs) in records.items()
+        if _RELATIONSHIPS.intersection(types)
+        and b"REPRESENTATION_RELATIONSHIP_WITH_TRANSFORMATION" not in types
+        and len(refs) >= 2
+    ]
+    header = data[:start]
+    out = {}
+    for name in names:
+        found = definition_of.get(name, [])
+        if len(found) != 1 or found[0] in assemblies or not sdr_of.get(found[0]):
+            continue
+        keep = _closure(records, sdr_of[found[0]], joins)
+        body = b"\n".join(data[spans[k][0] : spans[k][1]].strip() + b";" for k in sorted(keep))
+        out[name] = header + b"\n" + body + b"\nENDSEC;\nEND-ISO-10303-21;\n"
+    return out
+
+
+def _closure(
+    records: dict[int, tuple[tuple[bytes, ...], list[int]]],
+    roots: list[int],
+    joins: list[tuple[int, list[int]]],
+) -> set[int]:
+    """Every record `roots` refer to, directly or not, and the joins between what is kept."""
+    keep: set[int] = set()
+    stack = list(roots)
+    while True:
+        while stack:
+            k = stack.pop()
+            if k in keep or k not in records:
+                continue
+            keep.add(k)
+            stack.extend(records[k][1])
+        stack = [k for k, pair in joins if k not in keep and any(r in keep for r in pair)]
+        if not stack:
+            return keep
+
+
+__all__ = ["SolidCount", "definition_files", "solid_count"]

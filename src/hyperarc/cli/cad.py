@@ -55,7 +55,7 @@ DeflectionOpt = Annotated[
     float | None,
     typer.Option(
         "--deflection",
-        help="STEP tessellation deflection, relative to the model's size [default: 0.0001].",
+        help="STEP tessellation deflection, relative to each solid's size [default: 0.0001].",
         show_default=False,
     ),
 ]
