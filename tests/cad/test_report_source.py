@@ -129,3 +129,41 @@ def test_a_part_group_is_drawn_as_its_members_meshes():
     assert set(drawn) == {"g", "c"}  # "lost" has no body
     assert len(drawn["g"].vertices) == 6
     assert drawn["g"].faces.tolist() == [[0, 1, 2], [3, 4, 5]]
+
+
+def test_the_report_reads_the_source_with_the_options_import_used(cli, tmp_path, monkeypatch):
+    """`import_options` keeps what import was given (tolerance, directions), so the report's
+    re-import is the same model, not one with the defaults."""
+    import hyperarc.cad.model as cad_model
+
+    model = tmp_path / "model"
+    model.mkdir()
+    step = model / "pen.stp"
+    shutil.copy(CORPUS_PEN, step)
+    yaml = tmp_path / "pen.yaml"
+    run = cli("import", step, "--out", yaml, "--tolerance", "0.001", "--directions", "14")
+    assert run.code == 0, run.err
+    assert "import_options: {tolerance: 0.001, directions: 14," in yaml.read_text()
+    seen = []
+    real = cad_model.import_cad
+
+    def spy(path, options=None, **kwargs):
+        seen.append(options)
+        return real(path, options, **kwargs)
+
+    monkeypatch.setattr(cad_model, "import_cad", spy)
+    run = cli("report", yaml, "--out", tmp_path / "pen.html")
+    assert run.code == 0, run.err
+    assert "no 3D view" not in run.err
+    assert seen and all(o.tolerance == 0.001 and o.directions == 14 for o in seen)
+    assert read_assembly(yaml).n_parts == 6
+
+
+def test_a_bad_import_option_is_one_line_naming_the_file_and_the_key(cli, tmp_path):
+    yaml = _imported(cli, tmp_path)
+    text = yaml.read_text()
+    yaml.write_text(text.replace("import_options: {tolerance:", "import_options: {tolerence:"))
+    run = cli("report", yaml, "--out", tmp_path / "pen.html")
+    assert run.code == 2
+    assert str(yaml) in run.err and "import_options.tolerence" in run.err
+    assert len(run.err.strip().splitlines()) == 1 and not (tmp_path / "pen.html").exists()

@@ -24,8 +24,9 @@ def native_text(
     """The derived model as a commented native file (contacts, free lists, blocking).
 
     `source`: the CAD file as the native file should name it (its `source` key, relative to
-    the native file's folder), so that `hyperarc report` can draw the meshes; None leaves
-    the key out.
+    the native file's folder), so that `hyperarc report` can draw the meshes, with the
+    options it was read with (`import_options`, so the report reads it the same way); None
+    leaves both keys out.
 
     Without `fastened` (`hyperarc.cad.fasteners.fasten_import`) the file leaves the
     attachments for the user and says so; with it, it lists the fasteners recognised and
@@ -36,6 +37,8 @@ def native_text(
     lines.append(f"name: {_flow(doc['name'])}")
     if source is not None:
         lines.append(f"source: {_flow(source)}   # the meshes the report's 3D viewer draws")
+        options = _flow(model.options.as_mapping())
+        lines.append(f"import_options: {options}   # the report reads the source so again")
     lines.extend(_part_lines(doc))
     lines.extend(_attachment_lines(doc))
     lines.extend(_group_lines(doc, fastened))

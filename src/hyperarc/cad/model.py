@@ -13,8 +13,8 @@ import math
 import os
 import time
 import warnings
-from collections.abc import Sequence
-from dataclasses import asdict, dataclass, field, replace
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict, dataclass, field, fields, replace
 from itertools import product
 from pathlib import Path
 from typing import Any
@@ -159,7 +159,7 @@ class ImportOptions:
     `drop_small` leaves out bodies whose bounding-box diagonal is below that fraction of the
     model's (screws and the scraps a fused model leaves; 0 keeps all); `all_in_contact`
     counts every pair of parts as touching (APLAN's convention) in the native document;
-    `deflection` is a STEP file's tessellation deflection, relative to each edge's and face's
+    `deflection` is a STEP file's tessellation deflection, relative to each solid's
     size (`hyperarc.cad.step`).
     """
 
@@ -211,6 +211,29 @@ class ImportOptions:
 
     def key(self) -> str:
         return json.dumps(asdict(self), sort_keys=True)
+
+    def as_mapping(self) -> dict[str, Any]:
+        """The options as plain values (vectors as lists): the native file's
+        `import_options`, which `from_mapping` reads back."""
+        values = asdict(self)
+        if isinstance(self.directions, tuple):
+            values["directions"] = [list(v) for v in self.directions]
+        return values
+
+    @staticmethod
+    def from_mapping(values: Mapping[str, Any]) -> ImportOptions:
+        """Options from plain values (`as_mapping`; missing ones take their defaults),
+        checked: an unknown name or a value out of range is an `InputError` naming it."""
+        known = {f.name for f in fields(ImportOptions)}
+        for name in values:
+            if name not in known:
+                raise InputError(
+                    None, None, f"expected one of {', '.join(sorted(known))}", parameter=name
+                )
+        given = dict(values)
+        if isinstance(given.get("directions"), list):
+            given["directions"] = tuple(tuple(float(c) for c in v) for v in given["directions"])
+        return ImportOptions(**given).checked()
 
 
 @dataclass(frozen=True)

@@ -99,10 +99,12 @@ def report_command(
 
     kind = input_kind(file)
     mesh_source = None
+    mesh_options: dict[str, object] = {}
     if kind == "native":  # an imported file names its CAD model (`source`): the 3D view
-        from hyperarc.readwrite.assembly_file import assembly_source
+        from hyperarc.readwrite.assembly_file import assembly_import_options, assembly_source
 
         mesh_source = assembly_source(file)
+        mesh_options = assembly_import_options(file)
     report = assembly_report(
         graph,
         source=str(file),
@@ -112,6 +114,7 @@ def report_command(
         cad_source=file if kind == "cad" else None,
         full_names=full_names,
         mesh_source=mesh_source,
+        mesh_options=mesh_options,
     )
     if report.viewer_warning:
         typer.echo(f"warning: {report.viewer_warning}", err=True)

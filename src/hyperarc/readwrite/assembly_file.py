@@ -19,6 +19,7 @@ The document (see the README for the full description)::
     unstable: [[P, M]]              # optional: subassemblies that cannot stand alone
     all_in_contact: false           # optional: treat every pair of parts as touching
     source: pen.step                # optional: the CAD file the parts came from (report 3D)
+    import_options: {tolerance: 0.0005, deflection: 0.0001}   # optional: how import read it
 
 Every error names the file, the place in the document and what was expected.
 """
@@ -55,6 +56,20 @@ def _named(value: str, what: str, *, allow_empty: bool = False) -> str:
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class ImportOptionsSpec(_Strict):
+    """The options `hyperarc import` read the `source` with (written by import), so that
+    the report reads it again the same way; each is checked by the CAD reader
+    (`hyperarc.cad.model.ImportOptions`) when used."""
+
+    tolerance: float | None = None
+    directions: str | int | list[list[float]] | None = None
+    split: str | None = None
+    resolution: int | None = None
+    drop_small: float | None = None
+    all_in_contact: StrictBool | None = None
+    deflection: float | None = None
 
 
 class ContactSpec(_Strict):
@@ -163,6 +178,13 @@ class AssemblySpec(_Strict):
             "folder; `hyperarc report` draws its meshes in the 3D viewer."
         ),
     )
+    import_options: ImportOptionsSpec | None = Field(
+        default=None,
+        description=(
+            "The options `hyperarc import` read the `source` with; `hyperarc report` reads "
+            "it again with them (the defaults for those not given)."
+        ),
+    )
 
     @field_validator("parts")
     @classmethod
@@ -230,6 +252,22 @@ def assembly_source(path: str | Path) -> Path | None:
         raise InputError(str(path), "source", f"expected a file path, got {excerpt(value)}")
     named = Path(value)
     return named if named.is_absolute() else path.parent / named
+
+
+def assembly_import_options(path: str | Path) -> dict[str, Any]:
+    """The options a native file says its `source` was imported with (its `import_options`
+    key, written by ``hyperarc import``), those given only; {} when it names none."""
+    path = Path(path)
+    document = load_document(path)
+    if not isinstance(document, dict) or document.get("import_options") is None:
+        return {}
+    try:
+        spec = ImportOptionsSpec.model_validate(document["import_options"])
+    except ValidationError as error:
+        first = error.errors()[0]
+        place = ".".join(str(p) for p in ("import_options", *first["loc"]))
+        raise InputError(str(path), place, first["msg"]) from None
+    return spec.model_dump(exclude_none=True)
 
 
 def assembly_from_document(document: Any, source: str | None = None) -> Assembly:
@@ -450,8 +488,10 @@ __all__ = [
     "AssemblySpec",
     "AttachmentSpec",
     "ContactSpec",
+    "ImportOptionsSpec",
     "assembly_from_document",
     "assembly_from_spec",
+    "assembly_import_options",
     "assembly_schema",
     "assembly_source",
     "load_document",

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import base64
 import warnings
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, check_type, printable_line
@@ -29,6 +29,7 @@ from hyperarc.repair.steps import attachment_label, operation_order
 from hyperarc.report.layout import GraphLayout, graphviz_layout, layout_graph
 
 if TYPE_CHECKING:
+    from hyperarc.cad.model import ImportOptions
     from hyperarc.report.viewer import Operation, ViewerScene
 
 DEFAULT_PLANS = 10
@@ -287,6 +288,7 @@ def cad_views(
     plan: str,
     repair: RepairView | None = None,
     names: SubassemblyNames | None = None,
+    options: ImportOptions | None = None,
 ) -> tuple[tuple[Picture, ...], ViewerScene]:
     """The CAD model's pictures for the report (the exploded view and one per step of `plan`,
     seed list syntax, replayed on the meshes by `hyperarc.cad.replay.replay_cad`) and the 3D
@@ -295,7 +297,7 @@ def cad_views(
     from hyperarc.drawing.cad import replay_pictures
     from hyperarc.report.viewer import viewer_scene
 
-    done = replay_cad(path, plan=plan, assembly=graph.assembly)
+    done = replay_cad(path, options, plan=plan, assembly=graph.assembly)
     pictures = tuple(picture_from_bytes(caption, png) for caption, png in replay_pictures(done))
     a = graph.assembly
     names_of, opposite = a.directions.names, a.directions.opposite
@@ -364,9 +366,11 @@ def source_views(
     plan: str,
     repair: RepairView | None = None,
     names: SubassemblyNames | None = None,
+    import_options: Mapping[str, Any] | None = None,
 ) -> tuple[tuple[Picture, ...], ViewerScene | None, str]:
     """`cad_views` of the CAD file a native file names as its `source` (`path`, imported
-    with the default options, cached): pictures, scene and a warning line ("" when none).
+    with the options the native file names, `import_options` — the defaults for the rest —
+    cached): pictures, scene and a warning line ("" when none).
 
     The native file's parts are matched to the CAD bodies by name. When some have no body,
     the scene draws the others and lists those (`ViewerScene.missing`); the plan is played
@@ -378,14 +382,14 @@ def source_views(
     from hyperarc.report.viewer import part_bodies, viewer_scene
 
     names = names or subassembly_names(graph.assembly)
-    options = ImportOptions()
     try:
+        options = ImportOptions.from_mapping(import_options or {})
         if not Path(path).exists():
             raise InputError(str(path), None, "no such file")
         model = import_cad(path, options)
         a = graph.assembly
         if set(a.expanded(a.product)) <= set(model.parts):
-            pictures, scene = cad_views(path, graph, plan, repair, names)
+            pictures, scene = cad_views(path, graph, plan, repair, names, options)
             return pictures, scene, ""
         # Reading the meshes again is the cost of a partial match: the model (cached) has
         # the names, not the meshes.
@@ -476,6 +480,7 @@ def assembly_report(
     cad_source: str | Path | None = None,
     full_names: bool = False,
     mesh_source: str | Path | None = None,
+    mesh_options: Mapping[str, Any] | None = None,
 ) -> AssemblyReport:
     """Build the report of `graph`'s product: counts, graph view (when small enough to
     read), the `plans` cheapest plans under `cost` (a `hyperarc.plans.costs` name or cost)
@@ -504,6 +509,9 @@ def assembly_report(
         Write subassemblies by their part names, never by symbols.
     mesh_source : str or Path, optional
         The CAD file a native file names as its ``source`` (the 3D view).
+    mesh_options : mapping, optional
+        The options it was imported with (the native file's ``import_options``:
+        `hyperarc.cad.model.ImportOptions` fields; the defaults for the rest).
 
     Returns
     -------
@@ -550,7 +558,9 @@ def assembly_report(
         pictures += drawn
     warning = ""
     if mesh_source is not None and cad_source is None and views:
-        drawn, viewer, warning = source_views(mesh_source, graph, views[0].full_tree, repair, names)
+        drawn, viewer, warning = source_views(
+            mesh_source, graph, views[0].full_tree, repair, names, mesh_options
+        )
         pictures += drawn
     request: tuple[str, ...] = ()
     if replace is not None:
