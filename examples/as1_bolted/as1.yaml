@@ -32,23 +32,24 @@
 #   thread: nut_3#6 on bolt_1#6, unscrews along -z (a nut around it)
 name: as1-oc-214
 source: ../../tests/cad/corpus/as1_oc_214/as1-oc-214.stp   # the meshes the report's 3D viewer draws
+import_options: {tolerance: 0.0005, directions: auto, split: auto, resolution: 400, drop_small: 0.0, all_in_contact: false, deflection: 0.0001}   # the report reads the source so again
 parts: [nut_1, nut_2, rod_1, bolt_1#1, nut_3#1, bolt_1#2, nut_3#2, bolt_1#3, nut_3#3, l-bracket_1#1, plate_1, bolt_1#4, nut_3#4, bolt_1#5, nut_3#5, bolt_1#6, nut_3#6, l-bracket_1#2]
 contacts:
-  - {parts: [nut_1, rod_1], free: [+x, -x], depth: 1.397e-05}
+  - {parts: [nut_1, rod_1], free: [+x, -x], clearance: 1.405e-05}
   - {parts: [nut_1, l-bracket_1#2], free: [+x, +y, -y, +z, -z]}
-  - {parts: [nut_2, rod_1], free: [+x, -x], depth: 0.015}
+  - {parts: [nut_2, rod_1], free: [+x, -x], clearance: 1.417e-05}
   - {parts: [nut_2, l-bracket_1#1], free: [-x, +y, -y, +z, -z]}
   - {parts: [rod_1, l-bracket_1#1], free: [+x, -x]}
   - {parts: [rod_1, l-bracket_1#2], free: [+x, -x]}
-  - {parts: [bolt_1#1, nut_3#1], free: [+z, -z], depth: 1.332e-05}
+  - {parts: [bolt_1#1, nut_3#1], free: [+z, -z]}
   - {parts: [bolt_1#1, l-bracket_1#1], free: [+z]}
   - {parts: [bolt_1#1, plate_1], free: [+z, -z]}
   - {parts: [nut_3#1, plate_1], free: [+x, -x, +y, -y, -z]}
-  - {parts: [bolt_1#2, nut_3#2], free: [+z, -z], depth: 1.331e-05}
+  - {parts: [bolt_1#2, nut_3#2], free: [+z, -z]}
   - {parts: [bolt_1#2, l-bracket_1#1], free: [+z]}
   - {parts: [bolt_1#2, plate_1], free: [+z, -z]}
   - {parts: [nut_3#2, plate_1], free: [+x, -x, +y, -y, -z]}
-  - {parts: [bolt_1#3, nut_3#3], free: [+z, -z], depth: 1.313e-05}
+  - {parts: [bolt_1#3, nut_3#3], free: [+z, -z]}
   - {parts: [bolt_1#3, l-bracket_1#1], free: [+z]}
   - {parts: [bolt_1#3, plate_1], free: [+z, -z]}
   - {parts: [nut_3#3, plate_1], free: [+x, -x, +y, -y, -z]}
@@ -60,11 +61,11 @@ contacts:
   - {parts: [plate_1, bolt_1#6], free: [+z, -z]}
   - {parts: [plate_1, nut_3#6], free: [+x, -x, +y, -y, +z]}
   - {parts: [plate_1, l-bracket_1#2], free: [+x, -x, +y, -y, -z]}
-  - {parts: [bolt_1#4, nut_3#4], free: [+z, -z], depth: 1.355e-05}
+  - {parts: [bolt_1#4, nut_3#4], free: [+z, -z]}
   - {parts: [bolt_1#4, l-bracket_1#2], free: [+z]}
-  - {parts: [bolt_1#5, nut_3#5], free: [+z, -z], depth: 1.364e-05}
+  - {parts: [bolt_1#5, nut_3#5], free: [+z, -z]}
   - {parts: [bolt_1#5, l-bracket_1#2], free: [+z]}
-  - {parts: [bolt_1#6, nut_3#6], free: [+z, -z], depth: 1.309e-05}
+  - {parts: [bolt_1#6, nut_3#6], free: [+z, -z]}
   - {parts: [bolt_1#6, l-bracket_1#2], free: [+z]}
 # attachments: from the fasteners recognised (a thread unscrews along axis)
 attachments:

@@ -33,6 +33,7 @@
 #   (--fasteners attach: left out of the parts, kept as attachments)
 name: as1-oc-214
 source: ../../tests/cad/corpus/as1_oc_214/as1-oc-214.stp   # the meshes the report's 3D viewer draws
+import_options: {tolerance: 0.0005, directions: auto, split: auto, resolution: 400, drop_small: 0.0, all_in_contact: false, deflection: 0.0001}   # the report reads the source so again
 parts: [rod_1, l-bracket_1#1, plate_1, l-bracket_1#2]
 contacts:
   - {parts: [rod_1, l-bracket_1#1], free: [+x, -x]}
