@@ -7,7 +7,8 @@ the largest distance from its triangles' centroids (where a flat triangle is far
 curved surface) to a reference mesh of the same solid made by this checkout at a deflection of
 1e-5 of each solid's size, divided by the solid's diagonal. Columns: solids, triangles in all,
 the fewest / most triangles of a solid, the worst relative chord error of any solid and of
-the smallest solid, CPU seconds.
+the smallest solid, CPU seconds. (CAx-IF DM1 is left out: its reference mesh at 1e-5 does not
+finish within the conversion's 300 s.)
 
     git worktree add /tmp/cad-ref main
     .venv/bin/python benchmarks/cad_deflection.py --reference /tmp/cad-ref [MODEL ...]
@@ -30,7 +31,7 @@ MODELS = {
     "scale spread": CORPUS / "synthetic_scale_spread" / "scale_spread.step",
     "multi solid": CORPUS / "synthetic_multi_solid" / "multi_solid.step",
     "as1": CORPUS / "as1_oc_214" / "as1-oc-214.stp",
-    "dm1": CORPUS / "dm1_id_214" / "dm1-id-214.stp",
+    "box sides": CORPUS / "box_sides" / "box_sides.STEP",
     "pen simple": CORPUS / "bourjault_pen_simple" / "asm_bourjault_ballpoint.stp",
     "shear mold": DATA / "004_shear_mold" / "asm_shear_mold.step",
 }
