@@ -13,7 +13,8 @@ PNG per step and the GIF, into a temporary folder; both timed after the import).
 18-part as1 of the corpus (CAx-IF, 6 bolts and 8 nuts) is issue 21.3's 18-part model
 (targets: verify under 5 s, with pictures under 15 s). The APLAN pump's STEP file is not
 in the public copy of the benchmark (only its ground truth is), so the 17-part shear mold
-and the toy truck stand in for its class.
+the toy truck and a public 16-solid ball bearing (tests/cad/corpus/bearing_20x37x9: two
+rings and 14 balls, the pump's bearing) stand in for its class.
 
     .venv/bin/python benchmarks/cad_bench.py [--reference /tmp/cad-before] [--quick]
         [--only LABEL-PREFIX]
@@ -40,10 +41,11 @@ CASES = [
     # The truck STEP is one fused solid: it plans only split into its shells, the scraps of
     # its fused screws left out (`OPTIONS`; tests/cad/test_toy_truck.py, docs/cad.md).
     ("toy truck (STEP)", DATA / "008_toy_truck/asm_cement_mixer_truck.stp", "import"),
+    ("ball bearing (16)", CORPUS / "bearing_20x37x9/bearing_20x37x9.stp", "import"),
     ("press fit", CORPUS / "press_fit", "import verify"),
     ("inclined slots", CORPUS / "inclined_slots", "import verify"),
 ]
-QUICK = {"pen simple", "shear mold", "as1 (18 parts)", "press fit"}
+QUICK = {"pen simple", "shear mold", "as1 (18 parts)", "press fit", "ball bearing (16)"}
 
 _CHILD = r"""
 import json, resource, sys, time, warnings

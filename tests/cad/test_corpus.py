@@ -29,6 +29,10 @@ KNOWN_FAILURES: dict[str, str] = {}
 #: origins, not an assembly; 84 % of Part_2's volume lies inside Part_3 (README.md).
 NO_PLAN: dict[str, tuple[str, str]] = {"multiple_shapes_at_root": ("Part_3", "Part_2")}
 
+#: model folder -> the parts `hyperarc import` finds trapped and groups as one: no part can
+#: leave the others (balls between a bearing's rings), so only the grouped model plans.
+TRAPPED: dict[str, int] = {"bearing_20x37x9": 16}
+
 #: Models that take more than a few seconds to import, plan and replay.
 SLOW = {
     "as1_oc_214",
@@ -61,7 +65,7 @@ def model_path(folder: str) -> Path:
 def _params() -> list[object]:
     params = []
     for name in corpus_models():
-        if name in NO_PLAN:
+        if name in NO_PLAN or name in TRAPPED:
             continue
         marks = []
         if name in SLOW:
@@ -106,6 +110,21 @@ def test_a_corpus_model_without_a_plan_is_named_by_the_import(name: str) -> None
     assert locked[0].endswith("no plan takes them apart")
     assert "\n" not in locked[0]
     assert hyperarc.count_solution_trees(hyperarc.generate(model.assembly())) == 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(TRAPPED))
+def test_a_corpus_model_of_trapped_parts_plans_once_they_are_grouped(name: str) -> None:
+    from hyperarc.cad.fasteners import fasten_cad
+    from hyperarc.readwrite import assembly_from_document
+
+    path = model_path(name)
+    model = import_cad(path, use_cache=False)
+    assert hyperarc.count_solution_trees(hyperarc.generate(model.assembly())) == 0
+    fastened = fasten_cad(str(path), model, fasteners="keep", groups={})
+    assert [len(members) for members in fastened.groups.values()] == [TRAPPED[name]]
+    grouped = assembly_from_document(fastened.document, source=str(path))
+    assert hyperarc.count_solution_trees(hyperarc.generate(grouped)) >= 1
 
 
 def test_the_synthetic_models_are_what_their_script_writes() -> None:

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 _STRING = re.compile(rb"'(?:[^']|'')*'")
 _RECORD = re.compile(rb"#(\d+)\s*=\s*(.*)", re.S)
+_HEAD = re.compile(rb"#(\d+)\s*=\s*(\(|[A-Z_][A-Z0-9_]*)", re.I)
 _TYPE = re.compile(rb"([A-Z_][A-Z0-9_]*)\s*\(", re.I)
 _REF = re.compile(rb"#(\d+)")
 _SOLIDS = frozenset({b"MANIFOLD_SOLID_BREP", b"BREP_WITH_VOIDS", b"FACETED_BREP"})
@@ -55,7 +56,8 @@ class SolidCount:
 
 
 def _records(data: bytes) -> dict[int, tuple[tuple[bytes, ...], list[int]]]:
-    """id -> (entity types, the ids it refers to in order); types only for those counted.
+    """id -> (entity types, the ids it refers to in order) for the records counted and
+    the representations (whose items hold the solids); types only for those counted.
 
     Strings are blanked first, so names holding ``#12`` or ``;`` cannot be read as
     references or record ends."""
@@ -63,10 +65,13 @@ def _records(data: bytes) -> dict[int, tuple[tuple[bytes, ...], list[int]]]:
     body = _STRING.sub(b"''", data[start + 5 if start >= 0 else 0 :])
     out: dict[int, tuple[tuple[bytes, ...], list[int]]] = {}
     for chunk in body.split(b";"):
-        match = _RECORD.search(chunk)
+        match = _HEAD.search(chunk)
         if match is None:
             continue
-        text = match[2]
+        first = match[2].upper()
+        if first != b"(" and first not in _WANTED and b"REPRESENTATION" not in first:
+            continue  # geometry (points, curves, faces...): most of a file, never counted
+        text = chunk[match.start(2) :]
         types = tuple(t for t in (t.upper() for t in _TYPE.findall(text)) if t in _WANTED)
         out[int(match[1])] = (types, [int(r) for r in _REF.findall(text)])
     return out
