@@ -78,12 +78,15 @@ def _read_native(path: Path) -> Any:
 
 
 def _read_cad(path: Path) -> Assembly:
-    """A CAD model (STEP, meshes, a folder of meshes): imported with the default options and
-    cached beside it (`hyperarc.cad.import_cad`); open bodies are `CadWarning`s. The importer
-    (the ``mesh`` extra) loads only when a CAD file comes."""
+    """A CAD model (STEP, meshes, a folder of meshes): imported with the default options
+    (`hyperarc.cad.import_cad`, kept in the user cache) and planned as ``hyperarc import``
+    writes it: fasteners kept, groups, gravity (`hyperarc.cad.fasteners.imported_assembly`);
+    open bodies are `CadWarning`s. The importer (the ``mesh`` extra) loads only when a CAD
+    file comes."""
+    from hyperarc.cad.fasteners import imported_assembly
     from hyperarc.cad.model import import_cad
 
-    return import_cad(path).assembly()
+    return imported_assembly(path, import_cad(path))
 
 
 def _read_unregistered(path: Path) -> Any:

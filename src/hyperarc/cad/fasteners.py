@@ -42,6 +42,7 @@ import re
 import unicodedata
 from collections.abc import Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
@@ -945,7 +946,7 @@ def fasten_cad(
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the import reported open bodies already
-        bodies = read_bodies(path, split=model.options.split)
+        bodies = read_bodies(path, split=model.options.split, deflection=model.options.deflection)
     return fasten_import(
         bodies,
         model.document(),
@@ -954,6 +955,26 @@ def fasten_cad(
         groups=groups,
         source=str(path),
     )
+
+
+def imported_assembly(
+    path: str | Path,
+    model: Any,
+    *,
+    fasteners: FastenerMode = "keep",
+    groups: dict[str, list[str]] | None = None,
+) -> Any:
+    """The `Assembly` that ``hyperarc import`` writes for the imported `model` of `path`:
+    the derived model with its fasteners (`fasteners`, default keep), trapped and declared
+    `groups` and gravity when the model has a clear up direction (`fasten_cad`). Planning a
+    CAD file directly (``hyperarc best FILE.stp``, `hyperarc.load_assembly`) plans this, so a
+    CAD file and the native file imported from it give the same plans; the bare derived
+    model, without any of these, is `CadModel.assembly()`.
+    """
+    from hyperarc.readwrite import assembly_from_document
+
+    done = fasten_cad(str(path), model, fasteners=fasteners, groups=groups)
+    return assembly_from_document(done.document, source=str(path))
 
 
 def parse_group(text: str) -> tuple[str, list[str]]:
@@ -974,32 +995,45 @@ def parse_group(text: str) -> tuple[str, list[str]]:
 __all__ = [
     "BALL_SIZE",
     "BALL_SPREAD",
+    "BORE_REACH",
+    "BORE_SECTORS",
     "ELONGATED",
     "FASTENER_KINDS",
     "FASTENER_MODES",
     "HEAD_RATIO",
     "HEAD_SHARE",
+    "HELIX_SHARE",
+    "HEX_RIM",
     "KIND_WORDS",
     "PARALLEL",
+    "PIN_SLENDER",
+    "PITCH_RANGE",
     "ROUND",
     "ROUND_RIM",
     "SQUAT",
+    "STRAIGHT",
+    "TAIL",
+    "THREAD_DEPTH",
     "UP_LEAD",
     "UP_SHARE",
     "WIDE",
     "FastenedImport",
     "Fastener",
     "FastenerMode",
+    "Helix",
     "Recognition",
     "Shape",
     "Thread",
     "apply_fasteners",
     "fasten_cad",
     "fasten_import",
+    "helix_of",
+    "imported_assembly",
     "kind_from_name",
     "parse_group",
     "recognise",
     "shape_of",
+    "thread_helix",
     "trapped_groups",
     "up_axis",
 ]

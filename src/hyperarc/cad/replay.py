@@ -202,13 +202,14 @@ def replay_cad(
 
     from hyperarc.andor import generate
     from hyperarc.cad.bodies import read_bodies
+    from hyperarc.cad.fasteners import imported_assembly
     from hyperarc.cad.model import import_cad
     from hyperarc.plans.trees import parse_tree, solution_trees
 
     options = options or ImportOptions()
     model = model or import_cad(path, options)
     if assembly is None:
-        assembly = model.assembly()
+        assembly = imported_assembly(path, model)  # what `import` writes, as `best` plans
     elif not set(assembly.expanded(assembly.product)) <= set(model.parts):
         # Fewer parts is a file whose fasteners became attachments (`--fasteners attach`);
         # a part group stands for its members' bodies.

@@ -67,7 +67,11 @@ def open_product(file: Path, contacts: Path | None = None) -> Assembly:
             raise InputError("--contacts", None, "only applies to a folder of blocking graphs")
         return load_assembly(file, contacts=contacts)
     if input_kind(file) == "cad":  # the only kind that loads the CAD importer
-        return open_cad(file).assembly()
+        from hyperarc.cad.fasteners import imported_assembly
+
+        # The model `hyperarc import` writes (fasteners kept, groups, gravity): a CAD file
+        # and its imported native file plan the same.
+        return imported_assembly(file, open_cad(file))
     return load_assembly(file)
 
 
