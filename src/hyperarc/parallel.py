@@ -295,6 +295,15 @@ class Chunk:
     seed: int
 
 
+def chunk_count(runs: int, chunk_runs: int = DEFAULT_CHUNK_RUNS) -> int:
+    """How many chunks `seeded_chunks` makes of `runs` (without making them).
+
+    >>> chunk_count(2_500, 1000)
+    3
+    """
+    return -(-runs // chunk_runs)
+
+
 def seeded_chunks(runs: int, seed: int, chunk_runs: int = DEFAULT_CHUNK_RUNS) -> list[Chunk]:
     """Split `runs` into chunks of `chunk_runs` whose seeds derive from `seed` alone.
 
@@ -367,6 +376,7 @@ __all__ = [
     "WorkerDied",
     "check_cluster_options",
     "check_scheduler_address",
+    "chunk_count",
     "dask_client",
     "gather_in_order",
     "map_chunks",

@@ -16,6 +16,7 @@ from tests.andor.strategies import assembly_documents
 
 from hyperarc.andor import generate
 from hyperarc.errors import InputError
+from hyperarc.parallel import Chunk, seeded_chunks
 from hyperarc.readwrite import assembly_from_document, read_product
 from hyperarc.schedule import STRATEGIES, ScheduleSetup, run_chunk
 from hyperarc.schedule.batched import TreeTables, andor_operations, tree_operations
@@ -33,9 +34,10 @@ if not PRODUCTS["pump"].exists():  # a checkout outside the shared workspace
     PRODUCTS.pop("pump")
 
 
-def _per_run_chunk(setup: ScheduleSetup, runs: int, seed: int, chunk: int) -> np.ndarray:
+def _per_run_chunk(setup: ScheduleSetup, chunk: Chunk) -> np.ndarray:
     """run_chunk as it was before vectorising: one run_once per presentation and strategy."""
-    rng = np.random.default_rng([seed, chunk])
+    runs = chunk.runs
+    rng = np.random.default_rng(chunk.seed)
     n = setup.graph.assembly.n_parts
     sweep = CompletableSweep(setup.graph)
     out = np.empty((runs, len(STRATEGIES)), dtype=np.int64)
@@ -52,8 +54,9 @@ def _per_run_chunk(setup: ScheduleSetup, runs: int, seed: int, chunk: int) -> np
 def test_run_chunk_equals_the_per_run_code_on_a_fixed_seed(name: str, slots: int) -> None:
     setup = ScheduleSetup.of(generate(read_product(PRODUCTS[name])), slots, candidates=6)
     runs = 60 if name == "pump" else 300
-    got = run_chunk(setup, runs, 3, 1).operations
-    assert np.array_equal(got, _per_run_chunk(setup, runs, 3, 1))
+    chunk = seeded_chunks(2 * runs, 3, runs)[1]
+    got = run_chunk(setup, chunk).operations
+    assert np.array_equal(got, _per_run_chunk(setup, chunk))
 
 
 @pytest.mark.slow

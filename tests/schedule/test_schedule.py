@@ -16,6 +16,7 @@ from tests.andor.strategies import assembly_documents
 
 from hyperarc.andor import generate
 from hyperarc.errors import InputError
+from hyperarc.parallel import seeded_chunks
 from hyperarc.readwrite import assembly_from_document, read_product
 from hyperarc.schedule import STRATEGIES, ScheduleSetup, monte_carlo, run_chunk, run_once
 
@@ -72,7 +73,9 @@ def test_fixed_follows_its_sequence_in_order() -> None:
 def test_monte_carlo_is_the_concatenation_of_seeded_chunks() -> None:
     setup = ScheduleSetup.of(generate(read_product(SATELLITE)), 2)
     report = monte_carlo(setup, runs=25, seed=7, chunk_runs=10)
-    parts = [run_chunk(setup, size, 7, k).operations for k, size in enumerate((10, 10, 5))]
+    chunks = seeded_chunks(25, 7, 10)  # the one chunking of every Monte Carlo in hyperarc
+    assert [c.runs for c in chunks] == [10, 10, 5]
+    parts = [run_chunk(setup, chunk).operations for chunk in chunks]
     assert np.array_equal(report.operations, np.concatenate(parts))
     again = monte_carlo(setup, runs=25, seed=7, chunk_runs=10)
     assert np.array_equal(report.operations, again.operations)

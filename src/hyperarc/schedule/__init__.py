@@ -1,10 +1,10 @@
 """On-line scheduling of a workstation with random presentation of parts (seed section II)."""
 
 from hyperarc.schedule.analysis import (
+    SCHEDULE_CHUNK_RUNS,
     ChunkResult,
     ScheduleReport,
     StrategyStats,
-    chunk_sizes,
     monte_carlo,
     report_from_chunks,
     run_chunk,
@@ -18,6 +18,7 @@ from hyperarc.schedule.optimal import (
 )
 
 __all__ = [
+    "SCHEDULE_CHUNK_RUNS",
     "SEED_IMPROVEMENT",
     "STRATEGIES",
     "Arrivals",
@@ -27,7 +28,6 @@ __all__ = [
     "ScheduleSetup",
     "StateSpaceTooLarge",
     "StrategyStats",
-    "chunk_sizes",
     "monte_carlo",
     "optimal_strategies",
     "report_from_chunks",

@@ -1,9 +1,11 @@
 """The analysis of seed section II: Monte Carlo over random presentations, and its report.
 
-`run_chunk(setup, runs, seed, chunk)` simulates one seeded chunk of presentations (numpy
-``default_rng([seed, chunk])``), each run by every strategy on the same order (paired runs),
-so chunks can run anywhere (Dask workers) and the concatenation is identical to
-`monte_carlo` run locally. The report gives each strategy's mean operations and its
+`run_chunk(setup, chunk)` simulates one seeded chunk of presentations, each run by every
+strategy on the same order (paired runs). The chunks and their seeds are those of every
+Monte Carlo in hyperarc (`hyperarc.parallel.seeded_chunks`: chunk k draws from the k-th
+child of ``numpy.random.SeedSequence(seed)``), so chunks can run anywhere (Dask workers,
+`hyperarc.parallel.map_chunks`) and the concatenation is identical to `monte_carlo` run
+locally. The report gives each strategy's mean operations and its
 improvement over the fixed sequence, with 95 % intervals (seed section II quotes 6 % for
 precedence diagrams and 18 % for the AND/OR graph).
 """
@@ -20,6 +22,7 @@ import numpy as np
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import check_integer, check_type
 from hyperarc.limits import MAX_RUNS  # the most runs one call takes (docs/limits.md)
+from hyperarc.parallel import Chunk, chunk_count, map_chunks, seeded_chunks
 from hyperarc.schedule.batched import andor_operations, tree_operations
 from hyperarc.schedule.online import STRATEGIES, ScheduleSetup
 from hyperarc.schedule.optimal import (
@@ -29,6 +32,10 @@ from hyperarc.schedule.optimal import (
     StateSpaceTooLarge,
     optimal_strategies,
 )
+
+#: Presentations per chunk: the vectorised strategies (`batched`) pay per chunk, so chunks
+#: are larger than the feeder simulation's.
+SCHEDULE_CHUNK_RUNS = 1000
 
 
 @dataclass(frozen=True)
@@ -40,14 +47,16 @@ class ChunkResult:
     operations: np.ndarray
 
 
-def run_chunk(setup: ScheduleSetup, runs: int, seed: int, chunk: int) -> ChunkResult:
-    """`runs` random presentations drawn from ``default_rng([seed, chunk])``, each run by
-    every strategy (paired: the same order for all three).
+def run_chunk(setup: ScheduleSetup, chunk: Chunk) -> ChunkResult:
+    """The chunk's random presentations (``chunk.runs`` of them, drawn from
+    ``default_rng(chunk.seed)``), each run by every strategy (paired: the same order for all
+    three).
 
     The tree strategies run all presentations at once (`batched.tree_operations`), ``andor``
     one by one (`batched.andor_operations`); both give the counts of `online.run_once`.
     """
-    rng = np.random.default_rng([seed, chunk])
+    rng = np.random.default_rng(chunk.seed)
+    runs = chunk.runs
     n = setup.graph.assembly.n_parts
     orders = np.array([rng.permutation(n) for _ in range(runs)], dtype=np.int64)
     orders = orders.reshape(runs, n)
@@ -65,13 +74,7 @@ def run_chunk(setup: ScheduleSetup, runs: int, seed: int, chunk: int) -> ChunkRe
             tables = setup.fixed_tables if strategy == "fixed" else setup.precedence_tables
             rows = np.zeros(runs, dtype=np.int64)
             out[:, k] = tree_operations(tables, rows, orders, strategy, setup.fixture_slots)
-    return ChunkResult(seed, chunk, out)
-
-
-def chunk_sizes(runs: int, chunk_runs: int) -> list[int]:
-    """Runs per chunk: full chunks of `chunk_runs`, the remainder last."""
-    full, rest = divmod(runs, chunk_runs)
-    return [chunk_runs] * full + ([rest] if rest else [])
+    return ChunkResult(chunk.seed, chunk.index, out)
 
 
 @dataclass(frozen=True)
@@ -141,37 +144,25 @@ def monte_carlo(
     setup: ScheduleSetup,
     runs: int = 10_000,
     seed: int = 0,
-    chunk_runs: int = 1000,
+    chunk_runs: int = SCHEDULE_CHUNK_RUNS,
     *,
     client: Any | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> ScheduleReport:
-    """Seeded Monte Carlo over random presentations: chunks of `chunk_runs` (chunk k is
-    ``run_chunk(setup, size_k, seed, k)``), so a distributed run gives the same numbers.
+    """Seeded Monte Carlo over random presentations in the chunks of
+    `hyperarc.parallel.seeded_chunks` (`chunk_runs` runs each, chunk k is
+    ``run_chunk(setup, chunks[k])``), so a distributed run gives the same numbers.
 
     With `client` (a `distributed.Client`, see `hyperarc.parallel.dask_client`) the chunks
-    run on its workers, the set-up sent to each worker once; the chunk seeds and sizes do
-    not depend on the workers, so the report is the same as in this process. `progress`
-    hears ``(chunks done, chunks)``.
+    run on its workers, the set-up sent to each worker once (`hyperarc.parallel.map_chunks`);
+    the chunk seeds and sizes do not depend on the workers, so the report is the same as in
+    this process. `progress` hears ``(chunks done, chunks)``.
     """
     check_integer(runs, "runs", low=2, high=MAX_RUNS)
     check_integer(chunk_runs, "chunk_runs", low=1, high=MAX_RUNS)
-    sizes = chunk_sizes(runs, chunk_runs)
-    if client is None:
-        parts = []
-        for k, size in enumerate(sizes):
-            parts.append(run_chunk(setup, size, seed, k).operations)
-            if progress is not None:
-                progress(k + 1, len(sizes))
-        operations = np.concatenate(parts)
-        return ScheduleReport(setup, runs, seed, operations, _stats(operations))
-    from hyperarc.parallel import gather_in_order
-
-    [shared] = client.scatter([setup], broadcast=True)
-    futures = [
-        client.submit(run_chunk, shared, size, seed, k, pure=False) for k, size in enumerate(sizes)
-    ]
-    return report_from_chunks(setup, seed, gather_in_order(futures, progress))
+    chunks = seeded_chunks(runs, seed, chunk_runs)
+    results = map_chunks(run_chunk, chunks, shared=setup, client=client, progress=progress)
+    return report_from_chunks(setup, seed, results)
 
 
 def report_from_chunks(
@@ -233,14 +224,14 @@ def schedule_report(
     >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
     >>> report = schedule_report(graph, runs=200, seed=0)
     >>> [(s.name, round(s.mean_operations, 2)) for s in report.strategies][:3]
-    [('fixed', 7.99), ('precedence', 7.99), ('andor', 6.44)]
+    [('fixed', 8.09), ('precedence', 8.09), ('andor', 6.42)]
     """
     check_type(graph, AndOrGraph, "graph")
     check_integer(max_states, "max_states", low=0, high=MAX_RUNS)
     setup = ScheduleSetup.of(graph, fixture_slots)
     n = graph.assembly.n_parts
     exact = max_states > 0 and n <= MAX_EXACT_PARTS
-    chunks = len(chunk_sizes(runs, 1000))
+    chunks = chunk_count(runs, SCHEDULE_CHUNK_RUNS)
     # one progress bar for the whole call: the Monte Carlo's chunks, then the exact process
     steps = chunks + (1 if exact else 0)
 
@@ -271,10 +262,10 @@ def schedule_report(
 
 
 __all__ = [
+    "SCHEDULE_CHUNK_RUNS",
     "ChunkResult",
     "ScheduleReport",
     "StrategyStats",
-    "chunk_sizes",
     "monte_carlo",
     "report_from_chunks",
     "run_chunk",
