@@ -265,18 +265,22 @@ def test_direction_change_bound_counts_the_turns_the_satellite_needs() -> None:
 def test_ao_star_goes_down_a_stack_without_expanding_its_graph() -> None:
     """On a stack every pair of parts touches, so every split breaks a contact and the
     per-part bounds hold exactly: positional entropy pays 3 fitted axes of log2(0.1 / 0.01)
-    bits per operation, and AO* expands a few nodes per part instead of the n(n+1)/2 the
-    complete graph holds (the nodes inside the marked tip go first, several levels a round)."""
+    bits per operation; every subassembly of two parts or more keeps its top free along +x
+    and its bottom along -x, so freedom pays 2 for each of the n - 2 inner nodes of any plan.
+    AO* expands a few nodes per part instead of the n(n+1)/2 the complete graph holds (the
+    nodes inside the marked tip go first, several levels a round)."""
     import math
 
     from hyperarc.synthetic import stack
 
     n = 40
     assembly = stack(n)
-    for name in ("complexity", "entropy"):
+    for name in ("complexity", "entropy", "freedom"):
         result = ao_star(assembly, COSTS[name]())
         assert result.plan is not None
-        assert result.expanded <= 4 * n < n * (n + 1) // 2
+        assert result.expanded <= 5 * n < n * (n + 1) // 2
     entropy = ao_star(assembly, COSTS["entropy"]()).plan
     assert entropy is not None
     assert entropy.cost == pytest.approx((n - 1) * 3 * math.log2(0.1 / 0.01))
+    freedom = ao_star(assembly, COSTS["freedom"]()).plan
+    assert freedom is not None and freedom.cost == pytest.approx(2 * (n - 2))

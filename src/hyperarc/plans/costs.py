@@ -637,6 +637,48 @@ def _entropy_terms(assembly: Assembly, nodes: np.ndarray) -> tuple[np.ndarray, n
     return total, largest
 
 
+def _least_freedom(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+    """Per node S, a lower bound on H(T) (`subassembly_freedom`) over every T of two parts or
+    more inside S, from the blocking relation along single directions d:
+
+    * if "i hits j along d" has no cycle among the product's parts, every such T has a part
+      hitting nothing of T along d (a sink): a free direction, H(T) >= log2(2) = 1;
+    * if moreover -d is its reverse (j hits i along -d exactly when i hits j along d) and
+      every pair of S is blocked along d one way or the other, T's sink along d and its sink
+      along -d (its source along d) are two different parts: H(T) >= 2.
+    """
+    n = assembly.n_parts
+    out = np.zeros(len(nodes), dtype=np.float64)
+    other = ~np.eye(n, dtype=bool)
+    hit = [_bit_rows(row, n) & other for row in assembly.hits]
+    opposite = assembly.directions.opposite
+    for d, h in enumerate(hit):
+        if not _acyclic(h):
+            continue
+        out = np.maximum(out, np.where(popcounts(nodes) >= 2, 1.0, 0.0))
+        if not np.array_equal(hit[opposite[d]], h.T):
+            continue
+        apart = _row_words(~(h | h.T) & other)  # pairs not blocked along d either way
+        comparable = ~any_bits(UnionTable(apart, n)(nodes) & nodes)
+        out = np.where(comparable & (popcounts(nodes) >= 2), 2.0, out)
+    return out
+
+
+def _acyclic(edges: np.ndarray) -> bool:
+    """Whether the digraph of the square bool matrix `edges` has no cycle (Kahn)."""
+    indegree = edges.sum(axis=0)
+    ready = [int(v) for v in np.flatnonzero(indegree == 0)]
+    seen = 0
+    while ready:
+        v = ready.pop()
+        seen += 1
+        for w in np.flatnonzero(edges[v]).tolist():
+            indegree[w] -= 1
+            if indegree[w] == 0:
+                ready.append(w)
+    return seen == len(edges)
+
+
 @dataclass(frozen=True)
 class Freedom(_Base):
     """Subassembly degrees of freedom (seed section II, criterion b), counted.
@@ -665,7 +707,11 @@ class Freedom(_Base):
 
     def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
         total, largest = _entropy_terms(assembly, nodes)
-        return np.where(popcounts(nodes) >= 3, np.maximum(total - largest, 0.0), 0.0)
+        first = np.where(popcounts(nodes) >= 3, np.maximum(total - largest, 0.0), 0.0)
+        # Every complete disassembly of S pays H(T) for each node T of its tree but the root,
+        # of which |S| - 2 have two parts or more, each at least `_least_freedom` of S.
+        inner = np.maximum(popcounts(nodes) - 2, 0) * _least_freedom(assembly, nodes)
+        return np.maximum(first, inner)
 
 
 def _mating_constraints(
