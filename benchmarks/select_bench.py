@@ -48,7 +48,7 @@ def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
     ]
     if not quick:
         out.append(
-            ("shear mold", lambda: read_product(APLAN / "004_shear_mold"), ["operations"], True)
+            ("shear mold", lambda: read_product(APLAN / "004_shear_mold"), BUILT_IN, True)
         )
     for n in (16, 32) if quick else (16, 32, 48):
         out.append((f"chain {n}", lambda n=n: chain(n), ["operations", "complexity"], True))

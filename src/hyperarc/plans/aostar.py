@@ -41,7 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hyperarc.andor import Expander
-from hyperarc.andor.generate import ProgressCallback
+from hyperarc.andor.generate import CHUNK_NODES, ProgressCallback
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import (
@@ -225,6 +225,12 @@ class _Search:
         return estimates(self.assembly, self.cost, arr, self.goal, connected=sides)
 
     def expand(self, ids: list[int]) -> None:
+        # In chunks, as `generate` does: one call's partial splits stay within the expander's
+        # memory budget however large the round's batch grows.
+        for lo in range(0, len(ids), CHUNK_NODES):
+            self._expand_chunk(ids[lo : lo + CHUNK_NODES])
+
+    def _expand_chunk(self, ids: list[int]) -> None:
         masks = [self.masks[i] for i in ids]
         splits = self.expander(as_masks(masks, self.assembly.n_parts))
         self.expanded.update(ids)

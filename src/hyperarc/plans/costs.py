@@ -647,21 +647,40 @@ def _least_freedom(assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
       every pair of S is blocked along d one way or the other, T's sink along d and its sink
       along -d (its source along d) are two different parts: H(T) >= 2.
     """
+    some_sink, apart = _freedom_tables(assembly)
+    several = popcounts(nodes) >= 2
+    out = np.where(several & some_sink, 1.0, 0.0)
+    for union in apart:
+        comparable = ~any_bits(union(nodes) & nodes)
+        out = np.where(comparable & several, 2.0, out)
+    return out
+
+
+_FREEDOM_TABLES: dict[int, tuple[weakref.ref[Assembly], tuple[bool, list[UnionTable]]]] = {}
+
+
+def _freedom_tables(assembly: Assembly) -> tuple[bool, list[UnionTable]]:
+    """For `_least_freedom`, once per assembly: whether some direction's blocking has no
+    cycle, and per such direction whose opposite is its reverse the look-up table of the
+    pairs it leaves unblocked both ways."""
+    kept = _FREEDOM_TABLES.get(id(assembly))
+    if kept is not None and kept[0]() is assembly:
+        return kept[1]
     n = assembly.n_parts
-    out = np.zeros(len(nodes), dtype=np.float64)
     other = ~np.eye(n, dtype=bool)
     hit = [_bit_rows(row, n) & other for row in assembly.hits]
     opposite = assembly.directions.opposite
+    some_sink = False
+    apart: list[UnionTable] = []
     for d, h in enumerate(hit):
         if not _acyclic(h):
             continue
-        out = np.maximum(out, np.where(popcounts(nodes) >= 2, 1.0, 0.0))
-        if not np.array_equal(hit[opposite[d]], h.T):
-            continue
-        apart = _row_words(~(h | h.T) & other)  # pairs not blocked along d either way
-        comparable = ~any_bits(UnionTable(apart, n)(nodes) & nodes)
-        out = np.where(comparable & (popcounts(nodes) >= 2), 2.0, out)
-    return out
+        some_sink = True
+        if np.array_equal(hit[opposite[d]], h.T):
+            apart.append(UnionTable(_row_words(~(h | h.T) & other), n))
+    tables = (some_sink, apart)
+    _FREEDOM_TABLES[id(assembly)] = (weakref.ref(assembly), tables)
+    return tables
 
 
 def _acyclic(edges: np.ndarray) -> bool:
