@@ -127,3 +127,21 @@ def test_import_and_verify_a_folder_of_modelled_thread_meshes(tmp_path) -> None:
     replay = hyperarc("verify", str(folder), "--model", str(out))
     assert replay.returncode == 0, replay.stdout + replay.stderr
     assert "unscrew part_" in replay.stdout and "all collision-free" in replay.stdout
+
+
+def test_a_screw_in_a_modelled_tapped_hole_unscrews_out_of_it() -> None:
+    from .threaded import tapped_block
+
+    bodies = tapped_block({"block": "part_1", "screw": "part_2"})
+    model = derive_model(bodies, ImportOptions())
+    assert not select_plans(model.assembly(), "complexity").found  # the flanks hold it
+    done = fasten_import(bodies, model.document(), size=model.size)
+    (thread,) = done.recognition.threads
+    assert (thread.turning, thread.partner, thread.axis) == ("part_2", "part_1", "+z")
+    assert thread.helix is not None and thread.helix.pitch == pytest.approx(0.5, rel=0.02)
+    assembly = assembly_from_document(done.document)
+    record = select_plans(assembly, "complexity").plan_record(0)
+    assert [s["unscrew"] for s in record["split"]] == ["unscrew part_2 from part_1 (+z)"]
+    graph = generate(assembly)
+    replay = replay_plan(graph, parse_tree(graph, record["plan"], source="plan"), bodies, model)
+    assert replay.clear

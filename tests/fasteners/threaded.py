@@ -80,3 +80,14 @@ def threaded_joint(names: dict[str, str] | None = None, **thread) -> tuple[Body,
     }
     rename = names or {}
     return tuple(Body(rename.get(n, n), m) for n, m in bodies.items())
+
+
+def tapped_block(names: dict[str, str] | None = None, **thread) -> tuple[Body, ...]:
+    """A block (z 0..4) with a tapped blind hole from z = 1 up and a threaded screw in it,
+    its head on the block's top: no nut, the block's own thread holds it."""
+    block = trimesh.boolean.difference(
+        [_box((-4, -4, 0), (4, 4, 4)), threaded_rod(1.0, 5.0, **thread)], engine="manifold"
+    )
+    bodies = {"block": block, "screw": threaded_bolt(0, 0, top=4.0, length=3.0, **thread)}
+    rename = names or {}
+    return tuple(Body(rename.get(n, n), m) for n, m in bodies.items())
