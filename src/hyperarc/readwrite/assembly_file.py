@@ -27,9 +27,17 @@ Every error names the file, the place in the document and what was expected.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictBool, ValidationError, field_validator
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    StrictBool,
+    ValidationError,
+    field_validator,
+)
 
 from hyperarc.errors import InputError, excerpt
 from hyperarc.fileio.reader import read_document
@@ -52,6 +60,17 @@ def _named(value: str, what: str, *, allow_empty: bool = False) -> str:
     if problem is not None:
         raise ValueError(f"{what} {excerpt(value)}: {problem}")
     return value
+
+
+def _not_a_boolean(value: object) -> object:
+    # pydantic's lax float takes true/false as 1.0/0.0; in a file that is a typo, not a size
+    if isinstance(value, bool):
+        raise ValueError(f"expected a number, got {str(value).lower()}")
+    return value
+
+
+#: A number in the file: an int or a float, never a YAML boolean.
+Number = Annotated[float, BeforeValidator(_not_a_boolean)]
 
 
 class _Strict(BaseModel):
@@ -83,7 +102,7 @@ class ContactSpec(_Strict):
             "direction the first is blocked by the second."
         ),
     )
-    depth: float | None = Field(
+    depth: Number | None = Field(
         default=None,
         ge=0,
         allow_inf_nan=False,
@@ -92,7 +111,7 @@ class ContactSpec(_Strict):
             "import` measured it; a record for the reader, planning does not use it."
         ),
     )
-    clearance: float | None = Field(
+    clearance: Number | None = Field(
         default=None,
         gt=0,
         allow_inf_nan=False,

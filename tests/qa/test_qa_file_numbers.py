@@ -1,0 +1,44 @@
+"""A YAML boolean where the assembly file wants a number is refused, never read as 1 or 0.
+
+Found by the session-5 QA round: ``clearance: true`` was priced as a clearance of 1.0 and
+``depth: false`` kept as 0.0, both with exit 0.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from tests.cli_run import run
+
+DOCUMENT = """parts: [A, B]
+contacts:
+  - {{parts: [A, B], free: [+z], {key}: {value}}}
+"""
+
+
+@pytest.mark.parametrize("key", ["clearance", "depth"])
+@pytest.mark.parametrize("value", ["true", "false", "yes"])
+def test_a_boolean_for_a_contact_number_is_refused_naming_the_field(
+    key: str, value: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "a.yaml"
+    path.write_text(DOCUMENT.format(key=key, value=value))
+    code, out, err = run(["graph", str(path)], capsys)
+    if value == "yes":  # YAML 1.2 core: 'yes' is text, refused as not a number
+        assert code == 2 and f"contacts[0].{key}" in err
+        return
+    assert code == 2
+    assert (
+        err.strip() == f"hyperarc: error: {path}: contacts[0].{key}: expected a number, got {value}"
+    )
+    assert out == ""
+
+
+def test_a_number_for_a_contact_clearance_is_still_read(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    path = tmp_path / "a.yaml"
+    path.write_text(DOCUMENT.format(key="clearance", value="2"))
+    code, out, _ = run(["graph", str(path)], capsys)
+    assert code == 0 and "2 parts" in out
