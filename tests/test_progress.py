@@ -125,3 +125,20 @@ def test_simulate_draws_its_stages_on_a_terminal_but_not_under_json() -> None:
     assert code == 0 and "simulate: one fence: chunks of 600 samples" in shown
     code, shown = _stderr_on_a_terminal("simulate", part, "--samples", "600", "--json")
     assert code == 0 and shown == ""
+
+
+def test_the_feeder_design_reports_each_node_it_expands() -> None:
+    part = load_part(ROOT / "examples" / "parts" / "l_bracket.yaml")
+    calls: list[tuple[int, int | None]] = []
+    design = design_feeder(part, Conveyor(), progress=lambda d, t: calls.append((d, t)))
+    # One call per expanded node, the total unknown (a breadth-first search).
+    assert calls == [(k, None) for k in range(1, design.search.expanded + 1)]
+
+
+def test_an_orienting_plan_reports_each_node_it_expands() -> None:
+    from hyperarc.manipulation.grasp import orienting_plan
+
+    part = load_part(ROOT / "examples" / "parts" / "l_bracket.yaml")
+    calls: list[tuple[int, int | None]] = []
+    orienting_plan(part, "squeeze", progress=lambda d, t: calls.append((d, t)))
+    assert calls and calls == [(k, None) for k in range(1, len(calls) + 1)]
