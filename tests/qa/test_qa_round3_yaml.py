@@ -7,10 +7,13 @@ from __future__ import annotations
 import json
 import random
 import time
+import tracemalloc
 from pathlib import Path
 
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from hyperarc.errors import InputError
 from hyperarc.fileio import reader
@@ -130,6 +133,62 @@ def test_h6_the_alias_bomb_is_refused_in_milliseconds() -> None:
     with pytest.raises(InputError, match="aliases"):
         parse_document(text, "bomb.yaml")
     assert time.monotonic() - start < 2
+
+
+# Plain data a YAML or JSON writer can write out: text keys, lists, text, integers, finite
+# floats, booleans and None. Text of letters only, so a YAML 1.1 writer (PyYAML's) quotes
+# exactly the words that are special in YAML 1.2 too (true, null, ...).
+_WORDS = st.text("abcdefghijklmnopqrstuvwxyzTFN_", min_size=0, max_size=8)
+_SCALARS = (
+    st.none()
+    | st.booleans()
+    | st.integers(-(10**20), 10**20)
+    | st.floats(allow_nan=False, allow_infinity=False)
+    | _WORDS
+)
+_DATA = st.recursive(
+    _SCALARS,
+    lambda inner: st.lists(inner, max_size=5) | st.dictionaries(_WORDS, inner, max_size=5),
+    max_leaves=30,
+)
+
+
+@pytest.mark.parametrize("loader", reader._LOADERS, ids=lambda c: c.__name__)
+@settings(max_examples=60, deadline=None, derandomize=True, database=None)
+@given(data=_DATA)
+def test_documents_read_back_as_written(loader, data) -> None:
+    # H6: the document is built from the parser's events, not from a node tree; JSON text
+    # (YAML 1.2 flow style) and PyYAML's block style must both read back as the data.
+    for text in (json.dumps(data), yaml.safe_dump(data, default_flow_style=False)):
+        assert reader._parse_yaml(text, "d.yaml", loader) == data
+
+
+def test_h6_reading_holds_the_data_not_a_node_tree() -> None:
+    # 50,000 floats: the data is a list of floats (about 32 bytes each); the node tree that
+    # was composed first held a node and two marks per scalar (about 600 bytes each).
+    rng = random.Random(1)
+    text = "x: [" + ", ".join(str(rng.random()) for _ in range(50_000)) + "]\n"
+    tracemalloc.start()
+    try:
+        document = parse_document(text, "big.yaml")
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    assert len(document["x"]) == 50_000
+    assert peak < 50_000 * 100, f"{peak / 2**20:.1f} MB traced while reading"
+
+
+@pytest.mark.parametrize("loader", reader._LOADERS, ids=lambda c: c.__name__)
+@pytest.mark.parametrize(
+    "first, fragment",
+    [("a: *x", "aliases"), ("a: 1\na: 2", "appears twice"), ("a: " + "[" * 70, "too deeply")],
+)
+def test_h6_a_refusal_comes_before_the_rest_is_read(loader, first, fragment) -> None:
+    # The rest of the document is unreadable (an unclosed list): the refusal at the first
+    # lines shows the reader stopped there instead of parsing the whole file first.
+    text = first + "\nb: [" + ", ".join(["1.5"] * 10_000) + "\n"
+    with pytest.raises(InputError, match=fragment):
+        reader._parse_yaml(text, "d.yaml", loader)
 
 
 def test_m7_a_huge_input_limit_says_how_many_digits(cli, clean_error, monkeypatch) -> None:

@@ -225,6 +225,27 @@ _FIRST_CHARACTERS = frozenset("".join(first for _, _, first in _CORE_RESOLVERS))
 _STR_TAG = "tag:yaml.org,2002:str"
 
 
+# All of `_CORE_RESOLVERS` as one pattern, in their order: the group that matched names the
+# tag. Each pattern can only match values starting with one of its first characters, so this
+# answers what the resolver's per-character tables do.
+_PLAIN_PATTERN = re.compile(
+    "|".join(f"(?P<t{k}>{pattern})" for k, (_, pattern, _) in enumerate(_CORE_RESOLVERS))
+)
+_PLAIN_TAGS = {f"t{k}": tag for k, (tag, _, _) in enumerate(_CORE_RESOLVERS)}
+
+
+def _plain_tag(value: str) -> str:
+    """The tag of a plain (unquoted, untagged) scalar under `_CORE_RESOLVERS`: what
+    `_CoreResolver.resolve` answers, in one pattern match (called once per scalar: 800,000
+    times for a file of numbers)."""
+    if not value:
+        return _NULL
+    if value[0] not in _FIRST_CHARACTERS:
+        return _STR_TAG
+    found = _PLAIN_PATTERN.match(value)
+    return _STR_TAG if found is None else _PLAIN_TAGS[str(found.lastgroup)]
+
+
 class _CoreResolver(yaml.resolver.Resolver):
     """Plain scalars resolved by YAML 1.2's core schema (`_CORE_RESOLVERS`)."""
 
@@ -245,65 +266,191 @@ _CoreResolver.yaml_implicit_resolvers.setdefault("", []).append(
 )
 
 
+def _alias_refused(event: Any) -> _Refusal:
+    return _Refusal(
+        None,
+        None,
+        f"YAML aliases (*{str(event.anchor)[:30]}) are not allowed; write the value out",
+        event.start_mark,
+    )
+
+
+_MERGE_KEY = object()  # a `<<` key: its value's mappings are merged into the mapping
+
+
+class _Frame:
+    """A list or mapping being built from events: its items so far, and for a mapping the
+    key waiting for its value and the mappings merged in with `<<`."""
+
+    __slots__ = ("data", "key", "key_mark", "mapping", "merges", "start_mark")
+
+    def __init__(self, mapping: bool, start_mark: Any) -> None:
+        self.mapping = mapping
+        self.start_mark = start_mark
+        self.data: Any = {} if mapping else []
+        self.key: Any = _NO_KEY
+        self.key_mark: Any = None
+        self.merges: list[Any] = []
+
+    def is_key_next(self) -> bool:
+        return self.mapping and self.key is _NO_KEY
+
+    def add(self, value: Any, mark: Any) -> None:
+        if not self.mapping:
+            self.data.append(value)
+        elif self.key is _NO_KEY:
+            if value is not _MERGE_KEY:
+                try:
+                    duplicate = value in self.data
+                except TypeError:
+                    raise _Refusal(
+                        None, None, f"an unhashable key ({type(value).__name__})", mark
+                    ) from None
+                if duplicate:
+                    raise _Refusal(None, None, f"key {excerpt(value)} appears twice", mark)
+            self.key, self.key_mark = value, mark
+        else:
+            if self.key is _MERGE_KEY:
+                self._merge(value)
+            else:
+                self.data[self.key] = value
+            self.key = _NO_KEY
+
+    def _merge(self, value: Any) -> None:
+        # YAML's merge key: a mapping, or a list of mappings (the first wins); keys written
+        # in the mapping itself win over merged ones.
+        merged = value if isinstance(value, list) else [value]
+        if not all(isinstance(m, dict) for m in merged):
+            raise _Refusal(
+                None, None, "a << (merge) key needs a mapping or a list of mappings", self.key_mark
+            )
+        self.merges.extend(merged)
+
+    def finished(self) -> Any:
+        for merged in self.merges:
+            for key, item in merged.items():
+                self.data.setdefault(key, item)
+        return self.data
+
+
+_NO_KEY = object()
+
+
 class _Checks:
     """The constructor side of hyperarc's YAML loaders: no aliases, no duplicate keys, core-
     schema numbers and booleans, bounded integers.
 
-    Aliases are refused here rather than while composing, because libyaml's composer (the C
-    loader) cannot be hooked: an alias is the same node met a second time, which a tree
-    written out in full never has. libyaml keeps aliases as references, so an alias bomb costs
-    no more than its text before it is refused.
+    The document is built straight from the parser's events (`_data_of_events`), without the
+    node tree PyYAML composes first: the tree of a 16 MB file of 800,000 numbers held 480 MB
+    of nodes and marks, and composing it took three times as long as the events alone. An
+    alias is refused at its event, before anything is built from it (libyaml's composer
+    cannot be hooked, and would keep it as a reference).
     """
 
     text = ""  # the document, to name an alias's anchor in the refusal
 
     def get_single_data(self) -> Any:
-        node = self.get_single_node()  # type: ignore[attr-defined]
-        return None if node is None else self._build(node, set(), 0)
+        self.get_event()  # type: ignore[attr-defined]  # the stream's start
+        data = None
+        if not self.check_event(yaml.StreamEndEvent):  # type: ignore[attr-defined]
+            self.get_event()  # type: ignore[attr-defined]  # the document's start
+            data = self._data_of_events()
+            self.get_event()  # type: ignore[attr-defined]  # the document's end
+            if not self.check_event(yaml.StreamEndEvent):  # type: ignore[attr-defined]
+                extra = self.get_event()  # type: ignore[attr-defined]
+                raise yaml.composer.ComposerError(
+                    "expected a single document in the stream",
+                    None,
+                    "but found another document",
+                    extra.start_mark,
+                )
+        self.get_event()  # type: ignore[attr-defined]  # the stream's end
+        return data
 
-    def _build(self, node: Any, seen: set[int], depth: int) -> Any:
-        """The plain data of `node`, in one pass (PyYAML's generic construction, with its
-        generators and bookkeeping per node, took most of the reading time)."""
-        if id(node) in seen:
-            raise _Refusal(
-                None,
-                None,
-                f"YAML aliases ({self._anchor_at(node)}) are not allowed; write the value out",
-                node.start_mark,
-            )
-        seen.add(id(node))
-        if depth > MAX_DEPTH:
-            raise _Refusal(None, None, _TOO_DEEP, node.start_mark)
-        tag = node.tag
-        if isinstance(node, yaml.ScalarNode):
-            if tag == _STR:
-                return node.value
-            scalar = _CORE_SCALARS.get(tag)
-            if scalar is not None:
-                return scalar(self, node)
-        elif isinstance(node, yaml.SequenceNode) and tag == _SEQ:
-            return [self._build(item, seen, depth + 1) for item in node.value]
-        elif isinstance(node, yaml.MappingNode) and tag == _MAP:
-            if any(key.tag == _MERGE for key, _ in node.value):
-                self.flatten_mapping(node)  # type: ignore[attr-defined]
-            mapping: dict[Any, Any] = {}
-            for key_node, value_node in node.value:
-                key = self._build(key_node, seen, depth + 1)
-                try:
-                    duplicate = key in mapping
-                except TypeError:
-                    raise _Refusal(
-                        None, None, f"an unhashable key ({type(key).__name__})", key_node.start_mark
-                    ) from None
-                if duplicate:
-                    raise _Refusal(
-                        None, None, f"key {excerpt(key)} appears twice", key_node.start_mark
-                    )
-                mapping[key] = self._build(value_node, seen, depth + 1)
-            return mapping
-        # Any other tag (!!binary, !!set, !!python/...): PyYAML's safe constructor says what
-        # it is (or that it has none), and `check_document` refuses what is not plain data.
-        return self.construct_object(node, deep=True)
+    def _data_of_events(self) -> Any:
+        """The plain data of the next node, from its events, with an explicit stack (one
+        frame per open list or mapping) instead of recursion."""
+        get_event = self.get_event  # type: ignore[attr-defined]
+        resolve = self.resolve  # type: ignore[attr-defined]
+        stack: list[_Frame] = []
+        while True:
+            event = get_event()
+            kind = type(event)
+            if kind is yaml.ScalarEvent:
+                if len(stack) > MAX_DEPTH:
+                    raise _Refusal(None, None, _TOO_DEEP, event.start_mark)
+                tag = event.tag
+                if tag is None and event.implicit[0]:
+                    tag = _plain_tag(event.value)  # the resolver's answer, without its lookups
+                elif tag is None or tag == "!":
+                    tag = resolve(yaml.ScalarNode, event.value, event.implicit)
+                if tag == _STR:
+                    value: Any = event.value
+                elif tag == _MERGE and stack and stack[-1].is_key_next():
+                    value = _MERGE_KEY
+                else:
+                    scalar = _CORE_SCALARS.get(tag)
+                    if scalar is not None:
+                        value = scalar(self, event)  # reads .value and .start_mark only
+                    else:  # !!binary and other tags: PyYAML's safe constructor says what
+                        value = self.construct_object(  # type: ignore[attr-defined]
+                            yaml.ScalarNode(
+                                tag, event.value, event.start_mark, event.end_mark, event.style
+                            ),
+                            deep=True,
+                        )
+            elif kind is yaml.SequenceStartEvent or kind is yaml.MappingStartEvent:
+                if len(stack) > MAX_DEPTH:
+                    raise _Refusal(None, None, _TOO_DEEP, event.start_mark)
+                mapping = kind is yaml.MappingStartEvent
+                tag = event.tag
+                if tag is None or tag == "!" or tag == (_MAP if mapping else _SEQ):
+                    stack.append(_Frame(mapping, event.start_mark))
+                    continue
+                # !!set, !!omap and other tags on a collection: composed and handed to
+                # PyYAML's safe constructor (`check_document` refuses what is not plain).
+                value = self.construct_object(self._compose(event), deep=True)  # type: ignore[attr-defined]
+            elif kind is yaml.SequenceEndEvent or kind is yaml.MappingEndEvent:
+                frame = stack.pop()
+                value = frame.finished()
+                event = frame  # its start mark names the place of a refused key
+            elif kind is yaml.AliasEvent:
+                raise _alias_refused(event)
+            else:  # pragma: no cover - the parser sends only node events here
+                raise _Refusal(None, None, f"unexpected YAML event {kind.__name__}", None)
+            if not stack:
+                return value
+            top = stack[-1]
+            if top.mapping:
+                top.add(value, event.start_mark)
+            else:
+                top.data.append(value)
+
+    def _compose(self, start: Any) -> Any:
+        """The node tree of a collection whose start event is `start` (for tags hyperarc
+        does not build itself)."""
+        end = (
+            yaml.MappingEndEvent if type(start) is yaml.MappingStartEvent else yaml.SequenceEndEvent
+        )
+        items: list[Any] = []
+        while not self.check_event(end):  # type: ignore[attr-defined]
+            event: Any = self.get_event()  # type: ignore[attr-defined]
+            if type(event) is yaml.AliasEvent:
+                raise _alias_refused(event)
+            if type(event) in (yaml.SequenceStartEvent, yaml.MappingStartEvent):
+                items.append(self._compose(event))
+            else:
+                tag = event.tag
+                if tag is None or tag == "!":
+                    tag = self.resolve(yaml.ScalarNode, event.value, event.implicit)  # type: ignore[attr-defined]
+                items.append(
+                    yaml.ScalarNode(tag, event.value, event.start_mark, event.end_mark, event.style)
+                )
+        stop = self.get_event()  # type: ignore[attr-defined]
+        if end is yaml.MappingEndEvent:
+            pairs = list(zip(items[::2], items[1::2], strict=True))
+            return yaml.MappingNode(start.tag, pairs, start.start_mark, stop.end_mark)
+        return yaml.SequenceNode(start.tag, items, start.start_mark, stop.end_mark)
 
     def construct_object(self, node: Any, deep: bool = False) -> Any:
         if node in self.constructed_objects or node in self.recursive_objects:  # type: ignore[attr-defined]
@@ -353,6 +500,10 @@ class _Checks:
         return int(value, 10)
 
     def construct_core_float(self, node: Any) -> float:
+        try:
+            return float(node.value)  # what the core schema's float pattern matched
+        except ValueError:  # .inf, .NaN, ...
+            pass
         value = str(node.value).lower()
         if value.endswith((".inf", ".nan")):
             value = value.replace(".", "")
@@ -363,6 +514,7 @@ class _Checks:
 
 
 _STR = "tag:yaml.org,2002:str"
+_NULL = "tag:yaml.org,2002:null"
 _SEQ = "tag:yaml.org,2002:seq"
 _MAP = "tag:yaml.org,2002:map"
 _MERGE = "tag:yaml.org,2002:merge"
@@ -390,18 +542,6 @@ class _PureLoader(
     _CoreResolver,
 ):
     """The pure-Python loader, where PyYAML was built without libyaml."""
-
-    def compose_node(self, parent: Any, index: Any) -> Any:
-        # The Python composer can be hooked: refuse an alias before its tree is built.
-        if self.check_event(yaml.AliasEvent):
-            event = self.peek_event()
-            raise _Refusal(
-                None,
-                None,
-                f"YAML aliases (*{str(event.anchor)[:30]}) are not allowed; write the value out",
-                event.start_mark,
-            )
-        return super().compose_node(parent, index)
 
     def __init__(self, stream: Any) -> None:
         yaml.reader.Reader.__init__(self, stream)
@@ -478,14 +618,17 @@ _SCALARS = (str, int, float, bool, type(None))
 
 def check_document(document: Any, source: str | None = None) -> None:
     """Raise `InputError` at the first place where `document` is not plain, bounded data."""
-    stack: list[tuple[Any, str, int]] = [(document, "", 0)]
+    _check_scalar(document, source, "")
+    if not isinstance(document, (dict, list)):
+        return
+    # Depth first, in document order, one frame per open container holding an iterator over
+    # its items: a list of 800,000 numbers is checked without a place string or a stack
+    # entry per number (the place is written out only for a refusal or a nested container).
+    stack: list[tuple[bool, Any, str, int]] = [(*_frame(document), "", 1)]
     while stack:
-        value, place, depth = stack.pop()
-        if depth > MAX_DEPTH:
-            raise InputError(source, place or None, _TOO_DEEP)
-        if isinstance(value, dict):
-            items = list(value.items())
-            for key, item in reversed(items):
+        is_dict, items, place, depth = stack[-1]
+        for key, item in items:
+            if is_dict:
                 if not isinstance(key, str):
                     raise InputError(
                         source,
@@ -493,33 +636,55 @@ def check_document(document: Any, source: str | None = None) -> None:
                         f"key {excerpt(key)}: expected text (quote it in YAML)",
                     )
                 _check_text(key, source, place or None, "key")
-                stack.append((item, f"{place}.{key}" if place else key, depth + 1))
-        elif isinstance(value, list):
-            for k in range(len(value) - 1, -1, -1):
-                stack.append((value[k], f"{place}[{k}]", depth + 1))
-        elif isinstance(value, str):
-            _check_text(value, source, place or None, "text")
-        elif isinstance(value, bool) or value is None:
-            continue
-        elif isinstance(value, int):
-            if not -_LARGEST_INTEGER < value < _LARGEST_INTEGER:
-                raise InputError(
-                    source,
-                    place or None,
-                    f"integer too large (expected at most {MAX_INTEGER_DIGITS} digits)",
-                )
-        elif isinstance(value, float):
-            if not math.isfinite(value):
-                raise InputError(
-                    source, place or None, f"expected a finite number, got {excerpt(value)}"
-                )
+            if depth > MAX_DEPTH:
+                raise InputError(source, _place(place, key, is_dict) or None, _TOO_DEEP)
+            if isinstance(item, (dict, list)):
+                inner = _place(place, key, is_dict)
+                stack.append((*_frame(item), inner, depth + 1))
+                break
+            if not (isinstance(item, float) and math.isfinite(item)):  # most numbers pass here
+                _check_scalar(item, source, _place(place, key, is_dict))
         else:
+            stack.pop()
+
+
+def _frame(container: Any) -> tuple[bool, Any]:
+    """(is a mapping, an iterator of (key or index, item)) for `check_document`'s stack."""
+    if isinstance(container, dict):
+        return True, iter(container.items())
+    return False, enumerate(container)
+
+
+def _place(place: str, key: Any, is_dict: bool) -> str:
+    if is_dict:
+        return f"{place}.{key}" if place else str(key)
+    return f"{place}[{key}]"
+
+
+def _check_scalar(value: Any, source: str | None, place: str) -> None:
+    """Refuse a value that is not a container and not plain, bounded data."""
+    if isinstance(value, (dict, list, bool)) or value is None:
+        return
+    if isinstance(value, str):
+        _check_text(value, source, place or None, "text")
+    elif isinstance(value, int):
+        if not -_LARGEST_INTEGER < value < _LARGEST_INTEGER:
             raise InputError(
                 source,
                 place or None,
-                f"expected a mapping, list, text, number, boolean or null, "
-                f"got {type(value).__name__}",
+                f"integer too large (expected at most {MAX_INTEGER_DIGITS} digits)",
             )
+    elif isinstance(value, float):
+        if not math.isfinite(value):
+            raise InputError(
+                source, place or None, f"expected a finite number, got {excerpt(value)}"
+            )
+    else:
+        raise InputError(
+            source,
+            place or None,
+            f"expected a mapping, list, text, number, boolean or null, got {type(value).__name__}",
+        )
 
 
 _SURROGATE = re.compile("[\ud800-\udfff]")
