@@ -364,11 +364,17 @@ from hypothesis import strategies as st  # noqa: E402
 
 # A folder tree as a list of entries (path inside the root, kind, link target): product
 # files, other files, empty folders, and links to folders up or across the tree (loops),
-# to files (duplicates), to themselves and to nothing (dangling).
+# to files (duplicates), to themselves and to nothing (dangling); and product names that
+# cannot be read (S5): a FIFO, two links pointing at each other, bytes that are not UTF-8,
+# an empty file, a folder named like a product.
 _FOLDERS = ["", "a", "a/b", "c"]
+_UNREADABLE = ["fifo", "link-loop", "binary", "empty-file"]
 _ENTRY = st.tuples(
     st.sampled_from(_FOLDERS),
-    st.sampled_from(["product", "text", "folder", "link-folder", "link-file", "dangling"]),
+    st.sampled_from(
+        ["product", "text", "folder", "link-folder", "link-file", "dangling", "yaml-folder"]
+    )
+    | st.sampled_from(_UNREADABLE),
     st.sampled_from(_FOLDERS),
     st.integers(0, 3),
 )
@@ -390,8 +396,19 @@ def _build_tree(root: Path, entries: list[tuple[str, str, str, int]]) -> None:
             (place / f"to{k}").symlink_to(os.path.relpath(root / target, place))
         elif kind == "link-file":
             (place / f"same{k}.yaml").symlink_to(root / "a" / "p0.yaml")
-        else:
+        elif kind == "dangling":
             (place / f"gone{k}.yaml").symlink_to(place / f"missing{n}.yaml")
+        elif kind == "yaml-folder":
+            (place / f"folder{k}.yaml").mkdir()
+        elif kind == "fifo":
+            os.mkfifo(place / f"bad{k}.yaml")
+        elif kind == "link-loop":
+            (place / f"bad{k}.yaml").symlink_to(f"loop{k}.yaml")
+            (place / f"loop{k}.yaml").symlink_to(f"bad{k}.yaml")
+        elif kind == "binary":
+            (place / f"bad{k}.yaml").write_bytes(b"\xff\xfe\x00name")
+        else:
+            (place / f"bad{k}.yaml").write_bytes(b"")
 
 
 @settings(
@@ -411,6 +428,12 @@ def test_fuzz_batch_folders_end_and_list_each_real_file_once(tmp_path_factory, e
     real = [os.path.realpath(p) for p in listed]
     assert len(real) == len(set(real))  # each real file once, whatever the links
     # Every product file physically in the tree, found once (a link to a file counts as it).
-    expected = {os.path.realpath(p) for p in root.rglob("*.yaml") if p.exists()}
-    existing = {r for r in real if os.path.exists(r)}
+    expected = {os.path.realpath(p) for p in root.rglob("*.yaml") if p.is_file()}
+    existing = {r for r in real if os.path.isfile(r)}
     assert existing == expected
+    # A product name that cannot be read is listed (it becomes the batch's error row), never
+    # skipped: every FIFO, looping link and damaged file of the tree is among the paths.
+    unreadable = {
+        os.path.realpath(p) for folder in _FOLDERS for p in (root / folder).glob("bad*.yaml")
+    }
+    assert unreadable <= set(real)
