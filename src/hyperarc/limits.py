@@ -20,6 +20,7 @@ k: expected at most 1,000, got 1,000,000,000
 from __future__ import annotations
 
 import os
+from dataclasses import dataclass
 from typing import Any
 
 from hyperarc.errors import ParameterError, check_integer
@@ -34,6 +35,12 @@ MAX_REPORT_PLANS = 100
 MAX_SAMPLES = 1_000_000
 #: Most Monte Carlo runs of one schedule analysis (schedule --runs), run in chunks.
 MAX_RUNS = 10**9
+#: Most items one listing prints (plans --limit, plans --sequences per plan, explain
+#: --limit, repair --limit): each is kept as text until the listing is printed.
+MAX_LISTED = 10_000
+#: Most partial states repair's dynamic programme may keep (repair --max-states); the
+#: default is 200,000 (`hyperarc.repair.limits.DEFAULT_MAX_STATES`).
+MAX_REPAIR_STATES = 10_000_000
 #: Each local Dask worker is a process of about 100 MB before it plans anything; more
 #: single-threaded workers than cores only share the same cores.
 MIN_WORKER_CAP = 2
@@ -75,25 +82,108 @@ def check_workers(workers: Any) -> int:
     return check_integer(workers, "workers", low=1, high=high)
 
 
-#: Every bound, for the documentation: (what, bound, where it is checked).
-LIMITS: tuple[tuple[str, str, str], ...] = (
-    ("plans ranked (best --k)", f"{MAX_PLANS:,}", "plans.select"),
-    ("plans in a report (report --plans)", f"{MAX_REPORT_PLANS:,}", "report.assembly"),
-    (
-        "Monte Carlo samples (simulate/report --samples)",
-        f"{MAX_SAMPLES:,}",
-        "manipulation.fences.verify",
+@dataclass(frozen=True)
+class Bound:
+    """One documented bound: the options it bounds, its value as the Limits page writes it,
+    the constant holding it (``module.NAME``, so a test can check the page against the code)
+    and the library function that checks it."""
+
+    options: tuple[str, ...]
+    value: str
+    constant: str
+    checked_in: str
+
+
+#: Every bound of a count or size option, for the documentation (docs/limits.md lists each
+#: one; tests/qa/test_qa_limits.py checks the page and the constants against this table).
+LIMITS: tuple[Bound, ...] = (
+    Bound(
+        ("best --k", "replan --k"),
+        f"{MAX_PLANS:,}",
+        "hyperarc.limits.MAX_PLANS",
+        "plans.select.select_plans",
     ),
-    ("schedule runs (schedule --runs)", f"{MAX_RUNS:,}", "schedule.analysis"),
-    ("local Dask workers (--workers)", "the usable cores (at least 2)", "parallel"),
+    Bound(
+        ("report --plans",),
+        f"{MAX_REPORT_PLANS:,}",
+        "hyperarc.limits.MAX_REPORT_PLANS",
+        "report.assembly.assembly_report",
+    ),
+    Bound(
+        ("simulate --samples", "report --samples"),
+        f"{MAX_SAMPLES:,}",
+        "hyperarc.limits.MAX_SAMPLES",
+        "manipulation.fences.verify.check_samples",
+    ),
+    Bound(
+        ("schedule --runs",),
+        f"{MAX_RUNS:,}",
+        "hyperarc.limits.MAX_RUNS",
+        "schedule.analysis.schedule_report",
+    ),
+    Bound(
+        ("schedule --max-states",),
+        f"{MAX_RUNS:,}",
+        "hyperarc.limits.MAX_RUNS",
+        "schedule.analysis.schedule_report",
+    ),
+    Bound(
+        ("plans --limit", "plans --sequences", "explain --limit", "repair --limit"),
+        f"{MAX_LISTED:,}",
+        "hyperarc.limits.MAX_LISTED",
+        "plans.graph_reports.plans_report, explain_report, repair.plan.repair_report",
+    ),
+    Bound(
+        ("repair --max-states",),
+        f"{MAX_REPAIR_STATES:,}",
+        "hyperarc.limits.MAX_REPAIR_STATES",
+        "repair.plan.repair_report",
+    ),
+    Bound(
+        ("batch --workers", "schedule --workers", "simulate --workers"),
+        "the usable cores (at least 2)",
+        "hyperarc.limits.MIN_WORKER_CAP",
+        "parallel.check_cluster_options",
+    ),
+    Bound(
+        ("feeder --angles", "simulate --angles"),
+        "3,600",
+        "hyperarc.manipulation.fences.feeder.MAX_CANDIDATE_ANGLES",
+        "manipulation.fences.feeder.design_feeder",
+    ),
+    Bound(
+        ("configmap --cells",),
+        "4,000",
+        "hyperarc.sensorless.feeder.CELLS_RANGE",
+        "sensorless.feeder.fence_map_report",
+    ),
+    Bound(("import --timeout",), "86,400", "hyperarc.cad.step.MAX_TIMEOUT", "cad.step"),
+    Bound(
+        ("import --memory-limit-mb",),
+        "1,048,576",
+        "hyperarc.cad.step.MAX_MEMORY_LIMIT_MB",
+        "cad.step",
+    ),
+)
+
+#: Count options with no upper bound of their own, and why none is needed.
+UNBOUNDED: tuple[tuple[str, str], ...] = (
+    ("--max-nodes", "it is itself a limit; generation also stops at the memory budget"),
+    ("--seed", "any integer from 0: it only picks the random stream"),
+    ("schedule --fixture-slots", "slots beyond the product's parts are never used"),
+    ("feeder --max-fences", "the design search also stops at its node limit"),
 )
 
 __all__ = [
     "LIMITS",
+    "MAX_LISTED",
     "MAX_PLANS",
+    "MAX_REPAIR_STATES",
     "MAX_REPORT_PLANS",
     "MAX_RUNS",
     "MAX_SAMPLES",
+    "UNBOUNDED",
+    "Bound",
     "check_count",
     "check_workers",
     "max_local_workers",

@@ -25,7 +25,8 @@ from hyperarc.docschema import (
     document,
     obj,
 )
-from hyperarc.errors import InputError, check_integer, excerpt
+from hyperarc.errors import InputError, excerpt
+from hyperarc.limits import MAX_LISTED, check_count
 
 if TYPE_CHECKING:
     from hyperarc.andor.explain import NodeExplanation
@@ -266,8 +267,8 @@ def plans_report(
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
 
-    check_integer(limit, "limit", low=0)
-    check_integer(sequences, "sequences", low=0)
+    check_count(limit, "limit", low=0, high=MAX_LISTED)
+    check_count(sequences, "sequences", low=0, high=MAX_LISTED)
     # Python's islice takes at most sys.maxsize; anything larger already means "all".
     limit, sequences = min(limit, sys.maxsize), min(sequences, sys.maxsize)
     graph = plan_graph(
@@ -386,7 +387,7 @@ def explain_report(
     """
     from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_node
 
-    check_integer(limit, "limit", low=0)
+    check_count(limit, "limit", low=0, high=MAX_LISTED)
     mask = assembly.product
     if node is not None:
         try:

@@ -29,11 +29,11 @@ from hyperarc.docschema import (
 from hyperarc.errors import (
     InputError,
     LimitExceeded,
-    check_integer,
     check_number,
     check_type,
     flag_of,
 )
+from hyperarc.limits import MAX_LISTED, MAX_REPAIR_STATES, check_count
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.progress import StepProgress
 from hyperarc.repair.best import (
@@ -523,10 +523,10 @@ def repair_report(
     from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
     from hyperarc.repair.replace import repair_problem
 
-    check_integer(limit, "limit", low=0)
+    check_count(limit, "limit", low=0, high=MAX_LISTED)
     # The library's range (`CostModel` checks the total too), checked before any work.
     check_number(direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
-    check_integer(max_states, "max_states", low=1)
+    check_count(max_states, "max_states", high=MAX_REPAIR_STATES)
     check_accuracy(cost, accuracy)
     graph = plan_graph(assembly, max_nodes=max_nodes, progress=generation_progress)
     problem = repair_problem(graph, replace, spares)
