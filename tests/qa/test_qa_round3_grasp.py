@@ -15,10 +15,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from hyperarc.manipulation import grasp
 from hyperarc.manipulation.geometry import part_from_vertices
-from hyperarc.manipulation.grasp import goldberg_plan
+from hyperarc.manipulation.grasp import goldberg_plan, steps
 
 DENSE = np.linspace(0.0, 2 * math.pi, 721)[:-1] + 1e-3
 
@@ -114,3 +116,56 @@ def test_the_step_functions_of_a_2000_gon_have_one_step_per_symmetry_copy() -> N
     for f in (grasp.squeeze_function(part), grasp.push_grasp_function(part)):
         assert f.period == pytest.approx(2 * math.pi / 2000, rel=1e-6)
         assert f.size == 1
+
+
+# ------------------------------------------------- H7 at 100,000 vertices: support vertices
+
+
+@settings(max_examples=60, deadline=None, derandomize=True, database=None)
+@given(
+    n=st.integers(3, 80),
+    seed=st.integers(0, 2**32 - 1),
+    decimals=st.sampled_from([None, 3, 6]),
+    clockwise=st.booleans(),
+)
+def test_the_leftmost_vertex_is_the_argmin_of_the_rotated_x(n, seed, decimals, clockwise) -> None:
+    # `_leftmost` finds each orientation's extreme hull vertex by a sorted search over the
+    # edge normals (O(log n)); the reference is the argmin over all vertices it replaced.
+    rng = np.random.default_rng(seed)
+    angles = np.sort(rng.uniform(0, 2 * np.pi, n))
+    radii = rng.uniform(0.2, 3.0, n)
+    points = np.c_[radii * np.cos(angles), radii * np.sin(angles)]
+    if decimals is not None:
+        points = np.round(points, decimals)
+    hull = _convex_hull(points)
+    if len(hull) < 3:
+        return
+    if clockwise:
+        hull = hull[::-1]
+    t = rng.uniform(-1.0, 8.0, 400)
+    x = hull[None, :, 0] * np.cos(t)[:, None] - hull[None, :, 1] * np.sin(t)[:, None]
+    got = steps._leftmost(hull, t)
+    assert np.allclose(x[np.arange(len(t)), got], x.min(axis=1), rtol=0, atol=1e-12)
+
+
+def _convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise hull without collinear points (Andrew's monotone chain)."""
+    pts = sorted(map(tuple, np.unique(points, axis=0)))
+
+    def half(seq):
+        out: list = []
+        for p in seq:
+            while (
+                len(out) >= 2
+                and (
+                    (out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                    - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])
+                )
+                <= 0
+            ):
+                out.pop()
+            out.append(p)
+        return out
+
+    lower, upper = half(pts), half(reversed(pts))
+    return np.array(lower[:-1] + upper[:-1], dtype=float)

@@ -186,18 +186,41 @@ def _support_vectors(part: Part, kind: str, inside: np.ndarray) -> np.ndarray:
     """Vectors w ``(m, 2)`` whose rotated x-coordinate is the function on each piece.
 
     Piece ``j`` is the one containing the orientation ``inside[j]``. Diameter: rightmost minus
-    leftmost hull vertex; radius: minus the leftmost vertex. The orientations are taken in
-    chunks so that a 100,000-vertex hull needs a bounded ``chunk x n`` array at a time.
+    leftmost hull vertex; radius: minus the leftmost vertex (`_leftmost`).
     """
     v = part.hull_about_com
-    out = np.empty((len(inside), 2))
-    chunk = max(1, 250_000 // max(len(v), 1))
-    for start in range(0, len(inside), chunk):
-        t = inside[start : start + chunk, None]
-        x = v[None, :, 0] * np.cos(t) - v[None, :, 1] * np.sin(t)
-        left = v[np.argmin(x, axis=1)]
-        out[start : start + chunk] = v[np.argmax(x, axis=1)] - left if kind == "diameter" else -left
-    return out
+    left = v[_leftmost(v, inside)]
+    if kind == "diameter":
+        return v[_leftmost(-v, inside)] - left  # the rightmost vertex is the leftmost of -v
+    return -left
+
+
+def _leftmost(v: np.ndarray, angles: np.ndarray) -> np.ndarray:
+    """For each orientation t of `angles`, the index of the vertex of the convex polygon `v`
+    with the least rotated x-coordinate ``v_x cos t - v_y sin t``, in O(log n) each.
+
+    That x-coordinate is the projection on the direction of angle ``pi - t``, and the vertex
+    farthest along a direction is the one between the two edges whose outward normals
+    bracket it (the normals turn monotonically round a convex polygon): one sorted search
+    per orientation instead of an argmin over all n vertices (which made a 100,000-vertex
+    orient take minutes). The guess is then settled among it and its two neighbours by the
+    coordinates themselves, so near-ties resolve as a full argmin would.
+    """
+    n = len(v)
+    edges = np.roll(v, -1, axis=0) - v
+    area2 = float(np.sum(v[:, 0] * np.roll(v[:, 1], -1) - np.roll(v[:, 0], -1) * v[:, 1]))
+    turn = -math.pi / 2 if area2 > 0 else math.pi / 2  # outward for either winding
+    normals = (np.arctan2(edges[:, 1], edges[:, 0]) + turn) % TWO_PI
+    order = np.argsort(normals, kind="stable")
+    t = np.asarray(angles, dtype=float)
+    k = np.searchsorted(normals[order], (math.pi - t) % TWO_PI, side="right") - 1  # -1 wraps
+    edge = order[k]
+    # Counter-clockwise, edge i runs from vertex i to i + 1, and the farthest vertex for a
+    # direction between the normals of edges i and i + 1 is i + 1; clockwise, it is i.
+    guess = (edge + 1) % n if area2 > 0 else edge
+    candidates = (guess[:, None] + np.array([-1, 0, 1])) % n
+    x = v[candidates, 0] * np.cos(t)[:, None] - v[candidates, 1] * np.sin(t)[:, None]
+    return candidates[np.arange(len(t)), np.argmin(x, axis=1)]
 
 
 def _piecewise_sinusoid_extrema(part: Part, kind: str) -> tuple[list[float], list[float]]:
