@@ -67,9 +67,11 @@ def register_loader(suffixes: Iterable[str], loader: Loader) -> None:
 
 def _read_native(path: Path) -> Any:
     from hyperarc.fileio.reader import read_document
-    from hyperarc.readwrite.assembly_file import assembly_from_document
+    from hyperarc.readwrite.assembly_file import ASSEMBLY_KEYS, assembly_from_document
+    from hyperarc.readwrite.part_file import PART_KEYS
 
-    document = read_document(path)
+    # Either kind's keys: which kind it is shows only once it is read.
+    document = read_document(path, keys=ASSEMBLY_KEYS | set(PART_KEYS))
     if native_kind(document) == "part":
         from hyperarc.readwrite.part_file import part_from_document
 

@@ -191,6 +191,52 @@ def test_h6_a_refusal_comes_before_the_rest_is_read(loader, first, fragment) -> 
         reader._parse_yaml(text, "d.yaml", loader)
 
 
+@pytest.mark.parametrize("loader", reader._LOADERS, ids=lambda c: c.__name__)
+def test_h6_an_unknown_top_level_key_is_refused_before_its_value_is_read(loader) -> None:
+    # The value after `x:` is unreadable (an unclosed list): the refusal names `x`, so the
+    # reader stopped at the key instead of parsing its value.
+    text = "name: t\nparts: [A, B]\nx: [" + ", ".join(["1.5"] * 10_000) + "\n"
+    with pytest.raises(InputError, match=r"d.yaml: x: unknown key \(expected one of a, name"):
+        reader._parse_yaml(text, "d.yaml", loader, keys=frozenset({"name", "parts", "a"}))
+    # Without keys the same text is a syntax error; nested keys are never checked.
+    with pytest.raises(InputError, match="malformed YAML"):
+        reader._parse_yaml(text, "d.yaml", loader)
+    nested = "name: t\nparts: {x: 1}\n"
+    assert reader._parse_yaml(nested, "d.yaml", loader, keys=frozenset({"name", "parts"})) == {
+        "name": "t",
+        "parts": {"x": 1},
+    }
+
+
+def test_h6_json_and_merged_keys_are_checked_after_parsing() -> None:
+    keys = frozenset({"name", "parts"})
+    with pytest.raises(InputError, match=r"d\.json: x: unknown key"):
+        parse_document('{"name": "t", "x": 1}', "d.json", json_only=True, keys=keys)
+    with pytest.raises(InputError, match=r"d\.yaml: x: unknown key"):
+        parse_document("name: t\n<<: {x: 1}\n", "d.yaml", keys=keys)
+
+
+def test_h6_the_16_mb_file_is_refused_at_its_unknown_key(cli, clean_error, tmp_path) -> None:
+    """The reproducer's shape (floats under an unknown key, here 200,000 of them): the
+    assembly reader names the key; tracemalloc shows nothing of the list was built."""
+    rng = random.Random(0)
+    values = ", ".join(str(rng.random()) for _ in range(200_000))
+    (tmp_path / "big.yaml").write_text(f"name: t\nparts: [A, B]\nx: [{values}]\n")
+    run = cli("graph", tmp_path / "big.yaml")
+    clean_error(run, "big.yaml", "x: unknown key (expected one of all_in_contact")
+    from hyperarc.readwrite.assembly_file import read_assembly
+
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match="unknown key"):
+            read_assembly(tmp_path / "big.yaml")
+        _, peak = tracemalloc.get_traced_memory()
+    finally:
+        tracemalloc.stop()
+    # The bytes and the decoded text (2 x 4 MB); the 200,000 floats would add 6.4 MB more.
+    assert peak < 2.5 * len(values)
+
+
 def test_m7_a_huge_input_limit_says_how_many_digits(cli, clean_error, monkeypatch) -> None:
     """HYPERARC_MAX_INPUT_BYTES=99999999999999999999999999999 hyperarc graph satellite.yaml"""
     monkeypatch.setenv("HYPERARC_MAX_INPUT_BYTES", "9" * 29)

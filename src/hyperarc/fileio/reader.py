@@ -29,6 +29,7 @@ import math
 import os
 import re
 import stat
+from collections.abc import Collection
 from pathlib import Path
 from typing import Any
 
@@ -128,24 +129,49 @@ def read_input_text(path: str | os.PathLike[str], *, max_bytes: int | None = Non
 
 
 def read_document(
-    path: str | os.PathLike[str], *, max_bytes: int | None = None, json_only: bool | None = None
+    path: str | os.PathLike[str],
+    *,
+    max_bytes: int | None = None,
+    json_only: bool | None = None,
+    keys: Collection[str] | None = None,
 ) -> Any:
     """Read and check a YAML or JSON document (JSON by a ``.json`` suffix, else YAML).
 
     `json_only` forces the format either way. Returns plain Python data: dicts with text keys,
-    lists, text, finite numbers, booleans and None.
+    lists, text, finite numbers, booleans and None. `keys`: the top-level keys a mapping
+    document may have (`parse_document`).
     """
     text = read_input_text(path, max_bytes=max_bytes)
     if json_only is None:
         json_only = Path(path).suffix.lower() == ".json"
-    return parse_document(text, str(path), json_only=json_only)
+    return parse_document(text, str(path), json_only=json_only, keys=keys)
 
 
-def parse_document(text: str, source: str | None = None, *, json_only: bool = False) -> Any:
-    """Parse YAML (or, with `json_only`, JSON) text and check it as `read_document` does."""
-    document = _parse_json(text, source) if json_only else _parse_yaml(text, source)
+def parse_document(
+    text: str,
+    source: str | None = None,
+    *,
+    json_only: bool = False,
+    keys: Collection[str] | None = None,
+) -> Any:
+    """Parse YAML (or, with `json_only`, JSON) text and check it as `read_document` does.
+
+    With `keys`, a mapping document's other top-level key is refused (`InputError` naming the
+    key); in YAML as soon as the parser reaches it, before its value is read, so a 16 MB list
+    under an unknown key costs only the text before it.
+    """
+    allowed = None if keys is None else frozenset(keys)
+    document = _parse_json(text, source) if json_only else _parse_yaml(text, source, keys=allowed)
+    if allowed is not None and isinstance(document, dict):
+        for key in document:  # JSON, and keys a YAML merge (<<) brought in
+            if isinstance(key, str) and key not in allowed:
+                raise _unknown_key(source, key, allowed)
     check_document(document, source)
     return document
+
+
+def _unknown_key(source: str | None, key: str, allowed: frozenset[str]) -> InputError:
+    return InputError(source, key, f"unknown key (expected one of {', '.join(sorted(allowed))})")
 
 
 # ----------------------------------------------------------------------------- JSON
@@ -348,6 +374,8 @@ class _Checks:
     """
 
     text = ""  # the document, to name an alias's anchor in the refusal
+    source: str | None = None  # the file, for a refused top-level key
+    top_keys: frozenset[str] | None = None  # the top-level keys a mapping may have
 
     def get_single_data(self) -> Any:
         self.get_event()  # type: ignore[attr-defined]  # the stream's start
@@ -422,6 +450,14 @@ class _Checks:
                 return value
             top = stack[-1]
             if top.mapping:
+                if (
+                    self.top_keys is not None
+                    and len(stack) == 1
+                    and top.key is _NO_KEY
+                    and isinstance(value, str)
+                    and value not in self.top_keys
+                ):
+                    raise _unknown_key(self.source, value, self.top_keys)
                 top.add(value, event.start_mark)
             else:
                 top.data.append(value)
@@ -585,11 +621,17 @@ for _loader in _LOADERS:
     )
 
 
-def _parse_yaml(text: str, source: str | None, loader: type | None = None) -> Any:
+def _parse_yaml(
+    text: str,
+    source: str | None,
+    loader: type | None = None,
+    keys: frozenset[str] | None = None,
+) -> Any:
     chosen = loader or YAML_LOADER
     try:
         reader = chosen(text)
         reader.text = text
+        reader.source, reader.top_keys = source, keys
         try:
             return reader.get_single_data()
         finally:

@@ -235,6 +235,10 @@ def assembly_schema() -> dict[str, Any]:
     return schema
 
 
+#: The top-level keys of an assembly file.
+ASSEMBLY_KEYS = frozenset(AssemblySpec.model_fields)
+
+
 def _place(loc: tuple[Any, ...]) -> str:
     out = ""
     for item in loc:
@@ -255,7 +259,8 @@ def load_document(path: str | Path) -> Any:
 def read_assembly(path: str | Path) -> Assembly:
     """Read and validate a native assembly file (.yaml, .yml or .json)."""
     path = Path(path)
-    return assembly_from_document(load_document(path), source=str(path))
+    # A key that is no field of the assembly file is refused as the reader reaches it.
+    return assembly_from_document(read_document(path, keys=ASSEMBLY_KEYS), source=str(path))
 
 
 def assembly_source(path: str | Path) -> Path | None:
@@ -504,6 +509,7 @@ def _unstable(spec: AssemblySpec, names: _Names) -> frozenset[int]:
 
 
 __all__ = [
+    "ASSEMBLY_KEYS",
     "AssemblySpec",
     "AttachmentSpec",
     "ContactSpec",
