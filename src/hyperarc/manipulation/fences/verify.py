@@ -30,7 +30,7 @@ import numpy as np
 
 from hyperarc.configmap.bounding import CircleSet
 from hyperarc.errors import ParameterError, check_integer, check_type
-from hyperarc.limits import MAX_SAMPLES
+from hyperarc.limits import MAX_SAMPLES, check_count
 from hyperarc.manipulation.fences.conveyor import Conveyor, Fence
 from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.fence_map import single_fence_map
@@ -189,9 +189,7 @@ def check_fence(
 def check_samples(samples: int, seed: int = 0) -> None:
     """A Monte Carlo check's size and seed: 1 to `MAX_SAMPLES` samples (arrays of `samples`
     rows each), a seed >= 0 (numpy's seed sequences take no negative seed)."""
-    check_integer(samples, "samples")
-    if not 1 <= samples <= MAX_SAMPLES:
-        raise ParameterError("samples", f"expected 1..{MAX_SAMPLES}, got {samples}")
+    check_count(samples, "samples", high=MAX_SAMPLES)  # the wording of every count bound
     check_integer(seed, "seed")
     if seed < 0:
         raise ParameterError("seed", f"expected a non-negative integer, got {seed}")
