@@ -35,9 +35,6 @@ MAX_REPORT_PLANS = 100
 MAX_SAMPLES = 1_000_000
 #: Most Monte Carlo runs of one schedule analysis (schedule --runs), run in chunks.
 MAX_RUNS = 10**9
-#: Most items one listing prints (plans --limit, plans --sequences per plan, explain
-#: --limit, repair --limit): each is kept as text until the listing is printed.
-MAX_LISTED = 10_000
 #: Most partial states repair's dynamic programme may keep (repair --max-states); the
 #: default is 200,000 (`hyperarc.repair.limits.DEFAULT_MAX_STATES`).
 MAX_REPAIR_STATES = 10_000_000
@@ -128,12 +125,6 @@ LIMITS: tuple[Bound, ...] = (
         "schedule.analysis.schedule_report",
     ),
     Bound(
-        ("plans --limit", "plans --sequences", "explain --limit", "repair --limit"),
-        f"{MAX_LISTED:,}",
-        "hyperarc.limits.MAX_LISTED",
-        "plans.graph_reports.plans_report, explain_report, repair.plan.repair_report",
-    ),
-    Bound(
         ("repair --max-states",),
         f"{MAX_REPAIR_STATES:,}",
         "hyperarc.limits.MAX_REPAIR_STATES",
@@ -172,11 +163,14 @@ UNBOUNDED: tuple[tuple[str, str], ...] = (
     ("--seed", "any integer from 0: it only picks the random stream"),
     ("schedule --fixture-slots", "slots beyond the product's parts are never used"),
     ("feeder --max-fences", "the design search also stops at its node limit"),
+    ("plans --limit", "a listing's length: more than there are means all of them"),
+    ("plans --sequences", "a listing's length: more than there are means all of them"),
+    ("explain --limit", "a listing's length: more than there are means all of them"),
+    ("repair --limit", "a listing's length: more than there are means all of them"),
 )
 
 __all__ = [
     "LIMITS",
-    "MAX_LISTED",
     "MAX_PLANS",
     "MAX_REPAIR_STATES",
     "MAX_REPORT_PLANS",

@@ -113,16 +113,12 @@ def test_every_integer_option_has_a_bound_or_a_reason() -> None:
 @pytest.mark.parametrize(
     "args, message",
     [
-        (("plans", "--limit", "10001"), "--limit: expected at most 10,000, got 10,001"),
-        (("plans", "--sequences", "20000"), "--sequences: expected at most 10,000, got 20,000"),
-        (("explain", "--limit", "99999"), "--limit: expected at most 10,000, got 99,999"),
-        (("repair", "--replace", "M", "--limit", "10001"), "--limit: expected at most 10,000"),
         (
             ("repair", "--replace", "M", "--max-states", "10000001"),
             "--max-states: expected at most 10,000,000, got 10,000,001",
         ),
     ],
 )
-def test_listing_and_state_counts_are_bounded(cli, clean_error, args, message) -> None:
+def test_repair_states_are_bounded(cli, clean_error, args, message) -> None:
     command, *rest = args
     clean_error(cli(command, ROOT / "examples/satellite.yaml", *rest), message)

@@ -25,8 +25,7 @@ from hyperarc.docschema import (
     document,
     obj,
 )
-from hyperarc.errors import InputError, excerpt
-from hyperarc.limits import MAX_LISTED, check_count
+from hyperarc.errors import InputError, check_integer, excerpt
 
 if TYPE_CHECKING:
     from hyperarc.andor.explain import NodeExplanation
@@ -267,8 +266,8 @@ def plans_report(
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
 
-    check_count(limit, "limit", low=0, high=MAX_LISTED)
-    check_count(sequences, "sequences", low=0, high=MAX_LISTED)
+    check_integer(limit, "limit", low=0)
+    check_integer(sequences, "sequences", low=0)
     # Python's islice takes at most sys.maxsize; anything larger already means "all".
     limit, sequences = min(limit, sys.maxsize), min(sequences, sys.maxsize)
     graph = plan_graph(
@@ -387,7 +386,7 @@ def explain_report(
     """
     from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_node
 
-    check_count(limit, "limit", low=0, high=MAX_LISTED)
+    check_integer(limit, "limit", low=0)
     mask = assembly.product
     if node is not None:
         try:

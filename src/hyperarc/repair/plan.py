@@ -29,11 +29,12 @@ from hyperarc.docschema import (
 from hyperarc.errors import (
     InputError,
     LimitExceeded,
+    check_integer,
     check_number,
     check_type,
     flag_of,
 )
-from hyperarc.limits import MAX_LISTED, MAX_REPAIR_STATES, check_count
+from hyperarc.limits import MAX_REPAIR_STATES, check_count
 from hyperarc.plans.trees import SolutionTree
 from hyperarc.progress import StepProgress
 from hyperarc.repair.best import (
@@ -523,7 +524,7 @@ def repair_report(
     from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
     from hyperarc.repair.replace import repair_problem
 
-    check_count(limit, "limit", low=0, high=MAX_LISTED)
+    check_integer(limit, "limit", low=0)
     # The library's range (`CostModel` checks the total too), checked before any work.
     check_number(direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
     check_count(max_states, "max_states", high=MAX_REPAIR_STATES)
