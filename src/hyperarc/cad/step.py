@@ -328,7 +328,9 @@ def _refine(
         try:
             alone = _mesh(cascadio, sub, max(relative * size_mm, 1e-7))
             shapes = read_glb(alone, name) if alone else []
-        except (InputError, ValueError):
+        except MemoryError:
+            raise
+        except Exception:  # the kernel failed on this product alone: keep the first mesh
             continue
         if len(shapes) != 1 or not len(shapes[0].faces):
             continue
