@@ -101,10 +101,11 @@ def report_command(
     mesh_source = None
     mesh_options: dict[str, object] = {}
     if kind == "native":  # an imported file names its CAD model (`source`): the 3D view
-        from hyperarc.readwrite.assembly_file import assembly_import_options, assembly_source
+        from hyperarc.readwrite.assembly_file import assembly_source
+        from hyperarc.report.assembly import native_import_options
 
         mesh_source = assembly_source(file)
-        mesh_options = assembly_import_options(file)
+        mesh_options = native_import_options(file)
     report = assembly_report(
         graph,
         source=str(file),

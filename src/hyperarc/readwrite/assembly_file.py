@@ -82,13 +82,13 @@ class ImportOptionsSpec(_Strict):
     the report reads it again the same way; each is checked by the CAD reader
     (`hyperarc.cad.model.ImportOptions`) when used."""
 
-    tolerance: float | None = None
+    tolerance: Number | None = None
     directions: str | int | list[list[float]] | None = None
     split: str | None = None
     resolution: int | None = None
-    drop_small: float | None = None
+    drop_small: Number | None = None
     all_in_contact: StrictBool | None = None
-    deflection: float | None = None
+    deflection: Number | None = None
 
 
 class ContactSpec(_Strict):

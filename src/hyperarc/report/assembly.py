@@ -360,6 +360,26 @@ def _operations(
     return operations
 
 
+def native_import_options(file: str | Path) -> dict[str, Any]:
+    """The `import_options` a native file names (`assembly_import_options`), checked as the
+    CAD reader checks them before any work: a value out of range is an `InputError` naming
+    the file and ``import_options.<name>``, not a lost 3D view later.
+
+    >>> native_import_options(__import__("hyperarc").example("satellite.yaml"))
+    {}
+    """
+    from hyperarc.cad.model import ImportOptions
+    from hyperarc.readwrite.assembly_file import assembly_import_options
+
+    values = assembly_import_options(file)
+    try:
+        ImportOptions.from_mapping(values)
+    except InputError as error:
+        place = f"import_options.{error.parameter}" if error.parameter else "import_options"
+        raise InputError(str(file), place, error.message) from None
+    return values
+
+
 def source_views(
     path: str | Path,
     graph: AndOrGraph,
@@ -595,6 +615,7 @@ __all__ = [
     "RepairView",
     "assembly_report",
     "assembly_steps",
+    "native_import_options",
     "plan_view",
     "repair_view",
 ]
