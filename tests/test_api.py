@@ -345,3 +345,49 @@ def test_numpy_arrays_are_accepted_wherever_point_lists_are() -> None:
     swept = peg.sweep(setup, move, "mu", np.array([0.1, 0.3]), grid=21)
     listed_sweep = peg.sweep(setup, move, "mu", [0.1, 0.3], grid=21)
     assert [row[1:] for row in swept] == [row[1:] for row in listed_sweep]
+
+
+def _documented_packages() -> list[str]:
+    """The modules docs/api.md renders (``::: hyperarc.x`` lines)."""
+    page = (ROOT / "docs" / "api.md").read_text()
+    return [line.split()[1] for line in page.splitlines() if line.startswith("::: ")]
+
+
+def _exported_callables() -> list[tuple[str, str]]:
+    seen: set[int] = set()
+    found = []
+    for package in _documented_packages():
+        module = importlib.import_module(package)
+        for name in module.__all__:
+            value = getattr(module, name)
+            if (inspect.isclass(value) or inspect.isfunction(value)) and id(value) not in seen:
+                seen.add(id(value))
+                found.append((package, name))
+    return found
+
+
+@pytest.mark.parametrize(("package", "name"), _exported_callables())
+def test_every_exported_name_of_the_api_page_has_numpydoc_sections_and_an_example(
+    package: str, name: str
+) -> None:
+    value = getattr(importlib.import_module(package), name)
+    doc = inspect.getdoc(value) or ""
+    assert "\nExamples\n--------\n" in doc and ">>> " in doc.split("\nExamples\n")[1], (
+        f"{package}.{name} has no Examples section with a >>> example"
+    )
+    if inspect.isfunction(value):
+        signature = inspect.signature(value)
+        if signature.parameters:
+            assert "\nParameters\n----------\n" in doc, f"{package}.{name}: no Parameters"
+            for parameter in signature.parameters:
+                assert f"{parameter} :" in doc or f"{parameter}," in doc, (
+                    f"{package}.{name} does not document {parameter}"
+                )
+        if signature.return_annotation not in (None, "None"):
+            assert "\nReturns\n-------\n" in doc, f"{package}.{name}: no Returns"
+
+
+def test_the_api_page_documents_the_packages_with_exports() -> None:
+    packages = _documented_packages()
+    assert packages[0] == "hyperarc" and "hyperarc.errors" in packages
+    assert len(_exported_callables()) > 100

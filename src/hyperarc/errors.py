@@ -29,7 +29,21 @@ def _as_is(parameter: str) -> str:
 
 
 class HyperarcError(Exception):
-    """Base of every error hyperarc reports to a user."""
+    """Base of every error hyperarc reports to a user.
+
+    Parameters
+    ----------
+    message : str, optional
+        The message; ``{name}`` stands for the parameter `name`.
+    parameters : sequence of str, optional
+        The parameters the message names (`describe` spells them).
+
+    Examples
+    --------
+    >>> error = HyperarcError("stopped; raise {max_nodes}", parameters=("max_nodes",))
+    >>> str(error), error.describe(lambda p: "--" + p.replace("_", "-"))
+    ('stopped; raise max_nodes', 'stopped; raise --max-nodes')
+    """
 
     def __init__(self, message: str = "", *, parameters: Sequence[str] = ()) -> None:
         self.template = message
@@ -50,6 +64,18 @@ def flag_of(parameter: str) -> str:
     Library errors name parameters; the CLI prints them as its flags, which are named after
     the parameters (and a command's document that quotes a guard says the flag too).
 
+    Parameters
+    ----------
+    parameter : str
+        A library parameter's name.
+
+    Returns
+    -------
+    str
+        Its flag.
+
+    Examples
+    --------
     >>> flag_of("max_nodes")
     '--max-nodes'
     """
@@ -63,6 +89,24 @@ class InputError(HyperarcError):
     ``parts.yaml: contacts[2].parts[1]: unknown part 'Q' (expected one of F, P, M)``.
     A value passed to a function rather than read from a file is named by its `parameter`
     (``replace: 'Q' is not a part of the product``; the CLI prints its flag instead).
+
+    Parameters
+    ----------
+    source : str or None
+        The file (or other source) the value came from.
+    place : str or None
+        Where in it: ``contacts[2].parts[1]``.
+    message : str
+        What was expected.
+    parameter : str, optional
+        The library parameter the value was passed as.
+
+    Examples
+    --------
+    >>> str(InputError("parts.yaml", "contacts[2].parts[1]", "unknown part 'Q'"))
+    "parts.yaml: contacts[2].parts[1]: unknown part 'Q'"
+    >>> str(InputError(None, None, "'Q' is not a part of the product", parameter="replace"))
+    "replace: 'Q' is not a part of the product"
     """
 
     def __init__(
@@ -85,18 +129,62 @@ class InputError(HyperarcError):
 
 
 class OutputError(InputError):
-    """An output file could not be written: names the path and the reason, in one line."""
+    """An output file could not be written: names the path and the reason, in one line.
+
+    Parameters
+    ----------
+    target : str
+        The path that could not be written.
+    message : str
+        Why.
+
+    Examples
+    --------
+    >>> str(OutputError("out/graph.json", "no such folder"))
+    'out/graph.json: no such folder'
+    """
 
     def __init__(self, target: str, message: str) -> None:
         super().__init__(target, None, message)
 
 
 class LimitExceeded(HyperarcError):
-    """A user-set guard (such as ``max_nodes``) stopped a computation before it finished."""
+    """A user-set guard (such as ``max_nodes``) stopped a computation before it finished.
+
+    Parameters
+    ----------
+    message : str, optional
+        What stopped and which parameter to raise (``{max_nodes}``).
+    parameters : sequence of str, optional
+        The parameters the message names.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.synthetic import chain
+    >>> try:
+    ...     hyperarc.generate(chain(8), max_nodes=5)
+    ... except LimitExceeded as error:
+    ...     print(error.parameters)
+    ('max_nodes',)
+    """
 
 
 class MissingTool(HyperarcError):
-    """An external program the command needs (such as Graphviz ``dot``) is not installed."""
+    """An external program the command needs (such as Graphviz ``dot``) is not installed.
+
+    Parameters
+    ----------
+    message : str, optional
+        Which program is missing and how to get it.
+    parameters : sequence of str, optional
+        The parameters the message names.
+
+    Examples
+    --------
+    >>> issubclass(MissingTool, HyperarcError)  # the CLI prints it as one line, exit 2
+    True
+    """
 
 
 def excerpt(value: Any, limit: int = 60) -> str:
@@ -104,6 +192,23 @@ def excerpt(value: Any, limit: int = 60) -> str:
 
     Containers are described by size, long text and long numbers are cut, and control
     characters and surrogates are shown escaped, so the excerpt is itself one safe line.
+
+    Parameters
+    ----------
+    value : object
+        The offending value.
+    limit : int, optional
+        Longest text kept.
+
+    Returns
+    -------
+    str
+        One safe line.
+
+    Examples
+    --------
+    >>> excerpt("x" * 100, limit=10), excerpt([1, 2, 3]), excerpt({"a": 1})
+    ("'xxxxxxx'...", 'a list of 3 items', 'a mapping of 1 keys')
     """
     if isinstance(value, str):
         shown = value if len(value) <= limit else value[: max(limit - 3, 1)]
@@ -133,6 +238,15 @@ class ParameterError(InputError, ValueError):
     the CLI, which prints the parameter as its flag (``--max-nodes: expected ...``). So the
     command line's ranges are the library's.
 
+    Parameters
+    ----------
+    parameter : str
+        The parameter the value was passed as.
+    message : str
+        What was expected and what came.
+
+    Examples
+    --------
     >>> str(ParameterError("max_nodes", "expected a positive integer, got -5"))
     'max_nodes: expected a positive integer, got -5'
     """
@@ -147,6 +261,34 @@ def check_integer(
     """`value` if it is an integer (not a bool) within [`low`, `high`], else `ParameterError`.
 
     numpy integers count as integers.
+
+    Parameters
+    ----------
+    value : object
+        The value passed.
+    parameter : str
+        Its parameter's name, for the message.
+    low, high : int, optional
+        The allowed range (inclusive).
+
+    Returns
+    -------
+    int
+        `value` as an int.
+
+    Raises
+    ------
+    ParameterError
+        `value` is not an integer in range.
+
+    Examples
+    --------
+    >>> check_integer(5, "k", low=1)
+    5
+    >>> check_integer(0, "k", low=1)
+    Traceback (most recent call last):
+    ...
+    hyperarc.errors.ParameterError: k: expected a value >= 1, got 0
     """
     if isinstance(value, bool):
         raise ParameterError(parameter, f"expected an integer, got {excerpt(value)}")
@@ -162,7 +304,36 @@ def check_integer(
 def check_number(
     value: Any, parameter: str, *, low: float | None = None, high: float | None = None
 ) -> float:
-    """`value` as a float if it is a finite number within [`low`, `high`], else `ParameterError`."""
+    """`value` as a float if it is a finite number within [`low`, `high`], else `ParameterError`.
+
+    Parameters
+    ----------
+    value : object
+        The value passed.
+    parameter : str
+        Its parameter's name, for the message.
+    low, high : float, optional
+        The allowed range (inclusive).
+
+    Returns
+    -------
+    float
+        `value` as a float.
+
+    Raises
+    ------
+    ParameterError
+        `value` is not a finite number in range.
+
+    Examples
+    --------
+    >>> check_number(0.5, "tolerance", low=0, high=1)
+    0.5
+    >>> check_number(float("nan"), "tolerance")
+    Traceback (most recent call last):
+    ...
+    hyperarc.errors.ParameterError: tolerance: expected a finite number, got nan
+    """
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise ParameterError(parameter, f"expected a number, got {excerpt(value)}")
     try:
@@ -192,6 +363,25 @@ def printable_line(text: str, limit: int = MAX_ERROR_LINE) -> str:
     """`text` as one terminal-safe line: whitespace runs become one space, control
     characters, lone surrogates and other unprintable characters are shown escaped, and a
     line longer than `limit` keeps its start and end (a message must never repeat the input).
+
+    Parameters
+    ----------
+    text : str
+        Any text (an error message quoting the input).
+    limit : int, optional
+        Longest line.
+
+    Returns
+    -------
+    str
+        One printable line.
+
+    Examples
+    --------
+    >>> printable_line("spaced    out")
+    'spaced out'
+    >>> len(printable_line("word " * 500, limit=60))
+    60
     """
     joined = " ".join(text.split())
     if not joined.isprintable():
@@ -209,6 +399,22 @@ def check_type(value: Any, types: type | tuple[type, ...], parameter: str) -> No
     """A `TypeError` naming `parameter` unless `value` is one of `types`: a wrong argument
     says which one it is, instead of an `AttributeError` deep inside a function.
 
+    Parameters
+    ----------
+    value : object
+        The argument passed.
+    types : type or tuple of type
+        What it must be.
+    parameter : str
+        The argument's name, for the message.
+
+    Raises
+    ------
+    TypeError
+        `value` is none of `types`.
+
+    Examples
+    --------
     >>> check_type(3, int, "limit")
     >>> check_type("tree", (list, tuple), "tree")
     Traceback (most recent call last):

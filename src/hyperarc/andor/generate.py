@@ -64,6 +64,24 @@ class Splits:
     words beyond; `mask_ints` turns them into Python integers), and `directions` the bits of
     the directions along which `moving` leaves `base`. Rows of one node are contiguous and in
     the order of the batch.
+
+    Parameters
+    ----------
+    owner : numpy.ndarray
+        Index of each row's node in the batch.
+    parent, base, moving : numpy.ndarray
+        The split's masks.
+    directions : numpy.ndarray
+        Bits of the directions along which `moving` leaves `base`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> from hyperarc.andor import expand
+    >>> splits = expand(satellite, [satellite.product])
+    >>> [(int(b), int(m)) for b, m in zip(splits.base, splits.moving)]  # A or B comes off
+    [(23, 8), (15, 16)]
     """
 
     owner: np.ndarray
@@ -86,6 +104,25 @@ class Expander:
     from the expander's construction on (a `MemoryBudget` for another baseline): each step of
     the enumeration is refused before it would pass it. `arc_bytes` is what the caller
     allocates per split it keeps, counted in that estimate.
+
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    checkers : sequence of SplitChecker, optional
+        Preconditions added to the product's own.
+    replace_defaults : bool, optional
+        Apply only `checkers`.
+    memory_budget : int, MemoryBudget or None, optional
+        Bytes the enumeration may gain.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> expander = Expander(satellite)
+    >>> len(expander([satellite.product]).owner), len(expander([0b00111]).owner)  # FPMAB, FPM
+    (2, 2)
     """
 
     def __init__(
@@ -152,7 +189,37 @@ def expand(
 
     `checkers` and `replace_defaults` as in `generate`. To expand many batches, build one
     `Expander` and call it.
+
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    nodes : numpy.ndarray or sequence of int
+        Part masks of the subassemblies to split.
+    checkers : sequence of SplitChecker, optional
+        Preconditions added to the product's own.
+    replace_defaults : bool, optional
+        Apply only `checkers`.
+
+    Returns
+    -------
+    Splits
+        One row per feasible split, grouped by node.
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> splits = expand(satellite, [satellite.product])
+    >>> len(splits.owner), [satellite.directions.names[d] for d in (0, 1)]
+    (2, ['+x', '-x'])
     """
+    check_type(assembly, Assembly, "assembly")
     return Expander(assembly, checkers, replace_defaults=replace_defaults)(nodes)
 
 

@@ -46,6 +46,23 @@ class Hyperarc:
     releasable attachments the split must undo first; `joints` the permanent attachments the
     operation makes when read as assembly (non-empty: it cannot be undone).
 
+    Parameters
+    ----------
+    index : int
+        The hyperarc's index in the graph.
+    parent, base, moving : int
+        Part masks of the split subassembly and its two sides.
+    directions : tuple of str
+        Directions along which `moving` leaves `base`.
+    releases : tuple of Attachment
+        Releasable attachments undone first.
+    joints : tuple of Attachment
+        Permanent attachments the operation makes (as assembly).
+    parent_node, base_node, moving_node : int
+        Their node indices.
+
+    Examples
+    --------
     >>> from hyperarc.andor import generate
     >>> from hyperarc.synthetic import chain
     >>> graph = generate(chain(3))
@@ -85,7 +102,34 @@ class Hyperarc:
 
 @dataclass(frozen=True, eq=False)
 class AndOrGraph:
-    """The AND/OR graph of an assembly: arrays of nodes and of hyperarcs (CSR by parent)."""
+    """The AND/OR graph of an assembly: arrays of nodes and of hyperarcs (CSR by parent).
+
+    Nodes are feasible subassemblies, sorted by decreasing size (node 0 is the whole product);
+    hyperarc ``a`` splits node ``arc_parent[a]`` into ``arc_base[a]`` and ``arc_moving[a]``
+    (seed section II). Build it with `hyperarc.generate`, never by hand.
+
+    Parameters
+    ----------
+    assembly : Assembly
+        The product the graph is of.
+    node_masks : numpy.ndarray
+        Part mask of each node (bit k = part k).
+    arc_parent, arc_base, arc_moving : numpy.ndarray
+        Node indices of each hyperarc's parent, base and moving subassembly.
+    arc_directions : numpy.ndarray
+        Bits of the directions along which the moving side leaves.
+    arc_offsets : numpy.ndarray
+        Node ``n``'s hyperarcs are ``arc_offsets[n]:arc_offsets[n + 1]``.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> graph.n_nodes, graph.n_hyperarcs, graph.node_name(0)
+    (11, 8, 'FPMAB')
+    >>> [graph.task_name(arc) for arc in graph.arcs_of(0)]
+    ['FPMB|A', 'FPMA|B']
+    """
 
     assembly: Assembly
     node_masks: np.ndarray  # uint64, one per node (rows of words past 64 parts); 0 = product

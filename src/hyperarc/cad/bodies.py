@@ -60,12 +60,42 @@ _MAX_PART_NAME = 100  # leaves room for a '#k' suffix under the name rule's 120
 
 
 class CadWarning(UserWarning):
-    """Something in a CAD file is doubtful but the import can go on (e.g. an open body)."""
+    """Something in a CAD file is doubtful but the import can go on (e.g. an open body).
+
+
+
+    Examples
+    --------
+    >>> import warnings
+    >>> issubclass(CadWarning, UserWarning)  # shown once per file; the import goes on
+    True
+    """
 
 
 @dataclass(frozen=True, eq=False)
 class Body:
-    """One part's triangle mesh in the assembled pose (file units; STEP reads as metres)."""
+    """One part's triangle mesh in the assembled pose (file units; STEP reads as metres).
+
+    Parameters
+    ----------
+    name : str
+        The part's name.
+    mesh : trimesh.Trimesh
+        Its triangles, in the assembled pose.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> from hyperarc.cad import read_bodies
+    >>> bodies = read_bodies(folder)
+    >>> [(body.name, len(body.mesh.faces)) for body in bodies]
+    [('base', 12), ('lid', 12)]
+    """
 
     name: str
     mesh: Any  # trimesh.Trimesh; typed loosely so that importing this module needs no trimesh
@@ -73,7 +103,32 @@ class Body:
 
 def is_cad_path(path: str | Path) -> bool:
     """Whether `path` names a CAD file, or a folder of mesh files with no blocking graphs
-    (`hyperarc.fileio.kinds.input_kind`)."""
+    (`hyperarc.fileio.kinds.input_kind`).
+
+    Parameters
+    ----------
+    path : str or Path
+        A file or folder.
+
+    Returns
+    -------
+    bool
+        Whether `hyperarc.load` reads it with the CAD importer.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> import hyperarc
+    >>> is_cad_path(folder), is_cad_path(folder / "lid.stl")
+    (True, True)
+    >>> is_cad_path(hyperarc.example("satellite.yaml"))
+    False
+    """
     return input_kind(path) == "cad"
 
 
@@ -146,6 +201,44 @@ def read_bodies(
     `deflection`, `timeout` and `memory_limit_mb` bound a STEP file's tessellation
     (`hyperarc.cad.step.convert_step`); `stages` hears "read" and "tessellate" start.
     Fewer than two bodies is an error: nothing to plan.
+
+    Parameters
+    ----------
+    path : str or Path
+        A CAD file, or a folder of mesh files.
+    split : {"auto", "none", "components"}, optional
+        How one mesh comes apart into parts.
+    deflection : float, optional
+        A STEP file's tessellation deflection (relative).
+    timeout : float, optional
+        Seconds a STEP conversion may take.
+    memory_limit_mb : int, optional
+        Memory a STEP conversion may use.
+    stages : callable, optional
+        Hears each stage start.
+
+    Returns
+    -------
+    tuple of Body
+        One body per part, named.
+
+    Raises
+    ------
+    InputError
+        The file cannot be read, or holds fewer than two bodies.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> from hyperarc.cad import read_bodies
+    >>> bodies = read_bodies(folder)
+    >>> [body.name for body in bodies]
+    ['base', 'lid']
     """
     path = Path(path)
     source = str(path)

@@ -161,6 +161,31 @@ class ImportOptions:
     counts every pair of parts as touching (APLAN's convention) in the native document;
     `deflection` is a STEP file's tessellation deflection, relative to each solid's
     size (`hyperarc.cad.step`).
+
+    Parameters
+    ----------
+    tolerance : float, optional
+        Contact tolerance, relative to the model's size.
+    directions : "auto", int or sequence of vectors, optional
+        The directions of motion: the axes and what the contacts suggest, a cube count (6, 14,
+        26), or vectors (lists or a numpy array).
+    split : {"auto", "none", "components"}, optional
+        How bodies come apart.
+    resolution : int, optional
+        Ray-grid lines across the model.
+    drop_small : float, optional
+        Leave out bodies smaller than this fraction of the model.
+    all_in_contact : bool, optional
+        Every pair of parts touches.
+    deflection : float, optional
+        STEP tessellation deflection (relative).
+
+    Examples
+    --------
+    >>> ImportOptions().directions, ImportOptions(directions=14).checked().directions
+    ('auto', 14)
+    >>> ImportOptions(directions=[[1, 1, 0]]).directions
+    ((1.0, 1.0, 0.0),)
     """
 
     tolerance: float = DEFAULT_TOLERANCE
@@ -248,6 +273,41 @@ class CadContact:
     clear (the sweep won); `coincident`: faces of the two lie on each other (a body twice);
     `clearance`: the measured gap of the pair's clearance fit (file units; 0: no fit, see
     `hyperarc.cad.contacts`), written as the contact's ``clearance`` key.
+
+    Parameters
+    ----------
+    first, second : str
+        The two parts' names.
+    free : tuple of str
+        Directions along which `first` can leave `second`.
+    samples : int
+        Surface samples the contact was found from.
+    area : float, optional
+        Its area.
+    depth : float, optional
+        How far the two overlap.
+    normals : tuple of tuple of float, optional
+        ``(x, y, z, area)`` rows of the contact's normal clusters.
+    swept : tuple of str, optional
+        Directions checked by sweeping.
+    coincident : bool, optional
+        The two surfaces coincide.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> from hyperarc.cad import read_bodies
+    >>> bodies = read_bodies(folder)
+    >>> from hyperarc.cad import ImportOptions, derive_model
+    >>> model = derive_model(bodies, ImportOptions())
+    >>> contact = model.contacts[0]
+    >>> contact.first, contact.second, contact.free  # the base leaves the lid downwards or sideways
+    ('base', 'lid', ('+x', '-x', '+y', '-y', '-z'))
     """
 
     first: str
@@ -273,6 +333,48 @@ class CadModel:
     `notes`: what reading the file warned of (`CadWarning` s of `read_bodies`, without the
     file's name: a solid count that differs from the part count, a split, a skipped mesh),
     kept so that a cached import says them again and the native file's header lists them.
+
+    Parameters
+    ----------
+    source : str
+        The file it came from.
+    parts : tuple of str
+        Part names.
+    directions : dict
+        Extra direction names -> vectors.
+    contacts : tuple of CadContact
+        Touching or overlapping pairs.
+    blocking : dict
+        Direction -> part -> the parts it hits moving along it.
+    options : ImportOptions
+        What it was derived with.
+    size, length : float
+        The model's diagonal and its file unit.
+    open_bodies, dropped, notes : tuple of str, optional
+        Bodies not watertight, left out, and what reading warned of.
+    rays : int, optional
+        Rays cast.
+    seconds : float, optional
+        Time the derivation took.
+    cached : bool, optional
+        Whether it came from the cache.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> from hyperarc.cad import read_bodies
+    >>> bodies = read_bodies(folder)
+    >>> from hyperarc.cad import ImportOptions, derive_model
+    >>> model = derive_model(bodies, ImportOptions())
+    >>> model.parts, model.blocking["+z"]  # lifting the base, it hits the lid
+    (('base', 'lid'), {'base': ['lid']})
+    >>> model.assembly().n_parts
+    2
     """
 
     source: str
@@ -413,6 +515,39 @@ def derive_model(
     `progress(done, total)` counts the steps: the contacts, local freedom, then one sweep
     per pair of opposite directions. `stages(name)` is told each stage as it starts
     ("contacts", "local freedom", "blocking") and returns that stage's own step callback.
+
+    Parameters
+    ----------
+    bodies : sequence of Body
+        The parts' meshes.
+    options : ImportOptions
+        Tolerance, directions, ray grid.
+    source : str, optional
+        The file's name, for the model and messages.
+    progress : callable, optional
+        Hears the blocking computation's steps.
+    stages : callable, optional
+        Hears each stage start.
+
+    Returns
+    -------
+    CadModel
+        Contacts with their free directions, and the global blocking.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> from hyperarc.cad import read_bodies
+    >>> bodies = read_bodies(folder)
+    >>> from hyperarc.cad import ImportOptions, derive_model
+    >>> model = derive_model(bodies, ImportOptions())
+    >>> [(c.first, c.second) for c in model.contacts]
+    [('base', 'lid')]
     """
     start = time.perf_counter()
     options = options.checked()

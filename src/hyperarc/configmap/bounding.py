@@ -34,7 +34,21 @@ TWO_PI = 2.0 * math.pi
 
 @runtime_checkable
 class BoundingSet(Protocol):
-    """What the configuration-map code needs of a set of configurations."""
+    """What the configuration-map code needs of a set of configurations.
+
+    Methods
+    -------
+    is_empty(), contains(point)
+        Emptiness and membership.
+    union(other), intersection(other), intersects(other)
+        Set algebra with a set of the same kind.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import CircleSet, IntervalSet
+    >>> isinstance(IntervalSet.of((0, 1)), BoundingSet), isinstance(CircleSet.full(), BoundingSet)
+    (True, True)
+    """
 
     def is_empty(self) -> bool: ...
 
@@ -63,7 +77,20 @@ def _merge(pairs: Iterable[tuple[float, float]]) -> tuple[tuple[float, float], .
 
 @dataclass(frozen=True)
 class IntervalSet:
-    """A finite union of closed intervals ``[lo, hi]`` on the real line."""
+    """A finite union of closed intervals ``[lo, hi]`` on the real line.
+
+    Parameters
+    ----------
+    intervals : tuple of (float, float), optional
+        Sorted, disjoint closed intervals (`of` builds them from any pairs).
+
+    Examples
+    --------
+    >>> IntervalSet.of((0, 1), (2, 3)).union(IntervalSet.of((1, 2)))
+    IntervalSet(intervals=((0.0, 3.0),))
+    >>> IntervalSet.of((0, 1), (2, 3)).measure()
+    2.0
+    """
 
     intervals: tuple[tuple[float, float], ...] = ()
 
@@ -176,6 +203,20 @@ class CircleSet:
     ``pieces`` is the set as an `IntervalSet` inside ``[0, period]``; build with `from_arcs`.
     The full circle is ``[0, period]``. ``period`` defaults to ``2*pi``; a part with k-fold
     symmetry uses ``2*pi/k`` so that orientations that look the same are one point.
+
+    Parameters
+    ----------
+    pieces : IntervalSet, optional
+        The set inside ``[0, period]``.
+    period : float, optional
+        The circle's length (``2*pi``, or a part's symmetry period).
+
+    Examples
+    --------
+    >>> import math
+    >>> near_zero = CircleSet.from_arcs([(-0.5, 0.5)])  # wraps round 0
+    >>> near_zero.contains(0.1), near_zero.contains(2 * math.pi - 0.1), near_zero.contains(math.pi)
+    (True, True, False)
     """
 
     pieces: IntervalSet = IntervalSet()
@@ -379,7 +420,18 @@ class CircleSet:
 
 @dataclass(frozen=True)
 class Box:
-    """An axis-aligned closed box: one ``(lo, hi)`` per dimension."""
+    """An axis-aligned closed box: one ``(lo, hi)`` per dimension.
+
+    Parameters
+    ----------
+    bounds : tuple of (float, float)
+        ``(lo, hi)`` per dimension.
+
+    Examples
+    --------
+    >>> Box(((0, 1), (0, 2))).bounds
+    ((0.0, 1.0), (0.0, 2.0))
+    """
 
     bounds: tuple[tuple[float, float], ...]
 
@@ -424,7 +476,21 @@ class Box:
 
 @dataclass(frozen=True)
 class BoxSet:
-    """A joint bounding set ``B(v1, ..., vn)``: a finite union of boxes over named variables."""
+    """A joint bounding set ``B(v1, ..., vn)``: a finite union of boxes over named variables.
+
+    Parameters
+    ----------
+    names : tuple of str
+        The variables, in the boxes' order.
+    boxes : tuple of Box, optional
+        The union's boxes.
+
+    Examples
+    --------
+    >>> region = BoxSet(("x", "y"), (Box(((0, 1), (0, 2))),))
+    >>> region.contains((0.5, 1.0)), region.contains((2.0, 1.0))
+    (True, False)
+    """
 
     names: tuple[str, ...]
     boxes: tuple[Box, ...] = ()

@@ -32,7 +32,24 @@ GridSet = IntervalSet | CircleSet
 
 @dataclass(frozen=True)
 class Grid:
-    """Equal half-open cells over ``[low, high)``; periodic when the variable is an angle."""
+    """Equal half-open cells over ``[low, high)``; periodic when the variable is an angle.
+
+    Parameters
+    ----------
+    low, high : float
+        The variable's range.
+    cells : int
+        Number of cells.
+    periodic : bool, optional
+        Whether the variable is an angle.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet
+    >>> cells = Grid(0, 4, 4)
+    >>> cells.edges().tolist(), cells.mask_of(IntervalSet.of((0.5, 1.5))).tolist()
+    ([0.0, 1.0, 2.0, 3.0, 4.0], [True, True, False, False])
+    """
 
     low: float
     high: float
@@ -127,7 +144,24 @@ def _runs(mask: np.ndarray, periodic: bool) -> list[tuple[int, int]]:
 
 @dataclass(frozen=True, eq=False)
 class GridMap:
-    """A configuration map on cells: ``relation[i, j]`` = input cell i can reach output cell j."""
+    """A configuration map on cells: ``relation[i, j]`` = input cell i can reach output cell j.
+
+    Parameters
+    ----------
+    inputs, outputs : Grid
+        The cells of the input and output variable.
+    relation : numpy.ndarray
+        ``relation[i, j]``: input cell i can reach output cell j.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import Grid, GridMap, IntervalSet
+    >>> cells = Grid(0, 4, 4)
+    >>> ends = lambda lo, hi: IntervalSet.of((0, 1) if hi <= 2 else (3, 4))  # tilt the cell
+    >>> tilt = GridMap.from_function(cells, cells, ends)
+    >>> tilt.relation.astype(int).tolist()
+    [[1, 1, 0, 0], [1, 1, 0, 0], [0, 0, 0, 1], [0, 0, 0, 1]]
+    """
 
     inputs: Grid
     outputs: Grid
@@ -186,7 +220,27 @@ class GridMap:
 
 
 def compose(first: GridMap, second: GridMap) -> GridMap:
-    """The product ``first`` then ``second``: ``U_alpha {M2(alpha, .) ∩ M1(., alpha)}`` (seed V)."""
+    """The product ``first`` then ``second``: ``U_alpha {M2(alpha, .) ∩ M1(., alpha)}`` (seed V).
+
+    Parameters
+    ----------
+    first, second : GridMap
+        The maps, in the order the operations are done (same middle grid).
+
+    Returns
+    -------
+    GridMap
+        The map of doing both.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import Grid, GridMap, IntervalSet
+    >>> cells = Grid(0, 4, 4)
+    >>> ends = lambda lo, hi: IntervalSet.of((0, 1) if hi <= 2 else (3, 4))  # tilt the cell
+    >>> tilt = GridMap.from_function(cells, cells, ends)
+    >>> compose(tilt, tilt) == tilt  # tilting twice is tilting once
+    True
+    """
     if first.outputs != second.inputs:
         raise ValueError("the first map's output grid must be the second map's input grid")
     # A boolean matrix product: (i, j) is set when some middle cell alpha links them.

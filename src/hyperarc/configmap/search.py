@@ -66,6 +66,29 @@ class CodeSetState(Generic[SetT, CodeT]):
     and belongs to the state's identity: a fence feeder's fences alternate sides, so its states
     carry the last fence's side. Most searches leave it ``None``. The type parameters are the
     set's type and the codes' type (``CodeSetState[CircleSet, str]`` for the feeder).
+
+    Parameters
+    ----------
+    set : BoundingSet
+        Every configuration the system may be in.
+    codes : frozenset, optional
+        The bands of the last map that `set` meets.
+    context : hashable, optional
+        What else the next operation depends on (a feeder's last fence side).
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> from hyperarc.configmap import MapOperation
+    >>> MapOperation("tilt", tilt).apply(CodeSetState(I((0, 4)))).codes == {"L", "R"}
+    True
     """
 
     set: SetT
@@ -87,6 +110,29 @@ class MapOperation:
     By default the successor set is the union of the reached output bands (the seed's code-set
     rule). With ``exact_sets=True`` it is ``map.image(state.set)`` instead — tighter, for maps
     whose image is cheap (a fence map's is).
+
+    Parameters
+    ----------
+    label : hashable
+        The operation's name in plans.
+    map : SymbolicMap or FenceMap
+        Its configuration map.
+    exact_sets : bool, optional
+        Successor set = the map's exact image (default: the union of the output bands met).
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> after = MapOperation("tilt", tilt).apply(CodeSetState(I((0, 4))))
+    >>> after.set
+    IntervalSet(intervals=((0.0, 1.0), (3.0, 4.0)))
     """
 
     label: Hashable
@@ -106,7 +152,26 @@ class MapOperation:
 
 
 def set_key(s: BoundingSet, digits: int = 9) -> Hashable:
-    """A hashable identity for a bounding set with its ends rounded (floating-point noise)."""
+    """A hashable identity for a bounding set with its ends rounded (floating-point noise).
+
+    Parameters
+    ----------
+    s : BoundingSet
+        A set.
+    digits : int, optional
+        Decimals its ends are rounded to.
+
+    Returns
+    -------
+    hashable
+        Equal for sets equal up to rounding.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet
+    >>> set_key(IntervalSet.of((0, 1 / 3))) == set_key(IntervalSet.of((0, 0.3333333333)))
+    True
+    """
     if isinstance(s, CircleSet):
         return (
             "circle",
@@ -120,7 +185,43 @@ def set_key(s: BoundingSet, digits: int = 9) -> Hashable:
 
 @dataclass(frozen=True)
 class SearchNode(Generic[S, Op]):
-    """One node of the explored tree."""
+    """One node of the explored tree.
+
+    Parameters
+    ----------
+    index : int
+        Its place in `SearchResult.nodes`.
+    parent : int or None
+        The parent's index.
+    operation : object or None
+        The operation that led here.
+    state : object
+        The state reached.
+    depth : int
+        Operations from the start.
+    status : str
+        ``expanded``, ``goal``, ``pruned``, ...
+    alternatives : tuple, optional
+        Operations grouped with `operation` (same effect).
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> from hyperarc.configmap import CodeSetState, MapOperation, breadth_first_plan, set_key
+    >>> operations = [MapOperation("tilt", tilt), MapOperation("sweep", sweep)]
+    >>> start = CodeSetState(I((0, 4)))  # anywhere on the tray
+    >>> found = breadth_first_plan(start, operations, goal=lambda s: len(s.codes) == 1,
+    ...                            key=lambda s: set_key(s.set))
+    >>> found.goal.depth, found.goal.status, found.goal.state.codes
+    (2, 'goal', frozenset({'R'}))
+    """
 
     index: int
     parent: int | None
@@ -134,7 +235,39 @@ class SearchNode(Generic[S, Op]):
 
 @dataclass(frozen=True)
 class SearchResult(Generic[S, Op]):
-    """The shortest plan found (or ``None``) and the tree explored to find it."""
+    """The shortest plan found (or ``None``) and the tree explored to find it.
+
+    Parameters
+    ----------
+    plan : tuple or None
+        The operations of the shortest plan.
+    goal : SearchNode or None
+        Its last node.
+    nodes : tuple of SearchNode
+        The tree explored.
+    reason : str
+        Why the search stopped.
+    expanded : int
+        Nodes expanded.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> from hyperarc.configmap import CodeSetState, MapOperation, breadth_first_plan, set_key
+    >>> operations = [MapOperation("tilt", tilt), MapOperation("sweep", sweep)]
+    >>> start = CodeSetState(I((0, 4)))  # anywhere on the tray
+    >>> found = breadth_first_plan(start, operations, goal=lambda s: len(s.codes) == 1,
+    ...                            key=lambda s: set_key(s.set))
+    >>> found.reason, found.expanded, len(found.nodes)
+    ('goal', 2, 5)
+    """
 
     plan: tuple[Op, ...] | None
     goal: SearchNode[S, Op] | None
@@ -182,6 +315,52 @@ def breadth_first_plan(
     ``"start is a goal"``, ``"exhausted"`` (every reachable state was seen: no plan of any
     length), ``"depth limit"``. ``progress(expanded, None)`` is called as each node is
     expanded (the total is not known in advance).
+
+    Parameters
+    ----------
+    start : object
+        The initial state.
+    operations : sequence or callable
+        The operations, or ``operations(state, depth)``.
+    apply : callable, optional
+        ``apply(operation, state) -> state or None`` (default: ``operation.apply(state)``).
+    goal : callable, optional
+        Whether a state is a goal.
+    key : callable, optional
+        A state's identity for pruning repeats.
+    group : callable, optional
+        Operations with the same group key are tried once.
+    max_depth : int, optional
+        Longest plan.
+    max_nodes : int, optional
+        Largest tree.
+    record_pruned : bool, optional
+        Keep pruned nodes in the tree.
+    progress : callable, optional
+        ``progress(expanded, None)`` as each node is expanded.
+
+    Returns
+    -------
+    SearchResult
+        The shortest plan (or None) and the tree explored.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> from hyperarc.configmap import CodeSetState, MapOperation, breadth_first_plan, set_key
+    >>> operations = [MapOperation("tilt", tilt), MapOperation("sweep", sweep)]
+    >>> start = CodeSetState(I((0, 4)))  # anywhere on the tray
+    >>> found = breadth_first_plan(start, operations, goal=lambda s: len(s.codes) == 1,
+    ...                            key=lambda s: set_key(s.set))
+    >>> [operation.label for operation in found.plan]  # one sweep leaves the middle: tilt first
+    ['tilt', 'sweep']
     """
     apply_op: Callable[[Op, S], S | None] = apply or (lambda op, s: op.apply(s))  # type: ignore[attr-defined]
     key_of: Callable[[S], Hashable] = key or (lambda s: s)

@@ -47,7 +47,21 @@ Label = Hashable
 
 @dataclass(frozen=True)
 class Band:
-    """A labelled bounding set."""
+    """A labelled bounding set.
+
+    Parameters
+    ----------
+    label : hashable
+        The band's name (a code).
+    set : BoundingSet
+        Its configurations.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet
+    >>> Band("L", IntervalSet.of((0, 1))).set
+    IntervalSet(intervals=((0.0, 1.0),))
+    """
 
     label: Label
     set: BoundingSet
@@ -60,7 +74,32 @@ def _union_all(sets: Iterable[BoundingSet], like: BoundingSet) -> BoundingSet:
 
 @dataclass(frozen=True)
 class SymbolicMap:
-    """A union of rectangles ``A_i x B_j`` over labelled bands (see the module docstring)."""
+    """A union of rectangles ``A_i x B_j`` over labelled bands (see the module docstring).
+
+    Parameters
+    ----------
+    inputs : tuple of Band
+        Labelled input bands ``A_i``.
+    outputs : tuple of Band
+        Labelled output bands ``B_j``.
+    pairs : frozenset of (label, label)
+        The ``(i, j)`` for which the map holds on ``A_i x B_j``.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> sorted(tilt.code_image(I((1, 3)))), tilt.image(I((1, 3)))  # from the middle: either end
+    (['L', 'R'], IntervalSet(intervals=((0.0, 1.0), (3.0, 4.0))))
+    >>> tilt.holds(0.5, 0.5), tilt.holds(0.5, 3.5)
+    (True, False)
+    """
 
     inputs: tuple[Band, ...]
     outputs: tuple[Band, ...]
@@ -168,7 +207,31 @@ def _difference(a: BoundingSet, b: BoundingSet) -> BoundingSet:
 
 
 def product(first: SymbolicMap, second: SymbolicMap) -> SymbolicMap:
-    """The exact product of two symbolic maps (``first`` then ``second``)."""
+    """The exact product of two symbolic maps (``first`` then ``second``).
+
+    Parameters
+    ----------
+    first, second : SymbolicMap
+        The maps, in the order the operations are done.
+
+    Returns
+    -------
+    SymbolicMap
+        The map of doing both.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> sorted(product(tilt, sweep).pairs)  # after tilting and sweeping, both ends are right
+    [('L', 'R'), ('R', 'R')]
+    """
     links = {
         (k, m)
         for k in {j for _, j in first.pairs}
@@ -180,7 +243,31 @@ def product(first: SymbolicMap, second: SymbolicMap) -> SymbolicMap:
 
 
 def code_sets(first: SymbolicMap, second: SymbolicMap) -> dict[Label, frozenset[Label]]:
-    """The seed's ``2C_j = {k | 2A_j ∩ 1B_k != {}}`` for rectangular maps."""
+    """The seed's ``2C_j = {k | 2A_j ∩ 1B_k != {}}`` for rectangular maps.
+
+    Parameters
+    ----------
+    first, second : SymbolicMap
+        Rectangular maps, in the order the operations are done.
+
+    Returns
+    -------
+    dict
+        Per output band of `second`, the output bands of `first` that lead into it.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> {band: sorted(codes) for band, codes in code_sets(tilt, sweep).items()}
+    {'R': ['L', 'R'], 'M': []}
+    """
     return {
         band.label: frozenset(k.label for k in first.outputs if band.set.intersects(k.set))
         for band in second.inputs
@@ -188,7 +275,32 @@ def code_sets(first: SymbolicMap, second: SymbolicMap) -> dict[Label, frozenset[
 
 
 def rectangular_product(first: SymbolicMap, second: SymbolicMap) -> SymbolicMap:
-    """The seed's product of rectangular maps: ``U_j 2B_j x {U_{k in 2C_j} 1A_k}``."""
+    """The seed's product of rectangular maps: ``U_j 2B_j x {U_{k in 2C_j} 1A_k}``.
+
+    Parameters
+    ----------
+    first, second : SymbolicMap
+        Rectangular maps, in the order the operations are done.
+
+    Returns
+    -------
+    SymbolicMap
+        The product, rectangular.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import IntervalSet, SymbolicMap
+    >>> I = IntervalSet.of
+    >>> # positions on a tray [0, 4]: tilting sends [0, 2] to the left end, [2, 4] to the right;
+    >>> # a sweep sends both ends right and leaves the middle in the middle
+    >>> tilt = SymbolicMap.from_rectangles(
+    ...     [("L", I((0, 2)), I((0, 1))), ("R", I((2, 4)), I((3, 4)))])
+    >>> sweep = SymbolicMap.from_rectangles(
+    ...     [("R", I((0, 1), (3, 4)), I((3, 4))), ("M", I((1.2, 2.8)), I((1.5, 2.5)))])
+    >>> both = rectangular_product(tilt, sweep)
+    >>> sorted(both.pairs), both.input_band("R")
+    ([('R', 'R')], IntervalSet(intervals=((0.0, 4.0),)))
+    """
     m1 = first if first.is_rectangular() else first.rectangular()
     m2 = second if second.is_rectangular() else second.rectangular()
     if not m1.inputs or not m2.inputs:
@@ -213,6 +325,30 @@ def rectangularise(
     labelled ``B0, B1, ...`` in order (or by ``output_names[index]``). Input bands: maximal runs of
     input cells that reach the same set of output bands, labelled ``A0, A1, ...``. Every pair of
     the grid map lies in some rectangle, so the result contains it.
+
+    Parameters
+    ----------
+    grid_map : GridMap
+        A discretised map.
+    cuts : iterable of float, optional
+        Output values where bands must split.
+    output_names : mapping of int to label, optional
+        Names for the output bands (default ``B0``, ``B1``, ...).
+
+    Returns
+    -------
+    SymbolicMap
+        Labelled bands containing the grid map.
+
+    Examples
+    --------
+    >>> from hyperarc.configmap import Grid, GridMap, IntervalSet
+    >>> cells = Grid(0, 4, 4)
+    >>> ends = lambda lo, hi: IntervalSet.of((0, 1) if hi <= 2 else (3, 4))  # tilt the cell
+    >>> tilt = GridMap.from_function(cells, cells, ends)
+    >>> bands = rectangularise(tilt)
+    >>> [(b.label, b.set) for b in bands.outputs]
+    [('B0', IntervalSet(intervals=((0.0, 2.0),))), ('B1', IntervalSet(intervals=((3.0, 4.0),)))]
     """
     rel = grid_map.relation
     out_grid, in_grid = grid_map.outputs, grid_map.inputs

@@ -42,6 +42,26 @@ class SplitBatch:
     beyond). `connected_through` names neighbour graphs through which the producer already
     knows both sides of every split to be connected (the generator tracks them exactly), so a
     stability checker need not test them again.
+
+    Parameters
+    ----------
+    parent, base, moving : numpy.ndarray
+        Masks of the splits (``parent = base | moving``).
+    directions : numpy.ndarray
+        Direction bits that work so far.
+    connected_through : tuple of tuple of int, optional
+        Neighbour graphs both sides are known to be connected through.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> import numpy as np
+    >>> from hyperarc.feasibility import SplitBatch
+    >>> # connector A (mask 8) leaving the rest (23), tried along all six axes
+    >>> batch = SplitBatch(*(np.array([m], np.uint64) for m in (31, 23, 8, 63)))
+    >>> len(batch), int(batch.directions[0])
+    (1, 63)
     """
 
     parent: np.ndarray
@@ -61,6 +81,21 @@ class Pruning:
     `connected_through`: graphs (per part, the mask of its neighbours) through each of which
     both sides of a split must be connected. `never_cut`: masks of part groups that no split may
     separate. A checker that offers a `Pruning` must reject every split violating it.
+
+    Parameters
+    ----------
+    connected_through : tuple of tuple of int, optional
+        Neighbour graphs (per part, a mask) both sides must be connected through.
+    never_cut : tuple of int, optional
+        Part masks no split may separate.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> from hyperarc.feasibility import combined_pruning
+    >>> combined_pruning(satellite, hyperarc.default_checkers(satellite))
+    Pruning(connected_through=((2, 5, 26, 4, 4),), never_cut=())
     """
 
     connected_through: tuple[tuple[int, ...], ...] = ()
@@ -74,6 +109,30 @@ class SplitChecker(Protocol):
     A checker has a `name` and `admit`, which returns per split of a batch the direction
     bits it still accepts (a subset of ``batch.directions``; 0 rejects the split). It may
     also offer necessary conditions the enumeration applies early: see `PruningChecker`.
+
+    Attributes
+    ----------
+    name : str
+        The checker's name in explanations (``hyperarc explain``).
+
+    Methods
+    -------
+    admit(assembly, batch)
+        Per split of the `SplitBatch`, the direction bits it still accepts.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> import numpy as np
+    >>> from hyperarc.feasibility import SplitBatch
+    >>> # connector A (mask 8) leaving the rest (23), tried along all six axes
+    >>> batch = SplitBatch(*(np.array([m], np.uint64) for m in (31, 23, 8, 63)))
+    >>> from hyperarc.feasibility import AttachmentCheck, RelationalSeparability
+    >>> isinstance(AttachmentCheck(), SplitChecker)
+    True
+    >>> RelationalSeparability().admit(satellite, batch)  # A unplugs along +x only
+    array([1]...)
     """
 
     @property
@@ -92,6 +151,19 @@ class PruningChecker(SplitChecker, Protocol):
 
     The generator then never builds the splits that violate them; `admit` must still reject
     every such split, so a pruning is a speed-up and never changes the graph.
+
+    Methods
+    -------
+    pruning(assembly)
+        The `Pruning` conditions the checker guarantees.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> from hyperarc.feasibility import StabilityCheck
+    >>> StabilityCheck().pruning(satellite).connected_through  # the liaison graph's neighbours
+    ((2, 5, 26, 4, 4),)
     """
 
     def pruning(self, assembly: Assembly) -> Pruning:
@@ -109,6 +181,24 @@ class AttachmentCheck:
     kept and marked (`AndOrGraph.arc_permanent`); disassembly and repair refuse to use them.
     With `cut_permanent` false the check rejects them, leaving only operations that can be
     undone (the graph of a product that is only ever taken apart).
+
+    Parameters
+    ----------
+    cut_permanent : bool, optional
+        Keep (and mark) splits that separate a permanent joint; false rejects them.
+    name : str, optional
+        The checker's name.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> import numpy as np
+    >>> from hyperarc.feasibility import SplitBatch
+    >>> # connector A (mask 8) leaving the rest (23), tried along all six axes
+    >>> batch = SplitBatch(*(np.array([m], np.uint64) for m in (31, 23, 8, 63)))
+    >>> AttachmentCheck().admit(satellite, batch)  # lock A is releasable
+    array([63]...)
     """
 
     cut_permanent: bool = True
@@ -133,6 +223,23 @@ class StabilityCheck:
     Modes: ``contacts`` — connected through the liaison graph (the default); ``attachments``
     — connected through attachments (stricter: held together without fixtures); ``none``.
     Subassemblies listed in ``unstable`` are rejected in every mode.
+
+    Parameters
+    ----------
+    mode : {"contacts", "attachments", "none"}, optional
+        What holds a subassembly together.
+    unstable : frozenset of int, optional
+        Part masks always rejected.
+    name : str, optional
+        The checker's name.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> import hyperarc
+    >>> hyperarc.generate(satellite, [StabilityCheck("attachments")]).n_hyperarcs
+    8
     """
 
     mode: StabilityMode = "contacts"
@@ -187,6 +294,26 @@ class RelationalSeparability:
     `moving` leaves `base` along d when no part of `moving` hits a part of `base` along d.
     The generator enumerates exactly these splits; as a checker it re-tests a batch, which
     lets it serve with candidate sources other than the generator's own.
+
+    Parameters
+    ----------
+    local : bool, optional
+        Test the contacts' local freedom.
+    global_ : bool, optional
+        Test the declared blocking (translation to infinity).
+    name : str, optional
+        The checker's name.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> import numpy as np
+    >>> from hyperarc.feasibility import SplitBatch
+    >>> # connector A (mask 8) leaving the rest (23), tried along all six axes
+    >>> batch = SplitBatch(*(np.array([m], np.uint64) for m in (31, 23, 8, 63)))
+    >>> RelationalSeparability().admit(satellite, batch)
+    array([1]...)
     """
 
     local: bool = True
@@ -216,6 +343,22 @@ class PredicateChecker:
     `base` and `moving` are frozen sets of part names and `direction` a direction name; the
     split stays feasible along the directions for which `f` returns true. Slow (one Python call
     per split and direction) but the simplest way to plug in outside knowledge.
+
+    Parameters
+    ----------
+    function : callable
+        ``function(assembly, base, moving, direction) -> bool``.
+    name : str, optional
+        The checker's name in explanations.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> no_lifting = PredicateChecker(lambda assembly, base, moving, direction: direction != "+z")
+    >>> graph = hyperarc.generate(satellite, [no_lifting])
+    >>> graph.n_hyperarcs, hyperarc.count_solution_trees(graph)  # the panel and box lift off
+    (4, 0)
     """
 
     function: Callable[[Assembly, frozenset[str], frozenset[str], str], bool]
@@ -238,7 +381,25 @@ class PredicateChecker:
 
 @dataclass(frozen=True)
 class CheckerChain:
-    """The checkers applied after separability, in the seed's order."""
+    """The checkers applied after separability, in the seed's order.
+
+    Parameters
+    ----------
+    checkers : tuple of SplitChecker, optional
+        Applied in order; a split's directions are what all of them accept.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> import numpy as np
+    >>> from hyperarc.feasibility import SplitBatch
+    >>> # connector A (mask 8) leaving the rest (23), tried along all six axes
+    >>> batch = SplitBatch(*(np.array([m], np.uint64) for m in (31, 23, 8, 63)))
+    >>> chain = CheckerChain(hyperarc.default_checkers(satellite))
+    >>> chain.admit(satellite, batch)
+    array([63]...)
+    """
 
     checkers: tuple[SplitChecker, ...] = field(default_factory=tuple)
 
@@ -276,7 +437,27 @@ class CheckerChain:
 
 
 def combined_pruning(assembly: Assembly, checkers: Sequence[SplitChecker]) -> Pruning:
-    """The union of the pruning conditions that `checkers` offer."""
+    """The union of the pruning conditions that `checkers` offer.
+
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    checkers : sequence of SplitChecker
+        The checkers of a generation.
+
+    Returns
+    -------
+    Pruning
+        Every condition the pruning checkers among them offer.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> combined_pruning(satellite, hyperarc.default_checkers(satellite)).never_cut
+    ()
+    """
     graphs: list[tuple[int, ...]] = []
     never_cut: list[int] = []
     for checker in checkers:

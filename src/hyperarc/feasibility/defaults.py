@@ -68,6 +68,22 @@ def resolve_checkers(
     rules the assembly asks for), so a user predicate narrows the usual graph; with
     `replace_defaults` they are the only ones (an empty list leaves separability alone).
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    checkers : sequence of SplitChecker, optional
+        The caller's checkers.
+    replace_defaults : bool, optional
+        Use only `checkers`.
+
+    Returns
+    -------
+    tuple of SplitChecker
+        The checkers in the order they are applied.
+
+    Examples
+    --------
     >>> from hyperarc.synthetic import chain
     >>> from hyperarc.feasibility.checkers import PredicateChecker
     >>> always = PredicateChecker(lambda assembly, base, moving, direction: True)

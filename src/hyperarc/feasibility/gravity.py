@@ -92,6 +92,27 @@ class GravityCheck:
     The assembly's `gravity` direction is the one parts fall along; subassemblies listed in
     `unstable` are rejected too. It offers a pruning: a subassembly that stands is connected
     through contacts and attachments together.
+
+    Parameters
+    ----------
+    unstable : frozenset of int, optional
+        Part masks always rejected.
+    name : str, optional
+        The checker's name.
+    mode : str, optional
+        The stability mode it serves (``gravity``).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.readwrite import assembly_from_document
+    >>> lying = ["+z", "+x", "-x", "+y", "-y"]  # free except along gravity
+    >>> tower = assembly_from_document({"parts": ["base", "block"], "stability": "gravity",
+    ...     "gravity": "-z", "contacts": [{"parts": ["block", "base"], "free": lying}]})
+    >>> [c.name for c in hyperarc.default_checkers(tower)]
+    ['attachments', 'stability']
+    >>> isinstance(hyperarc.default_checkers(tower)[1], GravityCheck)
+    True
     """
 
     unstable: frozenset[int] = frozenset()
@@ -150,6 +171,20 @@ class GravityCheck:
 def stands(assembly: Assembly, mask: int) -> bool:
     """Whether the subassembly `mask` stands under the assembly's gravity (`GravityCheck`).
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product, with its ``gravity`` direction.
+    mask : int
+        The subassembly's part mask.
+
+    Returns
+    -------
+    bool
+        Whether every part rests, directly or through others, on the lowest ones.
+
+    Examples
+    --------
     >>> from hyperarc.readwrite import assembly_from_document
     >>> lying = ["+z", "+x", "-x", "+y", "-y"]  # free except along gravity
     >>> doc = {"parts": ["plate", "box", "nut_1", "nut_2"], "stability": "gravity",

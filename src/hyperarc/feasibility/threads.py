@@ -58,7 +58,22 @@ def _allowed(
 
 @dataclass(frozen=True)
 class ThreadCheck:
-    """Splits releasing a threaded attachment are unscrews (module docstring)."""
+    """Splits releasing a threaded attachment are unscrews (module docstring).
+
+    Parameters
+    ----------
+    name : str, optional
+        The checker's name.
+
+    Examples
+    --------
+    >>> from hyperarc.readwrite import assembly_from_document
+    >>> bolted = assembly_from_document({"parts": ["bolt", "nut"], "contacts": [["nut", "bolt"]],
+    ...     "attachments": [{"parts": ["nut", "bolt"], "kind": "thread", "axis": "-z"}]})
+    >>> import hyperarc
+    >>> [c.name for c in hyperarc.default_checkers(bolted)]
+    ['attachments', 'stability', 'threads']
+    """
 
     name: str = "threads"
 

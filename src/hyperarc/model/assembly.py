@@ -48,6 +48,25 @@ class Contact:
     every other direction `first` is blocked by `second` (a local constraint).
     `clearance`, when given, is the gap of the fit (file units, > 0): how far the mating may
     be off and still go in (the positional-entropy cost, `hyperarc.plans.costs`).
+
+    Parameters
+    ----------
+    first, second : int
+        Indices of the two parts.
+    free : frozenset of int, optional
+        Indices of the directions along which `first` can leave `second` (None: unknown).
+    clearance : float, optional
+        The fit's gap (file units, > 0).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> contact = satellite.contacts[0]  # the panel lifts off the frame
+    >>> satellite.parts[contact.first], satellite.parts[contact.second]
+    ('P', 'F')
+    >>> [satellite.directions.names[d] for d in contact.free]
+    ['+z']
     """
 
     first: int
@@ -79,6 +98,27 @@ class Attachment:
     ``parts[1]`` (a nut on its bolt); `axis`, when known, is the index of the direction along
     which ``parts[0]`` leaves ``parts[1]`` by unscrewing. Releasing it is an unscrew
     operation (`hyperarc.feasibility.ThreadCheck`).
+
+    Parameters
+    ----------
+    parts : tuple of int
+        Indices of the parts it joins.
+    kind : str, optional
+        ``bolt``, ``screw``, ``glue``, ``weld``, ``thread``, ...
+    releasable : bool, optional
+        Whether disassembly may undo it (glue and welds may not).
+    name : str, optional
+        Its name in plans and reports.
+    axis : int, optional
+        For a thread: the direction along which ``parts[0]`` unscrews.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> bolts = satellite.attachments[0]
+    >>> bolts.name, [satellite.parts[p] for p in bolts.parts], bolts.releasable
+    ('panel bolts', ['P', 'F'], True)
     """
 
     parts: tuple[int, ...]
@@ -124,6 +164,20 @@ class PartGroup:
 
     A group is declared (``groups:`` in the file, ``--group`` on import) or found by the
     import (parts trapped inside others); `reason` says which, for the outputs.
+
+    Parameters
+    ----------
+    name : str
+        The group's part name in the plans.
+    members : tuple of str
+        The parts of the file it stands for.
+    reason : str, optional
+        ``declared`` or why the import grouped them.
+
+    Examples
+    --------
+    >>> PartGroup("connectors", ("A", "B")).reason
+    'declared'
     """
 
     name: str
@@ -140,7 +194,23 @@ class PartGroup:
 
 
 def mask_of(indices: Iterable[int]) -> int:
-    """Bitmask of part indices."""
+    """Bitmask of part indices.
+
+    Parameters
+    ----------
+    indices : iterable of int
+        Part indices.
+
+    Returns
+    -------
+    int
+        The mask with those bits set.
+
+    Examples
+    --------
+    >>> mask_of([0, 2])
+    5
+    """
     m = 0
     for i in indices:
         m |= 1 << i
@@ -148,7 +218,23 @@ def mask_of(indices: Iterable[int]) -> int:
 
 
 def bits(mask: int) -> Iterator[int]:
-    """Indices of the set bits of `mask`, lowest first."""
+    """Indices of the set bits of `mask`, lowest first.
+
+    Parameters
+    ----------
+    mask : int
+        A part mask.
+
+    Returns
+    -------
+    Iterator[int]
+        The part indices in it.
+
+    Examples
+    --------
+    >>> list(bits(0b10110))
+    [1, 2, 4]
+    """
     while mask:
         low = mask & -mask
         yield low.bit_length() - 1
@@ -156,6 +242,23 @@ def bits(mask: int) -> Iterator[int]:
 
 
 def popcount(mask: int) -> int:
+    """The number of set bits of `mask`.
+
+    Parameters
+    ----------
+    mask : int
+        A part mask.
+
+    Returns
+    -------
+    int
+        How many parts it holds.
+
+    Examples
+    --------
+    >>> popcount(0b10110)
+    3
+    """
     return mask.bit_count()
 
 
@@ -213,6 +316,43 @@ class Assembly:
     for any input kind), or build one from a parsed document with
     `hyperarc.readwrite.assembly_file.assembly_from_document`; this constructor takes
     already-resolved part indices.
+
+    Parameters
+    ----------
+    parts : tuple of str
+        Part names; a part's index is its place here.
+    contacts : tuple of Contact
+        The liaison graph, with each contact's local freedom.
+    attachments : tuple of Attachment
+        Fasteners, glue and other joints.
+    directions : DirectionSet, optional
+        The directions of motion (default: the six axis directions).
+    declared_hits, contact_hits : tuple of tuple of int, optional
+        Per direction and part, the mask of parts it hits (global blocking; filled by the
+        readers).
+    stability : {"none", "contacts", "gravity"}, optional
+        Which subassemblies may stand.
+    unstable : frozenset of int, optional
+        Part masks declared unstable.
+    name : str, optional
+        The product's name.
+    all_in_contact : bool, optional
+        Every pair of parts touches (APLAN's convention).
+    gravity : int, optional
+        Index of the direction of gravity.
+    groups : tuple of PartGroup, optional
+        Parts that move as one.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> satellite.parts, satellite.n_parts
+    (('F', 'P', 'M', 'A', 'B'), 5)
+    >>> from hyperarc.model import Contact
+    >>> pair = Assembly(("A", "B"), (Contact(0, 1),))
+    >>> pair.n_parts, pair.product
+    (2, 3)
     """
 
     parts: tuple[str, ...]
@@ -469,6 +609,26 @@ def complete_hits(
     """Per-direction hit masks from ``(direction, i, j)`` = "i hits j along direction".
 
     Each declaration also yields "j hits i along the opposite direction".
+
+    Parameters
+    ----------
+    n_parts : int
+        Number of parts.
+    directions : DirectionSet
+        The directions.
+    pairs : iterable of (int, int, int)
+        ``(direction, i, j)``: part i hits part j along that direction.
+
+    Returns
+    -------
+    tuple of tuple of int
+        Per direction, per part, the mask of parts it hits.
+
+    Examples
+    --------
+    >>> from hyperarc.model import make_direction_set
+    >>> complete_hits(2, make_direction_set(), [(0, 0, 1)])[:2]  # 0 hits 1 along +x
+    ((2, 0), (0, 1))
     """
     table = [[0] * n_parts for _ in range(len(directions))]
     for d, i, j in pairs:

@@ -33,7 +33,23 @@ _SAME_DIRECTION_TOLERANCE = 1e-9
 
 @dataclass(frozen=True)
 class Direction:
-    """A named translation direction (unit vector)."""
+    """A named translation direction (unit vector).
+
+    Parameters
+    ----------
+    name : str
+        ``+x``, ``-z``, or a declared name.
+    vector : tuple of float
+        The unit vector.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> up = satellite.directions.directions[4]
+    >>> up.name, up.vector
+    ('+z', (0.0, 0.0, 1.0))
+    """
 
     name: str
     vector: tuple[float, float, float]
@@ -47,6 +63,20 @@ class DirectionSet:
     """An ordered set of directions closed under negation.
 
     `opposite[k]` is the index of the direction opposite to direction `k`.
+
+    Parameters
+    ----------
+    directions : tuple of Direction
+        In index order (bit k of a direction mask is ``directions[k]``).
+    opposite : tuple of int
+        Index of each direction's opposite.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> satellite.directions.names, satellite.directions.opposite[4]
+    (('+x', '-x', '+y', '-y', '+z', '-z'), 5)
     """
 
     directions: tuple[Direction, ...]
@@ -126,6 +156,30 @@ def make_direction_set(
 
     A declared direction whose opposite is missing gets one, named by flipping a leading
     sign (``+n`` <-> ``-n``) or prefixing ``-``.
+
+    Parameters
+    ----------
+    extra : mapping of str to sequence of float, optional
+        Named vectors besides the axes.
+    source : str, optional
+        The file they came from, for error messages.
+    place : str, optional
+        Where in it.
+
+    Returns
+    -------
+    DirectionSet
+        The axes, then the extra directions and their opposites.
+
+    Raises
+    ------
+    InputError
+        A bad name, a zero or non-finite vector, or a direction given twice.
+
+    Examples
+    --------
+    >>> make_direction_set({"d": [1, 1, 0]}).names
+    ('+x', '-x', '+y', '-y', '+z', '-z', 'd', '-d')
     """
     named: list[tuple[str, tuple[float, float, float]]] = list(AXIS_DIRECTIONS)
     for name, vector in (extra or {}).items():

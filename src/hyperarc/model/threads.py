@@ -14,7 +14,28 @@ from hyperarc.model.assembly import Assembly, Attachment
 
 @dataclass(frozen=True)
 class Unscrew:
-    """The unscrew a split performs: `part` turns off `partner` along `direction`."""
+    """The unscrew a split performs: `part` turns off `partner` along `direction`.
+
+    Parameters
+    ----------
+    attachment : Attachment
+        The threaded attachment released.
+    part : str
+        The part that turns.
+    partner : str
+        The part it turns off.
+    direction : str
+        The direction it leaves along.
+
+    Examples
+    --------
+    >>> from hyperarc.readwrite import assembly_from_document
+    >>> bolted = assembly_from_document({"parts": ["bolt", "nut"], "contacts": [["nut", "bolt"]],
+    ...     "attachments": [{"parts": ["nut", "bolt"], "kind": "thread", "axis": "-z"}]})
+    >>> screw = unscrew_of(bolted, bolted.mask(["bolt"]), bolted.mask(["nut"]), "-z")
+    >>> screw.part, screw.partner, screw.direction
+    ('nut', 'bolt', '-z')
+    """
 
     attachment: Attachment
     part: str
@@ -33,6 +54,22 @@ def unscrew_of(assembly: Assembly, base: int, moving: int, direction: str | None
     """The unscrew the split ``base | moving`` (moving leaves base along `direction`)
     performs, or None when it releases no threaded attachment.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    base, moving : int
+        Part masks of the split's two sides.
+    direction : str or None
+        The direction `moving` leaves along.
+
+    Returns
+    -------
+    Unscrew or None
+        The unscrew, or None when the split releases no threaded attachment.
+
+    Examples
+    --------
     >>> from hyperarc.readwrite import assembly_from_document
     >>> a = assembly_from_document({"parts": ["bolt", "nut"], "contacts": [["nut", "bolt"]],
     ...     "attachments": [{"parts": ["nut", "bolt"], "kind": "thread", "axis": "-z"}]})

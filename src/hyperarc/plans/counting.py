@@ -125,12 +125,50 @@ class _Interleavings:
 
 
 def tree_counts(graph: AndOrGraph) -> list[int]:
-    """Number of solution trees (complete disassembly plans) from every node."""
+    """Number of solution trees (complete disassembly plans) from every node.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph of assembly plans.
+
+    Returns
+    -------
+    list of int
+        Per node index, its number of solution trees (a dead end has 0).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> graph = hyperarc.generate(satellite)
+    >>> tree_counts(graph)[:4]
+    [4, 2, 2, 2]
+    """
     return [int(c) for c in _count(graph, interleave=False)]
 
 
 def sequence_counts(graph: AndOrGraph) -> list[int]:
-    """Number of linear assembly sequences from every node."""
+    """Number of linear assembly sequences from every node.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph of assembly plans.
+
+    Returns
+    -------
+    list of int
+        Per node index, its number of linear assembly sequences.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> graph = hyperarc.generate(satellite)
+    >>> sequence_counts(graph)[0]
+    4
+    """
     return [int(c) for c in _count(graph, interleave=True)]
 
 

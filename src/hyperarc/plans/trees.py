@@ -26,7 +26,29 @@ if TYPE_CHECKING:  # networkx loads when a partial order is built (start-up time
 @dataclass(frozen=True)
 class SolutionTree:
     """A node (mask) and, unless it is a tip, the hyperarc used and the subtrees of its two
-    successors (base first)."""
+    successors (base first).
+
+    A tree is one plan (seed section II): the operations are its hyperarcs, in a partial order
+    (`hyperarc.precedence_graph`). Get trees from `hyperarc.solution_trees` or
+    `hyperarc.parse_tree`.
+
+    Parameters
+    ----------
+    node : int
+        The subassembly's part mask.
+    arc : int, optional
+        The hyperarc index that splits it (None: a tip).
+    children : tuple of SolutionTree, optional
+        The base and moving subtrees.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> tree = next(hyperarc.solution_trees(graph))
+    >>> tree.node == graph.assembly.product, tree.n_operations, list(tree.arcs())
+    (True, 4, [0, 3, 4, 6])
+    """
 
     node: int
     arc: int | None = None
@@ -66,7 +88,28 @@ def _is_single(graph: AndOrGraph) -> TerminalTest:
 
 
 def task_name(graph: AndOrGraph, arc: int) -> str:
-    """The task symbol of a hyperarc: ``base|moving`` (`AndOrGraph.task_name`)."""
+    """The task symbol of a hyperarc: ``base|moving`` (`AndOrGraph.task_name`).
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph.
+    arc : int
+        A hyperarc index.
+
+    Returns
+    -------
+    str
+        ``base|moving``.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> graph = hyperarc.generate(satellite)
+    >>> task_name(graph, 0)
+    'FPMB|A'
+    """
     return graph.task_name(arc)
 
 
@@ -74,7 +117,33 @@ def solvable_nodes(
     graph: AndOrGraph, terminal: TerminalTest, usable: ArcTest | None = None
 ) -> list[bool]:
     """Which nodes have at least one solution tree whose tips all pass `terminal` (through
-    hyperarcs passing `usable`, all by default)."""
+    hyperarcs passing `usable`, all by default).
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph.
+    terminal : callable
+        ``terminal(node) -> bool``: the nodes a tree may end in.
+    usable : callable, optional
+        ``usable(arc) -> bool``: the hyperarcs a tree may use.
+
+    Returns
+    -------
+    list of bool
+        Per node index, whether such a tree exists from it.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> graph = hyperarc.generate(satellite)
+    >>> single = lambda node: graph.node_sizes[node] == 1
+    >>> all(solvable_nodes(graph, single))
+    True
+    >>> solvable_nodes(graph, single, usable=lambda arc: arc != 0)[0]  # FPMA|B still works
+    True
+    """
     ok = [False] * graph.n_nodes
     for node in range(graph.n_nodes - 1, -1, -1):
         if terminal(node):

@@ -177,6 +177,35 @@ def best_sequence(
     Exact: a dynamic programme over the AND/OR graph (see the module docstring), not an
     enumeration of sequences. Ties go to the first state found in graph order. Raises
     `LimitExceeded` when the tables hold more than `max_states` states in all.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    model : CostModel, optional
+        Cost of operations and direction changes (default: count operations).
+    max_states : int or None, optional
+        Bound of the dynamic programme's tables (`LimitExceeded` beyond).
+
+    Returns
+    -------
+    tuple of (RepairSequence, float) or None
+        The cheapest sequence and its cost.
+
+    Raises
+    ------
+    LimitExceeded
+        The tables passed `max_states`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> sequence, cost = best_sequence(problem)
+    >>> cost, hyperarc.format_tree(graph, sequence.disassembly)
+    (6.0, '(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP) (M)) (B)) (A))')
     """
     graph = problem.graph
     costs = _Costs(graph, model, max_states)
@@ -244,6 +273,30 @@ def sequence_cost(
     """Cost of one complete sequence under `model`, with the cheapest direction choices.
 
     Returns the cost and the sequence with its `directions` filled in.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    sequence : RepairSequence
+        A complete repair.
+    model : CostModel, optional
+        Cost of operations and direction changes (default: count operations).
+
+    Returns
+    -------
+    tuple of (float, RepairSequence)
+        Its cost and the sequence with its directions chosen.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import replace_part
+    >>> sequence_cost(problem, next(replace_part(problem)))[0]
+    6.0
     """
     costs = _Costs(problem.graph, model)
     dis = _fixed_table(sequence.disassembly, DISASSEMBLY, costs)
@@ -327,6 +380,31 @@ def best_sequence_among(
     whether the trees were exhausted (then the answer is the true optimum). Meant for products
     whose exact search in `best_sequence` outgrows its memory guard, and for the best
     reassembly after one given `disassembly` tree.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    model : CostModel, optional
+        Cost of operations and direction changes (default: count operations).
+    disassemblies : int, optional
+        How many disassembly trees to try.
+    disassembly : SolutionTree, optional
+        Try only this disassembly tree.
+
+    Returns
+    -------
+    tuple of (RepairSequence or None, float, bool)
+        The best sequence found, its cost and whether every tree was tried.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> best_sequence_among(problem)[1:]
+    (6.0, True)
     """
     graph = problem.graph
     costs = _Costs(graph, model)
@@ -359,6 +437,27 @@ def disassemblies_by_cost(
     A* over partial trees that always expand their first open node, with the exact cost to
     finish each node (a dynamic programme) as heuristic: each tree is reached once, and the
     trees come off the queue in cost order. Direction changes are not counted here.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    model : CostModel, optional
+        Cost of operations and direction changes (default: count operations).
+
+    Returns
+    -------
+    Iterator[tuple of (SolutionTree, float)]
+        Disassembly trees with their costs, cheapest first.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> [cost for _, cost in disassemblies_by_cost(problem)]
+    [3.0, 3.0, 4.0, 4.0]
     """
     graph, mode = problem.graph, problem.disassembly_mode
     masks = _masks(graph)
@@ -431,6 +530,31 @@ def best_sequence_best_first(
     found; otherwise, or after
     `disassemblies` trees, the answer is the best seen (flag False). Returns the sequence, its
     cost and whether it is proven optimal.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    model : CostModel, optional
+        Cost of operations and direction changes (default: count operations).
+    disassemblies : int, optional
+        How many disassembly trees to try at most.
+    progress : callable, optional
+        ``progress(trees tried, disassemblies)``.
+
+    Returns
+    -------
+    tuple of (RepairSequence or None, float, bool)
+        The best sequence found, its cost and whether it is exact.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> best_sequence_best_first(problem)[1:]
+    (6.0, True)
     """
     graph = problem.graph
     costs = _Costs(graph, model)

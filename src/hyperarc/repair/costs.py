@@ -45,6 +45,26 @@ class CostModel:
     `operation` is a cost of the shared model (`hyperarc.plans.costs`, weights computed for
     all hyperarcs at once) or a per-hyperarc function. `from_cost` takes the direction-change
     weight from the cost itself.
+
+    Parameters
+    ----------
+    operation : PlanCost or callable, optional
+        Each operation's cost (default: 1 per operation).
+    direction_change : float, optional
+        Added for each change of direction between consecutive steps.
+    name : str, optional
+        The model's name in outputs.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import best_sequence
+    >>> turns = CostModel(direction_change=1.0)  # one more per change of direction
+    >>> best_sequence(problem, CostModel())[1], best_sequence(problem, turns)[1]
+    (6.0, 10.0)
     """
 
     operation: PlanCost | OperationCost = field(default_factory=Operations)

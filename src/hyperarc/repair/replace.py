@@ -79,6 +79,30 @@ class Mode:
     parts. In reassembly mode the terminals are an explicit set of node masks.
     `makes_joints` false (disassembly) bars the hyperarcs that make a permanent joint: they
     cannot be undone.
+
+    Parameters
+    ----------
+    name : {"disassembly", "reassembly"}
+        The phase.
+    targets : int, optional
+        Mask of the parts to free (disassembly).
+    spared : int, optional
+        Mask of parts that may stay in a terminal with targets (new parts at hand).
+    terminals : frozenset of int, optional
+        The terminal node masks (reassembly).
+    makes_joints : bool, optional
+        Whether hyperarcs that make a permanent joint may be used.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import solve_assembly
+    >>> disassembly = Mode("disassembly", problem.targets, problem.spared)
+    >>> len(list(solve_assembly(problem, 0, disassembly)))
+    4
     """
 
     name: Phase
@@ -149,6 +173,24 @@ class RepairProblem:
 
     Masks over the assembly's parts. `spared` = targets | spares (the targets are replaced by
     new parts, so a new one of each is at hand).
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The product's graph of assembly plans.
+    targets : int
+        Mask of the parts to replace.
+    spares : int, optional
+        Mask of further parts new ones exist for.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> problem.targets, problem.spared, problem.replaced_together()
+    (4, 4, ())
     """
 
     graph: AndOrGraph
@@ -222,7 +264,29 @@ class RepairProblem:
 @dataclass(frozen=True)
 class ReplacedTogether:
     """Target parts (`targets`, a mask) that permanent `joints` bind to other parts: the whole
-    group `parts` must be taken out and replaced as one."""
+    group `parts` must be taken out and replaced as one.
+
+    Parameters
+    ----------
+    targets : int
+        Mask of the target parts in the group.
+    parts : int
+        Mask of the whole group.
+    joints : tuple of Attachment
+        The permanent joints that bind it.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.readwrite import assembly_from_document
+    >>> from hyperarc.repair import repair_problem
+    >>> glued = assembly_from_document({"parts": ["B", "T", "C"], "contacts": [
+    ...     {"parts": ["T", "B"], "free": ["+z"]}, {"parts": ["C", "B"], "free": ["+x"]}],
+    ...     "attachments": [{"parts": ["T", "B"], "kind": "glue", "name": "tile glue"}]})
+    >>> tile = repair_problem(hyperarc.generate(glued), "T")
+    >>> [(group.parts, [j.name for j in group.joints]) for group in tile.replaced_together()]
+    [(3, ['tile glue'])]
+    """
 
     targets: int
     parts: int
@@ -332,7 +396,34 @@ def solve_assembly(
     problem: RepairProblem, node: int, mode: Mode, limit: int | None = None
 ) -> Iterator[SolutionTree]:
     """The seed's Solve-Assembly (Appendix I): solution trees from `node` (an index) whose
-    tips are the terminals of `mode`, lazily; a terminal node is its own only solution."""
+    tips are the terminals of `mode`, lazily; a terminal node is its own only solution.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    node : int
+        The node index to start from.
+    mode : Mode
+        Which nodes are terminals.
+    limit : int, optional
+        Stop after this many trees.
+
+    Returns
+    -------
+    Iterator[SolutionTree]
+        The trees, in graph order.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import Mode
+    >>> len(list(solve_assembly(problem, 0, Mode("disassembly", problem.targets, problem.spared))))
+    4
+    """
     graph = problem.graph
     masks = _masks(graph)
     return solution_trees(
@@ -346,7 +437,32 @@ def solve_assembly(
 
 def solve_task(problem: RepairProblem, arc: int, mode: Mode) -> Iterator[SolutionTree]:
     """The seed's Solve-Task (Appendix II): the solutions through hyperarc `arc` — the product
-    of the solutions of its two successor nodes (nothing if either has none)."""
+    of the solutions of its two successor nodes (nothing if either has none).
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    arc : int
+        The hyperarc index.
+    mode : Mode
+        Which nodes are terminals.
+
+    Returns
+    -------
+    Iterator[SolutionTree]
+        The trees through `arc`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import Mode
+    >>> len(list(solve_task(problem, 0, Mode("disassembly", problem.targets, problem.spared))))
+    2
+    """
     graph = problem.graph
     if not mode.makes_joints and graph.arc_permanent[arc]:
         return
@@ -366,6 +482,30 @@ class RepairSequence:
     `kept` are the disassembly tips put back (masks), `reassembly_terminals` the terminal set
     the reassembly was searched with. `directions` optionally fixes the direction of each
     operation as ``((phase, arc), direction name)`` pairs (see `hyperarc.repair.costs`).
+
+    Parameters
+    ----------
+    disassembly : SolutionTree
+        The disassembly tree (tips: terminals).
+    reassembly : SolutionTree
+        The reassembly tree that follows it.
+    kept : frozenset of int
+        The disassembly tips put back.
+    reassembly_terminals : frozenset of int
+        The terminal set the reassembly was searched with.
+    directions : tuple, optional
+        Fixed directions per operation: ``((phase, arc), direction name)`` pairs.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import replace_part
+    >>> first = next(replace_part(problem))
+    >>> sorted(first.kept), graph.assembly.node_name(4)
+    ([3, 8, 16], 'M')
     """
 
     disassembly: SolutionTree
@@ -392,6 +532,22 @@ def replace_part(
     Solve-Assembly), every reassembly tree that follows it. `limit` caps the pairs yielded;
     `disassembly` fixes the disassembly tree (see `check_disassembly`).
 
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    limit : int, optional
+        Stop after this many sequences.
+    disassembly : SolutionTree, optional
+        Only the reassemblies after this (checked) disassembly tree.
+
+    Returns
+    -------
+    Iterator[RepairSequence]
+        The complete repair sequences.
+
+    Examples
+    --------
     >>> from hyperarc.andor import generate
     >>> from hyperarc.plans.trees import format_tree
     >>> from hyperarc.synthetic import chain
@@ -418,7 +574,38 @@ def check_disassembly(
 ) -> SolutionTree:
     """Check that `tree` (e.g. read with `parse_tree`) is a disassembly tree of the problem:
     from the product, never splitting a terminal, every tip a terminal. Raises `InputError`
-    naming `source` (where the tree came from) or else the parameter `tree`."""
+    naming `source` (where the tree came from) or else the parameter `tree`.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    tree : SolutionTree
+        The tree to check.
+    source : str, optional
+        Where the tree came from, for the message.
+
+    Returns
+    -------
+    SolutionTree
+        `tree`, when it is a disassembly tree of `problem`.
+
+    Raises
+    ------
+    InputError
+        It is not (the message says why).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import replace_part
+    >>> tree = next(replace_part(problem)).disassembly
+    >>> check_disassembly(problem, tree) == tree
+    True
+    """
     assembly, mode = problem.assembly, problem.disassembly_mode
     parameter = None if source else "tree"
     if tree.node != assembly.product:
@@ -459,6 +646,32 @@ def kept_tip_table(
 
     The dynamic programme of the module docstring; an empty dict when no disassembly exists.
     Raises `LimitExceeded` when more than `max_states` (node, kept set) entries pile up.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    max_states : int or None, optional
+        Bound of the dynamic programme's tables (`LimitExceeded` beyond).
+
+    Returns
+    -------
+    dict of frozenset of int to int
+        Kept-tip set -> number of disassembly trees.
+
+    Raises
+    ------
+    LimitExceeded
+        The table passed `max_states`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> sorted(kept_tip_table(problem).values())
+    [2, 2]
     """
     states = 0
     graph, mode = problem.graph, problem.disassembly_mode
@@ -486,7 +699,29 @@ def kept_tip_table(
 
 def count_trees_with_terminals(graph: AndOrGraph, terminals: frozenset[int]) -> int:
     """Solution trees from the product whose tips all lie in `terminals` (masks); a terminal
-    is never split further (Solve-Assembly stops at it)."""
+    is never split further (Solve-Assembly stops at it).
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph.
+    terminals : frozenset of int
+        Node masks where a tree must end.
+
+    Returns
+    -------
+    int
+        The number of such trees.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> count_trees_with_terminals(graph, frozenset(1 << part for part in range(5)))
+    4
+    """
     mode = Mode(REASSEMBLY, terminals=terminals)
     masks = _masks(graph)
     count: dict[int, int] = {}
@@ -500,7 +735,30 @@ def count_trees_with_terminals(graph: AndOrGraph, terminals: frozenset[int]) -> 
 
 @dataclass(frozen=True)
 class ReassemblyCase:
-    """A group of disassembly trees with the same kept tips, hence the same reassemblies."""
+    """A group of disassembly trees with the same kept tips, hence the same reassemblies.
+
+    Parameters
+    ----------
+    kept : tuple of int
+        Masks of the disassembly's tips that are put back.
+    reassembly_terminals : tuple of int
+        The terminal set of the reassembly search.
+    disassembly_trees : int
+        Disassembly trees with these kept tips.
+    reassembly_trees : int
+        Reassembly trees after each of them.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import reassembly_cases
+    >>> cases = reassembly_cases(problem)
+    >>> [(case.kept, case.disassembly_trees, case.reassembly_trees) for case in cases]
+    [((3, 8, 16), 2, 2), ((1, 2, 8, 16), 2, 4)]
+    """
 
     kept: tuple[int, ...]
     reassembly_terminals: tuple[int, ...]
@@ -515,7 +773,29 @@ class ReassemblyCase:
 def reassembly_cases(
     problem: RepairProblem, max_states: int | None = DEFAULT_MAX_STATES
 ) -> list[ReassemblyCase]:
-    """The distinct kept-tip sets at the product with their tree counts (graph order)."""
+    """The distinct kept-tip sets at the product with their tree counts (graph order).
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    max_states : int or None, optional
+        Bound of the dynamic programme's tables (`LimitExceeded` beyond).
+
+    Returns
+    -------
+    list of ReassemblyCase
+        One per distinct kept-tip set.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> len(reassembly_cases(problem))
+    2
+    """
     cases = []
     for kept, n_disassembly in kept_tip_table(problem, max_states).items():
         terminals = problem.reassembly_terminals(kept)
@@ -535,7 +815,34 @@ def reassembly_cases(
 def count_repair_sequences(
     problem: RepairProblem, max_states: int | None = DEFAULT_MAX_STATES
 ) -> int:
-    """Exact number of complete repair sequences (disassembly x reassembly tree pairs)."""
+    """Exact number of complete repair sequences (disassembly x reassembly tree pairs).
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    max_states : int or None, optional
+        Bound of the dynamic programme's tables (`LimitExceeded` beyond).
+
+    Returns
+    -------
+    int
+        Disassembly-reassembly tree pairs.
+
+    Raises
+    ------
+    LimitExceeded
+        The tables passed `max_states`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> count_repair_sequences(problem)
+    12
+    """
     return sum(case.sequences for case in reassembly_cases(problem, max_states))
 
 
@@ -556,6 +863,25 @@ def all_reassembly_terminals(problem: RepairProblem) -> list[int]:
     Without the counting programme: a node is a kept tip of some disassembly tree when it is
     a terminal holding no target and the child of a node on some complete disassembly tree
     through a hyperarc whose two sides can both be completed — one top-down pass, O(graph).
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+
+    Returns
+    -------
+    list of int
+        Node masks, in graph order.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> all_reassembly_terminals(problem)
+    [3, 1, 2, 4, 8, 16]
     """
     graph, mode = problem.graph, problem.disassembly_mode
     masks = _masks(graph)
@@ -584,6 +910,28 @@ def why_no_repair(problem: RepairProblem) -> str:
     In order: a permanent joint binds a target to parts without new parts; no disassembly
     frees the targets (naming the subassemblies where every disassembly gets stuck); no
     reassembly rebuilds the product after any disassembly.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+
+    Returns
+    -------
+    str
+        One sentence.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.readwrite import assembly_from_document
+    >>> from hyperarc.repair import repair_problem
+    >>> glued = assembly_from_document({"parts": ["B", "T", "C"], "contacts": [
+    ...     {"parts": ["T", "B"], "free": ["+z"]}, {"parts": ["C", "B"], "free": ["+x"]}],
+    ...     "attachments": [{"parts": ["T", "B"], "kind": "glue", "name": "tile glue"}]})
+    >>> tile = repair_problem(hyperarc.generate(glued), "T")
+    >>> why_no_repair(tile)[:42]
+    'T is joined permanently to B (tile glue (T'
     """
     assembly = problem.assembly
     for group in problem.replaced_together():

@@ -35,7 +35,33 @@ StepPhase = Phase | Literal["replacement"]
 @dataclass(frozen=True)
 class Step:
     """One instruction: its phase, a verb (`action`), the sentence, and the operation and
-    direction it belongs to when it is a motion."""
+    direction it belongs to when it is a motion.
+
+    Parameters
+    ----------
+    number : int
+        Its place in the sequence, from 1.
+    phase : str
+        ``disassembly``, ``replacement`` or ``reassembly``.
+    action : str
+        The verb: ``release``, ``remove``, ``replace``, ...
+    text : str
+        The instruction.
+    arc : int, optional
+        The hyperarc of a motion.
+    direction : str, optional
+        The direction of a motion.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import best_sequence, repair_steps
+    >>> [step.text for step in repair_steps(problem, best_sequence(problem)[0])][:2]
+    ['release lock A (A–M)', 'remove A from FPMB along +x']
+    """
 
     number: int
     phase: StepPhase
@@ -94,6 +120,29 @@ def repair_steps(problem: RepairProblem, sequence: RepairSequence) -> list[Step]
 
     An operation uses the direction fixed in ``sequence.directions`` for its phase, or else
     the first direction along which its moving side is free.
+
+    Parameters
+    ----------
+    problem : RepairProblem
+        The graph and the parts to replace (`repair_problem`).
+    sequence : RepairSequence
+        A complete repair.
+
+    Returns
+    -------
+    list of Step
+        Numbered instructions: releases, removals, the replacement, insertions, fastenings.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.repair import repair_problem
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> problem = repair_problem(graph, "M")  # replace the electrical box
+    >>> from hyperarc.repair import best_sequence
+    >>> steps = repair_steps(problem, best_sequence(problem)[0])
+    >>> len(steps), steps[0].phase
+    (14, 'disassembly')
     """
     graph = problem.graph
     assembly = graph.assembly

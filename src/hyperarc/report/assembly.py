@@ -41,7 +41,21 @@ MAX_VIEW_ARCS = 5000
 
 @dataclass(frozen=True)
 class Picture:
-    """An image to inline: a caption and a ``data:`` URI."""
+    """An image to inline: a caption and a ``data:`` URI.
+
+    Parameters
+    ----------
+    caption : str
+        Shown under the picture.
+    uri : str
+        A ``data:`` URI.
+
+    Examples
+    --------
+    >>> from hyperarc.report import picture_from_bytes
+    >>> picture_from_bytes("dot", b"<svg/>", "image/svg+xml")
+    Picture(caption='dot', uri='data:image/svg+xml;base64,PHN2Zy8+')
+    """
 
     caption: str
     uri: str
@@ -50,6 +64,22 @@ class Picture:
 def picture_from_bytes(caption: str, data: bytes, mime: str = "image/png") -> Picture:
     """An inlined picture from the bytes of a PNG (or SVG with ``mime='image/svg+xml'``).
 
+    Parameters
+    ----------
+    caption : str
+        Shown under the picture.
+    data : bytes
+        The image file's bytes.
+    mime : str, optional
+        Its type.
+
+    Returns
+    -------
+    Picture
+        With a ``data:`` URI.
+
+    Examples
+    --------
     >>> picture_from_bytes("dot", b"<svg/>", "image/svg+xml").uri
     'data:image/svg+xml;base64,PHN2Zy8+'
     """
@@ -58,7 +88,32 @@ def picture_from_bytes(caption: str, data: bytes, mime: str = "image/png") -> Pi
 
 @dataclass(frozen=True)
 class PlanView:
-    """One plan: its tree (seed list syntax), hyperarcs, nodes and assembly steps."""
+    """One plan: its tree (seed list syntax), hyperarcs, nodes and assembly steps.
+
+    Parameters
+    ----------
+    index : int
+        Its rank, from 0.
+    tree : str
+        The plan in the seed's list syntax (short names).
+    arcs, nodes : tuple of int
+        Its hyperarcs and nodes (highlighted in the graph view).
+    steps : tuple of str
+        Assembly instructions.
+    cost : float, optional
+        Its cost.
+    full_tree : str, optional
+        The tree with full part names.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.report import assembly_report
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = assembly_report(graph, plans=2, replace="M")
+    >>> report.plans[0].steps[:2]
+    ('insert P into F along -z', 'fasten panel bolts (P–F)')
+    """
 
     index: int
     tree: str
@@ -76,7 +131,34 @@ class PlanView:
 
 @dataclass(frozen=True)
 class RepairView:
-    """The repair of `replace`: both trees (hyperarcs) and the technician's steps."""
+    """The repair of `replace`: both trees (hyperarcs) and the technician's steps.
+
+    Parameters
+    ----------
+    replace : tuple of str
+        The parts replaced.
+    disassembly, reassembly : str
+        Both trees in the seed's list syntax.
+    disassembly_arcs, reassembly_arcs : tuple of int
+        Their hyperarcs.
+    steps : tuple of (str, str)
+        ``(phase, instruction)`` rows.
+    cost : float
+        The repair's cost.
+    note : str
+        How it was found.
+    motions : tuple
+        The 3D view's operations.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.report import assembly_report
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = assembly_report(graph, plans=2, replace="M")
+    >>> report.repair.replace, report.repair.steps[0]
+    (('M',), ('disassembly', 'release lock A (A–M)'))
+    """
 
     replace: tuple[str, ...]
     disassembly: str
@@ -94,7 +176,48 @@ class RepairView:
 
 @dataclass(frozen=True)
 class AssemblyReport:
-    """Everything the product page shows (see the module docstring)."""
+    """Everything the product page shows (see the module docstring).
+
+    Parameters
+    ----------
+    title, source : str
+        The product's name and input.
+    labels : PartLabels
+        Short part labels.
+    contacts, attachments : tuple
+        Rows of the model's tables.
+    counts : dict
+        Parts, nodes, hyperarcs, plans, sequences.
+    nodes, arcs : tuple of dict
+        The graph view's records.
+    layout : GraphLayout or None
+        Where the graph view draws them (None: too large to read).
+    view_note : str
+        Why there is no graph view.
+    plans : tuple of PlanView
+        The cheapest plans.
+    plans_note : str
+        A note on them.
+    repair : RepairView or None
+        The repair view.
+    repair_request : tuple of str
+        The parts asked to replace.
+    pictures : tuple of Picture
+        Inlined pictures.
+    viewer : ViewerScene or None
+        The 3D view.
+    viewer_warning : str
+        Why there is no 3D view.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.report import assembly_report
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = assembly_report(graph, plans=2, replace="M")
+    >>> report.counts["solution_trees"], report.plans[0].cost, report.repair.cost
+    (4, 4.0, 6.0)
+    """
 
     title: str
     source: str

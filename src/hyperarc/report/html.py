@@ -45,7 +45,28 @@ def _common() -> dict[str, Any]:
 
 
 def render_assembly_report(report: AssemblyReport) -> str:
-    """The HTML page of a product report."""
+    """The HTML page of a product report.
+
+    Parameters
+    ----------
+    report : AssemblyReport
+        What the page shows (`assembly_report`).
+
+    Returns
+    -------
+    str
+        One self-contained HTML page.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.report import assembly_report
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> report = assembly_report(graph, plans=2, replace="M")
+    >>> from hyperarc.report import render_assembly_report
+    >>> render_assembly_report(report).startswith("<!DOCTYPE html>")
+    True
+    """
     data = {
         "nodes": list(report.nodes),
         "arcs": list(report.arcs),
@@ -77,7 +98,26 @@ def render_assembly_report(report: AssemblyReport) -> str:
 
 
 def render_feeder_report(report: Any) -> str:
-    """The HTML page of a part's feeder design (see `hyperarc.report.feeder`)."""
+    """The HTML page of a part's feeder design (see `hyperarc.report.feeder`).
+
+    Parameters
+    ----------
+    report : FeederReport
+        What the page shows (`hyperarc.report.feeder.feeder_report`).
+
+    Returns
+    -------
+    str
+        One self-contained HTML page.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.report.feeder import feeder_report
+    >>> part = hyperarc.load(hyperarc.example("rectangle.yaml"))
+    >>> render_feeder_report(feeder_report(part, samples=10)).startswith("<!DOCTYPE html>")
+    True
+    """
     template = _environment().get_template("feeder.html.j2")
     return template.render(report=report, **_common())
 

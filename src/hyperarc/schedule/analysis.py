@@ -40,7 +40,28 @@ SCHEDULE_CHUNK_RUNS = 1000
 
 @dataclass(frozen=True)
 class ChunkResult:
-    """Operations per run (rows) and strategy (columns, in `STRATEGIES` order)."""
+    """Operations per run (rows) and strategy (columns, in `STRATEGIES` order).
+
+    Parameters
+    ----------
+    seed : int
+        The chunk's own seed (`hyperarc.parallel.seeded_chunks`).
+    chunk : int
+        The chunk's index.
+    operations : numpy.ndarray
+        Operations per run (rows) and strategy (columns).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> from hyperarc.parallel import seeded_chunks
+    >>> from hyperarc.schedule import run_chunk
+    >>> run_chunk(setup, seeded_chunks(5, 0, 5)[0]).operations.shape  # 5 runs, 3 strategies
+    (5, 3)
+    """
 
     seed: int
     chunk: int
@@ -54,6 +75,28 @@ def run_chunk(setup: ScheduleSetup, chunk: Chunk) -> ChunkResult:
 
     The tree strategies run all presentations at once (`batched.tree_operations`), ``andor``
     one by one (`batched.andor_operations`); both give the counts of `online.run_once`.
+
+    Parameters
+    ----------
+    setup : ScheduleSetup
+        The product's plans and the workstation (`ScheduleSetup.of`).
+    chunk : Chunk
+        Its runs and seed (`hyperarc.parallel.seeded_chunks`).
+
+    Returns
+    -------
+    ChunkResult
+        Operations per run and strategy.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> from hyperarc.parallel import seeded_chunks
+    >>> run_chunk(setup, seeded_chunks(5, 0, 5)[0]).operations[0].tolist()
+    [8, 8, 8]
     """
     rng = np.random.default_rng(chunk.seed)
     runs = chunk.runs
@@ -79,6 +122,34 @@ def run_chunk(setup: ScheduleSetup, chunk: Chunk) -> ChunkResult:
 
 @dataclass(frozen=True)
 class StrategyStats:
+    """One strategy's Monte Carlo statistics (operations per run).
+
+    Parameters
+    ----------
+    name : str
+        ``fixed``, ``precedence`` or ``andor``.
+    mean_operations : float
+        Mean operations per run.
+    ci95 : tuple of float
+        Its 95 % confidence interval.
+    improvement : float
+        Fewer operations than ``fixed``, as a fraction.
+    improvement_ci95 : tuple of float
+        Its 95 % confidence interval (paired runs).
+    minimum, maximum : int
+        The fewest and most operations of a run.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> from hyperarc.schedule import monte_carlo
+    >>> andor = monte_carlo(setup, runs=200, seed=0).strategies[2]
+    >>> andor.name, andor.mean_operations, (andor.minimum, andor.maximum)
+    ('andor', 6.42, (4, 12))
+    """
     name: str
     mean_operations: float
     ci95: tuple[float, float]
@@ -92,7 +163,34 @@ class StrategyStats:
 class ScheduleReport:
     """Monte Carlo result: per-run operations and each strategy's statistics (the greedy
     rule of `online`); with `optimal`, each strategy's best policy from the exact process
-    (`optimal.optimal_strategies`), else `optimal_note` says why there is none."""
+    (`optimal.optimal_strategies`), else `optimal_note` says why there is none.
+
+    Parameters
+    ----------
+    setup : ScheduleSetup
+        What was simulated.
+    runs : int
+        Monte Carlo runs.
+    seed : int
+        Their seed.
+    operations : numpy.ndarray
+        Operations per run and strategy.
+    strategies : tuple of StrategyStats
+        Each strategy's statistics, in `STRATEGIES` order.
+    optimal : OptimalStrategies, optional
+        The exact best policies.
+    optimal_note : str, optional
+        Why there are none.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule.analysis import schedule_report
+    >>> report = schedule_report(graph, runs=200, seed=0)
+    >>> report.stats("andor").mean_operations, report.optimal is not None
+    (6.42, True)
+    """
 
     setup: ScheduleSetup
     runs: int
@@ -157,6 +255,35 @@ def monte_carlo(
     run on its workers, the set-up sent to each worker once (`hyperarc.parallel.map_chunks`);
     the chunk seeds and sizes do not depend on the workers, so the report is the same as in
     this process. `progress` hears ``(chunks done, chunks)``.
+
+    Parameters
+    ----------
+    setup : ScheduleSetup
+        The product's plans and the workstation (`ScheduleSetup.of`).
+    runs : int, optional
+        Random presentations.
+    seed : int, optional
+        Their seed.
+    chunk_runs : int, optional
+        Runs per chunk.
+    client : dask.distributed.Client, optional
+        Run the chunks on this cluster.
+    progress : callable, optional
+        ``progress(done, total)`` over the chunks.
+
+    Returns
+    -------
+    ScheduleReport
+        Operations per run and each strategy's statistics.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> [s.mean_operations for s in monte_carlo(setup, runs=200, seed=0).strategies]
+    [8.09, 8.09, 6.42]
     """
     check_integer(runs, "runs", low=2, high=MAX_RUNS)
     check_integer(chunk_runs, "chunk_runs", low=1, high=MAX_RUNS)
@@ -168,7 +295,33 @@ def monte_carlo(
 def report_from_chunks(
     setup: ScheduleSetup, seed: int, chunks: list[ChunkResult]
 ) -> ScheduleReport:
-    """The report of chunks computed elsewhere (ordered by chunk index)."""
+    """The report of chunks computed elsewhere (ordered by chunk index).
+
+    Parameters
+    ----------
+    setup : ScheduleSetup
+        The product's plans and the workstation (`ScheduleSetup.of`).
+    seed : int
+        The Monte Carlo's seed.
+    chunks : list of ChunkResult
+        The chunks, in any order.
+
+    Returns
+    -------
+    ScheduleReport
+        As `monte_carlo` would return it.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> from hyperarc.parallel import seeded_chunks
+    >>> chunks = [run_chunk(setup, c) for c in reversed(seeded_chunks(200, 0, 100))]
+    >>> report_from_chunks(setup, 0, chunks).runs
+    200
+    """
     ordered = sorted(chunks, key=lambda c: c.chunk)
     operations = np.concatenate([c.operations for c in ordered])
     return ScheduleReport(setup, len(operations), seed, operations, _stats(operations))

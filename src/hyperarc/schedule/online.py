@@ -162,6 +162,30 @@ class ScheduleSetup:
     `of` chooses the two plans by a pilot Monte Carlo: among `candidate_trees`, the tree with
     the fewest mean operations as a precedence diagram, and the tree whose first linear
     sequence needs the fewest as a fixed sequence (ties: the first candidate).
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The product's graph.
+    tree : dict
+        The precedence diagram of the ``precedence`` strategy.
+    fixed_tree : dict
+        The plan of the ``fixed`` strategy's sequence.
+    sequence : tuple of int
+        The ``fixed`` strategy's sequence (node masks, assembly order).
+    fixture_slots : int
+        Places for waiting subassemblies.
+    hyperarcs : frozenset of (int, int)
+        The graph's operations as pairs of masks.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> setup.sequence, setup.fixture_slots
+    ((6, 7, 23, 31), 2)
     """
 
     graph: AndOrGraph
@@ -378,7 +402,35 @@ def run_once(
     trace: list[tuple[str, int, int]] | None = None,
 ) -> int:
     """Operations one run needs: parts (indices) arrive in `order`; `trace` collects
-    ``(kind, item, item)`` per operation."""
+    ``(kind, item, item)`` per operation.
+
+    Parameters
+    ----------
+    setup : ScheduleSetup
+        The product's plans and the workstation (`ScheduleSetup.of`).
+    strategy : {"fixed", "precedence", "andor"}
+        The scheduling rule.
+    order : list of int
+        Part indices in arrival order.
+    completable : callable, optional
+        Whether a set of subassemblies can still be completed (``andor``).
+    trace : list, optional
+        Collects ``(kind, item, item)`` per operation.
+
+    Returns
+    -------
+    int
+        Operations the run needs.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> from hyperarc.schedule import ScheduleSetup
+    >>> setup = ScheduleSetup.of(graph, fixture_slots=2)
+    >>> run_once(setup, "andor", [0, 1, 2, 3, 4]), run_once(setup, "fixed", [4, 3, 2, 1, 0])
+    (4, 12)
+    """
     if strategy not in STRATEGIES:
         raise InputError(
             None,

@@ -65,7 +65,23 @@ would only add time)."""
 
 
 class StateSpaceTooLarge(Exception):
-    """The process has more states than the bound: keep the greedy policy."""
+    """The process has more states than the bound: keep the greedy policy.
+
+    Parameters
+    ----------
+    states : int
+        The bound that was passed.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> try:
+    ...     optimal_strategies(graph, 2, max_states=3)
+    ... except StateSpaceTooLarge as error:
+    ...     print(error)
+    more than 3 states
+    """
 
     def __init__(self, states: int) -> None:
         super().__init__(f"more than {states} states")
@@ -74,7 +90,20 @@ class StateSpaceTooLarge(Exception):
 
 @dataclass(frozen=True)
 class Arrivals:
-    """How parts are presented: `kind` and its parameter (look-ahead b, kit size k)."""
+    """How parts are presented: `kind` and its parameter (look-ahead b, kit size k).
+
+    Parameters
+    ----------
+    kind : {"random", "lookahead", "kits"}, optional
+        How the parts come: in random order, with the next `size` visible, or in kits of `size`.
+    size : int, optional
+        The look-ahead or kit size.
+
+    Examples
+    --------
+    >>> Arrivals(), Arrivals("lookahead", 2).size
+    (Arrivals(kind='random', size=0), 2)
+    """
 
     kind: Presentation = "random"
     size: int = 0
@@ -470,7 +499,35 @@ class OptimalStrategies:
     order, of plan `sequence_tree`), `precedence` over every plan (tree)
     searched, `andor` the whole graph. `trees` plans were searched (`complete`: all the
     graph has), as `tree_shapes` distinct shapes, and `sequences` distinct sequence shapes
-    were valued; `states` counts the states valued in all."""
+    were valued; `states` counts the states valued in all.
+
+    Parameters
+    ----------
+    slots : int
+        Fixture slots.
+    arrivals : Arrivals
+        How the parts come.
+    fixed, precedence, andor : float
+        Each strategy's fewest expected operations.
+    best_sequence : tuple of int
+        The best fixed sequence (node masks, assembly order).
+    sequence_tree, best_tree : dict
+        The plan of `best_sequence`, and the best precedence diagram.
+    trees, tree_shapes, sequences : int
+        How many plans, plan shapes and sequences were valued.
+    complete : bool
+        Whether every plan was valued.
+    states : int
+        States of the largest process solved.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> best = optimal_strategies(graph, 2)
+    >>> round(best.fixed, 2), round(best.precedence, 2), round(best.andor, 2)
+    (6.4, 6.4, 5.8)
+    """
 
     slots: int
     arrivals: Arrivals
@@ -521,7 +578,39 @@ def optimal_strategies(
     """Solve the workstation MDP for each strategy (module docstring); the best precedence
     diagram and fixed sequence by valuing every plan of the graph (every linear sequence of
     a plan unless the plan's precedence value already reaches the best fixed value found,
-    which no sequence of it can beat). Raises `StateSpaceTooLarge` past `max_states`."""
+    which no sequence of it can beat). Raises `StateSpaceTooLarge` past `max_states`.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The product's graph.
+    slots : int
+        Fixture slots.
+    arrivals : Arrivals, optional
+        How the parts come (default: random order).
+    max_states : int, optional
+        Bound of each process's states.
+    max_trees : int, optional
+        Plans valued at most.
+
+    Returns
+    -------
+    OptimalStrategies
+        Each strategy's fewest expected operations and the plans that reach them.
+
+    Raises
+    ------
+    StateSpaceTooLarge
+        A process has more than `max_states` states.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> best = optimal_strategies(graph, 2)
+    >>> best.trees, best.complete, round(best.andor, 2)
+    (4, True, 5.8)
+    """
     from hyperarc.andor.graph import AndOrGraph
     from hyperarc.model.masks import mask_ints
     from hyperarc.plans.trees import solution_trees
