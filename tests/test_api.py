@@ -210,10 +210,16 @@ ENTRY_POINTS = [
     ("hyperarc.cad", "import_cad", "path"),
     ("hyperarc.cad.replay", "replay_cad", "path"),
     ("hyperarc.batch", "plan_batch", "paths"),
+    ("hyperarc.plans.graph_reports", "graph_report", "assembly"),
+    ("hyperarc.plans.graph_reports", "plans_report", "assembly"),
+    ("hyperarc.plans.graph_reports", "explain_report", "assembly"),
+    ("hyperarc.repair.plan", "repair_report", "assembly"),
+    ("hyperarc.cad.commands", "import_to_native", "file"),
+    ("hyperarc.cad.commands", "verify_cad", "file"),
 ]
 
 #: First parameters that take a path or a name: the wrong type is a number.
-_TAKES_TEXT = {"path", "name", "suffixes", "paths"}
+_TAKES_TEXT = {"path", "name", "suffixes", "paths", "file"}
 
 
 def _valid_rest(function: object, tmp_path: Path) -> list[object]:
@@ -232,6 +238,7 @@ def _valid_rest(function: object, tmp_path: Path) -> list[object]:
         "replace": "M",
         "candidates": [CompliantMove()],
         "push_angle": 150.0,
+        "out": tmp_path / "product.yaml",
     }
     params = list(inspect.signature(function).parameters.values())[1:]  # type: ignore[arg-type]
     required = [p for p in params if p.default is p.empty and p.kind is p.POSITIONAL_OR_KEYWORD]

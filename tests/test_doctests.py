@@ -22,7 +22,11 @@ SLOW = {"hyperarc.report.feeder", "hyperarc.report.html"}
 @pytest.mark.parametrize(
     "name", [pytest.param(m, marks=pytest.mark.slow) if m in SLOW else m for m in MODULES]
 )
-def test_docstring_examples(name: str) -> None:
+def test_docstring_examples(
+    name: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # A CAD example's import cache goes to a scratch folder, not the user's cache.
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     module = importlib.import_module(name)
     result = doctest.testmod(module, optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
     assert result.failed == 0, f"{result.failed} of {result.attempted} examples failed in {name}"

@@ -25,7 +25,7 @@ from hyperarc.docschema import (
     nullable,
     obj,
 )
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, check_type
 
 if TYPE_CHECKING:
     from hyperarc.cad.fasteners import FastenedImport
@@ -219,7 +219,55 @@ def import_to_native(
     fasteners (`fasteners`: keep, attach or off), add the `groups` (``NAME=PART,...``
     texts, globs allowed) and write the native file `out` (.yaml; written whole or not at
     all). `timeout` and `memory_limit_mb` bound a STEP file's conversion (None: the
-    library's defaults); `stages` hears each stage of the import."""
+    library's defaults); `stages` hears each stage of the import.
+
+    Parameters
+    ----------
+    file : str or PathLike
+        The CAD file or folder of meshes.
+    out : str or PathLike
+        The native file to write (.yaml).
+    options : ImportOptions, optional
+        Tolerances, directions, splitting.
+    fasteners : {"keep", "attach", "off"}, optional
+        What recognised fasteners become.
+    groups : iterable of str, optional
+        ``NAME=PART,...`` part groups.
+    use_cache : bool, optional
+        Reuse the derived model from the user's cache.
+    timeout : float, optional
+        Seconds a STEP conversion may take.
+    memory_limit_mb : int, optional
+        Memory a STEP conversion may use.
+    stages : callable, optional
+        Hears each stage of the import.
+
+    Returns
+    -------
+    ImportReport
+        What was found and written (``as_dict``, ``text``).
+
+    Raises
+    ------
+    TypeError
+        `file` is not a path.
+    InputError
+        The file cannot be read, or `out` cannot be written.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> import hyperarc
+    >>> report = import_to_native(folder, folder / "pair.yaml", use_cache=False)
+    >>> report.as_dict()["parts"], hyperarc.load(folder / "pair.yaml").parts
+    (2, ('base', 'lid'))
+    """
+    check_type(file, (str, os.PathLike), "file")
     from hyperarc.cad.document import native_text
     from hyperarc.cad.fasteners import FASTENER_MODES, fasten_cad, parse_group
     from hyperarc.cad.model import import_cad
@@ -325,7 +373,45 @@ def verify_cad(
 ) -> VerifyReport:
     """Replay `plan` (the seed's list syntax; None: the first plan) on the meshes of the
     CAD model `file`, sweeping each moving side against its base; with `model_file`, plan
-    from that native file (an edited import) instead of the derived model."""
+    from that native file (an edited import) instead of the derived model.
+
+    Parameters
+    ----------
+    file : str or PathLike
+        The CAD file or folder of meshes.
+    options : ImportOptions, optional
+        As for the import.
+    plan : str, optional
+        The plan to replay (default: the first).
+    model_file : str or PathLike, optional
+        A native file to plan from instead of the derived model.
+    stages : callable, optional
+        Hears each stage.
+
+    Returns
+    -------
+    VerifyReport
+        Each step's sweep check (``as_dict``, ``text``).
+
+    Raises
+    ------
+    TypeError
+        `file` is not a path.
+    InputError
+        The file cannot be read, or `plan` is not a plan of the product.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))  # resting on the base
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> verify_cad(folder).as_dict()["clear"]
+    True
+    """
+    check_type(file, (str, os.PathLike), "file")
     from hyperarc.cad.model import import_cad
     from hyperarc.cad.replay import replay_cad
     from hyperarc.fileio.kinds import input_kind

@@ -25,7 +25,7 @@ from hyperarc.docschema import (
     document,
     obj,
 )
-from hyperarc.errors import InputError, check_integer, excerpt
+from hyperarc.errors import InputError, check_integer, check_type, excerpt
 
 if TYPE_CHECKING:
     from hyperarc.andor.explain import NodeExplanation
@@ -153,12 +153,41 @@ def graph_report(
     `source` names the product where it has no name (the file it came from);
     `reversible_only`: the seed's graph of reversible operations (`plans.graphs.plan_graph`).
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    source : str, optional
+        Names the product where it has no name (the file it came from).
+    max_nodes : int, optional
+        Stop generating the graph beyond this many nodes (`LimitExceeded`).
+    reversible_only : bool, optional
+        The seed's graph of reversible operations only.
+    progress : callable, optional
+        Hears the graph's generation.
+
+    Returns
+    -------
+    GraphReport
+        The graph, its counts and why dead ends are dead (``as_dict``, ``text``).
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    LimitExceeded
+        `max_nodes` or the memory budget stopped the generation.
+
+    Examples
+    --------
     >>> from hyperarc.model.assembly import Assembly, Contact
     >>> pair = Assembly(("A", "B"), (Contact(0, 1),), name="pair")
     >>> report = graph_report(pair)
     >>> report.as_dict()["nodes"], report.solution_trees
     (3, 1)
     """
+    from hyperarc.model.assembly import Assembly  # only for the check: a light module
+    check_type(assembly, Assembly, "assembly")
     from hyperarc.plans.counting import count_sequences, count_solution_trees
     from hyperarc.plans.graphs import plan_graph
 
@@ -257,11 +286,44 @@ def plans_report(
     """The first `limit` solution trees of `assembly`'s AND/OR graph in the seed's list
     syntax, each with up to `sequences` linear sequences (0: none), and their number.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    limit : int, optional
+        How many solution trees to list.
+    sequences : int, optional
+        Linear sequences listed per tree.
+    source : str, optional
+        Names the product where it has no name (the file it came from).
+    max_nodes : int, optional
+        Stop generating the graph beyond this many nodes (`LimitExceeded`).
+    reversible_only : bool, optional
+        The seed's graph of reversible operations only.
+    progress : callable, optional
+        Hears the graph's generation.
+
+    Returns
+    -------
+    PlansReport
+        The trees and their number (``as_dict``, ``text``).
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    ParameterError
+        A negative `limit` or `sequences`.
+
+    Examples
+    --------
     >>> from hyperarc.model.assembly import Assembly, Contact
     >>> pair = Assembly(("A", "B"), (Contact(0, 1),), name="pair")
     >>> plans_report(pair).as_dict()["plans"]
     [{'tree': '(AB A|B (A) (B))'}]
     """
+    from hyperarc.model.assembly import Assembly  # only for the check: a light module
+    check_type(assembly, Assembly, "assembly")
     from hyperarc.plans.counting import count_solution_trees
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
@@ -379,11 +441,38 @@ def explain_report(
     with the first precondition that rejects it (seed section II's four preconditions),
     `limit` of them shown.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    node : str, optional
+        The subassembly (part names); None: the whole product.
+    limit : int, optional
+        Candidate splits shown.
+    source : str, optional
+        Names the product where it has no name.
+
+    Returns
+    -------
+    ExplainReport
+        Each candidate split and the precondition that rejects it (``as_dict``, ``text``).
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    InputError
+        `node` names no subassembly of the product.
+
+    Examples
+    --------
     >>> from hyperarc.model.assembly import Assembly, Contact
     >>> pair = Assembly(("A", "B"), (Contact(0, 1),), name="pair")
     >>> explain_report(pair).as_dict()["summary"]
     'AB: 1 feasible split(s) of 1 candidates'
     """
+    from hyperarc.model.assembly import Assembly  # only for the check: a light module
+    check_type(assembly, Assembly, "assembly")
     from hyperarc.andor.explain import DEFAULT_MAX_CANDIDATES, explain_node
 
     check_integer(limit, "limit", low=0)

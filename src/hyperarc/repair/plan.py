@@ -514,11 +514,56 @@ def repair_report(
     Every value is checked here, before the graph is generated. `generation_progress`
     hears the graph's generation, `progress` the best-first search.
 
+    Parameters
+    ----------
+    assembly : Assembly
+        The product.
+    replace : str or iterable of str
+        The parts to replace.
+    spares : str or iterable of str, optional
+        Further parts new ones exist for.
+    cost : str or PlanCost, optional
+        The per-operation cost.
+    direction_change : float, optional
+        Added per change of direction.
+    best : bool, optional
+        Find the cheapest repair instead of listing sequences.
+    limit : int, optional
+        Sequences listed.
+    disassembly : str, optional
+        A disassembly tree in the seed's list syntax: only its reassemblies.
+    max_states : int, optional
+        Bound of the exact count and search.
+    max_nodes : int, optional
+        Bound of the graph's generation.
+    progress : callable, optional
+        Hears the best-first search.
+    generation_progress : callable, optional
+        Hears the graph's generation.
+    accuracy : float, optional
+        The positioning device's accuracy (entropy cost).
+
+    Returns
+    -------
+    RepairReport
+        The count, the sequences or the cheapest one (``as_dict``, ``text``).
+
+    Raises
+    ------
+    TypeError
+        `assembly` is not an `Assembly`.
+    InputError
+        Unknown parts, a bad cost, option or tree.
+
+    Examples
+    --------
     >>> from hyperarc.synthetic import chain
     >>> report = repair_report(chain(3), "d1", best=True)
     >>> report.as_dict()["best"]["cost"], report.best_exact
     (4.0, True)
     """
+    from hyperarc.model.assembly import Assembly
+    check_type(assembly, Assembly, "assembly")
     from hyperarc.plans.costs import TaskWeights, check_accuracy, resolve_cost
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
