@@ -114,8 +114,9 @@ def render_feeder_report(report: Any) -> str:
     --------
     >>> import hyperarc
     >>> from hyperarc.report.feeder import feeder_report
-    >>> part = hyperarc.load(hyperarc.example("rectangle.yaml"))
-    >>> render_feeder_report(feeder_report(part, samples=10)).startswith("<!DOCTYPE html>")
+    >>> from hyperarc.sensorless.feeder import feeder_design_report
+    >>> design = feeder_design_report(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> render_feeder_report(feeder_report(design, samples=10)).startswith("<!DOCTYPE html>")
     True
     """
     template = _environment().get_template("feeder.html.j2")
