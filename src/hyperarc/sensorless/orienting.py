@@ -139,8 +139,9 @@ def orient_part(
     from hyperarc.manipulation import grasp
 
     folder = ensure_directory(draw) if draw is not None else None
-    plan = grasp.orienting_plan(part, by, progress=progress)
-    reference = grasp.goldberg_plan(grasp.action_function(part, by))
+    function = grasp.action_function(part, by)  # once, for the plan and the reference
+    plan = grasp.orienting_plan(part, by, progress=progress, function=function)
+    reference = grasp.goldberg_plan(function)
     drawings = None
     if folder is not None:
         from hyperarc.drawing.grasp import draw_squeeze_plan

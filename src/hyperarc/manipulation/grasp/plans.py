@@ -121,6 +121,7 @@ def orienting_plan(
     max_length: int = 32,
     *,
     progress: StepProgress | None = None,
+    function: StepFunction | None = None,
 ) -> OrientingPlan:
     """Shortest plan that orients the part up to symmetry, by the configuration-map search.
 
@@ -138,6 +139,11 @@ def orienting_plan(
         The gripper's action.
     max_length : int, optional
         Longest plan searched.
+    progress : StepProgress, optional
+        Hears ``(nodes expanded, None)`` as the search goes.
+    function : StepFunction, optional
+        `action_function(part, action)` when the caller has it already (it is the costly
+        step on a polygon of thousands of vertices).
 
     Returns
     -------
@@ -159,7 +165,7 @@ def orienting_plan(
     (2, 1.5707963267948966)
     """
     check_type(part, Part, "part")
-    f = action_function(part, action)
+    f = action_function(part, action) if function is None else function
     everything = frozenset(range(f.size))
     if f.size == 1:
         return OrientingPlan(action, (0.0,), f.values[0] % f.period, f.period, (everything,))
