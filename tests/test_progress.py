@@ -142,3 +142,13 @@ def test_an_orienting_plan_reports_each_node_it_expands() -> None:
     calls: list[tuple[int, int | None]] = []
     orienting_plan(part, "squeeze", progress=lambda d, t: calls.append((d, t)))
     assert calls and calls == [(k, None) for k in range(1, len(calls) + 1)]
+
+
+@pytest.mark.slow
+def test_best_draws_ao_star_rounds_on_a_terminal_but_not_under_json() -> None:
+    pump = "../shared/data/aplan-benchmark/005_centrifugal_pump"
+    args = ("best", pump, "--cost", "complexity", "--search", "aostar")
+    code, shown = _stderr_on_a_terminal(*args)
+    assert code == 0 and "generating" in shown
+    code, shown = _stderr_on_a_terminal(*args, "--json")
+    assert code == 0 and "generating" not in shown

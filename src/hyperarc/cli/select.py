@@ -5,6 +5,7 @@ The library decides (`hyperarc.plans.select`); this module parses and prints.
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated
 
@@ -171,7 +172,8 @@ def _choose(
     from hyperarc.plans.select import plan_best
 
     assembly = open_product(file, contacts)
-    with generation_progress() as progress:
+    # No progress line under --json (scripts read the one JSON document).
+    with nullcontext(None) if as_json else generation_progress() as progress:
         selection = plan_best(
             assembly,
             cost,
