@@ -2,7 +2,9 @@
 defaults, planned, and its first plan replayed on the geometry.
 
 Columns: parts, the import's wall seconds (no cache: read, tessellate, contacts, local
-freedom, blocking), the number of plans (solution trees of the AND/OR graph), and whether
+freedom, blocking, fastener recognition, groups and gravity), the number of plans (solution
+trees of the AND/OR graph of what ``hyperarc import`` writes: fasteners, groups and gravity
+included, as every planning command plans a CAD file), and whether
 the first plan replays collision-free (`verify`). A model that fails says why in the last
 column. Timings depend on the machine's load; the counts do not.
 
@@ -38,6 +40,7 @@ def model_path(folder: Path) -> Path:
 
 def row(folder: Path) -> tuple[str, str, str, str, str]:
     import hyperarc
+    from hyperarc.cad.fasteners import imported_assembly
     from hyperarc.cad.model import import_cad
     from hyperarc.cad.replay import replay_cad
     from hyperarc.errors import InputError
@@ -48,10 +51,13 @@ def row(folder: Path) -> tuple[str, str, str, str, str]:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             model = import_cad(path, use_cache=False)
+            # what `hyperarc import` writes and every planning command plans: fasteners,
+            # groups and gravity on top of the derived model
+            assembly = imported_assembly(path, model)
     except InputError as error:
         return folder.name, "-", "-", "-", f"import fails: {error}"[:80]
     seconds = time.perf_counter() - start
-    plans = hyperarc.count_solution_trees(hyperarc.generate(model.assembly()))
+    plans = hyperarc.count_solution_trees(hyperarc.generate(assembly))
     if not plans:
         return folder.name, str(len(model.parts)), f"{seconds:.1f}", "0", "no plan"
     replay = replay_cad(path, model=model).replay

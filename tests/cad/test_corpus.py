@@ -91,7 +91,11 @@ def test_corpus_model_imports_plans_and_its_first_plan_replays_clear(name: str) 
     path = model_path(name)
     model = import_cad(path, use_cache=False)
     assert len(model.parts) >= 2
-    graph = hyperarc.generate(model.assembly())
+    from hyperarc.cad.fasteners import imported_assembly
+
+    # what a user plans: the file import writes (fasteners, groups, gravity), which is also
+    # what replay_cad replays the first plan of
+    graph = hyperarc.generate(imported_assembly(path, model))
     assert hyperarc.count_solution_trees(graph) >= 1
     done = replay_cad(path, model=model)
     assert done.replay.clear, [s.task for s in done.replay.steps if not s.clear]
