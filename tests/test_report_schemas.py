@@ -33,6 +33,8 @@ RUNS: list[tuple[str, list[str], int]] = [
     ("repair", ["repair", SATELLITE, "--replace", "M", "--best", "--direction-change", "1"], 0),
     ("repair", ["repair", GLUED, "--replace", "T", "--limit", "0"], 1),
     ("repair", ["repair", AS1, "--replace", "nut_3#1", "--limit", "1"], 0),
+    ("schedule", ["schedule", SATELLITE, "--runs", "200"], 0),
+    ("schedule", ["schedule", SATELLITE, "--runs", "50", "--max-states", "0"], 0),
     ("best", ["best", SATELLITE, "--k", "2"], 0),
     ("replan", ["replan", SATELLITE, "--state", "FP,M,A,B"], 0),
 ]

@@ -194,6 +194,26 @@ def dask_client(
             yield client
 
 
+@contextlib.contextmanager
+def optional_client(
+    scheduler: str | None = None,
+    workers: int | None = None,
+    *,
+    dashboard: bool = False,
+    verbose: bool = False,
+) -> Iterator[Any]:
+    """A `dask_client` when `scheduler` or `workers` asks for one, else None (run in this
+    process); the options checked first either way."""
+    check_cluster_options(scheduler, workers)
+    if scheduler is None and workers is None:
+        yield None
+        return
+    with dask_client(
+        scheduler=scheduler, workers=workers, dashboard=dashboard, verbose=verbose
+    ) as client:
+        yield client
+
+
 def _one_line(exc: BaseException) -> str:
     return " ".join(str(exc).split())[:200] or type(exc).__name__
 
@@ -380,6 +400,7 @@ __all__ = [
     "dask_client",
     "gather_in_order",
     "map_chunks",
+    "optional_client",
     "run_tasks",
     "seeded_chunks",
 ]

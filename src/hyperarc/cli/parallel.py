@@ -43,15 +43,11 @@ def check_dask_options(scheduler: str | None, workers: int | None) -> None:
 def optional_dask_client(
     scheduler: str | None, workers: int | None, *, dashboard: bool = False, verbose: bool = False
 ) -> Iterator[Any]:
-    """A Dask client when --scheduler or --workers asks for one, else None (run here)."""
-    if scheduler is None and workers is None:
-        yield None
-        return
-    from hyperarc.parallel import dask_client
+    """A Dask client when --scheduler or --workers asks for one, else None (run here):
+    `hyperarc.parallel.optional_client`."""
+    from hyperarc.parallel import optional_client
 
-    with dask_client(
-        scheduler=scheduler, workers=workers, dashboard=dashboard, verbose=verbose
-    ) as client:
+    with optional_client(scheduler, workers, dashboard=dashboard, verbose=verbose) as client:
         yield client
 
 

@@ -16,9 +16,23 @@ from hyperarc.schedule import STRATEGIES, ScheduleReport
 COLOURS = {"fixed": "#888888", "precedence": "#3b75af", "andor": "#d1612a"}
 
 
+#: The picture formats of `draw_schedule`, by suffix.
+PLOT_SUFFIXES = (".png", ".svg", ".pdf")
+
+
+def check_plot_path(target: str | Path) -> None:
+    """`target` names a picture `draw_schedule` writes, else `InputError` naming it:
+    checked before the work by a command that plots."""
+    from hyperarc.errors import InputError
+
+    if Path(target).suffix.lower() not in PLOT_SUFFIXES:
+        raise InputError(str(target), None, "expected a .png, .svg or .pdf file name")
+
+
 def draw_schedule(report: ScheduleReport, target: str | Path) -> None:
     """Runs per number of operations, one bar per strategy, means dashed; written
     atomically to `target`."""
+    check_plot_path(target)
     ops = report.operations
     low, high = int(ops.min()), int(ops.max())
     values = np.arange(low, high + 1)
@@ -51,4 +65,4 @@ def draw_schedule(report: ScheduleReport, target: str | Path) -> None:
         plt.close(fig)
 
 
-__all__ = ["COLOURS", "draw_schedule"]
+__all__ = ["COLOURS", "PLOT_SUFFIXES", "check_plot_path", "draw_schedule"]

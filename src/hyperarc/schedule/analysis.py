@@ -15,11 +15,12 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph
+from hyperarc.docschema import COUNT, NUMBER, STRING, STRINGS, array, document, nullable, obj
 from hyperarc.errors import check_integer, check_type
 from hyperarc.limits import MAX_RUNS  # the most runs one call takes (docs/limits.md)
 from hyperarc.parallel import Chunk, chunk_count, map_chunks, seeded_chunks
@@ -36,6 +37,9 @@ from hyperarc.schedule.optimal import (
 #: Presentations per chunk: the vectorised strategies (`batched`) pay per chunk, so chunks
 #: are larger than the feeder simulation's.
 SCHEDULE_CHUNK_RUNS = 1000
+
+if TYPE_CHECKING:
+    from hyperarc.model.assembly import Assembly
 
 
 @dataclass(frozen=True)
@@ -202,6 +206,128 @@ class ScheduleReport:
 
     def stats(self, name: str) -> StrategyStats:
         return next(s for s in self.strategies if s.name == name)
+
+    def as_dict(self, plot: str | None = None) -> dict[str, Any]:
+        """The JSON document of ``schedule --json`` (`SCHEDULE_SCHEMA`): ``strategies`` ->
+        each with ``mean_operations`` and ``improvement``; `plot`: the histogram written."""
+        from hyperarc.schedule.online import SEED_IMPROVEMENT
+
+        assembly = self.setup.graph.assembly
+        doc: dict[str, Any] = {
+            "product": assembly.name,
+            "parts": assembly.n_parts,
+            "runs": self.runs,
+            "seed": self.seed,
+            "fixture_slots": self.setup.fixture_slots,
+            "policy": "greedy",
+            "precedence_tree": _tree_text(self.setup, self.setup.tree),
+            "fixed_sequence": _sequence_names(assembly, self.setup.fixed_tree, self.setup.sequence),
+            "strategies": {
+                s.name: {
+                    "mean_operations": s.mean_operations,
+                    "ci95": list(s.ci95),
+                    "improvement": s.improvement,
+                    "improvement_ci95": list(s.improvement_ci95),
+                    "min": s.minimum,
+                    "max": s.maximum,
+                    "seed_paper_improvement": SEED_IMPROVEMENT[s.name],
+                }
+                for s in self.strategies
+            },
+            "optimal": _optimal_document(self),
+            "optimal_note": self.optimal_note,
+        }
+        if plot is not None:
+            doc["plot"] = plot
+        return doc
+
+    def text(self, *, full_names: bool = False) -> str:
+        """The report as text: the greedy rule's table, then the optimal policies'."""
+        from hyperarc.plans.graph_reports import named_text
+        from hyperarc.plans.labels import subassembly_names
+
+        names = subassembly_names(self.setup.graph.assembly, full_names=full_names)
+        return named_text(_text_lines(self.as_dict()), names)
+
+
+def _tree_text(setup: ScheduleSetup, tree: dict[int, tuple[int, int]]) -> str:
+    """A plan given as {node: (base, moving)} in the seed's list syntax."""
+    from hyperarc.plans.best import PlanNode, format_plan
+
+    def node(mask: int) -> PlanNode:
+        if mask not in tree:
+            return PlanNode(mask)
+        base, moving = tree[mask]
+        return PlanNode(mask, node(base), node(moving))
+
+    assembly = setup.graph.assembly
+    return format_plan(assembly, node(assembly.product))
+
+
+def _sequence_names(assembly: Any, tree: Any, sequence: Any) -> list[str]:
+    """The fixed sequence's operations, in assembly order, as ``base|moving``."""
+    return ["|".join(assembly.node_name(m) for m in tree[z]) for z in sequence]
+
+
+def _optimal_document(report: ScheduleReport) -> dict[str, Any] | None:
+    best = report.optimal
+    if best is None:
+        return None
+    assembly = report.setup.graph.assembly
+    values = (("fixed", best.fixed), ("precedence", best.precedence), ("andor", best.andor))
+    return {
+        "presentation": best.arrivals.label,
+        "strategies": {
+            name: {"expected_operations": value, "improvement": best.improvement(name)}
+            for name, value in values
+        },
+        "precedence_tree": _tree_text(report.setup, best.best_tree),
+        "fixed_sequence": _sequence_names(assembly, best.sequence_tree, best.best_sequence),
+        "plans_searched": best.trees,
+        "plan_shapes": best.tree_shapes,
+        "sequences_valued": best.sequences,
+        "states": best.states,
+    }
+
+
+def _text_lines(doc: dict[str, Any]) -> list[str]:
+    """The schedule document as text lines (full names)."""
+    lines = [
+        f"{doc['product'] or 'product'}: {doc['parts']} parts, {doc['runs']} random "
+        f"presentations (seed {doc['seed']}), {doc['fixture_slots']} fixture slot(s)",
+        f"precedence diagram (best of the pilot): {doc['precedence_tree']}",
+        f"fixed sequence (assembly order): {' ; '.join(doc['fixed_sequence'])}",
+        "",
+        "greedy rule (one rule for all strategies; Monte Carlo):",
+        f"{'strategy':<11} {'mean ops':>9} {'95% CI':>17} {'improvement':>11} "
+        f"{'95% CI':>17} {'seed':>5}",
+    ]
+    for name in STRATEGIES:
+        s = doc["strategies"][name]
+        lo, hi = s["ci95"]
+        ilo, ihi = s["improvement_ci95"]
+        lines.append(
+            f"{name:<11} {s['mean_operations']:>9.3f} {f'[{lo:.3f}, {hi:.3f}]':>17} "
+            f"{s['improvement']:>10.1%} {f'[{ilo:.1%}, {ihi:.1%}]':>17} "
+            f"{s['seed_paper_improvement']:>5.0%}"
+        )
+    best = doc["optimal"]
+    lines.append("")
+    if best is None:
+        return [*lines, f"optimal policies: {doc['optimal_note']}"]
+    lines += [
+        f"optimal policies (exact Markov decision process, {best['presentation']}; "
+        f"{best['plans_searched']} plans searched as {best['plan_shapes']} shapes, "
+        f"{best['sequences_valued']} sequences valued):",
+        f"{'strategy':<11} {'expected ops':>12} {'improvement':>11} {'seed':>5}",
+    ]
+    for name in STRATEGIES:
+        s = best["strategies"][name]
+        lines.append(
+            f"{name:<11} {s['expected_operations']:>12.3f} {s['improvement']:>10.1%} "
+            f"{doc['strategies'][name]['seed_paper_improvement']:>5.0%}"
+        )
+    return [*lines, f"best precedence diagram: {best['precedence_tree']}"]
 
 
 def _stats(operations: np.ndarray) -> tuple[StrategyStats, ...]:
@@ -380,7 +506,7 @@ def schedule_report(
     [('fixed', 8.09), ('precedence', 8.09), ('andor', 6.42)]
     """
     check_type(graph, AndOrGraph, "graph")
-    check_integer(max_states, "max_states", low=0, high=MAX_RUNS)
+    _check_counts(runs, seed, max_states)
     setup = ScheduleSetup.of(graph, fixture_slots)
     n = graph.assembly.n_parts
     exact = max_states > 0 and n <= MAX_EXACT_PARTS
@@ -414,13 +540,116 @@ def schedule_report(
     return replace(report, optimal=best)
 
 
+def _check_counts(runs: int, seed: int, max_states: int) -> None:
+    """The ranges of a schedule request's counts (`hyperarc.limits`), checked once."""
+    check_integer(runs, "runs", low=2, high=MAX_RUNS)
+    check_integer(seed, "seed", low=0)
+    check_integer(max_states, "max_states", low=0, high=MAX_RUNS)
+
+
+def schedule_product(
+    assembly: Assembly,
+    fixture_slots: int = 2,
+    runs: int = 10_000,
+    seed: int = 0,
+    *,
+    max_states: int = MAX_STATES,
+    max_nodes: int | None = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    dashboard: bool = False,
+    verbose: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+    generation_progress: Callable[[int, int, int], None] | None = None,
+) -> ScheduleReport:
+    """`schedule_report` on the AND/OR graph of `assembly` (generated within `max_nodes`,
+    reported to `generation_progress`): ``hyperarc schedule`` as one call. The Monte Carlo
+    runs on a Dask cluster when `scheduler` (an address) or `workers` (a local cluster)
+    asks for one (`hyperarc.parallel.optional_client`). Every value is checked before the
+    graph is generated and before a cluster starts.
+
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> schedule_product(satellite, runs=200).as_dict()["strategies"]["andor"]["min"]
+    5
+    """
+    from hyperarc.parallel import check_cluster_options, optional_client
+    from hyperarc.plans.graphs import plan_graph
+
+    _check_counts(runs, seed, max_states)
+    check_cluster_options(scheduler, workers)
+    graph = plan_graph(assembly, max_nodes=max_nodes, progress=generation_progress)
+    with optional_client(scheduler, workers, dashboard=dashboard, verbose=verbose) as client:
+        return schedule_report(
+            graph,
+            fixture_slots,
+            runs,
+            seed,
+            max_states=max_states,
+            client=client,
+            progress=progress,
+        )
+
+
+#: The JSON Schema of one strategy's greedy statistics.
+_GREEDY = obj(
+    {
+        "mean_operations": NUMBER,
+        "ci95": array(NUMBER),
+        "improvement": NUMBER,
+        "improvement_ci95": array(NUMBER),
+        "min": COUNT,
+        "max": COUNT,
+        "seed_paper_improvement": NUMBER,
+    }
+)
+_OPTIMAL = obj(
+    {
+        "presentation": STRING,
+        "strategies": {
+            "type": "object",
+            "additionalProperties": obj({"expected_operations": NUMBER, "improvement": NUMBER}),
+        },
+        "precedence_tree": STRING,
+        "fixed_sequence": STRINGS,
+        "plans_searched": COUNT,
+        "plan_shapes": COUNT,
+        "sequences_valued": COUNT,
+        "states": COUNT,
+    }
+)
+
+#: The JSON Schema of `ScheduleReport.as_dict` (``hyperarc schedule --json``).
+SCHEDULE_SCHEMA = document(
+    "hyperarc schedule",
+    obj(
+        {
+            "product": STRING,
+            "parts": COUNT,
+            "runs": COUNT,
+            "seed": COUNT,
+            "fixture_slots": COUNT,
+            "policy": {"enum": ["greedy"]},
+            "precedence_tree": STRING,
+            "fixed_sequence": STRINGS,
+            "strategies": {"type": "object", "additionalProperties": _GREEDY},
+            "optimal": nullable(_OPTIMAL),
+            "optimal_note": STRING,
+        },
+        {"plot": STRING},
+    ),
+)
+
+
 __all__ = [
     "SCHEDULE_CHUNK_RUNS",
+    "SCHEDULE_SCHEMA",
     "ChunkResult",
     "ScheduleReport",
     "StrategyStats",
     "monte_carlo",
     "report_from_chunks",
     "run_chunk",
+    "schedule_product",
     "schedule_report",
 ]
