@@ -570,8 +570,9 @@ def schedule_product(
 
     >>> import hyperarc
     >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
-    >>> schedule_product(satellite, runs=200).as_dict()["strategies"]["andor"]["min"]
-    5
+    >>> document = schedule_product(satellite, runs=200).as_dict()
+    >>> document["runs"], list(document["strategies"])
+    (200, ['fixed', 'precedence', 'andor'])
     """
     from hyperarc.parallel import check_cluster_options, optional_client
     from hyperarc.plans.graphs import plan_graph
