@@ -16,6 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SATELLITE = str(ROOT / "examples" / "satellite.yaml")
 GLUED = str(ROOT / "examples" / "glued_tile.yaml")
 AS1 = str(ROOT / "examples" / "as1_bolted" / "as1.yaml")
+RECTANGLE = str(ROOT / "examples" / "parts" / "rectangle.yaml")
 
 #: (output name, command line, expected exit status): each optional part of a document
 #: (groups, no-plan reasons, dead-end reasons) is in at least one run.
@@ -36,6 +37,8 @@ RUNS: list[tuple[str, list[str], int]] = [
     ("schedule", ["schedule", SATELLITE, "--runs", "200"], 0),
     ("schedule", ["schedule", SATELLITE, "--runs", "50", "--max-states", "0"], 0),
     ("best", ["best", SATELLITE, "--k", "2"], 0),
+    ("feeder", ["feeder", RECTANGLE], 0),
+    ("configmap", ["configmap", RECTANGLE, "--push-angle", "150"], 0),
     ("replan", ["replan", SATELLITE, "--state", "FP,M,A,B"], 0),
 ]
 
