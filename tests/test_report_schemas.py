@@ -60,11 +60,17 @@ def test_json_output_validates_against_its_schema(
     jsonschema.validate(json.loads(out), schema)
 
 
-def test_every_command_schema_is_checked_on_a_run() -> None:
+#: The assembly-side commands' outputs (the manipulation side's are checked in their folders).
+ASSEMBLY_OUTPUTS = {
+    "graph", "plans", "explain", "best", "replan", "repair", "schedule", "import", "verify",
+}  # fmt: skip
+
+
+def test_every_assembly_command_schema_is_registered_and_checked_on_a_run() -> None:
     from tests.cad.test_cad_schemas import CHECKED as CAD_CHECKED  # import, verify
 
     checked = {name for name, _, _ in RUNS} | CAD_CHECKED
-    assert set(SCHEMAS) - {"assembly-file"} <= checked
+    assert ASSEMBLY_OUTPUTS <= set(SCHEMAS) and ASSEMBLY_OUTPUTS <= checked
 
 
 def test_a_schema_refuses_a_document_with_a_key_it_does_not_name(
