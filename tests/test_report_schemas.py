@@ -70,7 +70,7 @@ def test_every_assembly_command_schema_is_registered_and_checked_on_a_run() -> N
     from tests.cad.test_cad_schemas import CHECKED as CAD_CHECKED  # import, verify
 
     checked = {name for name, _, _ in RUNS} | CAD_CHECKED
-    assert ASSEMBLY_OUTPUTS <= set(SCHEMAS) and ASSEMBLY_OUTPUTS <= checked
+    assert set(SCHEMAS) >= ASSEMBLY_OUTPUTS and checked >= ASSEMBLY_OUTPUTS
 
 
 def test_a_schema_refuses_a_document_with_a_key_it_does_not_name(
