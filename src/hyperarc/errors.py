@@ -427,10 +427,69 @@ def check_type(value: Any, types: type | tuple[type, ...], parameter: str) -> No
         raise TypeError(f"{parameter}: expected {names}, got {type(value).__name__}")
 
 
+class Interrupted(BaseException):
+    """SIGINT, SIGTERM or SIGHUP arrived (the CLI turns them into this exception). A
+    BaseException, so no ``except Exception`` swallows it and Typer does not turn it into a
+    silent exit status; unwinding runs every ``finally``, so temporary output files are
+    removed and old outputs stay as they were."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+#: The signal the CLI's handler received, if any. Third-party code can swallow the
+#: `Interrupted` the handler raises (trimesh guards its optional imports with ``except
+#: BaseException``), so the signal is also kept here and `stop_if_signalled` raises it again
+#: at the next stage boundary, before a child process starts and before an output is moved
+#: into place.
+_received: list[int] = []
+
+
+def record_signal(signum: int) -> None:
+    """Keep `signum` as received (the first signal wins) for `stop_if_signalled`.
+
+    >>> record_signal(15); received_signal()
+    15
+    >>> forget_signal(); received_signal() is None
+    True
+    """
+    if not _received:
+        _received.append(signum)
+
+
+def received_signal() -> int | None:
+    """The signal `record_signal` kept, or None."""
+    return _received[0] if _received else None
+
+
+def forget_signal() -> None:
+    """Drop the kept signal (the CLI does so when a command ends)."""
+    _received.clear()
+
+
+def stop_if_signalled() -> None:
+    """Raise `Interrupted` again if a signal was received, even when its first exception was
+    swallowed on the way; nothing happens otherwise (a library call not run by the CLI).
+
+    >>> stop_if_signalled()
+    >>> record_signal(15)
+    >>> try:
+    ...     stop_if_signalled()
+    ... except Interrupted as stop:
+    ...     print(stop.signum)
+    15
+    >>> forget_signal()
+    """
+    if _received:
+        raise Interrupted(_received[0])
+
+
 __all__ = [
     "MAX_ERROR_LINE",
     "HyperarcError",
     "InputError",
+    "Interrupted",
     "LimitExceeded",
     "MissingTool",
     "OutputError",
@@ -440,5 +499,9 @@ __all__ = [
     "check_type",
     "excerpt",
     "flag_of",
+    "forget_signal",
     "printable_line",
+    "received_signal",
+    "record_signal",
+    "stop_if_signalled",
 ]

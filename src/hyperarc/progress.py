@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from hyperarc.errors import stop_if_signalled
+
 StepProgress = Callable[[int, int | None], None]
 
 #: ``stages(name)`` starts the named stage of a call made of several (CAD import: read,
@@ -18,13 +20,17 @@ StageProgress = Callable[[str], StepProgress]
 
 
 def report(progress: StepProgress | None, done: int, total: int | None) -> None:
-    """Call `progress` if there is one."""
+    """Call `progress` if there is one. A signal the CLI received whose exception was
+    swallowed stops the call here (`hyperarc.errors.stop_if_signalled`)."""
+    stop_if_signalled()
     if progress is not None:
         progress(done, total)
 
 
 def stage(stages: StageProgress | None, name: str) -> StepProgress | None:
-    """The progress callback of stage `name` (None when nobody listens)."""
+    """The progress callback of stage `name` (None when nobody listens). A stage boundary:
+    a signal the CLI received stops the call here, even if its exception was swallowed."""
+    stop_if_signalled()
     return None if stages is None else stages(name)
 
 

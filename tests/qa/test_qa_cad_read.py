@@ -291,6 +291,46 @@ def test_a_signal_stops_the_step_conversion_at_once(tmp_path, sig) -> None:
     _only(tmp_path)
 
 
+@pytest.mark.slow
+def test_sigterm_early_in_an_import_stops_it_whatever_the_moment(tmp_path) -> None:
+    """QA 03:02: a SIGTERM ~2 s into an import (while trimesh loads, before the conversion
+    child exists) was swallowed by trimesh's ``except BaseException`` guards and the import
+    ran on, exit 0, file written (and, once re-raised, cascadio's half-loaded module crashed
+    the process at exit: SIGSEGV). At every early moment: exit 143, one line, no file, no
+    child left. The moments span loading the commands, reading and the conversion's start."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    step = CORPUS / "box_sides" / "box_sides.STEP"
+    tested: list[float] = []
+    for delay in (0.15, 0.3, 0.8, 1.5, 2.0, 2.2, 2.5):
+        out = tmp_path / f"at_{delay}"
+        out.mkdir()
+        command = [sys.executable, "-m", "hyperarc", "import", str(step), "--out",
+                   str(out / "t.yaml"), "--no-cache"]  # fmt: skip
+        run = subprocess.Popen(command, stderr=subprocess.PIPE, stdout=subprocess.PIPE)
+        time.sleep(delay)
+        found = subprocess.run(["pgrep", "-P", str(run.pid)], capture_output=True, text=True)
+        children = [int(p) for p in found.stdout.split()]
+        if run.poll() is not None:  # a fast machine finished first: no moment to test here
+            run.communicate()
+            continue
+        tested.append(delay)
+        run.send_signal(signal.SIGTERM)
+        _, err = run.communicate(timeout=60)
+        text = err.decode()
+        assert run.returncode == 143, f"SIGTERM at {delay} s: exit {run.returncode}\n{text}"
+        assert text.strip().splitlines()[-1:] == ["hyperarc: error: terminated"], (delay, text)
+        assert "Traceback" not in text and len(text.strip().splitlines()) == 1, (delay, text)
+        time.sleep(0.3)
+        for pid in children:
+            assert not Path(f"/proc/{pid}").exists() or "zombie" in _state(pid), delay
+        _only(out)
+    assert tested[:4] == [0.15, 0.3, 0.8, 1.5]
+
+
 def _state(pid: int) -> str:
     try:
         return Path(f"/proc/{pid}/status").read_text().lower()

@@ -173,6 +173,98 @@ def test_ctrl_c_prints_interrupted(cli, monkeypatch) -> None:
     assert run.err.strip() == "hyperarc: error: interrupted"
 
 
+@pytest.mark.parametrize(
+    "signum, status, word",
+    [(signal.SIGTERM, 143, "terminated"), (signal.SIGINT, 130, "interrupted")],
+)
+def test_a_signal_whose_exception_a_library_swallows_still_stops_the_command(
+    cli, tmp_path, monkeypatch, signum, status, word
+) -> None:
+    """trimesh guards its optional imports with ``except BaseException``: the `Interrupted`
+    the handler raises can be eaten. The recorded signal stops the command anyway: exit
+    128 + N, one line, no output file."""
+    import hyperarc.plans.graphs as graphs
+
+    real_generate = graphs.generate
+
+    def swallowing_generate(*args, **kwargs):
+        try:
+            os.kill(os.getpid(), signum)
+            time.sleep(5)  # the handler raises before this ends...
+        except BaseException:  # ...and a third-party guard eats it, as trimesh's do
+            pass
+        return real_generate(*args, **kwargs)
+
+    monkeypatch.setattr(graphs, "generate", swallowing_generate)
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    run = cli("graph", SATELLITE, "--out", tmp_path / "g.json")
+    assert run.code == status
+    assert run.err.strip() == f"hyperarc: error: {word}"
+    assert leftovers(tmp_path) == []
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    # The record ends with the command: the next one runs.
+    monkeypatch.setattr(graphs, "generate", real_generate)
+    assert cli("graph", SATELLITE, "--out", tmp_path / "g.json").code == 0
+
+
+def test_a_signal_during_a_module_import_lets_the_import_finish_then_stops(
+    cli, tmp_path, monkeypatch
+) -> None:
+    """An import cut short leaves a half-made module (cascadio's, loaded by trimesh, crashed
+    the process at exit): inside an import the signal is only recorded, the module loads
+    whole, and the command stops at the next check, exit 143 and no file."""
+    import importlib
+    import sys
+
+    import hyperarc.plans.graphs as graphs
+
+    (tmp_path / "modules").mkdir()
+    (tmp_path / "modules" / "slow_optional.py").write_text(
+        "import os, signal, time\n"
+        "os.kill(os.getpid(), signal.SIGTERM)\n"
+        "time.sleep(0.2)\n"
+        "LOADED = True\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path / "modules"))
+    monkeypatch.delitem(sys.modules, "slow_optional", raising=False)
+    real_generate = graphs.generate
+    loaded = []
+
+    def importing_generate(*args, **kwargs):
+        loaded.append(importlib.import_module("slow_optional").LOADED)
+        return real_generate(*args, **kwargs)
+
+    monkeypatch.setattr(graphs, "generate", importing_generate)
+    (tmp_path / "out").mkdir()
+    run = cli("graph", SATELLITE, "--out", tmp_path / "out" / "g.json")
+    assert loaded == [True]
+    assert run.code == 143
+    assert run.err.strip() == "hyperarc: error: terminated"
+    assert leftovers(tmp_path / "out") == []
+    monkeypatch.delitem(sys.modules, "slow_optional", raising=False)
+
+
+def test_a_recorded_signal_stops_at_stage_boundaries_and_before_an_output_lands(tmp_path):
+    from hyperarc.errors import Interrupted, forget_signal, record_signal
+    from hyperarc.progress import report, stage
+
+    target = tmp_path / "out.txt"
+    record_signal(signal.SIGTERM)
+    try:
+        for call in (lambda: stage(None, "read"), lambda: report(None, 1, 2)):
+            with pytest.raises(Interrupted) as stopped:
+                call()
+            assert stopped.value.signum == signal.SIGTERM
+        with pytest.raises(Interrupted):
+            write_text_atomically(target, "text")
+        assert leftovers(tmp_path) == []
+    finally:
+        forget_signal()
+    stage(None, "read")  # no signal recorded: nothing happens
+    write_text_atomically(target, "text")
+    assert target.read_text() == "text"
+
+
 # ----------------------------------------------------------------------- defect 20
 
 

@@ -44,7 +44,7 @@ from typing import Any
 
 import numpy as np
 
-from hyperarc.errors import InputError
+from hyperarc.errors import InputError, stop_if_signalled
 
 #: Linear deflection relative to each solid's size (the diagonal of its box).
 DEFAULT_DEFLECTION = 1e-4
@@ -152,6 +152,7 @@ def convert_step(
         str(int(memory_limit_mb)),
         repr(float(deflection)),
     ]
+    stop_if_signalled()  # no child after a signal whose exception was swallowed
     child = subprocess.Popen(
         command,
         stdin=subprocess.PIPE,

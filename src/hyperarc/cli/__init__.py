@@ -21,17 +21,48 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import os
 import signal
 import sys
 import threading
 import warnings
 from collections.abc import Iterator
+from types import FrameType
 from typing import Any
 
-from typer import Abort, Typer
-from typer.main import get_command
+from hyperarc.errors import Interrupted, forget_signal, record_signal, stop_if_signalled
 
-from hyperarc.cli import (  # noqa: F401  (register commands)
+#: The stop signals: SIGINT and SIGTERM, and SIGHUP (a closed terminal or SSH session:
+#: clean up as for SIGTERM) where there is one.
+_STOP_SIGNALS = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)
+
+
+def _running_as_the_program() -> bool:
+    """Whether this process is the ``hyperarc`` program (its script or ``python -m
+    hyperarc``), not a library user or a test importing the CLI."""
+    spec = getattr(sys.modules.get("__main__"), "__spec__", None)
+    if spec is not None and spec.name == "hyperarc.__main__":
+        return True
+    return bool(sys.argv) and os.path.basename(sys.argv[0]) == "hyperarc"
+
+
+#: While the program loads its commands (a quarter of a second), a stop signal is only
+#: recorded: nothing could catch an exception yet, and the default action would end the
+#: process without its one line. `main` then stops at once (exit 128 + N, one line).
+_LOADING_HANDLERS: dict[int, Any] = {}
+if _running_as_the_program() and threading.current_thread() is threading.main_thread():
+    for _sig in _STOP_SIGNALS:
+        with contextlib.suppress(ValueError, OSError):
+            _LOADING_HANDLERS[_sig] = signal.signal(
+                _sig, lambda signum, frame: record_signal(signum)
+            )
+
+from typer import Abort, Typer  # noqa: E402  (after the loading handlers)
+from typer.main import get_command  # noqa: E402
+
+from hyperarc.cli import (  # noqa: F401, E402  (register commands)
     assembly,
     batch,
     cad,
@@ -44,50 +75,63 @@ from hyperarc.cli import (  # noqa: F401  (register commands)
     select,
     simulate,
 )
-from hyperarc.cli.app import app, plain_arguments
-from hyperarc.cli.common import SAID_WARNINGS, flag_of, print_warning
-from hyperarc.errors import HyperarcError, printable_line
+from hyperarc.cli.app import app, plain_arguments  # noqa: E402
+from hyperarc.cli.common import SAID_WARNINGS, flag_of, print_warning  # noqa: E402
+from hyperarc.errors import HyperarcError, printable_line  # noqa: E402
 
 EXIT_BAD_INPUT = 2
 #: The shell's status for "killed by signal N" is 128 + N (130 for Ctrl-C, 143 for SIGTERM).
 _SIGNAL_STATUS_BASE = 128
 _SIGNAL_WORDS: dict[int, str] = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
-if hasattr(signal, "SIGHUP"):  # a closed terminal or SSH session: clean up as for SIGTERM
+if hasattr(signal, "SIGHUP"):
     _SIGNAL_WORDS[signal.SIGHUP] = "hung up"
-
-
-class Interrupted(BaseException):
-    """SIGINT, SIGTERM or SIGHUP arrived. A BaseException, so no ``except Exception``
-    swallows it and Typer does not turn it into a silent exit status; unwinding runs every
-    ``finally``, so temporary output files are removed and old outputs stay as they were."""
-
-    def __init__(self, signum: int) -> None:
-        super().__init__(signum)
-        self.signum = signum
 
 
 @contextlib.contextmanager
 def _signals_as_exceptions() -> Iterator[None]:
     """While the CLI runs, SIGINT, SIGTERM and SIGHUP raise `Interrupted` (then later ones
-    are ignored, so cleanup is not cut short); the previous handlers come back afterwards."""
+    are ignored, so cleanup is not cut short); the previous handlers come back afterwards.
+
+    Each signal is also recorded (`hyperarc.errors.record_signal`): a library may swallow
+    the exception (trimesh's ``except BaseException`` around its optional imports), and the
+    record raises it again at the next stage boundary, before a child process starts, before
+    an output file is moved into place, and when the command returns."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     previous: dict[int, Any] = {}
 
-    def stop(signum: int, frame: object) -> None:
+    def stop(signum: int, frame: FrameType | None) -> None:
+        record_signal(signum)
         for sig in previous:
             signal.signal(sig, signal.SIG_IGN)
-        raise Interrupted(signum)
+        if not _importing(frame):
+            raise Interrupted(signum)
+        # Inside a module import, only recorded: an import cut short leaves a half-made
+        # module (trimesh swallows the exception; cascadio's half-loaded extension then
+        # crashed the process at exit, SIGSEGV). The next check raises it (stage boundary,
+        # child start, output, end of command).
 
-    for sig in _SIGNAL_WORDS:
+    for sig in _STOP_SIGNALS:
         with contextlib.suppress(ValueError, OSError):
-            previous[sig] = signal.signal(sig, stop)
+            current = signal.signal(sig, stop)
+            previous[sig] = _LOADING_HANDLERS.get(sig, current)
     try:
+        stop_if_signalled()  # a signal while the program loaded
         yield
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler)
+        forget_signal()
+
+
+def _importing(frame: FrameType | None) -> bool:
+    """Whether `frame` runs inside a module import (the import system's frames call it)."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            return True
+        frame = frame.f_back
+    return False
 
 
 @contextlib.contextmanager
@@ -121,8 +165,15 @@ def main(argv: list[str] | None = None) -> None:
 
     try:
         with _signals_as_exceptions(), _warnings_as_lines():
-            command = plain_arguments(get_command(_app_for(argv)))
-            result = command(args=argv, prog_name="hyperarc", standalone_mode=False)
+            try:
+                command = plain_arguments(get_command(_app_for(argv)))
+                result = command(args=argv, prog_name="hyperarc", standalone_mode=False)
+            except BaseException:
+                # Whatever ended the command, a signal received on the way (its exception
+                # swallowed, say) is the answer: exit 128 + N, one line.
+                stop_if_signalled()
+                raise
+            stop_if_signalled()
     except Interrupted as stop:
         remove_pending_outputs()
         _fail(_SIGNAL_WORDS.get(stop.signum, "stopped"), _SIGNAL_STATUS_BASE + stop.signum)

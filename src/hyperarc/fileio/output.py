@@ -10,7 +10,7 @@ import stat
 from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
-from hyperarc.errors import OutputError, excerpt
+from hyperarc.errors import OutputError, excerpt, stop_if_signalled
 
 #: The longest file name most file systems take, in bytes (NAME_MAX).
 MAX_FILE_NAME_BYTES = 255
@@ -86,6 +86,8 @@ def atomic_path(target: str | os.PathLike[str]) -> Iterator[Path]:
     tmp = _new_temporary(directory, f".{target.stem[:40]}.", suffix, source)
     try:
         yield tmp
+        # A signal whose exception a library swallowed must not let the output land.
+        stop_if_signalled()
         os.replace(tmp, target)
     except OSError as exc:
         raise OutputError(source, f"cannot write: {_reason(exc)}") from None
