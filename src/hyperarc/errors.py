@@ -431,7 +431,18 @@ class Interrupted(BaseException):
     """SIGINT, SIGTERM or SIGHUP arrived (the CLI turns them into this exception). A
     BaseException, so no ``except Exception`` swallows it and Typer does not turn it into a
     silent exit status; unwinding runs every ``finally``, so temporary output files are
-    removed and old outputs stay as they were."""
+    removed and old outputs stay as they were.
+
+    Parameters
+    ----------
+    signum : int
+        The signal's number; the CLI exits with 128 + `signum` (143 for SIGTERM).
+
+    Examples
+    --------
+    >>> Interrupted(15).signum
+    15
+    """
 
     def __init__(self, signum: int) -> None:
         super().__init__(signum)
@@ -449,6 +460,13 @@ _received: list[int] = []
 def record_signal(signum: int) -> None:
     """Keep `signum` as received (the first signal wins) for `stop_if_signalled`.
 
+    Parameters
+    ----------
+    signum : int
+        The signal's number.
+
+    Examples
+    --------
     >>> record_signal(15); received_signal()
     15
     >>> forget_signal(); received_signal() is None
@@ -459,12 +477,29 @@ def record_signal(signum: int) -> None:
 
 
 def received_signal() -> int | None:
-    """The signal `record_signal` kept, or None."""
+    """The signal `record_signal` kept.
+
+    Returns
+    -------
+    int or None
+        Its number, or None when no signal was received.
+
+    Examples
+    --------
+    >>> received_signal() is None
+    True
+    """
     return _received[0] if _received else None
 
 
 def forget_signal() -> None:
-    """Drop the kept signal (the CLI does so when a command ends)."""
+    """Drop the kept signal (the CLI does so when a command ends).
+
+    Examples
+    --------
+    >>> record_signal(2); forget_signal(); received_signal() is None
+    True
+    """
     _received.clear()
 
 
@@ -472,6 +507,8 @@ def stop_if_signalled() -> None:
     """Raise `Interrupted` again if a signal was received, even when its first exception was
     swallowed on the way; nothing happens otherwise (a library call not run by the CLI).
 
+    Examples
+    --------
     >>> stop_if_signalled()
     >>> record_signal(15)
     >>> try:
@@ -483,7 +520,6 @@ def stop_if_signalled() -> None:
     """
     if _received:
         raise Interrupted(_received[0])
-
 
 __all__ = [
     "MAX_ERROR_LINE",
