@@ -58,11 +58,17 @@ class HyperarcError(Exception):
         return text
 
 
+#: Library parameters whose flag is not their name: a collection parameter gathers a
+#: repeatable option, named in the singular (``groups`` <- ``--group NAME=... --group ...``).
+REPEATED_FLAGS = {"groups": "--group"}
+
+
 def flag_of(parameter: str) -> str:
     """The command-line flag of a library parameter: ``max_nodes`` -> ``--max-nodes``.
 
     Library errors name parameters; the CLI prints them as its flags, which are named after
-    the parameters (and a command's document that quotes a guard says the flag too).
+    the parameters (and a command's document that quotes a guard says the flag too), except
+    a repeatable option's, which is the singular of its collection (`REPEATED_FLAGS`).
 
     Parameters
     ----------
@@ -76,10 +82,10 @@ def flag_of(parameter: str) -> str:
 
     Examples
     --------
-    >>> flag_of("max_nodes")
-    '--max-nodes'
+    >>> flag_of("max_nodes"), flag_of("groups")
+    ('--max-nodes', '--group')
     """
-    return "--" + parameter.replace("_", "-")
+    return REPEATED_FLAGS.get(parameter) or "--" + parameter.replace("_", "-")
 
 
 class InputError(HyperarcError):
@@ -523,6 +529,7 @@ def stop_if_signalled() -> None:
 
 __all__ = [
     "MAX_ERROR_LINE",
+    "REPEATED_FLAGS",
     "HyperarcError",
     "InputError",
     "Interrupted",

@@ -277,7 +277,12 @@ def import_to_native(
     file, out = Path(file), Path(out)
     if out.suffix.lower() not in NATIVE_OUT_SUFFIXES:
         raise InputError(str(out), None, "expected a .yaml or .yml file name")
-    declared = dict(parse_group(text) for text in groups)
+    declared: dict[str, list[str]] = {}
+    for text in groups:
+        name, patterns = parse_group(text)
+        if name in declared:  # a second NAME= must not silently replace the first
+            raise InputError(None, None, f"group {name!r} given twice", parameter="groups")
+        declared[name] = patterns
     if fasteners not in FASTENER_MODES:  # before the (long) import, as every value
         raise InputError(
             None,
