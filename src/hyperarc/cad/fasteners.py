@@ -815,7 +815,10 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
     and hits form, with it, a subassembly that has no feasible split (`explain_node`);
     trapped sets that share parts merge while the union still has no split. A set with a
     part that a permanent attachment holds (a set rivet between its plates) is none: the
-    attachment already says the parts stay together.
+    attachment already says the parts stay together. A group the assembly has already (a
+    declared ``--group``) is kept as the user gave it: it is neither trapped nor taken into a
+    trapped set, which are formed from the other parts only. A name is ``trapped_K`` with the
+    first K no part or group of `assembly` takes.
     """
     from hyperarc.andor.explain import explain_node
     from hyperarc.model.assembly import bits
@@ -829,13 +832,16 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
     for p, joined in enumerate(assembly.permanent_neighbours):
         if joined:
             riveted |= 1 << p
+    declared = 0  # groups the assembly has already: kept whole, never absorbed
+    for group in assembly.groups:
+        declared |= 1 << assembly.part_index[group.name]
     for p in range(assembly.n_parts):
-        if any(assembly.hits[d][p] == 0 for d in range(nd)):
+        if declared >> p & 1 or any(assembly.hits[d][p] == 0 for d in range(nd)):
             continue
         near = 0
         for d in range(nd):
             near |= assembly.hits[d][p]
-        near &= assembly.contact_neighbours[p]
+        near &= assembly.contact_neighbours[p] & ~declared
         mask = near | 1 << p
         if near and not mask & riveted and no_split(mask):
             found.append(mask)
@@ -849,11 +855,12 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
             if not any(other & mask for other in merged):
                 merged.append(mask)
     groups: dict[str, list[str]] = {}
-    for k, mask in enumerate(merged, 1):
-        name = f"trapped_{k}"
-        while name in assembly.part_index:
-            name += "_"
-        groups[name] = [assembly.parts[i] for i in bits(mask)]
+    k = 0
+    for mask in merged:
+        k += 1
+        while f"trapped_{k}" in assembly.part_index:
+            k += 1
+        groups[f"trapped_{k}"] = [assembly.parts[i] for i in bits(mask)]
     return groups
 
 
@@ -917,14 +924,8 @@ def fasten_import(
     assembly = assembly_from_document(out, source=source)
     trapped = trapped_groups(assembly)
     if trapped:
-        # A trapped set may hold a declared group: it absorbs it, in the file's part names.
-        absorbed = {m for members in trapped.values() for m in members}
-        expanded = {
-            name: [p for m in members for p in assembly.group_members.get(m, (m,))]
-            for name, members in trapped.items()
-        }
-        kept_groups = {n: g for n, g in declared.items() if n not in absorbed}
-        out["groups"] = {**kept_groups, **expanded}
+        # Trapped sets leave declared groups out (`trapped_groups`): both are written.
+        out["groups"] = {**declared, **trapped}
         assembly_from_document(out, source=source)  # the file reads back
     return FastenedImport(
         out, recognition, fasteners, out.get("groups", {}), tuple(trapped), gravity, why
