@@ -128,27 +128,36 @@ class ImportReport:
         kinds: dict[str, int] = {}
         for f in fastened.recognition.fasteners:
             kinds[f.kind] = kinds.get(f.kind, 0) + 1
+        # The counts describe the file written: with --fasteners attach the fasteners are
+        # left out of its parts, with their contacts, fits and blocking (`fasten_import`).
+        written = fastened.document
+        kept = set(written["parts"])
+        contacts = [c for c in model.contacts if {c.first, c.second} <= kept]
+        attachments = written.get("attachments", [])
         return {
             "file": self.file,
             "parts": self.assembly.n_parts,
             "cached": model.cached,
             "seconds": None if model.cached else round(model.seconds, 3),
             "dropped": len(model.dropped),
-            "contacts": len(model.contacts),
-            "overlapping": len(model.overlaps),
+            "contacts": len(written.get("contacts", [])),
+            "overlapping": sum(c.overlapping for c in contacts),
             "clearance_fits": [
                 {"first": c.first, "second": c.second, "clearance": c.clearance}
-                for c in model.fits
+                for c in contacts
+                if c.clearance > 0
             ],
             "directions": len(self.assembly.directions),
             "blocking_pairs": sum(
-                len(hits) for rows in model.blocking.values() for hits in rows.values()
+                len(hits) for rows in written.get("blocking", {}).values() for hits in rows.values()
             ),
             "tolerance": model.length,
             "fasteners": kinds,
             "fastener_mode": fastened.mode,
-            "threads": len(fastened.recognition.threads),
+            "threads": sum(a.get("kind") == "thread" for a in attachments),
+            "attachments": len(attachments),
             "groups": list(fastened.groups),
+            "trapped_groups": list(fastened.trapped),
             "gravity": fastened.gravity,
             "gravity_reason": fastened.gravity_reason,
             "sweep_freed": [
@@ -168,6 +177,8 @@ class ImportReport:
             ", ".join(f"{n} {k}{'s' if n > 1 else ''}" for k, n in doc["fasteners"].items())
             or "none"
         )
+        # Attachments other than threads (attach mode, rivets) are said; keep mode's are threads.
+        held = f", attachments {doc['attachments']}" if doc["attachments"] != doc["threads"] else ""
         lines += [
             f"  contacts        {doc['contacts']}{overlaps}",
         ]
@@ -184,10 +195,17 @@ class ImportReport:
             f"  directions      {doc['directions']}",
             f"  blocking pairs  {doc['blocking_pairs']} (listed directions; opposites implied)",
             f"  tolerance       {doc['tolerance']:.4g} file units",
-            f"  fasteners       {found} ({doc['fastener_mode']}; threads {doc['threads']})",
+            f"  fasteners       {found} ({doc['fastener_mode']}; threads {doc['threads']}{held})",
         ]
         if doc["groups"]:
-            lines.append(f"  groups          {', '.join(doc['groups'])}")
+            trapped = set(doc["trapped_groups"])
+            named = [f"{g} ({'trapped' if g in trapped else 'declared'})" for g in doc["groups"]]
+            lines.append(f"  groups          {', '.join(named)}")
+            if len(trapped) < len(doc["groups"]) and trapped:
+                lines.append(
+                    "                  (trapped groups are formed around the declared ones, "
+                    "never taking their parts)"
+                )
         gravity = doc["gravity"] or f"none ({doc['gravity_reason']})"
         lines.append(f"  gravity         {gravity}")
         if doc["sweep_freed"]:
@@ -462,7 +480,9 @@ IMPORT_SCHEMA = document(
             "fasteners": {"type": "object", "additionalProperties": COUNT},
             "fastener_mode": STRING,
             "threads": COUNT,
+            "attachments": COUNT,
             "groups": STRINGS,
+            "trapped_groups": STRINGS,
             "gravity": nullable(STRING),
             "gravity_reason": STRING,
             "sweep_freed": array(obj({"first": STRING, "second": STRING, "direction": STRING})),
