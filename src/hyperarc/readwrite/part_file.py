@@ -16,11 +16,14 @@ reader, `hyperarc.fileio.reader.read_document` (size limit, UTF-8, YAML without 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from hyperarc.errors import InputError, excerpt
 from hyperarc.fileio.reader import read_document
-from hyperarc.manipulation.geometry import Part, part_from_vertices
 from hyperarc.model.names import name_problem
+
+if TYPE_CHECKING:
+    from hyperarc.manipulation.geometry import Part
 
 #: The keys a part file may hold.
 PART_KEYS = ("vertices", "center_of_mass", "name", "description")
@@ -53,6 +56,10 @@ def part_from_document(doc: object, source: str, default_name: str = "part") -> 
         if "name" in doc:
             raise InputError(source, "name", f"{excerpt(name)}: {problem}")
         name = "part"  # the file's stem is no usable name; the part still is
+    # imported here: reading an assembly file asks for PART_KEYS and must not load the
+    # manipulation layer (tests/test_startup.py)
+    from hyperarc.manipulation.geometry import part_from_vertices
+
     return part_from_vertices(doc["vertices"], doc.get("center_of_mass"), name=name, source=source)
 
 

@@ -491,10 +491,13 @@ def native_import_options(file: str | Path) -> dict[str, Any]:
     >>> native_import_options(__import__("hyperarc").example("satellite.yaml"))
     {}
     """
-    from hyperarc.cad.model import ImportOptions
     from hyperarc.readwrite.assembly_file import assembly_import_options
 
     values = assembly_import_options(file)
+    if not values:  # a file never imported: no reason to load the CAD stack
+        return values
+    from hyperarc.cad.model import ImportOptions
+
     try:
         ImportOptions.from_mapping(values)
     except InputError as error:
