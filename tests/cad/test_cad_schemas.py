@@ -48,3 +48,22 @@ def test_verify_json_validates_against_its_schema(
     document = json.loads(text)
     jsonschema.validate(document, _schema("verify", capsys))
     assert document["clear"] is True and len(document["steps"]) == 2
+
+
+def test_verify_of_a_model_with_no_plan_is_nothing_found_exit_1_with_the_reason(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    # The corpus model whose parts were exported on top of each other: no plan exists.
+    # "Nothing found" is exit 1 with the reason, as in best and plans; not bad input (2).
+    corpus = Path(__file__).parent / "corpus" / "multiple_shapes_at_root"
+    path = next(corpus.glob("*.stp"))
+    code, text, _ = run(["verify", str(path)], capsys)
+    assert code == 1
+    assert f"{path}: no assembly plan to replay" in text.splitlines()[0]
+    assert "dead end" in text and "Part_2" in text
+    code, text, _ = run(["verify", str(path), "--json"], capsys)
+    assert code == 1
+    document = json.loads(text)
+    jsonschema.validate(document, _schema("verify", capsys))
+    assert document["plan"] is None and document["clear"] is False and document["steps"] == []
+    assert document["no_plan_reasons"] and "no assembly plan" in document["reason"]

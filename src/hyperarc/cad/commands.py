@@ -322,22 +322,34 @@ def import_to_native(
 
 @dataclass(frozen=True)
 class VerifyReport:
-    """A plan replayed on a CAD model's meshes (`cad.replay.replay_cad`)."""
+    """A plan replayed on a CAD model's meshes (`cad.replay.replay_cad`); or, when the model
+    has no assembly plan at all (`done` None), that "nothing found" with its `reason` and
+    the dead ends' reasons (`no_plan_reasons`), which ``verify`` reports with exit 1."""
 
-    done: CadReplay
+    done: CadReplay | None
+    reason: str = ""
+    no_plan_reasons: tuple[str, ...] = ()
 
     @property
-    def plan(self) -> str:
+    def plan(self) -> str | None:
         from hyperarc.plans.trees import format_tree
 
-        return format_tree(self.done.graph, self.done.tree)
+        return None if self.done is None else format_tree(self.done.graph, self.done.tree)
 
     @property
     def clear(self) -> bool:
-        return self.done.replay.clear
+        return self.done is not None and self.done.replay.clear
 
     def as_dict(self) -> dict[str, Any]:
         """The JSON document of ``verify --json`` (`VERIFY_SCHEMA`)."""
+        if self.done is None:
+            return {
+                "plan": None,
+                "clear": False,
+                "steps": [],
+                "reason": self.reason,
+                "no_plan_reasons": list(self.no_plan_reasons),
+            }
         replay = self.done.replay
         return {
             "plan": self.plan,
@@ -364,10 +376,14 @@ class VerifyReport:
         from hyperarc.plans.graph_reports import named_text
         from hyperarc.plans.labels import subassembly_names
 
+        if self.done is None:
+            return "\n".join(
+                [self.reason, *(f"  dead end       {r}" for r in self.no_plan_reasons)]
+            )
         names = subassembly_names(self.done.graph.assembly, full_names=full_names)
         named = names.text
         replay = self.done.replay
-        lines = [f"plan: {named(self.plan)}"]
+        lines = [f"plan: {named(self.plan or '')}"]
         for s in replay.steps:
             verdict = f"clear along {s.direction}" if s.clear else "COLLIDES along every direction"
             lines.append(f"step {s.step}  {named(s.task)}: {verdict}")
@@ -436,7 +452,7 @@ def verify_cad(
     """
     check_type(file, (str, os.PathLike), "file")
     from hyperarc.cad.model import import_cad
-    from hyperarc.cad.replay import replay_cad
+    from hyperarc.cad.replay import NoPlanToReplay, replay_cad
     from hyperarc.fileio.kinds import input_kind
 
     file = Path(file)
@@ -450,6 +466,14 @@ def verify_cad(
         assembly = read_assembly(Path(model_file))
     try:
         done = replay_cad(file, options, plan=plan, assembly=assembly, model=model)
+    except NoPlanToReplay as nothing:
+        from hyperarc.plans.graph_reports import dead_end_reasons
+
+        reason = (
+            f"{nothing.source}: no assembly plan to replay: every way of taking the "
+            "product apart ends in a dead end"
+        )
+        return VerifyReport(None, reason, dead_end_reasons(nothing.graph))
     except InputError as error:
         if error.source == "plan":  # the plan is a parameter here, not a file
             raise InputError(None, error.place, error.message, parameter="plan") from None
@@ -496,7 +520,7 @@ VERIFY_SCHEMA = document(
     "hyperarc verify",
     obj(
         {
-            "plan": STRING,
+            "plan": nullable(STRING),
             "clear": BOOLEAN,
             "steps": array(
                 obj(
@@ -512,7 +536,8 @@ VERIFY_SCHEMA = document(
                     }
                 )
             ),
-        }
+        },
+        optional={"reason": STRING, "no_plan_reasons": STRINGS},
     ),
 )
 

@@ -21,7 +21,7 @@ from hyperarc.andor import AndOrGraph
 from hyperarc.cad.bodies import Body
 from hyperarc.cad.geometry import SweepCheck, sweep_check
 from hyperarc.cad.model import CadModel, ImportOptions
-from hyperarc.errors import InputError, check_type
+from hyperarc.errors import HyperarcError, InputError, check_type
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import DirectionSet
 from hyperarc.model.threads import unscrew_of
@@ -145,6 +145,18 @@ class CadReplay:
     replay: Replay
 
 
+class NoPlanToReplay(HyperarcError):
+    """The model has no assembly plan, so there is nothing to replay: "nothing found", which
+    ``verify`` reports with the reasons and exit 1 like ``best`` and ``plans`` (not bad input).
+
+    `graph` is the AND/OR graph that has no solution tree (for the dead-end reasons)."""
+
+    def __init__(self, source: str, graph: AndOrGraph) -> None:
+        super().__init__(f"{source}: no assembly plan to replay")
+        self.source = source
+        self.graph = graph
+
+
 def replay_cad(
     path: str | Path,
     options: ImportOptions | None = None,
@@ -220,7 +232,7 @@ def replay_cad(
     if plan is None:
         tree = next(iter(solution_trees(graph, limit=1)), None)
         if tree is None:
-            raise InputError(str(path), None, "the model has no plan to replay (no solution tree)")
+            raise NoPlanToReplay(str(path), graph)
     else:
         tree = parse_tree(graph, plan, source="plan")
     with warnings.catch_warnings():
@@ -231,4 +243,4 @@ def replay_cad(
     return CadReplay(model, graph, tree, bodies, replay_plan(graph, tree, bodies, model))
 
 
-__all__ = ["CadReplay", "Replay", "StepCheck", "replay_cad", "replay_plan"]
+__all__ = ["CadReplay", "NoPlanToReplay", "Replay", "StepCheck", "replay_cad", "replay_plan"]

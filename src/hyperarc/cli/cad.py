@@ -170,7 +170,8 @@ def verify_command(
     deflection: DeflectionOpt = None,
     full_names: FullNamesOpt = False,
 ) -> None:
-    """Replay a plan on the geometry: sweep each moving side against its base; exit 1 on a hit."""
+    """Replay a plan on the geometry: sweep each moving side against its base; exit 1 on a hit
+    or when the model has no plan (with the reason)."""
     from hyperarc.cad.commands import import_options, verify_cad
 
     options = import_options(
@@ -184,7 +185,7 @@ def verify_command(
     with cad_console(file.name) as stages:
         report = verify_cad(file, options, plan=plan, model_file=model_file, stages=stages)
     pictures = None
-    if draw is not None:
+    if draw is not None and report.done is not None:
         from hyperarc.cli.common import terminal_progress
         from hyperarc.drawing.cad import write_replay_pictures
 
