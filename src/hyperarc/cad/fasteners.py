@@ -882,13 +882,11 @@ class FastenedImport:
     gravity_reason: str
 
 
-def _first_operation_exists(document: dict[str, Any], source: str | None) -> bool:
-    """Whether the product of `document` has a feasible split at all (its AND/OR graph's
-    root is no dead end): the check that an inferred gravity leaves something to plan."""
+def _first_operation_exists(assembly: Any) -> bool:
+    """Whether the product has a feasible split at all (its AND/OR graph's root is no dead
+    end): the check that an inferred gravity leaves something to plan."""
     from hyperarc.andor.explain import explain_node
-    from hyperarc.readwrite import assembly_from_document
 
-    assembly = assembly_from_document(document, source=source)
     return bool(explain_node(assembly, assembly.product).feasible)
 
 
@@ -930,14 +928,19 @@ def fasten_import(
     # Trapped is a matter of geometry: found before gravity is set, so that a subassembly
     # gravity cannot hold (the shear mold's parts resting on pins) is never taken for parts
     # that cannot move.
-    trapped = trapped_groups(assembly_from_document(out, source=source))
+    assembly = assembly_from_document(out, source=source)
+    trapped = trapped_groups(assembly)
     if trapped:
         # Trapped sets leave declared groups out (`trapped_groups`): both are written.
         out["groups"] = {**declared, **trapped}
+        assembly = assembly_from_document(out, source=source)  # the file reads back
     gravity, why = up_axis(out, bodies) if bodies else (None, "no bodies")
     if gravity is not None:
         standing = {**out, "stability": "gravity", "gravity": gravity}
-        if _first_operation_exists(out, source) and not _first_operation_exists(standing, source):
+        # reading it is also the check that the file with gravity reads back
+        if not _first_operation_exists(
+            assembly_from_document(standing, source=source)
+        ) and _first_operation_exists(assembly):
             why = (
                 f"{why}; not set: under gravity {gravity} no first operation leaves both "
                 "sides standing, while without it the product comes apart"
@@ -945,7 +948,6 @@ def fasten_import(
             gravity = None
         else:
             out = standing
-    assembly_from_document(out, source=source)  # the file reads back
     return FastenedImport(
         out, recognition, fasteners, out.get("groups", {}), tuple(trapped), gravity, why
     )
