@@ -93,7 +93,13 @@ def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
     product; the first name in search order is kept. An empty batch (no product at all)
     is an `InputError`.
     """
-    from hyperarc.fileio.kinds import NATIVE_SUFFIXES, find_blocking_folder, input_kind
+    from hyperarc.fileio.kinds import (
+        LINK_LOOP,
+        NATIVE_SUFFIXES,
+        find_blocking_folder,
+        input_kind,
+        missing_reason,
+    )
 
     def product_folder(folder: Path) -> bool:
         return find_blocking_folder(folder) is not None or input_kind(folder) == "cad"
@@ -140,6 +146,9 @@ def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
         else:
             add(path)
     if not any(p.exists() and _empty_folder_error(p) is None for p in found):
+        looping = [p for p in given if missing_reason(p) == LINK_LOOP]
+        if looping:  # what "no products" would hide: the one product given cannot be read
+            raise InputError(str(looping[0]), None, LINK_LOOP)
         shown = ", ".join(str(p) for p in given[:3]) + (", ..." if len(given) > 3 else "")
         raise InputError(shown or "batch", None, f"no products found (expected {FAMILY_CONTENTS})")
     return found
@@ -198,11 +207,10 @@ def _plan_into(
     values: dict[str, Any], path: Path, max_nodes: int | None, cost: str, accuracy: float | None
 ) -> str | None:
     """Fill `values` with what planning `path` gives; the one-line error, if any."""
-    from hyperarc.andor import generate
     from hyperarc.inputs import load_assembly
-    from hyperarc.plans.best import best_plan
     from hyperarc.plans.costs import resolve_cost
-    from hyperarc.plans.counting import count_sequences, count_solution_trees
+    from hyperarc.plans.graph_reports import graph_report
+    from hyperarc.plans.select import select_plans
 
     error = _empty_folder_error(path)
     if error is not None:
@@ -210,14 +218,17 @@ def _plan_into(
     try:
         assembly = load_assembly(path)
         values.update(name=assembly.name, parts=assembly.n_parts)
-        graph = generate(assembly, max_nodes=max_nodes)
+        # The reports `hyperarc graph` and `hyperarc best` print, so a row says what they say.
+        counted = graph_report(assembly, source=str(path), max_nodes=max_nodes)
+        graph = counted.graph
         values.update(
             nodes=graph.n_nodes, hyperarcs=graph.n_hyperarcs, dead_ends=len(graph.dead_ends)
         )
-        values["solution_trees"] = str(count_solution_trees(graph))
-        values["sequences"] = str(count_sequences(graph))
-        best = best_plan(graph, resolve_cost(cost, assembly, accuracy=accuracy))
-        values["best_cost"] = None if best is None else float(best.cost)
+        values["solution_trees"] = str(counted.solution_trees)
+        values["sequences"] = str(counted.sequences)
+        chosen = resolve_cost(cost, assembly, accuracy=accuracy)
+        best = select_plans(assembly, chosen, graph=graph)
+        values["best_cost"] = float(best.plans[0].cost) if best.found else None
     except HyperarcError as exc:
         error = _one_line(str(exc))
     except MemoryError:
@@ -249,6 +260,18 @@ class BatchResult:
             for name, value in asdict(row).items():
                 table[name].append(value)
         return table
+
+
+def _check_cost(cost: str, accuracy: float | None) -> None:
+    """Refuse, before any product is read, a `cost` that is no cost (`resolve_cost`'s
+    errors, naming the parameter) or an `accuracy` it has no use for. A weights file is
+    only found here: its tasks name one product's parts, so each row reads it."""
+    from hyperarc.plans.costs import check_accuracy, resolve_cost
+
+    check_accuracy(cost, accuracy)
+    if isinstance(cost, str) and Path(cost).is_file():
+        return
+    resolve_cost(cost, accuracy=accuracy)
 
 
 Progress = Callable[[int, int], None]
@@ -322,10 +345,8 @@ def plan_batch(
     if isinstance(paths, str | bytes | os.PathLike) or not isinstance(paths, Iterable):
         raise TypeError(f"paths: expected a list of paths, got {type(paths).__name__}")
     from hyperarc.parallel import check_cluster_options
-    from hyperarc.plans.costs import check_accuracy
 
-    check_accuracy(cost, accuracy)  # for every product alike: refused once, not per row
-
+    _check_cost(cost, accuracy)  # for every product alike: refused once, not per row
     if workers != 0 or scheduler is not None:
         check_cluster_options(scheduler, workers)
     if max_nodes is not None:

@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from hyperarc.errors import InputError, check_type, excerpt
-from hyperarc.fileio.kinds import InputKind, input_kind, native_kind
+from hyperarc.fileio.kinds import InputKind, input_kind, missing_reason, native_kind
 from hyperarc.model.assembly import Assembly
 
 Loader = Callable[[Path], Any]
@@ -155,7 +155,7 @@ def load(
             None, None, "only applies to a folder of blocking graphs", parameter="contacts"
         )
     if not path.exists():
-        raise InputError(str(path), None, "no such file or folder")
+        raise InputError(str(path), None, missing_reason(path))
     return LOADERS.get(path.suffix.lower(), _read_unregistered)(path)
 
 

@@ -170,6 +170,8 @@ def test_cli_on_an_existing_scheduler_writes_parquet_and_csv(family, sequential,
         (["--out", "x.parquet", "--workers", "0"], "--workers: expected a positive number"),
         (["--out", "x.parquet", "--scheduler", "localhost"], "--scheduler: expected an address"),
         (["--out", "x.parquet", "--cost", "cheapest"], "--cost: unknown cost 'cheapest'"),
+        (["--out", "x.parquet", "--cost", "complexity:bogus=1"], "--cost: unknown weight 'bogus'"),
+        (["--out", "x.parquet", "--max-nodes", "0"], "--max-nodes: expected a value >= 1, got 0"),
     ],
 )
 def test_bad_options_are_one_line_errors(tmp_path, capsys, args, message, monkeypatch):
@@ -180,6 +182,75 @@ def test_bad_options_are_one_line_errors(tmp_path, capsys, args, message, monkey
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1
     assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize(
+    ("options", "parameter"),
+    [
+        ({"cost": "cheapest"}, "cost"),
+        ({"cost": "complexity:bogus=1"}, "cost"),
+        ({"cost": "operations", "accuracy": 0.1}, "accuracy"),
+        ({"max_nodes": 0}, "max_nodes"),
+    ],
+)
+def test_plan_batch_checks_its_options_before_any_product(tmp_path, options, parameter):
+    from hyperarc.errors import InputError
+
+    # Only a missing path: were the options checked after the products were searched, the
+    # error would be "no products found"; per product, an error row.
+    with pytest.raises(InputError) as caught:
+        plan_batch([tmp_path / "missing.yaml"], workers=0, **options)
+    assert caught.value.parameter == parameter
+    assert "--" not in str(caught.value)  # the library names parameters, never flags
+
+
+def test_a_row_says_what_graph_and_best_say():
+    from hyperarc.inputs import load_assembly
+    from hyperarc.plans.graph_reports import graph_report
+    from hyperarc.plans.select import plan_best
+
+    satellite = ROOT / "examples" / "satellite.yaml"
+    [row] = plan_batch([satellite], workers=0, cost="complexity").rows
+    assembly = load_assembly(satellite)
+    counted = graph_report(assembly).as_dict()
+    assert (row.nodes, row.hyperarcs, row.dead_ends) == (
+        counted["nodes"],
+        counted["hyperarcs"],
+        counted["dead_ends"],
+    )
+    assert (row.solution_trees, row.sequences) == (
+        str(counted["solution_trees"]),
+        str(counted["sequences"]),
+    )
+    assert row.best_cost == plan_best(assembly, "complexity").as_dict()["plans"][0]["cost"]
+
+
+def test_a_link_loop_is_said_to_be_one(tmp_path):
+    loop = tmp_path / "loop.yaml"
+    loop.symlink_to(loop.name)
+    (tmp_path / "a").symlink_to("b")
+    (tmp_path / "b").symlink_to("a")
+    result = plan_batch([loop, tmp_path / "a", ROOT / "examples" / "four_part.yaml"], workers=0)
+    for row, path in zip(result.rows, (loop, tmp_path / "a"), strict=False):
+        assert row.error == f"{path}: a loop of symbolic links (the link leads back to itself)"
+    assert result.rows[2].error is None
+    # Alone, the loop is named too (not "no products found").
+    from hyperarc.errors import InputError
+
+    with pytest.raises(InputError, match=r"loop\.yaml: a loop of symbolic links"):
+        plan_batch([loop], workers=0)
+
+
+def test_a_command_on_a_link_loop_says_it_is_one(tmp_path, capsys):
+    from hyperarc.fileio.kinds import LINK_LOOP
+
+    loop = tmp_path / "loop.yaml"
+    loop.symlink_to(loop.name)
+    with pytest.raises(SystemExit) as stop:
+        main(["graph", str(loop)])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err
+    assert err == f"hyperarc: error: {loop}: {LINK_LOOP}\n"
 
 
 CAD_PEN = ROOT.parent / "shared" / "data" / "aplan-benchmark" / "001_bourjault_pen_simple"

@@ -48,14 +48,6 @@ def batch_command(
     from hyperarc.batch import check_table_target, plan_batch, write_tables
 
     check_dask_options(scheduler, workers)
-    from hyperarc.plans.costs import COSTS
-
-    if cost.partition(":")[0] not in COSTS and not Path(cost).is_file():
-        raise InputError(
-            "--cost", None, f"unknown cost '{cost}' (expected one of {', '.join(COSTS)} or a file)"
-        )
-    if max_nodes is not None and max_nodes < 1:
-        raise InputError("--max-nodes", None, f"expected a positive number, got {max_nodes}")
     if out.suffix.lower() != ".parquet":
         raise InputError(str(out), None, "expected a .parquet file name")
     written = [out, out.with_suffix(".csv")] if csv else [out]

@@ -16,12 +16,15 @@ the same function.
 
 from __future__ import annotations
 
+import errno
+import os
 from pathlib import Path
 from typing import Any, Literal
 
 __all__ = [
     "AXIS_FILES",
     "CAD_SUFFIXES",
+    "LINK_LOOP",
     "MESH_SUFFIXES",
     "NATIVE_SUFFIXES",
     "STEP_SUFFIXES",
@@ -29,6 +32,7 @@ __all__ = [
     "find_blocking_folder",
     "input_kind",
     "mesh_files",
+    "missing_reason",
     "native_kind",
 ]
 
@@ -107,3 +111,28 @@ def native_kind(document: Any) -> Literal["assembly", "part"]:
     if isinstance(document, dict) and "vertices" in document and "parts" not in document:
         return "part"
     return "assembly"
+
+
+#: Why a path that is a loop of symbolic links cannot be read (`missing_reason`).
+LINK_LOOP = "a loop of symbolic links (the link leads back to itself)"
+
+
+def missing_reason(path: str | Path) -> str:
+    """Why `path`, which does not exist (``Path.exists()`` is false), cannot be read: a
+    loop of symbolic links (`LINK_LOOP`), which ``exists()`` reports as missing too, or
+    ``"no such file or folder"``.
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> (folder / "loop.yaml").symlink_to("loop.yaml")
+    >>> missing_reason(folder / "loop.yaml")
+    'a loop of symbolic links (the link leads back to itself)'
+    >>> missing_reason(folder / "none.yaml")
+    'no such file or folder'
+    """
+    try:
+        os.stat(path)
+    except OSError as error:
+        if error.errno == errno.ELOOP:
+            return LINK_LOOP
+    return "no such file or folder"
