@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from contextlib import nullcontext
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import Annotated
 
 import typer
 
@@ -25,10 +25,6 @@ from hyperarc.cli.common import (
 )
 from hyperarc.plans.cost_names import cost_help
 
-if TYPE_CHECKING:
-    from hyperarc.plans.labels import SubassemblyNames
-    from hyperarc.plans.select import Selection
-
 CostOpt = Annotated[
     str,
     typer.Option(
@@ -40,65 +36,6 @@ KOpt = Annotated[int | None, typer.Option("--k", help="The k cheapest plans, in 
 SearchOpt = Annotated[
     str, typer.Option("--search", help="dp (complete graph, k best) | aostar (implicit graph).")
 ]
-
-
-def _plural(count: int, word: str) -> str:
-    return f"{count} {word}" + ("" if count == 1 else "s")
-
-
-def _human(selection: Selection, title: str, names: SubassemblyNames) -> str:
-    """The report as text; subassemblies in `names`, no line past 200 characters."""
-    from hyperarc.plans.labels import wrap_line
-
-    document = selection.as_dict()
-    records = document["plans"]
-    cost = selection.cost.name
-    if selection.search == "aostar":
-        effort = (
-            f"AO*: {_plural(selection.expanded, 'node')} expanded, "
-            f"{_plural(selection.hyperarcs, 'hyperarc')}"
-        )
-    else:
-        effort = (
-            "dynamic programming over the complete graph: "
-            f"{_plural(selection.graph_nodes or 0, 'node')}, "
-            f"{_plural(selection.hyperarcs, 'hyperarc')}"
-        )
-    lines = [f"{title} under cost '{cost}' ({effort})"]
-    groups = selection.assembly.group_note(selection.assembly.product)
-    if groups:
-        lines.append(f"groups (each plans as one part): {groups}")
-    if selection.on_hand:
-        loose = ", ".join(document["loose"]) or "none"
-        lines.append(f"on hand: {', '.join(document['state'])}; loose parts: {loose}")
-    if not records:
-        lines.append(selection.reason or "no plan")
-        lines += [f"  dead end       {line}" for line in document["no_plan_reasons"]]
-        return "\n".join(lines)
-    if len(records) > 1:
-        lines += ["", f"{'rank':>4}  {'cost':>10}  {'ops':>3}  {'sequences':>9}  plan"]
-        for r in records:
-            lines.append(
-                f"{r['rank']:>4}  {r['cost']:>10.4g}  {r['operations']:>3}  "
-                f"{r['sequences']:>9}  {names.text(r['plan'])}"
-            )
-    for r in records:
-        lines += [
-            "",
-            f"plan {r['rank']}: cost {r['cost']:.6g}, {_plural(r['operations'], 'operation')}, "
-            f"{_plural(r['sequences'], 'linear sequence')}",
-            *wrap_line(f"  {names.text(r['plan'])}"),
-            f"  {'task':<30} {'dir':>4} {'weight':>8} {'dir.change':>10}",
-        ]
-        for op in r["split"]:
-            lines.append(
-                f"  {names.text(op['task']):<30} {op['direction'] or '-':>4} {op['weight']:>8.4g} "
-                f"{op['direction_change']:>10.4g}"
-                + "".join(f"  makes: {joint['text']}" for joint in op["joins"])
-                + (f"  {op['unscrew']}" if op.get("unscrew") else "")
-            )
-    lines += names.legend()
-    return "\n".join(wrapped for line in lines for wrapped in wrap_line(line))
 
 
 @app.command("best")
@@ -188,14 +125,7 @@ def _choose(
     if as_json:
         print_json(selection.as_dict())
     else:
-        if state is None:
-            title = f"Cheapest plans of {assembly.name or file}"
-        else:
-            title = f"Plans finishing {assembly.name or Path(file).name}"
-        from hyperarc.plans.labels import subassembly_names
-
-        names = subassembly_names(assembly, full_names=full_names)
-        typer.echo(_human(selection, title, names))
+        typer.echo(selection.text(source=str(file), full_names=full_names))
     if not selection.plans:  # nothing found: said above; the status says it (cli docstring)
         raise typer.Exit(EXIT_NOTHING_FOUND)
 

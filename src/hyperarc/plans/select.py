@@ -10,7 +10,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
-from typing import Any
+from pathlib import PurePath
+from typing import TYPE_CHECKING, Any
 
 from hyperarc.andor import AndOrGraph, Expander, generate
 from hyperarc.andor.generate import ProgressCallback
@@ -21,8 +22,12 @@ from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import as_masks, mask_ints
 from hyperarc.plans.aostar import ao_star
 from hyperarc.plans.best import Goal, Plan, best_plans
+from hyperarc.plans.cost_names import cost_phrase
 from hyperarc.plans.costs import PlanCost, TaskWeights, parse_side, resolve_cost
 from hyperarc.plans.graphs import plan_checkers, plan_graph
+
+if TYPE_CHECKING:
+    from hyperarc.plans.labels import SubassemblyNames
 
 __all__ = [
     "BEST_SCHEMA",
@@ -123,6 +128,96 @@ class Selection:
         document["stuck"] = list(self.stuck)
         document["no_plan_reasons"] = list(self.no_plan_reasons)
         return document
+
+    def text(self, *, source: str = "", full_names: bool = False) -> str:
+        """The report as ``best`` and ``replan`` print it: a title naming the product (or
+        `source`, the file it came from, when it has no name), the cost with the settings
+        its figures depend on (`cost_phrase`) and the search's effort; then a rank table
+        when there are several plans, and each plan with one row per operation. No plan:
+        the reason and the product's first dead ends. Subassemblies are named as
+        `plans.labels.subassembly_names` does (`full_names`); no line is longer than
+        `plans.labels.MAX_LINE`.
+
+        >>> from hyperarc.model.assembly import Assembly, Contact
+        >>> from hyperarc.plans.costs import Operations
+        >>> pair = Assembly(("A", "B"), (Contact(0, 1),), name="pair")
+        >>> text = select_plans(pair, Operations()).text()
+        >>> text.splitlines()[0][:46]
+        "Cheapest plans of pair under cost 'operations'"
+        >>> print(text[text.index("plan 1"):])
+        plan 1: cost 1, 1 operation, 1 linear sequence
+          (AB A|B (A) (B))
+          task                            dir   weight dir.change
+          A|B                              +x        1          0
+        """
+        from hyperarc.plans.labels import subassembly_names, wrap_line
+
+        names = subassembly_names(self.assembly, full_names=full_names)
+        document = self.as_dict()
+        lines = [f"{self._title(source)} under cost {cost_phrase(document['cost_model'])} "]
+        lines[0] += f"({self._effort()})"
+        groups = self.assembly.group_note(self.assembly.product)
+        if groups:
+            lines.append(f"groups (each plans as one part): {groups}")
+        if self.on_hand:
+            loose = ", ".join(document["loose"]) or "none"
+            lines.append(f"on hand: {', '.join(document['state'])}; loose parts: {loose}")
+        records = document["plans"]
+        if not records:
+            lines.append(self.reason or "no plan")
+            lines += [f"  dead end       {line}" for line in document["no_plan_reasons"]]
+            return "\n".join(lines)
+        if len(records) > 1:
+            lines += ["", f"{'rank':>4}  {'cost':>10}  {'ops':>3}  {'sequences':>9}  plan"]
+            lines += [
+                f"{r['rank']:>4}  {r['cost']:>10.4g}  {r['operations']:>3}  "
+                f"{r['sequences']:>9}  {names.text(r['plan'])}"
+                for r in records
+            ]
+        for record in records:
+            lines += _plan_lines(record, names)
+        lines += names.legend()
+        return "\n".join(wrapped for line in lines for wrapped in wrap_line(line))
+
+    def _title(self, source: str) -> str:
+        if not self.on_hand:
+            return f"Cheapest plans of {self.assembly.name or source}"
+        return f"Plans finishing {self.assembly.name or PurePath(source).name}"
+
+    def _effort(self) -> str:
+        """What the search did: AO*'s expansions, or the size of dp's complete graph."""
+        arcs = _plural(self.hyperarcs, "hyperarc")
+        if self.search == "aostar":
+            return f"AO*: {_plural(self.expanded, 'node')} expanded, {arcs}"
+        nodes = _plural(self.graph_nodes or 0, "node")
+        return f"dynamic programming over the complete graph: {nodes}, {arcs}"
+
+
+def _plural(count: int, word: str) -> str:
+    return f"{count} {word}" + ("" if count == 1 else "s")
+
+
+def _plan_lines(record: dict[str, Any], names: SubassemblyNames) -> list[str]:
+    """One plan of `Selection.text`: its figures, its tree, one row per operation (the
+    joints it makes, the fastener it unscrews)."""
+    from hyperarc.plans.labels import wrap_line
+
+    lines = [
+        "",
+        f"plan {record['rank']}: cost {record['cost']:.6g}, "
+        f"{_plural(record['operations'], 'operation')}, "
+        f"{_plural(record['sequences'], 'linear sequence')}",
+        *wrap_line(f"  {names.text(record['plan'])}"),
+        f"  {'task':<30} {'dir':>4} {'weight':>8} {'dir.change':>10}",
+    ]
+    for op in record["split"]:
+        lines.append(
+            f"  {names.text(op['task']):<30} {op['direction'] or '-':>4} {op['weight']:>8.4g} "
+            f"{op['direction_change']:>10.4g}"
+            + "".join(f"  makes: {joint['text']}" for joint in op["joins"])
+            + (f"  {op['unscrew']}" if op.get("unscrew") else "")
+        )
+    return lines
 
 
 def _check_tasks_implicit(assembly: Assembly, cost: TaskWeights, expander: Expander) -> None:

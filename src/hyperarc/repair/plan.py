@@ -251,14 +251,18 @@ def _outcome_line(doc: dict[str, Any]) -> list[str]:
     if "no_sequence_reason" in doc:
         return [f"no complete repair sequence: {doc['no_sequence_reason']}"]
     if "best" in doc:
+        from hyperarc.plans.cost_names import cost_phrase
+
         model = doc["cost_model"]
         extra = (
             f" + {model['direction_change']} per change of direction"
             if model["direction_change"]
             else ""
         )
+        # The cost's settings the figures depend on (the entropy cost's device accuracy).
+        phrase = f"'{model['operation']}'" if model["cost"] is None else cost_phrase(model["cost"])
         note = [] if doc["best_exact"] else [f"not proven optimal: {doc['best_note']}"]
-        return [*note, f"best sequence under cost '{model['operation']}'{extra}"]
+        return [*note, f"best sequence under cost {phrase}{extra}"]
     shown = len(doc["sequences"])
     total = "?" if doc["count"] is None else doc["count"]
     hint = "" if shown == total else " (--limit N to list more, --best for the cheapest)"
@@ -563,6 +567,7 @@ def repair_report(
     (4.0, True)
     """
     from hyperarc.model.assembly import Assembly
+
     check_type(assembly, Assembly, "assembly")
     from hyperarc.plans.costs import TaskWeights, check_accuracy, resolve_cost
     from hyperarc.plans.graphs import plan_graph
