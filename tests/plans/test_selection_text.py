@@ -6,12 +6,12 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from tests.cli_run import run
 
 from hyperarc import example, load_assembly
 from hyperarc.plans.cost_names import cost_phrase
 from hyperarc.plans.labels import MAX_LINE
 from hyperarc.plans.select import plan_best
-from tests.cli_run import run
 
 SATELLITE = Path(example("satellite.yaml"))
 AS1 = Path(__file__).resolve().parents[2] / "examples" / "as1_bolted" / "as1.yaml"
