@@ -812,10 +812,13 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
     """Parts trapped inside others (balls between bearing rings), as groups.
 
     A part is trapped when it is blocked along every direction and the parts it touches
-    and hits form, with it, a subassembly that has no feasible split (`explain_node`);
-    trapped sets that share parts merge while the union still has no split. A set with a
-    part that a permanent attachment holds (a set rivet between its plates) is none: the
-    attachment already says the parts stay together. A group the assembly has already (a
+    and hits form, with it, a subassembly that has no feasible split (`explain_node`).
+    Trapped sets that share a part are one group, whatever their order: each set's parts
+    stay together, so two sets with a common part stay together too, even when their union
+    alone would have a split (the bearing's balls around a declared pair: a ball rolls out
+    where its declared neighbour is missing) — that is no reason to leave a part loose. A
+    set with a part that a permanent attachment holds (a set rivet between its plates) is
+    none: the attachment already says the parts stay together. A group the assembly has already (a
     declared ``--group``) is kept as the user gave it: it is neither trapped nor taken into a
     trapped set, which are formed from the other parts only. A name is ``trapped_K`` with the
     first K no part or group of `assembly` takes.
@@ -845,15 +848,7 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
         mask = near | 1 << p
         if near and not mask & riveted and no_split(mask):
             found.append(mask)
-    merged: list[int] = []
-    for mask in found:
-        for k, other in enumerate(merged):
-            if other & mask and no_split(other | mask):
-                merged[k] = other | mask
-                break
-        else:
-            if not any(other & mask for other in merged):
-                merged.append(mask)
+    merged = _joined(found)
     groups: dict[str, list[str]] = {}
     k = 0
     for mask in merged:
@@ -862,6 +857,20 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
             k += 1
         groups[f"trapped_{k}"] = [assembly.parts[i] for i in bits(mask)]
     return groups
+
+
+def _joined(masks: Sequence[int]) -> list[int]:
+    """The unions of `masks` that share a bit, transitively (a set overlapping two unions
+    joins them), ordered by their lowest bit."""
+    joined: list[int] = []
+    for mask in masks:
+        touching = [m for m in joined if m & mask]
+        for m in touching:
+            mask |= m
+        joined = [m for m in joined if not m & mask]
+        joined.append(mask)
+    # ordered by each union's lowest part, so the names do not depend on the merge order
+    return sorted(joined, key=lambda m: m & -m)
 
 
 @dataclass(frozen=True)
