@@ -12,12 +12,20 @@ command, and the table adds its seconds and expansions and the ratio new/referen
 the DP side: the complete graph is far too big (2^(n-1) nodes for row-on-base(n)) and is
 not attempted. Compare within a row, not absolute times across runs.
 
+`by` says how AO* ended: `aostar` (best-first, the marked plan reached only tips) or `dp`
+(its bounds proved loose and the complete graph, within `hyperarc.plans.aostar.DP_LIMIT`
+nodes, was expanded and solved by the dynamic programme). For the `dp` rows the table also
+gives the best-first search alone (`dp_limit=0`: `b-f s`, `b-f exp`), so both paths show.
+Times are CPU seconds of the child process (`--clock wall` for elapsed seconds): on a shared
+machine they move less than elapsed time.
+
     .venv/bin/python benchmarks/select_bench.py [--quick] [--only LABEL] [--reference DIR]
 """
 
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 import os
 import subprocess
@@ -47,9 +55,7 @@ def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
         ("pump", lambda: read_product(APLAN / "005_centrifugal_pump"), BUILT_IN, True),
     ]
     if not quick:
-        out.append(
-            ("shear mold", lambda: read_product(APLAN / "004_shear_mold"), BUILT_IN, True)
-        )
+        out.append(("shear mold", lambda: read_product(APLAN / "004_shear_mold"), BUILT_IN, True))
     for n in (16, 32) if quick else (16, 32, 48):
         out.append((f"chain {n}", lambda n=n: chain(n), ["operations", "complexity"], True))
     for n in (8, 12):
@@ -61,26 +67,33 @@ def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
     return out
 
 
+CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
+
+
 def timed(
-    run: Callable[[Any], Any], setup: Callable[[], Any], repeats: int = 1
+    run: Callable[[Any], Any], setup: Callable[[], Any], repeats: int = 1, clock: str = "cpu"
 ) -> tuple[Any, float]:
     """The result of ``run(setup())`` and the least of up to `repeats` timings of `run` (one
     more run only while the runs so far took under a second in all). Each run gets a fresh
     `setup()` (an assembly read again), so no run finds the tables an earlier one cached."""
     best, spent, result = float("inf"), 0.0, None
+    now = CLOCKS[clock]
     for _ in range(max(1, repeats)):
         given = setup()
-        start = time.perf_counter()
+        start = now()
         result = run(given)
-        took = time.perf_counter() - start
+        took = now() - start
         best, spent = min(best, took), spent + took
         if spent >= 1.0:
             break
     return result, best
 
 
-def one_case(label: str, cost_name: str, quick: bool, repeats: int, dp: bool) -> dict[str, Any]:
-    """AO* (and DP when `dp`) on one case with the code on this process's path."""
+def one_case(
+    label: str, cost_name: str, quick: bool, repeats: int, dp: bool, clock: str = "cpu"
+) -> dict[str, Any]:
+    """AO* (and DP when `dp`) on one case with the code on this process's path; when AO*
+    solved the complete graph by DP, also the best-first search alone."""
     from hyperarc.andor import generate
     from hyperarc.plans.aostar import ao_star
     from hyperarc.plans.best import best_plan
@@ -88,21 +101,25 @@ def one_case(label: str, cost_name: str, quick: bool, repeats: int, dp: bool) ->
 
     build = next(b for name, b, _, _ in cases(quick) if name == label)
     cost = resolve_cost(cost_name)
-    result, seconds = timed(lambda a: ao_star(a, cost), build, repeats)
+    result, seconds = timed(lambda a: ao_star(a, cost), build, repeats, clock)
     row: dict[str, Any] = {
         "parts": build().n_parts,
         "seconds": seconds,
         "expanded": result.expanded,
         "rounds": result.rounds,
         "value": None if result.plan is None else result.plan.cost,
+        "by": getattr(result, "solved_by", "aostar"),  # a reference from before the switch
     }
+    if row["by"] == "dp" and "dp_limit" in inspect.signature(ao_star).parameters:
+        alone, alone_seconds = timed(lambda a: ao_star(a, cost, dp_limit=0), build, repeats, clock)
+        row |= {"bf_seconds": alone_seconds, "bf_expanded": alone.expanded}
     if dp:
 
         def dp_run(assembly: Any) -> tuple[Any, Any]:
             graph = generate(assembly)
             return graph, best_plan(graph, cost)
 
-        (graph, plan), dp_seconds = timed(dp_run, build, repeats)
+        (graph, plan), dp_seconds = timed(dp_run, build, repeats, clock)
         row |= {
             "dp_seconds": dp_seconds,
             "nodes": graph.n_nodes,
@@ -116,6 +133,7 @@ def run_case(
 ) -> dict[str, Any] | None:
     """`one_case` in a child process with the code of `checkout`; None past the timeout."""
     command = [sys.executable, __file__, "--emit", label, cost, "--repeats", str(args.repeats)]
+    command += ["--clock", args.clock]
     command += ["--quick"] if args.quick else []
     command += ["--dp"] if dp else []
     env = {**os.environ, "PYTHONPATH": str(checkout / "src")}
@@ -135,16 +153,18 @@ def main() -> None:
     parser.add_argument("--reference", type=Path, help="checkout of the commit to compare with")
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds per case and side")
     parser.add_argument("--repeats", type=int, default=7, help="runs per timing at most")
+    parser.add_argument("--clock", choices=sorted(CLOCKS), default="cpu", help="what a time is")
     parser.add_argument("--emit", nargs=2, metavar=("LABEL", "COST"), help=argparse.SUPPRESS)
     parser.add_argument("--dp", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.emit:  # a child: one case as JSON
-        print(json.dumps(one_case(*args.emit, args.quick, args.repeats, args.dp)))
+        print(json.dumps(one_case(*args.emit, args.quick, args.repeats, args.dp, args.clock)))
         return
     limit = f">{args.timeout:g}"
     header = (
         f"{'product':<16} {'parts':>5} {'cost':<11} | {'DP s':>7} {'nodes':>7} | "
-        f"{'AO* s':>7} {'expanded':>8} {'rounds':>6} {'AO*/DP':>6} | {'ref s':>7} "
+        f"{'AO* s':>7} {'expanded':>8} {'rounds':>6} {'by':>6} {'AO*/DP':>6} | "
+        f"{'b-f s':>7} {'b-f exp':>7} | {'ref s':>7} "
         f"{'ref exp':>7} {'new/ref':>7} | {'DP cost':>9} {'AO* cost':>9} agree"
     )
     print(header)
@@ -171,12 +191,16 @@ def main() -> None:
                 )
             elif args.reference:
                 ref_text = f"{limit:>7} {'-':>7} {'-':>7}"
+            bf_text = f"{'-':>7} {'-':>7}"
+            if "bf_seconds" in row:
+                bf_text = f"{row['bf_seconds']:>7.3f} {row['bf_expanded']:>7}"
             value = row["value"]
             agree = "-" if dp_cost is None else ("yes" if abs(dp_cost - value) < 1e-9 else "NO")
             dp_cost_text = "-" if dp_cost is None else f"{dp_cost:.4g}"
             print(
                 f"{label:<16} {row['parts']:>5} {name:<11} | {dp_text} | "
-                f"{row['seconds']:>7.3f} {row['expanded']:>8} {row['rounds']:>6} {ratio:>6} | "
+                f"{row['seconds']:>7.3f} {row['expanded']:>8} {row['rounds']:>6} "
+                f"{row['by']:>6} {ratio:>6} | {bf_text} | "
                 f"{ref_text} | {dp_cost_text:>9} {value:>9.4g} {agree}",
                 flush=True,
             )

@@ -23,6 +23,7 @@ from hyperarc.readwrite import assembly_from_document, read_product
 
 ROOT = Path(__file__).resolve().parents[2]
 SATELLITE = ROOT / "examples" / "satellite.yaml"
+PUMP = ROOT.parent / "shared" / "data" / "aplan-benchmark" / "005_centrifugal_pump"
 CAP = 400
 SLOW = settings(max_examples=50, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
@@ -284,3 +285,67 @@ def test_ao_star_goes_down_a_stack_without_expanding_its_graph() -> None:
     assert entropy.cost == pytest.approx((n - 1) * 3 * math.log2(0.1 / 0.01))
     freedom = ao_star(assembly, COSTS["freedom"]()).plan
     assert freedom is not None and freedom.cost == pytest.approx(2 * (n - 2))
+
+
+@pytest.mark.slow
+@SLOW
+@given(costed_graphs())
+def test_ao_star_gives_the_dp_optimum_best_first_and_when_it_solves_the_whole_graph(case) -> None:
+    """Both ways AO* can end: best-first only (`dp_limit=0`) and with the switch to the
+    dynamic programme once the bounds prove loose (every example whose product estimate
+    rises takes it: the random products are far below `DP_LIMIT`) give DP's optimum."""
+    from hyperarc.plans.aostar import DP_LIMIT
+
+    graph, cost, _ = case
+    plan = best_plan(graph, cost)
+    best_first = ao_star(graph.assembly, cost, dp_limit=0)
+    either = ao_star(graph.assembly, cost)
+    assert best_first.solved_by == "aostar"
+    assert either.solved_by in ("aostar", "dp")
+    assert graph.n_nodes < DP_LIMIT
+    if plan is None:
+        assert best_first.plan is None and either.plan is None
+        return
+    for result in (best_first, either):
+        assert result.plan is not None
+        assert result.plan.cost == pytest.approx(plan.cost)
+        assert result.plan.root.cost == pytest.approx(plan.cost)
+    if either.solved_by == "dp":  # the complete graph: every node with two parts or more
+        assert either.expanded == int((graph.node_sizes >= 2).sum())
+
+
+def test_ao_star_solves_the_pump_by_dp_once_its_bounds_prove_loose() -> None:
+    """The pump under complexity: the product's estimate rises above its bound at the first
+    expansion, the complete graph (1,320 nodes) is expanded and solved by the dynamic
+    programme, reported as such; best-first only, and with a `dp_limit` below the graph's
+    size (the search goes on best-first from the larger explicit graph), the same optimum.
+    Under operations (exact bound) the switch is never taken."""
+    pump = read_product(PUMP)
+    cost = COSTS["complexity"]()
+    graph = generate(pump)
+    optimum = best_plan(graph, cost)
+    assert optimum is not None
+    switched = ao_star(pump, cost)
+    assert switched.solved_by == "dp"
+    assert switched.expanded == int((graph.node_sizes >= 2).sum())
+    assert switched.generated == graph.n_nodes
+    for result in (switched, ao_star(pump, cost, dp_limit=0), ao_star(pump, cost, dp_limit=200)):
+        assert result.plan is not None
+        assert result.plan.cost == pytest.approx(optimum.cost)
+    assert ao_star(pump, cost, dp_limit=200).solved_by == "aostar"
+    exact = ao_star(pump, COSTS["operations"]())
+    assert exact.solved_by == "aostar" and exact.expanded == pump.n_parts - 1
+
+
+def test_selection_says_when_ao_star_solved_the_complete_graph() -> None:
+    pump = read_product(PUMP)
+    chosen = select_plans(pump, "complexity", search="aostar")
+    document = chosen.as_dict()
+    assert document["search"] == "aostar" and document["solved_by"] == "dp"
+    assert "complete graph solved by dynamic programming" in chosen.text()
+    by_dp = select_plans(pump, "complexity")
+    assert by_dp.as_dict()["solved_by"] == "dp"
+    assert by_dp.plans[0].cost == pytest.approx(chosen.plans[0].cost)
+    exact = select_plans(pump, "operations", search="aostar")
+    assert exact.as_dict()["solved_by"] == "aostar"
+    assert "dynamic programming" not in exact.text()

@@ -36,12 +36,14 @@ log2(parts) when many plans tie.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from hyperarc.andor import Expander
-from hyperarc.andor.generate import CHUNK_NODES, ProgressCallback
+from hyperarc.andor.generate import CHUNK_NODES, DENSE_INDEX_PARTS, ProgressCallback
+from hyperarc.errors import LimitExceeded
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.masks import (
@@ -49,6 +51,7 @@ from hyperarc.model.masks import (
     as_masks,
     connected,
     mask_ints,
+    n_words,
     popcounts,
     same_masks,
     unique_masks,
@@ -62,17 +65,28 @@ from hyperarc.plans.costs import ConnectedBound, PlanCost, direction_changes_nee
 LOOKAHEAD = 64
 SLACK = 0.3
 GROWTH = 2
+#: Once the bounds prove loose, AO* expands every node it has found and the nodes they lead
+#: to, wave by wave as `generate` does, while the nodes found stay within this many; if the
+#: complete graph fits, the dynamic programme over it gives the plan (`AOStarResult.solved_by`
+#: "dp"), otherwise the best-first search goes on from the larger explicit graph.
+DP_LIMIT = 65_536
 
 
 @dataclass(frozen=True)
 class AOStarResult:
-    """The cheapest plan (None if the product has none) and the search's effort."""
+    """The cheapest plan (None if the product has none) and the search's effort.
+
+    `solved_by`: "aostar" when the best-first search ended on a marked plan reaching only
+    tips; "dp" when the bounds proved loose, the complete graph was small enough
+    (`DP_LIMIT`) and was expanded and solved by the dynamic programme (the same optimum).
+    """
 
     plan: Plan | None
     expanded: int
     generated: int
     hyperarcs: int
     rounds: int
+    solved_by: str = "aostar"
 
 
 def _segments(keys: np.ndarray) -> np.ndarray:
@@ -160,11 +174,26 @@ class _Search:
         self.tracks = self.change != 0.0
         self.states = self.n_dirs + 1 if self.tracks else 1
         self.none = self.states - 1
+        # Node ids by mask: a dense table of 2^n entries for small products (vectorised
+        # look-ups, as `generate` does), a dict of Python integers beyond.
+        self.dense = (
+            np.full(1 << assembly.n_parts, -1, dtype=np.int64)
+            if assembly.n_parts <= DENSE_INDEX_PARTS
+            else None
+        )
+        # Up to 64 parts (one word), sorted keys and their ids, searched; beyond, a dict.
+        self.sorted_keys = np.zeros(0, dtype=np.uint64)
+        self.sorted_ids = np.zeros(0, dtype=np.int64)
+        self.flat = self.dense is None and n_words(assembly.n_parts) == 1
         self.index: dict[int, int] = {}
         self.masks: list[int] = []
-        self.sizes: list[int] = []
-        self.status: list[int] = []
-        self.expanded: set[int] = set()
+        self.sizes = np.zeros(0, dtype=np.int64)
+        self.status = np.zeros(0, dtype=np.int8)
+        self.is_expanded = np.zeros(0, dtype=bool)
+        # Whether a node's estimate is its bound; False for nodes found while every node is
+        # being expanded (`expand_all`): their estimate is 0 (admissible: weights are never
+        # negative) until `bound_deferred` computes the bound, should the search go on.
+        self.bounded = np.zeros(0, dtype=bool)
         s = self.states
         # Per node: its bound per state, then its estimate, solved flag and marked choice
         # (a row of the splits, -1 for none) per state, kept from round to round.
@@ -173,11 +202,13 @@ class _Search:
         self.solved = np.zeros((0, s), dtype=bool)
         self.choice = np.zeros((0, s), dtype=np.int64)
         self.choice_dir = np.zeros((0, s), dtype=np.int64)
-        # The explicit graph's splits, appended per round (owner, base, moving, directions,
-        # weight, balance), and per size of owner the rows of that level (each owner's rows
-        # contiguous: a node is expanded once).
-        self.split_rows: tuple[np.ndarray, ...] = ()
-        self.level_rows: dict[int, np.ndarray] = {}
+        # The explicit graph's splits (owner, base, moving, directions, weight, balance),
+        # appended per expanded chunk and joined when read (`rows`), and per size of owner
+        # the rows of that level (each owner's rows contiguous: a node is expanded once).
+        self._rows: tuple[np.ndarray, ...] = ()
+        self._pending: list[tuple[np.ndarray, ...]] = []
+        self.n_rows = 0
+        self._levels: dict[int, list[np.ndarray]] = {}
         self.fresh_levels: set[int] = set()  # levels with nodes expanded since the revision
         self.dead_levels: set[int] = set()  # ... and those of them without splits
         self.hyperarcs = 0
@@ -185,34 +216,84 @@ class _Search:
         # touches): the sides' tighter bounds hold (`estimates`); the product is checked.
         self.liaison = assembly.contact_neighbours
         self.connected_sides = sides_connected(assembly, expander)
+        # Among equal choices, mark the most balanced split (shallow marked plans, few
+        # rounds); the last revision of a graph expanded completely needs no such care.
+        self.balanced = True
+
+    @property
+    def expanded(self) -> int:
+        return int(np.count_nonzero(self.is_expanded))
+
+    @property
+    def split_rows(self) -> tuple[np.ndarray, ...]:
+        """The splits' columns, the chunks expanded since the last read joined on."""
+        if self._pending:
+            parts = [self._rows, *self._pending] if self._rows else self._pending
+            self._rows = tuple(np.concatenate(c) for c in zip(*parts, strict=True))
+            self._pending = []
+        return self._rows
+
+    def level_rows(self, size: int) -> np.ndarray | None:
+        pieces = self._levels.get(size)
+        if pieces is None:
+            return None
+        if len(pieces) > 1:
+            pieces[:] = [np.concatenate(pieces)]
+        return pieces[0]
 
     # ----------------------------------------------------------------- nodes
-    def add_nodes(self, masks: np.ndarray) -> np.ndarray:
+    def _lookup(self, unique: np.ndarray) -> tuple[np.ndarray, list[int] | None]:
+        """Ids of distinct masks (-1 for new ones) and, beyond the dense table, their ints."""
+        if self.dense is not None:
+            return self.dense[unique.astype(np.int64)], None
+        if self.flat:
+            at = np.searchsorted(self.sorted_keys, unique)
+            ids = np.full(len(unique), -1, dtype=np.int64)
+            hit = np.flatnonzero(at < len(self.sorted_keys))
+            hit = hit[self.sorted_keys[at[hit]] == unique[hit]]
+            ids[hit] = self.sorted_ids[at[hit]]
+            return ids, None
+        keys = mask_ints(unique)
+        return np.fromiter((self.index.get(m, -1) for m in keys), np.int64, len(keys)), keys
+
+    def add_nodes(self, masks: np.ndarray, *, defer: bool = False) -> np.ndarray:
         """Ids of the node masks `masks` (the public mask shape), creating records (estimate
-        = bound) for new ones; Python integers are made for distinct masks only."""
+        = bound, or 0 with `defer`) for new ones."""
         if not len(masks):
             return np.zeros(0, dtype=np.int64)
         unique, inverse = unique_masks(masks)
-        keys = mask_ints(unique)
-        known = np.fromiter((self.index.get(m, -1) for m in keys), np.int64, len(keys))
+        known, keys = self._lookup(unique)
         fresh = np.flatnonzero(known < 0)
         if len(fresh):
             arr = unique[fresh]
             status = self.goal.status(arr)
-            bound = self.bounds(arr)
+            bound = np.zeros((len(fresh), self.states)) if defer else self.bounds(arr)
             bound[status == TIP] = 0.0
             bound[status == DEAD] = math.inf
             first = len(self.masks)
-            for k, pos in enumerate(fresh.tolist()):
-                self.index[keys[pos]] = first + k
-                self.masks.append(keys[pos])
-            known[fresh] = np.arange(first, first + len(fresh))
-            self.sizes.extend(popcounts(arr).tolist())
-            self.status.extend(status.tolist())
-            open_ = (status != OPEN)[:, None]
+            ids = np.arange(first, first + len(fresh))
+            if self.dense is not None:
+                self.dense[arr.astype(np.int64)] = ids
+                self.masks.extend(arr.tolist())
+            elif self.flat:  # `unique` is sorted: merge its new keys in
+                at = np.searchsorted(self.sorted_keys, arr)
+                self.sorted_keys = np.insert(self.sorted_keys, at, arr)
+                self.sorted_ids = np.insert(self.sorted_ids, at, ids)
+                self.masks.extend(arr.tolist())
+            else:
+                assert keys is not None
+                for k, pos in enumerate(fresh.tolist()):
+                    self.index[keys[pos]] = first + k
+                    self.masks.append(keys[pos])
+            known[fresh] = ids
+            self.sizes = np.concatenate([self.sizes, popcounts(arr)])
+            self.status = np.concatenate([self.status, status])
+            self.is_expanded = np.concatenate([self.is_expanded, np.zeros(len(fresh), bool)])
+            self.bounded = np.concatenate([self.bounded, np.full(len(fresh), not defer)])
+            settled = (status != OPEN)[:, None]
             self.estimate = np.concatenate([self.estimate, bound])
             self.f = np.concatenate([self.f, bound])
-            self.solved = np.concatenate([self.solved, np.repeat(open_, self.states, axis=1)])
+            self.solved = np.concatenate([self.solved, np.repeat(settled, self.states, axis=1)])
             none = np.full((len(fresh), self.states), -1, dtype=np.int64)
             self.choice = np.concatenate([self.choice, none])
             self.choice_dir = np.concatenate([self.choice_dir, none])
@@ -224,16 +305,38 @@ class _Search:
             sides = bool(connected(arr, UnionTable(self.liaison, self.assembly.n_parts)).all())
         return estimates(self.assembly, self.cost, arr, self.goal, connected=sides)
 
-    def expand(self, ids: list[int]) -> None:
-        # In chunks, as `generate` does: one call's partial splits stay within the expander's
-        # memory budget however large the round's batch grows.
-        for lo in range(0, len(ids), CHUNK_NODES):
-            self._expand_chunk(ids[lo : lo + CHUNK_NODES])
+    def bound_deferred(self) -> None:
+        """The bounds of the unexpanded open nodes found by `expand_all`, so the best-first
+        search can go on; every level is settled again (their parents' estimates rise)."""
+        ids = np.flatnonzero(~self.bounded & ~self.is_expanded & (self.status == OPEN))
+        self.bounded[:] = True
+        if not len(ids):
+            return
+        bound = self.bounds(as_masks([self.masks[i] for i in ids.tolist()], self.assembly.n_parts))
+        self.estimate[ids] = bound
+        self.f[ids] = bound
+        self.fresh_levels.update(self._levels)
 
-    def _expand_chunk(self, ids: list[int]) -> None:
+    def unexpanded(self) -> np.ndarray:
+        """Ids of the open nodes found and not expanded."""
+        return np.flatnonzero((self.status == OPEN) & ~self.is_expanded)
+
+    def expand(self, ids: list[int], *, defer: bool = False, limit: int | None = None) -> bool:
+        """Expand the nodes `ids` in chunks, as `generate` does: one call's partial splits
+        stay within the expander's memory budget however large the round's batch grows.
+        With `limit`, stop after the chunk past which more than `limit` nodes are found
+        (False then)."""
+        for lo in range(0, len(ids), CHUNK_NODES):
+            self._expand_chunk(ids[lo : lo + CHUNK_NODES], defer)
+            if limit is not None and len(self.masks) > limit:
+                return False
+        return True
+
+    def _expand_chunk(self, ids: list[int], defer: bool) -> None:
         masks = [self.masks[i] for i in ids]
         splits = self.expander(as_masks(masks, self.assembly.n_parts))
-        self.expanded.update(ids)
+        id_array = np.asarray(ids, dtype=np.int64)
+        self.is_expanded[id_array] = True
         self.hyperarcs += len(splits)
         weights = np.asarray(
             self.cost.split_weights(
@@ -246,32 +349,27 @@ class _Search:
             raise ValueError(
                 f"cost '{self.cost.name}' gave a weight that is negative or not finite"
             )
-        base = self.add_nodes(splits.base)
-        moving = self.add_nodes(splits.moving)
-        owner = np.asarray(ids, dtype=np.int64)[np.asarray(splits.owner, dtype=np.int64)]
-        sizes = np.asarray(self.sizes, dtype=np.int64)
+        base = self.add_nodes(splits.base, defer=defer)
+        moving = self.add_nodes(splits.moving, defer=defer)
+        owner = id_array[np.asarray(splits.owner, dtype=np.int64)]
+        sizes = self.sizes
         balance = np.minimum(sizes[base], sizes[moving])
         dirs = np.asarray(splits.directions, dtype=np.uint64)
-        first = len(self.split_rows[0]) if self.split_rows else 0
-        new = (owner, base, moving, dirs, weights, balance)
-        self.split_rows = (
-            new
-            if not self.split_rows
-            else tuple(np.concatenate([a, b]) for a, b in zip(self.split_rows, new, strict=True))
-        )
+        first = self.n_rows
+        self._pending.append((owner, base, moving, dirs, weights, balance))
+        self.n_rows += len(owner)
         # The expanded nodes are settled afresh at the next revision, by their splits; one
         # without splits is a dead end at inf now, a change its parents' levels must see.
-        self.fresh_levels.update(sizes[ids].tolist())
-        split_none = np.setdiff1d(np.asarray(ids, dtype=np.int64), owner)
+        self.fresh_levels.update(sizes[id_array].tolist())
+        split_none = np.setdiff1d(id_array, owner)
         if len(split_none):
             self.f[split_none] = math.inf
             self.solved[split_none] = False
             self.dead_levels.update(sizes[split_none].tolist())
         rows = np.arange(first, first + len(owner))
-        for size in np.unique(sizes[owner]).tolist():
-            level = rows[sizes[owner] == size]
-            kept = self.level_rows.get(size)
-            self.level_rows[size] = level if kept is None else np.concatenate([kept, level])
+        owner_sizes = sizes[owner]
+        for size in np.unique(owner_sizes).tolist():
+            self._levels.setdefault(size, []).append(rows[owner_sizes == size])
 
     # ----------------------------------------------------------------- revision
     def revise(self) -> None:
@@ -280,8 +378,8 @@ class _Search:
         expanded since the last revision or a level below changed (its nodes' estimates or
         solved flags); the others keep theirs."""
         changed_below = False
-        for size in sorted(set(self.level_rows) | self.dead_levels):
-            rows = self.level_rows.get(size)
+        for size in sorted(set(self._levels) | self.dead_levels):
+            rows = self.level_rows(size)
             if rows is None or not (changed_below or size in self.fresh_levels):
                 changed_below |= size in self.dead_levels
                 continue
@@ -325,24 +423,11 @@ class _Search:
             solved[nodes, 0] = solved[base[first], 0] & solved[moving[first], 0]
             return
         nd = self.n_dirs
-        # Every direction at once: per row and direction d, the split's value done along d
-        # (inf where d is not one of its directions), then per node and d the cheapest row,
-        # the most balanced among equal ones, then the first (`_pick`, column-wise).
-        shifts = np.arange(nd, dtype=np.uint64)
-        allowed = (dirs[:, None] >> shifts[None, :]) & np.uint64(1) != 0
-        vals = np.where(allowed, w[:, None] + f[base, :nd] + f[moving, :nd], math.inf)
-        lengths = np.diff(np.append(starts, len(vals)))
-        per_dir = np.minimum.reduceat(vals, starts, axis=0)
-        at_min = (vals == np.repeat(per_dir, lengths, axis=0)) & allowed
-        weighed = np.where(at_min, balance[:, None], -1)
-        best_balance = np.maximum.reduceat(weighed, starts, axis=0)
-        hit = at_min & (balance[:, None] == np.repeat(best_balance, lengths, axis=0))
-        last = len(vals)
-        index = np.where(hit, np.arange(last)[:, None], last)
-        first = np.minimum.reduceat(index, starts, axis=0)
-        found = first < last
-        per_row = np.where(found, first, -1)
-        per_balance = np.where(found, best_balance, -1)
+        columns = (base, moving, dirs, w, balance)
+        if not self.balanced:
+            per_dir, per_row, per_balance = self._per_direction(f, columns, starts)
+        else:
+            per_dir, per_row, per_balance = self._per_direction_balanced(f, columns, starts)
         big = np.iinfo(np.int64).max
         for e in range(self.states):
             charged = per_dir + (0.0 if e == self.none else self.change)
@@ -363,6 +448,55 @@ class _Search:
             tb, tm = base[r[ok]], moving[r[ok]]
             solved[nodes[ok], e] = solved[tb, d_pick[ok]] & solved[tm, d_pick[ok]]
 
+    def _per_direction(
+        self, f: np.ndarray, columns: tuple[np.ndarray, ...], starts: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Per owner of the level's `rows` and direction d: the cheapest split done along d
+        and its row (-1 for none), the first among equal ones, one direction at a time (the
+        dynamic programme's pass, `hyperarc.plans.best.cost_table`); balance 0 throughout."""
+        base, moving, dirs, w, _ = columns
+        nd = self.n_dirs
+        per_dir = np.full((len(starts), nd), math.inf)
+        per_row = np.full((len(starts), nd), -1, dtype=np.int64)
+        lengths = np.diff(np.append(starts, len(w)))
+        for d in range(nd):
+            allowed = (dirs & np.uint64(1 << d)) != 0
+            if not allowed.any():
+                continue
+            vals = np.where(allowed, w + f[base, d] + f[moving, d], math.inf)
+            mins = np.minimum.reduceat(vals, starts)
+            hit = np.flatnonzero((vals == np.repeat(mins, lengths)) & allowed)
+            at = np.searchsorted(hit, starts)
+            found = np.isfinite(mins)
+            per_dir[:, d] = mins
+            per_row[found, d] = hit[at[found]]
+        return per_dir, per_row, np.zeros((len(starts), nd), dtype=np.int64)
+
+    def _per_direction_balanced(
+        self, f: np.ndarray, columns: tuple[np.ndarray, ...], starts: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """`_per_direction`, the most balanced split among equal ones (then the first), every
+        direction at once, and the balance of each choice (-1 for none)."""
+        base, moving, dirs, w, balance = columns
+        nd = self.n_dirs
+        # Every direction at once: per row and direction d, the split's value done along d
+        # (inf where d is not one of its directions), then per node and d the cheapest row,
+        # the most balanced among equal ones, then the first (`_pick`, column-wise).
+        shifts = np.arange(nd, dtype=np.uint64)
+        allowed = (dirs[:, None] >> shifts[None, :]) & np.uint64(1) != 0
+        vals = np.where(allowed, w[:, None] + f[base, :nd] + f[moving, :nd], math.inf)
+        lengths = np.diff(np.append(starts, len(vals)))
+        per_dir = np.minimum.reduceat(vals, starts, axis=0)
+        at_min = (vals == np.repeat(per_dir, lengths, axis=0)) & allowed
+        weighed = np.where(at_min, balance[:, None], -1)
+        best_balance = np.maximum.reduceat(weighed, starts, axis=0)
+        hit = at_min & (balance[:, None] == np.repeat(best_balance, lengths, axis=0))
+        last = len(vals)
+        index = np.where(hit, np.arange(last)[:, None], last)
+        first = np.minimum.reduceat(index, starts, axis=0)
+        found = first < last
+        return per_dir, np.where(found, first, -1), np.where(found, best_balance, -1)
+
     # ----------------------------------------------------------------- the marked plan
     def _marked_split(self, node: int, e: int) -> tuple[int, int, int, int]:
         """Row, direction, base and moving of the node's marked split in state e."""
@@ -380,7 +514,7 @@ class _Search:
             if (node, e) in seen or self.status[node] != OPEN:
                 continue
             seen.add((node, e))
-            if node not in self.expanded:
+            if not self.is_expanded[node]:
                 tips.append(node)
                 continue
             if self.choice[node, e] < 0 or self.solved[node, e]:
@@ -412,17 +546,16 @@ class _Search:
         f = self.f.min(axis=1)
         outside = np.full(len(f), math.inf)
         outside[0] = 0.0
-        for size in sorted(self.level_rows, reverse=True):
-            rows = self.level_rows[size]
+        for size in sorted(self._levels, reverse=True):
+            rows = self.level_rows(size)
+            assert rows is not None
             b, m = base[rows], moving[rows]
             through = outside[owner[rows]] + w[rows]
             # The rest of the plan beside each side (inf where the other side is dead).
             np.minimum.at(outside, b, through + f[m])
             np.minimum.at(outside, m, through + f[b])
         best = outside + f
-        status = np.asarray(self.status)
-        open_ = status == OPEN
-        open_[list(self.expanded)] = False
+        open_ = (self.status == OPEN) & ~self.is_expanded
         limit = float(self.f[0, self.none]) * (1.0 + SLACK) + 1e-9
         fresh = np.flatnonzero(open_ & (best <= limit))
         fresh = fresh[np.argsort(best[fresh], kind="stable")]
@@ -433,7 +566,7 @@ class _Search:
         inside = np.zeros(len(fresh), dtype=bool)
         for tip in as_masks([self.masks[t] for t in tips], n):
             inside |= same_masks(masks & tip, masks)
-        sizes = np.asarray(self.sizes, dtype=np.int64)[fresh]
+        sizes = self.sizes[fresh]
         first = fresh[inside][np.argsort(-sizes[inside], kind="stable")]
         return np.concatenate([first, fresh[~inside]])[:budget].tolist()
 
@@ -465,59 +598,106 @@ def ao_star(
     expander: Expander | None = None,
     max_expanded: int | None = None,
     progress: ProgressCallback | None = None,
+    dp_limit: int = DP_LIMIT,
 ) -> AOStarResult:
     """The cheapest plan of `assembly` under `cost` by AO* (module docstring).
 
     `expander` generates the splits of node batches (default: the assembly's own checkers);
     `max_expanded` stops with `LimitExceeded` past that many expanded nodes. `progress` is
     called after each round as ``progress(nodes_expanded, nodes_found, hyperarcs)``, the
-    shape `hyperarc.andor.generate` reports in.
+    shape `hyperarc.andor.generate` reports in. `dp_limit`: once the product's estimate has
+    risen above its bound (the bounds are loose and the best-first search would expand most
+    of the graph), every node found is expanded, wave by wave, while at most that many
+    nodes are found; a complete graph within it is solved by the dynamic programme
+    (`AOStarResult.solved_by` "dp"), a larger one leaves the search to go on best-first.
+    0: never.
     """
-    from hyperarc.errors import LimitExceeded
-
     search = _Search(assembly, cost, goal or Goal(), expander or Expander(assembly))
     search.add_nodes(as_masks([assembly.product], assembly.n_parts))
-    rounds = 0
     if search.status[0] != OPEN:  # the product is a tip (one part, or on hand) or dead
         total = 0.0 if search.status[0] == TIP else math.inf
         plan = Plan(total, PlanNode(assembly.product)) if search.status[0] == TIP else None
         return AOStarResult(plan, 0, 1, 0, 0)
-    search.expand([0])
-    search.revise()
-    rounds = 1
-    if progress is not None:
-        progress(len(search.expanded), len(search.masks), search.hyperarcs)
-    # Whether the product's estimate has risen above its bound: the bounds are loose, and
-    # rounds grow with the explicit graph; while it has not, a fixed batch, mostly down the
-    # marked plan (`_Search.lookahead`).
-    start = float(search.estimate[0, search.none])
-    loose = False
-    while not search.solved[0, search.none]:
-        tips = search.walk()
-        if not tips:
-            break
-        if not cost.exact_bound:  # an exact bound leads straight to the plan: nothing to add
-            grown = GROWTH * len(search.expanded) if loose else 0
-            budget = max(LOOKAHEAD, grown) - len(tips)
-            tips = list(dict.fromkeys([*tips, *search.lookahead(budget, tips)]))
-        rounds += 1
-        search.expand(tips)
-        if max_expanded is not None and len(search.expanded) > max_expanded:
+
+    def report() -> None:
+        if max_expanded is not None and search.expanded > max_expanded:
             raise LimitExceeded(
                 f"AO* stopped: more than {max_expanded} nodes expanded; raise {{max_expanded}}",
                 parameters=("max_expanded",),
             )
-        search.revise()
-        now = float(search.f[0, search.none])
-        loose = loose or now > start + 1e-9 * max(1.0, abs(start))
         if progress is not None:
-            progress(len(search.expanded), len(search.masks), search.hyperarcs)
+            progress(search.expanded, len(search.masks), search.hyperarcs)
+
+    search.expand([0])
+    search.revise()
+    rounds = 1
+    report()
+    # Whether the product's estimate has risen above its bound: the bounds are loose, and
+    # rounds grow with the explicit graph; while it has not, a fixed batch, mostly down the
+    # marked plan (`_Search.lookahead`).
+    start = float(search.estimate[0, search.none])
+
+    def risen() -> bool:
+        now = float(search.f[0, search.none])
+        return now > start + 1e-9 * max(1.0, abs(start))
+
+    loose = risen()
+    tried_dp = dp_limit <= 0
+    solved_by = "aostar"
+    while not search.solved[0, search.none]:
+        if loose and not tried_dp:
+            tried_dp = True
+            limit = dp_limit if max_expanded is None else min(dp_limit, max_expanded)
+            rounds, complete = _expand_all(search, limit, rounds, report)
+            search.balanced = not complete
+            search.revise()
+            if complete:
+                solved_by = "dp"
+                break
+            search.bound_deferred()
+            search.revise()
+            continue
+        tips = search.walk()
+        if not tips:
+            break
+        if not cost.exact_bound:  # an exact bound leads straight to the plan: nothing to add
+            grown = GROWTH * search.expanded if loose else 0
+            budget = max(LOOKAHEAD, grown) - len(tips)
+            tips = list(dict.fromkeys([*tips, *search.lookahead(budget, tips)]))
+        rounds += 1
+        search.expand(tips)
+        search.revise()
+        report()
+        loose = loose or risen()
     total = float(search.f[0, search.none])
     plan = None
     if math.isfinite(total):
         plan = Plan(total, search.plan_node(0, search.none))
-    expanded = len(search.expanded)
-    return AOStarResult(plan, expanded, len(search.masks), search.hyperarcs, rounds)
+    return AOStarResult(
+        plan, search.expanded, len(search.masks), search.hyperarcs, rounds, solved_by
+    )
 
 
-__all__ = ["GROWTH", "LOOKAHEAD", "SLACK", "AOStarResult", "ao_star", "estimates"]
+def _expand_all(
+    search: _Search, limit: int, rounds: int, report: Callable[[], None]
+) -> tuple[int, bool]:
+    """Expand every open node found, and those they lead to, wave by wave, while at most
+    `limit` nodes are found; the rounds made, and whether no open node is left unexpanded
+    (the explicit graph is then the complete graph reachable from the product)."""
+    while True:
+        todo = search.unexpanded()
+        if not len(todo):
+            return rounds, True
+        if len(search.masks) > limit:
+            return rounds, False
+        rounds += 1
+        try:
+            within = search.expand(todo.tolist(), defer=True, limit=limit)
+        except LimitExceeded:  # the expander's memory budget: a chunk refused before any
+            return rounds, False  # change, so the best-first search goes on from here
+        report()
+        if not within:
+            return rounds, False
+
+
+__all__ = ["DP_LIMIT", "GROWTH", "LOOKAHEAD", "SLACK", "AOStarResult", "ao_star", "estimates"]

@@ -75,6 +75,14 @@ class Selection:
     stuck: tuple[str, ...] = ()
     #: No plan: why each of the product's first dead ends is one (`andor.explain`).
     no_plan_reasons: tuple[str, ...] = ()
+    #: What found the plan: "dp" (the dynamic programme over the complete graph; under
+    #: search aostar when the bounds proved loose and the complete graph was small,
+    #: `hyperarc.plans.aostar.DP_LIMIT`) or "aostar" (the best-first search).
+    solved_by: str = ""
+
+    def __post_init__(self) -> None:
+        if not self.solved_by:
+            object.__setattr__(self, "solved_by", self.search)
 
     @property
     def found(self) -> bool:
@@ -116,6 +124,7 @@ class Selection:
             "product": self.assembly.name,
             "cost_model": describe(self.cost),
             "search": self.search,
+            "solved_by": self.solved_by,
             "expanded": self.expanded,
             "graph_nodes": self.graph_nodes,
             "hyperarcs": self.hyperarcs,
@@ -188,7 +197,10 @@ class Selection:
         """What the search did: AO*'s expansions, or the size of dp's complete graph."""
         arcs = _plural(self.hyperarcs, "hyperarc")
         if self.search == "aostar":
-            return f"AO*: {_plural(self.expanded, 'node')} expanded, {arcs}"
+            effort = f"AO*: {_plural(self.expanded, 'node')} expanded, {arcs}"
+            if self.solved_by == "dp":  # AO*'s bounds were loose: it solved the whole graph
+                effort += "; bounds loose, the complete graph solved by dynamic programming"
+            return effort
         nodes = _plural(self.graph_nodes or 0, "node")
         return f"dynamic programming over the complete graph: {nodes}, {arcs}"
 
@@ -356,6 +368,7 @@ def select_plans(
             result.hyperarcs,
             reason=reason,
             stuck=stuck,
+            solved_by=result.solved_by,
         )
     if graph is None:
         graph = generate(assembly, extra, max_nodes=max_nodes, progress=progress)
@@ -724,6 +737,7 @@ BEST_SCHEMA: dict[str, Any] = {
         "product",
         "cost_model",
         "search",
+        "solved_by",
         "expanded",
         "graph_nodes",
         "hyperarcs",
@@ -741,6 +755,7 @@ BEST_SCHEMA: dict[str, Any] = {
             "properties": {"name": {"type": "string"}, "direction_change": {"type": "number"}},
         },
         "search": {"enum": list(SEARCHES)},
+        "solved_by": {"enum": list(SEARCHES)},
         "expanded": {"type": "integer", "minimum": 0},
         "graph_nodes": _nullable("integer"),
         "hyperarcs": {"type": "integer", "minimum": 0},
