@@ -1,4 +1,4 @@
-"""Record what the assembly-side commands print, to compare a change against a checkout.
+"""Record what the commands print, to compare a change against a checkout.
 
     python scripts/cli_snapshot.py OUT_DIR            # this tree (PYTHONPATH decides)
     python scripts/cli_snapshot.py OUT_DIR --src SRC  # another checkout's src/ folder
@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -25,6 +26,8 @@ PUMP = "../shared/data/aplan-benchmark/005_centrifugal_pump"
 SAT = "examples/satellite.yaml"
 GLUED = "examples/glued_tile.yaml"
 AS1 = "examples/as1_bolted/as1.yaml"
+PART = "examples/parts/l_bracket.yaml"
+RECT = "examples/parts/rectangle.yaml"
 
 #: (name, arguments) of every recorded run; OUT is replaced by a scratch folder.
 COMMANDS: list[tuple[str, list[str]]] = [
@@ -136,12 +139,47 @@ COMMANDS: list[tuple[str, list[str]]] = [
     ("draw-sat", ["draw", SAT, "--out", "OUT/x.svg"]),
     ("explain-sat-full", ["explain", SAT, "--full-names", "--limit", "2"]),
     ("graph-sat-out", ["graph", SAT, "--out", "OUT/g.json"]),
+    # The manipulation commands (feeder, configmap, simulate, orient, peg).
+    ("feeder-part", ["feeder", PART]),
+    ("feeder-irregular-json", ["feeder", "examples/parts/irregular20.yaml", "--json"]),
+    ("feeder-rect-friction", ["feeder", RECT, "--friction-angle", "15", "--max-fences", "4"]),
+    ("feeder-ideal-json", ["feeder", RECT, "--ideal", "--json"]),
+    ("feeder-draw", ["feeder", RECT, "--draw", "OUT/feeder"]),
+    ("feeder-bad-angles", ["feeder", PART, "--angles", "1"]),
+    ("feeder-bad-ideal", ["feeder", PART, "--ideal", "--fence-length", "3"]),
+    ("feeder-bad-limits", ["feeder", PART, "--min-angle", "80"]),
+    ("configmap-json", ["configmap", PART, "--push-angle", "125", "--json"]),
+    ("configmap-out", ["configmap", RECT, "--push-angle", "150", "--out", "OUT/map.png"]),
+    ("configmap-bad-none", ["configmap", PART, "--push-angle", "125"]),
+    ("configmap-bad-angle", ["configmap", PART, "--push-angle", "0", "--json"]),
+    ("configmap-bad-cells", ["configmap", PART, "--push-angle", "125", "--cells", "2", "--json"]),
+    ("simulate-part", ["simulate", PART, "--samples", "200", "--seed", "0"]),
+    (
+        "simulate-rect-json",
+        ["simulate", RECT, "--samples", "100", "--friction-angle", "15", "--json"],
+    ),
+    ("simulate-bad-step", ["simulate", PART, "--step", "1"]),
+    ("simulate-bad-samples", ["simulate", PART, "--samples", "0"]),
+    ("simulate-bad-draw", ["simulate", PART, "--draw", "OUT/x.gif"]),
+    (
+        "orient-house-json",
+        ["orient", "examples/parts/squeeze_house.yaml", "--by", "push-grasp", "--json"],
+    ),
+    ("orient-part", ["orient", PART]),
+    ("orient-fence", ["orient", PART, "--by", "fence"]),
+    ("orient-draw", ["orient", RECT, "--draw", "OUT/orient"]),
+    ("orient-bad-by", ["orient", PART, "--by", "magic"]),
+    ("peg", ["peg"]),
+    ("peg-plan-json", ["peg", "--plan", "--json"]),
+    ("peg-draw", ["peg", "--direction", "30", "--draw", "OUT/peg"]),
+    ("peg-bad-hole", ["peg", "--hole", "0.5"]),
 ]
 
 _MASKS = [
     (re.compile(r"(time\s+)\d+\.\d+ s"), r"\1T s"),
     (re.compile(r'("seconds": )[0-9.e-]+'), r"\1T"),
     (re.compile(r"derived in \d+\.\d+ s"), "derived in T s"),
+    (re.compile(r"(expanded, )\d+\.\d+ s"), r"\1T s"),  # the feeder search's time
 ]
 
 
@@ -181,6 +219,17 @@ def main() -> int:
                     _masked(written.read_text(), scratch)
                 )
                 written.unlink()
+            # Every other file written (pictures, reports): its name, then it goes.
+            files = sorted(str(f.relative_to(scratch)) for f in Path(scratch).rglob("*"))
+            if files:
+                listing = "".join(f"{name}\n" for name in files)
+                with (args.out / f"{k:02d}-{name}.txt").open("a") as record:
+                    record.write("--- files\n" + listing)
+            for entry in Path(scratch).iterdir():
+                if entry.is_dir():
+                    shutil.rmtree(entry)
+                else:
+                    entry.unlink()
     return 0
 
 
