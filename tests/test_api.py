@@ -373,30 +373,7 @@ def _exported_callables() -> list[tuple[str, str]]:
     return found
 
 
-#: Names of hyperarc.sensorless (manip's package, on the API page since 02:55) still without the
-#: sections; strict, so the list must shrink as they get them.
-_PENDING = {
-    ("hyperarc.sensorless", n)
-    for n in (
-        "FeederDesignReport",
-        "FenceMapReport",
-        "OrientReport",
-        "PegReport",
-        "SimulationReport",
-        "peg_map_report",
-    )
-}
-
-
-@pytest.mark.parametrize(
-    ("package", "name"),
-    [
-        pytest.param(*row, marks=pytest.mark.xfail(strict=True, reason="sections pending"))
-        if row in _PENDING
-        else row
-        for row in _exported_callables()
-    ],
-)
+@pytest.mark.parametrize(("package", "name"), _exported_callables())
 def test_every_exported_name_of_the_api_page_has_numpydoc_sections_and_an_example(
     package: str, name: str
 ) -> None:

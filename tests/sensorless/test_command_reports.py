@@ -31,7 +31,7 @@ def test_simulate_json_is_the_reports_document_and_matches_its_schema(
     assert printed == report.as_dict()
     assert printed["samples"] == 120 and report.all_inside
     code, out, _ = run(argv, capsys)
-    assert out.splitlines() == report.lines()
+    assert out.splitlines() == report.text().splitlines()
 
 
 def test_simulate_without_a_design_says_why_and_matches_the_schema(
@@ -80,7 +80,7 @@ def test_orient_text_is_the_reports_lines(capsys: pytest.CaptureFixture[str]) ->
     part_file = PARTS / "squeeze_house.yaml"
     code, out, _ = run(["orient", str(part_file), "--by", "push-grasp"], capsys)
     assert code == 0
-    assert out.splitlines() == orient_part(load_part(part_file), "push-grasp").lines()
+    assert out.splitlines() == orient_part(load_part(part_file), "push-grasp").text().splitlines()
 
 
 def test_orient_by_an_unknown_family_names_the_parameter() -> None:
@@ -102,7 +102,7 @@ def test_peg_json_matches_its_schema_and_the_report(
     assert printed == report.as_dict()
     assert printed["drawings"] == [str(tmp_path / "peg_cspace.png"), str(tmp_path / "peg_map.png")]
     code, out, _ = run(["peg", "--direction", "30", "--height", "0.5"], capsys)
-    assert out.splitlines() == peg_map_report(direction=30, height=0.5).lines()
+    assert out.splitlines() == peg_map_report(direction=30, height=0.5).text().splitlines()
 
 
 def test_peg_ranges_are_the_setups_named_as_the_options(

@@ -37,7 +37,7 @@ def test_feeder_json_is_the_reports_document_and_matches_its_schema(
 def test_feeder_text_is_the_reports_lines(capsys: pytest.CaptureFixture[str]) -> None:
     part_file = PARTS / "rectangle.yaml"
     code, out, _ = run(["feeder", str(part_file), "--friction-angle", "15"], capsys)
-    lines = feeder_design_report(load_part(part_file), friction_angle=15).lines()
+    lines = feeder_design_report(load_part(part_file), friction_angle=15).text().splitlines()
     assert code == 0
     # Every line but the search's time.
     assert out.splitlines()[:-1] == lines[:-1] and lines[-1].startswith("search: ")

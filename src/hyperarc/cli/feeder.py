@@ -93,7 +93,7 @@ def feeder_command(
     if as_json:
         print_json(report.as_dict())
     else:
-        typer.echo("\n".join(report.lines()))
+        typer.echo(report.text())
 
 
 @app.command("configmap")
@@ -143,7 +143,7 @@ def configmap_command(
     if as_json:
         print_json(report.as_dict())
     else:
-        typer.echo("\n".join(report.lines()))
+        typer.echo(report.text())
 
 
 __all__ = [

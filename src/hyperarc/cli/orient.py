@@ -49,7 +49,7 @@ def orient_command(
     if as_json:
         print_json(report.as_dict())
     else:
-        typer.echo("\n".join(report.lines()))
+        typer.echo(report.text())
 
 
 __all__ = ["OrientBy", "orient_command"]

@@ -55,7 +55,7 @@ def peg_command(
     if as_json:
         print_json(report.as_dict())
     else:
-        typer.echo("\n".join(report.lines()))
+        typer.echo(report.text())
 
 
 __all__ = ["peg_command"]

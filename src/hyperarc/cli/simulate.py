@@ -93,7 +93,7 @@ def simulate_command(
     if as_json:
         print_json(report.as_dict())
     else:
-        typer.echo("\n".join(report.lines()))
+        typer.echo(report.text())
     if not report.all_inside:
         raise typer.Exit(1)
 

@@ -2,7 +2,7 @@
 
 One call per command of the command line, taking its options as parameters of the same
 names (angles in degrees, as there) and returning a report object that owns its JSON
-document (``as_dict()``, schema in `hyperarc.schemas`), its text lines (``lines()``) and its
+document (``as_dict()``, schema in `hyperarc.schemas`), its text (``text()``) and its
 pictures:
 
 * `feeder_design_report` (``hyperarc feeder``) -> `FeederDesignReport`

@@ -3,7 +3,7 @@
 `feeder_design_report` designs the shortest fence sequence aligning a part (Figs. 11-12) and
 returns a `FeederDesignReport`; `fence_map_report` computes one fence's configuration map
 (Fig. 10) and returns a `FenceMapReport`. Each report owns its JSON document (``as_dict()``,
-whose schema is `FEEDER_SCHEMA` / `CONFIGMAP_SCHEMA`), its text lines (``lines()``) and its
+whose schema is `FEEDER_SCHEMA` / `CONFIGMAP_SCHEMA`), its text (``text()``) and its
 pictures.
 
 Angles are passed in degrees here, as on the command line and in the seed's figures, under
@@ -148,7 +148,32 @@ def _draw_pictures(pictures: Sequence[FeederPicture], folder: Path) -> tuple[str
 
 @dataclass(frozen=True)
 class FeederDesignReport:
-    """`hyperarc feeder`: the design, and the pictures written of it."""
+    """`hyperarc feeder`: the design, and the pictures written of it.
+
+    Made by `feeder_design_report` (and by `hyperarc.sensorless.orient_part` by fence):
+    `as_dict` is ``hyperarc feeder --json``, `text` the command's text and `pictures` the
+    set ``draw=`` writes (the HTML feeder report shows the same).
+
+    Parameters
+    ----------
+    design : FeederDesign
+        The shortest fence sequence found
+        (`hyperarc.manipulation.fences.feeder.design_feeder`).
+    drawings : tuple of str, optional
+        The picture files written, in order.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> report = feeder_design_report(hyperarc.load(hyperarc.example("rectangle.yaml")))
+    >>> for line in report.text().splitlines()[2:5]:
+    ...     print(line)
+    feeder: 2 fences
+      1. left  side  push angle  190.00 deg  length 223.6
+      2. right side  push angle  162.70 deg  length 223.6
+    >>> [picture.file for picture in report.pictures()][:2]
+    ['configmap_fence1.png', 'configmap_product.png']
+    """
 
     design: FeederDesign
     drawings: tuple[str, ...] = ()
@@ -167,7 +192,7 @@ class FeederDesignReport:
         document["drawings"] = list(self.drawings)
         return document
 
-    def lines(self) -> list[str]:
+    def text(self) -> str:
         """The text report: the part, the fences, the final band, the search's effort."""
         design = self.design
         part = design.part
@@ -203,7 +228,7 @@ class FeederDesignReport:
             f"{design.seconds:.3f} s"
         )
         out.extend(f"wrote {w}" for w in self.drawings)
-        return out
+        return "\n".join(out)
 
 
 def feeder_design_report(
@@ -292,7 +317,33 @@ def feeder_design_report(
 
 @dataclass(frozen=True)
 class FenceMapReport:
-    """`hyperarc configmap`: one fence and its configuration map."""
+    """`hyperarc configmap`: one fence and its configuration map (seed V, Fig. 10).
+
+    Made by `fence_map_report`: `as_dict` is ``hyperarc configmap --json`` (the map's
+    labelled input and output bands, in degrees), `text` the command's line.
+
+    Parameters
+    ----------
+    part : Part
+        The planar part.
+    push_angle_deg : float
+        The fence's push angle as the caller gave it, degrees.
+    fence : Fence
+        The fence (push angle in radians, side, contact length).
+    fence_map : FenceMap
+        Its configuration map: input orientation to output orientation.
+    drawing : str, optional
+        The picture written, if one was asked for.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> report = fence_map_report(hyperarc.load(hyperarc.example("rectangle.yaml")), 150.0)
+    >>> print(report.text())
+    rectangle, push angle 150 deg (right side), push distance 228.2..546.4
+    >>> [band["label"] for band in report.as_dict()["output_bands"]]
+    ['B0', 'B1', 'B2']
+    """
 
     part: Part
     push_angle_deg: float  # as given (the document keeps the caller's value)
@@ -337,12 +388,14 @@ class FenceMapReport:
             "drawing": self.drawing,
         }
 
-    def lines(self) -> list[str]:
+    def text(self) -> str:
+        """One line: the part, the fence, its push distances (and the picture written)."""
         d_lo, d_hi = self.fence_map.family.distance_bounds[0]
-        return [
-            f"wrote {self.drawing}: {self.part.name}, push angle {self.push_angle_deg:g} deg "
+        wrote = "" if self.drawing is None else f"wrote {self.drawing}: "
+        return (
+            f"{wrote}{self.part.name}, push angle {self.push_angle_deg:g} deg "
             f"({self.fence.side} side), push distance {d_lo:.4g}..{d_hi:.4g}"
-        ]
+        )
 
 
 def _check_picture_file(out: Path | None) -> None:

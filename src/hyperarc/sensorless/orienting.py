@@ -30,7 +30,37 @@ ORIENT_BY = ("squeeze", "push-grasp", "fence")
 @dataclass(frozen=True)
 class OrientReport:
     """`hyperarc orient --by squeeze | push-grasp`: the plan, Goldberg's plan length for the
-    same action (the reference), and the picture written."""
+    same action (the reference), and the picture written.
+
+    Made by `orient_part`: `as_dict` is ``hyperarc orient --json``, `text` the command's
+    text (one line per action, the gripper's angle before it).
+
+    Parameters
+    ----------
+    part : Part
+        The planar part.
+    by : {"squeeze", "push-grasp"}
+        The action.
+    plan : OrientingPlan
+        The shortest plan found (`hyperarc.manipulation.grasp.orienting_plan`).
+    goldberg_length : int or None
+        The length of Goldberg's (1993) plan for the same action, the reference; None when
+        it has none.
+    drawings : tuple of str, optional
+        The picture written, if one was asked for.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> report = orient_part(hyperarc.load(hyperarc.example("rectangle.yaml")), "push-grasp")
+    >>> report.plan.length, report.goldberg_length
+    (2, 2)
+    >>> for line in report.text().splitlines()[1:]:
+    ...     print(line)
+      1. turn the gripper by    0.00 deg (to    0.00 deg), push-grasp
+      2. turn the gripper by   45.00 deg (to   45.00 deg), push-grasp
+    final orientation: 90.00 deg (part vs gripper)
+    """
 
     part: Part
     by: str
@@ -71,7 +101,8 @@ class OrientReport:
             document["drawings"] = list(self.drawings)
         return with_radian_keys(document, ORIENT_RADIAN_KEYS)
 
-    def lines(self) -> list[str]:
+    def text(self) -> str:
+        """The text report: the plan's length against Goldberg's, one line per action."""
         plan, by = self.plan, self.by
         out = [
             f"{self.part.name}: {plan.length} {by} action(s) orient the part up to a symmetry "
@@ -86,7 +117,7 @@ class OrientReport:
             f"final orientation: {math.degrees(plan.final_orientation):.2f} deg (part vs gripper)"
         )
         out.extend(f"wrote {path}" for path in self.drawings or ())
-        return out
+        return "\n".join(out)
 
 
 def orient_part(

@@ -47,7 +47,33 @@ def _rounded(x: float) -> float:
 
 @dataclass(frozen=True)
 class PegReport:
-    """`hyperarc peg`: the set-up, the move, its map, the plan (if asked) and the pictures."""
+    """`hyperarc peg`: the set-up, the move, its map, the plan (if asked) and the pictures.
+
+    Made by `peg_map_report`: `as_dict` is ``hyperarc peg --json`` (band ends rounded to
+    1e-8), `text` the command's text (the output bands, then each input band and the
+    outcomes it may reach).
+
+    Parameters
+    ----------
+    setup : PegSetup
+        The peg, the hole and the friction (`hyperarc.manipulation.peg`).
+    move : CompliantMove
+        The commanded move: direction, velocity cone, start height.
+    symbolic : PegMap
+        The move's rectangularised configuration map (seed V, Fig. 9).
+    plan : InsertionPlan, optional
+        The shortest inserting sequence, when one was asked for.
+    drawings : tuple of str, optional
+        The pictures written (None: none asked for).
+
+    Examples
+    --------
+    >>> report = peg_map_report(direction=30, height=0.5)
+    >>> [band["label"] for band in report.as_dict()["output_bands"]]
+    ['inserted', 'missed-right']
+    >>> print(report.text().splitlines()[-1])
+      A3   [+0.3180, +3.0000] -> missed-right
+    """
 
     setup: PegSetup
     move: CompliantMove
@@ -108,7 +134,8 @@ class PegReport:
             document["drawings"] = list(self.drawings)
         return with_radian_keys(document, PEG_RADIAN_KEYS)
 
-    def lines(self) -> list[str]:
+    def text(self) -> str:
+        """The text report: the set-up and move, the output and input bands, the plan."""
         setup, move = self.setup, self.move
         document = self.as_dict()
         out = [
@@ -134,7 +161,7 @@ class PegReport:
             )
             out.append(f"plan ({len(self.plan.moves)} moves): {steps}; inserts from {ranges}")
         out.extend(f"wrote {path}" for path in self.drawings or ())
-        return out
+        return "\n".join(out)
 
 
 def peg_map_report(
@@ -152,18 +179,58 @@ def peg_map_report(
     draw: Path | None = None,
     progress: StepProgress | None = None,
 ) -> PegReport:
-    """`hyperarc peg`: the map of the compliant move `direction` (degrees from straight
-    down, + towards +x) within a velocity cone of half-angle `cone` (degrees) from height
-    `height`, for a peg of `width` over a hole of width `hole`, `depth` and a 45-degree
-    `chamfer`, friction `mu`, walls at ``x = +-span``.
+    """`hyperarc peg`: the rectangularised configuration map of one compliant move of a
+    peg into a chamfered hole (seed V, Figs. 8-9) and, with `plan`, the shortest
+    inserting sequence of at most `PLAN_MAX_MOVES` moves (the configuration-map search
+    over code sets, `hyperarc.manipulation.peg.plan_insertion`).
 
-    `plan`: also search the shortest inserting sequence of at most `PLAN_MAX_MOVES` moves
-    (`progress` hears the candidate maps being built). `draw`: a folder for the Fig. 8
-    (C-space) and Fig. 9 (map) pictures.
+    Parameters
+    ----------
+    width : float, optional
+        Peg width w.
+    hole : float, optional
+        Hole width W (more than `width`).
+    depth : float, optional
+        Hole depth D.
+    chamfer : float, optional
+        Size of the hole's 45-degree chamfers.
+    mu : float, optional
+        Friction coefficient between peg and surface.
+    cone : float, optional
+        Half-angle of the velocity cone, degrees.
+    direction : float, optional
+        Commanded direction from straight down, degrees (+ towards +x).
+    height : float, optional
+        Start height z0.
+    span : float, optional
+        The walls of the C-space at ``x = +-span``.
+    plan : bool, optional
+        Also search the shortest inserting sequence (candidate directions
+        `PLAN_DIRECTIONS_DEG`, start heights `PLAN_HEIGHTS` and `height`).
+    draw : Path, optional
+        A folder for the Fig. 8 (C-space) and Fig. 9 (map) pictures.
+    progress : StepProgress, optional
+        Hears the candidate moves' maps being built (`plan` only).
 
+    Returns
+    -------
+    PegReport
+        The set-up, the move, its map and, with `plan`, the plan.
+
+    Raises
+    ------
+    ParameterError
+        A value out of its range (a hole no wider than the peg, say), named as the
+        parameter.
+
+    Examples
+    --------
     >>> report = peg_map_report()
     >>> [band["label"] for band in report.as_dict()["output_bands"]]
     ['missed-left', 'inserted', 'missed-right']
+    >>> planned = peg_map_report(plan=True).plan
+    >>> len(planned.moves), planned.inserted_from
+    (3, ((-3.0, 3.0),))
     """
     from hyperarc.manipulation import peg
 

@@ -31,7 +31,45 @@ _PICTURE_SUFFIXES = (".png", ".svg", ".pdf")
 
 @dataclass(frozen=True)
 class SimulationReport:
-    """What one `simulate` run checked and found."""
+    """What one `hyperarc simulate` run checked and found.
+
+    Made by `simulate_feeder`: `as_dict` is ``hyperarc simulate --json``, `text` the
+    command's text (one line per check, one per sample outside its band), `all_inside` its
+    exit status (0 when true, else 1).
+
+    Parameters
+    ----------
+    part : Part
+        The planar part.
+    seed : int
+        The seed of the one-fence check (the feeder's uses ``seed + 1``).
+    fence_length : float or None
+        The fences' contact length (None: ideal fences).
+    conveyor : Conveyor
+        The belt and the fences' angle limits and friction.
+    fence : Fence
+        The fence checked alone.
+    design : FeederDesign or None
+        The feeder checked as a whole (None when there is no design).
+    no_design : str
+        Why there is no design ("" when there is one).
+    one : Containment
+        The one-fence check's counts.
+    whole : Containment or None
+        The whole feeder's counts (None without a design).
+    drawing : str, optional
+        The picture written, if one was asked for.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> part = hyperarc.load(hyperarc.example("rectangle.yaml"))
+    >>> report = simulate_feeder(part, samples=20, seed=3)
+    >>> report.all_inside, report.one.inside, report.whole.inside
+    (True, 20, 20)
+    >>> print(report.text().splitlines()[1])
+    one fence (left, push angle 190.00 deg): 20 samples, 20 inside, 0 outside
+    """
 
     part: Part
     seed: int
@@ -77,7 +115,7 @@ class SimulationReport:
             out["drawing"] = self.drawing
         return with_radian_keys(out)
 
-    def lines(self) -> list[str]:
+    def text(self) -> str:
         """The text report: one line per check, one per sample outside its band."""
         fence, one, whole, design = self.fence, self.one, self.whole, self.design
         length = "ideal" if self.fence_length is None else f"{self.fence_length:.4g}"
@@ -107,7 +145,7 @@ class SimulationReport:
                 )
         if self.drawing is not None:
             out.append(f"wrote {self.drawing}")
-        return out
+        return "\n".join(out)
 
 
 def _counts(label: str, result: Containment) -> str:
