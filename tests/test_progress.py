@@ -152,3 +152,40 @@ def test_best_draws_ao_star_rounds_on_a_terminal_but_not_under_json() -> None:
     assert code == 0 and "generating" in shown
     code, shown = _stderr_on_a_terminal(*args, "--json")
     assert code == 0 and "generating" not in shown
+
+
+def test_plan_repair_reports_each_phase_as_a_stage() -> None:
+    from hyperarc.andor import generate
+    from hyperarc.readwrite import read_product
+    from hyperarc.repair import repair_problem
+    from hyperarc.repair.plan import REPAIR_STAGES, plan_repair
+    from hyperarc.repair.replace import reachable_nodes
+
+    graph = generate(read_product(ROOT / "examples" / "satellite.yaml"))
+    problem = repair_problem(graph, "M")
+    heard: dict[str, list[tuple[int, int | None]]] = {}
+
+    def stages(name: str):  # type: ignore[no-untyped-def]
+        calls = heard.setdefault(name, [])
+        return lambda done, total: calls.append((done, total))
+
+    listed = plan_repair(problem, limit=5, stages=stages)
+    counting, listing, searching = REPAIR_STAGES
+    assert list(heard) == [counting, listing]
+    nodes = len(reachable_nodes(graph, problem.disassembly_mode))
+    assert heard[counting][0] == (0, nodes) and heard[counting][-1] == (nodes, nodes)
+    # The satellite has 12 sequences (seed scenario A): 5 of them listed, one call each.
+    assert listed.count == 12 and heard[listing] == [(k, 5) for k in range(6)]
+    heard.clear()
+    plan_repair(problem, best=True, stages=stages)
+    assert list(heard) == [counting, searching]
+
+
+@pytest.mark.slow
+def test_repair_draws_its_phases_on_a_terminal_but_not_under_json() -> None:
+    args = ("repair", "examples/satellite.yaml", "--replace", "M")
+    code, shown = _stderr_on_a_terminal(*args)
+    assert code == 0 and "repair: counting the sequences" in shown
+    assert "repair: listing sequences" in shown
+    code, shown = _stderr_on_a_terminal(*args, "--json")
+    assert code == 0 and shown == ""

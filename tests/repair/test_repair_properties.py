@@ -241,3 +241,51 @@ def test_disassemblies_come_cheapest_first(problem: RepairProblem, cost: str) ->
             )
             < 1e-9
         )
+
+
+def _walked(problem: RepairProblem, mode) -> tuple[list[int], dict[int, bool]]:  # type: ignore[no-untyped-def]
+    """The reachable nodes and their solvability by a plain walk over `graph.arcs_of`, one
+    node at a time: the reference the vectorised level-by-level passes must equal."""
+    graph = problem.graph
+    masks = [int(m) for m in graph.node_masks]
+    permanent = graph.arc_permanent
+
+    def arcs(node: int) -> list[int]:
+        usable = graph.arcs_of(node)
+        return [a for a in usable if mode.makes_joints or not permanent[a]]
+
+    seen, stack = {0}, [0]
+    while stack:
+        node = stack.pop()
+        if mode.is_terminal(masks[node]):
+            continue
+        for a in arcs(node):
+            for child in (int(graph.arc_base[a]), int(graph.arc_moving[a])):
+                if child not in seen:
+                    seen.add(child)
+                    stack.append(child)
+    solvable: dict[int, bool] = {}
+    for node in sorted(seen, reverse=True):
+        solvable[node] = mode.is_terminal(masks[node]) or any(
+            solvable[int(graph.arc_base[a])] and solvable[int(graph.arc_moving[a])]
+            for a in arcs(node)
+        )
+    return sorted(seen), solvable
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(problems(), st.booleans())
+def test_reachable_and_solvable_nodes_equal_a_plain_walk(
+    problem: RepairProblem, reassembly: bool
+) -> None:
+    from hyperarc.repair.replace import REASSEMBLY, Mode, _solvable, reachable_nodes
+
+    graph = problem.graph
+    mode = problem.disassembly_mode
+    if reassembly:  # the reassembly of the first case: its own terminal set, joints allowed
+        cases = reassembly_cases(problem)
+        assume(cases)
+        mode = Mode(REASSEMBLY, terminals=frozenset(cases[0].reassembly_terminals))
+    nodes, solvable = _walked(problem, mode)
+    assert reachable_nodes(graph, mode) == nodes
+    assert _solvable(graph, mode, nodes) == solvable

@@ -5,6 +5,7 @@ The library decides (`hyperarc.repair.plan.repair_report`); this module parses a
 
 from __future__ import annotations
 
+from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
@@ -20,7 +21,7 @@ from hyperarc.cli.common import (
     generation_progress,
     open_product,
     print_json,
-    terminal_progress,
+    terminal_stages,
 )
 from hyperarc.plans.cost_names import cost_help
 from hyperarc.repair.limits import DEFAULT_MAX_STATES
@@ -86,9 +87,11 @@ def repair(
 
     check_picture_options(name, fmt)
     assembly = open_product(file, contacts)
+    # One line per phase on a terminal (generation, count, listing or best search); none
+    # under --json.
     with (
-        generation_progress() as generating,
-        terminal_progress("repair: searching (disassembly trees tried best-first)") as progress,
+        nullcontext() if as_json else generation_progress() as generating,
+        terminal_stages("repair", enabled=not as_json) as stages,
     ):
         report = repair_report(
             assembly,
@@ -101,8 +104,8 @@ def repair(
             disassembly=disassembly,
             max_states=max_states,
             max_nodes=max_nodes,
-            progress=progress,
             generation_progress=generating,
+            stages=stages,
             accuracy=accuracy,
         )
     drawings = None

@@ -36,7 +36,8 @@ from hyperarc.errors import (
 )
 from hyperarc.limits import MAX_REPAIR_STATES, check_count
 from hyperarc.plans.trees import SolutionTree
-from hyperarc.progress import StepProgress
+from hyperarc.progress import StageProgress, StepProgress, stage
+from hyperarc.progress import report as report_progress
 from hyperarc.repair.best import (
     best_sequence,
     best_sequence_among,
@@ -60,6 +61,13 @@ if TYPE_CHECKING:
 
 BEST_SAMPLE = 500
 """Disassembly trees the best-first fallback tries when the exact programme is too big."""
+
+COUNTING = "counting the sequences"
+LISTING = "listing sequences"
+SEARCHING = "searching the cheapest"
+REPAIR_STAGES = (COUNTING, LISTING, SEARCHING)
+"""The phases `plan_repair` reports to its `stages`: the kept-tip count (nodes), the listing
+(sequences), the best search (disassembly trees the best-first fallback tries)."""
 
 
 @dataclass(frozen=True)
@@ -404,12 +412,15 @@ def plan_repair(
     max_states: int = DEFAULT_MAX_STATES,
     sample: int = BEST_SAMPLE,
     progress: StepProgress | None = None,
+    stages: StageProgress | None = None,
 ) -> RepairReport:
     """Count the complete repair sequences and list `limit` of them, or find the cheapest.
 
     `fixed` (a checked disassembly tree) restricts everything to the reassemblies after it.
     `max_states` guards the exact count and the exact best search; `sample` bounds the
-    best-first fallback, whose trees tried `progress` hears.
+    best-first fallback, whose trees tried `progress` hears. `stages` hears every phase
+    instead (`REPAIR_STAGES`: the count node by node, the listing sequence by sequence, the
+    best search's trees), each as a stage of its own.
 
     Parameters
     ----------
@@ -429,6 +440,9 @@ def plan_repair(
         How many of the cheapest disassembly trees the best-first fallback tries.
     progress : callable, optional
         Hears the trees the fallback tried.
+    stages : callable, optional
+        ``stages(name)`` per phase, returning the phase's `StepProgress` (replaces
+        `progress`).
 
     Returns
     -------
@@ -458,24 +472,30 @@ def plan_repair(
         cases = _fixed_cases(problem, fixed)
     else:
         try:
-            cases = tuple(reassembly_cases(problem, max_states))
+            cases = tuple(reassembly_cases(problem, max_states, stage(stages, COUNTING)))
         except LimitExceeded as exc:
             cases, count_limit = None, exc
     listed: list[tuple[RepairSequence, float]] = []
     best_exact: bool | None = None
     best_note: str | None = None
     if best:
+        searching = progress if stages is None else stage(stages, SEARCHING)
         chosen = best_repair(
-            problem, model, fixed=fixed, max_states=max_states, sample=sample, progress=progress
+            problem, model, fixed=fixed, max_states=max_states, sample=sample, progress=searching
         )
         best_exact, best_note = chosen.exact, chosen.note
         if chosen.found is not None:
             listed.append(chosen.found)
     else:
+        listing = stage(stages, LISTING)
         # A limit past a machine word means 'all' (islice takes at most sys.maxsize).
-        for sequence in replace_part(problem, min(limit, sys.maxsize), fixed):
+        wanted = min(limit, sys.maxsize)
+        total_shown = None if cases is None else min(wanted, sum(c.sequences for c in cases))
+        report_progress(listing, 0, total_shown)
+        for sequence in replace_part(problem, wanted, fixed):
             total, costed = sequence_cost(problem, sequence, model)
             listed.append((costed, total))
+            report_progress(listing, len(listed), total_shown)
     count = None if cases is None else sum(case.sequences for case in cases)
     asked = best or limit > 0
     failed = count == 0 or (count is None and asked and not listed)
@@ -507,6 +527,7 @@ def repair_report(
     progress: StepProgress | None = None,
     generation_progress: Callable[[int, int, int], None] | None = None,
     accuracy: float | None = None,
+    stages: StageProgress | None = None,
 ) -> RepairReport:
     """Replace-Part on a product (seed section III, Fig. 2): its AND/OR graph, the repair
     problem of the `replace` parts (with `spares` at hand), the cost (`cost`, a registered
@@ -516,7 +537,8 @@ def repair_report(
     after `disassembly` (a tree in the seed's list syntax) only its reassemblies.
 
     Every value is checked here, before the graph is generated. `generation_progress`
-    hears the graph's generation, `progress` the best-first search.
+    hears the graph's generation, `progress` the best-first search; `stages`, when given,
+    hears every phase after the generation (`plan_repair`).
 
     Parameters
     ----------
@@ -546,6 +568,8 @@ def repair_report(
         Hears the graph's generation.
     accuracy : float, optional
         The positioning device's accuracy (entropy cost).
+    stages : callable, optional
+        ``stages(name)`` per phase after the generation (`REPAIR_STAGES`).
 
     Returns
     -------
@@ -593,6 +617,7 @@ def repair_report(
         fixed=fixed,
         max_states=max_states,
         progress=progress,
+        stages=stages,
     )
 
 
@@ -680,6 +705,7 @@ REPAIR_SCHEMA = document(
 __all__ = [
     "BEST_SAMPLE",
     "REPAIR_SCHEMA",
+    "REPAIR_STAGES",
     "BestRepair",
     "RepairReport",
     "best_repair",

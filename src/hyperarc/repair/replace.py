@@ -46,12 +46,18 @@ from functools import cached_property, lru_cache
 from itertools import islice
 from typing import Literal
 
+import numpy as np
+
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.errors import InputError, LimitExceeded, check_type
 from hyperarc.model.assembly import Assembly, Attachment, bits
 from hyperarc.model.masks import mask_ints
 from hyperarc.plans.trees import SolutionTree, solution_trees
+from hyperarc.progress import StepProgress, report
 from hyperarc.repair.limits import DEFAULT_MAX_STATES
+
+PROGRESS_EVERY = 1024
+"""Nodes between two progress reports of the counting programme."""
 
 Phase = Literal["disassembly", "reassembly"]
 """The two halves of a repair: taking the product apart, and putting it back together."""
@@ -149,21 +155,45 @@ def _masks(graph: AndOrGraph) -> tuple[int, ...]:
     return tuple(mask_ints(graph.node_masks))
 
 
+def _terminal_flags(graph: AndOrGraph, mode: Mode) -> np.ndarray:
+    """Per node of the graph, whether `mode` stops there (bool array)."""
+    masks = _masks(graph)
+    return np.fromiter((mode.is_terminal(m) for m in masks), dtype=bool, count=len(masks))
+
+
+def _arcs_of_nodes(graph: AndOrGraph, mode: Mode, nodes: np.ndarray) -> np.ndarray:
+    """The hyperarcs of `nodes` that `mode` may use (indices, grouped by node in the order of
+    `nodes`): the CSR ranges concatenated, without a loop over nodes."""
+    offsets = graph.arc_offsets
+    lo = offsets[nodes]
+    lengths = offsets[nodes + 1] - lo
+    total = int(lengths.sum())
+    # Each range's first index, repeated over its length, plus the position inside it.
+    starts = np.repeat(lo - (np.cumsum(lengths) - lengths), lengths)
+    arcs = starts + np.arange(total, dtype=np.int64)
+    if not mode.makes_joints:
+        arcs = arcs[~graph.arc_permanent[arcs]]
+    return arcs
+
+
+def _reached(graph: AndOrGraph, mode: Mode, root: int, terminal: np.ndarray) -> np.ndarray:
+    """Bool per node: visited by a search from `root` that never expands a terminal. Breadth
+    first, one numpy step per level (each child has fewer parts than its parent, so there
+    are at most as many levels as parts)."""
+    seen = np.zeros(graph.n_nodes, dtype=bool)
+    seen[root] = True
+    frontier = np.array([root], dtype=np.int64)
+    while frontier.size:
+        arcs = _arcs_of_nodes(graph, mode, frontier[~terminal[frontier]])
+        children = np.unique(np.concatenate((graph.arc_base[arcs], graph.arc_moving[arcs])))
+        frontier = children[~seen[children]].astype(np.int64)
+        seen[frontier] = True
+    return seen
+
+
 def reachable_nodes(graph: AndOrGraph, mode: Mode, root: int = 0) -> list[int]:
     """Nodes a search from `root` can visit: it never expands a terminal. Sorted by index."""
-    masks = _masks(graph)
-    seen = {root}
-    stack = [root]
-    while stack:
-        node = stack.pop()
-        if mode.is_terminal(masks[node]):
-            continue
-        for _, b, m in _arcs_of(graph, node, mode):
-            for child in (b, m):
-                if child not in seen:
-                    seen.add(child)
-                    stack.append(child)
-    return sorted(seen)
+    return np.flatnonzero(_reached(graph, mode, root, _terminal_flags(graph, mode))).tolist()
 
 
 # --------------------------------------------------------------------------- problem
@@ -640,7 +670,9 @@ def check_disassembly(
 
 # ---------------------------------------------------------------- counting
 def kept_tip_table(
-    problem: RepairProblem, max_states: int | None = DEFAULT_MAX_STATES
+    problem: RepairProblem,
+    max_states: int | None = DEFAULT_MAX_STATES,
+    progress: StepProgress | None = None,
 ) -> dict[frozenset[int], int]:
     """At the product: each possible set of kept tips (masks) -> number of disassembly trees.
 
@@ -653,6 +685,8 @@ def kept_tip_table(
         The graph and the parts to replace (`repair_problem`).
     max_states : int or None, optional
         Bound of the dynamic programme's tables (`LimitExceeded` beyond).
+    progress : callable, optional
+        ``progress(nodes done, nodes)`` over the nodes the programme visits.
 
     Returns
     -------
@@ -677,7 +711,10 @@ def kept_tip_table(
     graph, mode = problem.graph, problem.disassembly_mode
     masks = _masks(graph)
     table: dict[int, dict[frozenset[int], int]] = {}
-    for node in reversed(reachable_nodes(graph, mode)):
+    nodes = reachable_nodes(graph, mode)
+    for done, node in enumerate(reversed(nodes)):
+        if done % PROGRESS_EVERY == 0:
+            report(progress, done, len(nodes))
         mask = masks[node]
         if mode.is_terminal(mask):
             kept = frozenset() if problem.holds_target(mask) else frozenset((mask,))
@@ -694,6 +731,7 @@ def kept_tip_table(
         table[node] = dict(acc)
         states += len(acc)
         check_states(states, max_states)
+    report(progress, len(nodes), len(nodes))
     return table[0]
 
 
@@ -771,7 +809,9 @@ class ReassemblyCase:
 
 
 def reassembly_cases(
-    problem: RepairProblem, max_states: int | None = DEFAULT_MAX_STATES
+    problem: RepairProblem,
+    max_states: int | None = DEFAULT_MAX_STATES,
+    progress: StepProgress | None = None,
 ) -> list[ReassemblyCase]:
     """The distinct kept-tip sets at the product with their tree counts (graph order).
 
@@ -781,6 +821,8 @@ def reassembly_cases(
         The graph and the parts to replace (`repair_problem`).
     max_states : int or None, optional
         Bound of the dynamic programme's tables (`LimitExceeded` beyond).
+    progress : callable, optional
+        Hears the kept-tip programme (`kept_tip_table`), node by node.
 
     Returns
     -------
@@ -797,7 +839,7 @@ def reassembly_cases(
     2
     """
     cases = []
-    for kept, n_disassembly in kept_tip_table(problem, max_states).items():
+    for kept, n_disassembly in kept_tip_table(problem, max_states, progress).items():
         terminals = problem.reassembly_terminals(kept)
         cases.append(
             ReassemblyCase(
@@ -846,15 +888,36 @@ def count_repair_sequences(
     return sum(case.sequences for case in reassembly_cases(problem, max_states))
 
 
+def _size_levels(graph: AndOrGraph, nodes: np.ndarray) -> list[np.ndarray]:
+    """`nodes` grouped by part count, smallest first: a hyperarc's children are smaller
+    than its parent, so a level only depends on the levels before it."""
+    sizes = graph.node_sizes[nodes]
+    order = np.argsort(sizes, kind="stable")
+    ordered, sorted_sizes = nodes[order], sizes[order]
+    cuts = np.flatnonzero(np.diff(sorted_sizes)) + 1
+    return [level for level in np.split(ordered, cuts) if level.size]
+
+
+def _solvable_flags(
+    graph: AndOrGraph, mode: Mode, nodes: np.ndarray, terminal: np.ndarray
+) -> np.ndarray:
+    """Bool per node of the graph: among `nodes` (reachable in `mode`), whether a tree of
+    `mode` solves it — a terminal, or a hyperarc whose two children are solvable. One numpy
+    step per size level, smallest first."""
+    solvable = np.zeros(graph.n_nodes, dtype=bool)
+    for level in _size_levels(graph, nodes):
+        solvable[level[terminal[level]]] = True
+        arcs = _arcs_of_nodes(graph, mode, level[~terminal[level]])
+        both = solvable[graph.arc_base[arcs]] & solvable[graph.arc_moving[arcs]]
+        solvable[graph.arc_parent[arcs[both]]] = True
+    return solvable
+
+
 def _solvable(graph: AndOrGraph, mode: Mode, nodes: list[int]) -> dict[int, bool]:
     """Per node of `nodes` (reachable in `mode`, sorted), whether a tree of `mode` solves it."""
-    masks = _masks(graph)
-    solvable: dict[int, bool] = {}
-    for node in reversed(nodes):
-        solvable[node] = mode.is_terminal(masks[node]) or any(
-            solvable[b] and solvable[m] for _, b, m in _arcs_of(graph, node, mode)
-        )
-    return solvable
+    reached = np.asarray(nodes, dtype=np.int64)
+    flags = _solvable_flags(graph, mode, reached, _terminal_flags(graph, mode))
+    return dict(zip(nodes, flags[reached].tolist(), strict=True))
 
 
 def all_reassembly_terminals(problem: RepairProblem) -> list[int]:
@@ -885,22 +948,23 @@ def all_reassembly_terminals(problem: RepairProblem) -> list[int]:
     """
     graph, mode = problem.graph, problem.disassembly_mode
     masks = _masks(graph)
-    nodes = reachable_nodes(graph, mode)
-    solvable = _solvable(graph, mode, nodes)
+    terminal = _terminal_flags(graph, mode)
+    nodes = np.flatnonzero(_reached(graph, mode, 0, terminal))
+    solvable = _solvable_flags(graph, mode, nodes, terminal)
     if not solvable[0]:
         return []
-    on_tree = {0}
-    kept: set[int] = set()
-    for node in nodes:  # parents before children: every hyperarc points to higher indices
-        if node not in on_tree:
-            continue
-        if mode.is_terminal(masks[node]):
-            if not problem.holds_target(masks[node]):
-                kept.add(masks[node])
-            continue
-        for _, b, m in _arcs_of(graph, node, mode):
-            if solvable[b] and solvable[m]:
-                on_tree.update((b, m))
+    # Top-down, largest level first: a node is on some complete disassembly tree when a
+    # node on one splits into it through a hyperarc whose two sides are both solvable.
+    on_tree = np.zeros(graph.n_nodes, dtype=bool)
+    on_tree[0] = True
+    for level in reversed(_size_levels(graph, nodes)):
+        arcs = _arcs_of_nodes(graph, mode, level[on_tree[level] & ~terminal[level]])
+        base, moving = graph.arc_base[arcs], graph.arc_moving[arcs]
+        both = solvable[base] & solvable[moving]
+        on_tree[base[both]] = True
+        on_tree[moving[both]] = True
+    tips = (masks[node] for node in np.flatnonzero(on_tree & terminal).tolist())
+    kept = {mask for mask in tips if not problem.holds_target(mask)}
     return problem.in_graph_order(problem.reassembly_terminals(kept))
 
 
