@@ -1,23 +1,29 @@
-"""CAD benchmark: `import`, `verify` and `verify --draw` in CPU seconds, against a reference build.
+"""CAD benchmark: `import`, `verify`, `verify --draw` and planning a CAD file, in CPU seconds,
+against a reference build.
 
 Each job runs in a fresh subprocess, once with this checkout's `src` and once with the
 reference's (another checkout of the repository, e.g. the main this work started from:
-``git worktree add /tmp/cad-before a2d85d9``), so both columns come from the same command on
-the same machine and the ratio means something on a shared machine. Times are the child's
-CPU seconds (user + system, all threads: the ray casting is multi-threaded; with the STEP
-conversion's own child process, which reads and tessellates the file) and its wall
-seconds; memory its peak resident set. Both sides run with their own defaults and no cache
-(`import_cad(path, use_cache=False)`; verify is `replay_cad`, the first plan swept on the
-meshes; draw is verify and its pictures, `write_replay_pictures`: the exploded view, one
-PNG per step and the GIF, into a temporary folder; both timed after the import). The
-18-part as1 of the corpus (CAx-IF, 6 bolts and 8 nuts) is issue 21.3's 18-part model
+``git worktree add /tmp/cad-before ab60a7f``), alternately, `--repeats` times each, so both
+columns come from the same command on the same machine and the ratio (of the medians)
+means something on a shared machine. Times are the whole process's CPU seconds (user +
+system, all threads: the ray casting is multi-threaded; with the STEP conversion's own child
+process, which reads and tessellates the file; the interpreter's start and the imports, which
+a user waits for too) and its wall seconds; memory its peak resident set.
+
+`import` is `import_cad(path, use_cache=False)`. The other jobs are what a user runs after an
+import, in a new process: each side first imports the file into a user cache folder of its
+own (`XDG_CACHE_HOME`, untimed), then `verify` is `replay_cad(path)` (the first plan swept on
+the meshes), `draw` that and its pictures (`write_replay_pictures`: the exploded view, one
+PNG per step and the GIF, into a temporary folder), `plan` what ``hyperarc best FILE`` reads
+and plans (`imported_assembly(path, import_cad(path))`, its AND/OR graph and first plan).
+The 18-part as1 of the corpus (CAx-IF, 6 bolts and 8 nuts) is issue 21.3's 18-part model
 (targets: verify under 5 s, with pictures under 15 s). The APLAN pump's STEP file is not
 in the public copy of the benchmark (only its ground truth is), so the 17-part shear mold
 the toy truck and a public 16-solid ball bearing (tests/cad/corpus/bearing_20x37x9: two
 rings and 14 balls, the pump's bearing) stand in for its class.
 
     .venv/bin/python benchmarks/cad_bench.py [--reference /tmp/cad-before] [--quick]
-        [--only LABEL-PREFIX]
+        [--only LABEL-PREFIX] [--jobs import,verify,draw,plan] [--repeats 3]
 """
 
 from __future__ import annotations
@@ -25,8 +31,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
@@ -36,12 +44,12 @@ CORPUS = REPO / "tests" / "cad" / "corpus"
 CASES = [
     ("pen simple", DATA / "001_bourjault_pen_simple/asm_bourjault_ballpoint.stp", "import"),
     ("pen complex", DATA / "002_bourjault_pen_complex/asm_bourjault_ballpoint.stp", "import"),
-    ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import verify draw"),
-    ("as1 (18 parts)", CORPUS / "as1_oc_214/as1-oc-214.stp", "import verify draw"),
+    ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import verify draw plan"),
+    ("as1 (18 parts)", CORPUS / "as1_oc_214/as1-oc-214.stp", "import verify draw plan"),
     # The truck STEP is one fused solid: it plans only split into its shells, the scraps of
     # its fused screws left out (`OPTIONS`; tests/cad/test_toy_truck.py, docs/cad.md).
     ("toy truck (STEP)", DATA / "008_toy_truck/asm_cement_mixer_truck.stp", "import"),
-    ("ball bearing (16)", CORPUS / "bearing_20x37x9/bearing_20x37x9.stp", "import"),
+    ("ball bearing (16)", CORPUS / "bearing_20x37x9/bearing_20x37x9.stp", "import plan"),
     ("press fit", CORPUS / "press_fit", "import verify"),
     ("inclined slots", CORPUS / "inclined_slots", "import verify"),
 ]
@@ -49,37 +57,37 @@ QUICK = {"pen simple", "shear mold", "as1 (18 parts)", "press fit", "ball bearin
 
 _CHILD = r"""
 import json, resource, sys, time, warnings
+wall = time.perf_counter()
 warnings.simplefilter("ignore")
-from hyperarc.cad.model import import_cad
+from hyperarc.cad.model import ImportOptions, import_cad
 path, job = sys.argv[1], sys.argv[2]
-from hyperarc.cad.model import ImportOptions
 options = ImportOptions(**json.loads(sys.argv[3]))
 def cpu_seconds():
     # This process and the children it waited for (a STEP file is tessellated in one).
     own = resource.getrusage(resource.RUSAGE_SELF)
     kids = resource.getrusage(resource.RUSAGE_CHILDREN)
     return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
-wall = time.perf_counter()
-if job == "import":
-    model = import_cad(path, options, use_cache=False)
+if job in ("import", "prepare"):
+    model = import_cad(path, options, use_cache=job == "prepare")
     parts, result = len(model.parts), len(model.contacts)
+elif job == "plan":
+    from hyperarc.andor import generate
+    from hyperarc.cad.fasteners import imported_assembly
+    from hyperarc.plans.trees import solution_trees
+    assembly = imported_assembly(path, import_cad(path, options))
+    graph = generate(assembly)
+    parts, result = assembly.n_parts, len(list(solution_trees(graph, limit=1)))
 else:
     from hyperarc.cad.replay import replay_cad
-    model = import_cad(path, options, use_cache=False)
-    cpu0 = cpu_seconds()
-    wall = time.perf_counter()
-    done = replay_cad(path, options, model=model)
-    parts, result = len(model.parts), int(done.replay.clear)
+    done = replay_cad(path, options)
+    parts, result = len(done.model.parts), int(done.replay.clear)
     if job == "draw":
         import tempfile
         from hyperarc.drawing.cad import write_replay_pictures
         with tempfile.TemporaryDirectory() as folder:
             result = len(write_replay_pictures(done, folder))
 usage = resource.getrusage(resource.RUSAGE_SELF)
-cpu = cpu_seconds()
-if job != "import":
-    cpu -= cpu0
-print(json.dumps({"parts": parts, "result": result, "cpu": cpu,
+print(json.dumps({"parts": parts, "result": result, "cpu": cpu_seconds(),
                   "wall": time.perf_counter() - wall, "rss_mb": usage.ru_maxrss / 1024}))
 """
 
@@ -90,8 +98,14 @@ OPTIONS = {
 }
 
 
-def run(src: Path, path: Path, job: str, options: str = "{}") -> dict[str, float] | str:
+def run(
+    src: Path, path: Path, job: str, options: str = "{}", cache: Path | None = None
+) -> dict[str, float] | str:
+    """One job in a fresh process with `src` first on the path; `cache` the user cache
+    folder it sees (XDG_CACHE_HOME)."""
     env = dict(os.environ, PYTHONPATH=str(src))
+    if cache is not None:
+        env["XDG_CACHE_HOME"] = str(cache)
     done = subprocess.run(
         [sys.executable, "-c", _CHILD, str(path), job, options],
         capture_output=True,
@@ -107,42 +121,84 @@ def run(src: Path, path: Path, job: str, options: str = "{}") -> dict[str, float
     return result
 
 
+def repeated(
+    sides: dict[str, Path], path: Path, job: str, options: str, repeats: int
+) -> dict[str, list[dict[str, float]] | str]:
+    """`repeats` runs of `job` for each side (alternating, so that a change of the machine's
+    load falls on both); a job after an import first imports into a cache of its side's own."""
+    runs: dict[str, list[dict[str, float]] | str] = {side: [] for side in sides}
+    with tempfile.TemporaryDirectory() as scratch:
+        caches = {side: Path(scratch) / side for side in sides}
+        if job != "import":
+            for side, src in sides.items():
+                prepared = run(src, path, "prepare", options, caches[side])
+                if isinstance(prepared, str):
+                    runs[side] = prepared
+        for _ in range(repeats):
+            for side, src in sides.items():
+                done = runs[side]
+                if isinstance(done, str):
+                    continue
+                one = run(src, path, job, options, caches[side])
+                if isinstance(one, str):
+                    runs[side] = one
+                else:
+                    done.append(one)
+    return runs
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--reference", type=Path, default=Path("/tmp/cad-before"))
-    parser.add_argument("--quick", action="store_true", help="four cases only")
+    parser.add_argument("--quick", action="store_true", help="five cases only")
     parser.add_argument("--only", help="the cases whose label starts with this")
+    parser.add_argument("--jobs", help="only these jobs (comma-separated: import,verify,...)")
+    parser.add_argument("--repeats", type=int, default=3, help="runs per side (median shown)")
     args = parser.parse_args()
     reference = args.reference / "src"
     if not (reference / "hyperarc").is_dir():
         sys.exit(f"{args.reference}: expected a checkout of the repository (git worktree add)")
+    if args.repeats < 1:
+        sys.exit("--repeats: expected at least 1")
+    wanted = set(args.jobs.split(",")) if args.jobs else None
     header = (
         f"{'case':<18} {'job':<7} {'parts':>5} {'ref cpu s':>9} {'cpu s':>7} {'ratio':>6} "
         f"{'wall s':>7} {'peak MB':>8}  result"
     )
-    print(f"reference: {args.reference}; one fresh process per run, no cache, CPU seconds")
+    print(
+        f"reference: {args.reference}; medians of {args.repeats} fresh processes per side, "
+        "CPU seconds of the whole process (with the STEP conversion's)"
+    )
     print(header)
     print("-" * len(header))
+    sides = {"ref": reference, "now": REPO / "src"}
     for label, path, jobs in CASES:
         if args.quick and label not in QUICK:
             continue
         if args.only and not label.startswith(args.only):
             continue
         for job in jobs.split():
+            if wanted is not None and job not in wanted:
+                continue
             options = json.dumps(OPTIONS.get(label, {}))
-            before = run(reference, path, job, options)
-            now = run(REPO / "src", path, job, options)
+            runs = repeated(sides, path, job, options, args.repeats)
+            before, now = runs["ref"], runs["now"]
             if isinstance(now, str):
                 print(f"{label:<18} {job:<7} failed: {now}")
                 continue
-            ref = f"{before['cpu']:>9.2f}" if not isinstance(before, str) else f"{'failed':>9}"
-            ratio = (
-                f"{now['cpu'] / before['cpu']:>6.2f}" if not isinstance(before, str) else "     -"
-            )
-            what = {"import": "contacts", "verify": "clear", "draw": "files"}[job]
+            cpu = statistics.median(r["cpu"] for r in now)
+            wall = statistics.median(r["wall"] for r in now)
+            last = now[-1]
+            if isinstance(before, str):
+                ref, ratio = f"{'failed':>9}", "     -"
+            else:
+                ref_cpu = statistics.median(r["cpu"] for r in before)
+                ref, ratio = f"{ref_cpu:>9.2f}", f"{cpu / ref_cpu:>6.2f}"
+            what = {"import": "contacts", "verify": "clear", "draw": "files", "plan": "plans"}
             print(
-                f"{label:<18} {job:<7} {now['parts']:>5.0f} {ref} {now['cpu']:>7.2f} {ratio} "
-                f"{now['wall']:>7.2f} {now['rss_mb']:>8.0f}  {what} {now['result']:.0f}"
+                f"{label:<18} {job:<7} {last['parts']:>5.0f} {ref} {cpu:>7.2f} {ratio} "
+                f"{wall:>7.2f} {max(r['rss_mb'] for r in now):>8.0f}  "
+                f"{what[job]} {last['result']:.0f}"
                 + ("" if not isinstance(before, str) else f"  (reference: {before})")
             )
 

@@ -61,11 +61,11 @@ def test_the_derived_model_is_cached_in_the_user_cache_keyed_by_options(cli, tmp
     out = tmp_path / "a.yaml"
     first = cli("import", scene, "--out", out)
     assert "derived in" in first.out
-    assert len(list(cache_folder().glob("stack.glb.*.json"))) == 1
+    assert len(list(cache_folder().glob("stack.glb." + "?" * 16 + ".json"))) == 1
     assert "from the cache" in cli("import", scene, "--out", out).out
     other = cli("import", scene, "--out", out, "--directions", "14")
     assert "derived in" in other.out  # other options: another cache entry
-    assert len(list(cache_folder().glob("stack.glb.*.json"))) == 2
+    assert len(list(cache_folder().glob("stack.glb." + "?" * 16 + ".json"))) == 2
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.yaml", "stack.glb"]
 
 

@@ -8,22 +8,37 @@ may be read-only shared data or a repository (issue 24, P2). A cache file is inp
 other: it is read through `hyperarc.fileio.reader` (regular file, size limit, checked JSON),
 and one that cannot be read or does not hold a model is reported as a `CadWarning` and
 derived again.
+
+Beside a model, the meshes it was derived from (`Body` s, as `read_bodies` made them) are
+kept as NumPy arrays, keyed by the content and the options that shape them (split,
+deflection): ``verify``, ``report`` and planning a CAD file again replay and recognise on
+them instead of converting the STEP file once more (seconds per run, issue 21.3). And the
+native document the import made of the model (its fasteners, groups and gravity,
+`hyperarc.cad.fasteners.imported_assembly`) is kept too, so that planning a cached CAD file
+reads no meshes at all.
 """
 
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import warnings
+import zipfile
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from hyperarc.cad.bodies import CadWarning, read_cad_bytes
+import numpy as np
+
+from hyperarc.cad.bodies import CAD_MAX_BYTES, Body, CadWarning, read_cad_bytes
 from hyperarc.errors import InputError
 from hyperarc.fileio.kinds import mesh_files
 
 #: Bump when the derivation changes, so that old cache files are not reused.
 CACHE_VERSION = 4
+#: Bump when reading bodies changes (tessellation, naming, splitting).
+BODIES_VERSION = 1
 
 
 def content_hash(path: Path) -> str:
@@ -52,6 +67,61 @@ def cache_path(path: Path, options_key: str) -> Path:
     """
     key = hashlib.sha256(f"{content_hash(path)}|{options_key}|{CACHE_VERSION}".encode()).hexdigest()
     return cache_folder() / f"{path.name}.{key[:16]}.json"
+
+
+def bodies_path(path: Path, split: str, deflection: float) -> Path:
+    """Where the bodies read from `path` with `split` and `deflection` are cached (in
+    `cache_folder`, like `cache_path`; the other import options do not change them)."""
+    what = f"{content_hash(path)}|bodies|{split}|{deflection!r}|{BODIES_VERSION}|{CACHE_VERSION}"
+    key = hashlib.sha256(what.encode()).hexdigest()
+    return cache_folder() / f"{path.name}.{key[:16]}.bodies.npz"
+
+
+def fastened_path(path: Path, options_key: str, fasteners: str, groups: Any) -> Path:
+    """Where the fastened native document of `path`'s model is cached, for the import
+    options (`ImportOptions.key`), the fastener mode and the declared `groups`.
+
+    Its key also holds a digest of the source of the CAD package (`source_digest`): the
+    recognition rules change more often than anyone remembers to bump a version, and a
+    document made by older rules must not be planned as today's.
+    """
+    declared = groups or {}  # none given and an empty mapping are the same import
+    what = json.dumps(
+        [content_hash(path), options_key, fasteners, declared, source_digest()], sort_keys=True
+    )
+    key = hashlib.sha256(f"{what}|{CACHE_VERSION}".encode()).hexdigest()
+    return cache_folder() / f"{path.name}.{key[:16]}.fastened.json"
+
+
+_SOURCE_DIGEST: list[str] = []
+
+
+def source_digest() -> str:
+    """SHA-256 of the CAD package's Python sources (this folder), computed once."""
+    if not _SOURCE_DIGEST:
+        digest = hashlib.sha256()
+        for file in sorted(Path(__file__).parent.glob("*.py")):
+            digest.update(file.name.encode() + b"\0" + file.read_bytes())
+        _SOURCE_DIGEST.append(digest.hexdigest())
+    return _SOURCE_DIGEST[0]
+
+
+def read_fastened(target: Path) -> dict[str, Any] | None:
+    """The fastened document cached at `target` (`write_fastened`), or None (a file that
+    cannot be read is said, as `read_cache` does)."""
+    data = read_cache(target)
+    if data is None:
+        return None
+    document = data.get("document")
+    if not isinstance(document, dict):
+        damaged(f"{target}: expected a native document")
+        return None
+    return document
+
+
+def write_fastened(target: Path, document: dict[str, Any]) -> None:
+    """Best effort, like `write_cache`."""
+    write_cache(target, {"cache_version": CACHE_VERSION, "document": document})
 
 
 def read_cache(target: Path) -> dict[str, Any] | None:
@@ -91,12 +161,121 @@ def write_cache(target: Path, data: dict[str, Any]) -> None:
         write_text_atomically(target, json.dumps(data))
 
 
+def write_bodies(target: Path, bodies: Sequence[Body]) -> None:
+    """Best effort, like `write_cache`: the bodies' names, and their vertices and triangles
+    one after the other (`read_bodies_cache` splits them again)."""
+    import contextlib
+
+    from hyperarc.fileio.output import write_with
+
+    meshes = [b.mesh for b in bodies]
+    arrays = {
+        "version": np.array([BODIES_VERSION]),
+        "names": np.array([b.name for b in bodies], dtype=str),
+        "vertex_counts": np.array([len(m.vertices) for m in meshes], dtype=np.int64),
+        "face_counts": np.array([len(m.faces) for m in meshes], dtype=np.int64),
+        "vertices": np.concatenate([np.asarray(m.vertices, float) for m in meshes]),
+        "faces": np.concatenate([np.asarray(m.faces, np.int64) for m in meshes]),
+    }
+
+    def save(tmp: Path) -> None:
+        with tmp.open("wb") as out:
+            np.savez(out, **arrays)  # type: ignore[arg-type]
+
+    with contextlib.suppress(OSError, InputError):
+        target.parent.mkdir(parents=True, exist_ok=True)
+        write_with(target, save)
+
+
+def read_bodies_cache(target: Path) -> tuple[Body, ...] | None:
+    """The bodies cached at `target` (`write_bodies`), or None when there are none; a file
+    that does not hold them (damaged, truncated, not arrays of meshes) is said
+    (`damaged`) and None. Read as input: a regular file under the CAD size limit, no
+    pickled objects, every triangle's corners among its body's vertices, finite points."""
+    from hyperarc.fileio.reader import read_input_bytes
+
+    if not target.is_file():
+        return None
+    try:
+        data = read_input_bytes(target, max_bytes=CAD_MAX_BYTES)
+        with np.load(io.BytesIO(data), allow_pickle=False) as stored:
+            arrays = {name: stored[name] for name in stored.files}
+        if int(arrays["version"][0]) != BODIES_VERSION:
+            return None
+        return _bodies_of(arrays)
+    except InputError as exc:
+        damaged(str(exc))
+    except (
+        KeyError,
+        ValueError,
+        TypeError,
+        IndexError,
+        OSError,
+        EOFError,
+        zipfile.BadZipFile,
+    ) as exc:
+        detail = f"no {exc}" if isinstance(exc, KeyError) else f"{type(exc).__name__}: {exc}"
+        damaged(f"{target}: not cached bodies ({detail[:200]})")
+    return None
+
+
+def _bodies_of(arrays: dict[str, np.ndarray]) -> tuple[Body, ...]:
+    """The bodies in `write_bodies`'s arrays; ValueError for anything that is not."""
+    import trimesh
+
+    names, vertex_counts, face_counts = (
+        arrays["names"],
+        arrays["vertex_counts"],
+        arrays["face_counts"],
+    )
+    vertices, faces = arrays["vertices"], arrays["faces"]
+    if names.dtype.kind != "U" or names.ndim != 1 or len(names) < 2:
+        raise ValueError("expected two or more body names")
+    if vertex_counts.shape != names.shape or face_counts.shape != names.shape:
+        raise ValueError("expected a vertex and a face count per body")
+    if vertex_counts.dtype.kind != "i" or face_counts.dtype.kind != "i" or faces.dtype.kind != "i":
+        raise ValueError("expected integer counts and triangles")
+    if (
+        vertices.ndim != 2
+        or vertices.shape[1:] != (3,)
+        or faces.ndim != 2
+        or faces.shape[1:] != (3,)
+    ):
+        raise ValueError("expected points and triangles of three numbers")
+    if np.any(vertex_counts < 1) or np.any(face_counts < 1):
+        raise ValueError("expected every body to have triangles")
+    if int(vertex_counts.sum()) != len(vertices) or int(face_counts.sum()) != len(faces):
+        raise ValueError("the counts do not add up to the points and triangles")
+    if vertices.dtype.kind != "f" or not np.all(np.isfinite(vertices)):
+        raise ValueError("expected finite coordinates")
+    bodies = []
+    v0 = f0 = 0
+    for name, nv, nf in zip(
+        names.tolist(), vertex_counts.tolist(), face_counts.tolist(), strict=True
+    ):
+        own = faces[f0 : f0 + nf]
+        if own.min() < 0 or own.max() >= nv:
+            raise ValueError(f"body '{name}' has a triangle corner outside its points")
+        mesh = trimesh.Trimesh(vertices[v0 : v0 + nv], own, process=False)
+        bodies.append(Body(str(name), mesh))
+        v0, f0 = v0 + nv, f0 + nf
+    return tuple(bodies)
+
+
 __all__ = [
+    "BODIES_VERSION",
     "CACHE_VERSION",
+    "bodies_path",
     "cache_folder",
     "cache_path",
     "content_hash",
     "damaged",
+    "fastened_path",
+    "read_bodies_cache",
     "read_cache",
+    "read_fastened",
+    "source_digest",
+    "write_bodies",
     "write_cache",
+    "write_fastened",
 ]

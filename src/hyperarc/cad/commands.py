@@ -286,9 +286,10 @@ def import_to_native(
     (2, ('base', 'lid'))
     """
     check_type(file, (str, os.PathLike), "file")
+    from hyperarc.cad.cache import fastened_path, write_fastened
     from hyperarc.cad.document import native_text
     from hyperarc.cad.fasteners import FASTENER_MODES, fasten_cad, parse_group
-    from hyperarc.cad.model import import_cad
+    from hyperarc.cad.model import import_cad, in_user_cache
     from hyperarc.fileio.output import write_text_atomically
     from hyperarc.readwrite import assembly_from_document
 
@@ -316,6 +317,9 @@ def import_to_native(
     model = import_cad(file, options, use_cache=use_cache, stages=stages, **limits)
     fastened = fasten_cad(str(file), model, fasteners=fasteners, groups=declared)  # type: ignore[arg-type]
     assembly = assembly_from_document(fastened.document, source=str(file))  # reads back
+    if in_user_cache(model):  # planning the CAD file next reads it, not the meshes
+        target = fastened_path(file, model.options.key(), fasteners, declared)
+        write_fastened(target, fastened.document)
     write_text_atomically(out, native_text(model, fastened, _source_from(file, out)))
     return ImportReport(str(file), str(out), model, fastened, assembly)
 

@@ -970,14 +970,11 @@ def fasten_cad(
     groups: dict[str, list[str]] | None = None,
 ) -> FastenedImport:
     """`fasten_import` for an imported `model` (`hyperarc.cad.import_cad`) of the CAD file
-    `path`, whose bodies are read again (with the import's split)."""
-    import warnings
+    `path`, on the bodies it was derived from (`hyperarc.cad.model.model_bodies`: the
+    import's own, or cached beside the model, else read again with the import's split)."""
+    from hyperarc.cad.model import model_bodies
 
-    from hyperarc.cad.bodies import read_bodies
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the import reported open bodies already
-        bodies = read_bodies(path, split=model.options.split, deflection=model.options.deflection)
+    bodies = model_bodies(path, model)
     return fasten_import(
         bodies,
         model.document(),
@@ -1000,11 +997,28 @@ def imported_assembly(
     `groups` and gravity when the model has a clear up direction (`fasten_cad`). Planning a
     CAD file directly (``hyperarc best FILE.stp``, `hyperarc.load_assembly`) plans this, so a
     CAD file and the native file imported from it give the same plans; the bare derived
-    model, without any of these, is `CadModel.assembly()`.
+    model, without any of these, is `CadModel.assembly()`. For a model in the user's cache
+    the document is cached beside it (`cache.fastened_path`): planning the file again
+    reads no meshes.
     """
+    from hyperarc.cad.cache import damaged, fastened_path, read_fastened, write_fastened
+    from hyperarc.cad.model import in_user_cache
     from hyperarc.readwrite import assembly_from_document
 
+    target = (
+        fastened_path(Path(path), model.options.key(), fasteners, groups)
+        if in_user_cache(model)
+        else None
+    )
+    document = read_fastened(target) if target is not None else None
+    if document is not None:
+        try:
+            return assembly_from_document(document, source=str(path))
+        except InputError as exc:
+            damaged(f"{target}: not a native document ({exc.message})")
     done = fasten_cad(str(path), model, fasteners=fasteners, groups=groups)
+    if target is not None:
+        write_fastened(target, done.document)
     return assembly_from_document(done.document, source=str(path))
 
 

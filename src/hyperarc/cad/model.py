@@ -13,6 +13,7 @@ import math
 import os
 import time
 import warnings
+import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, fields, replace
 from itertools import product
@@ -29,7 +30,16 @@ from hyperarc.cad.bodies import (
     read_bodies,
     warn_open_bodies,
 )
-from hyperarc.cad.cache import CACHE_VERSION, cache_path, damaged, read_cache, write_cache
+from hyperarc.cad.cache import (
+    CACHE_VERSION,
+    bodies_path,
+    cache_path,
+    damaged,
+    read_bodies_cache,
+    read_cache,
+    write_bodies,
+    write_cache,
+)
 from hyperarc.cad.contacts import ContactPatch, contact_geometry, local_freedom
 from hyperarc.cad.directions import suggested_directions
 from hyperarc.cad.geometry import (
@@ -772,7 +782,80 @@ def import_cad(
     warn_contacts(str(path), model)
     if target is not None:
         write_cache(target, model.to_json())
+        write_bodies(bodies_path(path, options.split, options.deflection), bodies)
+    _remember(model, bodies, stored=target is not None)
     return model
+
+
+#: The bodies each model of this process was derived from, by the model's id (dropped when
+#: the model is), and whether the model was written to the cache: the import's later steps
+#: (fasteners, the replay) use them, not a reading.
+_READ: dict[int, tuple[tuple[Body, ...], bool]] = {}
+
+
+def _remember(model: CadModel, bodies: Sequence[Body], *, stored: bool) -> None:
+    key = id(model)
+    _READ[key] = (tuple(bodies), stored)
+    weakref.finalize(model, _READ.pop, key, None)
+
+
+def in_user_cache(model: CadModel) -> bool:
+    """Whether `model` is kept in the user's cache (read from it, or written by its
+    import): what is derived from it may be cached beside it."""
+    return model.cached or _READ.get(id(model), ((), False))[1]
+
+
+def model_bodies(path: str | Path, model: CadModel) -> tuple[Body, ...]:
+    """The bodies `model` was derived from (every body read from `path`, the dropped ones
+    too), without converting the file again where that can be helped: the ones this
+    process read for it, else the ones cached beside a cached model (`cache.bodies_path`),
+    else read from `path` with the model's split and deflection (and cached, when the
+    model came from the cache). Reading warnings are not repeated: the import said them.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CAD file or folder `model` was imported from.
+    model : CadModel
+        Its imported model (`import_cad`).
+
+    Returns
+    -------
+    tuple of Body
+        One body per part read, named as the model's parts.
+
+    Examples
+    --------
+    >>> import pathlib, tempfile, trimesh
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> lid = trimesh.creation.box(extents=(2, 2, 1))
+    >>> _ = lid.apply_translation((0, 0, 1))
+    >>> _ = trimesh.creation.box(extents=(4, 4, 1)).export(folder / "base.stl")
+    >>> _ = lid.export(folder / "lid.stl")
+    >>> model = import_cad(folder, use_cache=False)
+    >>> [body.name for body in model_bodies(folder, model)]
+    ['base', 'lid']
+    """
+    check_type(path, (str, os.PathLike), "path")
+    check_type(model, CadModel, "model")
+    known = _READ.get(id(model))
+    if known is not None:
+        return known[0]
+    path = Path(path)
+    options = model.options
+    target = bodies_path(path, options.split, options.deflection) if model.cached else None
+    bodies = read_bodies_cache(target) if target is not None else None
+    if bodies is not None and not set(model.parts) <= {b.name for b in bodies}:
+        damaged(f"{target}: not the bodies of the model's parts")
+        bodies = None
+    if bodies is None:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the import reported what reading found
+            bodies = read_bodies(path, split=options.split, deflection=options.deflection)
+        if target is not None:
+            write_bodies(target, bodies)
+    _remember(model, bodies, stored=model.cached)
+    return bodies
 
 
 def _reading_notes(source: str, caught: Sequence[warnings.WarningMessage]) -> tuple[str, ...]:
@@ -858,6 +941,8 @@ __all__ = [
     "derive_model",
     "direction_spec",
     "import_cad",
+    "in_user_cache",
+    "model_bodies",
     "plain_directions",
     "warn_contacts",
 ]

@@ -210,12 +210,9 @@ def replay_cad(
     True
     """
     check_type(path, (str, os.PathLike), "path")
-    import warnings
-
     from hyperarc.andor import generate
-    from hyperarc.cad.bodies import read_bodies
     from hyperarc.cad.fasteners import imported_assembly
-    from hyperarc.cad.model import import_cad
+    from hyperarc.cad.model import import_cad, model_bodies
     from hyperarc.plans.trees import parse_tree, solution_trees
 
     options = options or ImportOptions()
@@ -235,9 +232,7 @@ def replay_cad(
             raise NoPlanToReplay(str(path), graph)
     else:
         tree = parse_tree(graph, plan, source="plan")
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # the import reported open bodies already
-        bodies = read_bodies(path, split=options.split, deflection=options.deflection)
+    bodies = model_bodies(path, model)  # the import's meshes, not a second conversion
     kept = set(assembly.expanded(assembly.product))  # without bodies left out of the plan
     bodies = tuple(b for b in bodies if b.name in kept)
     return CadReplay(model, graph, tree, bodies, replay_plan(graph, tree, bodies, model))

@@ -8,7 +8,6 @@ page's contents can be tested without a browser.
 from __future__ import annotations
 
 import base64
-import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -522,8 +521,7 @@ def source_views(
     the scene draws the others and lists those (`ViewerScene.missing`); the plan is played
     along each operation's first direction and no pictures are drawn (the replay sweeps
     every part's mesh). A source that cannot be read gives no scene and the warning."""
-    from hyperarc.cad.bodies import read_bodies
-    from hyperarc.cad.model import ImportOptions, import_cad
+    from hyperarc.cad.model import ImportOptions, import_cad, model_bodies
     from hyperarc.plans.trees import parse_tree
     from hyperarc.report.viewer import part_bodies, viewer_scene
 
@@ -537,11 +535,7 @@ def source_views(
         if set(a.expanded(a.product)) <= set(model.parts):
             pictures, scene = cad_views(path, graph, plan, repair, names, options)
             return pictures, scene, ""
-        # Reading the meshes again is the cost of a partial match: the model (cached) has
-        # the names, not the meshes.
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # open bodies: the import said so already
-            bodies = read_bodies(path, split=options.split, deflection=options.deflection)
+        bodies = model_bodies(path, model)  # the import's meshes (cached beside the model)
     except Exception as error:  # any failure of the source costs only the view, not the page
         reason = error.message if isinstance(error, InputError) else str(error)
         return (), None, f"{path}: no 3D view ({printable_line(reason)})"
