@@ -22,6 +22,7 @@ from typing import Any
 from hyperarc.errors import InputError, check_type, excerpt
 from hyperarc.fileio.kinds import InputKind, input_kind, missing_reason, native_kind
 from hyperarc.model.assembly import Assembly
+from hyperarc.progress import StageProgress
 
 Loader = Callable[[Path], Any]
 """Reads one file (a path) into a value; raises `InputError` naming the file."""
@@ -79,21 +80,21 @@ def _read_native(path: Path) -> Any:
     return assembly_from_document(document, source=str(path))
 
 
-def _read_cad(path: Path) -> Assembly:
+def _read_cad(path: Path, stages: StageProgress | None = None) -> Assembly:
     """A CAD model (STEP, meshes, a folder of meshes): imported with the default options
     (`hyperarc.cad.import_cad`, kept in the user cache) and planned as ``hyperarc import``
     writes it: fasteners kept, groups, gravity (`hyperarc.cad.fasteners.imported_assembly`);
     open bodies are `CadWarning`s. The importer (the ``mesh`` extra) loads only when a CAD
-    file comes."""
+    file comes; `stages` hears the import's stages."""
     from hyperarc.cad.fasteners import imported_assembly
     from hyperarc.cad.model import import_cad
 
-    return imported_assembly(path, import_cad(path))
+    return imported_assembly(path, import_cad(path, stages=stages))
 
 
-def _read_unregistered(path: Path) -> Any:
+def _read_unregistered(path: Path, stages: StageProgress | None = None) -> Any:
     if input_kind(path) == "cad":
-        return _read_cad(path)
+        return _read_cad(path, stages)
     return _read_native(path)  # any other file is read as a native document, as always
 
 
@@ -104,6 +105,7 @@ def load(
     path: str | os.PathLike[str],
     *,
     contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None = None,
+    stages: StageProgress | None = None,
 ) -> Any:
     """Read the product, part or other input at `path`.
 
@@ -119,6 +121,8 @@ def load(
         or of meshes, or a file of a registered suffix (`register_loader`).
     contacts : str, PathLike or sequence of (str, str), optional
         For a folder of blocking graphs: its contacts file, or the touching part pairs.
+    stages : StageProgress, optional
+        Hears the stages of a CAD model's import (`hyperarc.progress`).
 
     Returns
     -------
@@ -149,24 +153,27 @@ def load(
     check_type(path, (str, os.PathLike), "path")
     path = Path(path)
     if path.is_dir():
-        return _read_folder(path, contacts)
+        return _read_folder(path, contacts, stages)
     if contacts is not None:
         raise InputError(
             None, None, "only applies to a folder of blocking graphs", parameter="contacts"
         )
     if not path.exists():
         raise InputError(str(path), None, missing_reason(path))
-    return LOADERS.get(path.suffix.lower(), _read_unregistered)(path)
+    loader = LOADERS.get(path.suffix.lower())
+    return _read_unregistered(path, stages) if loader is None else loader(path)
 
 
 def _read_folder(
-    path: Path, contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None
+    path: Path,
+    contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None,
+    stages: StageProgress | None,
 ) -> Assembly:
     from hyperarc.readwrite.blocking_graphs import read_blocking_graphs, read_contacts
 
     if contacts is None:
         if input_kind(path) == "cad":  # a folder of mesh files
-            return _read_cad(path)
+            return _read_cad(path, stages)
         return read_blocking_graphs(path)
     if isinstance(contacts, str | os.PathLike):
         return read_blocking_graphs(
@@ -179,6 +186,7 @@ def load_assembly(
     path: str | os.PathLike[str],
     *,
     contacts: str | os.PathLike[str] | Sequence[tuple[str, str]] | None = None,
+    stages: StageProgress | None = None,
 ) -> Assembly:
     """`load` for products only.
 
@@ -188,6 +196,8 @@ def load_assembly(
         An assembly file, a CAD file or a folder (as `load` reads them).
     contacts : str, PathLike or sequence of (str, str), optional
         For a folder of blocking graphs: its contacts file, or the touching part pairs.
+    stages : StageProgress, optional
+        Hears the stages of a CAD model's import (`hyperarc.progress`).
 
     Returns
     -------
@@ -212,7 +222,7 @@ def load_assembly(
     >>> load_assembly(file).n_parts
     2
     """
-    value = load(path, contacts=contacts)
+    value = load(path, contacts=contacts, stages=stages)
     if not isinstance(value, Assembly):
         raise InputError(
             str(path),

@@ -105,3 +105,19 @@ def test_the_import_announces_each_stage_in_order(tmp_path):
     assert heard == ["read multi.step", "tessellate", "contacts", "local freedom", "blocking"]
     done, total = steps["blocking"][-1]
     assert total is not None and done == total  # the last sweep reported
+
+
+def test_load_assembly_passes_the_stages_to_a_mesh_folder_s_import(tmp_path):
+    """The planning commands draw the import's stages through `load_assembly(stages=)`
+    (the user cache is empty here, so the model is derived and every stage is heard)."""
+    folder = write_folder(stack(), tmp_path / "stack")
+    heard: list[str] = []
+
+    def stages(name: str):
+        heard.append(name)
+        return lambda done, total: None
+
+    loaded = hyperarc.load_assembly(folder, stages=stages)
+    assert heard[0].startswith("read ") and heard[-1] == "blocking"
+    assert loaded.parts == hyperarc.load_assembly(folder).parts  # cached now: no stage
+    assert len(heard) == len(set(heard))

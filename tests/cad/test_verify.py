@@ -43,6 +43,7 @@ def test_verify_draws_an_exploded_view_a_picture_per_step_and_a_gif(cli, tmp_pat
     folder = tmp_path / "pictures"
     names = sorted(p.name for p in folder.iterdir())
     assert names == ["disassembly.gif", "exploded.png", "step_01.png", "step_02.png"]
+    assert run.out.splitlines()[-1] == f"pictures: 4 files in {folder}"
     for name in names[1:]:
         with Image.open(folder / name) as picture:
             assert picture.format == "PNG" and picture.size[0] == 1280

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import shutil
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -246,3 +247,39 @@ def test_draw_command_points_to_report_and_dot_export_for_a_large_graph(
     assert f"hyperarc report {pump} --out report.html" in err
     assert f"hyperarc graph {pump} --out graph.dot" in err
     assert not out.exists()
+
+
+def test_draw_product_refuses_another_suffix_before_the_work(tmp_path: Path) -> None:
+    from hyperarc.drawing.andor import check_drawing_path, draw_product
+    from hyperarc.synthetic import chain
+
+    with pytest.raises(InputError, match=r"x\.gif: expected a \.svg, \.png or \.pdf file name"):
+        check_drawing_path(tmp_path / "x.gif")
+    with pytest.raises(InputError, match="too large to draw") as refused:
+        draw_product(chain(30), tmp_path / "chain.svg", source="chain.yaml")
+    assert "`hyperarc report chain.yaml --out report.html`" in str(refused.value)
+    assert not (tmp_path / "chain.svg").exists()
+
+
+@pytest.mark.graphviz
+@needs_dot
+def test_draw_notes_a_graph_past_the_readable_size(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from hyperarc.cli import main
+    from hyperarc.drawing.andor import READABLE_NODES
+
+    product = tmp_path / "chain.yaml"  # 11 parts in a row: 66 nodes, 220 hyperarcs
+    names = [f"p{k}" for k in range(11)]
+    pairs = "\n".join(f"  - [{a}, {b}]" for a, b in itertools.pairwise(names))
+    product.write_text(f"parts: [{', '.join(names)}]\ncontacts:\n{pairs}\n")
+    out = tmp_path / "chain.svg"
+    with pytest.raises(SystemExit) as stop:
+        main(["draw", str(product), "--out", str(out)])
+    assert stop.value.code == 0
+    captured = capsys.readouterr()
+    assert captured.out == f"wrote {out}\n" and out.exists()
+    assert captured.err.startswith("note: 66 nodes are more than a static drawing shows")
+    assert f"(about {READABLE_NODES}); explore the graph with `hyperarc report {product}" in (
+        captured.err
+    )

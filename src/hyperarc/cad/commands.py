@@ -10,7 +10,7 @@ output file's suffix.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -373,10 +373,16 @@ class VerifyReport:
             ],
         }
 
-    def text(self, *, full_names: bool = False, pictures: str | None = None) -> str:
+    def text(
+        self,
+        *,
+        full_names: bool = False,
+        pictures: Sequence[object] | None = None,
+        folder: object = None,
+    ) -> str:
         """One table per step: the verdict, both sides, and each direction's sweep; names
         rewritten field by field (a part name may hold ':', so never the whole line).
-        `pictures`: the line saying where the pictures went, if they were drawn."""
+        `pictures`: the files drawn into `folder` (``verify --draw``), if any."""
         from hyperarc.plans.graph_reports import named_text
         from hyperarc.plans.labels import subassembly_names
 
@@ -402,7 +408,7 @@ class VerifyReport:
         outcome = "all collision-free" if replay.clear else f"{bad} colliding"
         lines.append(f"{len(replay.steps)} steps, {outcome}")
         if pictures is not None:
-            lines.append(pictures)
+            lines.append(f"pictures: {len(pictures)} files in {folder}")
         return named_text(lines, names, rewrite=False)
 
 

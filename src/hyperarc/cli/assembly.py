@@ -3,50 +3,25 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import Annotated
 
 import typer
 
 from hyperarc.cli.app import app
 from hyperarc.cli.common import (
     EXIT_NOTHING_FOUND,
+    ContactsOpt,
+    FileArg,
     FullNamesOpt,
     JsonOpt,
+    MaxNodesOpt,
     ReversibleOpt,
-    build_graph,
     generation_progress,
-    json_text,
     open_product,
     print_json,
+    print_report,
 )
-from hyperarc.errors import InputError
 from hyperarc.schemas import SCHEMAS
-
-if TYPE_CHECKING:  # the library loads when a command runs, not for --help
-    from hyperarc.plans.labels import SubassemblyNames
-
-FileArg = Annotated[
-    Path,
-    typer.Argument(
-        help="Native assembly file (.yaml/.json), a folder of blocking graphs, or a CAD model."
-    ),
-]
-ContactsOpt = Annotated[
-    Path | None,
-    typer.Option(
-        "--contacts", help="Contact graph (list of part pairs) for a blocking-graph folder."
-    ),
-]
-MaxNodesOpt = Annotated[
-    int | None, typer.Option("--max-nodes", help="Stop with a message past this many nodes.")
-]
-
-
-def echo_named(lines: list[str], names: SubassemblyNames, *, rewrite: bool = True) -> None:
-    """Print `lines` in `names` (`plans.graph_reports.named_text`)."""
-    from hyperarc.plans.graph_reports import named_text
-
-    typer.echo(named_text(lines, names, rewrite=rewrite))
 
 
 @app.command("graph")
@@ -81,11 +56,8 @@ def graph_command(
         from hyperarc.export import write_graph
 
         write_graph(report.graph, out, counts=report.counts)
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        written = None if out is None else str(out)
-        typer.echo(report.text(full_names=full_names, written=written))
+    written = None if out is None else str(out)
+    print_report(report, as_json, full_names=full_names, written=written)
 
 
 @app.command("plans")
@@ -115,7 +87,7 @@ def plans_command(
             reversible_only=reversible_only,
             progress=progress,
         )
-    typer.echo(json_text(report.as_dict()) if as_json else report.text(full_names=full_names))
+    print_report(report, as_json, full_names=full_names)
     if not report.found:
         raise typer.Exit(EXIT_NOTHING_FOUND)
 
@@ -137,7 +109,7 @@ def explain_command(
 
     assembly = open_product(file, contacts)
     report = explain_report(assembly, node, limit=limit, source=str(file))
-    typer.echo(json_text(report.as_dict()) if as_json else report.text(full_names=full_names))
+    print_report(report, as_json, full_names=full_names)
 
 
 @app.command("draw")
@@ -148,30 +120,17 @@ def draw_command(
     max_nodes: MaxNodesOpt = None,
 ) -> None:
     """Draw the AND/OR graph like the seed's figures 1 and 4 (needs Graphviz `dot`)."""
-    from hyperarc.drawing.andor import READABLE_NODES, draw_graph, too_large_to_draw
+    from hyperarc.drawing.andor import check_drawing_path, draw_product
 
-    if out.suffix.lower() not in {".svg", ".png", ".pdf"}:
-        raise InputError(str(out), None, "expected a .svg, .png or .pdf file name")
+    check_drawing_path(out)  # before the work
     assembly = open_product(file, contacts)
-    graph = build_graph(assembly, max_nodes)
-    too_large = too_large_to_draw(graph)
-    if too_large is not None:
-        # Said here rather than by the library so that the line can name the commands.
-        raise InputError(
-            str(out),
-            None,
-            f"{too_large}; explore it with `hyperarc report {file} --out report.html`, or "
-            f"export it with `hyperarc graph {file} --out graph.dot`",
+    with generation_progress() as progress:
+        drawing = draw_product(
+            assembly, out, source=str(file), max_nodes=max_nodes, progress=progress
         )
-    draw_graph(graph, out)
     typer.echo(f"wrote {out}")
-    if graph.n_nodes > READABLE_NODES:
-        typer.echo(
-            f"note: {graph.n_nodes} nodes are more than a static drawing shows readably "
-            f"(about {READABLE_NODES}); explore the graph with `hyperarc report {file} --out "
-            f"report.html`, or export it with `hyperarc graph {file} --out graph.dot`",
-            err=True,
-        )
+    if drawing.note is not None:
+        typer.echo(drawing.note, err=True)
 
 
 @app.command("schema")
@@ -193,11 +152,7 @@ def schema_command(
 
 
 __all__ = [
-    "ContactsOpt",
-    "FileArg",
-    "MaxNodesOpt",
     "draw_command",
-    "echo_named",
     "explain_command",
     "graph_command",
     "plans_command",

@@ -1,8 +1,8 @@
 """CLI commands for CAD models: `import` (CAD file -> native file) and `verify` (replay a plan).
 
 The library decides (`hyperarc.cad.commands`: `import_to_native`, `verify_cad`); this module
-parses and prints. Planning commands read CAD files too: `cli.common.open_product` hands
-them to `cli.common.open_cad`, which prints the importer's warnings (`cad_console`).
+parses and prints. Planning commands read CAD files too (`cli.common.open_product`); around
+every import `cli.common.cad_console` draws the stages and prints the importer's warnings.
 """
 
 from __future__ import annotations
@@ -13,7 +13,14 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import EXIT_NOTHING_FOUND, FullNamesOpt, JsonOpt, cad_console, print_json
+from hyperarc.cli.common import (
+    EXIT_NOTHING_FOUND,
+    FullNamesOpt,
+    JsonOpt,
+    cad_console,
+    print_report,
+    terminal_progress,
+)
 
 CadFileArg = Annotated[
     Path,
@@ -135,10 +142,7 @@ def import_command(
             memory_limit_mb=memory_limit_mb,
             stages=stages,
         )
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text())
+    print_report(report, as_json)
 
 
 @app.command("verify")
@@ -186,17 +190,12 @@ def verify_command(
         report = verify_cad(file, options, plan=plan, model_file=model_file, stages=stages)
     pictures = None
     if draw is not None and report.done is not None:
-        from hyperarc.cli.common import terminal_progress
         from hyperarc.drawing.cad import write_replay_pictures
 
         # One picture per step (and the exploded view): seconds on a large model.
         with terminal_progress("verify: drawing the pictures") as progress:
-            written = write_replay_pictures(report.done, draw, progress)
-        pictures = f"pictures: {len(written)} files in {draw}"
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text(full_names=full_names, pictures=pictures))
+            pictures = write_replay_pictures(report.done, draw, progress)
+    print_report(report, as_json, full_names=full_names, pictures=pictures, folder=draw)
     if not report.clear:
         raise typer.Exit(EXIT_NOTHING_FOUND)
 

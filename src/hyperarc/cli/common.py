@@ -12,14 +12,32 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from hyperarc.errors import InputError, flag_of
+from hyperarc.errors import flag_of
+from hyperarc.plans.cost_names import cost_help
 
 if TYPE_CHECKING:
     from hyperarc.andor import AndOrGraph
-    from hyperarc.cad.model import CadModel, ImportOptions
     from hyperarc.model.assembly import Assembly
     from hyperarc.progress import StageProgress, StepProgress
 
+#: The product every planning command reads (`open_product`).
+FileArg = Annotated[
+    Path,
+    typer.Argument(
+        help="Native assembly file (.yaml/.json), a folder of blocking graphs, or a CAD model."
+    ),
+]
+ContactsOpt = Annotated[
+    Path | None,
+    typer.Option(
+        "--contacts", help="Contact graph (list of part pairs) for a blocking-graph folder."
+    ),
+]
+MaxNodesOpt = Annotated[
+    int | None, typer.Option("--max-nodes", help="Stop with a message past this many nodes.")
+]
+#: ``--cost`` of the commands that rank plans (the names from `plans.cost_names`).
+CostOpt = Annotated[str, typer.Option("--cost", help=cost_help())]
 #: The ``--json`` flag of every command that prints a report.
 JsonOpt = Annotated[bool, typer.Option("--json", help="Print one JSON object.")]
 #: The positioning device's accuracy of the entropy cost (`plans.costs.resolve_cost`).
@@ -55,45 +73,15 @@ EXIT_NOTHING_FOUND = 1
 
 
 def open_product(file: Path, contacts: Path | None = None) -> Assembly:
-    """Read FILE (a CAD file, or any product `hyperarc.load_assembly` reads), with contacts.
-
-    What FILE is comes from `hyperarc.inputs.input_kind`; CAD goes through `open_cad`, which
-    prints the importer's warnings.
-    """
+    """Read FILE as `hyperarc.load_assembly` does (what FILE is comes from
+    `hyperarc.inputs.input_kind`); a CAD model's import draws its stages and prints its
+    warnings afterwards (`cad_console`)."""
     from hyperarc.inputs import input_kind, load_assembly
 
-    if contacts is not None:
-        if not file.is_dir():
-            raise InputError("--contacts", None, "only applies to a folder of blocking graphs")
+    if contacts is not None or input_kind(file) != "cad":  # only CAD loads the importer
         return load_assembly(file, contacts=contacts)
-    if input_kind(file) == "cad":  # the only kind that loads the CAD importer
-        from hyperarc.cad.fasteners import imported_assembly
-
-        # The model `hyperarc import` writes (fasteners kept, groups, gravity): a CAD file
-        # and its imported native file plan the same.
-        return imported_assembly(file, open_cad(file))
-    return load_assembly(file)
-
-
-def open_cad(
-    file: Path,
-    options: ImportOptions | None = None,
-    *,
-    use_cache: bool = True,
-    timeout: float | None = None,
-    memory_limit_mb: int | None = None,
-) -> CadModel:
-    """Import a CAD file for a command (`cad_console`). `timeout` and `memory_limit_mb`
-    bound a STEP file's conversion (None: the library's defaults)."""
-    from hyperarc.cad.model import import_cad
-
-    limits: dict[str, Any] = {}
-    if timeout is not None:
-        limits["timeout"] = timeout
-    if memory_limit_mb is not None:
-        limits["memory_limit_mb"] = memory_limit_mb
     with cad_console(file.name) as stages:
-        return import_cad(file, options, use_cache=use_cache, stages=stages, **limits)
+        return load_assembly(file, stages=stages)
 
 
 @contextmanager
@@ -115,33 +103,15 @@ def cad_console(label: str) -> Iterator[StageProgress | None]:
 
 
 @contextmanager
-def terminal_stages(label: str, *, enabled: bool = True) -> Iterator[StageProgress | None]:
-    """One progress line per stage of a multi-stage library call (a CAD import: read,
-    tessellate, contacts, local freedom, blocking) on an interactive terminal; None
-    elsewhere or when not `enabled` (``--json``), so nothing is drawn for pipes, files
-    and tests."""
+def _live_bar(enabled: bool, *, transient: bool, counts: bool = True) -> Iterator[Any]:
+    """The one look of hyperarc's progress lines, on stderr: spinner, label, (with `counts`)
+    bar and done of total, time elapsed. A rich ``Progress`` on an interactive terminal
+    while the block runs; None elsewhere (pipes, files, tests) or when not `enabled`
+    (``--json``), so output stays clean for scripts. rich is imported late: a command
+    without a terminal never pays its start-up time."""
     if not (enabled and sys.stderr.isatty()):
         yield None
         return
-    with _rich_bar(transient=False) as bar:
-        started: list[Any] = []
-
-        def stage(name: str) -> StepProgress:
-            if started:  # the previous stage is over
-                last = started[-1]
-                total = bar.tasks[-1].total or 1
-                bar.update(last, total=total, completed=total)
-            task = bar.add_task(f"{label}: {name}", total=None)
-            started.append(task)
-            return lambda done, total: bar.update(task, completed=done, total=total)
-
-        yield stage
-
-
-def _rich_bar(*, transient: bool) -> Any:
-    """The one look of hyperarc's progress lines (on stderr): spinner, label, bar, done of
-    total, time elapsed. Imported late: rich costs start-up time a command without a
-    terminal never pays."""
     from rich.console import Console
     from rich.progress import (
         BarColumn,
@@ -152,61 +122,60 @@ def _rich_bar(*, transient: bool) -> Any:
         TimeElapsedColumn,
     )
 
-    return Progress(
-        SpinnerColumn(),
-        TextColumn("{task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=Console(stderr=True),
-        transient=transient,
-    )
+    bar = (BarColumn(), MofNCompleteColumn()) if counts else ()
+    columns = (SpinnerColumn(), TextColumn("{task.description}"), *bar, TimeElapsedColumn())
+    with Progress(*columns, console=Console(stderr=True), transient=transient) as live:
+        yield live
 
 
 @contextmanager
 def terminal_progress(label: str, *, enabled: bool = True) -> Iterator[StepProgress]:
-    """A rich progress bar on stderr while the block runs, on an interactive terminal only.
-
-    Yields the callback that a library call's ``progress`` parameter takes; off a terminal
-    (pipes, files, tests) or when not `enabled` (``--json``) it does nothing, so output
-    stays clean for scripts.
-    """
-    if not (enabled and sys.stderr.isatty()):
-        yield lambda done, total: None
-        return
-    with _rich_bar(transient=True) as bar:
-        task = bar.add_task(label, total=None)
-
-        def report(done: int, total: int | None) -> None:
-            bar.update(task, completed=done, total=total)
-
-        yield report
+    """The callback a library call's ``progress`` parameter takes, drawn as one bar
+    (`_live_bar`); off a terminal it does nothing."""
+    with _live_bar(enabled, transient=True) as live:
+        if live is None:
+            yield lambda done, total: None
+            return
+        task = live.add_task(label, total=None)
+        yield lambda done, total: live.update(task, completed=done, total=total)
 
 
 @contextmanager
-def generation_progress() -> Iterator[Callable[[int, int, int], None] | None]:
-    """The callback `hyperarc.andor.generate` reports to, drawn as a spinner line on an
-    interactive terminal while the block runs; None elsewhere (pipes, files, tests)."""
-    if not sys.stderr.isatty():
-        yield None
-        return
-    from rich.console import Console
-    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+def terminal_stages(label: str, *, enabled: bool = True) -> Iterator[StageProgress | None]:
+    """One progress line per stage of a multi-stage library call (a CAD import: read,
+    tessellate, contacts, local freedom, blocking), kept on screen; None off a terminal."""
+    with _live_bar(enabled, transient=False) as live:
+        if live is None:
+            yield None
+            return
+        started: list[Any] = []
 
-    with Progress(
-        SpinnerColumn(),
-        TextColumn("{task.description}"),
-        TimeElapsedColumn(),
-        console=Console(stderr=True),
-        transient=True,
-    ) as bar:
-        task = bar.add_task("generating", total=None)
+        def stage(name: str) -> StepProgress:
+            if started:  # the previous stage is over
+                total = live.tasks[-1].total or 1
+                live.update(started[-1], total=total, completed=total)
+            task = live.add_task(f"{label}: {name}", total=None)
+            started.append(task)
+            return lambda done, total: live.update(task, completed=done, total=total)
+
+        yield stage
+
+
+@contextmanager
+def generation_progress(
+    *, enabled: bool = True
+) -> Iterator[Callable[[int, int, int], None] | None]:
+    """The callback `hyperarc.andor.generate` reports to (nodes expanded, found, hyperarcs),
+    drawn as a spinner line (`_live_bar`); None off a terminal."""
+    with _live_bar(enabled, transient=True, counts=False) as live:
+        if live is None:
+            yield None
+            return
+        task = live.add_task("generating", total=None)
 
         def report(expanded: int, found: int, arcs: int) -> None:
-            bar.update(
-                task,
-                description=f"generating: {expanded}/{found} nodes expanded, {arcs} hyperarcs",
-            )
+            text = f"generating: {expanded}/{found} nodes expanded, {arcs} hyperarcs"
+            live.update(task, description=text)
 
         yield report
 
@@ -245,6 +214,15 @@ def print_json(data: Any) -> None:
     sys.stdout.write(json_text(data) + "\n")
 
 
+def print_report(report: Any, as_json: bool, document: Any = None, **text: Any) -> None:
+    """A command's report on stdout: under ``--json`` its document (`document`, else
+    ``report.as_dict()``), else ``report.text(**text)``."""
+    if as_json:
+        print_json(report.as_dict() if document is None else document)
+    else:
+        typer.echo(report.text(**text))
+
+
 # Warning lines already printed by this command: a model read twice in one command (imported,
 # then replayed) warns once. Emptied when a command starts (`hyperarc.cli.main`).
 SAID_WARNINGS: set[str] = set()
@@ -263,17 +241,22 @@ def print_warning(message: object) -> None:
 __all__ = [
     "EXIT_NOTHING_FOUND",
     "SAID_WARNINGS",
+    "AccuracyOpt",
+    "ContactsOpt",
+    "CostOpt",
+    "FileArg",
     "FullNamesOpt",
     "JsonOpt",
+    "MaxNodesOpt",
     "ReversibleOpt",
     "build_graph",
     "cad_console",
     "flag_of",
     "generation_progress",
     "json_text",
-    "open_cad",
     "open_product",
     "print_json",
+    "print_report",
     "print_warning",
     "terminal_progress",
     "terminal_stages",

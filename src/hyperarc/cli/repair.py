@@ -5,36 +5,32 @@ The library decides (`hyperarc.repair.plan.repair_report`); this module parses a
 
 from __future__ import annotations
 
-from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import (
     EXIT_NOTHING_FOUND,
     AccuracyOpt,
+    ContactsOpt,
+    CostOpt,
+    FileArg,
     FullNamesOpt,
     JsonOpt,
+    MaxNodesOpt,
     generation_progress,
     open_product,
-    print_json,
+    print_report,
     terminal_stages,
 )
-from hyperarc.plans.cost_names import cost_help
-from hyperarc.repair.limits import DEFAULT_MAX_STATES
-
-DEFAULT_LIMIT = 10
+from hyperarc.repair.limits import DEFAULT_LIMIT, DEFAULT_MAX_STATES
 
 
 @app.command("repair")
 def repair(
-    file: Annotated[
-        Path,
-        typer.Argument(help="Product: native YAML/JSON file, blocking-graph folder or CAD model."),
-    ],
+    file: FileArg,
     replace: Annotated[
         str, typer.Option("--replace", help="Defective part(s) to replace: PART[,PART...].")
     ],
@@ -43,11 +39,8 @@ def repair(
         typer.Option("--spares", help="Parts with new spares at hand besides the targets."),
     ] = None,
     limit: Annotated[
-        int | None,
-        typer.Option(
-            "--limit", help=f"Sequences to list (default {DEFAULT_LIMIT}; 0: counts only)."
-        ),
-    ] = None,
+        int, typer.Option("--limit", help="Sequences to list (0: counts only).")
+    ] = DEFAULT_LIMIT,
     best: Annotated[
         bool, typer.Option("--best", help="List only the best sequence under the cost.")
     ] = False,
@@ -56,7 +49,7 @@ def repair(
         Path | None,
         typer.Option("--draw", help="Folder for pictures of the first listed sequence's trees."),
     ] = None,
-    cost: Annotated[str, typer.Option("--cost", help=cost_help("Cost: "))] = "operations",
+    cost: CostOpt = "operations",
     direction_change: Annotated[
         float,
         typer.Option("--direction-change", help="Extra cost per change of direction."),
@@ -85,12 +78,12 @@ def repair(
     from hyperarc.drawing.repair import check_picture_options
     from hyperarc.repair.plan import repair_report
 
-    check_picture_options(name, fmt)
+    check_picture_options(name, fmt)  # before the work
     assembly = open_product(file, contacts)
     # One line per phase on a terminal (generation, count, listing or best search); none
     # under --json.
     with (
-        nullcontext() if as_json else generation_progress() as generating,
+        generation_progress(enabled=not as_json) as generating,
         terminal_stages("repair", enabled=not as_json) as stages,
     ):
         report = repair_report(
@@ -100,7 +93,7 @@ def repair(
             cost=cost,
             direction_change=direction_change,
             best=best,
-            limit=DEFAULT_LIMIT if limit is None else limit,
+            limit=limit,
             disassembly=disassembly,
             max_states=max_states,
             max_nodes=max_nodes,
@@ -110,21 +103,13 @@ def repair(
         )
     drawings = None
     if draw is not None:
-        from hyperarc.drawing.repair import draw_sequence
+        from hyperarc.drawing.repair import draw_report
 
-        first = report.sequences[0][0] if report.sequences else None
-        drawn = (
-            []
-            if first is None
-            else draw_sequence(report.problem, first, draw, prefix=name, fmt=fmt)
-        )
-        drawings = [str(p) for p in drawn]
-    if as_json:
-        print_json(report.as_dict(drawings))
-    else:
-        typer.echo(report.text(full_names=full_names, drawings=drawings))
+        drawings = draw_report(report, draw, prefix=name, fmt=fmt)
+    document = report.as_dict(drawings) if as_json else None
+    print_report(report, as_json, document, full_names=full_names, drawings=drawings)
     if not report.found:  # a failed search: said why, now exit 1
         raise typer.Exit(EXIT_NOTHING_FOUND)
 
 
-__all__ = ["DEFAULT_LIMIT", "repair"]
+__all__ = ["repair"]

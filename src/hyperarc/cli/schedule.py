@@ -8,20 +8,21 @@ parses, prints and draws.
 from __future__ import annotations
 
 import sys
-from contextlib import nullcontext
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import (
+    ContactsOpt,
+    FileArg,
     FullNamesOpt,
     JsonOpt,
+    MaxNodesOpt,
     generation_progress,
     open_product,
-    print_json,
+    print_report,
     terminal_progress,
 )
 from hyperarc.cli.parallel import DashboardOpt, SchedulerOpt, VerboseOpt, WorkersOpt
@@ -71,9 +72,7 @@ def schedule_command(
     watched = not as_json and sys.stdout.isatty()
     with (
         generation_progress() as generating,
-        terminal_progress(f"scheduling {runs} presentations")
-        if watched
-        else nullcontext(None) as progress,
+        terminal_progress(f"scheduling {runs} presentations", enabled=watched) as progress,
     ):
         report = schedule_product(
             assembly,
@@ -93,11 +92,9 @@ def schedule_command(
         from hyperarc.drawing.schedule import draw_schedule
 
         draw_schedule(report, plot)
-    if as_json:
-        print_json(report.as_dict(None if plot is None else str(plot)))
-        return
-    typer.echo(report.text(full_names=full_names))
-    if plot is not None:
+    document = report.as_dict(None if plot is None else str(plot)) if as_json else None
+    print_report(report, as_json, document, full_names=full_names)
+    if plot is not None and not as_json:
         typer.echo(f"wrote {plot}")
 
 

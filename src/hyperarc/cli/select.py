@@ -1,38 +1,33 @@
 """`hyperarc best` and `hyperarc replan`: the cheapest plans under a cost (seed section II).
 
-The library decides (`hyperarc.plans.select`); this module parses and prints.
+The library decides (`hyperarc.plans.select.plan_best`) and writes the text
+(`Selection.text`); this module parses and prints.
 """
 
 from __future__ import annotations
 
-from contextlib import nullcontext
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.assembly import ContactsOpt, FileArg, MaxNodesOpt
 from hyperarc.cli.common import (
     EXIT_NOTHING_FOUND,
     AccuracyOpt,
+    ContactsOpt,
+    CostOpt,
+    FileArg,
     FullNamesOpt,
     JsonOpt,
+    MaxNodesOpt,
     ReversibleOpt,
     generation_progress,
     open_product,
-    print_json,
+    print_report,
 )
-from hyperarc.plans.cost_names import cost_help
 
-CostOpt = Annotated[
-    str,
-    typer.Option(
-        "--cost",
-        help=cost_help(),
-    ),
-]
-KOpt = Annotated[int | None, typer.Option("--k", help="The k cheapest plans, in order.")]
+KOpt = Annotated[int, typer.Option("--k", help="The k cheapest plans, in order.")]
 SearchOpt = Annotated[
     str, typer.Option("--search", help="dp (complete graph, k best) | aostar (implicit graph).")
 ]
@@ -42,7 +37,7 @@ SearchOpt = Annotated[
 def best_command(
     file: FileArg,
     cost: CostOpt = "operations",
-    k: KOpt = None,
+    k: KOpt = 1,
     search: SearchOpt = "dp",
     as_json: JsonOpt = False,
     contacts: ContactsOpt = None,
@@ -52,19 +47,8 @@ def best_command(
     accuracy: AccuracyOpt = None,
 ) -> None:
     """The cheapest plan (or the k cheapest) with its cost per operation (exit 1 if none)."""
-    _choose(
-        file,
-        contacts,
-        max_nodes,
-        cost,
-        k,
-        search,
-        as_json,
-        None,
-        full_names,
-        reversible_only,
-        accuracy,
-    )
+    options = {"k": k, "search": search, "max_nodes": max_nodes, "accuracy": accuracy}
+    _choose(file, contacts, as_json, full_names, cost, reversible_only=reversible_only, **options)
 
 
 @app.command("replan")
@@ -77,7 +61,7 @@ def replan_command(
         ),
     ],
     cost: CostOpt = "operations",
-    k: KOpt = None,
+    k: KOpt = 1,
     search: SearchOpt = "dp",
     as_json: JsonOpt = False,
     contacts: ContactsOpt = None,
@@ -87,47 +71,23 @@ def replan_command(
 ) -> None:
     """The cheapest plan to finish the product from the subassemblies on hand (exit 1 if
     none: the reason names the loose parts and the subassemblies no split gets past)."""
-    _choose(
-        file, contacts, max_nodes, cost, k, search, as_json, state, full_names, accuracy=accuracy
-    )
+    options = {"k": k, "search": search, "max_nodes": max_nodes, "accuracy": accuracy}
+    _choose(file, contacts, as_json, full_names, cost, state=state, **options)
 
 
 def _choose(
-    file: Path,
-    contacts: Path | None,
-    max_nodes: int | None,
-    cost: str,
-    k: int | None,
-    search: str,
-    as_json: bool,
-    state: str | None,
-    full_names: bool = False,
-    reversible_only: bool = False,
-    accuracy: float | None = None,
+    file: Path, contacts: Path | None, as_json: bool, full_names: bool, cost: str, **options: Any
 ) -> None:
     """Read the product, make the one library call (`plan_best`) and print its report."""
     from hyperarc.plans.select import plan_best
 
     assembly = open_product(file, contacts)
     # No progress line under --json (scripts read the one JSON document).
-    with nullcontext(None) if as_json else generation_progress() as progress:
-        selection = plan_best(
-            assembly,
-            cost,
-            k=1 if k is None else k,
-            search=search,
-            state=state,
-            max_nodes=max_nodes,
-            progress=progress,
-            reversible_only=reversible_only,
-            accuracy=accuracy,
-        )
-    if as_json:
-        print_json(selection.as_dict())
-    else:
-        typer.echo(selection.text(source=str(file), full_names=full_names))
+    with generation_progress(enabled=not as_json) as progress:
+        selection = plan_best(assembly, cost, progress=progress, **options)
+    print_report(selection, as_json, source=str(file), full_names=full_names)
     if not selection.plans:  # nothing found: said above; the status says it (cli docstring)
         raise typer.Exit(EXIT_NOTHING_FOUND)
 
 
-__all__ = ["CostOpt", "KOpt", "SearchOpt", "best_command", "replan_command"]
+__all__ = ["KOpt", "SearchOpt", "best_command", "replan_command"]

@@ -13,18 +13,22 @@ import os
 import shlex
 import shutil
 import subprocess
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import graphviz
 
 from hyperarc.andor.graph import AndOrGraph
 from hyperarc.drawing.andor_dot import HIGHLIGHT, INK, dot_text
-from hyperarc.errors import HyperarcError, InputError, MissingTool
+from hyperarc.errors import HyperarcError, InputError, MissingTool, check_type
 from hyperarc.fileio.output import write_with
 from hyperarc.plans.labels import PartLabels, part_labels
 from hyperarc.plans.trees import SolutionTree
+
+if TYPE_CHECKING:
+    from hyperarc.model.assembly import Assembly
 
 DRAWING_FORMATS = {".svg": "svg", ".png": "png", ".pdf": "pdf"}
 
@@ -83,9 +87,7 @@ def draw_graph(
     unreadable), and `MissingTool` when ``dot`` is not installed. The file appears only once
     complete.
     """
-    fmt = DRAWING_FORMATS.get(Path(path).suffix.lower())
-    if fmt is None:
-        raise InputError(str(path), None, "expected a .svg, .png or .pdf file name")
+    fmt = check_drawing_path(path)
     too_large = too_large_to_draw(graph, max_nodes, max_hyperarcs)
     if too_large is not None:
         raise InputError(
@@ -109,6 +111,80 @@ def draw_graph(
         reason = detail[-1] if detail else f"exit status {exc.returncode}"
         raise HyperarcError(f"{path}: Graphviz 'dot' failed: {reason}") from exc
     write_with(path, lambda tmp: tmp.write_bytes(picture))
+
+
+def check_drawing_path(path: str | os.PathLike[str]) -> str:
+    """The picture format of `path` by its suffix (`DRAWING_FORMATS`), or `InputError`:
+    the one check, made by `hyperarc draw` before any work and by `draw_graph`.
+
+    >>> check_drawing_path("graph.SVG")
+    'svg'
+    """
+    fmt = DRAWING_FORMATS.get(Path(path).suffix.lower())
+    if fmt is None:
+        raise InputError(str(path), None, "expected a .svg, .png or .pdf file name")
+    return fmt
+
+
+@dataclass(frozen=True)
+class GraphDrawing:
+    """What `draw_product` drew: the picture's path, the graph's size, and the product's
+    `source` (the file the commands of `note` read)."""
+
+    path: str
+    nodes: int
+    source: str
+
+    @property
+    def note(self) -> str | None:
+        """Past `READABLE_NODES` nodes: a static picture is hard to read; where to look."""
+        if self.nodes <= READABLE_NODES:
+            return None
+        return (
+            f"note: {self.nodes} nodes are more than a static drawing shows readably "
+            f"(about {READABLE_NODES}); {_elsewhere(self.source, 'the graph')}"
+        )
+
+
+def _elsewhere(source: str, graph: str = "it") -> str:
+    """Where a graph too large for a static picture can be seen: the commands, on `source`."""
+    return (
+        f"explore {graph} with `hyperarc report {source} --out report.html`, or export it "
+        f"with `hyperarc graph {source} --out graph.dot`"
+    )
+
+
+def draw_product(
+    assembly: Assembly,
+    path: str | os.PathLike[str],
+    *,
+    source: str = "",
+    max_nodes: int | None = None,
+    progress: Callable[[int, int, int], None] | None = None,
+) -> GraphDrawing:
+    """`hyperarc draw` as one call: generate the product's AND/OR graph (`max_nodes`;
+    `progress` hears the generation) and draw it to `path` (`draw_graph`). A graph too large
+    to draw is refused with the commands that show it otherwise, on `source` (the product's
+    file).
+
+    >>> import tempfile, pathlib, hyperarc
+    >>> out = pathlib.Path(tempfile.mkdtemp()) / "satellite.svg"
+    >>> satellite = hyperarc.load_assembly(hyperarc.example("satellite.yaml"))
+    >>> drawing = draw_product(satellite, out, source="satellite.yaml")
+    >>> drawing.nodes, drawing.note, out.read_text().startswith("<?xml")
+    (11, None, True)
+    """
+    from hyperarc.model.assembly import Assembly
+    from hyperarc.plans.graphs import plan_graph
+
+    check_type(assembly, Assembly, "assembly")
+    check_drawing_path(path)
+    graph = plan_graph(assembly, max_nodes=max_nodes, progress=progress)
+    too_large = too_large_to_draw(graph)
+    if too_large is not None:
+        raise InputError(str(path), None, f"{too_large}; {_elsewhere(source or str(path))}")
+    draw_graph(graph, path)
+    return GraphDrawing(str(path), graph.n_nodes, source)
 
 
 @dataclass(frozen=True)
@@ -234,8 +310,11 @@ def _tree_arcs(graph: AndOrGraph, tree: SolutionTree) -> list[int]:
 __all__ = [
     "DRAWING_FORMATS",
     "READABLE_NODES",
+    "GraphDrawing",
     "PlainLayout",
+    "check_drawing_path",
     "draw_graph",
+    "draw_product",
     "legend_html",
     "picture_dot",
     "plain_layout",

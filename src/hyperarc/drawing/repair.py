@@ -12,6 +12,7 @@ from __future__ import annotations
 import shutil
 from functools import partial
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import graphviz
 
@@ -25,6 +26,9 @@ from hyperarc.repair.replace import (
     RepairProblem,
     RepairSequence,
 )
+
+if TYPE_CHECKING:
+    from hyperarc.repair.plan import RepairReport
 
 FORMATS = ("png", "svg", "pdf")
 _DISCARDED = "#f4a6a6"
@@ -166,9 +170,22 @@ def draw_sequence(
     return paths
 
 
+def draw_report(
+    report: RepairReport, directory: str | Path, *, prefix: str = "repair", fmt: str = "png"
+) -> list[str]:
+    """The pictures of ``hyperarc repair --draw``: the two trees of the report's first listed
+    sequence (`draw_sequence`), as path strings; none when it lists no sequence."""
+    if not report.sequences:
+        return []
+    first = report.sequences[0][0]
+    drawn = draw_sequence(report.problem, first, directory, prefix=prefix, fmt=fmt)
+    return [str(path) for path in drawn]
+
+
 __all__ = [
     "FORMATS",
     "check_picture_options",
+    "draw_report",
     "draw_sequence",
     "render",
     "require_dot",

@@ -6,4 +6,8 @@ DEFAULT_MAX_STATES = 200_000
 once; past it they raise `LimitExceeded`."""
 
 
-__all__ = ["DEFAULT_MAX_STATES"]
+DEFAULT_LIMIT = 10
+"""Repair sequences a report lists when not told (``hyperarc repair --limit``)."""
+
+
+__all__ = ["DEFAULT_LIMIT", "DEFAULT_MAX_STATES"]

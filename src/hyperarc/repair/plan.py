@@ -45,6 +45,7 @@ from hyperarc.repair.best import (
     sequence_cost,
 )
 from hyperarc.repair.costs import FEWEST_OPERATIONS, CostModel
+from hyperarc.repair.limits import DEFAULT_LIMIT
 from hyperarc.repair.replace import (
     DEFAULT_MAX_STATES,
     ReassemblyCase,
@@ -407,7 +408,7 @@ def plan_repair(
     model: CostModel = FEWEST_OPERATIONS,
     *,
     best: bool = False,
-    limit: int = 10,
+    limit: int = DEFAULT_LIMIT,
     fixed: SolutionTree | None = None,
     max_states: int = DEFAULT_MAX_STATES,
     sample: int = BEST_SAMPLE,
@@ -520,7 +521,7 @@ def repair_report(
     cost: str | Any = "operations",
     direction_change: float = 0.0,
     best: bool = False,
-    limit: int = 10,
+    limit: int = DEFAULT_LIMIT,
     disassembly: str | None = None,
     max_states: int = DEFAULT_MAX_STATES,
     max_nodes: int | None = None,
