@@ -190,8 +190,8 @@ ENTRY_POINTS = [
         ("write_graph", "graph"),
     ]],
     ("hyperarc.plans.select", "plan_best", "assembly"),
-    ("hyperarc.plans.select", "select_plans", "assembly"),
-    ("hyperarc.plans.select", "replan", "assembly"),
+    ("hyperarc.plans.select", "select_plans", "product"),
+    ("hyperarc.plans.select", "replan", "product"),
     ("hyperarc.repair", "repair_problem", "graph"),
     ("hyperarc.repair.plan", "plan_repair", "problem"),
     ("hyperarc.repair.plan", "best_repair", "problem"),
@@ -302,6 +302,83 @@ def test_functions_that_take_a_graph_take_it_first() -> None:
         assert next(iter(inspect.signature(function).parameters)) == "graph"
     with pytest.raises(TypeError, match=r"^graph: expected AndOrGraph, got tuple$"):
         viewer_scene((), hyperarc.generate(hyperarc.load(SATELLITE)), None, [])  # type: ignore[arg-type]
+
+
+def test_select_plans_and_replan_take_the_graph_first() -> None:
+    from hyperarc.errors import ParameterError
+    from hyperarc.plans.select import plan_graph, replan, select_plans
+
+    satellite = hyperarc.load(SATELLITE)
+    graph = hyperarc.generate(satellite)
+    by_graph = select_plans(graph, "complexity", k=3)
+    assert by_graph.assembly is graph.assembly
+    assert (
+        by_graph.as_dict()
+        == select_plans(satellite, "complexity", k=3, graph=graph).as_dict()  # the older form
+        == select_plans(satellite, "complexity", k=3).as_dict()
+    )
+    on_hand = replan(graph, "operations", "FPM,A,B")
+    assert on_hand.as_dict() == replan(satellite, "operations", "FPM,A,B").as_dict()
+    assert on_hand.plans[0].n_operations == 2
+    # The graph given is the one searched, not one generated again: the glued tile's
+    # reversible-only graph has no plan, the tile itself has.
+    glued = hyperarc.load(ROOT / "examples" / "glued_tile.yaml")
+    assert select_plans(glued, "operations").found
+    assert not select_plans(plan_graph(glued, reversible_only=True), "operations").found
+    with pytest.raises(ParameterError, match=r"^graph: a graph is given first already"):
+        select_plans(graph, "operations", graph=hyperarc.generate(satellite))
+    with pytest.raises(TypeError, match=r"^product: expected AndOrGraph or Assembly, got str$"):
+        replan(str(SATELLITE), "operations", "FPM,A,B")  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match=r"^graph: expected AndOrGraph, got Assembly$"):
+        select_plans(satellite, "operations", graph=satellite)  # type: ignore[arg-type]
+
+
+def test_replay_cad_takes_the_plan_a_planner_returned(tmp_path: Path) -> None:
+    import trimesh
+
+    from hyperarc.cad import import_cad
+    from hyperarc.cad.replay import replay_cad
+    from hyperarc.plans.select import select_plans
+    from hyperarc.synthetic import chain
+
+    base, lid, cap = (trimesh.creation.box(extents=(e, e, 1)) for e in (6, 4, 2))
+    _ = lid.apply_translation((0, 0, 1)), cap.apply_translation((0, 0, 2))
+    for name, mesh in (("base", base), ("lid", lid), ("cap", cap)):
+        mesh.export(tmp_path / f"{name}.stl")
+    model = import_cad(tmp_path, use_cache=False)
+    as_text = replay_cad(tmp_path, model=model)  # the graph's first plan, from its text
+    graph = as_text.graph
+    plans = select_plans(graph, "operations", k=2).plans
+    trees = list(hyperarc.solution_trees(graph))
+    assert len(plans) == len(trees) == 2
+    for plan in [*plans, *trees]:
+        done = replay_cad(tmp_path, model=model, plan=plan)
+        # The same plan as its list syntax gives the same replay.
+        text = hyperarc.format_tree(done.graph, done.tree)
+        again = replay_cad(tmp_path, model=model, plan=text)
+        assert done.tree == again.tree and done.replay == again.replay and done.replay.clear
+    assert {replay_cad(tmp_path, model=model, plan=p).tree for p in plans} == set(trees)
+    with pytest.raises(TypeError, match=r"^plan: expected str or Plan or SolutionTree, got int$"):
+        replay_cad(tmp_path, model=model, plan=3)  # type: ignore[arg-type]
+    other = select_plans(chain(5), "operations").plans[0]  # five parts: not this product's
+    with pytest.raises(InputError, match=r"plan: expected a plan of"):
+        replay_cad(tmp_path, model=model, plan=other)
+
+
+def test_repair_report_takes_the_disassembly_as_a_plan() -> None:
+    from hyperarc.plans.best import plan_tree
+    from hyperarc.repair.plan import repair_report
+
+    satellite = hyperarc.load(SATELLITE)
+    text = "(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP) (M)) (B)) (A))"
+    as_text = repair_report(satellite, "M", disassembly=text).as_dict()
+    assert as_text["count"] > 0
+    # A tree of another graph of the product (repair_report generates its own) is read by
+    # its parts.
+    tree = plan_tree(hyperarc.generate(satellite), text)
+    assert repair_report(satellite, "M", disassembly=tree).as_dict() == as_text
+    with pytest.raises(TypeError, match=r"^disassembly: expected str or Plan or SolutionTree"):
+        repair_report(satellite, "M", disassembly=7)  # type: ignore[arg-type]
 
 
 def test_numpy_arrays_are_accepted_wherever_point_lists_are() -> None:

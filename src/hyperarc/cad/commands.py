@@ -32,6 +32,8 @@ if TYPE_CHECKING:
     from hyperarc.cad.model import CadModel, ImportOptions
     from hyperarc.cad.replay import CadReplay
     from hyperarc.model.assembly import Assembly
+    from hyperarc.plans.best import Plan
+    from hyperarc.plans.trees import SolutionTree
     from hyperarc.progress import StageProgress
 
 #: Suffixes of the native file an import writes.
@@ -416,7 +418,7 @@ def verify_cad(
     file: str | os.PathLike[str],
     options: ImportOptions | None = None,
     *,
-    plan: str | None = None,
+    plan: str | Plan | SolutionTree | None = None,
     model_file: str | os.PathLike[str] | None = None,
     stages: StageProgress | None = None,
 ) -> VerifyReport:
@@ -430,8 +432,8 @@ def verify_cad(
         The CAD file or folder of meshes.
     options : ImportOptions, optional
         As for the import.
-    plan : str, optional
-        The plan to replay (default: the first).
+    plan : str or Plan or SolutionTree, optional
+        The plan to replay, as text or as a planner returned it (default: the first).
     model_file : str or PathLike, optional
         A native file to plan from instead of the derived model.
     stages : callable, optional

@@ -25,6 +25,7 @@ from hyperarc.errors import HyperarcError, InputError, check_type
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.directions import DirectionSet
 from hyperarc.model.threads import unscrew_of
+from hyperarc.plans.best import Plan
 from hyperarc.plans.trees import SolutionTree, task_name
 
 
@@ -161,13 +162,15 @@ def replay_cad(
     path: str | Path,
     options: ImportOptions | None = None,
     *,
-    plan: str | None = None,
+    plan: str | Plan | SolutionTree | None = None,
     assembly: Assembly | None = None,
     model: CadModel | None = None,
 ) -> CadReplay:
     """Import `path` (cached), plan, and replay a plan on its meshes.
 
-    `plan`: a solution tree in the seed's list syntax (default: the graph's first one).
+    `plan`: a solution tree in the seed's list syntax, or a plan a planner returned (a
+    `Plan` of `select_plans`, a `SolutionTree` of `hyperarc.solution_trees`), read by its
+    parts against this product's graph (default: the graph's first plan).
     `assembly`: plan from this model instead of the derived one (an edited native file);
     it must have the same parts. `model`: the already imported model, if the caller has it.
 
@@ -177,8 +180,9 @@ def replay_cad(
         The CAD file or folder of meshes.
     options : ImportOptions, optional
         As in `hyperarc.cad.import_cad`.
-    plan : str, optional
-        The plan to replay, in the seed's list syntax (default: the graph's first).
+    plan : str or Plan or SolutionTree, optional
+        The plan to replay: its list syntax, or the plan object (default: the graph's
+        first).
     assembly : Assembly, optional
         Plan from this product (same parts) instead of the derived one.
     model : CadModel, optional
@@ -192,7 +196,7 @@ def replay_cad(
     Raises
     ------
     TypeError
-        `path` is not a path.
+        `path` is not a path, or `plan` is none of the plan types.
     InputError
         The file cannot be read, the product has no plan, or `plan` is not one of its plans.
 
@@ -205,15 +209,26 @@ def replay_cad(
     >>> lid = trimesh.creation.box(extents=(2, 2, 1))
     >>> _ = lid.apply_translation((0, 0, 1))
     >>> _ = base.export(folder / "base.stl"), lid.export(folder / "lid.stl")
-    >>> done = replay_cad(folder, model=import_cad(folder, use_cache=False))
+    >>> model = import_cad(folder, use_cache=False)
+    >>> done = replay_cad(folder, model=model)
     >>> done.replay.clear
+    True
+
+    A plan from the planners is replayed as it is:
+
+    >>> from hyperarc.plans.select import select_plans
+    >>> best = select_plans(done.graph, "operations").plans[0]
+    >>> replay_cad(folder, model=model, plan=best).replay.clear
     True
     """
     check_type(path, (str, os.PathLike), "path")
+    if plan is not None:
+        check_type(plan, (str, Plan, SolutionTree), "plan")
     from hyperarc.andor import generate
     from hyperarc.cad.fasteners import imported_assembly
     from hyperarc.cad.model import import_cad, model_bodies
-    from hyperarc.plans.trees import parse_tree, solution_trees
+    from hyperarc.plans.best import plan_tree
+    from hyperarc.plans.trees import solution_trees
 
     options = options or ImportOptions()
     model = model or import_cad(path, options)
@@ -231,7 +246,7 @@ def replay_cad(
         if tree is None:
             raise NoPlanToReplay(str(path), graph)
     else:
-        tree = parse_tree(graph, plan, source="plan")
+        tree = plan_tree(graph, plan, source="plan")
     bodies = model_bodies(path, model)  # the import's meshes, not a second conversion
     kept = set(assembly.expanded(assembly.product))  # without bodies left out of the plan
     bodies = tuple(b for b in bodies if b.name in kept)

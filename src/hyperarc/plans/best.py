@@ -34,6 +34,7 @@ from math import comb
 import numpy as np
 
 from hyperarc.andor.graph import AndOrGraph, joint_phrase
+from hyperarc.errors import InputError, check_type
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly, Attachment
 from hyperarc.model.masks import any_bits, as_masks, mask_constant, popcounts, same_masks
@@ -157,6 +158,76 @@ def format_plan(assembly: Assembly, node: PlanNode) -> str:
     task = f"{assembly.node_name(node.base.mask)}|{assembly.node_name(node.moving.mask)}"
     inner = f"{format_plan(assembly, node.base)} {format_plan(assembly, node.moving)}"
     return f"({name} {task} {inner})"
+
+
+def plan_tree(
+    graph: AndOrGraph, plan: str | Plan | SolutionTree, source: str | None = None
+) -> SolutionTree:
+    """`plan` as a solution tree of `graph`, checked against it (`parse_tree`).
+
+    A plan object is read by its parts, not by its hyperarc indices: a `Plan` of
+    `select_plans` or a `SolutionTree` found in another graph of the same product (the
+    same parts in the same order) is the same plan here.
+
+    Parameters
+    ----------
+    graph : AndOrGraph
+        The graph the tree must belong to.
+    plan : str or Plan or SolutionTree
+        The plan: the seed's list syntax, or the object a planner returned.
+    source : str, optional
+        What an error names (a file, or a parameter such as ``"plan"``).
+
+    Returns
+    -------
+    SolutionTree
+        The plan's tree in `graph`.
+
+    Raises
+    ------
+    TypeError
+        `graph` is not an `AndOrGraph`, or `plan` is none of the plan types.
+    InputError
+        `plan` is not a plan of `graph` (its parts are not the product's, or a node or an
+        operation is not in the graph).
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> from hyperarc.plans.select import select_plans
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> best = select_plans(satellite, "operations").plans[0]  # its own graph's plan
+    >>> graph = hyperarc.generate(satellite)
+    >>> hyperarc.format_tree(graph, plan_tree(graph, best))
+    '(FPMAB FPMB|A (FPMB FPM|B (FPM FP|M (FP F|P (F) (P)) (M)) (B)) (A))'
+    """
+    from hyperarc.plans.trees import parse_tree
+
+    check_type(graph, AndOrGraph, "graph")
+    check_type(plan, (str, Plan, SolutionTree), "plan")
+    if isinstance(plan, str):
+        return parse_tree(graph, plan, source=source)
+    assembly = graph.assembly
+
+    def split(node: PlanNode | SolutionTree) -> tuple[int, tuple[PlanNode | SolutionTree, ...]]:
+        if isinstance(node, SolutionTree):
+            return node.node, node.children
+        parts = () if node.base is None or node.moving is None else (node.base, node.moving)
+        return node.mask, parts
+
+    def text(node: PlanNode | SolutionTree) -> str:
+        mask, children = split(node)
+        if mask <= 0 or mask >> assembly.n_parts:
+            raise InputError(
+                source, None, f"expected a plan of the parts of {assembly.name or 'the product'}"
+            )
+        if not children:
+            return f"({assembly.node_name(mask)})"
+        base, moving = (split(child)[0] for child in children)
+        task = f"{assembly.node_name(base)}|{assembly.node_name(moving)}"
+        return f"({assembly.node_name(mask)} {task} {' '.join(text(c) for c in children)})"
+
+    return parse_tree(graph, text(plan.root if isinstance(plan, Plan) else plan), source=source)
 
 
 def attachment_record(assembly: Assembly, attachment: Attachment) -> dict[str, object]:
@@ -559,4 +630,5 @@ __all__ = [
     "iter_best_plans",
     "operation_rows",
     "plan_terms",
+    "plan_tree",
 ]

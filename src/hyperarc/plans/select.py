@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from hyperarc.andor import AndOrGraph, Expander, generate
 from hyperarc.andor.generate import ProgressCallback
-from hyperarc.errors import InputError, check_integer, check_type, excerpt
+from hyperarc.errors import InputError, ParameterError, check_integer, check_type, excerpt
 from hyperarc.feasibility.checkers import SplitChecker
 from hyperarc.limits import MAX_PLANS, check_count
 from hyperarc.model.assembly import Assembly
@@ -39,6 +39,7 @@ __all__ = [
     "plan_best",
     "plan_checkers",
     "plan_graph",
+    "product_and_graph",
     "replan",
     "select_plans",
 ]
@@ -266,8 +267,55 @@ def node_problem(assembly: Assembly, piece: int, expander: Expander) -> str | No
     return "no sequence of feasible splits of the product yields it"
 
 
+def product_and_graph(
+    product: AndOrGraph | Assembly, graph: AndOrGraph | None = None
+) -> tuple[Assembly, AndOrGraph | None]:
+    """The assembly and its complete graph (None: not given) of a call taking the product's
+    graph first or, in the older form, its assembly first and the graph as ``graph=``.
+
+    Parameters
+    ----------
+    product : AndOrGraph or Assembly
+        The first argument: a graph knows its assembly (``graph.assembly``).
+    graph : AndOrGraph, optional
+        The ``graph=`` argument (only beside an assembly).
+
+    Returns
+    -------
+    tuple of Assembly and AndOrGraph or None
+        The assembly, and the graph if one was given.
+
+    Raises
+    ------
+    TypeError
+        `product` is neither an `AndOrGraph` nor an `Assembly`, or `graph` is no graph.
+    ParameterError
+        A graph given first and another as `graph`.
+
+    Examples
+    --------
+    >>> import hyperarc
+    >>> satellite = hyperarc.load(hyperarc.example("satellite.yaml"))
+    >>> graph = hyperarc.generate(satellite)
+    >>> product_and_graph(graph) == (satellite, graph), product_and_graph(satellite)[1]
+    (True, None)
+    >>> product_and_graph("satellite.yaml")
+    Traceback (most recent call last):
+    ...
+    TypeError: product: expected AndOrGraph or Assembly, got str
+    """
+    check_type(product, (AndOrGraph, Assembly), "product")
+    if graph is not None:
+        check_type(graph, AndOrGraph, "graph")
+    if isinstance(product, Assembly):
+        return product, graph
+    if graph is not None and graph is not product:
+        raise ParameterError("graph", "a graph is given first already: drop graph=")
+    return product.assembly, product
+
+
 def select_plans(
-    assembly: Assembly,
+    product: AndOrGraph | Assembly,
     cost: PlanCost | str,
     *,
     k: int = 1,
@@ -280,9 +328,9 @@ def select_plans(
     progress: ProgressCallback | None = None,
 ) -> Selection:
     """The `k` cheapest plans under `cost` (`search` dp: k-best over the complete graph,
-    given as `graph` or generated; aostar: AO*, k = 1 only). `progress` hears the graph's
-    generation (dp, when no `graph` is given) or AO*'s rounds, in the shape of
-    `hyperarc.andor.generate`'s.
+    given first or generated from the assembly given first; aostar: AO*, k = 1 only).
+    `progress` hears the graph's generation (dp, when no graph is given) or AO*'s rounds,
+    in the shape of `hyperarc.andor.generate`'s.
 
     `cost` is a `PlanCost` or its text (``"complexity"``, ``"complexity:contact=2"``, a
     weights file: `resolve_cost`). `checkers` and `reversible_only` (`plan_checkers`) add
@@ -291,8 +339,9 @@ def select_plans(
 
     Parameters
     ----------
-    assembly : Assembly
-        The product.
+    product : AndOrGraph or Assembly
+        The product's complete AND/OR graph (its assembly is ``graph.assembly``), or the
+        assembly, whose graph is then generated (dp) or searched implicitly (aostar).
     cost : PlanCost or str
         The cost to minimise, or its text (`resolve_cost`).
     k : int, optional
@@ -300,7 +349,8 @@ def select_plans(
     search : {"dp", "aostar"}, optional
         k-best dynamic programming over the complete graph, or AO* (k = 1).
     graph : AndOrGraph, optional
-        The complete graph of `assembly`, when the caller already has it.
+        The complete graph of an assembly given first (the older form of passing the
+        graph first).
     goal : Goal, optional
         Subassemblies already on hand (`replan`).
     max_nodes : int, optional
@@ -318,17 +368,22 @@ def select_plans(
     Raises
     ------
     TypeError
-        `assembly` is not an `Assembly`.
+        `product` is neither an `AndOrGraph` nor an `Assembly`.
     InputError
-        An unknown cost, search or weights file.
+        An unknown cost, search or weights file; a graph given both first and as `graph`.
 
     Examples
     --------
+    >>> import hyperarc
     >>> from hyperarc.synthetic import chain
     >>> select_plans(chain(3), "complexity").plans[0].n_operations
     2
+    >>> graph = hyperarc.generate(hyperarc.load(hyperarc.example("satellite.yaml")))
+    >>> best = select_plans(graph, "operations", k=2)
+    >>> [plan.n_operations for plan in best.plans], best.assembly is graph.assembly
+    ([4, 4], True)
     """
-    check_type(assembly, Assembly, "assembly")
+    assembly, graph = product_and_graph(product, graph)
     if not isinstance(k, bool) and isinstance(k, int) and k > MAX_PLANS:
         check_count(k, "k", high=MAX_PLANS)  # k-best keeps every candidate: bounded memory
     cost = resolve_cost(cost, assembly)
@@ -505,7 +560,7 @@ def parse_state(assembly: Assembly, state: str | Sequence[str]) -> tuple[int, ..
 
 
 def replan(
-    assembly: Assembly,
+    product: AndOrGraph | Assembly,
     cost: PlanCost | str,
     state: str | Sequence[str],
     *,
@@ -525,8 +580,8 @@ def replan(
 
     Parameters
     ----------
-    assembly : Assembly
-        The product.
+    product : AndOrGraph or Assembly
+        The product's complete AND/OR graph, or its assembly (as in `select_plans`).
     cost : PlanCost or str
         The cost to minimise, or its text (`resolve_cost`).
     state : str or sequence of str
@@ -536,7 +591,7 @@ def replan(
     search : {"dp", "aostar"}, optional
         As in `select_plans`.
     graph : AndOrGraph, optional
-        The complete graph of `assembly`, when the caller already has it.
+        The complete graph of an assembly given first (as in `select_plans`).
     max_nodes : int, optional
         Stop generating the graph beyond this many nodes.
     checkers : sequence of SplitChecker, optional
@@ -552,7 +607,7 @@ def replan(
     Raises
     ------
     TypeError
-        `assembly` is not an `Assembly`.
+        `product` is neither an `AndOrGraph` nor an `Assembly`.
     InputError
         A piece names an unknown part, a part twice, or is not a feasible subassembly.
 
@@ -563,8 +618,11 @@ def replan(
     >>> chosen = replan(satellite, "operations", "FPM,A,B")
     >>> chosen.plans[0].n_operations  # two connectors left to plug in
     2
+    >>> graph = hyperarc.generate(satellite)
+    >>> replan(graph, "operations", "FPM,A,B").plans[0].n_operations
+    2
     """
-    check_type(assembly, Assembly, "assembly")
+    assembly, graph = product_and_graph(product, graph)
     pieces = parse_state(assembly, state)
     extra = plan_checkers(checkers, reversible_only=reversible_only) or None
     expander = Expander(assembly, extra) if search == "aostar" else None

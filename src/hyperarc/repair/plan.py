@@ -59,6 +59,7 @@ from hyperarc.repair.replace import (
 
 if TYPE_CHECKING:
     from hyperarc.model.assembly import Assembly
+    from hyperarc.plans.best import Plan
 
 BEST_SAMPLE = 500
 """Disassembly trees the best-first fallback tries when the exact programme is too big."""
@@ -522,7 +523,7 @@ def repair_report(
     direction_change: float = 0.0,
     best: bool = False,
     limit: int = DEFAULT_LIMIT,
-    disassembly: str | None = None,
+    disassembly: str | Plan | SolutionTree | None = None,
     max_states: int = DEFAULT_MAX_STATES,
     max_nodes: int | None = None,
     progress: StepProgress | None = None,
@@ -535,7 +536,8 @@ def repair_report(
     name, ``name:key=value`` or a weights file, plus `direction_change` per change of
     direction; `accuracy` the positioning device's for the entropy cost, `resolve_cost`),
     then `plan_repair` — `limit` sequences listed or, with `best`, the cheapest;
-    after `disassembly` (a tree in the seed's list syntax) only its reassemblies.
+    after `disassembly` (a tree in the seed's list syntax, or a plan object) only its
+    reassemblies.
 
     Every value is checked here, before the graph is generated. `generation_progress`
     hears the graph's generation, `progress` the best-first search; `stages`, when given,
@@ -557,8 +559,9 @@ def repair_report(
         Find the cheapest repair instead of listing sequences.
     limit : int, optional
         Sequences listed.
-    disassembly : str, optional
-        A disassembly tree in the seed's list syntax: only its reassemblies.
+    disassembly : str or Plan or SolutionTree, optional
+        A disassembly tree (the seed's list syntax, or a plan a planner returned, read by
+        its parts: `hyperarc.plans.best.plan_tree`): only its reassemblies.
     max_states : int, optional
         Bound of the exact count and search.
     max_nodes : int, optional
@@ -580,7 +583,7 @@ def repair_report(
     Raises
     ------
     TypeError
-        `assembly` is not an `Assembly`.
+        `assembly` is not an `Assembly`, or `disassembly` is none of the plan types.
     InputError
         Unknown parts, a bad cost, option or tree.
 
@@ -599,6 +602,10 @@ def repair_report(
     from hyperarc.repair.costs import MAX_DIRECTION_CHANGE
     from hyperarc.repair.replace import repair_problem
 
+    if disassembly is not None:
+        from hyperarc.plans.best import Plan
+
+        check_type(disassembly, (str, Plan, SolutionTree), "disassembly")
     check_integer(limit, "limit", low=0)
     # The library's range (`CostModel` checks the total too), checked before any work.
     check_number(direction_change, "direction_change", low=0.0, high=MAX_DIRECTION_CHANGE)
@@ -622,13 +629,14 @@ def repair_report(
     )
 
 
-def _fixed_disassembly(problem: RepairProblem, text: str) -> SolutionTree:
-    """The disassembly tree `text` (list syntax), checked; errors name `disassembly`."""
-    from hyperarc.plans.trees import parse_tree
+def _fixed_disassembly(problem: RepairProblem, plan: str | Plan | SolutionTree) -> SolutionTree:
+    """The disassembly tree `plan` (list syntax or a plan object), checked; errors name
+    `disassembly`."""
+    from hyperarc.plans.best import plan_tree
     from hyperarc.repair.replace import check_disassembly
 
     try:
-        return check_disassembly(problem, parse_tree(problem.graph, text), "disassembly")
+        return check_disassembly(problem, plan_tree(problem.graph, plan), "disassembly")
     except InputError as error:  # the tree is a parameter here, not a file
         raise InputError(None, error.place, error.message, parameter="disassembly") from None
 
