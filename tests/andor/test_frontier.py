@@ -40,13 +40,14 @@ def induces_connected(mask: int, graph: list[int]) -> bool:
 
 
 @st.composite
-def graphs_with_hubs(draw) -> tuple[list[int], list[int], list[int]]:
-    """(neighbours, order, nodes): a random graph, some parts joined to every other."""
+def graphs_with_hubs(draw, percent: int = 50) -> tuple[list[int], list[int], list[int]]:
+    """(neighbours, order, nodes): a random graph (each edge with `percent` % chance), some
+    parts joined to every other."""
     n = draw(st.integers(1, 10))
     graph = [0] * n
     for i in range(n):
         for j in range(i + 1, n):
-            if draw(st.booleans()):
+            if draw(st.integers(0, 99)) < percent:
                 graph[i] |= 1 << j
                 graph[j] |= 1 << i
     for h in draw(st.lists(st.integers(0, n - 1), unique=True, max_size=min(n, 3))):
@@ -70,6 +71,60 @@ def test_unplaced_connected_equals_a_flood_fill_of_each_suffix(case) -> None:
         for k in range(n - 1):
             after = sum(1 << p for p in order[k + 1 :])
             assert found[s, k] == induces_connected(node & after, graph), (node, k)
+
+
+@settings(max_examples=200, deadline=None)
+@given(graphs_with_hubs(percent=12))
+def test_unplaced_connected_of_sparse_graphs_equals_a_flood_fill(case) -> None:
+    """Sparse graphs have parts whose only neighbours are hubs: a suffix holding one and
+    another part is decided without the sweep (and the sweep stops once all are)."""
+    graph, order, nodes = case
+    n = len(graph)
+    states = FrontierStates(Frontier(order[::-1], graph, n))
+    found = unplaced_connected(words_of_ints(nodes, 1), order, states)
+    for s, node in enumerate(nodes):
+        for k in range(n - 1):
+            after = sum(1 << p for p in order[k + 1 :])
+            assert found[s, k] == induces_connected(node & after, graph), (node, k)
+
+
+def _open_tables_one_bit_at_a_time(later: list[int], slots: list[int]) -> list:
+    """The byte tables of `Frontier` computed from Python integers, bit by bit."""
+    union = 0
+    for mask in later:
+        union |= mask
+    tables = []
+    for start in range(0, union.bit_length(), 8):
+        if not union >> start & 255:
+            continue
+        table = [0] * 256
+        for value in range(256):
+            for b in range(8):
+                if value >> b & 1:
+                    for mask, slot in zip(later, slots, strict=True):
+                        if mask >> (start + b) & 1:
+                            table[value] |= 1 << slot
+        tables.append((start // 64, start % 64, table))
+    return tables
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    st.integers(1, 200).flatmap(
+        lambda n: st.tuples(
+            st.just(n),
+            st.lists(st.integers(0, (1 << n) - 1), min_size=1, max_size=6),
+        )
+    ),
+    st.randoms(use_true_random=False),
+)
+def test_open_slot_tables_equal_a_bit_by_bit_reference(case, rnd) -> None:
+    n, later = case
+    slots = rnd.sample(range(62), len(later))
+    words = -(-n // 64)
+    tables = frontier_module._open_tables(words_of_ints(later, words), slots)
+    expected = _open_tables_one_bit_at_a_time(later, slots)
+    assert [(w, b, t.tolist()) for w, b, t in tables] == expected
 
 
 @settings(max_examples=100, deadline=None)

@@ -15,7 +15,8 @@ side's unplaced parts are; that is read from a second frontier sweep in the reve
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -76,77 +77,118 @@ class Frontier:
         self.order = tuple(order)
         self.neighbours = tuple(neighbours) if neighbours is not None else None
         self.n_parts = n_parts
-        steps: list[Step] = []
-        placed = 0
+        placed_rows = _placed_rows(self.order, words)
         if neighbours is None:
-            for p in order:
-                placed |= 1 << p
-                steps.append(step_bits(p, placed, words))
-            self.steps, self.width = steps, 0
+            self.steps = [_bare_step(p, placed_rows[k]) for k, p in enumerate(self.order)]
+            self.width = 0
             return
         pos = {p: k for k, p in enumerate(order)}
         last = {p: max([pos[q] for q in bits(neighbours[p])] + [pos[p]]) for p in order}
         slot: dict[int, int] = {}
         free: list[int] = []
         occupied: list[int] = []
-        watch: list[tuple[list[int], list[int]]] = []  # per step: unplaced neighbours, slots
+        # Per step: its part's slot, joins, the occupied parts and slots, the slots leaving.
+        layout: list[tuple[int, tuple[int, ...], list[int], tuple[int, ...], tuple[int, ...]]]
+        layout = []
         width = 0
         for k, p in enumerate(order):
             if free:
                 slot[p] = free.pop()
             else:
                 slot[p], width = width, width + 1
-            placed |= 1 << p
             occupied.append(p)
-            base = step_bits(p, placed, words)
             leaving = [q for q in occupied if last[q] == k]
-            later = [neighbours[q] & ~placed for q in occupied]
-            watch.append((later, [slot[q] for q in occupied]))
-            steps.append(
-                Step(
-                    base.part,
-                    base.word,
-                    base.bit,
-                    base.placed,
-                    slot=slot[p],
-                    joins=tuple(slot[q] for q in bits(neighbours[p]) if pos[q] < k),
-                    watched=tuple(slot[q] for q in occupied),
-                    later=words_of_ints(later, words),
-                    freed=tuple(slot[q] for q in leaving),
+            layout.append(
+                (
+                    slot[p],
+                    tuple(slot[q] for q in bits(neighbours[p]) if pos[q] < k),
+                    list(occupied),
+                    tuple(slot[q] for q in occupied),
+                    tuple(slot[q] for q in leaving),
                 )
             )
             occupied = [q for q in occupied if last[q] > k]
             free.extend(slot[q] for q in leaving)
-        if width <= 62:  # open-slot bits fit an int64 (wider frontiers are not tracked)
-            steps = [
-                replace(st, open_tables=_open_tables(*w))
-                for st, w in zip(steps, watch, strict=True)
-            ]
+        tables = width <= 62  # open-slot bits fit an int64 (wider frontiers are not tracked)
+        steps: list[Step] = []
+        for k, (p, (own, joins, watching, watched, freed)) in enumerate(
+            zip(order, layout, strict=True)
+        ):
+            bare = _bare_step(p, placed_rows[k])
+            open_later = any(last[q] > k for q in watching)
+            if open_later:  # (the words of these parts' neighbours only: n^2 bits in all)
+                later = words_of_ints([neighbours[q] for q in watching], words) & ~placed_rows[k]
+            else:  # no watched part has an unplaced neighbour left: no table to build
+                later = _no_neighbours(len(watching), words)
+            steps.append(
+                Step(
+                    bare.part,
+                    bare.word,
+                    bare.bit,
+                    bare.placed,
+                    slot=own,
+                    joins=joins,
+                    watched=watched,
+                    later=later,
+                    freed=freed,
+                    open_tables=_open_tables(later, watched) if tables and open_later else (),
+                )
+            )
         self.steps, self.width = steps, width
 
 
+def _placed_rows(order: Sequence[int], words: int) -> np.ndarray:
+    """Row k: the mask of the parts placed by step k (each part's bit, OR-accumulated)."""
+    parts = np.asarray(order, dtype=np.int64).reshape(-1)
+    rows = np.zeros((len(parts), words), dtype=np.uint64)
+    rows[np.arange(len(parts)), parts // 64] = np.left_shift(
+        np.uint64(1), (parts % 64).astype(np.uint64)
+    )
+    return np.bitwise_or.accumulate(rows, axis=0) if len(parts) else rows
+
+
+@lru_cache(maxsize=64)
+def _no_neighbours(rows: int, words: int) -> np.ndarray:
+    """A read-only (rows, words) block of zero masks, shared by the steps that need one."""
+    block = np.zeros((rows, words), dtype=np.uint64)
+    block.setflags(write=False)
+    return block
+
+
+def _bare_step(part: int, placed: np.ndarray) -> Step:
+    w, b = divmod(part, 64)
+    return Step(part, w, np.uint64(1 << b), placed)
+
+
 def _open_tables(
-    later: Sequence[int], slots: Sequence[int]
+    later: np.ndarray, slots: Sequence[int]
 ) -> tuple[tuple[int, int, np.ndarray], ...]:
     """Byte tables mapping the bits of a node mask to the slots with a neighbour among them
-    (the union-table idea of `hyperarc.model.masks.UnionTable`, one table per byte)."""
-    union = 0
-    for mask in later:
-        union |= mask
-    values = np.arange(256, dtype=np.int64)
-    tables = []
-    for start in range(0, union.bit_length(), 8):
-        if not union >> start & 255:
-            continue
-        table = np.zeros(256, dtype=np.int64)
-        for b in range(8):
-            hit = sum(
-                1 << s for mask, s in zip(later, slots, strict=True) if mask >> (start + b) & 1
-            )
-            if hit:
-                table |= np.where(values >> b & 1, hit, 0)
-        tables.append((start // 64, start % 64, table))
-    return tuple(tables)
+    (the union-table idea of `hyperarc.model.masks.UnionTable`, one table per byte).
+
+    `later`: per watched slot, its part's still unplaced neighbours (rows of words). Only the
+    bytes where some row has a bit get a table: ``(word, shift, table)``.
+    """
+    if not len(later) or not later.any():
+        return ()
+    as_bytes = np.ascontiguousarray(later, dtype="<u8").view(np.uint8)  # byte i: bits 8i..
+    used = np.flatnonzero(np.bitwise_or.reduce(as_bytes, axis=0))
+    # bit[m, c, b]: watched slot m's part has a neighbour at bit b of used byte c.
+    bit = np.unpackbits(as_bytes[:, used, None], axis=2, bitorder="little").astype(np.int64)
+    # The slots are distinct, so summing their bits over the rows is their union.
+    slot_bits = np.left_shift(np.int64(1), np.asarray(slots, dtype=np.int64))
+    hits = np.einsum("m,mcb->cb", slot_bits, bit)
+    tables = np.bitwise_or.reduce(_BYTE_BITS[None, :, :] * hits[:, None, :], axis=2)
+    return tuple(
+        (byte // 8, (byte % 8) * 8, table)
+        for byte, table in zip(used.tolist(), tables, strict=True)
+    )
+
+
+# _BYTE_BITS[v, b]: bit b of the byte value v (0 or 1).
+_BYTE_BITS = np.unpackbits(
+    np.arange(256, dtype=np.uint8)[:, None], axis=1, bitorder="little"
+).astype(np.int64)
 
 
 def step_bits(part: int, placed: int, words: int) -> Step:
@@ -154,14 +196,22 @@ def step_bits(part: int, placed: int, words: int) -> Step:
     return Step(part, w, np.uint64(1 << b), words_of_ints([placed], words)[0])
 
 
+_NO_KEYS = np.empty(0, dtype=np.int64)
+_NO_VALUES = np.empty(0, dtype=np.int32)
+_NO_KEYS.setflags(write=False)
+_NO_VALUES.setflags(write=False)
+
+
 class _Moves:
     """One step's moves, key -> next state: a dense table while the keys span little, sorted
     arrays beyond, so a look-up is one gather (or one binary search) for all rows."""
 
     def __init__(self) -> None:
+        # Shared empty arrays until the first insert (which makes new ones): a product of
+        # 10,000 parts has 20,000 move tables, most never used.
         self.table: np.ndarray | None = None
-        self.keys = np.empty(0, dtype=np.int64)
-        self.values = np.empty(0, dtype=np.int32)
+        self.keys = _NO_KEYS
+        self.values = _NO_VALUES
 
     def lookup(self, key: np.ndarray, span: int) -> np.ndarray:
         """The next state of each key, -1 where not met before (keys lie in [0, span))."""
@@ -519,22 +569,44 @@ def unplaced_connected(
     connected. False means disconnected, or not known once the sweep has given up (see
     `SWEEP_STATES`): then only suffixes holding a hub or at most one part are known, and
     the enumeration sends the others' splits to its flood fill.
+
+    A suffix without a hub that holds a part with no neighbour but hubs (isolated in the
+    graph without them) and any other part is disconnected, and stays so as the suffix
+    grows: such a row is decided there and leaves the sweep, whose remaining steps are
+    skipped once no row is left (10,000 loose parts: two steps instead of 10,000).
     """
     n = len(order)
     hubs, sweep = states.hubless()
     if sweep.gave_up:
         return _hub_or_single(nodes, sweep.frontier, hubs)
+    steps = sweep.frontier.steps
+    graph = sweep.frontier.neighbours
+    assert graph is not None, "the reverse sweep needs a neighbour graph"
+    held = _held(nodes, steps)
+    hub_step = np.array([hubs >> st.part & 1 for st in steps], dtype=bool).reshape(-1, 1)
+    lone_step = np.array([graph[st.part] == 0 for st in steps], dtype=bool).reshape(-1, 1)
+    has_hub_by = np.logical_or.accumulate(held & hub_step, axis=0)
+    part_held = held & ~hub_step
+    # Two parts held by step j: one held at j while another was by j - 1 (bool arrays only).
+    one_by = np.logical_or.accumulate(part_held, axis=0)
+    second = part_held.copy()
+    second[0] = False
+    second[1:] &= one_by[:-1]
+    decided_by = np.logical_or.accumulate(part_held & lone_step, axis=0)
+    decided_by &= np.logical_or.accumulate(second, axis=0)
+    del one_by, second
     state = np.zeros(len(nodes), dtype=np.int32)
-    has_hub = np.zeros(len(nodes), dtype=bool)
     limit = max(SWEEP_STATES, (sweep.swept_nodes + len(nodes)) // SWEEP_NODES_PER_STATE)
     by_step = np.ones((n, len(nodes)), dtype=bool)  # C transposed: one row written per step
-    for j, step in enumerate(sweep.frontier.steps):
-        has = (nodes[:, step.word] & step.bit) != 0
-        if hubs >> step.part & 1:
-            has_hub |= has
-            has = np.zeros(len(nodes), dtype=bool)  # not a part of the reduced graph
-        rows = np.flatnonzero(has)
-        rest = np.flatnonzero(~has)
+    for j, step in enumerate(steps):
+        alive = ~decided_by[j]
+        if not alive.any():  # every row decided: the rest is the hubs' reach alone
+            tail = np.arange(j, n - 1)
+            by_step[n - 2 - tail] = has_hub_by[tail]
+            break
+        has = part_held[j]
+        rows = np.flatnonzero(has & alive)
+        rest = np.flatnonzero(~has & alive)
         if len(rows):
             zero = np.zeros(len(rows), dtype=np.int64)
             state[rows] = sweep.place(j, state[rows], zero, open_slot_bits(nodes[rows], step))
@@ -544,9 +616,18 @@ def unplaced_connected(
             return _hub_or_single(nodes, sweep.frontier, hubs)
         k = n - 2 - j
         if k >= 0:
-            by_step[k] = has_hub | (np.take(sweep.facts()[:, 4], state) <= 1)
+            by_step[k] = has_hub_by[j] | (alive & (np.take(sweep.facts()[:, 4], state) <= 1))
     sweep.swept_nodes += len(nodes)
     return by_step.T
+
+
+def _held(nodes: np.ndarray, steps: Sequence[Step]) -> np.ndarray:
+    """``H[j, s]``: node s holds step j's part (one gather over all steps)."""
+    if not steps:
+        return np.zeros((0, len(nodes)), dtype=bool)
+    words = np.array([st.word for st in steps], dtype=np.intp)
+    step_bits_ = np.array([st.bit for st in steps], dtype=np.uint64)
+    return ((nodes[:, words] & step_bits_) != 0).T
 
 
 def _hub_or_single(nodes: np.ndarray, reverse: Frontier, hubs: int) -> np.ndarray:
