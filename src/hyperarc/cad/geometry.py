@@ -140,25 +140,42 @@ class ScenePool:
 
     def __init__(self, meshes: Sequence[object]) -> None:
         self.meshes = meshes
-        self._scenes: dict[int, _FirstHits] = {}
+        # By the mesh's identity (the entry holds the mesh, so the id stays its own): pools
+        # `over` other lists of the same meshes share the scenes.
+        self._scenes: dict[int, tuple[object, _FirstHits]] = {}
 
     def __call__(self, k: int) -> _FirstHits:
-        found = self._scenes.pop(k, None)
+        mesh = self.meshes[k]
+        found = self._scenes.pop(id(mesh), None)
         if found is None:
             if len(self._scenes) >= MAX_SCENES:
                 self._scenes.pop(next(iter(self._scenes)))
-            found = _FirstHits(self.meshes[k])
-        self._scenes[k] = found  # most recently used last
-        return found
+            found = (mesh, _FirstHits(mesh))
+        self._scenes[id(mesh)] = found  # most recently used last
+        return found[1]
+
+    def over(self, meshes: Sequence[object]) -> ScenePool:
+        """A pool of `meshes` sharing this one's scenes: a mesh in both is built once (every
+        direction of the blocking, every step of a replay)."""
+        pool = ScenePool(meshes)
+        pool._scenes = self._scenes
+        return pool
 
 
 class _Envelopes:
     """Nearest and farthest hits of each body along the lines of one direction family."""
 
-    def __init__(self, bodies: Sequence[Body], direction: np.ndarray, length: float) -> None:
+    def __init__(
+        self,
+        bodies: Sequence[Body],
+        direction: np.ndarray,
+        length: float,
+        scenes: ScenePool | None = None,
+    ) -> None:
         self.frame = _basis(direction)
         self.bodies = bodies
-        self.caster = ScenePool([b.mesh for b in bodies])
+        meshes = [b.mesh for b in bodies]
+        self.caster = ScenePool(meshes) if scenes is None else scenes.over(meshes)
         projected = [np.asarray(b.mesh.vertices) @ self.frame.T for b in bodies]
         self.lo = np.array([p.min(axis=0) for p in projected])  # per body: u, v, depth
         self.hi = np.array([p.max(axis=0) for p in projected])
@@ -222,6 +239,7 @@ def blocking(
     resolution: int = DEFAULT_RESOLUTION,
     progress: Callable[[int], None] | None = None,
     sliding: Mapping[int, frozenset[tuple[int, int]]] | None = None,
+    scenes: ScenePool | None = None,
 ) -> tuple[frozenset[tuple[int, int, int]], int]:
     """Global blocking: ``(d, i, j)`` for "body i hits body j translating along d".
 
@@ -230,16 +248,18 @@ def blocking(
     number of coarse lines across the model; `progress(k)` is called after the k-th pair of
     opposite directions is swept. `sliding[d]` lists the pairs (i, j) that overlap at the
     start (interference) and along d are locally free: lines where they already overlap do
-    not block i along d (nor j along the opposite direction).
+    not block i along d (nor j along the opposite direction). `scenes`: the bodies' ray
+    scenes, if the caller has them (built once for every direction either way).
     """
     found: set[tuple[int, int, int]] = set()
     rays = 0
     families = directions.representatives()
     sliding = sliding or {}
+    scenes = scenes or ScenePool([b.mesh for b in bodies])
     for done, d in enumerate(families, 1):
         vector = np.asarray(directions.directions[d].vector, dtype=float)
         back = directions.opposite[d]
-        env = _Envelopes(bodies, vector, length)
+        env = _Envelopes(bodies, vector, length, scenes)
         slides = set(sliding.get(d, frozenset())) | {
             (j, i) for i, j in sliding.get(back, frozenset())
         }
@@ -412,16 +432,21 @@ def sweep_check(
     *,
     resolution: int = DEFAULT_RESOLUTION,
     sliding: Iterable[int] = (),
+    scenes: ScenePool | None = None,
 ) -> SweepCheck:
     """Sweep the moving side (as one rigid body) along `direction` to infinity; which base
     parts does it pass through? Same tolerance rules as `blocking`; `sliding` are the base
     parts (indices) the moving side overlaps and may slide along `direction` from, whose
-    initial overlap does not count."""
+    initial overlap does not count. `scenes`: a pool whose scenes the base parts' are
+    taken from (a replay sweeps the same parts for many steps)."""
     import trimesh
 
-    union = Body("moving", trimesh.util.concatenate([b.mesh for b in moving]))
+    union = Body(
+        "moving",
+        moving[0].mesh if len(moving) == 1 else trimesh.util.concatenate([b.mesh for b in moving]),
+    )
     vector = np.asarray(directions.directions[direction].vector, dtype=float)
-    env = _Envelopes([union, *base], vector, length)
+    env = _Envelopes([union, *base], vector, length, scenes)
     slides = frozenset((0, 1 + k) for k in sliding)
     pairs = _blocked_pairs(env, resolution, [0], range(1, len(base) + 1), slides=slides)
     hit = sorted(j for _, j in pairs)

@@ -605,6 +605,7 @@ def derive_model(
         resolution=options.resolution,
         progress=swept,
         sliding={d: frozenset(pairs) for d, pairs in sliding.items()},
+        scenes=scenes,
     )
     # The file lists one direction of each opposite pair: the reader adds the reverse.
     hits: dict[tuple[int, int], list[int]] = {}

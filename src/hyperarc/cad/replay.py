@@ -19,7 +19,7 @@ from pathlib import Path
 
 from hyperarc.andor import AndOrGraph
 from hyperarc.cad.bodies import Body
-from hyperarc.cad.geometry import SweepCheck, sweep_check
+from hyperarc.cad.geometry import ScenePool, SweepCheck, sweep_check
 from hyperarc.cad.model import CadModel, ImportOptions
 from hyperarc.errors import HyperarcError, InputError, check_type
 from hyperarc.model.assembly import Assembly
@@ -77,6 +77,7 @@ def replay_plan(
     assembly = graph.assembly
     directions = assembly.directions
     slides = _sliding(model, directions)
+    scenes = ScenePool([b.mesh for b in bodies])  # each part's ray scene built once
     steps = []
     for step, arc in enumerate(tree.arcs(), 1):
         hyperarc = graph.hyperarc(arc)
@@ -104,6 +105,7 @@ def replay_plan(
                 sliding=[
                     k for k, b in enumerate(against) if any((m, b, name) in slides for m in swept)
                 ],
+                scenes=scenes,
             )
             if against
             else SweepCheck(name, ())

@@ -256,7 +256,7 @@ def _child_main(argv: Sequence[str]) -> int:
     os.dup2(devnull, 1)  # OpenCASCADE prints to the standard streams: keep them quiet
     os.dup2(devnull, 2)
     data = sys.stdin.buffer.read()
-    import cascadio  # before the limit: the limit bounds what the conversion adds
+    cascadio = kernel()  # before the limit: the limit bounds what the conversion adds
 
     limit = memory_mb * 1024 * 1024
     try:
@@ -280,6 +280,23 @@ def _child_main(argv: Sequence[str]) -> int:
     out.write(_frame(Conversion(glb, tuple(refined))))
     out.flush()
     return 0
+
+
+def kernel() -> Any:
+    """The ``cascadio`` module, without trimesh: cascadio registers an optional glTF hook
+    for trimesh when trimesh can be imported, and importing trimesh (with its scipy and
+    networkx) cost the conversion process about 1 s of CPU of its 1.7 s on the 16-solid
+    bearing. The conversion only makes the GLB (the parent reads it), so the hook is left
+    out the way cascadio itself allows: trimesh is marked as absent before the import."""
+    if "trimesh" not in sys.modules:
+        sys.modules["trimesh"] = None  # type: ignore[assignment]  # import fails: no hook
+        try:
+            import cascadio
+        finally:
+            del sys.modules["trimesh"]
+    else:
+        import cascadio
+    return cascadio
 
 
 def _mesh(cascadio: Any, data: bytes, deflection_mm: float) -> bytes:
