@@ -24,19 +24,12 @@ import copy
 import os
 import signal
 import sys
-import threading
 import warnings
 from collections.abc import Iterator
-from types import FrameType
 from typing import Any
 
-from hyperarc.errors import Interrupted, forget_signal, record_signal, stop_if_signalled
-
-#: The stop signals: SIGINT and SIGTERM, and SIGHUP (a closed terminal or SSH session:
-#: clean up as for SIGTERM) where there is one.
-_STOP_SIGNALS = tuple(
-    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
-)
+from hyperarc.errors import Interrupted, stop_if_signalled
+from hyperarc.stopping import record_stop_signals, signals_as_exceptions
 
 
 def _running_as_the_program() -> bool:
@@ -51,13 +44,7 @@ def _running_as_the_program() -> bool:
 #: While the program loads its commands (a quarter of a second), a stop signal is only
 #: recorded: nothing could catch an exception yet, and the default action would end the
 #: process without its one line. `main` then stops at once (exit 128 + N, one line).
-_LOADING_HANDLERS: dict[int, Any] = {}
-if _running_as_the_program() and threading.current_thread() is threading.main_thread():
-    for _sig in _STOP_SIGNALS:
-        with contextlib.suppress(ValueError, OSError):
-            _LOADING_HANDLERS[_sig] = signal.signal(
-                _sig, lambda signum, frame: record_signal(signum)
-            )
+_LOADING_HANDLERS: dict[int, Any] = record_stop_signals() if _running_as_the_program() else {}
 
 from typer import Abort, Typer  # noqa: E402  (after the loading handlers)
 from typer.main import get_command  # noqa: E402
@@ -85,53 +72,6 @@ _SIGNAL_STATUS_BASE = 128
 _SIGNAL_WORDS: dict[int, str] = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}
 if hasattr(signal, "SIGHUP"):
     _SIGNAL_WORDS[signal.SIGHUP] = "hung up"
-
-
-@contextlib.contextmanager
-def _signals_as_exceptions() -> Iterator[None]:
-    """While the CLI runs, SIGINT, SIGTERM and SIGHUP raise `Interrupted` (then later ones
-    are ignored, so cleanup is not cut short); the previous handlers come back afterwards.
-
-    Each signal is also recorded (`hyperarc.errors.record_signal`): a library may swallow
-    the exception (trimesh's ``except BaseException`` around its optional imports), and the
-    record raises it again at the next stage boundary, before a child process starts, before
-    an output file is moved into place, and when the command returns."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous: dict[int, Any] = {}
-
-    def stop(signum: int, frame: FrameType | None) -> None:
-        record_signal(signum)
-        for sig in previous:
-            signal.signal(sig, signal.SIG_IGN)
-        if not _importing(frame):
-            raise Interrupted(signum)
-        # Inside a module import, only recorded: an import cut short leaves a half-made
-        # module (trimesh swallows the exception; cascadio's half-loaded extension then
-        # crashed the process at exit, SIGSEGV). The next check raises it (stage boundary,
-        # child start, output, end of command).
-
-    for sig in _STOP_SIGNALS:
-        with contextlib.suppress(ValueError, OSError):
-            current = signal.signal(sig, stop)
-            previous[sig] = _LOADING_HANDLERS.get(sig, current)
-    try:
-        stop_if_signalled()  # a signal while the program loaded
-        yield
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, handler)
-        forget_signal()
-
-
-def _importing(frame: FrameType | None) -> bool:
-    """Whether `frame` runs inside a module import (the import system's frames call it)."""
-    while frame is not None:
-        if frame.f_code.co_filename.startswith("<frozen importlib"):
-            return True
-        frame = frame.f_back
-    return False
 
 
 @contextlib.contextmanager
@@ -164,7 +104,7 @@ def main(argv: list[str] | None = None) -> None:
     from hyperarc.fileio.output import remove_pending_outputs
 
     try:
-        with _signals_as_exceptions(), _warnings_as_lines():
+        with signals_as_exceptions(_LOADING_HANDLERS), _warnings_as_lines():
             try:
                 command = plain_arguments(get_command(_app_for(argv)))
                 result = command(args=argv, prog_name="hyperarc", standalone_mode=False)
