@@ -15,7 +15,7 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, print_json, terminal_progress
+from hyperarc.cli.common import JsonOpt, print_report, terminal_progress
 from hyperarc.errors import InputError
 
 # Arguments and options shared by the part commands (feeder, configmap, simulate).
@@ -90,10 +90,7 @@ def feeder_command(
             draw=draw,
             progress=bar,
         )
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text())
+    print_report(report, as_json)
 
 
 @app.command("configmap")
@@ -140,10 +137,7 @@ def configmap_command(
         belt_angle=belt_angle,
         out=out,
     )
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text())
+    print_report(report, as_json)
 
 
 __all__ = [

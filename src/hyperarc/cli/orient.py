@@ -14,7 +14,7 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, print_json, terminal_progress
+from hyperarc.cli.common import JsonOpt, print_report, terminal_progress
 from hyperarc.errors import InputError
 
 
@@ -46,10 +46,7 @@ def orient_command(
         if isinstance(exc, InputError):
             raise
         raise InputError(str(part_file), None, str(exc)) from exc
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text())
+    print_report(report, as_json)
 
 
 __all__ = ["OrientBy", "orient_command"]

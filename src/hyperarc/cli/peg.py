@@ -13,7 +13,7 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, print_json, terminal_progress
+from hyperarc.cli.common import JsonOpt, print_report, terminal_progress
 
 
 @app.command("peg")
@@ -52,10 +52,7 @@ def peg_command(
             direction=direction, height=height, span=span, plan=plan, draw=draw,
             progress=progress,
         )  # fmt: skip
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text())
+    print_report(report, as_json)
 
 
 __all__ = ["peg_command"]

@@ -15,7 +15,7 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.common import JsonOpt, print_json, terminal_stages
+from hyperarc.cli.common import JsonOpt, print_report, terminal_stages
 from hyperarc.cli.feeder import AnglesOpt, FenceLengthOpt, IdealOpt, PartFileArg, ToleranceOpt
 from hyperarc.cli.parallel import (
     DashboardOpt,
@@ -90,10 +90,7 @@ def simulate_command(
             client=client,
             stages=stages,
         )
-    if as_json:
-        print_json(report.as_dict())
-    else:
-        typer.echo(report.text())
+    print_report(report, as_json)
     if not report.all_inside:
         raise typer.Exit(1)
 
