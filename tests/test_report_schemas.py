@@ -43,6 +43,14 @@ RUNS: list[tuple[str, list[str], int]] = [
 ]
 
 
+#: `report` runs (arguments before ``--out``, kind of page): they write a page (tmp_path).
+REPORT_RUNS: list[tuple[list[str], str]] = [
+    ([SATELLITE, "--replace", "M", "--plans", "2"], "product"),
+    ([AS1, "--plans", "1"], "product"),  # no graph view, part groups
+    ([RECTANGLE, "--samples", "20"], "part"),
+]
+
+
 def _schema(name: str, capsys: pytest.CaptureFixture[str]) -> dict:
     code, out, err = run(["schema", "--output", name], capsys)
     assert code == 0, err
@@ -63,13 +71,15 @@ def test_json_output_validates_against_its_schema(
 #: The assembly-side commands' outputs (the manipulation side's are checked in their folders).
 ASSEMBLY_OUTPUTS = {
     "graph", "plans", "explain", "best", "replan", "repair", "schedule", "import", "verify",
+    "report",
 }  # fmt: skip
 
 
 def test_every_assembly_command_schema_is_registered_and_checked_on_a_run() -> None:
     from tests.cad.test_cad_schemas import CHECKED as CAD_CHECKED  # import, verify
 
-    checked = {name for name, _, _ in RUNS} | CAD_CHECKED
+    reports = {"report"} if REPORT_RUNS else set()  # they write a page: a test of their own
+    checked = {name for name, _, _ in RUNS} | CAD_CHECKED | reports
     assert set(SCHEMAS) >= ASSEMBLY_OUTPUTS and checked >= ASSEMBLY_OUTPUTS
 
 
@@ -84,3 +94,19 @@ def test_a_schema_refuses_a_document_with_a_key_it_does_not_name(
         jsonschema.validate({**document, "joints": 1}, schema)
     with pytest.raises(jsonschema.ValidationError):
         jsonschema.validate({k: v for k, v in document.items() if k != "nodes"}, schema)
+
+
+@pytest.mark.parametrize(("argv", "kind"), REPORT_RUNS, ids=["satellite", "as1", "rectangle"])
+def test_report_json_validates_against_its_schema(
+    argv: list[str], kind: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    schema = _schema("report", capsys)
+    jsonschema.Draft202012Validator.check_schema(schema)
+    page = tmp_path / "r.html"
+    code, out, err = run(["report", *argv, "--out", str(page), "--json"], capsys)
+    assert code == 0, err
+    document = json.loads(out)
+    jsonschema.validate(document, schema)
+    assert document["kind"] == kind and page.is_file()
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({**document, "kind": "other"}, schema)

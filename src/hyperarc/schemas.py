@@ -23,6 +23,7 @@ SCHEMAS: dict[str, str] = {
     "plans": "hyperarc.plans.graph_reports:PLANS_SCHEMA",
     "explain": "hyperarc.plans.graph_reports:EXPLAIN_SCHEMA",
     "repair": "hyperarc.repair.plan:REPAIR_SCHEMA",
+    "report": "hyperarc.report.build:REPORT_SCHEMA",
     "schedule": "hyperarc.schedule.analysis:SCHEDULE_SCHEMA",
     "import": "hyperarc.cad.commands:IMPORT_SCHEMA",
     "verify": "hyperarc.cad.commands:VERIFY_SCHEMA",

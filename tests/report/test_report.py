@@ -130,7 +130,7 @@ def test_cli_writes_the_report(tmp_path, capsys):
     [
         (["--out", "r.txt"], "expected an .html file name"),
         (["--out", "r.html", "--replace", "Q"], "--replace: 'Q' is not a part"),
-        (["--out", "r.html", "--plans", "-1"], "--plans: expected a number >= 0"),
+        (["--out", "r.html", "--plans", "-1"], "--plans: expected a value from 0 to 100, got -1"),
         (["--out", "nowhere/r.html"], "does not exist"),
     ],
 )

@@ -23,6 +23,7 @@ from hyperarc.plans.costs import PlanCost
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.labels import PartLabels, SubassemblyNames, part_labels, subassembly_names
 from hyperarc.plans.trees import SolutionTree, format_tree
+from hyperarc.progress import StageProgress, stage
 from hyperarc.repair.replace import REASSEMBLY
 from hyperarc.repair.steps import attachment_label, operation_order
 from hyperarc.report.layout import GraphLayout, graphviz_layout, layout_graph
@@ -238,6 +239,59 @@ class AssemblyReport:
     viewer_warning: str = ""
     # The part groups (`groups:`, `--group`, trapped parts): name -> its members, joined.
     groups: dict[str, str] = field(default_factory=dict)
+    # What building the report warned of, one line each (`build_report`: the CAD import's
+    # open bodies, say), the missing 3D view last.
+    warnings: tuple[str, ...] = ()
+
+    def html(self) -> str:
+        """The self-contained HTML page (`hyperarc.report.render_assembly_report`)."""
+        from hyperarc.report.html import render_assembly_report
+
+        return render_assembly_report(self)
+
+    def summary(self) -> str:
+        """One line of what the page holds: ``12 nodes, 15 hyperarcs, 2 plans, repair plan``."""
+        return (
+            f"{self.counts['nodes']} nodes, {self.counts['hyperarcs']} hyperarcs, "
+            f"{len(self.plans)} plans" + (", repair plan" if self.repair else "")
+        )
+
+    def as_dict(self) -> dict[str, Any]:
+        """The page's summary as a JSON document (`REPORT_SCHEMA`, kind ``product``): the
+        counts, the plans listed (full names), the repair, what was drawn and the warnings."""
+        repair = self.repair
+        return {
+            "kind": "product",
+            "title": self.title,
+            "source": self.source,
+            "counts": dict(self.counts),
+            "graph_view": self.layout is not None,
+            "plans": [
+                {
+                    "rank": p.index,
+                    "cost": p.cost,
+                    "plan": p.full_tree,
+                    "operations": p.operations,
+                    "steps": list(p.steps),
+                }
+                for p in self.plans
+            ],
+            "replace": list(self.repair_request),
+            "repair": None
+            if repair is None
+            else {
+                "replace": list(repair.replace),
+                "cost": repair.cost,
+                "disassembly": repair.disassembly,
+                "reassembly": repair.reassembly,
+                "steps": [{"phase": phase, "text": text} for phase, text in repair.steps],
+                "note": repair.note,
+            },
+            "pictures": [p.caption for p in self.pictures],
+            "viewer": self.viewer is not None,
+            "groups": dict(self.groups),
+            "warnings": list(self.warnings),
+        }
 
 
 def _node_records(graph: AndOrGraph, labels: PartLabels) -> tuple[dict[str, object], ...]:
@@ -621,6 +675,7 @@ def assembly_report(
     full_names: bool = False,
     mesh_source: str | Path | None = None,
     mesh_options: Mapping[str, Any] | None = None,
+    progress: StageProgress | None = None,
 ) -> AssemblyReport:
     """Build the report of `graph`'s product: counts, graph view (when small enough to
     read), the `plans` cheapest plans under `cost` (a `hyperarc.plans.costs` name or cost)
@@ -652,6 +707,9 @@ def assembly_report(
     mesh_options : mapping, optional
         The options it was imported with (the native file's ``import_options``:
         `hyperarc.cad.model.ImportOptions` fields; the defaults for the rest).
+    progress : callable, optional
+        ``progress(stage)`` as each stage starts (counting, layout, plans, repair, CAD
+        views): `hyperarc.progress.StageProgress`.
 
     Returns
     -------
@@ -678,11 +736,19 @@ def assembly_report(
     a = graph.assembly
     labels = part_labels(a.parts)
     contacts, attachments = _model_rows(a)
+    names = subassembly_names(a, full_names=full_names)
+    repair = None
+    if replace is not None:  # first: a part name that is none is refused before the work
+        stage(progress, "planning the repair")
+        repair = repair_view(graph, replace, names)
+    stage(progress, "counting plans")
     counts = _counts(graph)
     small = graph.n_nodes <= MAX_VIEW_NODES and graph.n_hyperarcs <= MAX_VIEW_ARCS
+    if small:
+        stage(progress, "laying out the graph")
     layout = _view_layout(graph, labels) if small else None
     view_note = "" if small else _too_large_note(graph)
-    names = subassembly_names(a, full_names=full_names)
+    stage(progress, f"choosing the {plans} cheapest plans")
     views = tuple(cheapest_plan_views(graph, cost, plans, names))
     total = counts["solution_trees"]
     cost_name = cost if isinstance(cost, str) else cost.name
@@ -691,13 +757,14 @@ def assembly_report(
         "cheapest first (ties in graph order)"
     )
     pictures = tuple(pictures)
-    repair = repair_view(graph, replace, names) if replace is not None else None
     viewer = None
     if cad_source is not None and views:
+        stage(progress, "replaying the CAD model")
         drawn, viewer = cad_views(cad_source, graph, views[0].full_tree, repair, names)
         pictures += drawn
     warning = ""
     if mesh_source is not None and cad_source is None and views:
+        stage(progress, "drawing the 3D view")
         drawn, viewer, warning = source_views(
             mesh_source, graph, views[0].full_tree, repair, names, mesh_options
         )
@@ -724,6 +791,7 @@ def assembly_report(
         viewer=viewer,
         viewer_warning=warning,
         groups={g.name: ", ".join(g.members) for g in a.groups},
+        warnings=(warning,) if warning else (),
     )
 
 

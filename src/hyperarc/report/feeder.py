@@ -15,6 +15,7 @@ import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -22,6 +23,7 @@ from hyperarc.errors import check_type
 from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess, feeder_outcomes
 from hyperarc.manipulation.geometry import Part
+from hyperarc.progress import StageProgress, stage
 from hyperarc.report.assembly import Picture
 from hyperarc.report.html import picture_from_bytes
 from hyperarc.sensorless.feeder import FeederDesignReport
@@ -67,6 +69,53 @@ class FeederReport:
     seconds: float
     outcomes: Outcomes
     pictures: tuple[Picture, ...]
+    # What building the report warned of, one line each (`build_report`).
+    warnings: tuple[str, ...] = ()
+
+    def html(self) -> str:
+        """The self-contained HTML page (`hyperarc.report.render_feeder_report`)."""
+        from hyperarc.report.html import render_feeder_report
+
+        return render_feeder_report(self)
+
+    def summary(self) -> str:
+        """One line of what the page holds: none beyond its name (`hyperarc report` prints
+        ``wrote FILE``)."""
+        return ""
+
+    def as_dict(self) -> dict[str, Any]:
+        """The page's summary as a JSON document (`REPORT_SCHEMA`, kind ``part``): the part,
+        the fences, the final band, the simulated outcome, what was drawn and the warnings."""
+        return {
+            "kind": "part",
+            "title": self.title,
+            "source": self.source,
+            "vertices": self.vertices,
+            "hull": self.hull,
+            "radius": self.radius,
+            "symmetry": self.symmetry,
+            "fences": [
+                {
+                    "number": f.number,
+                    "side": f.side,
+                    "push_angle_deg": f.push_angle_deg,
+                    "length": f.length,
+                }
+                for f in self.fences
+            ],
+            "final_deg": list(self.final_deg),
+            "tolerance_deg": self.tolerance_deg,
+            "excluded_fraction": self.excluded_fraction,
+            "search_nodes": self.search_nodes,
+            "seconds": round(self.seconds, 3),
+            "outcomes": {
+                "samples": self.outcomes.samples,
+                "inside": self.outcomes.inside,
+                "seed": self.outcomes.seed,
+            },
+            "pictures": [p.caption for p in self.pictures],
+            "warnings": list(self.warnings),
+        }
 
 
 def _png(draw: Callable[[Path], object]) -> bytes:
@@ -154,7 +203,12 @@ def _pictures(feeder: FeederDesignReport, final: np.ndarray) -> list[Picture]:
 
 
 def feeder_report(
-    feeder: FeederDesignReport, *, source: str = "", samples: int = 1000, seed: int = 0
+    feeder: FeederDesignReport,
+    *,
+    source: str = "",
+    samples: int = 1000,
+    seed: int = 0,
+    progress: StageProgress | None = None,
 ) -> FeederReport:
     """The page of a designed feeder: `samples` parts simulated through it from random
     orientations (`feeder_outcomes`, seeded) and the pictures the page inlines.
@@ -170,6 +224,9 @@ def feeder_report(
         Parts simulated through the feeder.
     seed : int, optional
         Seed of the simulated parts.
+    progress : callable, optional
+        ``progress(stage)`` as each stage starts (simulating, drawing):
+        `hyperarc.progress.StageProgress`.
 
     Returns
     -------
@@ -193,11 +250,13 @@ def feeder_report(
     check_type(feeder, FeederDesignReport, "feeder")
     design = feeder.design
     part = design.part
+    stage(progress, "simulating parts through the fences")
     _, final = feeder_outcomes(design, samples, seed)
     lo, hi = design.final_orientation
     excess = arc_excess(final, np.array(lo), np.array(hi), part.period)
     inside = int((excess <= OUTCOME_TOLERANCE).sum())
 
+    stage(progress, "drawing the pictures")
     pictures = _pictures(feeder, final)
     return FeederReport(
         title=part.name,
