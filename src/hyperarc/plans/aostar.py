@@ -57,7 +57,12 @@ from hyperarc.model.masks import (
     unique_masks,
 )
 from hyperarc.plans.best import DEAD, OPEN, TIP, Goal, Plan, PlanNode
-from hyperarc.plans.costs import ConnectedBound, PlanCost, direction_changes_needed
+from hyperarc.plans.costs import (
+    ConnectedBound,
+    PlanCost,
+    SideWeights,
+    direction_changes_needed,
+)
 
 #: Nodes expanded per round at least (GROWTH times as many as are expanded already once the
 #: bounds prove loose, so the rounds grow geometrically), when partial plans within `SLACK` of
@@ -187,9 +192,14 @@ class _Search:
         self.flat = self.dense is None and n_words(assembly.n_parts) == 1
         self.index: dict[int, int] = {}
         self.masks: list[int] = []
+        self._mask_chunks: list[np.ndarray] = []  # the same masks as arrays, joined on read
+        self.unweighed = False  # rows whose weights wait for `weigh_deferred` (NaN)
         self.sizes = np.zeros(0, dtype=np.int64)
         self.status = np.zeros(0, dtype=np.int8)
         self.is_expanded = np.zeros(0, dtype=bool)
+        # A cost whose split weight is a value per side: that value per node, computed once.
+        self.sided = isinstance(cost, SideWeights)
+        self.side = np.zeros(0)
         # Whether a node's estimate is its bound; False for nodes found while every node is
         # being expanded (`expand_all`): their estimate is 0 (admissible: weights are never
         # negative) until `bound_deferred` computes the bound, should the search go on.
@@ -261,43 +271,64 @@ class _Search:
         = bound, or 0 with `defer`) for new ones."""
         if not len(masks):
             return np.zeros(0, dtype=np.int64)
+        if self.dense is not None:  # a table look-up per row; only the new masks sorted
+            where = masks.astype(np.int64)
+            known = self.dense[where]
+            new = known < 0
+            if new.any():
+                self._create(np.unique(masks[new]), None, defer)
+                known[new] = self.dense[where[new]]
+            return known
         unique, inverse = unique_masks(masks)
         known, keys = self._lookup(unique)
         fresh = np.flatnonzero(known < 0)
         if len(fresh):
-            arr = unique[fresh]
-            status = self.goal.status(arr)
-            bound = np.zeros((len(fresh), self.states)) if defer else self.bounds(arr)
-            bound[status == TIP] = 0.0
-            bound[status == DEAD] = math.inf
-            first = len(self.masks)
-            ids = np.arange(first, first + len(fresh))
-            if self.dense is not None:
-                self.dense[arr.astype(np.int64)] = ids
-                self.masks.extend(arr.tolist())
-            elif self.flat:  # `unique` is sorted: merge its new keys in
-                at = np.searchsorted(self.sorted_keys, arr)
-                self.sorted_keys = np.insert(self.sorted_keys, at, arr)
-                self.sorted_ids = np.insert(self.sorted_ids, at, ids)
-                self.masks.extend(arr.tolist())
-            else:
-                assert keys is not None
-                for k, pos in enumerate(fresh.tolist()):
-                    self.index[keys[pos]] = first + k
-                    self.masks.append(keys[pos])
-            known[fresh] = ids
-            self.sizes = np.concatenate([self.sizes, popcounts(arr)])
-            self.status = np.concatenate([self.status, status])
-            self.is_expanded = np.concatenate([self.is_expanded, np.zeros(len(fresh), bool)])
-            self.bounded = np.concatenate([self.bounded, np.full(len(fresh), not defer)])
-            settled = (status != OPEN)[:, None]
-            self.estimate = np.concatenate([self.estimate, bound])
-            self.f = np.concatenate([self.f, bound])
-            self.solved = np.concatenate([self.solved, np.repeat(settled, self.states, axis=1)])
-            none = np.full((len(fresh), self.states), -1, dtype=np.int64)
-            self.choice = np.concatenate([self.choice, none])
-            self.choice_dir = np.concatenate([self.choice_dir, none])
+            picked = None if keys is None else [keys[k] for k in fresh.tolist()]
+            known[fresh] = self._create(unique[fresh], picked, defer)
         return known[np.asarray(inverse).reshape(-1)]
+
+    def _create(self, arr: np.ndarray, keys: list[int] | None, defer: bool) -> np.ndarray:
+        """Records of the new distinct masks `arr` (sorted; `keys` their Python integers
+        beyond one word), and their ids."""
+        status = self.goal.status(arr)
+        bound = np.zeros((len(arr), self.states)) if defer else self.bounds(arr)
+        bound[status == TIP] = 0.0
+        bound[status == DEAD] = math.inf
+        first = len(self.masks)
+        ids = np.arange(first, first + len(arr))
+        self._mask_chunks.append(arr)
+        if self.dense is not None:
+            self.dense[arr.astype(np.int64)] = ids
+            self.masks.extend(arr.tolist())
+        elif self.flat:  # `arr` is sorted: merge its keys in
+            at = np.searchsorted(self.sorted_keys, arr)
+            self.sorted_keys = np.insert(self.sorted_keys, at, arr)
+            self.sorted_ids = np.insert(self.sorted_ids, at, ids)
+            self.masks.extend(arr.tolist())
+        else:
+            assert keys is not None
+            self.index.update(zip(keys, ids.tolist(), strict=True))
+            self.masks.extend(keys)
+        self.sizes = np.concatenate([self.sizes, popcounts(arr)])
+        if self.sided:
+            assert isinstance(self.cost, SideWeights)
+            side = (
+                np.full(len(arr), math.nan)
+                if defer
+                else np.asarray(self.cost.side_weights(self.assembly, arr), dtype=np.float64)
+            )
+            self.side = np.concatenate([self.side, side])
+        self.status = np.concatenate([self.status, status])
+        self.is_expanded = np.concatenate([self.is_expanded, np.zeros(len(arr), bool)])
+        self.bounded = np.concatenate([self.bounded, np.full(len(arr), not defer)])
+        settled = (status != OPEN)[:, None]
+        self.estimate = np.concatenate([self.estimate, bound])
+        self.f = np.concatenate([self.f, bound])
+        self.solved = np.concatenate([self.solved, np.repeat(settled, self.states, axis=1)])
+        none = np.full((len(arr), self.states), -1, dtype=np.int64)
+        self.choice = np.concatenate([self.choice, none])
+        self.choice_dir = np.concatenate([self.choice_dir, none])
+        return ids
 
     def bounds(self, arr: np.ndarray) -> np.ndarray:
         sides = self.connected_sides
@@ -338,38 +369,86 @@ class _Search:
         id_array = np.asarray(ids, dtype=np.int64)
         self.is_expanded[id_array] = True
         self.hyperarcs += len(splits)
-        weights = np.asarray(
-            self.cost.split_weights(
-                self.assembly,
-                SplitBatch(splits.parent, splits.base, splits.moving, splits.directions),
-            ),
-            dtype=np.float64,
-        )
-        if len(weights) and (not np.all(np.isfinite(weights)) or weights.min() < 0):
-            raise ValueError(
-                f"cost '{self.cost.name}' gave a weight that is negative or not finite"
-            )
         base = self.add_nodes(splits.base, defer=defer)
         moving = self.add_nodes(splits.moving, defer=defer)
+        if defer:  # weighed all at once before the revision (`weigh_deferred`)
+            weights = np.full(len(splits), math.nan)
+            self.unweighed = True
+        elif self.sided:
+            weights = self._checked(self.side[base] + self.side[moving])
+        else:
+            batch = SplitBatch(splits.parent, splits.base, splits.moving, splits.directions)
+            weights = self._checked(self.cost.split_weights(self.assembly, batch))
         owner = id_array[np.asarray(splits.owner, dtype=np.int64)]
         sizes = self.sizes
         balance = np.minimum(sizes[base], sizes[moving])
         dirs = np.asarray(splits.directions, dtype=np.uint64)
         first = self.n_rows
-        self._pending.append((owner, base, moving, dirs, weights, balance))
+        # Ids as int32, balance as int16: the rows of a large graph are millions.
+        self._pending.append(
+            (
+                owner.astype(np.int32),
+                base.astype(np.int32),
+                moving.astype(np.int32),
+                dirs,
+                weights,
+                balance.astype(np.int16),
+            )
+        )
         self.n_rows += len(owner)
         # The expanded nodes are settled afresh at the next revision, by their splits; one
         # without splits is a dead end at inf now, a change its parents' levels must see.
         self.fresh_levels.update(sizes[id_array].tolist())
-        split_none = np.setdiff1d(id_array, owner)
+        counts = np.bincount(np.asarray(splits.owner, dtype=np.int64), minlength=len(ids))
+        split_none = id_array[counts == 0]
         if len(split_none):
             self.f[split_none] = math.inf
             self.solved[split_none] = False
             self.dead_levels.update(sizes[split_none].tolist())
-        rows = np.arange(first, first + len(owner))
+        # The rows by size of owner: a stable sort keeps each owner's rows together.
         owner_sizes = sizes[owner]
-        for size in np.unique(owner_sizes).tolist():
-            self._levels.setdefault(size, []).append(rows[owner_sizes == size])
+        order = np.argsort(owner_sizes, kind="stable")
+        ranked = owner_sizes[order]
+        if len(ranked):
+            cuts = np.flatnonzero(np.r_[True, ranked[1:] != ranked[:-1]]).tolist()
+            for lo, hi in zip(cuts, [*cuts[1:], len(ranked)], strict=True):
+                self._levels.setdefault(int(ranked[lo]), []).append(first + order[lo:hi])
+
+    def _checked(self, weights: np.ndarray) -> np.ndarray:
+        weights = np.asarray(weights, dtype=np.float64)
+        if len(weights) and (not np.all(np.isfinite(weights)) or weights.min() < 0):
+            raise ValueError(
+                f"cost '{self.cost.name}' gave a weight that is negative or not finite"
+            )
+        return weights
+
+    @property
+    def mask_rows(self) -> np.ndarray:
+        """Every node's mask (public shape), by id."""
+        if len(self._mask_chunks) > 1:
+            self._mask_chunks[:] = [np.concatenate(self._mask_chunks)]
+        return self._mask_chunks[0]
+
+    def weigh_deferred(self) -> None:
+        """The weights of the splits found by `expand_all` (still NaN, in chunks not yet
+        joined): a `SideWeights` cost's value of every node found, in one call, then per
+        chunk the sum over its sides; any other cost per chunk."""
+        if not self.unweighed:
+            return
+        self.unweighed = False
+        masks = self.mask_rows
+        if self.sided:
+            assert isinstance(self.cost, SideWeights)
+            fresh = np.flatnonzero(np.isnan(self.side))
+            self.side[fresh] = self.cost.side_weights(self.assembly, masks[fresh])
+        for owner, base, moving, dirs, w, _ in self._pending:
+            if not len(w) or not np.isnan(w[0]):
+                continue
+            if self.sided:
+                w[:] = self._checked(self.side[base] + self.side[moving])
+            else:
+                batch = SplitBatch(masks[owner], masks[base], masks[moving], dirs)
+                w[:] = self._checked(self.cost.split_weights(self.assembly, batch))
 
     # ----------------------------------------------------------------- revision
     def revise(self) -> None:
@@ -377,25 +456,31 @@ class _Search:
         level by level from the smallest: a level is settled again when it holds nodes
         expanded since the last revision or a level below changed (its nodes' estimates or
         solved flags); the others keep theirs."""
+        self.weigh_deferred()
         changed_below = False
         for size in sorted(set(self._levels) | self.dead_levels):
             rows = self.level_rows(size)
             if rows is None or not (changed_below or size in self.fresh_levels):
                 changed_below |= size in self.dead_levels
                 continue
-            owners = np.unique(self.split_rows[0][rows])
-            before_f = self.f[owners].copy()
-            before_solved = self.solved[owners].copy()
+            owner_rows = self.split_rows[0][rows]
+            owners = owner_rows[_segments(owner_rows)]  # each owner's rows are contiguous
+            watch = not changed_below and size not in self.dead_levels
+            if watch:
+                before_f = self.f[owners]  # fancy indexing: copies
+                before_solved = self.solved[owners]
             self.f[owners] = math.inf
             self.solved[owners] = False
             self.choice[owners] = -1
             self.choice_dir[owners] = -1
             self._revise_level(self.f, self.solved, self.choice, self.choice_dir, rows)
-            if not changed_below:
-                changed_below = size in self.dead_levels or not (
+            if watch:
+                changed_below = not (
                     np.array_equal(before_f, self.f[owners])
                     and np.array_equal(before_solved, self.solved[owners])
                 )
+            else:
+                changed_below = True
         self.fresh_levels.clear()
         self.dead_levels.clear()
         # Expanded dead ends (no split): settled at inf.
@@ -415,7 +500,12 @@ class _Search:
         nodes = owner[starts]
         if not self.tracks:
             vals = w + f[base, 0] + f[moving, 0]
-            mins, first = _pick(vals, balance, starts)
+            if self.balanced:
+                mins, first = _pick(vals, balance, starts)
+            else:
+                mins = np.minimum.reduceat(vals, starts)
+                hit = np.flatnonzero(vals == np.repeat(mins, np.diff(np.append(starts, len(vals)))))
+                first = hit[np.searchsorted(hit, starts)]
             f[nodes, 0] = mins
             choice[nodes, 0] = rows[first]
             low = dirs[first] & (~dirs[first] + np.uint64(1))

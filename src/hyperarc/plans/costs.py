@@ -108,6 +108,17 @@ class ConnectedBound(Protocol):
         ...
 
 
+@runtime_checkable
+class SideWeights(Protocol):
+    """A cost whose split weight is a value of its base side plus the same value of its
+    moving side (`Freedom`: the two subassemblies' degrees of freedom). AO* then computes the
+    value once per node it finds instead of twice per split."""
+
+    def side_weights(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        """Per node, its share of the weight of every split it is a side of."""
+        ...
+
+
 def graph_batch(graph: AndOrGraph) -> SplitBatch:
     """All hyperarcs of `graph` as one `SplitBatch` of masks."""
     m = graph.node_masks
@@ -724,6 +735,9 @@ class Freedom(_Base):
         per_node = subassembly_freedom(graph.assembly, graph.node_masks)
         return per_node[graph.arc_base] + per_node[graph.arc_moving]
 
+    def side_weights(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
+        return subassembly_freedom(assembly, nodes)
+
     def lower_bound(self, assembly: Assembly, nodes: np.ndarray) -> np.ndarray:
         total, largest = _entropy_terms(assembly, nodes)
         first = np.where(popcounts(nodes) >= 3, np.maximum(total - largest, 0.0), 0.0)
@@ -1241,6 +1255,7 @@ __all__ = [
     "Operations",
     "PlanCost",
     "PositionalEntropy",
+    "SideWeights",
     "TaskWeights",
     "attachments_cut",
     "attachments_inside",
