@@ -95,18 +95,21 @@ def test_ao_star_reports_each_round_and_select_plans_passes_it_on() -> None:
     from hyperarc.plans.costs import Complexity
     from hyperarc.plans.select import plan_best
     from hyperarc.readwrite import read_product
+    from hyperarc.synthetic import row_on_base
 
-    satellite = read_product(ROOT / "examples" / "satellite.yaml")
+    # 12 parts: more than DP_PARTS, so AO* searches (and, its bounds loose under complexity,
+    # solves the complete graph in waves, each one a round).
+    row = row_on_base(12)
     calls: list[tuple[int, int, int]] = []
-    result = ao_star(satellite, Complexity(), progress=lambda *c: calls.append(c))
+    result = ao_star(row, Complexity(), progress=lambda *c: calls.append(c))
     assert len(calls) == result.rounds >= 2
     assert calls[-1] == (result.expanded, result.generated, result.hyperarcs)
     assert [c[0] for c in calls] == sorted({c[0] for c in calls})  # more expanded each round
     heard: list[tuple[int, int, int]] = []
-    chosen = plan_best(
-        satellite, "complexity", search="aostar", progress=lambda *c: heard.append(c)
-    )
+    chosen = plan_best(row, "complexity", search="aostar", progress=lambda *c: heard.append(c))
     assert heard == calls and chosen.plans[0].cost == result.plan.cost
+    # The satellite (5 parts) is solved over its complete graph: generate's progress.
+    satellite = read_product(ROOT / "examples" / "satellite.yaml")
     replanned: list[tuple[int, int, int]] = []
     plan_best(
         satellite,
@@ -115,7 +118,7 @@ def test_ao_star_reports_each_round_and_select_plans_passes_it_on() -> None:
         state="PM",
         progress=lambda *c: replanned.append(c),
     )
-    assert replanned and replanned[-1][0] <= result.expanded
+    assert replanned and replanned[-1][0] <= 11  # the satellite's graph has 11 nodes
 
 
 @pytest.mark.slow

@@ -102,7 +102,7 @@ def test_k_best_are_the_k_smallest_in_order_and_distinct(case, k: int) -> None:
 def test_ao_star_equals_dp_with_fewer_or_equal_expansions(case) -> None:
     graph, cost, _ = case
     plan = best_plan(graph, cost)
-    result = ao_star(graph.assembly, cost)
+    result = ao_star(graph.assembly, cost, dp_limit=0)  # the best-first search itself
     if plan is None:
         assert result.plan is None
         return
@@ -187,7 +187,7 @@ def test_ao_star_on_the_row_on_base_expands_one_plan(n: int) -> None:
     graph = generate(assembly)
     assert graph.n_nodes > 2 ** (n - 1)  # every base-holding subset is a node
     cost = COSTS["operations"]()
-    result = ao_star(assembly, cost)
+    result = ao_star(assembly, cost, dp_limit=0)  # best-first even for 8 parts (DP_PARTS)
     plan = best_plan(graph, cost)
     assert plan is not None and result.plan is not None
     assert result.plan.cost == plan.cost == n - 1
@@ -291,27 +291,35 @@ def test_ao_star_goes_down_a_stack_without_expanding_its_graph() -> None:
 @SLOW
 @given(costed_graphs())
 def test_ao_star_gives_the_dp_optimum_best_first_and_when_it_solves_the_whole_graph(case) -> None:
-    """Both ways AO* can end: best-first only (`dp_limit=0`) and with the switch to the
-    dynamic programme once the bounds prove loose (every example whose product estimate
-    rises takes it: the random products are far below `DP_LIMIT`) give DP's optimum."""
-    from hyperarc.plans.aostar import DP_LIMIT
+    """Every way AO* can end gives DP's optimum: best-first only (`dp_limit=0`); the
+    switch to the dynamic programme inside the search once the bounds prove loose (taken by
+    every example whose product estimate rises: the random products are far below
+    `DP_LIMIT`; `DP_PARTS` set to 0 so these small products search at all); and the small
+    products' complete graph at once (the default for at most `DP_PARTS` parts)."""
+    from unittest import mock
+
+    from hyperarc.plans import aostar
 
     graph, cost, _ = case
     plan = best_plan(graph, cost)
     best_first = ao_star(graph.assembly, cost, dp_limit=0)
-    either = ao_star(graph.assembly, cost)
-    assert best_first.solved_by == "aostar"
-    assert either.solved_by in ("aostar", "dp")
-    assert graph.n_nodes < DP_LIMIT
+    with mock.patch.object(aostar, "DP_PARTS", 0):
+        switched = ao_star(graph.assembly, cost)
+    small = ao_star(graph.assembly, cost)
+    assert best_first.solved_by == "aostar" and switched.solved_by in ("aostar", "dp")
+    assert graph.assembly.n_parts <= aostar.DP_PARTS and small.solved_by == "dp"
+    assert graph.n_nodes < aostar.DP_LIMIT
     if plan is None:
-        assert best_first.plan is None and either.plan is None
+        assert best_first.plan is None and switched.plan is None and small.plan is None
         return
-    for result in (best_first, either):
+    for result in (best_first, switched, small):
         assert result.plan is not None
         assert result.plan.cost == pytest.approx(plan.cost)
         assert result.plan.root.cost == pytest.approx(plan.cost)
-    if either.solved_by == "dp":  # the complete graph: every node with two parts or more
-        assert either.expanded == int((graph.node_sizes >= 2).sum())
+    complete = int((graph.node_sizes >= 2).sum())  # the complete graph's splittable nodes
+    assert small.expanded == complete
+    if switched.solved_by == "dp":
+        assert switched.expanded == complete
 
 
 def test_ao_star_solves_the_pump_by_dp_once_its_bounds_prove_loose() -> None:

@@ -41,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hyperarc.andor import Expander
+from hyperarc.andor import Expander, generate
 from hyperarc.andor.generate import CHUNK_NODES, DENSE_INDEX_PARTS, ProgressCallback
 from hyperarc.errors import LimitExceeded
 from hyperarc.feasibility.checkers import SplitBatch
@@ -56,7 +56,7 @@ from hyperarc.model.masks import (
     same_masks,
     unique_masks,
 )
-from hyperarc.plans.best import DEAD, OPEN, TIP, Goal, Plan, PlanNode
+from hyperarc.plans.best import DEAD, OPEN, TIP, Goal, Plan, PlanNode, best_plan
 from hyperarc.plans.costs import (
     ConnectedBound,
     PlanCost,
@@ -75,6 +75,9 @@ GROWTH = 2
 #: complete graph fits, the dynamic programme over it gives the plan (`AOStarResult.solved_by`
 #: "dp"), otherwise the best-first search goes on from the larger explicit graph.
 DP_LIMIT = 65_536
+#: Products of at most this many parts (at most 255 subassemblies) are solved by the dynamic
+#: programme over their complete graph at once (`AOStarResult.solved_by` "dp").
+DP_PARTS = 8
 
 
 @dataclass(frozen=True)
@@ -702,7 +705,10 @@ def ao_star(
     (`AOStarResult.solved_by` "dp"), a larger one leaves the search to go on best-first.
     0: never.
     """
-    search = _Search(assembly, cost, goal or Goal(), expander or Expander(assembly))
+    goal = goal or Goal()
+    if dp_limit > 0 and assembly.n_parts <= DP_PARTS:
+        return _small_by_dp(assembly, cost, goal, expander, max_expanded, progress)
+    search = _Search(assembly, cost, goal, expander or Expander(assembly))
     search.add_nodes(as_masks([assembly.product], assembly.n_parts))
     if search.status[0] != OPEN:  # the product is a tip (one part, or on hand) or dead
         total = 0.0 if search.status[0] == TIP else math.inf
@@ -768,6 +774,32 @@ def ao_star(
     )
 
 
+def _small_by_dp(
+    assembly: Assembly,
+    cost: PlanCost,
+    goal: Goal,
+    expander: Expander | None,
+    max_expanded: int | None,
+    progress: ProgressCallback | None,
+) -> AOStarResult:
+    """A product of at most `DP_PARTS` parts: the complete graph (at most 2^n - 1 nodes)
+    generated with the expander's checkers and solved by the dynamic programme of
+    `hyperarc.plans.best` (AO*'s bounds and rounds cost more than the whole graph)."""
+    if expander is None:
+        graph = generate(assembly, progress=progress)
+    else:
+        graph = generate(assembly, expander.checkers, replace_defaults=True, progress=progress)
+    opened = goal.status(graph.node_masks) == OPEN  # splittable, not on hand, not dead
+    expanded = int(np.count_nonzero(opened))
+    if max_expanded is not None and expanded > max_expanded:
+        raise LimitExceeded(
+            f"AO* stopped: more than {max_expanded} nodes expanded; raise {{max_expanded}}",
+            parameters=("max_expanded",),
+        )
+    plan = best_plan(graph, cost, goal)
+    return AOStarResult(plan, expanded, graph.n_nodes, graph.n_hyperarcs, 0, "dp")
+
+
 def _expand_all(
     search: _Search, limit: int, rounds: int, report: Callable[[], None]
 ) -> tuple[int, bool]:
@@ -790,4 +822,13 @@ def _expand_all(
             return rounds, False
 
 
-__all__ = ["DP_LIMIT", "GROWTH", "LOOKAHEAD", "SLACK", "AOStarResult", "ao_star", "estimates"]
+__all__ = [
+    "DP_LIMIT",
+    "DP_PARTS",
+    "GROWTH",
+    "LOOKAHEAD",
+    "SLACK",
+    "AOStarResult",
+    "ao_star",
+    "estimates",
+]
