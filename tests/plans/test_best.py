@@ -186,12 +186,17 @@ def test_ao_star_on_the_row_on_base_expands_one_plan(n: int) -> None:
     assembly = row_on_base(n)
     graph = generate(assembly)
     assert graph.n_nodes > 2 ** (n - 1)  # every base-holding subset is a node
+    from hyperarc.plans.aostar import LOOKAHEAD
+
     cost = COSTS["operations"]()
     result = ao_star(assembly, cost, dp_limit=0)  # best-first even for 8 parts (DP_PARTS)
     plan = best_plan(graph, cost)
     assert plan is not None and result.plan is not None
     assert result.plan.cost == plan.cost == n - 1
-    assert result.expanded == n - 1  # the exact bound expands the nodes of one plan only
+    # The exact bound goes straight down one plan: the rounds of a balanced plan, each
+    # expanding its tips and at most LOOKAHEAD more nodes.
+    assert result.rounds <= n.bit_length() + 1
+    assert result.expanded <= 1 + LOOKAHEAD * (result.rounds - 1) < graph.n_nodes
 
 
 def test_select_plans_takes_a_cost_name_and_checkers() -> None:
@@ -342,7 +347,7 @@ def test_ao_star_solves_the_pump_by_dp_once_its_bounds_prove_loose() -> None:
         assert result.plan.cost == pytest.approx(optimum.cost)
     assert ao_star(pump, cost, dp_limit=200).solved_by == "aostar"
     exact = ao_star(pump, COSTS["operations"]())
-    assert exact.solved_by == "aostar" and exact.expanded == pump.n_parts - 1
+    assert exact.solved_by == "aostar" and exact.expanded < graph.n_nodes // 4
 
 
 def test_selection_says_when_ao_star_solved_the_complete_graph() -> None:

@@ -24,11 +24,20 @@ partial plan within `SLACK` of the product's estimate, those inside a tip first 
 first: nodes the tip's own disassembly likely holds, so one round goes down several levels of
 the marked plan), then the cheapest. While the product's estimate has not risen above its
 bound these extras are a fixed `LOOKAHEAD`; once it has (the bounds are loose) the batch grows
-with the explicit graph (`GROWTH`). Extra expansions never change the result; with the exact
-bound of `operations` (|node| - 1) none are made, and only the nodes of one plan are expanded.
-Among choices of equal estimate the most balanced split (largest smaller side, then the first)
-is marked, which keeps the depth of the marked plan, and so the number of rounds, near
-log2(parts) when many plans tie.
+with the explicit graph (`GROWTH`). Extra expansions never change the result; they are made
+with an exact bound too (`operations`: |node| - 1) when the product has few splits per part
+(`EXACT_LOOKAHEAD`): they save rounds (a chain of 32 discs: 2 rounds of 61 nodes instead of 5
+of the 31 nodes of one plan, each round's generator call costing more than the nodes). Among
+choices of equal estimate a split whose sides are both solved is marked first (the node is
+then solved: every other choice is worth at least its estimate), then the most balanced split
+(largest smaller side), then the first: this keeps the depth of the marked plan, and so the
+number of rounds, near log2(parts) when many plans tie.
+
+Two shortcuts solve by the dynamic programme over the complete graph instead (same optimum,
+`AOStarResult.solved_by` "dp"): a product of at most `DP_PARTS` parts, and a search whose
+bounds prove loose (the product's estimate rises above its bound) on a product whose complete
+graph holds at most `DP_LIMIT` nodes — then every node found is expanded wave by wave, as
+`generate` does, and the revision runs once.
 
 `expanded` counts the nodes whose splits were generated.
 """
@@ -70,6 +79,11 @@ from hyperarc.plans.costs import (
 LOOKAHEAD = 64
 SLACK = 0.3
 GROWTH = 2
+#: With an exact bound, extra nodes are expanded only when the product has at most this many
+#: splits per part: a chain of 32 discs (31 splits) plans in 2 rounds instead of 5, while a
+#: row-on-base of 120 parts (7,140 splits of the product, thousands per node) would expand
+#: 64 costly nodes a round for no round saved.
+EXACT_LOOKAHEAD = 2
 #: Once the bounds prove loose, AO* expands every node it has found and the nodes they lead
 #: to, wave by wave as `generate` does, while the nodes found stay within this many; if the
 #: complete graph fits, the dynamic programme over it gives the plan (`AOStarResult.solved_by`
@@ -229,8 +243,11 @@ class _Search:
         # touches): the sides' tighter bounds hold (`estimates`); the product is checked.
         self.liaison = assembly.contact_neighbours
         self.connected_sides = sides_connected(assembly, expander)
-        # Among equal choices, mark the most balanced split (shallow marked plans, few
-        # rounds); the last revision of a graph expanded completely needs no such care.
+        # Among equal choices, mark a split whose sides are solved (the node is then solved:
+        # the other choices' values are at least their estimates), then the most balanced
+        # (shallow marked plans, few rounds); `solved_bonus` outweighs any balance.
+        self.solved_bonus = assembly.n_parts + 1
+        # The last revision of a graph expanded completely needs no such care.
         self.balanced = True
 
     @property
@@ -499,12 +516,14 @@ class _Search:
     ) -> None:
         """Settle the owners of the split `rows` (one level; each owner's rows contiguous)."""
         owner, base, moving, dirs, w, balance = (a[rows] for a in self.split_rows)
+        balance = balance.astype(np.int64)
         starts = _segments(owner)
         nodes = owner[starts]
         if not self.tracks:
             vals = w + f[base, 0] + f[moving, 0]
             if self.balanced:
-                mins, first = _pick(vals, balance, starts)
+                done = solved[base, 0] & solved[moving, 0]
+                mins, first = _pick(vals, balance + self.solved_bonus * done, starts)
             else:
                 mins = np.minimum.reduceat(vals, starts)
                 hit = np.flatnonzero(vals == np.repeat(mins, np.diff(np.append(starts, len(vals)))))
@@ -520,7 +539,7 @@ class _Search:
         if not self.balanced:
             per_dir, per_row, per_balance = self._per_direction(f, columns, starts)
         else:
-            per_dir, per_row, per_balance = self._per_direction_balanced(f, columns, starts)
+            per_dir, per_row, per_balance = self._per_direction_balanced(f, solved, columns, starts)
         big = np.iinfo(np.int64).max
         for e in range(self.states):
             charged = per_dir + (0.0 if e == self.none else self.change)
@@ -566,12 +585,19 @@ class _Search:
         return per_dir, per_row, np.zeros((len(starts), nd), dtype=np.int64)
 
     def _per_direction_balanced(
-        self, f: np.ndarray, columns: tuple[np.ndarray, ...], starts: np.ndarray
+        self,
+        f: np.ndarray,
+        solved: np.ndarray,
+        columns: tuple[np.ndarray, ...],
+        starts: np.ndarray,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """`_per_direction`, the most balanced split among equal ones (then the first), every
-        direction at once, and the balance of each choice (-1 for none)."""
+        """`_per_direction`, among equal splits one whose sides are solved, then the most
+        balanced, then the first, every direction at once; and the key of each choice (-1
+        for none)."""
         base, moving, dirs, w, balance = columns
         nd = self.n_dirs
+        done = solved[base, :nd] & solved[moving, :nd]
+        key = balance[:, None] + self.solved_bonus * done
         # Every direction at once: per row and direction d, the split's value done along d
         # (inf where d is not one of its directions), then per node and d the cheapest row,
         # the most balanced among equal ones, then the first (`_pick`, column-wise).
@@ -581,9 +607,9 @@ class _Search:
         lengths = np.diff(np.append(starts, len(vals)))
         per_dir = np.minimum.reduceat(vals, starts, axis=0)
         at_min = (vals == np.repeat(per_dir, lengths, axis=0)) & allowed
-        weighed = np.where(at_min, balance[:, None], -1)
+        weighed = np.where(at_min, key, -1)
         best_balance = np.maximum.reduceat(weighed, starts, axis=0)
-        hit = at_min & (balance[:, None] == np.repeat(best_balance, lengths, axis=0))
+        hit = at_min & (key == np.repeat(best_balance, lengths, axis=0))
         last = len(vals)
         index = np.where(hit, np.arange(last)[:, None], last)
         first = np.minimum.reduceat(index, starts, axis=0)
@@ -738,6 +764,10 @@ def ao_star(
         return now > start + 1e-9 * max(1.0, abs(start))
 
     loose = risen()
+    # Extra nodes per round (`_Search.lookahead`); with an exact bound only while nodes have
+    # few splits (the product's first expansion at most `EXACT_LOOKAHEAD` per part), where
+    # the rounds saved cost more than the extra nodes.
+    look = not cost.exact_bound or search.hyperarcs <= EXACT_LOOKAHEAD * assembly.n_parts
     tried_dp = dp_limit <= 0
     solved_by = "aostar"
     while not search.solved[0, search.none]:
@@ -756,7 +786,7 @@ def ao_star(
         tips = search.walk()
         if not tips:
             break
-        if not cost.exact_bound:  # an exact bound leads straight to the plan: nothing to add
+        if look:
             grown = GROWTH * search.expanded if loose else 0
             budget = max(LOOKAHEAD, grown) - len(tips)
             tips = list(dict.fromkeys([*tips, *search.lookahead(budget, tips)]))
@@ -825,6 +855,7 @@ def _expand_all(
 __all__ = [
     "DP_LIMIT",
     "DP_PARTS",
+    "EXACT_LOOKAHEAD",
     "GROWTH",
     "LOOKAHEAD",
     "SLACK",
