@@ -23,9 +23,11 @@ rod) has one principal axis of inertia whose moment differs from the two equal o
 hole: Euler number 0) is coaxial with a cylinder when the cylinder's axis runs through the
 hole; it is a nut when its rim is a hexagon (or its bore a modelled thread) and a washer
 when it is round. A ball is a body whose samples all lie at one distance from its centre. A
-pin is a straight headless solid cylinder in coaxial bores of two or more parts; a rivet a
-headed one through two or more plates, set (headed on both ends) or with a round head and a
-free tail (`_pins_and_rivets`).
+pin is a straight headless solid cylinder in coaxial bores of two or more parts, or one with
+a round collar whose shank runs bare between them (a guide pin: a bolt clamps the parts
+between its head and its thread, so nothing of its shank is bare there); a rivet a headed one
+through two or more plates, set (headed on both ends) or with a round head and a free tail
+(`_pins_and_rivets`).
 
 A *modelled* thread (`helix_of`) is a helical surface: the distance of its surface from the
 axis is a periodic function of ``t / pitch - angle / 2 pi`` (``t`` along the axis), so the
@@ -96,6 +98,11 @@ PIN_SLENDER, STRAIGHT = 2.5, 1.1
 BORE_REACH, BORE_SECTORS = (0.8, 1.25), 20
 #: A rivet's free tail sticks out at least this many shank radii past the parts it joins.
 TAIL = 0.5
+#: A headed cylinder whose shank runs bare (no part within `BARE_REACH` shank radii of its
+#: axis) for at least this many diameters between the parts it passes through clamps
+#: nothing: a bolt or screw presses the parts between its head and its thread together, a
+#: guide pin carries parts that slide along it (the shear mold's pins: 1.9 diameters bare).
+BARE, BARE_REACH = 1.0, 2.0
 #: Axes within this cosine are parallel; a direction within it names the axis.
 PARALLEL = 0.995
 _SAMPLES = 3000
@@ -485,7 +492,9 @@ def _pins_and_rivets(
     diameters long in coaxial bores of two or more parts. A *rivet*: a cylinder with a head
     through bores of two or more parts (the plates it joins), either set (a head on both
     ends: the formed tail) or with a round head and a free tail sticking out past the
-    plates with nothing on it.
+    plates with nothing on it. A *guide pin*: a straight cylinder with a round collar, as
+    slender as a pin, in such bores, bare for `BARE` diameters between the parts it passes
+    through (`_bare_stretch`): it clamps nothing, so it is no bolt.
     Cylinders that carry a nut are bolts, studs or threaded rods, never pins or rivets.
     """
     carrying = {cylinder for cylinder, _, _ in rings_on.values()}
@@ -507,8 +516,8 @@ def _pins_and_rivets(
         if len(bored) < 2:
             continue
         through = ", ".join(bored)
+        slender = shape.length / (2 * shape.shank)
         if pin:
-            slender = shape.length / (2 * shape.shank)
             found[name] = Fastener(
                 name,
                 "pin",
@@ -525,6 +534,36 @@ def _pins_and_rivets(
                 "rivet",
                 f"shape: a cylinder with a round head through {through}, its tail free",
             )
+        elif shape.head_round and shape.straight and slender >= PIN_SLENDER:
+            bare = _bare_stretch(shape, [bodies[o] for o in others])
+            if bare >= BARE * 2 * shape.shank:
+                found[name] = Fastener(
+                    name,
+                    "pin",
+                    f"shape: a straight cylinder {slender:.1f} diameters long with a round "
+                    f"collar, in coaxial bores of {through}, bare for "
+                    f"{bare / (2 * shape.shank):.1f} diameters between them: it clamps "
+                    "nothing (a guide pin)",
+                )
+
+
+def _bare_stretch(shape: Shape, others: list[Body]) -> float:
+    """The longest stretch of the shank, between the parts around it, that no part of
+    `others` comes within `BARE_REACH` shank radii of: each part covers the axial span of
+    its samples near the axis (a span, not its samples, so sparse samples leave no holes)."""
+    assert shape.axis is not None
+    reach = BARE_REACH * shape.shank
+    spans = sorted(
+        (float(t.min()), float(t.max()))
+        for t in (_near_axis(o, shape.centre, shape.axis, reach, seed=6)[2] for o in others)
+        if len(t)
+    )
+    longest, end = 0.0, None
+    for low, high in spans:
+        if end is not None and low > end:
+            longest = max(longest, low - end)
+        end = high if end is None else max(end, high)
+    return longest
 
 
 def _free_tail(shape: Shape, body: Body, plates: list[Body]) -> bool:
@@ -1040,6 +1079,8 @@ def parse_group(text: str) -> tuple[str, list[str]]:
 __all__ = [
     "BALL_SIZE",
     "BALL_SPREAD",
+    "BARE",
+    "BARE_REACH",
     "BORE_REACH",
     "BORE_SECTORS",
     "ELONGATED",
