@@ -327,6 +327,13 @@ def test_select_plans_and_replan_take_the_graph_first() -> None:
     assert not select_plans(plan_graph(glued, reversible_only=True), "operations").found
     with pytest.raises(ParameterError, match=r"^graph: a graph is given first already"):
         select_plans(graph, "operations", graph=hyperarc.generate(satellite))
+    # AO* expands the assembly's splits itself: it would ignore the graph's own checkers.
+    for given in ({"product": graph}, {"product": satellite, "graph": graph}):
+        with pytest.raises(ParameterError, match=r"^search: AO\* searches the product's splits"):
+            select_plans(**given, cost="operations", search="aostar")  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match=r"^search: AO\*"):
+        replan(graph, "operations", "FPM,A,B", search="aostar")
+    assert select_plans(satellite, "operations", search="aostar").found
     with pytest.raises(TypeError, match=r"^product: expected AndOrGraph or Assembly, got str$"):
         replan(str(SATELLITE), "operations", "FPM,A,B")  # type: ignore[arg-type]
     with pytest.raises(TypeError, match=r"^graph: expected AndOrGraph, got Assembly$"):

@@ -347,7 +347,8 @@ def select_plans(
     k : int, optional
         How many of the cheapest plans (at most `hyperarc.limits.MAX_PLANS`).
     search : {"dp", "aostar"}, optional
-        k-best dynamic programming over the complete graph, or AO* (k = 1).
+        k-best dynamic programming over the complete graph, or AO* (k = 1; from an
+        assembly only: it expands the splits itself).
     graph : AndOrGraph, optional
         The complete graph of an assembly given first (the older form of passing the
         graph first).
@@ -370,7 +371,8 @@ def select_plans(
     TypeError
         `product` is neither an `AndOrGraph` nor an `Assembly`.
     InputError
-        An unknown cost, search or weights file; a graph given both first and as `graph`.
+        An unknown cost, search or weights file; a graph given both first and as `graph`,
+        or with search aostar.
 
     Examples
     --------
@@ -397,6 +399,14 @@ def select_plans(
         )
     if k < 1:
         raise InputError(None, None, f"expected a number of plans >= 1, got {k}", parameter="k")
+    if search == "aostar" and graph is not None:
+        # AO* expands the assembly's splits itself: a graph built with other checkers
+        # (reversible_only, say) would be silently ignored.
+        raise ParameterError(
+            "search",
+            "AO* searches the product's splits from its assembly, not a complete graph given: "
+            "give the assembly, or search dp over the graph",
+        )
     if search == "aostar":
         if k != 1:
             raise InputError(
