@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -27,3 +28,140 @@ def test_repair_problem_names_the_parameter() -> None:
         repair_problem(graph, "Q")
     assert caught.value.parameter == "replace"
     assert str(caught.value).startswith("replace: 'Q' is not a part")
+
+
+# --------------------------------------------------------------------------------------------
+# Every parameter a library error names is a flag the user can type (errors.flag_of).
+
+#: Parameters named by library errors that no command passes: they come only from Python
+#: (value types, synthetic products, the mechanics below `hyperarc.sensorless`, which takes
+#: the commands' options in degrees and checks them itself, and search knobs without a flag).
+PYTHON_ONLY = {
+    "attachments": "Assembly's own fields (a file's errors name the file and field)",
+    "axis": "Assembly",
+    "clearance": "Assembly",
+    "first": "Contact",
+    "second": "Contact",
+    "gravity": "Assembly",
+    "parts": "Assembly",
+    "stability": "Assembly",
+    "n": "synthetic products",
+    "rows": "synthetic products",
+    "cols": "synthetic products",
+    "candidates": "peg mechanics",
+    "max_moves": "peg mechanics",
+    "distance": "push mechanics",
+    "entry": "push mechanics",
+    "fence_friction": "push mechanics (the commands take --friction-angle / --mu)",
+    "length": "conveyor mechanics",
+    "side": "conveyor mechanics",
+    "chunk_runs": "Monte Carlo chunking",
+    "max_expanded": "AO*'s own guard (plan_best passes none)",
+    "memory_budget": "generate's own guard",
+    "presentation": "schedule.optimal.Arrivals",
+    "size": "schedule.optimal.Arrivals",
+    "strategy": "schedule.online.run_once",
+    "resolution": "an import_options field of a native file (its errors name the file)",
+}
+_NAMED = re.compile(
+    r'parameter="([a-z_]+)"|parameters=\(([^)]*)\)'
+    r'|check_(?:integer|number|count)\([^,()]+, "([a-z_]+)"|ParameterError\(\s*"([a-z_]+)"'
+)
+
+
+def _cli_flags(command: str | None = None) -> set[str]:
+    import typer.main
+
+    from hyperarc.cli import app
+
+    commands = typer.main.get_command(app).commands  # type: ignore[attr-defined]
+    chosen = commands.values() if command is None else [commands[command]]
+    return {o for c in chosen for p in c.params for o in p.opts if o.startswith("--")}
+
+
+def _parameters_named_by_library_errors() -> dict[str, set[str]]:
+    named: dict[str, set[str]] = {}
+    root = Path(__file__).resolve().parents[1] / "src" / "hyperarc"
+    for path in root.rglob("*.py"):
+        if "cli" in path.relative_to(root).parts or path.name == "errors.py":
+            continue
+        for match in _NAMED.finditer(path.read_text()):
+            for group in filter(None, match.groups()):
+                for name in re.findall(r'"([a-z_]+)"', group) if '"' in group else [group]:
+                    named.setdefault(name, set()).add(str(path.relative_to(root)))
+    return named
+
+
+def test_every_parameter_a_library_error_names_is_a_flag_or_python_only() -> None:
+    from hyperarc.errors import flag_of
+
+    flags = _cli_flags()
+    named = _parameters_named_by_library_errors()
+    assert {"max_nodes", "groups", "slots", "fixture_slots", "accuracy"} <= set(named)
+    strays = {
+        name: sorted(where)
+        for name, where in named.items()
+        if flag_of(name) not in flags and name not in PYTHON_ONLY
+    }
+    assert strays == {}, "add a flag_of table entry (errors.RENAMED_FLAGS) or a reason here"
+    assert not {name for name in PYTHON_ONLY if flag_of(name) in flags}  # the list stays true
+
+
+def test_the_renamed_parameters_name_real_flags() -> None:
+    from hyperarc.errors import RENAMED_FLAGS, REPEATED_FLAGS, flag_of
+
+    assert flag_of("slots") == "--fixture-slots" and flag_of("model_file") == "--model"
+    assert set(RENAMED_FLAGS.values()) | set(REPEATED_FLAGS.values()) <= _cli_flags()
+    assert "--fixture-slots" in _cli_flags("schedule") and "--model" in _cli_flags("verify")
+
+
+def test_the_workstation_s_slots_are_said_as_the_schedule_flag() -> None:
+    from hyperarc.errors import flag_of
+    from hyperarc.schedule.optimal import MateRule, Workstation
+
+    rule = MateRule(lambda x, y, items: True, lambda items: ())
+    with pytest.raises(InputError) as caught:
+        Workstation(3, 0, rule)
+    assert str(caught.value).startswith("slots: expected at least 1 fixture slot")
+    assert caught.value.describe(flag_of).startswith("--fixture-slots: expected at least 1")
+
+
+_SATELLITE_RUNS = {
+    "graph": [],
+    "plans": [],
+    "explain": [],
+    "best": [],
+    "replan": ["--state", "FP,M,A,B"],
+    "repair": ["--replace", "M"],
+    "schedule": ["--runs", "20", "--max-states", "0"],
+}
+#: Options whose bad values are files, addresses or a Dask cluster (other tests cover them).
+_NOT_VALUES = {"--contacts", "--draw", "--out", "--plot", "--scheduler", "--workers", "--help"}
+
+
+@pytest.mark.parametrize("command", sorted(_SATELLITE_RUNS))
+def test_a_bad_value_of_any_option_is_refused_naming_that_option(
+    command: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Every option of the assembly-side commands, given values out of any range: the one
+    error line names the flag that was typed (the library checked it under its parameter)."""
+    import typer.main
+
+    from hyperarc.cli import app, main
+
+    params = typer.main.get_command(app).commands[command].params  # type: ignore[attr-defined]
+    tried = 0
+    for param in params:
+        flag = next((o for o in param.opts if o.startswith("--")), None)
+        if flag is None or flag in _NOT_VALUES or getattr(param, "is_flag", False):
+            continue
+        for value in ("-1", "x", "1e300"):
+            with pytest.raises(SystemExit) as stop:
+                main([command, str(SATELLITE), *_SATELLITE_RUNS[command], flag, value])
+            err = capsys.readouterr().err
+            if stop.value.code == 0:
+                continue  # a value the option takes (a cost named x is refused, -1 seeds ...)
+            tried += 1
+            assert stop.value.code == 2 and err.count("\n") == 1, (flag, value, err)
+            assert f"error: {flag}" in err or f"'{flag}'" in err, (flag, value, err)
+    assert tried >= 3

@@ -61,6 +61,10 @@ class HyperarcError(Exception):
 #: Library parameters whose flag is not their name: a collection parameter gathers a
 #: repeatable option, named in the singular (``groups`` <- ``--group NAME=... --group ...``).
 REPEATED_FLAGS = {"groups": "--group"}
+#: Library parameters that take a command's option under another name: the workstation
+#: model's ``slots`` are ``hyperarc schedule --fixture-slots`` (`schedule.optimal`), and
+#: ``verify --model`` is `cad.commands.verify_cad`'s ``model_file``.
+RENAMED_FLAGS = {"slots": "--fixture-slots", "model_file": "--model"}
 
 
 def flag_of(parameter: str) -> str:
@@ -68,7 +72,8 @@ def flag_of(parameter: str) -> str:
 
     Library errors name parameters; the CLI prints them as its flags, which are named after
     the parameters (and a command's document that quotes a guard says the flag too), except
-    a repeatable option's, which is the singular of its collection (`REPEATED_FLAGS`).
+    a repeatable option's, which is the singular of its collection (`REPEATED_FLAGS`), and
+    the few a lower layer names otherwise (`RENAMED_FLAGS`).
 
     Parameters
     ----------
@@ -82,10 +87,11 @@ def flag_of(parameter: str) -> str:
 
     Examples
     --------
-    >>> flag_of("max_nodes"), flag_of("groups")
-    ('--max-nodes', '--group')
+    >>> flag_of("max_nodes"), flag_of("groups"), flag_of("slots")
+    ('--max-nodes', '--group', '--fixture-slots')
     """
-    return REPEATED_FLAGS.get(parameter) or "--" + parameter.replace("_", "-")
+    named = REPEATED_FLAGS.get(parameter) or RENAMED_FLAGS.get(parameter)
+    return named or "--" + parameter.replace("_", "-")
 
 
 class InputError(HyperarcError):
@@ -529,6 +535,7 @@ def stop_if_signalled() -> None:
 
 __all__ = [
     "MAX_ERROR_LINE",
+    "RENAMED_FLAGS",
     "REPEATED_FLAGS",
     "HyperarcError",
     "InputError",
