@@ -61,6 +61,7 @@ PYTHON_ONLY = {
     "presentation": "schedule.optimal.Arrivals",
     "size": "schedule.optimal.Arrivals",
     "strategy": "schedule.online.run_once",
+    "graph": "select_plans / replan: the graph given twice (first and graph=)",
     "resolution": "an import_options field of a native file (its errors name the file)",
 }
 _NAMED = re.compile(
