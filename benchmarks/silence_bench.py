@@ -15,6 +15,10 @@ With ``--reference DIR`` (a worktree or source tree of another revision, e.g.
 PYTHONPATH in the same command, and the table puts both side by side; the machine is shared,
 so compare the rows of one run, not runs.
 
+With ``--quiet`` it prints instead how many chunks reach the terminal (stderr) while stdout
+is a pipe, and under ``--json``: the issue asks for no progress there (an error or warning
+line also counts, so read a non-zero cell).
+
 Every command runs in a fresh temporary folder (its outputs go there) with its own empty
 ``XDG_CACHE_HOME`` (a CAD model is derived cold, as on a user's first run).
 
@@ -22,6 +26,7 @@ Every command runs in a fresh temporary folder (its outputs go there) with its o
     .venv/bin/python benchmarks/silence_bench.py --only repair --only schedule
     .venv/bin/python benchmarks/silence_bench.py --reference /tmp/ref --only schedule
     .venv/bin/python benchmarks/silence_bench.py --list                  # the commands
+    .venv/bin/python benchmarks/silence_bench.py --quiet    # progress with stdout a pipe?
 """
 
 from __future__ import annotations
@@ -87,7 +92,7 @@ def commands() -> list[tuple[str, list[str]]]:
         ("feeder part", ["feeder", str(PART)]),
         ("orient part", ["orient", str(PART)]),
         ("peg --plan", ["peg", "--plan"]),
-        ("configmap part", ["configmap", str(PART), "--out", "map.png"]),
+        ("configmap part", ["configmap", str(PART), "--push-angle", "150", "--out", "map.png"]),
     ]
     return rows
 
@@ -103,9 +108,12 @@ class Run:
     outputs: int  # chunks the terminal received
 
 
-def run_on_a_terminal(arguments: list[str], source: Path, timeout: float) -> Run:
+def run_on_a_terminal(
+    arguments: list[str], source: Path, timeout: float, *, stdout_too: bool = True
+) -> Run:
     """Run ``python -m hyperarc ARGUMENTS`` with SOURCE on PYTHONPATH, stdout and stderr on
-    one pseudo-terminal, and time the gaps between the chunks it writes."""
+    one pseudo-terminal, and time the gaps between the chunks it writes. With `stdout_too`
+    False, stdout goes to a pipe that is read and dropped: only stderr is on the terminal."""
     with tempfile.TemporaryDirectory(prefix="silence-") as scratch:
         cache = Path(scratch) / "cache"
         cache.mkdir()
@@ -122,11 +130,17 @@ def run_on_a_terminal(arguments: list[str], source: Path, timeout: float) -> Run
         proc = subprocess.Popen(
             [sys.executable, "-m", "hyperarc", *arguments],
             stdin=subprocess.DEVNULL,
-            stdout=follower,
+            stdout=follower if stdout_too else subprocess.PIPE,
             stderr=follower,
             cwd=scratch,
             env=env,
         )
+        drained = None
+        if proc.stdout is not None:  # read it aside so a full pipe never blocks the child
+            import threading
+
+            drained = threading.Thread(target=proc.stdout.read, daemon=True)
+            drained.start()
         os.close(follower)
         stamps = [start]
         try:
@@ -149,6 +163,8 @@ def run_on_a_terminal(arguments: list[str], source: Path, timeout: float) -> Run
             os.close(leader)
         code = proc.wait()
         end = time.perf_counter()
+        if drained is not None:
+            drained.join()
     stamps.append(end)
     gaps = [b - a for a, b in itertools.pairwise(stamps)]
     longest = max(range(len(gaps)), key=gaps.__getitem__)
@@ -163,6 +179,30 @@ def cell(run: Run, limit: float) -> str:
     return f"{run.wall:7.1f} {run.silent:6.1f} {run.where:>6} {run.code:>4}{mark:7}"
 
 
+def quiet_table(rows: list[tuple[str, list[str]]], timeout: float) -> int:
+    """Chunks written to stderr (a terminal) while stdout is a pipe, without and with
+    ``--json`` (commands that have it): the issue asks for no progress in either case."""
+    print("chunks on the terminal (stderr) while stdout is a pipe; 0 = no progress drawn")
+    print(f"{'command':32} | {'piped':>6} | {'--json':>6}")
+    drawn = 0
+    for label, arguments in rows:
+        piped = run_on_a_terminal(arguments, ROOT / "src", timeout, stdout_too=False)
+        json_run = (
+            run_on_a_terminal([*arguments, "--json"], ROOT / "src", timeout, stdout_too=False)
+            if arguments[0] not in NO_JSON
+            else None
+        )
+        shown = "-" if json_run is None else str(json_run.outputs)
+        print(f"{label:32} | {piped.outputs:6} | {shown:>6}", flush=True)
+        drawn += piped.outputs > 0 or (json_run is not None and json_run.outputs > 0)
+    print(f"commands that drew on the terminal with stdout a pipe or under --json: {drawn}")
+    return 0
+
+
+# Commands without a --json option.
+NO_JSON = {"report", "batch"}
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", action="append", default=[], help="label substring")
@@ -170,12 +210,19 @@ def main() -> int:
     parser.add_argument("--limit", type=float, default=2.0, help="seconds of silence allowed")
     parser.add_argument("--timeout", type=float, default=600.0, help="per command, seconds")
     parser.add_argument("--list", action="store_true", help="print the commands and stop")
+    parser.add_argument(
+        "--quiet",
+        action="store_true",
+        help="instead: what reaches the terminal (stderr) when stdout is a pipe, and under --json",
+    )
     args = parser.parse_args()
     rows = [
         (label, arguments)
         for label, arguments in commands()
         if not args.only or any(o in label for o in args.only)
     ]
+    if args.quiet:
+        return quiet_table(rows, args.timeout)
     if args.list:
         for label, arguments in rows:
             print(f"{label:32} hyperarc {' '.join(arguments)}")
