@@ -192,3 +192,20 @@ def test_repair_draws_its_phases_on_a_terminal_but_not_under_json() -> None:
     assert "repair: listing sequences" in shown
     code, shown = _stderr_on_a_terminal(*args, "--json")
     assert code == 0 and shown == ""
+
+
+def test_the_repair_pictures_report_each_tree_rendered(tmp_path: Path) -> None:
+    import shutil
+
+    from hyperarc.andor import generate
+    from hyperarc.drawing.repair import draw_sequence
+    from hyperarc.readwrite import read_product
+    from hyperarc.repair import repair_problem, replace_part
+
+    if shutil.which("dot") is None:
+        pytest.skip("needs Graphviz's dot")
+    problem = repair_problem(generate(read_product(ROOT / "examples" / "satellite.yaml")), "M")
+    calls: list[tuple[int, int | None]] = []
+    first = next(replace_part(problem))
+    paths = draw_sequence(problem, first, tmp_path, progress=lambda d, t: calls.append((d, t)))
+    assert calls == [(0, 2), (1, 2), (2, 2)] and all(p.exists() for p in paths)

@@ -101,11 +101,12 @@ def repair(
             stages=stages,
             accuracy=accuracy,
         )
-    drawings = None
-    if draw is not None:
-        from hyperarc.drawing.repair import draw_report
+        drawings = None
+        if draw is not None:  # Graphviz takes seconds on a large tree: its own stage line
+            from hyperarc.drawing.repair import draw_report
 
-        drawings = draw_report(report, draw, prefix=name, fmt=fmt)
+            drawn = None if stages is None else stages("drawing the trees")
+            drawings = draw_report(report, draw, prefix=name, fmt=fmt, progress=drawn)
     document = report.as_dict(drawings) if as_json else None
     print_report(report, as_json, document, full_names=full_names, drawings=drawings)
     if not report.found:  # a failed search: said why, now exit 1

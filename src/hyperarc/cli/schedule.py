@@ -88,10 +88,12 @@ def schedule_command(
             progress=progress,
             generation_progress=generating,
         )
-    if plot is not None:
-        from hyperarc.drawing.schedule import draw_schedule
+    if plot is not None:  # matplotlib's start and the render take seconds: a line meanwhile
+        with terminal_progress(f"drawing {plot.name}", enabled=watched) as drawn:
+            from hyperarc.drawing.schedule import draw_schedule
 
-        draw_schedule(report, plot)
+            draw_schedule(report, plot)
+            drawn(1, 1)
     document = report.as_dict(None if plot is None else str(plot)) if as_json else None
     print_report(report, as_json, document, full_names=full_names)
     if plot is not None and not as_json:

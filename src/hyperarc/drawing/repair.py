@@ -19,6 +19,8 @@ import graphviz
 from hyperarc.errors import MissingTool
 from hyperarc.fileio.output import ensure_directory, write_with
 from hyperarc.plans.trees import SolutionTree, task_name
+from hyperarc.progress import StepProgress
+from hyperarc.progress import report as report_progress
 from hyperarc.repair.replace import (
     DISASSEMBLY,
     REASSEMBLY,
@@ -146,9 +148,11 @@ def draw_sequence(
     *,
     prefix: str = "repair",
     fmt: str = "png",
+    progress: StepProgress | None = None,
 ) -> list[Path]:
     """Draw both trees of `sequence` into `directory` as ``<prefix>_disassembly.<fmt>`` and
-    ``<prefix>_reassembly.<fmt>``; returns the paths written.
+    ``<prefix>_reassembly.<fmt>``; returns the paths written. `progress` hears
+    ``(pictures rendered, 2)`` (Graphviz takes seconds on a 20-part tree).
 
     Both pictures are rendered before either file is written, so a failure leaves neither.
     """
@@ -158,9 +162,12 @@ def draw_sequence(
     targets = ", ".join(p for k, p in enumerate(parts) if problem.targets >> k & 1)
     spared = ", ".join(p for k, p in enumerate(parts) if problem.spared >> k & 1)
     rendered = []
-    for phase in (DISASSEMBLY, REASSEMBLY):
+    phases = (DISASSEMBLY, REASSEMBLY)
+    report_progress(progress, 0, len(phases))
+    for phase in phases:
         title = f"{phase} tree: replace {targets} (new parts: {spared})"
         rendered.append((phase, _pipe(tree_diagram(problem, sequence, phase, title), fmt)))
+        report_progress(progress, len(rendered), len(phases))
     folder = ensure_directory(directory)
     paths = []
     for phase, data in rendered:
@@ -171,14 +178,22 @@ def draw_sequence(
 
 
 def draw_report(
-    report: RepairReport, directory: str | Path, *, prefix: str = "repair", fmt: str = "png"
+    report: RepairReport,
+    directory: str | Path,
+    *,
+    prefix: str = "repair",
+    fmt: str = "png",
+    progress: StepProgress | None = None,
 ) -> list[str]:
     """The pictures of ``hyperarc repair --draw``: the two trees of the report's first listed
-    sequence (`draw_sequence`), as path strings; none when it lists no sequence."""
+    sequence (`draw_sequence`, which `progress` hears), as path strings; none when it lists
+    no sequence."""
     if not report.sequences:
         return []
     first = report.sequences[0][0]
-    drawn = draw_sequence(report.problem, first, directory, prefix=prefix, fmt=fmt)
+    drawn = draw_sequence(
+        report.problem, first, directory, prefix=prefix, fmt=fmt, progress=progress
+    )
     return [str(path) for path in drawn]
 
 
