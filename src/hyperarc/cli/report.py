@@ -8,16 +8,17 @@ from typing import Annotated
 import typer
 
 from hyperarc.cli.app import app
-from hyperarc.cli.assembly import ContactsOpt, MaxNodesOpt
 from hyperarc.cli.common import (
     AccuracyOpt,
+    ContactsOpt,
+    CostOpt,
     JsonOpt,
+    MaxNodesOpt,
     ReversibleOpt,
     print_json,
     print_warning,
     terminal_stages,
 )
-from hyperarc.cli.select import CostOpt
 
 
 @app.command("report")

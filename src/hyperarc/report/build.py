@@ -32,7 +32,6 @@ from hyperarc.limits import MAX_REPORT_PLANS, check_count
 from hyperarc.progress import StageProgress, stage
 
 if TYPE_CHECKING:
-    from hyperarc.model.assembly import Assembly
     from hyperarc.plans.costs import PlanCost
     from hyperarc.report.assembly import AssemblyReport
     from hyperarc.report.feeder import FeederReport
@@ -42,8 +41,8 @@ __all__ = ["PAGE_SUFFIXES", "REPORT_SCHEMA", "build_report", "check_report_path"
 #: The file names a report page may have.
 PAGE_SUFFIXES = (".html", ".htm")
 #: The parameters that apply to a product only: given for a part file, they are refused
-#: rather than silently dropped.
-_PRODUCT_ONLY = ("replace", "accuracy", "contacts")
+#: rather than silently dropped (``contacts`` is refused by `hyperarc.inputs.load`).
+_PRODUCT_ONLY = ("replace", "accuracy")
 
 
 def check_report_path(path: str | os.PathLike[str]) -> Path:
@@ -219,31 +218,22 @@ def _build(
     progress: StageProgress | None,
 ) -> AssemblyReport | FeederReport:
     from hyperarc.fileio.kinds import input_kind
-    from hyperarc.plans.costs import check_accuracy
-
-    kind = input_kind(path)
-    if kind == "cad":
-        if contacts is not None:
-            raise InputError(
-                None, None, "only applies to a folder of blocking graphs", parameter="contacts"
-            )
-        check_accuracy(cost, accuracy)  # before the import, which takes long
-        product: Any = _imported(path, progress)
-    else:
-        from hyperarc.inputs import load
-
-        stage(progress, "reading")
-        product = load(path, contacts=contacts)
+    from hyperarc.inputs import load
     from hyperarc.model.assembly import Assembly
-
-    if not isinstance(product, Assembly):  # a part file (`native_kind`)
-        return _part_report(path, product, replace, accuracy, contacts, samples, seed, progress)
-
-    from hyperarc.plans.costs import resolve_cost
-
-    check_accuracy(cost, accuracy)
+    from hyperarc.plans.costs import check_accuracy, resolve_cost
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.report.assembly import assembly_report, native_import_options
+
+    kind = input_kind(path)
+    if kind == "cad":  # the import's own stages are heard (`load`'s `stages`)
+        check_accuracy(cost, accuracy)  # before the import, which takes long
+    else:
+        stage(progress, "reading")
+    # `contacts` is refused there for anything but a folder of blocking graphs.
+    product = load(path, contacts=contacts, stages=progress)
+    if not isinstance(product, Assembly):  # a part file (`native_kind`)
+        return _part_report(path, product, replace, accuracy, samples, seed, progress)
+    check_accuracy(cost, accuracy)
 
     mesh_source = None
     mesh_options: dict[str, Any] = {}
@@ -277,27 +267,17 @@ def _build(
     )
 
 
-def _imported(path: Path, progress: StageProgress | None) -> Assembly:
-    """A CAD model planned as ``hyperarc import`` writes it (`inputs.load` does the same
-    without the import's stages)."""
-    from hyperarc.cad.fasteners import imported_assembly
-    from hyperarc.cad.model import import_cad
-
-    return imported_assembly(path, import_cad(path, stages=progress))
-
-
 def _part_report(
     path: Path,
     part: Any,
     replace: str | None,
     accuracy: float | None,
-    contacts: str | os.PathLike[str] | None,
     samples: int,
     seed: int,
     progress: StageProgress | None,
 ) -> FeederReport:
     """The feeder page of a part file, as `hyperarc feeder` designs it by default."""
-    given = {"replace": replace, "accuracy": accuracy, "contacts": contacts}
+    given = {"replace": replace, "accuracy": accuracy}
     for parameter in _PRODUCT_ONLY:
         if given[parameter] is not None:
             raise InputError(
