@@ -40,6 +40,8 @@ RUNS: list[tuple[str, list[str]]] = [
     ("aplan-pen-simple", [f"{APLAN}/001_bourjault_pen_simple"]),
     ("aplan-pen-complex", [f"{APLAN}/002_bourjault_pen_complex", "--plans", "4"]),
     ("aplan-pen-step", [PEN_STEP, "--plans", "2"]),
+    ("aplan-mold", [f"{APLAN}/004_shear_mold", "--plans", "3"]),
+    ("aplan-pump", [f"{APLAN}/005_centrifugal_pump", "--replace", "1_001"]),
     ("bad-plans", ["examples/satellite.yaml", "--plans", "-1"]),
     ("bad-out", ["examples/satellite.yaml", "--out-txt"]),
     ("bad-samples", ["examples/parts/rectangle.yaml", "--samples", "0"]),

@@ -59,7 +59,7 @@ def report_command(
     """Write one self-contained HTML report: summary, explorable AND/OR graph, plans, repair;
     for a part file, its feeder design."""
     from hyperarc.fileio.output import write_text_atomically
-    from hyperarc.report import build_report, check_report_path
+    from hyperarc.report.build import build_report, check_report_path
 
     check_report_path(out)
     with terminal_stages(file.name, enabled=not as_json) as stages:

@@ -5,17 +5,52 @@ feeder design (`hyperarc report`).
 returns its report object (`AssemblyReport` / `hyperarc.report.feeder.FeederReport`, built by
 `assembly_report` / `feeder_report`), whose ``html()`` is one page with everything inlined
 (`render_assembly_report` / `render_feeder_report`).
+
+The names below load on first use (`hyperarc.lazy`): `hyperarc report` draws its first
+progress line before the graph layers (numpy, the AND/OR graph) are loaded.
 """
 
-from hyperarc.report.assembly import (
-    AssemblyReport,
-    Picture,
-    PlanView,
-    RepairView,
-    assembly_report,
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from hyperarc.lazy import lazy_exports
+
+if TYPE_CHECKING:
+    from hyperarc.report.assembly import (
+        AssemblyReport,
+        Picture,
+        PlanView,
+        RepairView,
+        assembly_report,
+    )
+    from hyperarc.report.build import REPORT_SCHEMA, build_report, check_report_path
+    from hyperarc.report.html import (
+        picture_from_bytes,
+        render_assembly_report,
+        render_feeder_report,
+    )
+
+_ASSEMBLY = "hyperarc.report.assembly"
+_BUILD = "hyperarc.report.build"
+_HTML = "hyperarc.report.html"
+__getattr__, __dir__ = lazy_exports(
+    __name__,
+    {
+        "AssemblyReport": _ASSEMBLY,
+        "Picture": _ASSEMBLY,
+        "PlanView": _ASSEMBLY,
+        "RepairView": _ASSEMBLY,
+        "assembly_report": _ASSEMBLY,
+        "REPORT_SCHEMA": _BUILD,
+        "build_report": _BUILD,
+        "check_report_path": _BUILD,
+        "picture_from_bytes": _HTML,
+        "render_assembly_report": _HTML,
+        "render_feeder_report": _HTML,
+    },
+    globals(),
 )
-from hyperarc.report.build import REPORT_SCHEMA, build_report, check_report_path
-from hyperarc.report.html import picture_from_bytes, render_assembly_report, render_feeder_report
 
 __all__ = [
     "REPORT_SCHEMA",

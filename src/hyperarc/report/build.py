@@ -218,17 +218,18 @@ def _build(
     progress: StageProgress | None,
 ) -> AssemblyReport | FeederReport:
     from hyperarc.fileio.kinds import input_kind
+
+    kind = input_kind(path)
+    if kind != "cad":  # a CAD import's own stages are heard (`load`'s `stages`)
+        stage(progress, "reading")  # before the graph layers load (numpy, ...): seconds
     from hyperarc.inputs import load
     from hyperarc.model.assembly import Assembly
     from hyperarc.plans.costs import check_accuracy, resolve_cost
     from hyperarc.plans.graphs import plan_graph
     from hyperarc.report.assembly import assembly_report, native_import_options
 
-    kind = input_kind(path)
-    if kind == "cad":  # the import's own stages are heard (`load`'s `stages`)
+    if kind == "cad":
         check_accuracy(cost, accuracy)  # before the import, which takes long
-    else:
-        stage(progress, "reading")
     # `contacts` is refused there for anything but a folder of blocking graphs.
     product = load(path, contacts=contacts, stages=progress)
     if not isinstance(product, Assembly):  # a part file (`native_kind`)
