@@ -304,6 +304,48 @@ def test_functions_that_take_a_graph_take_it_first() -> None:
         viewer_scene((), hyperarc.generate(hyperarc.load(SATELLITE)), None, [])  # type: ignore[arg-type]
 
 
+def _public_functions() -> list[tuple[str, object]]:
+    """Every function a public module exports (outside the CLI), once."""
+    seen: set[int] = set()
+    found = []
+    for name in PUBLIC_MODULES:
+        if name.startswith("hyperarc.cli"):
+            continue
+        module = importlib.import_module(name)
+        for exported in module.__all__:
+            value = getattr(module, exported, None)
+            if inspect.isfunction(value) and id(value) not in seen:
+                seen.add(id(value))
+                found.append((f"{value.__module__}.{value.__qualname__}", value))
+    return found
+
+
+#: Where a graph parameter may come later: the older form of select_plans / replan (an
+#: assembly first, ``graph=`` beside it) and the helper that reads that form.
+_GRAPH_LATER = {
+    "hyperarc.plans.select.select_plans",
+    "hyperarc.plans.select.replan",
+    "hyperarc.plans.select.product_and_graph",
+}
+
+
+def test_no_public_function_takes_a_graph_later_or_a_plan_only_as_text() -> None:
+    functions = _public_functions()
+    assert len(functions) > 300  # the walk reaches the packages
+    later, text_only = [], []
+    for name, function in functions:
+        parameters = list(inspect.signature(function).parameters.values())  # type: ignore[arg-type]
+        for place, parameter in enumerate(parameters):
+            annotation = str(parameter.annotation)
+            if place and (parameter.name == "graph" or "AndOrGraph" in annotation):
+                later.append(f"{name}({parameter.name})")
+            plan_like = parameter.name in ("plan", "tree", "disassembly", "reassembly")
+            if plan_like and "str" in annotation and "SolutionTree" not in annotation:
+                text_only.append(f"{name}({parameter.name})")
+    assert sorted({n.split("(")[0] for n in later}) == sorted(_GRAPH_LATER), later
+    assert not text_only
+
+
 def test_select_plans_and_replan_take_the_graph_first() -> None:
     from hyperarc.errors import ParameterError
     from hyperarc.plans.select import plan_graph, replan, select_plans
