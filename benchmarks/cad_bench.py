@@ -8,9 +8,13 @@ columns come from the same command on the same machine and the ratio (of the med
 means something on a shared machine. Times are the whole process's CPU seconds (user +
 system, all threads: the ray casting is multi-threaded; with the STEP conversion's own child
 process, which reads and tessellates the file; the interpreter's start and the imports, which
-a user waits for too) and its wall seconds; memory its peak resident set.
+a user waits for too) and its wall seconds; memory its peak resident set. Each side's
+modules are compiled once first, into a temporary folder of its own
+(`PYTHONPYCACHEPREFIX`), as an installed package's are.
 
-`import` is `import_cad(path, use_cache=False)`. The other jobs are what a user runs after an
+`import` is `import_cad(path, use_cache=False)`; `native` is what ``hyperarc import FILE
+--out FILE.yaml --no-cache`` does (`import_to_native`: the import, its fasteners, groups and
+gravity, the native file written). The other jobs are what a user runs after an
 import, in a new process: each side first imports the file into a user cache folder of its
 own (`XDG_CACHE_HOME`, untimed), then `verify` is `replay_cad(path)` (the first plan swept on
 the meshes), `draw` that and its pictures (`write_replay_pictures`: the exploded view, one
@@ -23,14 +27,17 @@ the toy truck and a public 16-solid ball bearing (tests/cad/corpus/bearing_20x37
 rings and 14 balls, the pump's bearing) stand in for its class.
 
     .venv/bin/python benchmarks/cad_bench.py [--reference /tmp/cad-before] [--quick]
-        [--only LABEL-PREFIX] [--jobs import,verify,draw,plan] [--repeats 3]
+        [--only LABEL-PREFIX] [--jobs import,native,verify,draw,plan] [--repeats 3]
 """
 
 from __future__ import annotations
 
 import argparse
+import atexit
+import hashlib
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -44,12 +51,12 @@ CORPUS = REPO / "tests" / "cad" / "corpus"
 CASES = [
     ("pen simple", DATA / "001_bourjault_pen_simple/asm_bourjault_ballpoint.stp", "import"),
     ("pen complex", DATA / "002_bourjault_pen_complex/asm_bourjault_ballpoint.stp", "import"),
-    ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import verify draw plan"),
-    ("as1 (18 parts)", CORPUS / "as1_oc_214/as1-oc-214.stp", "import verify draw plan"),
+    ("shear mold", DATA / "004_shear_mold/asm_shear_mold.step", "import native verify draw plan"),
+    ("as1 (18 parts)", CORPUS / "as1_oc_214/as1-oc-214.stp", "import native verify draw plan"),
     # The truck STEP is one fused solid: it plans only split into its shells, the scraps of
     # its fused screws left out (`OPTIONS`; tests/cad/test_toy_truck.py, docs/cad.md).
     ("toy truck (STEP)", DATA / "008_toy_truck/asm_cement_mixer_truck.stp", "import"),
-    ("ball bearing (16)", CORPUS / "bearing_20x37x9/bearing_20x37x9.stp", "import plan"),
+    ("ball bearing (16)", CORPUS / "bearing_20x37x9/bearing_20x37x9.stp", "import native plan"),
     ("press fit", CORPUS / "press_fit", "import verify"),
     ("inclined slots", CORPUS / "inclined_slots", "import verify"),
 ]
@@ -70,6 +77,12 @@ def cpu_seconds():
 if job in ("import", "prepare"):
     model = import_cad(path, options, use_cache=job == "prepare")
     parts, result = len(model.parts), len(model.contacts)
+elif job == "native":
+    import tempfile
+    from hyperarc.cad.commands import import_to_native
+    with tempfile.TemporaryDirectory() as folder:
+        done = import_to_native(path, folder + "/out.yaml", options, use_cache=False)
+    parts, result = len(done.model.parts), len(done.model.contacts)
 elif job == "plan":
     from hyperarc.andor import generate
     from hyperarc.cad.fasteners import imported_assembly
@@ -103,7 +116,7 @@ def run(
 ) -> dict[str, float] | str:
     """One job in a fresh process with `src` first on the path; `cache` the user cache
     folder it sees (XDG_CACHE_HOME)."""
-    env = dict(os.environ, PYTHONPATH=str(src))
+    env = child_environment(src)
     if cache is not None:
         env["XDG_CACHE_HOME"] = str(cache)
     done = subprocess.run(
@@ -119,6 +132,33 @@ def run(
         return (lines[-1] if lines else f"exit {done.returncode}")[:60]
     result: dict[str, float] = json.loads(done.stdout.strip().splitlines()[-1])
     return result
+
+
+#: Compiled modules of each side, outside the checkouts (`compiled`); removed at exit.
+_PYCACHE = Path(tempfile.mkdtemp(prefix="cad-bench-pyc-"))
+atexit.register(shutil.rmtree, _PYCACHE, ignore_errors=True)
+
+
+def child_environment(src: Path) -> dict[str, str]:
+    """The environment of a run with `src` first on the path, reading the side's compiled
+    modules from a folder of its own (an installed package has them; a shell with
+    PYTHONDONTWRITEBYTECODE would otherwise compile hyperarc's sources in every run,
+    about 0.5-0.8 s of CPU on each side)."""
+    env = dict(os.environ, PYTHONPATH=str(src))
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
+    side = hashlib.sha256(str(src).encode()).hexdigest()[:12]
+    env["PYTHONPYCACHEPREFIX"] = str(_PYCACHE / side)
+    return env
+
+
+def compiled(src: Path) -> None:
+    """Compile `src`'s modules into its side's folder once, before the timed runs."""
+    subprocess.run(
+        [sys.executable, "-m", "compileall", "-q", str(src / "hyperarc")],
+        env=child_environment(src),
+        check=True,
+        capture_output=True,
+    )
 
 
 def repeated(
@@ -172,6 +212,8 @@ def main() -> None:
     print(header)
     print("-" * len(header))
     sides = {"ref": reference, "now": REPO / "src"}
+    for src in sides.values():
+        compiled(src)
     for label, path, jobs in CASES:
         if args.quick and label not in QUICK:
             continue
@@ -194,7 +236,13 @@ def main() -> None:
             else:
                 ref_cpu = statistics.median(r["cpu"] for r in before)
                 ref, ratio = f"{ref_cpu:>9.2f}", f"{cpu / ref_cpu:>6.2f}"
-            what = {"import": "contacts", "verify": "clear", "draw": "files", "plan": "plans"}
+            what = {
+                "import": "contacts",
+                "native": "contacts",
+                "verify": "clear",
+                "draw": "files",
+                "plan": "plans",
+            }
             print(
                 f"{label:<18} {job:<7} {last['parts']:>5.0f} {ref} {cpu:>7.2f} {ratio} "
                 f"{wall:>7.2f} {max(r['rss_mb'] for r in now):>8.0f}  "

@@ -81,9 +81,10 @@ def fastened_path(path: Path, options_key: str, fasteners: str, groups: Any) -> 
     """Where the fastened native document of `path`'s model is cached, for the import
     options (`ImportOptions.key`), the fastener mode and the declared `groups`.
 
-    Its key also holds a digest of the source of the CAD package (`source_digest`): the
-    recognition rules change more often than anyone remembers to bump a version, and a
-    document made by older rules must not be planned as today's.
+    Its key also holds a digest of hyperarc's source (`source_digest`): the recognition
+    rules (and the trapped-group and gravity checks they call) change more often than
+    anyone remembers to bump a version, and a document made by older rules must not be
+    planned as today's.
     """
     declared = groups or {}  # none given and an empty mapping are the same import
     what = json.dumps(
@@ -97,11 +98,14 @@ _SOURCE_DIGEST: list[str] = []
 
 
 def source_digest() -> str:
-    """SHA-256 of the CAD package's Python sources (this folder), computed once."""
+    """SHA-256 of hyperarc's Python sources (names and bytes; about 1.7 MB, a few
+    milliseconds), computed once per process."""
     if not _SOURCE_DIGEST:
+        package = Path(__file__).resolve().parents[1]
         digest = hashlib.sha256()
-        for file in sorted(Path(__file__).parent.glob("*.py")):
-            digest.update(file.name.encode() + b"\0" + file.read_bytes())
+        for file in sorted(package.rglob("*.py")):
+            name = file.relative_to(package).as_posix()
+            digest.update(name.encode() + b"\0" + file.read_bytes())
         _SOURCE_DIGEST.append(digest.hexdigest())
     return _SOURCE_DIGEST[0]
 
