@@ -23,13 +23,10 @@ if TYPE_CHECKING:
         PlanView,
         RepairView,
         assembly_report,
+        picture_from_bytes,
     )
     from hyperarc.report.build import REPORT_SCHEMA, build_report, check_report_path
-    from hyperarc.report.html import (
-        picture_from_bytes,
-        render_assembly_report,
-        render_feeder_report,
-    )
+    from hyperarc.report.html import render_assembly_report, render_feeder_report
 
 _ASSEMBLY = "hyperarc.report.assembly"
 _BUILD = "hyperarc.report.build"
@@ -45,7 +42,7 @@ __getattr__, __dir__ = lazy_exports(
         "REPORT_SCHEMA": _BUILD,
         "build_report": _BUILD,
         "check_report_path": _BUILD,
-        "picture_from_bytes": _HTML,
+        "picture_from_bytes": _ASSEMBLY,
         "render_assembly_report": _HTML,
         "render_feeder_report": _HTML,
     },

@@ -24,8 +24,7 @@ from hyperarc.manipulation.fences.feeder import FeederDesign
 from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess, feeder_outcomes
 from hyperarc.manipulation.geometry import Part
 from hyperarc.progress import StageProgress, stage
-from hyperarc.report.assembly import Picture
-from hyperarc.report.html import picture_from_bytes
+from hyperarc.report.assembly import Picture, picture_from_bytes
 from hyperarc.sensorless.feeder import FeederDesignReport
 
 # Simulated outcomes within this angle (radians) of the final band count as inside: the

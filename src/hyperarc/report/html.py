@@ -2,7 +2,8 @@
 
 The templates, style sheet and script are package data (``hyperarc/report/templates``); the
 page inlines all of them, and pictures as ``data:`` URIs, so it opens from a file, a mail
-attachment or a share without any network access.
+attachment or a share without any network access. The report objects render themselves
+through these (``AssemblyReport.html()``), so this module imports none of them.
 """
 
 from __future__ import annotations
@@ -13,8 +14,6 @@ from importlib import resources
 from typing import Any
 
 from markupsafe import Markup
-
-from hyperarc.report.assembly import AssemblyReport, picture_from_bytes
 
 
 @cache
@@ -44,7 +43,7 @@ def _common() -> dict[str, Any]:
     return {"style": Markup(_resource("report.css")), "script": Markup(_resource("report.js"))}
 
 
-def render_assembly_report(report: AssemblyReport) -> str:
+def render_assembly_report(report: Any) -> str:
     """The HTML page of a product report.
 
     Parameters
@@ -123,4 +122,4 @@ def render_feeder_report(report: Any) -> str:
     return template.render(report=report, **_common())
 
 
-__all__ = ["picture_from_bytes", "render_assembly_report", "render_feeder_report"]
+__all__ = ["render_assembly_report", "render_feeder_report"]
