@@ -119,14 +119,22 @@ def _segments(keys: np.ndarray) -> np.ndarray:
 def _pick(
     vals: np.ndarray, balance: np.ndarray, starts: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Per segment: the minimum of `vals` and the index of the row that takes it, the largest
-    `balance` among equal minima, then the first."""
+    """Per segment: the index of a row of least `vals` (equal within `_tied`: sums of the
+    same weights in another order differ in the last bits), the largest `balance` among
+    them, then the first; and that row's value."""
     lengths = np.diff(np.append(starts, len(vals)))
     mins = np.minimum.reduceat(vals, starts)
-    at_min = vals == np.repeat(mins, lengths)
+    at_min = vals <= _tied(np.repeat(mins, lengths))
     best_balance = np.maximum.reduceat(np.where(at_min, balance, -1), starts)
     hit = np.flatnonzero(at_min & (balance == np.repeat(best_balance, lengths)))
-    return mins, hit[np.searchsorted(hit, starts)]
+    first = hit[np.searchsorted(hit, starts)]
+    return vals[first], first
+
+
+def _tied(values: np.ndarray) -> np.ndarray:
+    """The largest value that counts as equal to each of `values` (relative 1e-9)."""
+    with np.errstate(invalid="ignore"):
+        return values + 1e-9 * np.maximum(1.0, np.abs(values))
 
 
 def estimates(
@@ -244,8 +252,10 @@ class _Search:
         self.liaison = assembly.contact_neighbours
         self.connected_sides = sides_connected(assembly, expander)
         # Among equal choices, mark a split whose sides are solved (the node is then solved:
-        # the other choices' values are at least their estimates), then the most balanced
-        # (shallow marked plans, few rounds); `solved_bonus` outweighs any balance.
+        # the other choices' values are at least their estimates), then one whose sides are
+        # expanded or tips (the marked plan goes on through nodes already expanded, several
+        # levels a round, where many splits tie), then the most balanced (shallow marked
+        # plans, few rounds); `solved_bonus` outweighs any balance.
         self.solved_bonus = assembly.n_parts + 1
         # The last revision of a graph expanded completely needs no such care.
         self.balanced = True
@@ -523,7 +533,10 @@ class _Search:
             vals = w + f[base, 0] + f[moving, 0]
             if self.balanced:
                 done = solved[base, 0] & solved[moving, 0]
-                mins, first = _pick(vals, balance + self.solved_bonus * done, starts)
+                known = self.is_expanded | (self.status != OPEN)  # expanded, tip or dead
+                ready = known[base] & known[moving]
+                key = balance + self.solved_bonus * (2 * done + (done | ready))
+                mins, first = _pick(vals, key, starts)
             else:
                 mins = np.minimum.reduceat(vals, starts)
                 hit = np.flatnonzero(vals == np.repeat(mins, np.diff(np.append(starts, len(vals)))))
@@ -546,12 +559,14 @@ class _Search:
             if e != self.none:
                 charged[:, e] = per_dir[:, e]
             low = charged.min(axis=1)
+            near = charged <= _tied(low)[:, None] if self.balanced else charged == low[:, None]
             key = np.where(
-                (charged == low[:, None]) & (per_row >= 0),
+                near & (per_row >= 0),
                 (nd + 1) * (-per_balance) + np.arange(nd),
                 big,
             )
             d_pick = key.argmin(axis=1)
+            low = charged[np.arange(len(nodes)), d_pick]  # the chosen one's value
             ok = np.isfinite(low)
             f[nodes, e] = low
             r = per_row[np.arange(len(nodes)), d_pick]
@@ -597,7 +612,9 @@ class _Search:
         base, moving, dirs, w, balance = columns
         nd = self.n_dirs
         done = solved[base, :nd] & solved[moving, :nd]
-        key = balance[:, None] + self.solved_bonus * done
+        known = self.is_expanded | (self.status != OPEN)  # expanded, tip or dead
+        ready = (known[base] & known[moving])[:, None] | done
+        key = balance[:, None] + self.solved_bonus * (2 * done + ready)
         # Every direction at once: per row and direction d, the split's value done along d
         # (inf where d is not one of its directions), then per node and d the cheapest row,
         # the most balanced among equal ones, then the first (`_pick`, column-wise).
@@ -606,7 +623,7 @@ class _Search:
         vals = np.where(allowed, w[:, None] + f[base, :nd] + f[moving, :nd], math.inf)
         lengths = np.diff(np.append(starts, len(vals)))
         per_dir = np.minimum.reduceat(vals, starts, axis=0)
-        at_min = (vals == np.repeat(per_dir, lengths, axis=0)) & allowed
+        at_min = (vals <= _tied(np.repeat(per_dir, lengths, axis=0))) & allowed
         weighed = np.where(at_min, key, -1)
         best_balance = np.maximum.reduceat(weighed, starts, axis=0)
         hit = at_min & (key == np.repeat(best_balance, lengths, axis=0))
@@ -614,6 +631,8 @@ class _Search:
         index = np.where(hit, np.arange(last)[:, None], last)
         first = np.minimum.reduceat(index, starts, axis=0)
         found = first < last
+        chosen = np.where(found, first, 0)
+        per_dir = np.where(found, vals[chosen, np.arange(nd)[None, :]], math.inf)
         return per_dir, np.where(found, first, -1), np.where(found, best_balance, -1)
 
     # ----------------------------------------------------------------- the marked plan

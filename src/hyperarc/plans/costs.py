@@ -233,6 +233,8 @@ class _PairTables:
     #: look-ups per word instead of a loop over its parts).
     at_least_unions: tuple[UnionTable, ...]
     blocked_unions: tuple[UnionTable, ...]
+    #: sep_counts[i, j] = |sep(i, j)| (0 on the diagonal).
+    sep_counts: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), dtype=np.int64))
 
 
 _PAIR_TABLES: dict[int, tuple[weakref.ref[Assembly], _PairTables]] = {}
@@ -265,6 +267,7 @@ def _pair_tables(assembly: Assembly) -> _PairTables:
         tuple(partner_free),
         tuple(UnionTable(masks, n) for masks in at_least),
         tuple(UnionTable(masks, n) for masks in blocked),
+        np.where(other, counts, 0),
     )
     _PAIR_TABLES[id(assembly)] = (weakref.ref(assembly), tables)
     return tables
@@ -330,6 +333,51 @@ def direction_changes_needed(assembly: Assembly, nodes: np.ndarray) -> np.ndarra
     out = np.zeros((len(nodes), nd + 1), dtype=np.float64)
     out[:, :nd] = several[:, None] & ~common
     out[:, nd] = several & ~common.any(axis=1)
+    return out
+
+
+def _node_bits(nodes: np.ndarray, n: int) -> np.ndarray:
+    """Masks (public shape) as rows of n bools."""
+    words = nodes.reshape(len(nodes), -1).astype(np.uint64)
+    raw = np.ascontiguousarray(words.astype("<u8")).view(np.uint8)
+    return np.unpackbits(raw, axis=1, bitorder="little")[:, :n].astype(bool)
+
+
+def lowest_part_chain_bound(
+    assembly: Assembly, nodes: np.ndarray, constraint: float, handling: float, floor: np.ndarray
+) -> np.ndarray:
+    """A lower bound on the constraint plus handling terms of any complete disassembly of
+    each node S (`Complexity`), from its lowest part r, which stays on the base side of every
+    split of a subassembly holding it (the base side holds the parent's lowest part).
+
+    Every other part j leaves r's side at one operation, whose moving side holds j: that
+    operation goes along at most |sep(j, r)| directions, so it pays constraint at least
+    g_j = constraint x (1 - |sep(j, r)| / |D|), and it carries its moving side (handling x
+    (|M| - 1)). With m such operations (moving sides M_1..M_m, sum |M_k| = |S| - 1) they pay
+    at least max g (the one whose side holds the j of largest g) plus the g of one part of
+    each other side, plus handling x (|S| - 1 - m); the other |S| - 1 - m operations pay
+    at least `floor` (the least constraint of any operation in S) each. So each part but
+    the one of largest g pays at least min(g_j, handling + floor), the sum below. On a row
+    of parts standing on a base (each leaving it only upward) it is exact: taking a group
+    off at once costs more handling than the freer splits inside it save. 0 for one part.
+    """
+    n = assembly.n_parts
+    nd = len(assembly.directions)
+    g = constraint * (1.0 - _pair_tables(assembly).sep_counts.T / nd)  # g[r, j] for j moving
+    out = np.zeros(len(nodes), dtype=np.float64)
+    step = max(1, 2_000_000 // max(1, n))
+    for lo in range(0, len(nodes), step):
+        bits = _node_bits(nodes[lo : lo + step], n)
+        several = bits.sum(axis=1) >= 2
+        lowest = np.argmax(bits, axis=1)
+        others = bits.copy()
+        others[np.arange(len(bits)), lowest] = False
+        values = np.where(others, g[lowest], 0.0)
+        top = values.max(axis=1)
+        cap = handling + floor[lo : lo + step]
+        capped = np.where(others, np.minimum(values, cap[:, None]), 0.0).sum(axis=1)
+        chain = top + capped - np.minimum(top, cap)
+        out[lo : lo + step] = np.where(several, chain, 0.0)
     return out
 
 
@@ -600,8 +648,18 @@ class Complexity(_Base):
             free = _per_part_levels(assembly, nodes, levels)
             present = free != -math.inf
             per_op = np.where(np.isnan(free), least[:, None], 1.0 - free / nd)
+            # Every operation breaks a contact of the node: it pays at least the least
+            # per-part charge (the freest contact pair inside), at least `least`.
+            touching = np.where(present & ~np.isnan(free), per_op, math.inf).min(axis=1)
+            least = np.maximum(least, np.where(np.isfinite(touching), touching, least))
             per_part = np.where(present, np.maximum(per_op, least[:, None]), -math.inf)
-            h += self.constraint * singles_bound(per_part, popcounts(nodes), least)
+            singles = self.constraint * singles_bound(per_part, popcounts(nodes), least)
+            # Constraint and handling together, from the lowest part (no sum of totals, so
+            # only here: `estimates` uses this bound without pieces on hand).
+            chain = lowest_part_chain_bound(
+                assembly, nodes, self.constraint, self.handling, self.constraint * least
+            )
+            h += np.maximum(singles, chain)
         return h
 
     def settings(self) -> dict[str, float]:
