@@ -18,6 +18,7 @@ from hyperarc.cli.common import (
     ReversibleOpt,
     generation_progress,
     open_product,
+    print_chunks,
     print_json,
     print_report,
 )
@@ -87,7 +88,9 @@ def plans_command(
             reversible_only=reversible_only,
             progress=progress,
         )
-    print_report(report, as_json, full_names=full_names)
+    # Written as listed: the first plan at once, memory bounded however large --limit is.
+    chunks = report.json_chunks() if as_json else report.text_lines(full_names=full_names)
+    print_chunks(chunks, end="\n" if as_json else None)
     if not report.found:
         raise typer.Exit(EXIT_NOTHING_FOUND)
 

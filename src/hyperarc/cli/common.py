@@ -5,7 +5,8 @@ from __future__ import annotations
 
 import json
 import sys
-from collections.abc import Callable, Iterator
+import time
+from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
@@ -223,6 +224,41 @@ def print_report(report: Any, as_json: bool, document: Any = None, **text: Any) 
         typer.echo(report.text(**text))
 
 
+#: `print_chunks` flushes each chunk of a listing's first `FLUSH_START` characters (its header
+#: and first plans appear at once, even on a pipe), then at most every `FLUSH_EVERY` seconds:
+#: a flush per line would cost a system call per line.
+FLUSH_START, FLUSH_EVERY = 65536, 0.1
+
+
+def print_chunks(chunks: Iterable[str], *, end: str | None = None) -> None:
+    """Write `chunks` on stdout as they come (`FLUSH_START`): lines when `end` is None (each
+    ends its line), else pieces of one text followed by `end`.
+
+    When the reader stops reading (``hyperarc plans FILE --limit 1000000000 | head``), the
+    listing stops there, silently (the rest of the stream is never made), and the command
+    ends with the status it has anyway: a reader that has what it wanted is no error, and a
+    short listing, written whole before, exited 0 too."""
+    import os
+
+    written, last = 0, 0.0
+    try:
+        for chunk in chunks:
+            text = chunk if end is not None else chunk + "\n"
+            sys.stdout.write(text)
+            written += len(text)
+            now = time.monotonic()
+            if written <= FLUSH_START or now - last >= FLUSH_EVERY:
+                sys.stdout.flush()
+                last = now
+        if end is not None:
+            sys.stdout.write(end)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # Whatever is still buffered can go nowhere: point stdout at the null device, so the
+        # interpreter's last flush does not fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+
+
 # Warning lines already printed by this command: a model read twice in one command (imported,
 # then replayed) warns once. Emptied when a command starts (`hyperarc.cli.main`).
 SAID_WARNINGS: set[str] = set()
@@ -255,6 +291,7 @@ __all__ = [
     "generation_progress",
     "json_text",
     "open_product",
+    "print_chunks",
     "print_json",
     "print_report",
     "print_warning",

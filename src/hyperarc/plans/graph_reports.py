@@ -11,8 +11,9 @@ from __future__ import annotations
 
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import TYPE_CHECKING, Any
 
 from hyperarc.docschema import (
@@ -46,12 +47,9 @@ def named_text(lines: list[str], names: SubassemblyNames, *, rewrite: bool = Tru
     """`lines` (built with full names, or already in `names` when not `rewrite`) in `names`,
     the legend once after them, no line past `plans.labels.MAX_LINE` characters (issue 22:
     long names become the drawings' symbols; a legend only when a symbol was printed)."""
-    from hyperarc.plans.labels import wrap_line
+    from hyperarc.plans.listing import named_lines
 
-    text = [names.text(line) for line in lines] if rewrite else list(lines)
-    if not rewrite or text != lines:
-        text += names.legend()
-    return "\n".join(piece for line in text for piece in wrap_line(line))
+    return "\n".join(named_lines(lines, names, rewrite=rewrite))
 
 
 def _groups(assembly: Assembly) -> dict[str, list[str]]:
@@ -221,28 +219,56 @@ class PlanEntry:
 
 @dataclass(frozen=True)
 class PlansReport:
-    """The first solution trees of a product's AND/OR graph, and how many there are."""
+    """The first solution trees of a product's AND/OR graph, and how many there are.
+
+    The trees are listed lazily: `entries` enumerates them again on each call, and
+    `text_lines` / `json_chunks` write the listing as it is made (the first plan at once,
+    memory bounded however long the listing: `plans.listing`); `plans`, `text` and
+    `as_dict` collect it.
+    """
 
     graph: AndOrGraph
     source: str
     total: int
-    plans: tuple[PlanEntry, ...]
+    limit: int
+    sequences: int = 0
     no_plan_reasons: tuple[str, ...] = field(default=())
 
     @property
     def found(self) -> bool:
         return self.total > 0
 
-    def as_dict(self) -> dict[str, Any]:
-        """The JSON document of ``plans --json`` (`PLANS_SCHEMA`)."""
+    @property
+    def shown(self) -> int:
+        """How many trees the listing holds: `limit` of them, or all when there are fewer."""
+        return min(self.limit, self.total)
+
+    def entries(self) -> Iterator[PlanEntry]:
+        """The listed trees, one at a time, in the graph's order of hyperarcs."""
+        from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
+
+        graph = self.graph
+        for tree in solution_trees(graph, limit=self.limit):
+            # Operations that make a permanent joint (weld, glue): assembly only, never undone.
+            joints = tuple(p for arc in tree.arcs() for p in graph.joint_phrases(arc))
+            orders = None
+            if self.sequences:
+                orders = tuple(
+                    tuple(task_name(graph, arc) for arc in seq)
+                    for seq in linear_sequences(tree, limit=self.sequences)
+                )
+            yield PlanEntry(format_tree(graph, tree), joints, orders)
+
+    @cached_property
+    def plans(self) -> tuple[PlanEntry, ...]:
+        """The listed trees, collected (the whole listing in memory)."""
+        return tuple(self.entries())
+
+    def _head(self) -> dict[str, Any]:
         from hyperarc.plans.select import NO_ASSEMBLY_PLAN
 
         assembly = self.graph.assembly
-        doc: dict[str, Any] = {
-            "solution_trees": self.total,
-            "shown": len(self.plans),
-            "plans": [p.as_dict() for p in self.plans],
-        }
+        doc: dict[str, Any] = {"solution_trees": self.total, "shown": self.shown, "plans": None}
         if assembly.groups:
             doc["groups"] = _groups(assembly)
         if not self.found:
@@ -251,26 +277,46 @@ class PlansReport:
             doc["no_plan_reasons"] = list(self.no_plan_reasons)
         return doc
 
-    def text(self, *, full_names: bool = False) -> str:
+    def as_dict(self) -> dict[str, Any]:
+        """The JSON document of ``plans --json`` (`PLANS_SCHEMA`)."""
+        return {**self._head(), "plans": [p.as_dict() for p in self.plans]}
+
+    def json_chunks(self) -> Iterator[str]:
+        """The JSON text of `as_dict` (indent 2), the trees written as they are listed."""
+        from hyperarc.plans.listing import json_chunks
+
+        return json_chunks(self._head(), "plans", (p.as_dict() for p in self.entries()))
+
+    def text_lines(self, *, full_names: bool = False) -> Iterator[str]:
+        """The lines of `text`, each tree's as it is listed (the legend last)."""
         from hyperarc.plans.labels import subassembly_names
+        from hyperarc.plans.listing import named_lines
+
+        names = subassembly_names(self.graph.assembly, full_names=full_names)
+        return named_lines(self._lines(), names)
+
+    def text(self, *, full_names: bool = False) -> str:
+        return "\n".join(self.text_lines(full_names=full_names))
+
+    def _lines(self) -> Iterator[str]:
         from hyperarc.plans.select import NO_ASSEMBLY_PLAN
 
         assembly = self.graph.assembly
-        lines = [f"{self.total} solution trees; showing {len(self.plans)}"]
+        yield f"{self.total} solution trees; showing {self.shown}"
         if assembly.groups:
             note = assembly.group_note(assembly.product)
-            lines.append(f"groups (each plans as one part): {note}")
+            yield f"groups (each plans as one part): {note}"
         if not self.found:
             dead = len(self.graph.dead_ends)
-            lines += [NO_ASSEMBLY_PLAN, *_dead_end_lines(self.no_plan_reasons, dead, self.source)]
-        for k, entry in enumerate(self.plans, 1):
-            lines.append(f"{k}. {entry.tree}")
+            yield NO_ASSEMBLY_PLAN
+            yield from _dead_end_lines(self.no_plan_reasons, dead, self.source)
+        for k, entry in enumerate(self.entries(), 1):
+            yield f"{k}. {entry.tree}"
             if entry.permanent_joints:
                 joints = "; ".join(entry.permanent_joints)
-                lines.append(f"     permanent joints made: {joints}")
+                yield f"     permanent joints made: {joints}"
             for seq in entry.sequences or ():
-                lines.append("     assembly order: " + " ; ".join(seq))
-        return named_text(lines, subassembly_names(assembly, full_names=full_names))
+                yield "     assembly order: " + " ; ".join(seq)
 
 
 def plans_report(
@@ -326,7 +372,6 @@ def plans_report(
     check_type(assembly, Assembly, "assembly")
     from hyperarc.plans.counting import count_solution_trees
     from hyperarc.plans.graphs import plan_graph
-    from hyperarc.plans.trees import format_tree, linear_sequences, solution_trees, task_name
 
     check_integer(limit, "limit", low=0)
     check_integer(sequences, "sequences", low=0)
@@ -336,19 +381,8 @@ def plans_report(
         assembly, reversible_only=reversible_only, max_nodes=max_nodes, progress=progress
     )
     total = count_solution_trees(graph)
-    entries = []
-    for tree in solution_trees(graph, limit=limit):
-        # Operations that make a permanent joint (weld, glue): assembly only, never undone.
-        joints = tuple(p for arc in tree.arcs() for p in graph.joint_phrases(arc))
-        orders = None
-        if sequences:
-            orders = tuple(
-                tuple(task_name(graph, arc) for arc in seq)
-                for seq in linear_sequences(tree, limit=sequences)
-            )
-        entries.append(PlanEntry(format_tree(graph, tree), joints, orders))
     why = dead_end_reasons(graph, reversible_only) if total == 0 else ()
-    return PlansReport(graph, source, total, tuple(entries), why)
+    return PlansReport(graph, source, total, limit, sequences, why)
 
 
 @dataclass(frozen=True)
