@@ -1,5 +1,5 @@
-"""Pieces shared by the CLI modules: reading a product, building its graph with progress,
-the ``--json`` option and JSON printing (exact counts, degrees, ``_rad`` twins), warnings."""
+"""Pieces shared by the CLI modules: the options several commands take, reading a product,
+progress lines on a terminal, printing a report (JSON with exact counts), warnings."""
 
 from __future__ import annotations
 
@@ -17,7 +17,6 @@ from hyperarc.errors import flag_of
 from hyperarc.plans.cost_names import cost_help
 
 if TYPE_CHECKING:
-    from hyperarc.andor import AndOrGraph
     from hyperarc.model.assembly import Assembly
     from hyperarc.progress import StageProgress, StepProgress
 
@@ -181,20 +180,6 @@ def generation_progress(
         yield report
 
 
-def build_graph(
-    assembly: Assembly, max_nodes: int | None = None, reversible_only: bool = False
-) -> AndOrGraph:
-    """Generate the AND/OR graph, with a progress line on an interactive terminal
-    (`reversible_only`: the seed's graph of reversible operations, `plans.graphs.plan_graph`;
-    the plan searches are not loaded here: start-up)."""
-    from hyperarc.plans.graphs import plan_graph
-
-    with generation_progress() as progress:
-        return plan_graph(
-            assembly, reversible_only=reversible_only, max_nodes=max_nodes, progress=progress
-        )
-
-
 def json_text(data: Any) -> str:
     """`data` as the JSON text every command prints (indent 2).
 
@@ -285,7 +270,6 @@ __all__ = [
     "JsonOpt",
     "MaxNodesOpt",
     "ReversibleOpt",
-    "build_graph",
     "cad_console",
     "flag_of",
     "generation_progress",

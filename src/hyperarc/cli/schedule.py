@@ -94,10 +94,9 @@ def schedule_command(
 
             draw_schedule(report, plot)
             drawn(1, 1)
-    document = report.as_dict(None if plot is None else str(plot)) if as_json else None
-    print_report(report, as_json, document, full_names=full_names)
-    if plot is not None and not as_json:
-        typer.echo(f"wrote {plot}")
+    plotted = None if plot is None else str(plot)
+    document = report.as_dict(plotted) if as_json else None
+    print_report(report, as_json, document, full_names=full_names, plot=plotted)
 
 
 __all__ = ["schedule_command"]

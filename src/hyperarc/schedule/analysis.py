@@ -241,13 +241,15 @@ class ScheduleReport:
             doc["plot"] = plot
         return doc
 
-    def text(self, *, full_names: bool = False) -> str:
-        """The report as text: the greedy rule's table, then the optimal policies'."""
+    def text(self, *, full_names: bool = False, plot: str | None = None) -> str:
+        """The report as text: the greedy rule's table, then the optimal policies'; last,
+        the histogram's file when one was drawn (`plot`, ``schedule --plot``)."""
         from hyperarc.plans.graph_reports import named_text
         from hyperarc.plans.labels import subassembly_names
 
         names = subassembly_names(self.setup.graph.assembly, full_names=full_names)
-        return named_text(_text_lines(self.as_dict()), names)
+        text = named_text(_text_lines(self.as_dict()), names)
+        return text if plot is None else f"{text}\nwrote {plot}"
 
 
 def _tree_text(setup: ScheduleSetup, tree: dict[int, tuple[int, int]]) -> str:
