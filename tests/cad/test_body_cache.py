@@ -191,3 +191,17 @@ def test_a_damaged_fastened_document_is_said_once_and_made_again(tmp_path, damag
     assert str(target) in said[0] and "\n" not in said[0]
     assert _same_product(again, first)
     assert _same_product(imported_assembly(scene, import_cad(scene)), first)
+
+
+def test_a_model_derived_by_other_code_is_derived_again(tmp_path, monkeypatch) -> None:
+    # qa 05:25: a model cached by an older derivation (no version bump) was still read.
+    from hyperarc.cad import cache
+
+    scene = write_scene(stack(), tmp_path / "stack.glb")
+    assert not import_cad(scene).cached and import_cad(scene).cached
+    key = ImportOptions().checked().key()
+    before = (cache.cache_path(scene, key), bodies_path(scene, "auto", 1e-4))
+    monkeypatch.setattr(cache, "_SOURCE_DIGEST", ["another version of hyperarc"])
+    assert cache.cache_path(scene, key) != before[0]
+    assert bodies_path(scene, "auto", 1e-4) != before[1]
+    assert not import_cad(scene).cached  # derived again, not the other code's model

@@ -62,17 +62,22 @@ def cache_path(path: Path, options_key: str) -> Path:
     """Where the derived model of `path` is cached: in `cache_folder`, never beside it.
 
     The name holds the input's name and the first 16 hex digits of SHA-256 over its content
-    hash, the options (`ImportOptions.key`) and the derivation's version; any change to one
-    of them is a different file.
+    hash, the options (`ImportOptions.key`), the derivation's version and a digest of
+    hyperarc's code (`source_digest`: a change to the derivation that nobody versioned
+    must not serve the older model); any change to one of them is a different file.
     """
-    key = hashlib.sha256(f"{content_hash(path)}|{options_key}|{CACHE_VERSION}".encode()).hexdigest()
+    what = f"{content_hash(path)}|{options_key}|{CACHE_VERSION}|{source_digest()}"
+    key = hashlib.sha256(what.encode()).hexdigest()
     return cache_folder() / f"{path.name}.{key[:16]}.json"
 
 
 def bodies_path(path: Path, split: str, deflection: float) -> Path:
     """Where the bodies read from `path` with `split` and `deflection` are cached (in
     `cache_folder`, like `cache_path`; the other import options do not change them)."""
-    what = f"{content_hash(path)}|bodies|{split}|{deflection!r}|{BODIES_VERSION}|{CACHE_VERSION}"
+    what = (
+        f"{content_hash(path)}|bodies|{split}|{deflection!r}|{BODIES_VERSION}|{CACHE_VERSION}"
+        f"|{source_digest()}"
+    )
     key = hashlib.sha256(what.encode()).hexdigest()
     return cache_folder() / f"{path.name}.{key[:16]}.bodies.npz"
 
