@@ -7,8 +7,10 @@ runs each command of the CLI on the bundled examples and on the real data
 the AS1 STEP file of ``tests/cad/corpus``; a part file) in a fresh process whose stdout and
 stderr are one pseudo-terminal, stamps every chunk the terminal receives, and prints per
 command the wall time and the longest silent stretch: start-up to the first output, between
-two outputs, or the last output to exit. A stretch over ``--limit`` seconds (default 2) is
-marked ``SILENT``: the defect the issue names.
+two outputs, or the last output to exit (``where``); and, as ``after``, the longest once the
+first output came (on a loaded machine the interpreter's start-up alone passes two seconds).
+A stretch over ``--limit`` seconds (default 2) is marked ``SILENT``: the defect the issue
+names.
 
 With ``--reference DIR`` (a worktree or source tree of another revision, e.g.
 ``git worktree add --detach /tmp/ref ab60a7f``) every command also runs with ``DIR/src`` on
@@ -75,8 +77,10 @@ def commands() -> list[tuple[str, list[str]]]:
         ("replan mold", ["replan", str(MOLD), "--state", "17_001+9_001"]),
         ("repair mold", ["repair", str(MOLD), "--replace", "14_001"]),
         ("repair mold --best", ["repair", str(MOLD), "--replace", "14_001", "--best"]),
+        ("repair pump --draw", ["repair", str(PUMP), "--replace", "12_001", "--draw", "trees"]),
         ("schedule satellite", ["schedule", str(SATELLITE)]),
         ("schedule pump", ["schedule", str(PUMP)]),
+        ("schedule pump --plot", ["schedule", str(PUMP), "--plot", "runs.png"]),
         ("report mold", ["report", str(MOLD), "--out", "mold.html"]),
         ("report part", ["report", str(PART), "--out", "part.html"]),
     ]
@@ -106,6 +110,7 @@ class Run:
     silent: float
     where: str  # "start" (before the first output), "middle" or "end" (after the last)
     outputs: int  # chunks the terminal received
+    working: float  # the longest silence after the first output (start-up left out)
 
 
 def run_on_a_terminal(
@@ -171,12 +176,15 @@ def run_on_a_terminal(
     where = "start" if longest == 0 else "end" if longest == len(gaps) - 1 else "middle"
     if len(gaps) == 1:
         where = "all"
-    return Run(code, end - start, gaps[longest], where, len(stamps) - 2)
+    working = max(gaps[1:]) if len(gaps) > 1 else 0.0
+    return Run(code, end - start, gaps[longest], where, len(stamps) - 2, working)
 
 
 def cell(run: Run, limit: float) -> str:
     mark = " SILENT" if run.silent > limit else ""
-    return f"{run.wall:7.1f} {run.silent:6.1f} {run.where:>6} {run.code:>4}{mark:7}"
+    return (
+        f"{run.wall:7.1f} {run.silent:6.1f} {run.where:>6} {run.working:6.1f} {run.code:>4}{mark:7}"
+    )
 
 
 def quiet_table(rows: list[tuple[str, list[str]]], timeout: float) -> int:
@@ -230,8 +238,9 @@ def main() -> int:
     trees = [("now", ROOT / "src")]
     if args.reference is not None:
         trees.insert(0, ("ref", args.reference.resolve() / "src"))
-    head = " | ".join(f"{name}: wall s silent s  where exit" + " " * 7 for name, _ in trees)
+    head = " | ".join(f"{name}: wall s silent s  where  after exit" + " " * 7 for name, _ in trees)
     print(f"longest stretch with no terminal output (stdout+stderr on a pty), limit {args.limit} s")
+    print("'after': the longest once the first output came (the start-up left out)")
     print(f"{'command':32} | {head}")
     over = 0
     for label, arguments in rows:
