@@ -4,10 +4,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 
 from hyperarc.fileio.output import write_with
@@ -33,6 +29,13 @@ def draw_schedule(report: ScheduleReport, target: str | Path) -> None:
     """Runs per number of operations, one bar per strategy, means dashed; written
     atomically to `target`."""
     check_plot_path(target)
+    # matplotlib is loaded here, not with the module: `check_plot_path` runs before the work
+    # and must not cost its seconds of start-up (silent on the terminal).
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     ops = report.operations
     low, high = int(ops.min()), int(ops.max())
     values = np.arange(low, high + 1)
