@@ -516,7 +516,7 @@ def _pins_and_rivets(
         if len(bored) < 2:
             continue
         through = ", ".join(bored)
-        slender = shape.length / (2 * shape.shank)
+        slender = shape.length / (2 * shape.shank) if shape.shank > 0 else 0.0
         if pin:
             found[name] = Fastener(
                 name,
@@ -851,7 +851,7 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
     """Parts trapped inside others (balls between bearing rings), as groups.
 
     A part is trapped when it is blocked along every direction and the parts it touches
-    and hits form, with it, a subassembly that has no feasible split (`explain_node`).
+    and hits form, with it, a subassembly that has no feasible split (`andor.expand`).
     Trapped sets that share a part are one group, whatever their order: each set's parts
     stay together, so two sets with a common part stay together too, even when their union
     alone would have a split (the bearing's balls around a declared pair: a ball rolls out
@@ -862,13 +862,10 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
     trapped set, which are formed from the other parts only. A name is ``trapped_K`` with the
     first K no part or group of `assembly` takes.
     """
-    from hyperarc.andor.explain import explain_node
+    from hyperarc.andor.generate import Expander
     from hyperarc.model.assembly import bits
 
-    def no_split(mask: int) -> bool:
-        return not explain_node(assembly, mask).feasible
-
-    found: list[int] = []
+    candidates: list[int] = []
     nd = len(assembly.directions)
     riveted = 0  # parts a permanent attachment holds: they stay together anyway
     for p, joined in enumerate(assembly.permanent_neighbours):
@@ -885,8 +882,13 @@ def trapped_groups(assembly: Any) -> dict[str, list[str]]:
             near |= assembly.hits[d][p]
         near &= assembly.contact_neighbours[p] & ~declared
         mask = near | 1 << p
-        if near and not mask & riveted and no_split(mask):
-            found.append(mask)
+        if near and not mask & riveted:
+            candidates.append(mask)
+    # The feasible splits of every candidate at once, as `generate` finds them (exactly: no
+    # naming of each split as `explain_node` does, no cap on the candidates examined).
+    split = Expander(assembly)(candidates).owner if candidates else ()
+    has_split = set(int(k) for k in split)
+    found = [m for k, m in enumerate(candidates) if k not in has_split]
     merged = _joined(found)
     groups: dict[str, list[str]] = {}
     k = 0
