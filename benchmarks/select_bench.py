@@ -60,7 +60,11 @@ def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
         out.append((f"chain {n}", lambda n=n: chain(n), ["operations", "complexity"], True))
     for n in (8, 12):
         out.append((f"row-on-base {n}", lambda n=n: row_on_base(n), BUILT_IN, True))
-    for n in (30, 60) if quick else (30, 60, 120):
+    # Past DP's reach (2^(n-1) nodes); complexity and entropy have bounds exact there.
+    out.append(
+        ("row-on-base 30", lambda: row_on_base(30), ["operations", "complexity", "entropy"], False)
+    )
+    for n in (60,) if quick else (60, 120):
         out.append((f"row-on-base {n}", lambda n=n: row_on_base(n), ["operations"], False))
     for n in (100,) if quick else (100, 200):
         out.append((f"stack {n}", lambda n=n: stack(n), STACK_COSTS, n <= 100))
