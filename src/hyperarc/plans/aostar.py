@@ -80,10 +80,10 @@ LOOKAHEAD = 64
 SLACK = 0.3
 GROWTH = 2
 #: With an exact bound, extra nodes are expanded only when the product has at most this many
-#: splits per part: a chain of 32 discs (31 splits) plans in 2 rounds instead of 5, while a
-#: row-on-base of 120 parts (7,140 splits of the product, thousands per node) would expand
-#: 64 costly nodes a round for no round saved.
-EXACT_LOOKAHEAD = 2
+#: splits per part: a chain of 32 discs (31 splits) plans in 2 rounds instead of 5, while the
+#: pump (42 splits of 22 parts: 251 nodes in 5 rounds instead of 21 in 7, no faster) and a
+#: row-on-base of 120 parts (7,140 splits, thousands per node) gain nothing from them.
+EXACT_LOOKAHEAD = 1
 #: Once the bounds prove loose, AO* expands every node it has found and the nodes they lead
 #: to, wave by wave as `generate` does, while the nodes found stay within this many; if the
 #: complete graph fits, the dynamic programme over it gives the plan (`AOStarResult.solved_by`
