@@ -56,3 +56,44 @@ def test_every_json_document_is_one_object_printed_with_indent_2(argv: list[str]
     document = json.loads(out)
     assert isinstance(document, dict)
     assert out == json.dumps(document, indent=2) + "\n"
+
+
+# Issue 20, QA: a single-value option given twice kept the last value without a word.
+REPEATED_OPTIONS = [
+    (["replan", "examples/satellite.yaml", "--state", "FP,M", "--state", "F,P,M"], "--state"),
+    (["plans", "examples/satellite.yaml", "--limit", "2", "--limit", "3"], "--limit"),
+    (["best", "examples/satellite.yaml", "--k", "2", "--k", "3"], "--k"),
+    (["verify", "examples/satellite.yaml", "--plan", "x", "--plan", "y"], "--plan"),
+    (
+        ["report", "examples/satellite.yaml", "--out", "{tmp}/a.html", "--out", "{tmp}/b.html"],
+        "--out",
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("argv", "flag"), REPEATED_OPTIONS, ids=lambda a: a[0] if isinstance(a, list) else a
+)
+def test_a_single_value_option_given_twice_is_refused_in_one_line(
+    argv: list[str], flag: str, tmp_path: Path
+) -> None:
+    argv = [
+        str(ROOT / a) if a.startswith("examples/") else a.replace("{tmp}", str(tmp_path))
+        for a in argv
+    ]
+    code, out, err = run_redirected(argv)
+    assert (code, out, err) == (2, "", f"hyperarc: error: {flag}: given twice\n")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_repeatable_option_and_help_still_take_repeats(tmp_path: Path) -> None:
+    corpus = ROOT / "tests" / "cad" / "corpus" / "press_fit"
+    out = tmp_path / "o.yaml"
+    code, _, err = run_redirected(
+        ["import", str(corpus), "--out", str(out), "--group", "g=shaft", "--group", "g=housing"]
+    )
+    assert code == 2 and "given twice" in err and "--group" in err and "--out" not in err
+    code, short, _ = run_redirected(
+        ["best", "examples/satellite.yaml", "--k", "2", "--k", "3", "-h"]
+    )
+    assert code == 0 and short.startswith("Usage: hyperarc best")

@@ -8,6 +8,7 @@ import typer
 from typer.core import TyperArgument, TyperOption
 
 import hyperarc
+from hyperarc.errors import InputError
 
 app = typer.Typer(
     name="hyperarc",
@@ -53,10 +54,60 @@ class _PlainOption(TyperOption):
         return shown
 
 
+def refuse_repeated_options(command: Any, ctx: Any, args: list[str]) -> None:
+    """An `InputError` ``--state: given twice`` when `args` give an option of `command` that
+    takes one value more than once: click would keep the last value without a word, so
+    ``--limit 2 --limit 3`` would answer a question the user did not ask. Options declared
+    repeatable (``--group``), flags and counters may repeat. A command line click cannot
+    parse is left to click, which names what is wrong; ``--help`` anywhere wins."""
+    try:
+        _, _, order = command.make_parser(ctx).parse_args(args=list(args))
+    except Exception:
+        return
+    if any(getattr(p, "is_eager", False) and getattr(p, "is_flag", False) for p in order):
+        return  # --help or --version: shown whatever else the line says
+    seen: set[str] = set()
+    for param in order:
+        name = param.name or ""
+        single = (
+            getattr(param, "opts", None)
+            and not getattr(param, "multiple", False)
+            and not getattr(param, "is_flag", False)
+            and not getattr(param, "count", False)
+            and param.param_type_name == "option"
+        )
+        if not single:
+            continue
+        if name in seen:
+            flag = max(param.opts, key=len)
+            raise InputError(flag, None, "given twice")
+        seen.add(name)
+
+
+def _refusing_repeats(cls: type) -> type:
+    """A subclass of the click command class `cls` whose parsing first refuses a repeated
+    single-value option (`refuse_repeated_options`), for every command at once."""
+
+    def parse_args(self: Any, ctx: Any, args: list[str]) -> list[str]:
+        if not ctx.resilient_parsing:
+            refuse_repeated_options(self, ctx, args)
+        result: list[str] = cls.parse_args(self, ctx, args)  # type: ignore[attr-defined]
+        return result
+
+    return type(cls.__name__, (cls,), {"parse_args": parse_args, "_refuses_repeats": True})
+
+
+_REFUSING: dict[type, type] = {}
+
+
 def plain_arguments(command: Any) -> Any:
     """`command` (a click command or group, as `typer.main.get_command` builds it) with
-    every argument shown as `_PlainArgument` does and every option as `_PlainOption`;
-    returned for chaining."""
+    every argument shown as `_PlainArgument` does and every option as `_PlainOption`, and
+    a repeated single-value option refused (`refuse_repeated_options`); returned for
+    chaining."""
+    if not getattr(command, "_refuses_repeats", False):
+        cls = type(command)
+        command.__class__ = _REFUSING.setdefault(cls, _refusing_repeats(cls))
     for param in getattr(command, "params", ()):
         if type(param) is TyperArgument:
             param.__class__ = _PlainArgument
@@ -85,4 +136,4 @@ def _root(
     """Options of `hyperarc` itself, before any command."""
 
 
-__all__ = ["app", "plain_arguments"]
+__all__ = ["app", "plain_arguments", "refuse_repeated_options"]
