@@ -54,25 +54,35 @@ def test_best_first_repair_reports_the_trees_it_tries() -> None:
 
 
 def _stderr_on_a_terminal(*args: str) -> tuple[int, str]:
-    leader, follower = pty.openpty()
+    """What stderr showed with both streams on terminals (progress is drawn only then:
+    `cli.common._live_bar`); stdout's terminal is read and dropped."""
+    import select
+
+    err_leader, err_follower = pty.openpty()
+    out_leader, out_follower = pty.openpty()
     proc = subprocess.Popen(
         [sys.executable, "-m", "hyperarc", *args],
-        stdout=subprocess.DEVNULL,
-        stderr=follower,
+        stdout=out_follower,
+        stderr=err_follower,
         cwd=ROOT,
         env={**os.environ, "COLUMNS": "120"},
     )
-    os.close(follower)
-    chunks = []
-    while True:
-        try:
-            data = os.read(leader, 4096)
-        except OSError:  # the child closed the terminal
-            break
-        if not data:
-            break
-        chunks.append(data)
-    os.close(leader)
+    os.close(err_follower)
+    os.close(out_follower)
+    chunks, open_leaders = [], {err_leader, out_leader}
+    while open_leaders:
+        ready, _, _ = select.select(list(open_leaders), [], [])
+        for leader in ready:
+            try:
+                data = os.read(leader, 4096)
+            except OSError:  # the child closed the terminal
+                data = b""
+            if not data:
+                open_leaders.discard(leader)
+            elif leader == err_leader:
+                chunks.append(data)
+    os.close(err_leader)
+    os.close(out_leader)
     return proc.wait(), b"".join(chunks).decode("utf-8", "replace")
 
 
@@ -209,3 +219,29 @@ def test_the_repair_pictures_report_each_tree_rendered(tmp_path: Path) -> None:
     first = next(replace_part(problem))
     paths = draw_sequence(problem, first, tmp_path, progress=lambda d, t: calls.append((d, t)))
     assert calls == [(0, 2), (1, 2), (2, 2)] and all(p.exists() for p in paths)
+
+
+def test_progress_lines_are_drawn_only_when_stdout_and_stderr_are_terminals(monkeypatch) -> None:
+    """One rule for every command's progress drawing (cli.common._live_bar): a person
+    watching has both streams on a terminal; ``graph FILE > out.txt`` draws nothing, nor
+    does --json (enabled=False)."""
+    import io
+    import sys
+
+    from hyperarc.cli.common import generation_progress, terminal_progress, terminal_stages
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    monkeypatch.setattr(sys, "stderr", Terminal())
+    monkeypatch.setattr(sys, "stdout", io.StringIO())  # redirected to a file
+    with generation_progress() as generating, terminal_stages("x") as stages:
+        assert generating is None and stages is None
+    monkeypatch.setattr(sys, "stdout", Terminal())
+    with generation_progress(enabled=False) as generating, terminal_stages("x", enabled=False) as s:
+        assert generating is None and s is None
+    with generation_progress() as generating, terminal_progress("y") as step:
+        assert generating is not None
+        generating(1, 2, 3)
+        step(1, 2)

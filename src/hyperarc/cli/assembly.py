@@ -44,8 +44,8 @@ def graph_command(
         from hyperarc.export import check_graph_path
 
         check_graph_path(out)
-    assembly = open_product(file, contacts)
-    with generation_progress() as progress:
+    assembly = open_product(file, contacts, as_json=as_json)
+    with generation_progress(enabled=not as_json) as progress:
         report = graph_report(
             assembly,
             source=str(file),
@@ -77,8 +77,8 @@ def plans_command(
     """Print solution trees (assembly plans) in the seed's list syntax (exit 1 if none)."""
     from hyperarc.plans.graph_reports import plans_report
 
-    assembly = open_product(file, contacts)
-    with generation_progress() as progress:
+    assembly = open_product(file, contacts, as_json=as_json)
+    with generation_progress(enabled=not as_json) as progress:
         report = plans_report(
             assembly,
             limit=limit,
@@ -110,7 +110,7 @@ def explain_command(
     """List every candidate split of a node and the first precondition that rejects it."""
     from hyperarc.plans.graph_reports import explain_report
 
-    assembly = open_product(file, contacts)
+    assembly = open_product(file, contacts, as_json=as_json)
     report = explain_report(assembly, node, limit=limit, source=str(file))
     print_report(report, as_json, full_names=full_names)
 

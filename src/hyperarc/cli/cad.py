@@ -130,7 +130,7 @@ def import_command(
         all_in_contact=all_in_contact,
         deflection=deflection,
     )
-    with cad_console(file.name) as stages:
+    with cad_console(file.name, enabled=not as_json) as stages:
         report = import_to_native(
             file,
             out,
@@ -186,14 +186,14 @@ def verify_command(
         all_in_contact=all_in_contact,
         deflection=deflection,
     )
-    with cad_console(file.name) as stages:
+    with cad_console(file.name, enabled=not as_json) as stages:
         report = verify_cad(file, options, plan=plan, model_file=model_file, stages=stages)
     pictures = None
     if draw is not None and report.done is not None:
         from hyperarc.drawing.cad import write_replay_pictures
 
         # One picture per step (and the exploded view): seconds on a large model.
-        with terminal_progress("verify: drawing the pictures") as progress:
+        with terminal_progress("verify: drawing the pictures", enabled=not as_json) as progress:
             pictures = write_replay_pictures(report.done, draw, progress)
     print_report(report, as_json, full_names=full_names, pictures=pictures, folder=draw)
     if not report.clear:

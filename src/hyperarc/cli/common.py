@@ -72,20 +72,20 @@ ReversibleOpt = Annotated[
 EXIT_NOTHING_FOUND = 1
 
 
-def open_product(file: Path, contacts: Path | None = None) -> Assembly:
+def open_product(file: Path, contacts: Path | None = None, *, as_json: bool = False) -> Assembly:
     """Read FILE as `hyperarc.load_assembly` does (what FILE is comes from
     `hyperarc.inputs.input_kind`); a CAD model's import draws its stages and prints its
-    warnings afterwards (`cad_console`)."""
+    warnings afterwards (`cad_console`; no lines under `as_json`)."""
     from hyperarc.inputs import input_kind, load_assembly
 
     if contacts is not None or input_kind(file) != "cad":  # only CAD loads the importer
         return load_assembly(file, contacts=contacts)
-    with cad_console(file.name) as stages:
+    with cad_console(file.name, enabled=not as_json) as stages:
         return load_assembly(file, stages=stages)
 
 
 @contextmanager
-def cad_console(label: str) -> Iterator[StageProgress | None]:
+def cad_console(label: str, *, enabled: bool = True) -> Iterator[StageProgress | None]:
     """While a library call imports a CAD model: a progress line per stage on a terminal
     (`terminal_stages`), and each of its warnings (open bodies, contacts) printed as one
     line afterwards."""
@@ -95,7 +95,7 @@ def cad_console(label: str) -> Iterator[StageProgress | None]:
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CadWarning)
-        with terminal_stages(label) as stages:
+        with terminal_stages(label, enabled=enabled) as stages:
             yield stages
     for warning in caught:  # after a finished import (an error line says enough)
         if issubclass(warning.category, CadWarning):
@@ -105,11 +105,12 @@ def cad_console(label: str) -> Iterator[StageProgress | None]:
 @contextmanager
 def _live_bar(enabled: bool, *, transient: bool, counts: bool = True) -> Iterator[Any]:
     """The one look of hyperarc's progress lines, on stderr: spinner, label, (with `counts`)
-    bar and done of total, time elapsed. A rich ``Progress`` on an interactive terminal
-    while the block runs; None elsewhere (pipes, files, tests) or when not `enabled`
-    (``--json``), so output stays clean for scripts. rich is imported late: a command
-    without a terminal never pays its start-up time."""
-    if not (enabled and sys.stderr.isatty()):
+    bar and done of total, time elapsed. A rich ``Progress`` while the block runs, only for
+    a person watching: stdout and stderr both a terminal, and `enabled` (not ``--json``);
+    None elsewhere (pipes, files, tests: ``graph FILE > out.txt`` draws nothing), so output
+    stays clean for scripts. rich is imported late: a command without a terminal never pays
+    its start-up time."""
+    if not (enabled and sys.stderr.isatty() and sys.stdout.isatty()):
         yield None
         return
     from rich.console import Console

@@ -79,7 +79,7 @@ def repair(
     from hyperarc.repair.plan import repair_report
 
     check_picture_options(name, fmt)  # before the work
-    assembly = open_product(file, contacts)
+    assembly = open_product(file, contacts, as_json=as_json)
     # One line per phase on a terminal (generation, count, listing or best search); none
     # under --json.
     with (

@@ -7,7 +7,6 @@ parses, prints and draws.
 
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 from typing import Annotated
 
@@ -66,12 +65,11 @@ def schedule_command(
         from hyperarc.drawing.schedule import check_plot_path
 
         check_plot_path(plot)
-    assembly = open_product(file, contacts)
-    # Seeded chunks: the same report here, on one Dask worker or on many. A progress bar
-    # only for a person watching: not under --json, not when the output goes to a pipe.
-    watched = not as_json and sys.stdout.isatty()
+    assembly = open_product(file, contacts, as_json=as_json)
+    # Seeded chunks: the same report here, on one Dask worker or on many.
+    watched = not as_json
     with (
-        generation_progress() as generating,
+        generation_progress(enabled=watched) as generating,
         terminal_progress(f"scheduling {runs} presentations", enabled=watched) as progress,
     ):
         report = schedule_product(

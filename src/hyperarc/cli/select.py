@@ -81,7 +81,7 @@ def _choose(
     """Read the product, make the one library call (`plan_best`) and print its report."""
     from hyperarc.plans.select import plan_best
 
-    assembly = open_product(file, contacts)
+    assembly = open_product(file, contacts, as_json=as_json)
     # No progress line under --json (scripts read the one JSON document).
     with generation_progress(enabled=not as_json) as progress:
         selection = plan_best(assembly, cost, progress=progress, **options)

@@ -158,12 +158,16 @@ def write_all_with(jobs: Sequence[tuple[str | os.PathLike[str], Callable[[Path],
 
 
 def ensure_directory(path: str | os.PathLike[str]) -> Path:
-    """Create an output folder (for ``--draw DIR``) or fail with a one-line error."""
+    """Create an output folder (for ``--draw DIR``) or fail with a one-line error. Its
+    parent must exist, as an output file's folder must (`check_output_target`): a mistyped
+    path is refused, not made."""
     path = Path(path)
     if path.exists() and not path.is_dir():
         raise OutputError(str(path), "expected a folder for the drawings, found a file")
+    if not path.exists() and not path.absolute().parent.is_dir():
+        raise OutputError(str(path), f"output folder {excerpt(str(path.parent))} does not exist")
     try:
-        path.mkdir(parents=True, exist_ok=True)
+        path.mkdir(exist_ok=True)
     except OSError as exc:
         raise OutputError(str(path), f"cannot create folder: {_reason(exc)}") from None
     return path
