@@ -46,3 +46,16 @@ def test_a_group_name_given_twice_is_refused(tmp_path) -> None:
         assert not out.exists()
     with pytest.raises(InputError, match=r"^groups: group 'g' given twice$"):
         import_to_native(PRESS_FIT, tmp_path / "o.yaml", groups=["g=shaft", "g=base"])
+
+
+@pytest.mark.parametrize(("group", "message"), [
+    ("g=Nope", "--group: 'Nope' matches no part"),
+    ("g=shaft", "--group: group 'g' needs at least two parts"),
+    ("shaft=housing,base", "--group: group 'shaft' has the name of a part"),
+])  # fmt: skip
+def test_a_group_matching_badly_names_the_flag_not_the_cad_file(tmp_path, group, message) -> None:
+    out = tmp_path / "o.yaml"
+    done = hyperarc("import", str(PRESS_FIT), "--out", str(out), "--group", group)
+    assert done.returncode == 2
+    assert done.stderr == f"hyperarc: error: {message}\n"
+    assert not out.exists()

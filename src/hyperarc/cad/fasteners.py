@@ -974,6 +974,7 @@ def fasten_import(
     out = dict(apply_fasteners(document, recognition, fasteners))
     declared = dict(groups or {})
     if declared:
+        _check_declared(declared, out["parts"])
         out["groups"] = declared
     # Trapped is a matter of geometry: found before gravity is set, so that a subassembly
     # gravity cannot hold (the shear mold's parts resting on pins) is never taken for parts
@@ -1001,6 +1002,19 @@ def fasten_import(
     return FastenedImport(
         out, recognition, fasteners, out.get("groups", {}), tuple(trapped), gravity, why
     )
+
+
+def _check_declared(declared: dict[str, list[str]], parts: Sequence[str]) -> None:
+    """The declared groups are the caller's (``--group``): a bad one is refused naming that
+    parameter, not the file the import writes (where the reader would name its key)."""
+    from hyperarc.model.groups import resolve_groups
+    from hyperarc.model.names import part_name_problem
+
+    for name in declared:
+        problem = part_name_problem(name)
+        if problem is not None:
+            raise InputError(None, None, f"group {name!r}: {problem}", parameter="groups")
+    resolve_groups(declared, parts)  # ParameterError("groups", ...): no match, overlaps
 
 
 def fasten_cad(
