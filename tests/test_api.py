@@ -171,24 +171,27 @@ def test_the_module_walk_finds_the_modules() -> None:
 #: Every public entry point: the functions of `hyperarc.__all__` and each command's library
 #: call. (module, function, its first parameter).
 ENTRY_POINTS = [
-    *[("hyperarc", name, first) for name, first in [
-        ("count_sequences", "graph"),
-        ("count_solution_trees", "graph"),
-        ("default_checkers", "assembly"),
-        ("example", "name"),
-        ("format_tree", "graph"),
-        ("generate", "assembly"),
-        ("linear_sequences", "tree"),
-        ("load", "path"),
-        ("load_assembly", "path"),
-        ("parse_tree", "graph"),
-        ("precedence_graph", "graph"),
-        ("register_loader", "suffixes"),
-        ("solution_trees", "graph"),
-        ("task_sequences", "graph"),
-        ("to_networkx", "graph"),
-        ("write_graph", "graph"),
-    ]],
+    *[
+        ("hyperarc", name, first)
+        for name, first in [
+            ("count_sequences", "graph"),
+            ("count_solution_trees", "graph"),
+            ("default_checkers", "assembly"),
+            ("example", "name"),
+            ("format_tree", "graph"),
+            ("generate", "assembly"),
+            ("linear_sequences", "tree"),
+            ("load", "path"),
+            ("load_assembly", "path"),
+            ("parse_tree", "graph"),
+            ("precedence_graph", "graph"),
+            ("register_loader", "suffixes"),
+            ("solution_trees", "graph"),
+            ("task_sequences", "graph"),
+            ("to_networkx", "graph"),
+            ("write_graph", "graph"),
+        ]
+    ],
     ("hyperarc.plans.select", "plan_best", "assembly"),
     ("hyperarc.plans.select", "select_plans", "product"),
     ("hyperarc.plans.select", "replan", "product"),
@@ -524,3 +527,72 @@ def test_the_api_page_documents_the_packages_with_exports() -> None:
     packages = _documented_packages()
     assert packages[0] == "hyperarc" and "hyperarc.errors" in packages
     assert len(_exported_callables()) > 100
+
+
+def _satellite_graph() -> hyperarc.AndOrGraph:
+    return hyperarc.generate(hyperarc.load_assembly(SATELLITE))
+
+
+# Issue 20, QA: a wrong-typed argument is a TypeError naming it (docs/api.md), not a
+# ValueError, a bare "'<' not supported", an AttributeError or "'int' is not iterable".
+WRONG_TYPES = [
+    ("samples", lambda: _simulate(samples="5")),
+    ("max_nodes", lambda: _select(max_nodes="3")),
+    ("workers", lambda: _batch(workers="2")),
+    ("plans", lambda: _report(plans="2")),
+    ("k", lambda: _select(k="2")),
+    ("k", lambda: _select(k=2.5)),
+    ("k", lambda: _select(k=True)),
+    ("goal", lambda: _select(goal="F")),
+    ("state", lambda: _replan(5)),
+    ("state", lambda: _replan([5])),
+]
+
+
+def _simulate(**kwargs: object) -> object:
+    from hyperarc.sensorless.simulation import simulate_feeder
+
+    return simulate_feeder(hyperarc.load(RECTANGLE), **kwargs)  # type: ignore[arg-type]
+
+
+def _select(**kwargs: object) -> object:
+    from hyperarc.plans.select import select_plans
+
+    return select_plans(_satellite_graph(), "operations", **kwargs)  # type: ignore[arg-type]
+
+
+def _replan(state: object) -> object:
+    from hyperarc.plans.select import replan
+
+    return replan(_satellite_graph(), "operations", state)  # type: ignore[arg-type]
+
+
+def _batch(**kwargs: object) -> object:
+    from hyperarc.batch import plan_batch
+
+    return plan_batch([str(SATELLITE)], **kwargs)  # type: ignore[arg-type]
+
+
+def _report(**kwargs: object) -> object:
+    from hyperarc.report import assembly_report
+
+    return assembly_report(_satellite_graph(), **kwargs)  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize(("parameter", "call"), WRONG_TYPES, ids=[p for p, _ in WRONG_TYPES])
+def test_a_wrong_typed_argument_is_a_type_error_naming_it(parameter: str, call) -> None:
+    with pytest.raises(TypeError, match=rf"^{parameter}: expected "):
+        call()
+
+
+def test_a_wrong_typed_number_is_still_one_line_for_the_cli(capsys) -> None:
+    from hyperarc.errors import ParameterError, ParameterTypeError, check_integer, check_number
+
+    with pytest.raises(ParameterTypeError) as raised:
+        check_integer("5", "samples")
+    assert isinstance(raised.value, ParameterError) and isinstance(raised.value, TypeError)
+    with pytest.raises(ParameterTypeError, match=r"^tolerance: expected a number, got True$"):
+        check_number(True, "tolerance")
+    with pytest.raises(ParameterError) as out_of_range:  # a right type out of range: no TypeError
+        check_integer(0, "samples", low=1)
+    assert not isinstance(out_of_range.value, TypeError)

@@ -267,6 +267,20 @@ class ParameterError(InputError, ValueError):
         super().__init__(None, None, message, parameter=parameter)
 
 
+class ParameterTypeError(ParameterError, TypeError):
+    """A value passed to a library function is of the wrong type (a str where an int
+    belongs, a bool where a count belongs): a `TypeError` naming the parameter for callers
+    of the API, as the API page promises, and still a `ParameterError` (one line naming the
+    flag, exit 2) for the CLI.
+
+    Examples
+    --------
+    >>> error = ParameterTypeError("samples", "expected an integer, got '5'")
+    >>> isinstance(error, TypeError), isinstance(error, ParameterError), str(error)
+    (True, True, "samples: expected an integer, got '5'")
+    """
+
+
 def check_integer(
     value: Any, parameter: str, *, low: int | None = None, high: int | None = None
 ) -> int:
@@ -290,8 +304,10 @@ def check_integer(
 
     Raises
     ------
+    ParameterTypeError
+        `value` is not an integer (a bool is not); a `TypeError` too.
     ParameterError
-        `value` is not an integer in range.
+        `value` is an integer out of range.
 
     Examples
     --------
@@ -302,12 +318,12 @@ def check_integer(
     ...
     hyperarc.errors.ParameterError: k: expected a value >= 1, got 0
     """
-    if isinstance(value, bool):
-        raise ParameterError(parameter, f"expected an integer, got {excerpt(value)}")
+    if isinstance(value, bool):  # a flag is not a count, though Python lets it add up
+        raise ParameterTypeError(parameter, f"expected an integer, got {excerpt(value)}")
     try:
         number = operator.index(value)
     except TypeError:
-        raise ParameterError(parameter, f"expected an integer, got {excerpt(value)}") from None
+        raise ParameterTypeError(parameter, f"expected an integer, got {excerpt(value)}") from None
     if (low is not None and number < low) or (high is not None and number > high):
         raise ParameterError(parameter, f"expected {_range(low, high)}, got {excerpt(number)}")
     return number
@@ -334,8 +350,10 @@ def check_number(
 
     Raises
     ------
+    ParameterTypeError
+        `value` is not a real number (a bool is not); a `TypeError` too.
     ParameterError
-        `value` is not a finite number in range.
+        `value` is not finite or out of range.
 
     Examples
     --------
@@ -347,7 +365,7 @@ def check_number(
     hyperarc.errors.ParameterError: tolerance: expected a finite number, got nan
     """
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise ParameterError(parameter, f"expected a number, got {excerpt(value)}")
+        raise ParameterTypeError(parameter, f"expected a number, got {excerpt(value)}")
     try:
         number = float(value)
     except OverflowError:  # an integer beyond the float range
@@ -533,6 +551,7 @@ def stop_if_signalled() -> None:
     if _received:
         raise Interrupted(_received[0])
 
+
 __all__ = [
     "MAX_ERROR_LINE",
     "RENAMED_FLAGS",
@@ -544,6 +563,7 @@ __all__ = [
     "MissingTool",
     "OutputError",
     "ParameterError",
+    "ParameterTypeError",
     "check_integer",
     "check_number",
     "check_type",

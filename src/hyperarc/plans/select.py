@@ -386,8 +386,15 @@ def select_plans(
     ([4, 4], True)
     """
     assembly, graph = product_and_graph(product, graph)
-    if not isinstance(k, bool) and isinstance(k, int) and k > MAX_PLANS:
-        check_count(k, "k", high=MAX_PLANS)  # k-best keeps every candidate: bounded memory
+    # k-best keeps every candidate: bounded memory. A k that is no integer (a str, 2.5,
+    # True) is a TypeError naming k, before any comparison with it.
+    k = check_integer(k, "k")
+    if max_nodes is not None:  # checked even when a graph given means no search runs
+        check_integer(max_nodes, "max_nodes", low=1)
+    if k > MAX_PLANS:
+        check_count(k, "k", high=MAX_PLANS)
+    if goal is not None:
+        check_type(goal, Goal, "goal")
     cost = resolve_cost(cost, assembly)
     if not isinstance(cost, PlanCost):
         raise TypeError(f"cost: expected a PlanCost or a cost name, got {type(cost).__name__}")
@@ -541,6 +548,11 @@ def _why_none(assembly: Assembly, goal: Goal, splits_of: SplitsOf) -> tuple[str,
 def parse_state(assembly: Assembly, state: str | Sequence[str]) -> tuple[int, ...]:
     """Pieces on hand from ``"FP,M,A,B"`` (or a list of names): node names or parts joined
     by '+', disjoint."""
+    if not isinstance(state, str):
+        # Each piece is a name: a number or a mask here is a wrong type, named as `state`.
+        check_type(state, Sequence, "state")
+        for text in state:
+            check_type(text, str, "state")
     texts = state.split(",") if isinstance(state, str) else list(state)
     pieces: list[int] = []
     covered = 0
