@@ -413,7 +413,7 @@ def test_replay_cad_takes_the_plan_a_planner_returned(tmp_path: Path) -> None:
     with pytest.raises(TypeError, match=r"^plan: expected str or Plan or SolutionTree, got int$"):
         replay_cad(tmp_path, model=model, plan=3)  # type: ignore[arg-type]
     other = select_plans(chain(5), "operations").plans[0]  # five parts: not this product's
-    with pytest.raises(InputError, match=r"plan: expected a plan of"):
+    with pytest.raises(InputError, match=r"plan: a plan of other parts \(d0, d1, d2, d3, d4\)"):
         replay_cad(tmp_path, model=model, plan=other)
 
 

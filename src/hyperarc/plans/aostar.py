@@ -757,7 +757,7 @@ def ao_star(
     search.add_nodes(as_masks([assembly.product], assembly.n_parts))
     if search.status[0] != OPEN:  # the product is a tip (one part, or on hand) or dead
         total = 0.0 if search.status[0] == TIP else math.inf
-        plan = Plan(total, PlanNode(assembly.product)) if search.status[0] == TIP else None
+        plan = Plan(total, PlanNode(assembly.product), assembly.parts) if search.status[0] == TIP else None
         return AOStarResult(plan, 0, 1, 0, 0)
 
     def report() -> None:
@@ -817,7 +817,7 @@ def ao_star(
     total = float(search.f[0, search.none])
     plan = None
     if math.isfinite(total):
-        plan = Plan(total, search.plan_node(0, search.none))
+        plan = Plan(total, search.plan_node(0, search.none), assembly.parts)
     return AOStarResult(
         plan, search.expanded, len(search.masks), search.hyperarcs, rounds, solved_by
     )

@@ -137,10 +137,16 @@ class PlanNode:
 
 @dataclass(frozen=True)
 class Plan:
-    """A complete plan with its cost (`root.cost` up to rounding: this one is the search's)."""
+    """A complete plan with its cost (`root.cost` up to rounding: this one is the search's).
+
+    `parts`: the names of the parts of the product it plans, in index order (empty when not
+    known). The nodes are part masks, which mean nothing without them: `plan_tree` refuses a
+    plan of another product rather than read its masks against the wrong parts.
+    """
 
     cost: float
     root: PlanNode
+    parts: tuple[str, ...] = ()
 
     @property
     def n_operations(self) -> int:
@@ -208,6 +214,13 @@ def plan_tree(
     if isinstance(plan, str):
         return parse_tree(graph, plan, source=source)
     assembly = graph.assembly
+    if isinstance(plan, Plan) and plan.parts and plan.parts != assembly.parts:
+        raise InputError(
+            source,
+            None,
+            f"a plan of other parts ({_listed(plan.parts)}) than this product's "
+            f"({_listed(assembly.parts)})",
+        )
 
     def split(node: PlanNode | SolutionTree) -> tuple[int, tuple[PlanNode | SolutionTree, ...]]:
         if isinstance(node, SolutionTree):
@@ -228,6 +241,11 @@ def plan_tree(
         return f"({assembly.node_name(mask)} {task} {' '.join(text(c) for c in children)})"
 
     return parse_tree(graph, text(plan.root if isinstance(plan, Plan) else plan), source=source)
+
+
+def _listed(names: tuple[str, ...], most: int = 6) -> str:
+    shown = ", ".join(names[:most])
+    return shown + (f", ... ({len(names)} parts)" if len(names) > most else "")
 
 
 def attachment_record(assembly: Assembly, attachment: Attachment) -> dict[str, object]:
@@ -485,7 +503,7 @@ def best_plan(graph: AndOrGraph, cost: PlanCost, goal: Goal | None = None) -> Pl
     total = float(table[0][0, root_state])
     if not math.isfinite(total):
         return None
-    return Plan(total, _rebuild(items, table, 0, root_state))
+    return Plan(total, _rebuild(items, table, 0, root_state), graph.assembly.parts)
 
 
 # ------------------------------------------------------------------ k best (lazy)
@@ -598,7 +616,7 @@ def iter_best_plans(graph: AndOrGraph, cost: PlanCost, goal: Goal | None = None)
             if key in seen:
                 continue
             seen.add(key)
-        yield Plan(cost_value, node)
+        yield Plan(cost_value, node, graph.assembly.parts)
 
 
 def best_plans(graph: AndOrGraph, cost: PlanCost, k: int, goal: Goal | None = None) -> list[Plan]:
