@@ -757,7 +757,8 @@ def ao_star(
     search.add_nodes(as_masks([assembly.product], assembly.n_parts))
     if search.status[0] != OPEN:  # the product is a tip (one part, or on hand) or dead
         total = 0.0 if search.status[0] == TIP else math.inf
-        plan = Plan(total, PlanNode(assembly.product), assembly.parts) if search.status[0] == TIP else None
+        tip = search.status[0] == TIP
+        plan = Plan(total, PlanNode(assembly.product), assembly.parts) if tip else None
         return AOStarResult(plan, 0, 1, 0, 0)
 
     def report() -> None:
