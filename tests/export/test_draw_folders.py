@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_a_draw_folder_under_a_missing_folder_is_refused(tmp_path: Path) -> None:
     assert ensure_directory(tmp_path / "pictures") == tmp_path / "pictures"
     assert (tmp_path / "pictures").is_dir()
-    with pytest.raises(OutputError, match=r"nodir/typo: output folder '.+' does not exist"):
+    with pytest.raises(OutputError, match=r"nodir/typo: output folder '.+ does not exist"):
         ensure_directory(tmp_path / "nodir" / "typo")
     assert not (tmp_path / "nodir").exists()
 
