@@ -596,3 +596,14 @@ def test_a_wrong_typed_number_is_still_one_line_for_the_cli(capsys) -> None:
     with pytest.raises(ParameterError) as out_of_range:  # a right type out of range: no TypeError
         check_integer(0, "samples", low=1)
     assert not isinstance(out_of_range.value, TypeError)
+
+
+def test_a_path_argument_of_the_wrong_type_names_it() -> None:
+    from hyperarc.cad.commands import verify_cad
+    from hyperarc.sensorless.peg import peg_map_report
+
+    corpus = ROOT / "tests" / "cad" / "corpus" / "clearance_fit"
+    with pytest.raises(TypeError, match=r"^model_file: expected str or PathLike, got int$"):
+        verify_cad(corpus, model_file=5)  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match=r"^draw: expected str or PathLike, got int$"):
+        peg_map_report(draw=5)  # type: ignore[arg-type]

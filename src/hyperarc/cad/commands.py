@@ -463,6 +463,8 @@ def verify_cad(
     True
     """
     check_type(file, (str, os.PathLike), "file")
+    if model_file is not None:
+        check_type(model_file, (str, os.PathLike), "model_file")
     from hyperarc.cad.model import import_cad
     from hyperarc.cad.replay import NoPlanToReplay, replay_cad
     from hyperarc.fileio.kinds import input_kind

@@ -9,11 +9,12 @@ a `PegReport` owning its JSON document (`PEG_SCHEMA`), its text lines and its pi
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from hyperarc.errors import ParameterError, check_number
+from hyperarc.errors import ParameterError, check_number, check_type
 from hyperarc.progress import StepProgress
 from hyperarc.sensorless.angles import PEG_RADIAN_KEYS, json_degrees, with_radian_keys
 
@@ -234,6 +235,8 @@ def peg_map_report(
     """
     from hyperarc.manipulation import peg
 
+    if draw is not None:
+        check_type(draw, (str, os.PathLike), "draw")
     values = dict(width=width, hole=hole, depth=depth, chamfer=chamfer, mu=mu, cone=cone,
                   direction=direction, height=height, span=span)  # fmt: skip
     for name, value in values.items():
