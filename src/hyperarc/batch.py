@@ -23,7 +23,7 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import Any
 
-from hyperarc.errors import HyperarcError, InputError, check_integer
+from hyperarc.errors import HyperarcError, InputError, check_integer, check_type
 from hyperarc.fileio.output import check_output_target, write_all_with
 
 TABLE_SUFFIXES = (".parquet", ".csv")
@@ -149,6 +149,8 @@ def product_paths(paths: Iterable[str | os.PathLike[str]]) -> list[Path]:
         looping = [p for p in given if missing_reason(p) == LINK_LOOP]
         if looping:  # what "no products" would hide: the one product given cannot be read
             raise InputError(str(looping[0]), None, LINK_LOOP)
+        if len(given) == 1 and not os.path.lexists(given[0]):  # as every command says it
+            raise InputError(str(given[0]), None, missing_reason(given[0]))
         shown = ", ".join(str(p) for p in given[:3]) + (", ..." if len(given) > 3 else "")
         raise InputError(shown or "batch", None, f"no products found (expected {FAMILY_CONTENTS})")
     return found
@@ -344,6 +346,14 @@ def plan_batch(
     """
     if isinstance(paths, str | bytes | os.PathLike) or not isinstance(paths, Iterable):
         raise TypeError(f"paths: expected a list of paths, got {type(paths).__name__}")
+    paths = list(paths)
+    for k, path in enumerate(paths):
+        if not isinstance(path, str | os.PathLike):
+            raise TypeError(f"paths[{k}]: expected a path, got {type(path).__name__}")
+    # Wrong types are refused before any work: inside the rows they became one error each.
+    check_type(cost, str, "cost")
+    if progress is not None and not callable(progress):
+        raise TypeError(f"progress: expected a callable, got {type(progress).__name__}")
     from hyperarc.parallel import check_cluster_options
 
     _check_cost(cost, accuracy)  # for every product alike: refused once, not per row

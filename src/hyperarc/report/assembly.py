@@ -19,7 +19,7 @@ from hyperarc.limits import MAX_REPORT_PLANS, check_count
 from hyperarc.model.assembly import Assembly
 from hyperarc.model.groups import members_note
 from hyperarc.model.threads import unscrew_of
-from hyperarc.plans.costs import PlanCost
+from hyperarc.plans.costs import PlanCost, describe
 from hyperarc.plans.counting import count_sequences, count_solution_trees
 from hyperarc.plans.labels import PartLabels, SubassemblyNames, part_labels, subassembly_names
 from hyperarc.plans.trees import SolutionTree, format_tree
@@ -751,9 +751,12 @@ def assembly_report(
     stage(progress, f"choosing the {plans} cheapest plans")
     views = tuple(cheapest_plan_views(graph, cost, plans, names))
     total = counts["solution_trees"]
-    cost_name = cost if isinstance(cost, str) else cost.name
+    from hyperarc.plans.cost_names import cost_phrase
+
+    # The accuracy too, when the cost has one: the entropy cost's weights depend on it.
+    named = cost_phrase({"name": cost}) if isinstance(cost, str) else cost_phrase(describe(cost))
     plans_note = (
-        f"the {len(views)} cheapest of {total} solution trees under the cost '{cost_name}', "
+        f"the {len(views)} cheapest of {total} solution trees under the cost {named}, "
         "cheapest first (ties in graph order)"
     )
     pictures = tuple(pictures)

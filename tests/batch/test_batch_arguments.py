@@ -1,0 +1,35 @@
+"""plan_batch refuses wrong types before any work, and a missing product as every command does
+(QA, session 6: a wrong-typed cost became an 'internal error' in every row)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import hyperarc
+from hyperarc.batch import plan_batch
+from hyperarc.errors import InputError
+
+SATELLITE = hyperarc.example("satellite.yaml")
+
+
+@pytest.mark.parametrize(
+    ("paths", "keywords", "message"),
+    [
+        ([SATELLITE], {"cost": 3}, r"^cost: expected str, got int$"),
+        ([SATELLITE], {"progress": 3}, r"^progress: expected a callable, got int$"),
+        ([5], {}, r"^paths\[0\]: expected a path, got int$"),
+    ],
+)
+def test_a_wrong_type_is_a_type_error_naming_the_argument(
+    paths: list[object], keywords: dict[str, object], message: str
+) -> None:
+    with pytest.raises(TypeError, match=message):
+        plan_batch(paths, workers=0, **keywords)  # type: ignore[arg-type]
+
+
+def test_one_missing_product_is_said_to_be_missing(tmp_path: Path) -> None:
+    missing = tmp_path / "nope.yaml"
+    with pytest.raises(InputError, match=r"nope.yaml: no such file or folder$"):
+        plan_batch([missing], workers=0)
