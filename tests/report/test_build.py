@@ -114,6 +114,7 @@ def test_each_stage_is_heard_and_the_generation_step_by_step():
         (RECTANGLE, {"contacts": "contacts.yaml"}, "contacts"),
         (RECTANGLE, {"samples": 0}, "samples"),
         (RECTANGLE, {"seed": -1}, "seed"),
+        (SATELLITE, {"samples": 0}, "samples"),  # a product's page ignores it, but not a bad one
     ],
 )
 def test_a_bad_value_names_its_parameter_before_the_work_it_governs(path, options, parameter):

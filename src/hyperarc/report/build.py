@@ -171,6 +171,11 @@ def build_report(
     check_count(plans, "plans", low=0, high=MAX_REPORT_PLANS)
     if max_nodes is not None:
         check_integer(max_nodes, "max_nodes", low=1)
+    from hyperarc.manipulation.fences.verify import check_samples
+
+    # Whatever the input: only a part file's page simulates, but a value out of range is
+    # refused alike, not taken for a product and ignored.
+    check_samples(samples, seed)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         report = _build(
