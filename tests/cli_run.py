@@ -4,6 +4,12 @@ from __future__ import annotations
 
 import contextlib
 import io
+import os
+import pty
+import select
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
@@ -32,3 +38,37 @@ def run_redirected(argv: list[str]) -> tuple[int, str, str]:
         except SystemExit as exc:
             code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     return code, out.getvalue(), err.getvalue()
+
+
+def stderr_on_a_terminal(
+    *args: str, cwd: Path | None = None, columns: int = 120
+) -> tuple[int, str]:
+    """(exit status, what stderr showed) of ``hyperarc ARGS`` run with stdout and stderr on
+    terminals of their own: progress is drawn only when both are (`cli.common._live_bar`);
+    stdout's terminal is read and dropped."""
+    err_leader, err_follower = pty.openpty()
+    out_leader, out_follower = pty.openpty()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "hyperarc", *args],
+        stdout=out_follower,
+        stderr=err_follower,
+        cwd=cwd,
+        env={**os.environ, "COLUMNS": str(columns)},
+    )
+    os.close(err_follower)
+    os.close(out_follower)
+    chunks, open_leaders = [], {err_leader, out_leader}
+    while open_leaders:
+        ready, _, _ = select.select(list(open_leaders), [], [])
+        for leader in ready:
+            try:
+                data = os.read(leader, 4096)
+            except OSError:  # the child closed the terminal
+                data = b""
+            if not data:
+                open_leaders.discard(leader)
+            elif leader == err_leader:
+                chunks.append(data)
+    os.close(err_leader)
+    os.close(out_leader)
+    return proc.wait(), b"".join(chunks).decode("utf-8", "replace")

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import pty
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from tests.cli_run import stderr_on_a_terminal
 
 from hyperarc.manipulation import peg
 from hyperarc.manipulation.fences import Conveyor
@@ -54,36 +53,7 @@ def test_best_first_repair_reports_the_trees_it_tries() -> None:
 
 
 def _stderr_on_a_terminal(*args: str) -> tuple[int, str]:
-    """What stderr showed with both streams on terminals (progress is drawn only then:
-    `cli.common._live_bar`); stdout's terminal is read and dropped."""
-    import select
-
-    err_leader, err_follower = pty.openpty()
-    out_leader, out_follower = pty.openpty()
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "hyperarc", *args],
-        stdout=out_follower,
-        stderr=err_follower,
-        cwd=ROOT,
-        env={**os.environ, "COLUMNS": "120"},
-    )
-    os.close(err_follower)
-    os.close(out_follower)
-    chunks, open_leaders = [], {err_leader, out_leader}
-    while open_leaders:
-        ready, _, _ = select.select(list(open_leaders), [], [])
-        for leader in ready:
-            try:
-                data = os.read(leader, 4096)
-            except OSError:  # the child closed the terminal
-                data = b""
-            if not data:
-                open_leaders.discard(leader)
-            elif leader == err_leader:
-                chunks.append(data)
-    os.close(err_leader)
-    os.close(out_leader)
-    return proc.wait(), b"".join(chunks).decode("utf-8", "replace")
+    return stderr_on_a_terminal(*args, cwd=ROOT, columns=120)
 
 
 @pytest.mark.slow

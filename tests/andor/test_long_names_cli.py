@@ -44,6 +44,10 @@ COMMANDS = {
 
 def run(product: Path, command: str, *extra: str) -> str:
     args = [a.format(f=product) for a in COMMANDS[command]]
+    for option in extra[::2]:  # an option given again replaces the table's (no repeats)
+        if option.startswith("--") and option in args:
+            at = args.index(option)
+            del args[at : at + 2]
     result = subprocess.run(
         [sys.executable, "-m", "hyperarc", *args, *extra],
         capture_output=True,

@@ -275,7 +275,10 @@ def test_cli_prints_a_cad_warning_once_as_one_line(tmp_path, capsys):
         main(["report", str(model), "--out", str(tmp_path / "pen.html")])
     assert stop.value.code == 0
     err = capsys.readouterr().err.strip().splitlines()
+    # Each warning once, on one line; the same two the import of this file gives.
     assert err == [
         f"hyperarc: warning: {model}: body 'head_001' is not watertight; its blocking is "
-        "computed from its outer surface"
+        "computed from its outer surface",
+        f"hyperarc: warning: {model}: parts 'head_001' and 'body_001' overlap (interference) "
+        "by 0.005 file units; counted as a contact",
     ]

@@ -3,14 +3,11 @@ every value (naming parameters), reports its stages, keeps its warnings; the CLI
 
 from __future__ import annotations
 
-import os
-import pty
-import subprocess
-import sys
 import warnings
 from pathlib import Path
 
 import pytest
+from tests.cli_run import stderr_on_a_terminal
 
 from hyperarc.errors import HyperarcError, InputError
 from hyperarc.report import AssemblyReport, build_report, check_report_path
@@ -192,26 +189,7 @@ def test_cli_prints_the_reports_warning_once_as_one_line(tmp_path, capsys):
 
 
 def _stderr_on_a_terminal(*args: str) -> tuple[int, str]:
-    leader, follower = pty.openpty()
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "hyperarc", *args],
-        stdout=subprocess.DEVNULL,
-        stderr=follower,
-        cwd=ROOT,
-        env={**os.environ, "COLUMNS": "140"},
-    )
-    os.close(follower)
-    chunks = []
-    while True:
-        try:
-            data = os.read(leader, 4096)
-        except OSError:  # the child closed the terminal
-            break
-        if not data:
-            break
-        chunks.append(data)
-    os.close(leader)
-    return proc.wait(), b"".join(chunks).decode("utf-8", "replace")
+    return stderr_on_a_terminal(*args, cwd=ROOT, columns=140)
 
 
 @pytest.mark.slow
