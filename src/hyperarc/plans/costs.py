@@ -1970,20 +1970,34 @@ class PositionalEntropy(_Base):
         return levels
 
     def _compute_pair_levels(self, assembly: Assembly) -> list[tuple[tuple[float, int], ...]]:
+        n = assembly.n_parts
         per_pair: dict[tuple[int, int], dict[int, float]] = {}
+        bits_of: dict[float, float] = {}  # a product's contacts share a few clearances
         for first, second, axes, gap in _mating_constraints(assembly, self.clearance):
-            bits = mating_bits(self.accuracy, gap)
+            if not axes:  # adds nothing to the pair's sum
+                continue
+            bits = bits_of.get(gap)
+            if bits is None:
+                bits = bits_of[gap] = mating_bits(self.accuracy, gap)
             kept = per_pair.setdefault((min(first, second), max(first, second)), {})
             for axis in axes:
-                kept[axis] = max(kept.get(axis, 0.0), bits)
+                before = kept.get(axis)
+                kept[axis] = bits if before is None or bits > before else before
+        # Each pair's sum once (over its axes in the order they came, as before), read from
+        # both of its parts' rows.
+        totals: list[dict[int, float]] = [{} for _ in range(n)]
+        for (i, j), kept in per_pair.items():
+            totals[i][j] = totals[j][i] = sum(kept.values())
         out = []
-        for i in range(assembly.n_parts):
+        for i in range(n):
             by_bits: dict[float, int] = {}
+            row = totals[i]
             word = assembly.contact_neighbours[i]
-            for j in range(assembly.n_parts):
-                if word >> j & 1:
-                    total = sum(per_pair.get((min(i, j), max(i, j)), {}).values())
-                    by_bits[total] = by_bits.get(total, 0) | 1 << j
+            while word:
+                low = word & -word
+                word ^= low
+                total = row.get(low.bit_length() - 1, 0)
+                by_bits[total] = by_bits.get(total, 0) | low
             out.append(tuple((b, by_bits[b]) for b in sorted(by_bits)))
         return out
 
