@@ -14,6 +14,7 @@ from hyperarc.errors import InputError
 from hyperarc.report.build import build_report
 
 SATELLITE = Path(__file__).resolve().parents[2] / "examples" / "satellite.yaml"
+RECTANGLE = Path(__file__).resolve().parents[2] / "examples" / "parts" / "rectangle.yaml"
 
 
 def test_the_call_writes_the_page_and_its_text_names_it(tmp_path: Path) -> None:
@@ -25,6 +26,15 @@ def test_the_call_writes_the_page_and_its_text_names_it(tmp_path: Path) -> None:
     plain = build_report(SATELLITE, plans=2)
     assert plain.written is None and plain.text() == "11 nodes, 8 hyperarcs, 2 plans"
     assert plain.as_dict() == report.as_dict()  # the document is the same, as before
+
+
+def test_a_part_page_has_no_summary_so_its_text_is_the_file_alone(tmp_path: Path) -> None:
+    # The part's report shares `page_text` with the product's: no summary, no ": ".
+    page = tmp_path / "rect.html"
+    report = build_report(RECTANGLE, out=page, samples=10)
+    assert page.read_text() == report.html()
+    assert report.text() == f"wrote {page}"
+    assert build_report(RECTANGLE, samples=10).text() == ""
 
 
 def test_a_bad_target_is_refused_before_the_work(

@@ -91,6 +91,35 @@ def picture_from_bytes(caption: str, data: bytes, mime: str = "image/png") -> Pi
     return Picture(caption, f"data:{mime};base64,{base64.b64encode(data).decode('ascii')}")
 
 
+def page_text(written: str | None, summary: str) -> str:
+    """What ``hyperarc report`` prints of a page: ``wrote FILE: SUMMARY``, ``wrote FILE``
+    when the page has no summary line, the summary alone before the page is written. Every
+    report type (a product's, a part's) prints its page this way.
+
+    Parameters
+    ----------
+    written : str or None
+        The page's file, once written (None before).
+    summary : str
+        The report's one line of what the page holds (may be empty).
+
+    Returns
+    -------
+    str
+        The line.
+
+    Examples
+    --------
+    >>> page_text("sat.html", "11 nodes, 8 hyperarcs, 4 plans")
+    'wrote sat.html: 11 nodes, 8 hyperarcs, 4 plans'
+    >>> page_text("rect.html", ""), page_text(None, "11 nodes")
+    ('wrote rect.html', '11 nodes')
+    """
+    if written is None:
+        return summary
+    return f"wrote {written}" + (f": {summary}" if summary else "")
+
+
 @dataclass(frozen=True)
 class PlanView:
     """One plan: its tree (seed list syntax), hyperarcs, nodes and assembly steps.
@@ -262,12 +291,8 @@ class AssemblyReport:
     written: str | None = None
 
     def text(self) -> str:
-        """What ``hyperarc report`` prints: ``wrote FILE: SUMMARY`` (the summary alone
-        before the page is written)."""
-        summary = self.summary()
-        if self.written is None:
-            return summary
-        return f"wrote {self.written}" + (f": {summary}" if summary else "")
+        """What ``hyperarc report`` prints (`page_text`)."""
+        return page_text(self.written, self.summary())
 
     def html(self) -> str:
         """The self-contained HTML page (`render_assembly_report`)."""

@@ -24,7 +24,7 @@ from hyperarc.manipulation.fences.feeder import FeederDesign, NoDesign
 from hyperarc.manipulation.fences.verify import DEFAULT_TOLERANCE, arc_excess, feeder_outcomes
 from hyperarc.manipulation.geometry import Part
 from hyperarc.progress import StageProgress, stage
-from hyperarc.report.assembly import Picture, picture_from_bytes
+from hyperarc.report.assembly import Picture, page_text, picture_from_bytes
 from hyperarc.report.html import feeder_page
 from hyperarc.sensorless.feeder import FeederDesignReport
 
@@ -131,12 +131,8 @@ class FeederReport:
     written: str | None = None
 
     def text(self) -> str:
-        """What ``hyperarc report`` prints: ``wrote FILE: SUMMARY`` (the summary alone
-        before the page is written)."""
-        summary = self.summary()
-        if self.written is None:
-            return summary
-        return f"wrote {self.written}" + (f": {summary}" if summary else "")
+        """What ``hyperarc report`` prints (`page_text`)."""
+        return page_text(self.written, self.summary())
 
     def html(self) -> str:
         """The self-contained HTML page (`render_feeder_report`)."""
