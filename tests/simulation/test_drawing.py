@@ -3,6 +3,7 @@
 import math
 from pathlib import Path
 
+import matplotlib.colors
 import numpy as np
 import pytest
 
@@ -111,3 +112,78 @@ def test_the_drawn_poses_are_spread_evenly_along_each_fence():
     centres = np.array([c for _, c in poses[:5]])
     gaps = np.linalg.norm(np.diff(centres, axis=0), axis=1)
     assert gaps.min() > 0.5 * gaps.max()  # not bunched where the part turns
+
+
+def _bracket_feeder_figure():
+    """The l_bracket feeder of `hyperarc simulate` (fences 10 part radii long) as drawn, with
+    its simulated poses."""
+    from hyperarc.drawing.feeder import _BeltFrame, _feeder_figure, feeder_layout
+    from hyperarc.manipulation.fences.feeder import design_feeder
+
+    part = load_part(EXAMPLES / "l_bracket.yaml")
+    design = design_feeder(part, fence_length=10 * part.radius)
+    starts = [math.radians(d) for d in (17.0, 107.0, 197.0, 287.0)]
+    poses = simulate_feeder_paths(part, design.fences, design.conveyor, starts)
+    segments = feeder_layout(part, design.fences, design.conveyor)
+    frame = _BeltFrame.around(design.conveyor, segments, poses, part.radius)
+    fig, ax = _feeder_figure(part, frame, segments, poses, starts, None, None)
+    return part, poses, fig, ax
+
+
+@pytest.mark.slow
+def test_every_colour_shows_where_the_oriented_parts_lie_on_top_of_each_other():
+    """qa (session 10): once oriented, the four parts' outlines lay on top of each other and
+    their translucent colours blended into grey and olive, none of the legend's. Around the
+    last pose, where all four coincide, each legend colour must show itself, unmixed."""
+    import matplotlib.pyplot as plt
+
+    from hyperarc.drawing.feeder import _COLOURS
+
+    part, poses, fig, ax = _bracket_feeder_figure()
+    try:
+        last = np.array([track[-1][1] for track in poses])
+        assert np.ptp(last, axis=0).max() < 1e-6  # the case at hand: all four end together
+        fig.tight_layout()
+        fig.canvas.draw()
+        pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].astype(float)
+        height = pixels.shape[0]
+        (x0, y0), (x1, y1) = ax.transData.transform(
+            [last[0] - 1.2 * part.radius, last[0] + 1.2 * part.radius]
+        )
+        window = pixels[int(height - y1) : int(height - y0), int(x0) : int(x1)].reshape(-1, 3)
+        for s in range(len(poses)):
+            colour = 255 * np.array(matplotlib.colors.to_rgb(_COLOURS[s]))
+            near = np.linalg.norm(window - colour, axis=1) < 30
+            assert near.sum() >= 20, f"colour of part {s} ({_COLOURS[s]}): {near.sum()} pixels"
+        texts = [t.get_text() for t in ax.texts]
+        assert any("coinciding parts" in t and "all 4 together" in t for t in texts), texts
+    finally:
+        plt.close(fig)
+
+
+def test_parts_coincide_when_their_outlines_do_also_turned_by_the_symmetry():
+    from hyperarc.drawing.feeder import _coinciding, _refine
+
+    part = load_part(EXAMPLES / "rectangle.yaml")  # symmetric under a half turn
+    here, there = np.array([0.0, 0.0]), np.array([50.0, 0.0])
+    poses = [
+        [(0.3, here), (0.3, there)],
+        [(0.3 + math.pi, here), (0.3, there)],  # the same outline, corners in another order
+        [(0.3, here + 0.5 * part.radius), (0.3, there)],  # half a radius away, then together
+        [(1.0, here), (1.2, there)],
+    ]
+    groups = _coinciding(part, poses)
+    assert groups == [[[0, 1], [2], [3]], [[0, 1, 2], [3]]]
+    assert _refine(groups[0], groups[1]) == [[0, 1], [2], [3]]
+
+
+def test_no_note_when_no_two_parts_coincide():
+    from hyperarc.drawing.feeder import _coincidence_note
+
+    assert _coincidence_note([[[0], [1]], [[0], [1]]], fences=1) is None
+    assert _coincidence_note([[[0], [1]], [[0], [1]], [[0, 1]]], fences=1).endswith(
+        "all 2 together past the last fence"
+    )
+    assert _coincidence_note([[[0], [1]], [[0, 1]], [[0, 1]]], fences=1).endswith(
+        "all 2 together by the end of fence 1"
+    )

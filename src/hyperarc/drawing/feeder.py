@@ -29,6 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.patches import Patch
 
 from hyperarc.drawing.figures import image_format, save_figure
 from hyperarc.fileio.output import write_with
@@ -238,19 +239,10 @@ def _feeder_figure(
     fig, ax = plt.subplots(figsize=(11, 5.5))
     frame.draw(ax)
     _draw_fences(ax, segments, part.radius)
-    _draw_parts(ax, part, poses, starts)
+    _draw_parts(ax, part, poses, starts, len(segments))
     ax.set_title(_heading(part, title, final_orientation), fontsize=10)
     ax.set_aspect("equal")
     ax.autoscale_view()
-    # Below the axes, in one row: inside them the legend lay across the belt's frame, and
-    # where the parts leave the belt (lower right) it covered them.
-    ax.legend(
-        loc="upper center",
-        bbox_to_anchor=(0.5, -0.01),
-        ncol=min(len(starts), 6),
-        fontsize=8,
-        frameon=False,
-    )
     ax.set_xticks([])
     ax.set_yticks([])
     return fig, ax
@@ -335,33 +327,157 @@ def _draw_fences(ax: Any, segments: Sequence[Any], a: float) -> None:
 
 
 def _draw_parts(
-    ax: Any, part: Part, poses: Sequence[Any], initial_orientations: Sequence[float]
+    ax: Any,
+    part: Part,
+    poses: Sequence[Any],
+    initial_orientations: Sequence[float],
+    fences: int,
 ) -> None:
-    """Each simulated part's track and outlines, one colour per initial orientation."""
-    for s, track in enumerate(poses):
-        colour = _COLOURS[s % len(_COLOURS)]
-        centres = np.array([c for _, c in track])
-        ax.plot(centres[:, 0], centres[:, 1], color=colour, linewidth=0.7, alpha=0.6)
-        for i, (theta, centre) in enumerate(track):
-            outline = part.outline_at(theta, (float(centre[0]), float(centre[1])))
-            first = i == 0
-            # Filled where the part comes in and goes out, outlines in between.
-            ends = first or i == len(track) - 1
-            ax.add_patch(
-                plt.Polygon(
-                    outline,
-                    closed=True,
-                    facecolor=colour if ends else "none",
-                    alpha=0.45 if ends else 0.5,
-                    edgecolor=colour,
-                    linewidth=1.2 if ends else 0.6,
-                    label=(
-                        f"\u03b8\u2080 = {math.degrees(initial_orientations[s]):.0f}\u00b0"
-                        if first
-                        else None
+    """Each simulated part's track and outlines, one colour per initial orientation.
+
+    Once the fences have oriented the parts alike their outlines and tracks lie on top of each
+    other, and drawn translucent one over another the colours blended into grey and olive that
+    match no legend entry. Where outlines coincide (`_coinciding`) they are drawn once per part
+    in opaque dashes that take turns along the outline, so each part's colour shows."""
+    groups = _coinciding(part, poses)
+    colours = [_COLOURS[s % len(_COLOURS)] for s in range(len(poses))]
+    for i in range(len(poses[0]) - 1 if poses else 0):
+        # A stretch of track is shared when its parts coincide at both of its ends.
+        for shared in _refine(groups[i], groups[i + 1]):
+            stretch = np.array([[poses[s][i][1], poses[s][i + 1][1]] for s in shared])
+            alone = {"linewidth": 0.7, "alpha": 0.6}
+            for k, s in enumerate(shared):
+                ax.plot(
+                    stretch[k, :, 0],
+                    stretch[k, :, 1],
+                    color=colours[s],
+                    **(
+                        alone if len(shared) == 1 else {"linewidth": 1.0, **_dashes(k, len(shared))}
                     ),
                 )
-            )
+    last = len(poses[0]) - 1 if poses else 0
+    for i, coinciding in enumerate(groups):
+        # Filled where the part comes in and goes out, outlines in between.
+        ends = i in (0, last)
+        for group in coinciding:
+            for k, s in enumerate(group):
+                theta, centre = poses[s][i]
+                outline = part.outline_at(theta, (float(centre[0]), float(centre[1])))
+                if len(group) == 1:
+                    style = {
+                        "facecolor": colours[s] if ends else "none",
+                        "alpha": 0.45 if ends else 0.5,
+                        "linewidth": 1.2 if ends else 0.6,
+                    }
+                else:
+                    # A translucent fill per part would blend again: one light fill, the
+                    # parts' colours on the dashed edge.
+                    style = {
+                        "facecolor": "white" if ends and k == 0 else "none",
+                        "linewidth": 1.6 if ends else 1.0,
+                        **_dashes(k, len(group)),
+                    }
+                ax.add_patch(plt.Polygon(outline, closed=True, edgecolor=colours[s], **style))
+    handles = [
+        Patch(
+            facecolor=colours[s],
+            edgecolor=colours[s],
+            alpha=0.45,
+            label=f"\u03b8\u2080 = {math.degrees(initial_orientations[s]):.0f}\u00b0",
+        )
+        for s in range(len(poses))
+    ]
+    # Below the axes, in one row: inside them the legend lay across the belt's frame, and
+    # where the parts leave the belt (lower right) it covered them. Patches of their own: the
+    # first outline of a part may be a dashed one.
+    ax.legend(
+        handles=handles,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.01),
+        ncol=min(len(poses), 6),
+        fontsize=8,
+        frameon=False,
+    )
+    note = _coincidence_note(groups, fences)
+    if note:
+        ax.text(
+            0.5,
+            -0.08,
+            note,
+            transform=ax.transAxes,
+            ha="center",
+            va="top",
+            fontsize=8,
+            color="#444",
+        )
+
+
+def _dashes(k: int, count: int) -> dict[str, Any]:
+    """Matplotlib line keywords for the `k`-th of `count` coinciding lines: opaque dashes of
+    one length with gaps for the others, each shifted by one dash, so the colours take turns
+    along the line."""
+    dash = 4.0
+    return {"alpha": 1.0, "linestyle": (k * dash, (dash, (count - 1) * dash))}
+
+
+def _coinciding(part: Part, poses: Sequence[Any], tolerance: float = 0.02) -> list[list[list[int]]]:
+    """Per pose (index along the tracks), the simulated parts grouped by where they are: two
+    parts are together when every corner of one outline lies within `tolerance` part radii of
+    a corner of the other (corners as a set, so a symmetric part turned by its period counts
+    as the same). Groups in order of their first part, parts in order within a group."""
+    limit = tolerance * part.radius
+    per_pose: list[list[list[int]]] = []
+    for i in range(len(poses[0]) if poses else 0):
+        outlines = [
+            np.asarray(part.outline_at(theta, (float(c[0]), float(c[1]))))
+            for theta, c in (poses[s][i] for s in range(len(poses)))
+        ]
+        groups: list[list[int]] = []
+        for s, outline in enumerate(outlines):
+            for group in groups:
+                other = outlines[group[0]]
+                gaps = np.linalg.norm(outline[:, None, :] - other[None, :, :], axis=2)
+                if max(gaps.min(axis=1).max(), gaps.min(axis=0).max()) <= limit:
+                    group.append(s)
+                    break
+            else:
+                groups.append([s])
+        per_pose.append(groups)
+    return per_pose
+
+
+def _refine(here: list[list[int]], there: list[list[int]]) -> list[list[int]]:
+    """The parts together at both of two poses, grouped (groups in order of first part)."""
+    where = {s: g for g, group in enumerate(there) for s in group}
+    refined: dict[tuple[int, int], list[int]] = {}
+    for g, group in enumerate(here):
+        for s in group:
+            refined.setdefault((g, where[s]), []).append(s)
+    return sorted(refined.values())
+
+
+def _coincidence_note(groups: list[list[list[int]]], fences: int) -> str | None:
+    """The line under the legend saying how coinciding traces are drawn and from which fence
+    on every part shares one (`fences` fences, the same number of poses along each and one
+    past the last), or None when no two parts ever coincide."""
+    if all(len(group) == 1 for coinciding in groups for group in coinciding):
+        return None
+    note = "coinciding parts: outlines and tracks dashed in each part's colour in turn"
+    # The first pose from which on every pose holds a single group.
+    together = len(groups)
+    while together > 0 and len(groups[together - 1]) == 1:
+        together -= 1
+    if len(groups[0][0]) > 1 or together == len(groups):
+        return note
+    per_fence = max(1, (len(groups) - 1) // max(1, fences))
+    fence, along = divmod(together, per_fence)
+    if fence >= fences:
+        where = "past the last fence"
+    elif along == 0:
+        where = f"from fence {fence + 1} on"
+    else:
+        where = f"by the end of fence {fence + 1}"
+    return f"{note}; all {len(groups[-1][0])} together {where}"
 
 
 def _heading(part: Part, title: str | None, final_orientation: tuple[float, float] | None) -> str:
