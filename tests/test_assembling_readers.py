@@ -12,6 +12,7 @@ from typing import Any
 
 import pytest
 from tests.cli_run import run
+from tests.documents import timeless
 
 import hyperarc
 from hyperarc.assembling import (
@@ -28,14 +29,6 @@ from hyperarc.plans.select import plan_best
 
 SATELLITE = Path(__file__).resolve().parents[1] / "examples" / "satellite.yaml"
 needs_dot = pytest.mark.skipif(shutil.which("dot") is None, reason="needs Graphviz's dot")
-
-
-def _timeless(document: Any) -> Any:
-    if isinstance(document, dict):
-        return {k: _timeless(v) for k, v in document.items() if k != "seconds"}
-    if isinstance(document, list):
-        return [_timeless(v) for v in document]
-    return document
 
 
 @pytest.fixture(scope="module")
@@ -60,10 +53,10 @@ def test_best_and_replan_on_the_path_are_plan_best_of_the_product(
     satellite: hyperarc.Assembly,
 ) -> None:
     expected = plan_best(satellite, "entropy", k=2).as_dict()
-    assert _timeless(best_product_plans(SATELLITE, "entropy", k=2).as_dict()) == _timeless(expected)
+    assert timeless(best_product_plans(SATELLITE, "entropy", k=2).as_dict()) == timeless(expected)
     expected = plan_best(satellite, state="FP,M,A,B").as_dict()
     got = best_product_plans(str(SATELLITE), state="FP,M,A,B").as_dict()
-    assert _timeless(got) == _timeless(expected)
+    assert timeless(got) == timeless(expected)
 
 
 def test_a_path_that_cannot_be_read_is_the_files_error(tmp_path: Path) -> None:
@@ -110,4 +103,4 @@ def test_the_cli_prints_the_calls_report(capsys: pytest.CaptureFixture[str]) -> 
     assert out.splitlines() == list(product_plans(SATELLITE, limit=2).text_lines())
     code, out, _ = run(["replan", file, "--state", "FP,M,A,B", "--json"], capsys)
     expected = best_product_plans(SATELLITE, state="FP,M,A,B").as_dict()
-    assert code == 0 and _timeless(json.loads(out)) == _timeless(expected)
+    assert code == 0 and timeless(json.loads(out)) == timeless(expected)

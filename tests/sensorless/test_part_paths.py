@@ -8,6 +8,7 @@ from typing import Any
 
 import pytest
 from tests.cli_run import run
+from tests.documents import timeless
 
 from hyperarc.errors import InputError, ParameterTypeError
 from hyperarc.readwrite.part_file import load_part
@@ -27,21 +28,12 @@ CALLS: dict[str, tuple[Any, dict[str, Any]]] = {
 }
 
 
-def _timeless(document: Any) -> Any:
-    """`document` without its wall times (``seconds``), which differ between two runs."""
-    if isinstance(document, dict):
-        return {k: _timeless(v) for k, v in document.items() if k != "seconds"}
-    if isinstance(document, list):
-        return [_timeless(v) for v in document]
-    return document
-
-
 @pytest.mark.parametrize("command", sorted(CALLS))
 def test_a_path_and_a_str_give_the_document_of_the_part_read_first(command: str) -> None:
     function, options = CALLS[command]
-    expected = _timeless(function(load_part(RECTANGLE), **options).as_dict())
-    assert _timeless(function(RECTANGLE, **options).as_dict()) == expected
-    assert _timeless(function(str(RECTANGLE), **options).as_dict()) == expected
+    expected = timeless(function(load_part(RECTANGLE), **options).as_dict())
+    assert timeless(function(RECTANGLE, **options).as_dict()) == expected
+    assert timeless(function(str(RECTANGLE), **options).as_dict()) == expected
 
 
 @pytest.mark.parametrize("command", sorted(CALLS))
