@@ -358,9 +358,17 @@ class RepairProblem:
     def reassembly_mode(self, kept: Iterable[int]) -> Mode:
         return Mode(REASSEMBLY, terminals=self.reassembly_terminals(kept))
 
+    @cached_property
+    def _graph_position(self) -> dict[int, int]:
+        """Each node mask's index in the graph: reports order thousands of small sets of
+        masks, and walking (and converting) every mask of the graph for each one was most
+        of ``hyperarc repair``'s text."""
+        return {m: k for k, m in enumerate(_masks(self.graph))}
+
     def in_graph_order(self, masks: Iterable[int]) -> list[int]:
-        wanted = set(masks)
-        return [m for m in _masks(self.graph) if m in wanted]
+        """The graph's nodes among `masks`, each once, in the graph's node order."""
+        position = self._graph_position
+        return sorted({m for m in masks if m in position}, key=position.__getitem__)
 
     def replaced_together(self) -> tuple[ReplacedTogether, ...]:
         """The groups of parts that permanent joints force to be replaced with a target.
