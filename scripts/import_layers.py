@@ -18,6 +18,7 @@ from __future__ import annotations
 import ast
 import sys
 from collections import defaultdict
+from collections.abc import Iterator
 from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "hyperarc"
@@ -116,15 +117,34 @@ def _imported(node: ast.AST, module: str, is_package: bool) -> list[str]:
     return [stem] + [f"{stem}.{alias.name}" for alias in node.names]
 
 
+# What holds statements: an import is a statement, so it sits in the body (or else, finally,
+# handler, case) of a module, class, function or compound statement, never in an expression.
+_BLOCKS = (ast.stmt, ast.excepthandler, ast.match_case)
+
+
+def _statements(tree: ast.Module) -> Iterator[ast.AST]:
+    """Every statement of `tree`, nested ones too, without visiting the expressions: the
+    same imports as `ast.walk`, at a fraction of the nodes (the quick tier's layer test
+    and `land.sh` both run this over the whole package)."""
+    todo: list[ast.AST] = list(tree.body)
+    while todo:
+        node = todo.pop()
+        yield node
+        for _, value in ast.iter_fields(node):
+            if isinstance(value, list):
+                todo.extend(v for v in value if isinstance(v, _BLOCKS))
+
+
 def module_imports() -> dict[str, set[str]]:
     """Module -> the hyperarc modules it imports (only names that are modules)."""
     files = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
     edges: dict[str, set[str]] = {}
     for module, path in files.items():
         tree = ast.parse(path.read_text(encoding="utf-8"))
+        is_package = path.name == "__init__.py"
         found: set[str] = set()
-        for node in ast.walk(tree):
-            for name in _imported(node, module, path.name == "__init__.py"):
+        for node in _statements(tree):
+            for name in _imported(node, module, is_package):
                 if name in files and name != module and not module.startswith(name + "."):
                     found.add(name)
         edges[module] = found
