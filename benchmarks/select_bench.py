@@ -44,14 +44,21 @@ BUILT_IN = ["operations", "attachments", "complexity", "freedom", "entropy"]
 STACK_COSTS = ["operations", "attachments", "complexity", "entropy", "freedom"]
 LARGE_ROWS = (60, 120, 200)
 LARGE_ROW_COSTS = ["operations", "complexity", "freedom", "entropy"]
-# Seconds a row-on-base case past 30 parts may take per side before it is cut (shown '>T'):
-# the goal is 5 s, and a case six times over it says as much as one that runs for minutes.
+# Seconds a row-on-base case past 30 parts (or the push device) may take per side before it
+# is cut (shown '>T'): the goal is 5 s, and a case six times over it says as much as one that
+# runs for minutes.
 LARGE_ROW_TIMEOUT = 30.0
+# The push device of tests/cad/corpus (issue 21.1: a real product past DP's reach, 64 parts),
+# as `hyperarc import tests/cad/corpus/push_device/push_device.step` wrote it at 3e21623: a
+# fixed input, so the table does not move when the importer changes.
+PUSH_DEVICE = ROOT / "benchmarks" / "data" / "push_device.yaml"
 
 
 def case_timeout(label: str, timeout: float) -> float:
-    """The seconds `label`'s child may run: `timeout`, capped for the large rows."""
+    """The seconds `label`'s child may run: `timeout`, capped for the large cases."""
     if label.startswith("row-on-base ") and int(label.split()[-1]) in LARGE_ROWS:
+        return min(timeout, LARGE_ROW_TIMEOUT)
+    if label == "push device":
         return min(timeout, LARGE_ROW_TIMEOUT)
     return timeout
 
@@ -82,6 +89,8 @@ def cases(quick: bool) -> list[tuple[str, Callable[[], Any], list[str], bool]]:
         out.append((f"row-on-base {n}", lambda n=n: row_on_base(n), costs, False))
     for n in (100,) if quick else (100, 200):
         out.append((f"stack {n}", lambda n=n: stack(n), STACK_COSTS, n <= 100))
+    if not quick:  # AO* only: DP's complete graph is out of reach (push58, session 9)
+        out.append(("push device", lambda: read_product(PUSH_DEVICE), BUILT_IN, False))
     return out
 
 

@@ -4,6 +4,7 @@ optimal (DP's cost where DP reaches), it expands only the plan's nodes, and it s
 
 from __future__ import annotations
 
+from pathlib import Path
 from unittest import mock
 
 import numpy as np
@@ -17,7 +18,7 @@ from hyperarc.plans import aostar
 from hyperarc.plans.aostar import _descend_splits, ao_star
 from hyperarc.plans.best import best_plan
 from hyperarc.plans.costs import COSTS, resolve_cost
-from hyperarc.readwrite import assembly_from_document
+from hyperarc.readwrite import assembly_from_document, read_product
 from hyperarc.synthetic import row_on_base, stack
 
 
@@ -81,12 +82,36 @@ def test_ao_star_plans_row_on_base_60_by_the_descent(name: str) -> None:
 
 def test_the_descent_steps_aside_where_it_cannot_prove_its_plan() -> None:
     few = stack(40)  # two splits per node: the rounds are cheap there
-    cost = COSTS["operations"]()
-    assert _descend_splits(few, cost, Expander(few), None, None) is None
+    for cost in (COSTS["operations"](), COSTS["complexity"]()):
+        assert _descend_splits(few, cost, Expander(few), None, None) is None
     row = row_on_base(40)
     assert _descend_splits(row, COSTS["freedom"](), Expander(row), None, 10) is None
-    result = ao_star(few, cost)  # the search as before
+    result = ao_star(few, COSTS["operations"]())  # the search as before
     assert result.plan is not None and result.plan.cost == 39
+
+
+PUSH_DEVICE = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "push_device.yaml"
+
+
+@pytest.mark.parametrize("name", ["operations", "attachments"])
+def test_an_exact_bound_descends_the_push_device_expanding_the_plan_s_nodes_only(
+    name: str,
+) -> None:
+    """The push device (64 parts, 9 splits at the product; 9 one-part splits blocking allows:
+    below both descents' split gates) under a cost whose bound is exact: `EXACT_DESCENT_SPLITS` lets
+    the descent run, and it expands the 63 nodes of its plan (the rounds expanded 1,888),
+    its cost the product's bound."""
+    assembly = read_product(PUSH_DEVICE)
+    cost = resolve_cost(name, assembly)
+    result = ao_star(assembly, cost)
+    assert result.plan is not None and result.solved_by == "aostar"
+    assert result.expanded == assembly.n_parts - 1 == 63
+    _operations_add_up(result.plan, assembly)
+    product = np.asarray([assembly.product], dtype=np.uint64)
+    bound = float(aostar.estimates(assembly, cost, product, connected=True)[0, -1])
+    assert result.plan.cost == pytest.approx(bound, rel=1e-12)
+    with mock.patch.object(aostar, "EXACT_DESCENT_SPLITS", 10):  # the gate: it has 9
+        assert _descend_splits(assembly, cost, Expander(assembly), None, None) is None
 
 
 def test_the_descent_leaves_products_of_too_many_splits_and_a_refused_expansion_to_the_search():

@@ -48,7 +48,11 @@ plan's cost is the product's estimate, a lower bound on every plan's cost, so th
 optimal without any node's other splits generated (`solved_by` "aostar", one round; a
 row of 200 parts on a base under complexity: 199 nodes, under a second, where the rounds'
 full expansions, ~20,000 splits each, took minutes). At the first node without such a split
-the rounds start from the product as usual.
+the rounds start from the product as usual. A second descent (`_descend_splits`) splits
+each node of a plan by any split of it meeting its estimate, wave by wave; under a cost
+whose bound is exact (every split but one with a dead side meets it) it runs on products
+with few splits too, `EXACT_DESCENT_SPLITS` (a real product, the 64-part push device:
+its plan's 63 nodes, where the rounds expanded 1,888).
 
 `expanded` counts the nodes whose splits were generated (by the descent: its one-part
 splits only).
@@ -1362,6 +1366,69 @@ def _one_part_splits(
     return bases, movings, dirs, tuple(known)
 
 
+@dataclass(frozen=True)
+class _DescentStart:
+    """What both descents read before their first node: the product's size, its directions,
+    the cost's direction-change states (`none` the state before any operation), whether
+    the sides' connected bounds hold, and the product's estimate in state `none`."""
+
+    n: int
+    nd: int
+    tracks: bool
+    change: float
+    none: int
+    connected: bool
+    root: float
+
+
+def _descent_start(
+    assembly: Assembly, cost: PlanCost, expander: Expander, least: int | None = None
+) -> _DescentStart | None:
+    """The descents' common start, or None where it does not run: a product with fewer
+    than `least` (default `DESCENT_SPLITS`) one-part splits has few splits in all (a
+    stack, a chain: the rounds' extra nodes are cheap there; told without expanding the
+    product, which the search would do again), or a product whose estimate is not
+    finite."""
+    n = assembly.n_parts
+    nd = len(assembly.directions)
+    tracks = cost.direction_change != 0.0
+    none = nd if tracks else 0
+    connected = sides_connected(assembly, expander)
+    product = assembly.product
+    graphs = expander.pruning.connected_through
+    least = DESCENT_SPLITS if least is None else least  # read when called: tests patch it
+    if len(_one_part_splits(assembly, product, graphs)[0]) < least:
+        return None
+    whole = connected and _reaches_all(product, assembly.contact_neighbours)
+    root = float(estimates(assembly, cost, as_masks([product], n), connected=whole)[0, none])
+    if not math.isfinite(root):
+        return None
+    return _DescentStart(n, nd, tracks, float(cost.direction_change), none, connected, root)
+
+
+def _descent_weights(assembly: Assembly, cost: PlanCost, batch: SplitBatch) -> np.ndarray | None:
+    """The weights of `batch`'s splits (a `SideWeights` cost: the sum of its two sides'
+    values, in one call over both), or None if one is negative or not finite (the search,
+    which the descent then leaves the product to, reports the cost's fault)."""
+    if isinstance(cost, SideWeights):
+        sides = cost.side_weights(assembly, np.concatenate([batch.base, batch.moving]))
+        weights = np.asarray(sides[: len(batch)] + sides[len(batch) :], dtype=np.float64)
+    else:
+        weights = np.asarray(cost.split_weights(assembly, batch), dtype=np.float64)
+    if not np.all(np.isfinite(weights)) or (len(weights) and weights.min() < 0):
+        return None
+    return weights
+
+
+def _proved_total(paid: list[tuple[float, float]], root: float) -> float | None:
+    """A descended plan's cost (the sum of its operations' weights and charges, `paid`), or
+    None when it exceeds the product's estimate `root` past `_tied`'s tolerance (each
+    node's slack within the tolerance can add up past it): only a plan costing the
+    estimate is proved optimal."""
+    total = math.fsum(w + charge for w, charge in paid)
+    return None if total > float(_tied(np.asarray(root))) else total
+
+
 def _descend(
     assembly: Assembly,
     cost: PlanCost,
@@ -1386,22 +1453,12 @@ def _descend(
     product as usual, and what the descent did is lost (per node passed, the checks of at
     most |S| splits and two estimate calls).
     """
-    n = assembly.n_parts
-    nd = len(assembly.directions)
-    tracks = cost.direction_change != 0.0
-    change = float(cost.direction_change)
-    none = nd if tracks else 0
-    connected = sides_connected(assembly, expander)
-    product = assembly.product
-    whole = connected and _reaches_all(product, assembly.contact_neighbours)
-    graphs = expander.pruning.connected_through
-    if len(_one_part_splits(assembly, product, graphs)[0]) < DESCENT_SPLITS:
+    start = _descent_start(assembly, cost, expander)
+    if start is None:
         return None
-    root = estimates(assembly, cost, as_masks([product], n), connected=whole)[0]
-    if not math.isfinite(float(root[none])):
-        return None
-    sided = isinstance(cost, SideWeights)
-    node, e, target = product, none, float(root[none])
+    n, tracks, change, none = start.n, start.tracks, start.change, start.none
+    connected, graphs = start.connected, expander.pruning.connected_through
+    node, e, target = assembly.product, none, start.root
     steps: list[tuple[int, int, int, int, float, float, int]] = []
     found, arcs = 1 + n, 0  # the product and its parts (tips), then each side weighed
     while node & (node - 1):
@@ -1421,13 +1478,8 @@ def _descend(
         if not len(keep):
             return None
         batch = SplitBatch(batch.parent[keep], batch.base[keep], batch.moving[keep], admitted[keep])
-        if sided:
-            assert isinstance(cost, SideWeights)
-            sides = cost.side_weights(assembly, np.concatenate([batch.base, batch.moving]))
-            weights = np.asarray(sides[: len(keep)] + sides[len(keep) :], dtype=np.float64)
-        else:
-            weights = np.asarray(cost.split_weights(assembly, batch), dtype=np.float64)
-        if not np.all(np.isfinite(weights)) or (len(weights) and weights.min() < 0):
+        weights = _descent_weights(assembly, cost, batch)
+        if weights is None:
             return None  # the search reports the cost's fault
         arcs += len(keep)
         # The side to split next: the base, unless it is the lowest part alone.
@@ -1474,9 +1526,9 @@ def _descend(
             progress(len(steps), found, arcs)
         node, e = big[c], t
         target = float(sides_est[row, t])
-    total = math.fsum(w + charge for *_, w, charge, _ in steps)
-    if total > float(_tied(np.asarray(float(root[none])))):
-        return None  # the slack of every node added up past the tolerance
+    total = _proved_total([(w, charge) for *_, w, charge, _ in steps], start.root)
+    if total is None:
+        return None
     plan = PlanNode(node)
     for parent, base, moving, d, w, charge, allowed in reversed(steps):
         tip = PlanNode(moving if base & (base - 1) else base)
@@ -1495,6 +1547,13 @@ def _descend(
 SPLIT_DESCENT_PARTS = 32
 SPLIT_DESCENT_SPLITS = 8
 SPLIT_DESCENT_MOST = 1024
+#: Under a cost with an exact bound, `_descend_splits` runs on products with at least this
+#: many one-part splits (`_one_part_splits`), whatever their splits per part: the push
+#: device (64 parts, 9 one-part splits, 9 splits at the product) plans in 63 expansions
+#: instead of the rounds' 1,888 (0.5 s against 3.6 s CPU), while a stack or a chain (2)
+#: keeps the rounds, whose lookahead follows their one plan down (chain 48 under operations:
+#: 0.05 s CPU by the rounds, 0.09 s by the descent).
+EXACT_DESCENT_SPLITS = 4
 
 
 def _descend_splits(
@@ -1525,24 +1584,18 @@ def _descend_splits(
     `SPLIT_DESCENT_SPLITS` splits per part (few splits per node: the rounds' extra nodes are
     cheap there) or more than `SPLIT_DESCENT_MOST`.
     """
-    n = assembly.n_parts
-    nd = len(assembly.directions)
-    tracks = cost.direction_change != 0.0
-    change = float(cost.direction_change)
-    none = nd if tracks else 0
-    connected = sides_connected(assembly, expander)
-    product = assembly.product
-    whole = connected and _reaches_all(product, assembly.contact_neighbours)
-    # A product with few one-part splits has few splits in all (a stack, a chain): told
-    # without expanding it, which the search would do again.
-    if len(_one_part_splits(assembly, product, expander.pruning.connected_through)[0]) < (
-        DESCENT_SPLITS
-    ):
+    # With an exact bound every split of a node meets its estimate but those with a dead
+    # side, so the descent fails only at a dead end, and with few splits per node it still
+    # expands only the plan's n - 1 nodes where the rounds' extra nodes may not lead down
+    # one plan (`EXACT_DESCENT_SPLITS`).
+    exact = bool(cost.exact_bound)
+    start = _descent_start(
+        assembly, cost, expander, EXACT_DESCENT_SPLITS if exact else DESCENT_SPLITS
+    )
+    if start is None:
         return None
-    root = float(estimates(assembly, cost, as_masks([product], n), connected=whole)[0, none])
-    if not math.isfinite(root):
-        return None
-    sided = isinstance(cost, SideWeights)
+    n, nd, tracks, change, none = start.n, start.nd, start.tracks, start.change, start.none
+    connected, root, product = start.connected, start.root, assembly.product
     # Per node of the plan: (base, moving, direction, weight, charge, allowed directions).
     chosen: dict[int, tuple[int, int, int, float, float, int]] = {}
     wave: list[tuple[int, int, float]] = [(product, none, root)]
@@ -1561,21 +1614,16 @@ def _descend_splits(
             expanded += len(part)
             arcs += len(splits)
             if levels == 1 and not (
-                SPLIT_DESCENT_SPLITS * n <= len(splits) <= SPLIT_DESCENT_MOST * n
+                (exact or SPLIT_DESCENT_SPLITS * n <= len(splits))
+                and len(splits) <= SPLIT_DESCENT_MOST * n
             ):
                 return None
             owner = np.asarray(splits.owner, dtype=np.int64)
             if np.any(np.bincount(owner, minlength=len(part)) == 0):
                 return None  # a dead end: the search says why
-            if sided:
-                assert isinstance(cost, SideWeights)
-                sides = cost.side_weights(assembly, np.concatenate([splits.base, splits.moving]))
-                weights = sides[: len(splits)] + sides[len(splits) :]
-            else:
-                batch = SplitBatch(splits.parent, splits.base, splits.moving, splits.directions)
-                weights = cost.split_weights(assembly, batch)
-            weights = np.asarray(weights, dtype=np.float64)
-            if not np.all(np.isfinite(weights)) or weights.min() < 0:
+            batch = SplitBatch(splits.parent, splits.base, splits.moving, splits.directions)
+            weights = _descent_weights(assembly, cost, batch)
+            if weights is None:
                 return None  # the search reports the cost's fault
             unique, inverse = unique_masks(np.concatenate([splits.base, splits.moving]))
             inverse = np.asarray(inverse).reshape(-1)
@@ -1634,9 +1682,9 @@ def _descend_splits(
             if progress is not None:
                 progress(expanded, found, arcs)
         wave = following
-    total = math.fsum(w + charge for _, _, _, w, charge, _ in chosen.values())
-    if total > float(_tied(np.asarray(root))):
-        return None  # the slack of every node added up past the tolerance
+    total = _proved_total([(w, charge) for _, _, _, w, charge, _ in chosen.values()], root)
+    if total is None:
+        return None
     return AOStarResult(
         Plan(total, _plan_from(product, chosen), assembly.parts),
         expanded,
