@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from tests.andor.strategies import assembly_documents
+from tests.andor.strategies import AXES, assembly_documents
 from tests.plans.oracle import op_weight
 
 from hyperarc.andor import generate
@@ -502,3 +502,91 @@ def test_freedom_terms_of_a_product_whose_parts_hit_many_others_keep_the_word_lo
     hits = costs._sparse_hits(row_on_base(70), as_masks([1], 70))
     assert hits is not None  # the base hits every part, the others the base and two more
     assert all(len(hit) <= 3 for per_part in hits for hit in per_part[1:])
+
+
+@st.composite
+def locking_documents(draw: st.DrawFn) -> dict:
+    """A random product whose contacts leave one or two directions free (pegs, caps): parts
+    locked inside a subassembly are common, unlike `assembly_documents`' (where a node of
+    three parts or more with a locked part and a plan hardly ever comes up)."""
+    n = draw(st.integers(3, 7))
+    parts = [f"p{k}" for k in range(n)]
+    contacts: list[dict] = []
+    for k in range(1, n):  # a tree of contacts, so the product is connected
+        free = draw(st.lists(st.sampled_from(AXES), unique=True, min_size=1, max_size=2))
+        contacts.append({"parts": [parts[k], parts[draw(st.integers(0, k - 1))]], "free": free})
+    for _ in range(draw(st.integers(0, n))):
+        i, j = draw(st.integers(0, n - 1)), draw(st.integers(0, n - 1))
+        if i == j or any({parts[i], parts[j]} == set(c["parts"]) for c in contacts):
+            continue
+        free = draw(st.lists(st.sampled_from(AXES), unique=True, min_size=1, max_size=3))
+        contacts.append({"parts": [parts[i], parts[j]], "free": free})
+    stability = draw(st.sampled_from(["contacts", "none"]))
+    return {"parts": parts, "contacts": contacts, "stability": stability}
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.one_of(locking_documents(), assembly_documents(min_parts=3, max_parts=7)))
+def test_freedom_bound_with_the_locked_parts_never_exceeds_any_node_s_cheapest_plan(
+    document: dict,
+) -> None:
+    """The freedom bound (its last-node term for locked parts included, alone and with
+    Huffman's) at most the dynamic programme's optimum of every node of a random product's
+    complete graph; the term alone counts the node's locked parts."""
+    from hyperarc.plans.best import Goal, _Items, cost_table
+    from hyperarc.plans.costs import Freedom, _part_freedom_terms
+
+    graph = generate(assembly_from_document(document))
+    a, nodes = graph.assembly, graph.node_masks
+    cost = COSTS["freedom"]()
+    best = cost_table(_Items(graph, cost, Goal()))[0][:, 0]
+    assert np.all(cost.lower_bound(a, nodes) <= best)
+    terms = _part_freedom_terms(a, nodes)
+    sizes = graph.node_sizes
+    locked = Freedom._locked_parts(a, nodes, terms, sizes)
+    assert np.all(locked <= best)
+    inside = ((nodes[:, None] >> np.arange(a.n_parts, dtype=np.uint64)) & np.uint64(1)) != 0
+    count = (inside & (terms == 0)).sum(axis=1)
+    assert np.array_equal(locked, np.where(sizes >= 3, count, 0))
+
+
+def test_freedom_bound_counts_a_part_locked_between_two_others() -> None:
+    """A base with part a leaving it along -z only and part b along +x only: the base is
+    locked in the product (a holds it along every direction but +z, b along +z), so the
+    plan pays for it at its last node (H = 1 there, whichever part leaves first). Bound 2,
+    the optimum; without the locked part's term it was 1."""
+    from hyperarc.plans import costs
+
+    document = {
+        "parts": ["base", "a", "b"],
+        "contacts": [
+            {"parts": ["a", "base"], "free": ["-z"]},
+            {"parts": ["b", "base"], "free": ["+x"]},
+        ],
+    }
+    assembly = assembly_from_document(document)
+    plan = best_plan(generate(assembly), COSTS["freedom"]())
+    assert plan is not None and plan.cost == pytest.approx(2.0)
+    product = np.asarray([assembly.product], dtype=np.uint64)
+    assert float(COSTS["freedom"]().lower_bound(assembly, product)[0]) == pytest.approx(2.0)
+    none = np.zeros(1)
+    with mock.patch.object(costs.Freedom, "_locked_parts", lambda *_: none):
+        assert float(COSTS["freedom"]().lower_bound(assembly, product)[0]) == pytest.approx(1.0)
+
+
+def test_freedom_bound_counts_the_push_device_s_locked_parts() -> None:
+    """The push device (64 parts, most locked in the product: a bolt in its plate, a nut on
+    its bolt): each locked part is free at its last node, so the product's bound rises
+    from 21 (Huffman's and the lowest part's path) to 75; without symmetric blocking the
+    term is not claimed."""
+    from hyperarc.plans import costs
+
+    assembly = read_product(ROOT / "benchmarks" / "data" / "push_device.yaml")
+    product = np.asarray([assembly.product], dtype=np.uint64)
+    cost = COSTS["freedom"]()
+    assert float(cost.lower_bound(assembly, product)[0]) == pytest.approx(76.0)
+    tables = costs._freedom_tables(assembly)
+    assert tables.symmetric
+    asymmetric = costs._FreedomTables(tables.some_sink, tables.apart, False)
+    with mock.patch.object(costs, "_freedom_tables", lambda _: asymmetric):
+        assert float(cost.lower_bound(assembly, product)[0]) == pytest.approx(21.0)

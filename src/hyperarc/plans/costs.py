@@ -1590,6 +1590,10 @@ class _FreedomTables:
 
     some_sink: bool
     apart: tuple[np.ndarray, ...]
+    #: Whether "i hits j along d" holds exactly when "j hits i along -d", for every d (as
+    #: the readers and the CAD import write blocking): a side moving off a part leaves that
+    #: part free along the opposite direction (`Freedom`'s last-node term).
+    symmetric: bool = False
 
     @cached_property
     def apart_unions(self) -> tuple[UnionTable, ...]:
@@ -1618,7 +1622,8 @@ def _freedom_tables(assembly: Assembly) -> _FreedomTables:
         some_sink = True
         if np.array_equal(hit[opposite[d]], h.T):
             apart.append(~(h | h.T) & other)
-    tables = _FreedomTables(some_sink, tuple(apart))
+    symmetric = all(np.array_equal(hit[opposite[d]], h.T) for d, h in enumerate(hit))
+    tables = _FreedomTables(some_sink, tuple(apart), symmetric)
     _FREEDOM_TABLES[id(assembly)] = (weakref.ref(assembly), tables)
     return tables
 
@@ -1651,7 +1656,9 @@ class Freedom(_Base):
     costs at least H(S) minus the largest single-part term (one side may be a single part);
     0 for two parts. Summed over the plan's tree the same argument gives each part's term
     in H(S) once per subassembly of two parts or more that holds it below S: at least the
-    Huffman cost of those terms minus their sum (`huffman_excess`).
+    Huffman cost of those terms minus their sum (`huffman_excess`). A part locked in S
+    (free along no direction) is free in the subassembly whose split leaves it single,
+    which so is not S: 1 more per locked part (blocking symmetric, as readers write it).
 
     Parameters
     ----------
@@ -1716,16 +1723,37 @@ class Freedom(_Base):
         # Huffman's least weighted depth of the phi minus their sum (`huffman_excess`). It
         # is at most sum phi x (ceil(log2 |S|) - 1) (a balanced tree): only nodes where that
         # beats the bound above are worked out.
+        #
+        # Besides, in part i's last node, the one whose split leaves it single, i is free
+        # along the split's direction or, when the rest moves, its opposite (blocking
+        # symmetric): phi_i >= log2(2) = 1 there. A part locked in S (phi_i(S) = 0) is so
+        # never left single by S's own split: its last node is no root, where the plan
+        # pays at least 1 more for it than the Huffman sum counts.
+        locked = self._locked_parts(assembly, nodes, terms, sizes)
         room = total * np.maximum(np.ceil(np.log2(np.maximum(sizes, 1))) - 1.0, 0.0)
-        better = np.flatnonzero((sizes >= 3) & (room > bound))
+        bound = np.maximum(bound, locked)
+        better = np.flatnonzero((sizes >= 3) & (room + locked > bound))
         if len(better):
             inside = _node_bits(nodes[better], assembly.n_parts)
             # A hair below: the plan's sums of the same terms in another order may round
             # lower in the last bit.
             tree = huffman_excess(terms[better], inside) * (1.0 - 1e-12)
-            bound[better] = np.maximum(bound[better], tree)
+            bound[better] = np.maximum(bound[better], tree + locked[better])
         # The path of the lowest part: the terms rise off it (`freedom_chain_bound`).
         return freedom_chain_bound(assembly, nodes, terms, bound)
+
+    @staticmethod
+    def _locked_parts(
+        assembly: Assembly, nodes: np.ndarray, terms: np.ndarray, sizes: np.ndarray
+    ) -> np.ndarray:
+        """Per node S of three parts or more, the parts of S locked in it (term 0),
+        `lower_bound`'s last-node term; 0 elsewhere, and everywhere when the blocking is
+        not symmetric."""
+        if not _freedom_tables(assembly).symmetric:
+            return np.zeros(len(nodes), dtype=np.float64)
+        inside = _node_bits(nodes, assembly.n_parts)
+        count = np.count_nonzero(inside & (terms <= 0.0), axis=1)
+        return np.where(sizes >= 3, count, 0).astype(np.float64)
 
 
 def _mating_constraints(
