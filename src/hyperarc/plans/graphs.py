@@ -57,6 +57,7 @@ def plan_graph(
     reversible_only: bool = False,
     max_nodes: int | None = None,
     progress: Callable[[int, int, int], None] | None = None,
+    reach: int | None = None,
 ) -> AndOrGraph:
     """The complete AND/OR graph the plan searches use (`plan_checkers`).
 
@@ -72,6 +73,9 @@ def plan_graph(
         Stop with `LimitExceeded` past this many nodes.
     progress : callable, optional
         ``progress(nodes expanded, nodes found, hyperarcs)`` as `hyperarc.generate` calls it.
+    reach : int, optional
+        Stop with `hyperarc.andor.generate.PastReach` once the graph is estimated past this
+        many nodes (`hyperarc.generate`'s `reach`).
 
     Returns
     -------
@@ -93,4 +97,4 @@ def plan_graph(
     (1, 0)
     """
     extra = plan_checkers(checkers, reversible_only=reversible_only)
-    return generate(assembly, extra or None, max_nodes=max_nodes, progress=progress)
+    return generate(assembly, extra or None, max_nodes=max_nodes, progress=progress, reach=reach)

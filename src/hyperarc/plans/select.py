@@ -14,9 +14,10 @@ from pathlib import PurePath
 from typing import TYPE_CHECKING, Any
 
 from hyperarc.andor import AndOrGraph, Expander, generate
-from hyperarc.andor.generate import ProgressCallback
+from hyperarc.andor.generate import PastReach, ProgressCallback
 from hyperarc.errors import (
     InputError,
+    LimitExceeded,
     ParameterError,
     ParameterTypeError,
     check_callable,
@@ -40,6 +41,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "BEST_SCHEMA",
+    "DP_REACH",
     "NO_ASSEMBLY_PLAN",
     "SEARCHES",
     "Selection",
@@ -64,6 +66,12 @@ STUCK_NAMED = 3
 #: where the search would have to exhaust a graph that can grow past any budget. Smaller ones
 #: generate their complete graph (at most 2^16 - 1 nodes), whose dead ends explain more.
 LOCK_PARTS = 16
+#: dp's reach: unless `max_nodes` is given, dp's graph generation stops within its first
+#: waves when the complete graph is estimated past this many nodes
+#: (`hyperarc.andor.generate.estimate_nodes`), naming search aostar, instead of running for
+#: many minutes into the memory budget (issue 21.1: a 58-part import ran 7 min of CPU). A
+#: graph of 2^20 nodes holds some 10^7 hyperarcs, near that 1 GiB budget.
+DP_REACH = 1 << 20
 
 
 @dataclass(frozen=True)
@@ -261,6 +269,35 @@ class Selection:
             return effort
         nodes = _plural(self.graph_nodes or 0, "node")
         return f"dynamic programming over the complete graph: {nodes}, {arcs}"
+
+
+def _dp_graph(
+    assembly: Assembly,
+    extra: Sequence[SplitChecker] | None,
+    max_nodes: int | None,
+    progress: ProgressCallback | None,
+) -> AndOrGraph:
+    """dp's complete graph, generated within `DP_REACH` unless `max_nodes` is given."""
+    return _within_reach(
+        lambda reach: generate(
+            assembly, extra, max_nodes=max_nodes, progress=progress, reach=reach
+        ),
+        max_nodes,
+    )
+
+
+def _within_reach(build: Callable[[int | None], AndOrGraph], max_nodes: int | None) -> AndOrGraph:
+    """``build(reach)`` with reach `DP_REACH` (None when `max_nodes` is given: the user set
+    the limit), its `PastReach` told as dp's: what the estimate says and what to do."""
+    try:
+        return build(None if max_nodes is not None else DP_REACH)
+    except PastReach as past:
+        raise LimitExceeded(
+            f"dp stopped: the complete graph would have about {past.estimate:.3g} nodes, past "
+            f"dp's reach of {past.reach} ({past.basis}); search it with {{search}} aostar, or "
+            "give {max_nodes} to let dp build it",
+            parameters=("search", "max_nodes"),
+        ) from None
 
 
 def _plural(count: int, word: str) -> str:
@@ -542,7 +579,7 @@ def select_plans(
             solved_by=result.solved_by,
         )
     if graph is None:
-        graph = generate(assembly, extra, max_nodes=max_nodes, progress=progress)
+        graph = _dp_graph(assembly, extra, max_nodes, progress)
     check_against_splits(graph, cost)
     found = tuple(best_plans(graph, cost, k, goal))
     reason, stuck = (None, ()) if found else _why_none(assembly, goal, _graph_splits(graph))
@@ -780,7 +817,7 @@ def replan(
     extra = plan_checkers(checkers, reversible_only=reversible_only) or None
     expander = Expander(assembly, extra) if search == "aostar" else None
     if search != "aostar" and graph is None and search in SEARCHES:
-        graph = generate(assembly, extra, max_nodes=max_nodes, progress=progress)
+        graph = _dp_graph(assembly, extra, max_nodes, progress)
     for place, piece in enumerate(pieces):
         if piece.bit_count() < 2:
             continue
@@ -894,12 +931,16 @@ def plan_best(
     if max_nodes is not None:
         check_integer(max_nodes, "max_nodes", low=1)
     if search == "dp" and not (state is None and _inseparable(assembly, checkers, reversible_only)):
-        graph = plan_graph(
-            assembly,
-            checkers=checkers,
-            reversible_only=reversible_only,
-            max_nodes=max_nodes,
-            progress=progress,
+        graph = _within_reach(
+            lambda reach: plan_graph(
+                assembly,
+                checkers=checkers,
+                reversible_only=reversible_only,
+                max_nodes=max_nodes,
+                progress=progress,
+                reach=reach,
+            ),
+            max_nodes,
         )
     options: dict[str, Any] = {
         "k": k,
