@@ -59,6 +59,7 @@ PYTHON_ONLY = {
     "client": "simulate_feeder: a Dask client of the caller's (the commands open their own)",
     "max_expanded": "AO*'s own guard (plan_best passes none)",
     "memory_budget": "generate's own guard",
+    "reach": "generate's estimate guard (dp's DP_REACH; the commands' message names --search)",
     "checkers": "generate's feasibility checkers (Python objects)",
     "expander": "generate(expander=): an Expander object",
     "presentation": "schedule.optimal.Arrivals",
