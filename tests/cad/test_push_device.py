@@ -1,11 +1,12 @@
 """The pusher of tests/cad/corpus/push_device (issue 21 item 3, session 9): a public 67-solid
 Onshape export (CC0) of a lead-screw pusher, the first real product of about the 32-part
-pump's size the repository keeps. What its import gets right is tested here; what it gets
-wrong is a strict xfail, named; docs/cad.md has both.
+pump's size the repository keeps. What its import gets right is tested here; docs/cad.md
+says what it still gets wrong.
 
-Its default import (fasteners kept) plans by AO* (64 parts: one ring still locks on its bolt,
-grouping four parts); before session 9's nut-sense fix five nuts were sent off into their
-bolt's head and none was found. Its fasteners attached (APLAN's way: 19 parts), it plans and
+Its default import (fasteners kept) plans by AO* (67 parts, no trapped group); before session
+9's nut-sense fix five nuts were sent off into their bolt's head and none was found, and
+before session 10's contact-depth fix the 1 mm ring `Pm:V` locked on its bolt `b:V`, grouping
+four parts. Its fasteners attached (APLAN's way: 19 parts), it plans and
 the plan replays collision-free."""
 
 from __future__ import annotations
@@ -90,19 +91,25 @@ def test_the_default_import_plans_by_ao_star(model) -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         assembly = imported_assembly(PATH, model)
-    assert assembly.n_parts == 64  # 67 solids, trapped_1's four planned as one
+    assert assembly.n_parts == 67  # every solid a part: no trapped group (64 before)
     result = ao_star(assembly, resolve_cost("operations", assembly))
     assert result.plan is not None
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the carriage plate's bolts lock on their 1 mm rings (free []): the rings' inner "
-    "rims lie inside the shank's tessellation by ~10 µm, and such a sample's depth is taken "
-    "where its ray leaves the bolt, 13 mm away at its head (docs/cad.md, session 9)",
-)
 def test_no_part_of_the_pusher_is_trapped(kept) -> None:
+    """The 1 mm ring `Pm:V` overlaps its bolt's shank by the tessellations' chords (~10 µm);
+    its flat faces' rims inside the shank took the depth of the ray along the axis (13 mm, to
+    the bolt's far end) and it locked (free []) until session 10 measured such a rim's
+    depth beside the face (contacts.py). It now slides along the bolt's axis both ways; on
+    the shank the standoff nut `Pl:V` below it and the stack above it (`V#18` up to the tip
+    nut `P:V#1`) hold it, and it comes off along +z once that stack is off."""
     assert kept.trapped == ()
+    contacts = {frozenset(c["parts"]): c for c in kept.document["contacts"] if isinstance(c, dict)}
+    ring = contacts[frozenset(("Pm:V", "b:V"))]
+    assert set(ring["free"]) == {"+z", "-z"} and 0 < ring["depth"] < 2e-5
+    blocking = kept.document["blocking"]
+    # along +z the ring clears its bolt; the bolt along +z brings its head into the ring
+    assert "b:V" not in blocking["+z"]["Pm:V"] and "Pm:V" in blocking["+z"]["b:V"]
 
 
 def test_with_fasteners_attached_it_plans_and_the_first_plan_replays_clear(model) -> None:

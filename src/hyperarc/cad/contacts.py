@@ -13,6 +13,12 @@ tolerance, `geometry.body_lengths`). Then p is
 * coincident: the ray meets b's surface entering it, right at p, with b's normal along n
   (the same face twice: a duplicated body).
 
+Where that ray runs out of a still inside b, a is immersed in b across its whole thickness
+at p, and when b's surface crosses a's face within the sweep's step, p's depth is the
+distance to that crossing along the face (`_overlap_depths`): a thin ring whose bore is a
+bolt's shank overlaps it by the tessellations' chords, and its rims must not take the depth
+of the whole bolt ahead of them (issue 21.3, the push device's ring).
+
 The same holds from b's side. Every sample gives a normal out of a into b (n for a's samples,
 -n for b's) with its area. Normals are clustered (bins of ~3°), and a cluster is a sliver and
 dropped when it has fewer than `MIN_CONTACT_SAMPLES` samples or is narrower than τ (area /
@@ -62,6 +68,10 @@ SWEEP_STEP = 10.0
 CLEARANCE_FRACTION = 0.02
 # Two gap normals face each other across an axis when their cosine is below this (~14°).
 FIT_OPPOSITE = -0.97
+# Rays along an overlapping sample's own face (evenly around its normal) that measure how
+# far the other body reaches beside it (`_overlap_depths`): the overlap is at most about
+# 1 / cos(180° / ACROSS_RAYS) = 8 % thicker than measured in the worst direction between two.
+ACROSS_RAYS = 8
 # Surface samples of one body, at most.
 MAX_BODY_SAMPLES = 40_000
 # Samples of one body classified against another, at most (more stand for more area each).
@@ -72,12 +82,14 @@ MAX_SWEEP_SAMPLES = 1_000
 
 @dataclass(frozen=True, eq=False)
 class ContactSamples:
-    """One side's samples of a contact: points, outward normals, area each, depth now."""
+    """One side's samples of a contact: points, outward normals, area each, depth now, and
+    which depths are measured beside the face (`_overlap_depths`)."""
 
     points: np.ndarray
     normals: np.ndarray
     area: float
     depth: np.ndarray
+    across: np.ndarray
 
 
 @dataclass(frozen=True, eq=False)
@@ -171,8 +183,8 @@ def _pair_contact(
     hi: np.ndarray,
 ) -> ContactPatch | None:
     tol, widest = limits
-    side_a, deep_a, same_a = _side(clouds[a], outward[b], scenes(b), tol, lo[b], hi[b])
-    side_b, deep_b, same_b = _side(clouds[b], outward[a], scenes(a), tol, lo[a], hi[a])
+    side_a, deep_a, same_a = _side(clouds[a], outward[b], (scenes(a), scenes(b)), tol, lo[b], hi[b])
+    side_b, deep_b, same_b = _side(clouds[b], outward[a], (scenes(b), scenes(a)), tol, lo[a], hi[a])
     fit = _clearance_fit(
         _gap_side(clouds[a], outward[b], scenes(b), tol, widest, lo[b], hi[b]),
         _gap_side(clouds[b], outward[a], scenes(a), tol, widest, lo[a], hi[a]),
@@ -298,13 +310,15 @@ def _near(cloud: SurfaceSamples, lo: np.ndarray, hi: np.ndarray, margin: float) 
 def _side(
     cloud: SurfaceSamples,
     outward: np.ndarray,
-    caster: object,
+    casters: tuple[object, object],
     tol: float,
     other_lo: np.ndarray,
     other_hi: np.ndarray,
 ) -> tuple[ContactSamples, np.ndarray, np.ndarray]:
     """One body's samples in contact with the other body (`outward`: its faces' outward
-    normals); their overlap depths; coincident ones."""
+    normals; `casters`: the sampled body's rays, the other's); their overlap depths;
+    coincident ones."""
+    own, caster = casters
     points, normals, area = cloud.points, cloud.normals, cloud.area
     # The samples are sorted by x: the other's box is a slice first, then a test.
     close = _near(cloud, other_lo, other_hi, 2 * tol)
@@ -317,6 +331,8 @@ def _side(
     depth, leaves, face_normals = _depths(pts, nrm, outward, caster, tol)
     facing = np.einsum("ij,ij->i", face_normals, nrm)
     touching = leaves & (np.abs(depth) <= tol) & (facing < FACING)
+    # A touch is decided at the face the ray meets; an overlap by how thick it is at p.
+    depth, across = _overlap_depths(pts, nrm, depth, leaves & (depth > tol), (own, caster), tol)
     overlapping = leaves & (depth > tol)
     # The same face twice: the ray enters the other body right at the sample.
     coincident = ~leaves & np.isfinite(depth) & (np.abs(depth) <= tol) & (facing > -FACING)
@@ -329,7 +345,9 @@ def _side(
         overlap_depth[coincident] = np.where(face >= 0, t + 2 * tol, 0.0)
         coincident &= overlap_depth > tol
     member = touching | overlapping | coincident
-    samples = ContactSamples(pts[member], nrm[member], area, np.maximum(depth[member], 0.0))
+    samples = ContactSamples(
+        pts[member], nrm[member], area, np.maximum(depth[member], 0.0), across[member]
+    )
     return samples, overlap_depth[member], coincident[member]
 
 
@@ -344,6 +362,7 @@ def _thinned(samples: ContactSamples) -> ContactSamples:
         samples.normals[::step],
         samples.area * count / len(samples.points[::step]),
         samples.depth[::step],
+        samples.across[::step],
     )
 
 
@@ -363,6 +382,66 @@ def _depths(
     leaves = hit & (np.einsum("ij,ij->i", face_normals, -normals) > 0)
     depth = np.where(hit, t - 2 * tol, -np.inf)
     return depth, leaves, face_normals
+
+
+def _overlap_depths(
+    points: np.ndarray,
+    normals: np.ndarray,
+    depth: np.ndarray,
+    candidates: np.ndarray,
+    casters: tuple[object, object],
+    tol: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """`depth` with the immersed `candidates` measured beside their face, and which they are
+    (`casters`: the sampled body's rays, the other body's).
+
+    The ray along -normal measures the other body under a face. When it runs out of the
+    sampled body still inside the other one, the body is immersed there across its whole
+    thickness; if the other body's surface then crosses the face within the sweep's step
+    (`SWEEP_STEP` tolerances), the overlap is a sliver along that crossing and its depth is
+    the distance to it along the face (`_beside_depths`). A 1 mm ring whose bore is a bolt's
+    shank overlaps it by the two tessellations' chords (~10 µm); its flat faces' rims lie that
+    deep inside the shank, while the ray along the axis runs inside the bolt to its far end
+    (issue 21.3). A face lying over the other body (a press fit, a modelled thread, a sunk
+    part's bottom) keeps the ray's depth, and so does a body sunk through its whole thickness
+    further than the step (a fin set into a block: it pushes in when it moves across).
+    """
+    own, other = casters
+    across = np.zeros(len(depth), dtype=bool)
+    index = np.flatnonzero(candidates)
+    if not len(index):
+        return depth, across
+    pts, nrm = points[index], normals[index]
+    # The sampled body's own thickness along -normal, from just inside its face.
+    t, face = own.first_hits(pts - 2 * tol * nrm, -nrm)  # type: ignore[attr-defined]
+    index = index[(face >= 0) & (depth[index] > t + 3 * tol)]
+    if not len(index):
+        return depth, across
+    beside = _beside_depths(points[index], normals[index], other)
+    near = beside < SWEEP_STEP * tol
+    index, beside = index[near], beside[near]
+    out = depth.copy()
+    out[index] = np.minimum(depth[index], beside)
+    across[index] = True
+    return out, across
+
+
+def _beside_depths(points: np.ndarray, normals: np.ndarray, other: object) -> np.ndarray:
+    """How far the body of `other` (its rays) reaches from each point along the point's face:
+    the nearest of `ACROSS_RAYS` hits square to its normal (inf: none)."""
+    if not len(points):
+        return np.zeros(0)
+    # Two unit vectors square to each normal: the first from the axis the normal is least
+    # along, so the cross product never vanishes.
+    helper = np.eye(3)[np.argmin(np.abs(normals), axis=1)]
+    u = np.cross(normals, helper)
+    u /= np.linalg.norm(u, axis=1, keepdims=True)
+    v = np.cross(normals, u)
+    angles = np.arange(ACROSS_RAYS) * (2 * np.pi / ACROSS_RAYS)
+    rays = np.cos(angles)[:, None, None] * u + np.sin(angles)[:, None, None] * v
+    origins = np.broadcast_to(points, rays.shape).reshape(-1, 3)
+    t, _ = other.first_hits(origins, rays.reshape(-1, 3))  # type: ignore[attr-defined]
+    return np.asarray(t.reshape(ACROSS_RAYS, -1).min(axis=0))
 
 
 def _sliver(points: np.ndarray, weights: np.ndarray, tol: float) -> bool:
@@ -473,6 +552,11 @@ def swept_clear(
         outward = _outward_normals(bodies[other].mesh)
         depth, leaves, _ = _depths(moved, samples.normals, outward, scenes(other), tol)
         deeper = leaves & (depth > samples.depth + tol)
+        # A depth measured beside the face is measured so again: a ring sliding along its
+        # bolt keeps its rims' overlap as thin as it was.
+        again = np.flatnonzero(deeper & samples.across)
+        beside = _beside_depths(moved[again], samples.normals[again], scenes(other))
+        deeper[again] = np.minimum(depth[again], beside) > samples.depth[again] + tol
         deeper_points.append(samples.points[deeper])
         deeper_weights.append(np.full(int(deeper.sum()), samples.area))
     if not deeper_points:
@@ -512,6 +596,7 @@ def local_freedom(
 # calls them; users read `CadContact`): importable by the module's tests, not offered to
 # users. The limits stay listed.
 __all__ = [
+    "ACROSS_RAYS",
     "CLUSTER_BINS",
     "FACING",
     "FIT_SLACK",
