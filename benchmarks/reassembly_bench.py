@@ -14,17 +14,10 @@ the whole less a separate `kept_tip_table` call. Each is the best of ``--repeat`
 from __future__ import annotations
 
 import argparse
-import json
-import os
-import resource
-import subprocess
-import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-APLAN = ROOT.parent / "shared" / "data" / "aplan-benchmark"
-AS1 = ROOT / "examples" / "as1_bolted" / "as1.yaml"
+from reference_runs import APLAN, AS1, ROOT, child_json, command_cells, print_table, wanted
 
 # (label, product, part to replace)
 CASES = [
@@ -56,21 +49,7 @@ print(json.dumps([whole, max(whole - kept, 0.0), len(cases),
 
 
 def call(tree: Path, path: Path, part: str, repeat: int) -> list:  # type: ignore[type-arg]
-    env = {**os.environ, "PYTHONPATH": str(tree / "src")}
-    args = [sys.executable, "-c", CHILD, str(path), part, str(repeat)]
-    done = subprocess.run(args, env=env, capture_output=True, text=True, check=True)
-    return json.loads(done.stdout)
-
-
-def command_cpu(tree: Path, args: list[str]) -> tuple[float, str]:
-    """CPU seconds (user + system) and stdout of one ``hyperarc`` child run from `tree`."""
-    env = {**os.environ, "PYTHONPATH": str(tree / "src")}
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    done = subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args], env=env, capture_output=True, text=True
-    )
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime), done.stdout
+    return child_json(tree, CHILD, [str(path), part, str(repeat)])
 
 
 def main() -> None:
@@ -84,7 +63,7 @@ def main() -> None:
     rows = [header]
     started = time.monotonic()
     for label, path, part in CASES:
-        if options.only and not any(word in label for word in options.only):
+        if not wanted(label, options.only):
             continue
         if not path.exists():
             rows.append([label, "missing", *["-"] * (len(header) - 2)])
@@ -96,17 +75,9 @@ def main() -> None:
         rows.append([label, str(now[2]), *times, f"{ref[0] / now[0]:.1f}x", same])
     if not options.only or any(word in "repair AS1 command" for word in options.only):
         args = ["repair", str(AS1), "--replace", "rod_1", "--limit", "1", "--json"]
-        ref_runs = [command_cpu(options.reference, args) for _ in range(options.repeat)]
-        now_runs = [command_cpu(ROOT, args) for _ in range(options.repeat)]
-        ref_s, now_s = min(t for t, _ in ref_runs), min(t for t, _ in now_runs)
-        same = "yes" if {out for _, out in ref_runs} == {out for _, out in now_runs} else "NO"
-        ratio = f"{ref_s / now_s:.1f}x"
-        rows.append(["repair AS1 rod_1 command", "-", f"{ref_s:.3f}", f"{now_s:.3f}"])
-        rows[-1] += ["-", "-", ratio, same]
-    widths = [max(len(r[k]) for r in rows) for k in range(len(header))]
-    for r in rows:
-        print("  ".join(cell.rjust(w) for cell, w in zip(r, widths, strict=True)))
-    print(f"({time.monotonic() - started:.0f} s wall, load {os.getloadavg()[0]:.1f})")
+        ref_s, now_s, ratio, same = command_cells(options.reference, args, options.repeat)
+        rows.append(["repair AS1 rod_1 command", "-", ref_s, now_s, "-", "-", ratio, same])
+    print_table(rows, started)
 
 
 if __name__ == "__main__":
