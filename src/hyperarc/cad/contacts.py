@@ -43,6 +43,7 @@ import numpy as np
 
 from hyperarc.cad.bodies import Body
 from hyperarc.cad.geometry import ScenePool, body_lengths, model_size
+from hyperarc.cad.sampling import sample_surface_sorted
 
 # A contact normal blocks a direction when their cosine exceeds this (about 3 degrees).
 NORMAL_SLACK = 0.05
@@ -148,12 +149,12 @@ def contact_geometry(
     size = model_size(bodies)
     lengths = body_lengths(bodies, length)
     spacing = spacing or max(4.0 * length, size / 250)
+    outward = [_outward_normals(b.mesh) for b in bodies]
     clouds = [
-        _surface_samples(b.mesh, spacing * float(lengths[k]) / length, seed + k)
+        _surface_samples(b.mesh, spacing * float(lengths[k]) / length, seed + k, outward[k])
         for k, b in enumerate(bodies)
     ]
     scenes = scenes or ScenePool([b.mesh for b in bodies])
-    outward = [_outward_normals(b.mesh) for b in bodies]
     lo = np.array([b.mesh.bounds[0] for b in bodies])
     hi = np.array([b.mesh.bounds[1] for b in bodies])
     gaps = CLEARANCE_FRACTION * np.linalg.norm(hi - lo, axis=1)  # the widest gap of a fit
@@ -471,18 +472,25 @@ def normal_clusters(
     side = 2 * CLUSTER_BINS + 1
     keys = np.round(normals * CLUSTER_BINS).astype(np.int64) + CLUSTER_BINS
     code = (keys[:, 0] * side + keys[:, 1]) * side + keys[:, 2]  # one integer per bin
-    _, label = np.unique(code, return_inverse=True)
-    label = label.ravel()
-    bins = int(label.max()) + 1
+    # Bins numbered in ascending code; each sample's bin, and the samples grouped by bin.
+    order = np.argsort(code, kind="stable")
+    ordered = code[order]
+    starts = np.flatnonzero(np.r_[True, ordered[1:] != ordered[:-1]])
+    label = np.empty(len(code), dtype=np.int64)
+    label[order] = np.cumsum(np.r_[True, ordered[1:] != ordered[:-1]]) - 1
+    bins = len(starts)
     counts = np.bincount(label, minlength=bins)
     areas = np.bincount(label, weights=weights, minlength=bins)
-    sums = np.zeros((bins, 3))
-    np.add.at(sums, label, normals * weights[:, None])
-    low = np.full((bins, 3), np.inf)
-    high = np.full((bins, 3), -np.inf)
-    np.minimum.at(low, label, points)
-    np.maximum.at(high, label, points)
-    extent = np.linalg.norm(high - low, axis=1)
+    # bincount adds each bin's terms in sample order, as a running sum would.
+    weighted = normals * weights[:, None]
+    sums = np.stack(
+        [np.bincount(label, weights=weighted[:, k], minlength=bins) for k in range(3)], axis=1
+    )
+    grouped = points[order]
+    extent = np.linalg.norm(
+        np.maximum.reduceat(grouped, starts, axis=0) - np.minimum.reduceat(grouped, starts, axis=0),
+        axis=1,
+    )
     keep = (counts >= MIN_CONTACT_SAMPLES) & (areas >= tol * extent)
     mean = sums[keep] / np.linalg.norm(sums[keep], axis=1, keepdims=True)
     return mean, areas[keep]
@@ -512,18 +520,16 @@ class SurfaceSamples:
     columns: np.ndarray
 
 
-def _surface_samples(mesh: object, spacing: float, seed: int) -> SurfaceSamples:
-    """Area-weighted surface samples, their face normals, and the area each stands for."""
-    import trimesh
-
+def _surface_samples(
+    mesh: object, spacing: float, seed: int, outward: np.ndarray
+) -> SurfaceSamples:
+    """Area-weighted surface samples, their outward face normals (`outward`, one row per
+    face), and the area each stands for."""
     total = float(mesh.area)  # type: ignore[attr-defined]
     count = int(min(MAX_BODY_SAMPLES, max(200, 2.0 * total / spacing**2)))
-    points, faces = trimesh.sample.sample_surface(mesh, count, seed=seed)
-    normals = np.asarray(mesh.face_normals[faces]) * orientation(mesh)  # type: ignore[attr-defined]
     # Sorted by x for `_side`'s box slice; shuffled within equal x by the sampling already.
-    order = np.argsort(points[:, 0], kind="stable")
-    points = np.asarray(points)[order]
-    return SurfaceSamples(points, normals[order], total / count, np.ascontiguousarray(points.T))
+    points, faces = sample_surface_sorted(mesh, count, seed)
+    return SurfaceSamples(points, outward[faces], total / count, np.ascontiguousarray(points.T))
 
 
 def pushing_directions(

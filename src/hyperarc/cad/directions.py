@@ -96,8 +96,11 @@ def _candidates(normals: np.ndarray, areas: np.ndarray) -> list[tuple[str, np.nd
 # A batched product's rounding may differ from one row's in the last bits: a verdict this
 # close to the slack is taken from the row's own product instead.
 _ROUNDING = 1e-9
-# Products of at most about this many dot products at once.
-_CHUNK = 1 << 20
+# Products of at most about this many dot products at once: few enough that OpenBLAS keeps
+# each on one thread (it splits a product of more than about 65536 * 4 multiply-adds across
+# its threads, and their waiting cost more CPU than these thin products: as1_motor's
+# suggestions took 0.16 s of CPU in products of 2**20, 0.05 s in products of 2**14).
+_CHUNK = 1 << 14
 
 
 def _pushing_each(normals: np.ndarray, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -54,6 +54,7 @@ from typing import Any, Literal
 import numpy as np
 
 from hyperarc.cad.bodies import Body, CadWarning
+from hyperarc.cad.sampling import sample_surface
 from hyperarc.errors import InputError, excerpt
 from hyperarc.model.directions import DirectionSet
 
@@ -184,10 +185,8 @@ class Shape:
 
 def shape_of(body: Body, *, seed: int = 0) -> Shape:
     """Measure one body (module docstring)."""
-    import trimesh
-
     mesh = body.mesh
-    points, _ = trimesh.sample.sample_surface(mesh, _SAMPLES, seed=seed)
+    points, _ = sample_surface(mesh, _SAMPLES, seed)
     points = np.asarray(points, dtype=float)
     centre = points.mean(axis=0)
     size = float(np.linalg.norm(mesh.extents))
@@ -334,9 +333,7 @@ def helix_of(
 
 def _near_axis(body: Body, centre: np.ndarray, axis: np.ndarray, reach: float, seed: int):
     """Surface samples of `body` within `reach` of the axis: points, normals, axial t."""
-    import trimesh
-
-    points, faces = trimesh.sample.sample_surface(body.mesh, _HELIX_SAMPLES, seed=seed)
+    points, faces = sample_surface(body.mesh, _HELIX_SAMPLES, seed)
     points = np.asarray(points, dtype=float)
     normals = np.asarray(body.mesh.face_normals, dtype=float)[faces]
     rel = points - centre
@@ -481,13 +478,9 @@ def recognise(
     `contacts` are the touching pairs of part names; `directions` the model's (a thread's
     axis is named by the one parallel to it); `model_size` its diagonal.
     """
-    import trimesh
 
     shapes = {b.name: shape_of(b, seed=k) for k, b in enumerate(bodies)}
-    samples = {
-        b.name: np.asarray(trimesh.sample.sample_surface(b.mesh, _SAMPLES, seed=k)[0])
-        for k, b in enumerate(bodies)
-    }
+    samples = {b.name: sample_surface(b.mesh, _SAMPLES, k)[0] for k, b in enumerate(bodies)}
     touching: dict[str, set[str]] = {b.name: set() for b in bodies}
     for first, second in contacts:
         touching.setdefault(first, set()).add(second)
