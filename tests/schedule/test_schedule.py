@@ -155,3 +155,13 @@ def test_schedule_report_progress_counts_chunks_then_the_exact_process() -> None
     calls.clear()
     schedule_report(graph, 2, 2500, 0, max_states=0, progress=lambda d, t: calls.append((d, t)))
     assert calls == [(1, 3), (2, 3), (3, 3)]
+
+
+def test_the_optimal_policies_line_counts_one_shape_in_the_singular() -> None:
+    """qa (session 10): the satellite's line read "4 plans searched as 1 shapes, 1 sequences
+    valued"."""
+    import hyperarc
+    from hyperarc.schedule.analysis import schedule_product
+
+    text = schedule_product(hyperarc.load(SATELLITE), runs=50, seed=0).text()
+    assert "4 plans searched as 1 shape, 1 sequence valued):" in text

@@ -300,6 +300,11 @@ def _optimal_document(report: ScheduleReport) -> dict[str, Any] | None:
     }
 
 
+def _counted(count: int, noun: str) -> str:
+    """``1 shape``, ``2 shapes``: the satellite's one shape read "1 shapes"."""
+    return f"{count} {noun}" + ("" if count == 1 else "s")
+
+
 def _text_lines(doc: dict[str, Any]) -> list[str]:
     """The schedule document as text lines (full names)."""
     lines = [
@@ -327,8 +332,9 @@ def _text_lines(doc: dict[str, Any]) -> list[str]:
         return [*lines, f"optimal policies: {doc['optimal_note']}"]
     lines += [
         f"optimal policies (exact Markov decision process, {best['presentation']}; "
-        f"{best['plans_searched']} plans searched as {best['plan_shapes']} shapes, "
-        f"{best['sequences_valued']} sequences valued):",
+        f"{_counted(best['plans_searched'], 'plan')} searched as "
+        f"{_counted(best['plan_shapes'], 'shape')}, "
+        f"{_counted(best['sequences_valued'], 'sequence')} valued):",
         f"{'strategy':<11} {'expected ops':>12} {'improvement':>11} {'seed':>5}",
     ]
     for name in STRATEGIES:
