@@ -98,6 +98,8 @@ def test_configmap_writes_the_picture(tmp_path):
     [
         ("vertices: [[0, 0], [2, 2], [2, 0], [0, 2]]\n", [], "edges cross"),
         ("vertices: [[0, 0], [1, 1], [2, 2]]\n", [], "one line"),
+        # qa (session 10): an assembly file here said only "vertices: missing"
+        ("parts: [A, B]\ncontacts: []\n", [], "expected a part file (vertices), got an assembly"),
         (None, ["--fence-length", "10"], "too short"),
         (None, ["--min-angle", "60", "--max-angle", "30"], "impossible angle limits"),
         (None, ["--friction-angle", "89"], "impossible angle limits"),

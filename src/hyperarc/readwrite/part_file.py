@@ -95,6 +95,9 @@ def part_from_document(doc: object, source: str, default_name: str = "part") -> 
     """
     if not isinstance(doc, dict):
         raise InputError(source, None, "expected a mapping with 'vertices'")
+    if "vertices" not in doc and "parts" in doc:
+        # An assembly given where a part goes said only "vertices: missing".
+        raise InputError(source, None, "expected a part file (vertices), got an assembly file")
     if "vertices" not in doc:
         raise InputError(source, "vertices", "missing (expected a list of points [[x, y], ...])")
     unknown = set(doc) - set(PART_KEYS)
