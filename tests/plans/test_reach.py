@@ -109,6 +109,24 @@ def test_dp_past_reach_names_search_aostar_and_max_nodes() -> None:
     assert limited.value.parameters == ("max_nodes",)
 
 
+def test_dp_past_the_memory_budget_names_search_aostar(monkeypatch) -> None:
+    import hyperarc.plans.graphs as graphs
+    import hyperarc.plans.select as select
+
+    def tight(*args, **options):  # a budget of 1 MB: row-on-base 16 needs more
+        return generate(*args, memory_budget=1 << 20, **options)
+
+    monkeypatch.setattr(select, "generate", tight)
+    monkeypatch.setattr(graphs, "generate", tight)
+    row = row_on_base(16)
+    for call in (lambda: plan_best(row, "operations"), lambda: select_plans(row, "operations")):
+        with pytest.raises(LimitExceeded) as stopped:
+            call()
+        assert stopped.value.parameters == ("search",)
+        text = str(stopped.value)
+        assert "more than the memory budget" in text and text.endswith("with search aostar")
+
+
 @pytest.mark.parametrize("cost", ["operations", "complexity", "freedom", "entropy"])
 def test_small_products_are_planned_by_dp_as_before(cost: str) -> None:
     for product in (read_product(SATELLITE), read_product(PUMP)):
@@ -156,3 +174,15 @@ def test_best_past_reach_is_one_line_naming_the_flags(tmp_path: Path, capsys) ->
     assert code == 0, err
     assert json.loads(out)["plans"][0]["cost"] == 21.0
     assert sorted(p.name for p in tmp_path.iterdir()) == ["row22.yaml"]  # nothing written
+
+
+@pytest.mark.slow
+def test_the_push_device_stops_dp_in_seconds_naming_search_aostar() -> None:
+    # The 58-part import with its threads' axes as session 10 imports them: a plan exists,
+    # and dp's complete graph is far past reach (it ran ~7 min into the memory budget).
+    push = read_product(ROOT / "benchmarks" / "data" / "push_device.yaml")
+    with pytest.raises(LimitExceeded) as stopped:
+        plan_best(push, "operations")
+    assert "search" in stopped.value.parameters
+    assert str(stopped.value).startswith(("dp stopped", "generation stopped"))
+    assert plan_best(push, "operations", search="aostar").plans[0].cost == push.n_parts - 1

@@ -288,7 +288,9 @@ def _dp_graph(
 
 def _within_reach(build: Callable[[int | None], AndOrGraph], max_nodes: int | None) -> AndOrGraph:
     """``build(reach)`` with reach `DP_REACH` (None when `max_nodes` is given: the user set
-    the limit), its `PastReach` told as dp's: what the estimate says and what to do."""
+    the limit), its `PastReach` told as dp's: what the estimate says and what to do. The
+    memory budget's refusal names search aostar too (AO* needs no complete graph); the
+    user's own `max_nodes` is left as it is."""
     try:
         return build(None if max_nodes is not None else DP_REACH)
     except PastReach as past:
@@ -297,6 +299,13 @@ def _within_reach(build: Callable[[int | None], AndOrGraph], max_nodes: int | No
             f"dp's reach of {past.reach} ({past.basis}); search it with {{search}} aostar, or "
             "give {max_nodes} to let dp build it",
             parameters=("search", "max_nodes"),
+        ) from None
+    except LimitExceeded as stopped:
+        if stopped.parameters:  # max_nodes: the user's limit, said as generate says it
+            raise
+        raise LimitExceeded(
+            f"{stopped.template}; dp needs the complete graph: search it with {{search}} aostar",
+            parameters=("search",),
         ) from None
 
 
