@@ -11,12 +11,12 @@ the two tables entry by entry in order (or the two limit messages). The last row
 
 from __future__ import annotations
 
-import argparse
 import json
 import time
 from pathlib import Path
 
-from reference_runs import APLAN, AS1, ROOT, child_json, command_cells, print_table, wanted
+import reference_runs as runs
+from reference_runs import APLAN, AS1, ROOT
 
 # (label, product, part to replace, max_states)
 CASES = [
@@ -53,20 +53,16 @@ print(json.dumps([best, size, hashlib.sha256(answer.encode()).hexdigest()]))
 
 def call(tree: Path, path: Path, part: str, limit: int | None, repeat: int) -> list:  # type: ignore[type-arg]
     args = [str(path), part, json.dumps(limit), str(repeat)]
-    return child_json(tree, CHILD, args)
+    return runs.child_json(tree, CHILD, args)
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--reference", type=Path, required=True, help="the other tree")
-    parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--only", action="append", default=[], help="rows whose label has it")
-    options = parser.parse_args()
+    options = runs.parse_options(__doc__, repeat=3)
     header = ["case", "kept sets", "ref CPU s", "now CPU s", "ratio", "same"]
     rows = [header]
     started = time.monotonic()
     for label, path, part, limit in CASES:
-        if not wanted(label, options.only):
+        if not runs.wanted(label, options.only):
             continue
         if not path.exists():
             rows.append([label, "missing", "-", "-", "-", "-"])
@@ -79,9 +75,9 @@ def main() -> None:
         )
     if not options.only or any(word in "repair AS1" for word in options.only):
         args = ["repair", str(AS1), "--replace", "nut_3#1", "--limit", "1", "--json"]
-        ref_s, now_s, ratio, same = command_cells(options.reference, args, options.repeat)
+        ref_s, now_s, ratio, same = runs.command_cells(options.reference, args, options.repeat)
         rows.append(["repair AS1 command", "-", ref_s, now_s, ratio, same])
-    print_table(rows, started)
+    runs.print_table(rows, started)
 
 
 if __name__ == "__main__":

@@ -13,11 +13,11 @@ the whole less a separate `kept_tip_table` call. Each is the best of ``--repeat`
 
 from __future__ import annotations
 
-import argparse
 import time
 from pathlib import Path
 
-from reference_runs import APLAN, AS1, ROOT, child_json, command_cells, print_table, wanted
+import reference_runs as runs
+from reference_runs import APLAN, AS1, ROOT
 
 # (label, product, part to replace)
 CASES = [
@@ -49,21 +49,17 @@ print(json.dumps([whole, max(whole - kept, 0.0), len(cases),
 
 
 def call(tree: Path, path: Path, part: str, repeat: int) -> list:  # type: ignore[type-arg]
-    return child_json(tree, CHILD, [str(path), part, str(repeat)])
+    return runs.child_json(tree, CHILD, [str(path), part, str(repeat)])
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--reference", type=Path, required=True, help="the other tree")
-    parser.add_argument("--repeat", type=int, default=2)
-    parser.add_argument("--only", action="append", default=[], help="rows whose label has it")
-    options = parser.parse_args()
+    options = runs.parse_options(__doc__, repeat=2)
     header = ["case", "cases", "ref s", "now s", "ref reassembly s", "now reassembly s"]
     header += ["ratio", "same"]
     rows = [header]
     started = time.monotonic()
     for label, path, part in CASES:
-        if not wanted(label, options.only):
+        if not runs.wanted(label, options.only):
             continue
         if not path.exists():
             rows.append([label, "missing", *["-"] * (len(header) - 2)])
@@ -75,9 +71,9 @@ def main() -> None:
         rows.append([label, str(now[2]), *times, f"{ref[0] / now[0]:.1f}x", same])
     if not options.only or any(word in "repair AS1 command" for word in options.only):
         args = ["repair", str(AS1), "--replace", "rod_1", "--limit", "1", "--json"]
-        ref_s, now_s, ratio, same = command_cells(options.reference, args, options.repeat)
+        ref_s, now_s, ratio, same = runs.command_cells(options.reference, args, options.repeat)
         rows.append(["repair AS1 rod_1 command", "-", ref_s, now_s, "-", "-", ratio, same])
-    print_table(rows, started)
+    runs.print_table(rows, started)
 
 
 if __name__ == "__main__":

@@ -9,6 +9,7 @@ scripts, their folder is on ``sys.path``).
 
 from __future__ import annotations
 
+import argparse
 import json
 import os
 import resource
@@ -22,6 +23,16 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 APLAN = ROOT.parent / "shared" / "data" / "aplan-benchmark"
 AS1 = ROOT / "examples" / "as1_bolted" / "as1.yaml"
+
+
+def parse_options(doc: str, repeat: int) -> argparse.Namespace:
+    """The command line of such a benchmark: ``--reference DIR`` (required), ``--repeat N``
+    (default `repeat`) and ``--only WORD`` (repeatable); `doc`'s first line describes it."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--reference", type=Path, required=True, help="the other tree")
+    parser.add_argument("--repeat", type=int, default=repeat)
+    parser.add_argument("--only", action="append", default=[], help="rows whose label has it")
+    return parser.parse_args()
 
 
 def wanted(label: str, only: Sequence[str]) -> bool:
