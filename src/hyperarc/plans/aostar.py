@@ -609,15 +609,29 @@ class _Search:
 
     def expand(self, ids: list[int], *, defer: bool = False, limit: int | None = None) -> bool:
         """Expand the nodes `ids` in chunks, as `generate` does: one call's partial splits
-        stay within the expander's memory budget however large the round's batch grows.
-        With `limit`, stop after the chunk past which more than `limit` nodes are found
-        (False then)."""
+        stay within the expander's memory budget however large the round's batch grows (a
+        round's chunk the budget refuses is split in halves). With `limit`, stop after the
+        chunk past which more than `limit` nodes are found (False then)."""
         if defer:
             chunks = self._wave_chunks(np.asarray(ids, dtype=np.int64))
         else:
             chunks = [ids[lo : lo + CHUNK_NODES] for lo in range(0, len(ids), CHUNK_NODES)]
-        for chunk in chunks:
-            self._expand_chunk(chunk, defer)
+        chunks.reverse()  # a stack: the first chunk last
+        while chunks:
+            chunk = chunks.pop()
+            try:
+                self._expand_chunk(chunk, defer)
+            except LimitExceeded:
+                # The expander's memory budget refused the chunk before any change. A round's
+                # batch is the search's own choice (its lookahead grows with the graph: the
+                # push device under complexity asked 1.3 GB for 2,048 nodes of 60 parts), so
+                # its halves are tried; a single node refused, or a wave of `expand_all`
+                # (which gives up its complete graph then), is the caller's to handle.
+                if defer or len(chunk) == 1:
+                    raise
+                half = len(chunk) // 2
+                chunks += [chunk[half:], chunk[:half]]
+                continue
             if limit is not None and len(self.masks) > limit:
                 return False
         return True
