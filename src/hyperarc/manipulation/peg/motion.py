@@ -261,6 +261,9 @@ class _Geometry:
     vertices: tuple[tuple[float, float], ...]
     tangents: tuple[tuple[float, float], ...]
     normals: tuple[tuple[float, float], ...]
+    # Per edge: its start and its vector ``(ax, az, bx - ax, bz - az)``, what `_Motion.fly`
+    # reads for every edge of every flight (most of a peg map's time).
+    spans: tuple[tuple[float, float, float, float], ...]
 
 
 @functools.lru_cache(maxsize=256)
@@ -273,7 +276,8 @@ def boundary_geometry(setup: PegSetup) -> _Geometry:
         tx, tz = (bx - ax) / length, (bz - az) / length
         tangents.append((tx, tz))
         normals.append((-tz, tx))
-    return _Geometry(tuple(poly), tuple(tangents), tuple(normals))  # type: ignore[arg-type]
+    spans = tuple((ax, az, bx - ax, bz - az) for (ax, az), (bx, bz) in itertools.pairwise(poly))
+    return _Geometry(tuple(poly), tuple(tangents), tuple(normals), spans)  # type: ignore[arg-type]
 
 
 def _concave(g: _Geometry, vertex: int) -> bool:
@@ -316,11 +320,9 @@ class _Motion:
 
     def fly(self, px: float, pz: float, from_vertex: bool) -> tuple[float, float, int, float]:
         """The first edge the free-flying peg hits: the point, the edge, where along it (0..1)."""
-        vx, vz, poly = self.vx, self.vz, self.g.vertices
+        vx, vz = self.vx, self.vz
         best_t, best_edge, best_s = math.inf, -1, 0.0
-        for e in range(len(self.g.tangents)):
-            (ax, az), (bx, bz) = poly[e], poly[e + 1]
-            dx, dz = bx - ax, bz - az
+        for e, (ax, az, dx, dz) in enumerate(self.g.spans):
             den = -vx * dz + vz * dx
             if abs(den) < _EPS:
                 continue  # moving parallel to this edge
