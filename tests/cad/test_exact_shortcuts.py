@@ -33,9 +33,17 @@ def _regions(count: int, seed: int):
         yield rng, region
 
 
-def test_reaches_decides_as_the_distance_transform():
+@pytest.mark.parametrize(
+    ("count", "seed"),
+    [
+        (600, 11),  # the quick tier's draw
+        # The full suite's: 3,000 regions cost ~8 s CPU (an erosion per offset each).
+        pytest.param(3000, 7, marks=pytest.mark.slow),
+    ],
+)
+def test_reaches_decides_as_the_distance_transform(count: int, seed: int):
     checked = 0
-    for rng, region in _regions(3000, 7):
+    for rng, region in _regions(count, seed):
         pitch = float(rng.uniform(0.05, 2.0))
         # Thresholds at an exact grid distance (sqrt of an integer) as well as between.
         lines = float(np.sqrt(rng.integers(0, 50))) if rng.random() < 0.5 else rng.uniform(0, 9)
@@ -46,7 +54,7 @@ def test_reaches_decides_as_the_distance_transform():
         coarse = _reaches(region, lambda r, p=pitch, t=length: (r - 1.0) * p >= t)
         assert coarse == bool((radius - 1.0) * pitch >= length)
         checked += 1
-    assert checked == 3000
+    assert checked == count
 
 
 def test_reaches_beyond_its_offsets_takes_the_transform(monkeypatch):
