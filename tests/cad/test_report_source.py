@@ -14,18 +14,33 @@ from hyperarc.readwrite.assembly_file import assembly_schema, assembly_source
 CORPUS_PEN = Path(__file__).parent / "corpus/bourjault_pen_simple/asm_bourjault_ballpoint.stp"
 
 
-def _imported(cli, tmp_path: Path) -> Path:
-    """The corpus pen copied to tmp_path/model and imported to tmp_path/out/pen.yaml."""
-    model = tmp_path / "model"
+@pytest.fixture(scope="module")
+def imported_pen(tmp_path_factory) -> Path:
+    """The corpus pen copied to model/pen.stp and imported to out/pen.yaml, once for the
+    module (an import costs seconds; each test works on a copy of the folder)."""
+    from hyperarc_qa_runner import run_cli  # tests/cad/conftest.py loads it
+
+    folder = tmp_path_factory.mktemp("imported-pen")
+    model = folder / "model"
     model.mkdir()
     step = model / "pen.stp"
     shutil.copy(CORPUS_PEN, step)
-    out = tmp_path / "out"
+    out = folder / "out"
     out.mkdir()
     yaml = out / "pen.yaml"
-    run = cli("import", step, "--out", yaml)
+    with pytest.MonkeyPatch.context() as patch:  # the import's derived model: not kept
+        patch.setenv("XDG_CACHE_HOME", str(tmp_path_factory.mktemp("import-cache")))
+        run = run_cli("import", step, "--out", yaml)
     assert run.code == 0, run.err
-    return yaml
+    return folder
+
+
+def _imported(imported_pen: Path, tmp_path: Path) -> Path:
+    """The imported pen's folder copied into tmp_path: tmp_path/model/pen.stp, imported to
+    tmp_path/out/pen.yaml (``source: ../model/pen.stp``)."""
+    for name in ("model", "out"):
+        shutil.copytree(imported_pen / name, tmp_path / name)
+    return tmp_path / "out" / "pen.yaml"
 
 
 def _scene(html: str) -> dict:
@@ -33,8 +48,8 @@ def _scene(html: str) -> dict:
     return json.loads(html.split('id="viewer-data">', 1)[1].split("</script>", 1)[0])
 
 
-def test_import_names_the_cad_file_relative_to_the_output_folder(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_import_names_the_cad_file_relative_to_the_output_folder(cli, imported_pen, tmp_path):
+    yaml = _imported(imported_pen, tmp_path)
     assert "source: ../model/pen.stp" in yaml.read_text()
     assert assembly_source(yaml) == yaml.parent / "../model/pen.stp"
     assert assembly_source(yaml).resolve() == (tmp_path / "model/pen.stp").resolve()
@@ -42,8 +57,8 @@ def test_import_names_the_cad_file_relative_to_the_output_folder(cli, tmp_path):
 
 
 @pytest.mark.slow  # quick-tier budget (session 9): the full suite runs it
-def test_the_report_of_an_imported_file_draws_every_part_of_its_source(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_the_report_of_an_imported_file_draws_every_part_of_its_source(cli, imported_pen, tmp_path):
+    yaml = _imported(imported_pen, tmp_path)
     page = tmp_path / "pen.html"
     run = cli("report", yaml, "--out", page)
     assert run.code == 0, run.err
@@ -55,8 +70,8 @@ def test_the_report_of_an_imported_file_draws_every_part_of_its_source(cli, tmp_
     assert scene["missing"] == [] and scene["plan"]  # the cheapest plan plays
 
 
-def test_a_part_missing_from_the_source_is_named_and_the_rest_drawn(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_a_part_missing_from_the_source_is_named_and_the_rest_drawn(cli, imported_pen, tmp_path):
+    yaml = _imported(imported_pen, tmp_path)
     text = yaml.read_text().replace("parts: [head_001,", "parts: [clip, head_001,", 1)
     text = text.replace("contacts:\n", "contacts:\n  - [clip, body_001]\n", 1)
     yaml.write_text(text)
@@ -73,8 +88,10 @@ def test_a_part_missing_from_the_source_is_named_and_the_rest_drawn(cli, tmp_pat
     assert all(len(key) == 7 for move in scene["plan"] for key in move["keys"])
 
 
-def test_a_missing_source_is_one_warning_line_and_the_report_without_the_viewer(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_a_missing_source_is_one_warning_line_and_the_report_without_the_viewer(
+    cli, imported_pen, tmp_path
+):
+    yaml = _imported(imported_pen, tmp_path)
     (tmp_path / "model/pen.stp").unlink()
     page = tmp_path / "pen.html"
     run = cli("report", yaml, "--out", page)
@@ -86,8 +103,8 @@ def test_a_missing_source_is_one_warning_line_and_the_report_without_the_viewer(
     assert 'id="viewer-data"' not in html and "Plans" in html
 
 
-def test_an_unreadable_source_is_a_warning_too(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_an_unreadable_source_is_a_warning_too(cli, imported_pen, tmp_path):
+    yaml = _imported(imported_pen, tmp_path)
     (tmp_path / "model/pen.stp").write_text("not a STEP file\n")
     page = tmp_path / "pen.html"
     run = cli("report", yaml, "--out", page)
@@ -96,8 +113,8 @@ def test_an_unreadable_source_is_a_warning_too(cli, tmp_path):
     assert "Traceback" not in run.err and 'id="viewer-data"' not in page.read_text()
 
 
-def test_a_file_without_source_reports_as_before(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_a_file_without_source_reports_as_before(cli, imported_pen, tmp_path):
+    yaml = _imported(imported_pen, tmp_path)
     lines = [ln for ln in yaml.read_text().splitlines() if not ln.startswith("source:")]
     yaml.write_text("\n".join(lines) + "\n")
     assert assembly_source(yaml) is None
@@ -163,8 +180,8 @@ def test_the_report_reads_the_source_with_the_options_import_used(cli, tmp_path,
     assert read_assembly(yaml).n_parts == 6
 
 
-def test_a_bad_import_option_is_one_line_naming_the_file_and_the_key(cli, tmp_path):
-    yaml = _imported(cli, tmp_path)
+def test_a_bad_import_option_is_one_line_naming_the_file_and_the_key(cli, imported_pen, tmp_path):
+    yaml = _imported(imported_pen, tmp_path)
     text = yaml.read_text()
     yaml.write_text(text.replace("import_options: {tolerance:", "import_options: {tolerence:"))
     run = cli("report", yaml, "--out", tmp_path / "pen.html")
