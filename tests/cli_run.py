@@ -40,6 +40,14 @@ def run_redirected(argv: list[str]) -> tuple[int, str, str]:
     return code, out.getvalue(), err.getvalue()
 
 
+def completed(*args: str) -> subprocess.CompletedProcess[str]:
+    """`run_redirected` as a `subprocess.CompletedProcess` (returncode, stdout, stderr): for
+    tests written against ``python -m hyperarc`` whose subject is the command's output, not
+    the process; a start-up costs about half a second of CPU per command."""
+    code, out, err = run_redirected(list(args))
+    return subprocess.CompletedProcess(list(args), code, out, err)
+
+
 def stderr_on_a_terminal(
     *args: str, cwd: Path | None = None, columns: int = 120
 ) -> tuple[int, str]:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -15,9 +14,11 @@ PUMP = ROOT.parent / "shared" / "data" / "aplan-benchmark" / "005_centrifugal_pu
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
-    )
+    """``hyperarc ARGS`` in-process (`tests.cli_run.completed`): these tests read what the
+    commands print and their status, which a new interpreter per command only made slower."""
+    from tests.cli_run import completed
+
+    return completed(*args)
 
 
 def test_graph_json_has_the_integer_keys() -> None:

@@ -4,12 +4,11 @@ short symbols with a legend, no line passes 200 characters, and --full-names is 
 from __future__ import annotations
 
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 import yaml
+from tests.cli_run import completed
 
 from hyperarc.plans.labels import MAX_LINE
 
@@ -48,12 +47,9 @@ def run(product: Path, command: str, *extra: str) -> str:
         if option.startswith("--") and option in args:
             at = args.index(option)
             del args[at : at + 2]
-    result = subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args, *extra],
-        capture_output=True,
-        text=True,
-        check=False,
-    )
+    # In-process: the tests read the text printed, not the process (a start-up per command
+    # was most of this file's time).
+    result = completed(*args, *extra)
     assert result.returncode == 0, result.stderr
     return result.stdout
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -16,9 +15,11 @@ PUMP = APLAN / "005_centrifugal_pump"
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
-    )
+    """``hyperarc ARGS`` in-process (`tests.cli_run.completed`): these tests read what the
+    commands print and their status, which a new interpreter per command only made slower."""
+    from tests.cli_run import completed
+
+    return completed(*args)
 
 
 def test_best_json_is_one_object_with_a_plans_list_also_with_k() -> None:
@@ -182,16 +183,7 @@ def test_best_json_splits_the_cost_into_named_terms() -> None:
 GLUED = ROOT / "examples" / "glued_tile.yaml"
 
 
-def _in_process(*args: str) -> subprocess.CompletedProcess:
-    """`run` without a new interpreter (run_redirected): for a test of many commands."""
-    from tests.cli_run import run_redirected
-
-    code, out, err = run_redirected(list(args))
-    return subprocess.CompletedProcess(args, code, out, err)
-
-
 def test_reversible_only_graph_has_no_plan_for_a_glued_product(tmp_path: Path) -> None:
-    run = _in_process  # eleven commands: eleven start-ups were 12 s of the quick tier
     # Default: the operation that makes the glue joint is an assembly operation; it plans.
     assert json.loads(run("graph", str(GLUED), "--json").stdout)["solution_trees"] == 2
     assert run("plans", str(GLUED)).returncode == 0
