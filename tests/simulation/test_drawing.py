@@ -7,7 +7,7 @@ import matplotlib.colors
 import numpy as np
 import pytest
 
-from hyperarc.drawing.feeder import draw_feeder, simulate_feeder_paths
+from hyperarc.drawing.feeder import draw_feeder, feeder_layout, simulate_feeder_paths
 from hyperarc.errors import InputError
 from hyperarc.manipulation.fences import Conveyor, Fence
 from hyperarc.readwrite.part_file import load_part
@@ -187,3 +187,20 @@ def test_no_note_when_no_two_parts_coincide():
     assert _coincidence_note([[[0], [1]], [[0, 1]], [[0, 1]]], fences=1).endswith(
         "all 2 together by the end of fence 1"
     )
+
+
+def test_parts_slide_along_an_ideal_fence_to_its_drawn_end():
+    """qa (session 10): `feeder --ideal --draw` drew every pose at the fences' upstream ends
+    (an ideal fence's trace stops where the part lies flush), so the parts hopped from one
+    fence's start to the next. The poses now reach the drawn end, 12 radii along."""
+    from hyperarc.manipulation.fences.conveyor import fence_tangent
+
+    part = load_part(EXAMPLES / "l_bracket.yaml")
+    conveyor = Conveyor()
+    fence = Fence(conveyor.push_angle("left", math.radians(30)), "left", None)
+    [segment] = feeder_layout(part, [fence], conveyor)
+    tangent = fence_tangent(conveyor, fence.push_angle)
+    for track in simulate_feeder_paths(part, [fence], conveyor, [0.3, 2.0], outlines_per_fence=5):
+        along = [float((c - np.asarray(segment.upstream)) @ tangent) for _, c in track[:5]]
+        assert along[-1] == pytest.approx(12.0 * part.radius)
+        assert np.all(np.diff(along) > 0.5 * part.radius)  # spread along, not bunched

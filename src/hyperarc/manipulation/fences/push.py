@@ -706,14 +706,18 @@ def push_over_fence(
     )
 
 
-def _poses_along(trace: PushTrace, s: int, count: int) -> list[tuple[float, float, float]]:
+def _poses_along(
+    trace: PushTrace, s: int, count: int, end: float | None = None
+) -> list[tuple[float, float, float]]:
     """`count` (at least two) poses ``(orientation, along, height)`` of part `s`, evenly
-    spaced along the fence from where it entered to where it left. A flush part's trace
-    jumps to the fence's end (`push_parts`: its slide is not integrated); a pose on that
-    stretch keeps the flush orientation and height, at its own place along the fence."""
+    spaced along the fence from where it entered to where it left, or to `end` if that is
+    further. A flush part's trace jumps to the fence's end (`push_parts`: its slide is not
+    integrated); a pose on that stretch keeps the flush orientation and height, at its own
+    place along the fence."""
     along = trace.along[:, s]
     reached = np.maximum.accumulate(along)  # the contact may step back while the part turns
-    targets = np.linspace(along[0], reached[-1], max(2, count))
+    last = reached[-1] if end is None else max(reached[-1], end)
+    targets = np.linspace(along[0], last, max(2, count))
     rows = np.minimum(np.searchsorted(reached, targets, side="left"), len(along) - 1)
     return [
         (float(trace.orientation[t, s]), float(a), float(trace.height[t, s]))
@@ -791,10 +795,14 @@ def simulate_feeder_paths(
         result = push_over_fence(part, supports, theta, fence, conveyor, record=True)
         trace = result.trace
         assert trace is not None
+        # An ideal fence has no end to slide to: its trace stops where the part lies flush,
+        # a little past the contact, so every pose was drawn at the fence's upstream end.
+        # It is drawn 12 radii long (`feeder_layout`); the flush part slides to that end.
+        drawn_end = 12.0 * part.radius if fence.length is None else None
         for s in range(count):
-            for theta_t, along, height in _poses_along(trace, s, outlines_per_fence):
-                if fence.length is None:
-                    along = min(along, 12.0 * part.radius)  # ideal fences are drawn finite
+            for theta_t, along, height in _poses_along(trace, s, outlines_per_fence, drawn_end):
+                if drawn_end is not None:
+                    along = min(along, drawn_end)
                 centre = upstream + along * tangent + height * normal
                 poses[s].append((theta_t, centre))
         theta = result.orientation
