@@ -144,18 +144,12 @@ def test_complexity_charges_unscrews_their_own_weight() -> None:
 
 
 def test_repair_steps_unscrew_and_screw_back(tmp_path) -> None:
-    import subprocess
-    import sys
-
     import yaml
+    from tests.cli_run import completed  # in-process: the test reads the steps printed
 
     path = tmp_path / "bolted.yaml"
     path.write_text(yaml.safe_dump(bolted_plate()))
-    done = subprocess.run(
-        [sys.executable, "-m", "hyperarc", "repair", str(path), "--replace", "plate", "--best"],
-        capture_output=True,
-        text=True,
-    )
+    done = completed("repair", str(path), "--replace", "plate", "--best")
     assert done.returncode == 0, done.stderr
     steps = [line.strip() for line in done.stdout.splitlines() if line.strip()[:1].isdigit()]
     unscrews = [s for s in steps if "unscrew" in s]
@@ -172,22 +166,21 @@ def test_repair_steps_unscrew_and_screw_back(tmp_path) -> None:
 
 def test_best_prints_the_unscrew_and_the_report_screws_it_on(tmp_path) -> None:
     import json
-    import subprocess
-    import sys
 
     import yaml
+    from tests.cli_run import completed  # in-process: the test reads the text and the JSON
 
     from hyperarc.plans.trees import solution_trees
     from hyperarc.report.assembly import assembly_steps
 
     path = tmp_path / "bolted.yaml"
     path.write_text(yaml.safe_dump(bolted_plate()))
-    run = [sys.executable, "-m", "hyperarc", "best", str(path), "--cost", "complexity"]
-    text = subprocess.run(run, capture_output=True, text=True)
+    run = ["best", str(path), "--cost", "complexity"]
+    text = completed(*run)
     assert text.returncode == 0, text.stderr
     rows = [line for line in text.stdout.splitlines() if "unscrew " in line]
     assert len(rows) == 1 and rows[0].rstrip().endswith(("from bolt (-z)", "from nut (+z)"))
-    data = json.loads(subprocess.run([*run, "--json"], capture_output=True, text=True).stdout)
+    data = json.loads(completed(*run, "--json").stdout)
     unscrews = [op["unscrew"] for op in data["plans"][0]["split"] if op["unscrew"]]
     assert unscrews == [rows[0].split("  ")[-1].strip()]
     a = assembly_from_document(bolted_plate())

@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import json
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -14,6 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from tests.andor.strategies import assembly_documents
+from tests.cli_run import completed
 from tests.plans.oracle import all_trees, op_weight, tree_cost
 
 from hyperarc.andor import generate
@@ -93,11 +92,7 @@ def test_a_bad_clearance_in_the_file_is_one_line_naming_it(tmp_path: Path) -> No
     path.write_text(
         "parts: [peg, hole]\ncontacts:\n  - {parts: [peg, hole], free: [+z], clearance: 0}\n"
     )
-    run = subprocess.run(
-        [sys.executable, "-m", "hyperarc", "best", str(path), "--cost", "entropy"],
-        capture_output=True,
-        text=True,
-    )
+    run = completed("best", str(path), "--cost", "entropy")  # in-process: the output is read
     assert run.returncode == 2 and run.stdout == ""
     lines = run.stderr.strip().splitlines()
     assert len(lines) == 1 and "clearance" in lines[0] and str(path) in lines[0]
@@ -106,18 +101,11 @@ def test_a_bad_clearance_in_the_file_is_one_line_naming_it(tmp_path: Path) -> No
 def test_best_and_repair_take_the_cost_from_the_cli(tmp_path: Path) -> None:
     path = tmp_path / "pair.yaml"
     path.write_text(json.dumps(PEG))
-    cmd = [sys.executable, "-m", "hyperarc"]
-    best = subprocess.run(
-        [*cmd, "best", str(path), "--cost", "entropy:accuracy=0.1", "--json"],
-        capture_output=True,
-        text=True,
-    )
+    best = completed("best", str(path), "--cost", "entropy:accuracy=0.1", "--json")
     assert best.returncode == 0, best.stderr
     assert json.loads(best.stdout)["plans"][0]["cost"] == pytest.approx(4.0)
-    repair = subprocess.run(
-        [*cmd, "repair", str(path), "--replace", "peg", "--best", "--cost", "entropy", "--json"],
-        capture_output=True,
-        text=True,
+    repair = completed(
+        "repair", str(path), "--replace", "peg", "--best", "--cost", "entropy", "--json"
     )
     assert repair.returncode == 0, repair.stderr
     assert json.loads(repair.stdout)["best"]["cost"] == pytest.approx(8.0)  # out and back in

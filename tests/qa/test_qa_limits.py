@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import importlib
 import subprocess
-import sys
 import typing
 from pathlib import Path
 
@@ -16,9 +15,11 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def run(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "hyperarc", *args], capture_output=True, text=True, check=False
-    )
+    """``hyperarc ARGS`` in-process (`tests.cli_run.completed`): the tests read the status and
+    the error line, not the process."""
+    from tests.cli_run import completed
+
+    return completed(*args)
 
 
 @pytest.mark.parametrize("command", ["feeder", "simulate"])
