@@ -264,7 +264,8 @@ def _gap_side(
     pts, nrm = points[close], normals[close]
     if not len(pts):
         return GapSamples(pts, nrm, np.zeros(0), area)
-    t, face = caster.first_hits(pts, nrm)  # type: ignore[attr-defined]
+    # Only a gap up to `widest` counts: the rays stop there.
+    t, face = caster.first_hits(pts, nrm, widest)  # type: ignore[attr-defined]
     hit = face >= 0
     facing = np.zeros(len(pts), dtype=bool)
     facing[hit] = np.einsum("ij,ij->i", outward[face[hit]], nrm[hit]) < FACING
@@ -413,12 +414,15 @@ def _overlap_depths(
     if not len(index):
         return depth, across
     pts, nrm = points[index], normals[index]
-    # The sampled body's own thickness along -normal, from just inside its face.
-    t, face = own.first_hits(pts - 2 * tol * nrm, -nrm)  # type: ignore[attr-defined]
+    # The sampled body's own thickness along -normal, from just inside its face; only a
+    # thickness below depth - 3 tol counts, so the rays stop a tolerance beyond that.
+    t, face = own.first_hits(  # type: ignore[attr-defined]
+        pts - 2 * tol * nrm, -nrm, reach=depth[index] - 2 * tol
+    )
     index = index[(face >= 0) & (depth[index] > t + 3 * tol)]
     if not len(index):
         return depth, across
-    beside = _beside_depths(points[index], normals[index], other)
+    beside = _beside_depths(points[index], normals[index], other, SWEEP_STEP * tol)
     near = beside < SWEEP_STEP * tol
     index, beside = index[near], beside[near]
     out = depth.copy()
@@ -427,9 +431,12 @@ def _overlap_depths(
     return out, across
 
 
-def _beside_depths(points: np.ndarray, normals: np.ndarray, other: object) -> np.ndarray:
+def _beside_depths(
+    points: np.ndarray, normals: np.ndarray, other: object, reach: float | None = None
+) -> np.ndarray:
     """How far the body of `other` (its rays) reaches from each point along the point's face:
-    the nearest of `ACROSS_RAYS` hits square to its normal (inf: none)."""
+    the nearest of `ACROSS_RAYS` hits square to its normal (inf: none, or none within
+    `reach`)."""
     if not len(points):
         return np.zeros(0)
     # Two unit vectors square to each normal: the first from the axis the normal is least
@@ -441,7 +448,7 @@ def _beside_depths(points: np.ndarray, normals: np.ndarray, other: object) -> np
     angles = np.arange(ACROSS_RAYS) * (2 * np.pi / ACROSS_RAYS)
     rays = np.cos(angles)[:, None, None] * u + np.sin(angles)[:, None, None] * v
     origins = np.broadcast_to(points, rays.shape).reshape(-1, 3)
-    t, _ = other.first_hits(origins, rays.reshape(-1, 3))  # type: ignore[attr-defined]
+    t, _ = other.first_hits(origins, rays.reshape(-1, 3), reach)  # type: ignore[attr-defined]
     return np.asarray(t.reshape(ACROSS_RAYS, -1).min(axis=0))
 
 

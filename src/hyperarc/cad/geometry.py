@@ -132,8 +132,14 @@ class _FirstHits:
         """Ray parameter of the first hit along `direction` (unit) from each origin; inf: none."""
         return self.first_hits(origins, np.broadcast_to(direction, origins.shape))[0]
 
-    def first_hits(self, origins: np.ndarray, rays: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Distance to the first hit of each ray (unit directions) and the face hit (-1: none)."""
+    def first_hits(
+        self, origins: np.ndarray, rays: np.ndarray, reach: float | np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Distance to the first hit of each ray (unit directions) and the face hit (-1: none).
+
+        With `reach` (one length, or one per ray), a hit farther than it counts as none: the
+        nearer hits are the same, with the same distances, and Embree stops searching there
+        (its ``tfar``), which skips most of the scene for short rays."""
         if not len(origins):
             return np.zeros(0), np.zeros(0, dtype=int)
         if self.scene is None:
@@ -144,15 +150,34 @@ class _FirstHits:
             face = np.full(len(origins), -1)
             out[index] = np.einsum("ij,ij->i", locations - origins[index], rays[index])
             face[index] = faces
-            return out, face
+            return _within(out, face, reach)
         scaled = ((origins - self.origin) * self.scale).astype(np.float32)
-        result = self.scene.run(scaled, np.ascontiguousarray(rays, dtype=np.float32), output=1)
+        directions = np.ascontiguousarray(rays, dtype=np.float32)
+        if reach is None:
+            result = self.scene.run(scaled, directions, output=1)
+        else:
+            # A little beyond `reach` in float32: every hit within it in float64 is found;
+            # `_within` then drops the ones past it, so the answer does not depend on this.
+            limit = np.broadcast_to(np.maximum(reach, 0.0) * self.scale * (1 + 1e-5), len(scaled))
+            dists = np.ascontiguousarray(limit, dtype=np.float32)
+            result = self.scene.run(scaled, directions, dists=dists, output=1)
         out = np.asarray(result["tfar"], dtype=np.float64) / self.scale
         missed = np.asarray(result["geomID"]) < 0
         out[missed] = np.inf
         face = np.asarray(result["primID"], dtype=int)
         face[missed] = -1
-        return out, face
+        return _within(out, face, reach)
+
+
+def _within(
+    out: np.ndarray, face: np.ndarray, reach: float | np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray]:
+    """The hits no farther than `reach` (the others as none: inf, face -1)."""
+    if reach is not None:
+        far = out > reach
+        out[far] = np.inf
+        face[far] = -1
+    return out, face
 
 
 class ScenePool:
