@@ -165,3 +165,6 @@ def test_the_optimal_policies_line_counts_one_shape_in_the_singular() -> None:
 
     text = schedule_product(hyperarc.load(SATELLITE), runs=50, seed=0).text()
     assert "4 plans searched as 1 shape, 1 sequence valued):" in text
+    # and the optimal policies' diagram is told apart from the pilot's (another tree here)
+    assert "precedence diagram (best of the pilot): (FPMAB FPMB|A (FPMB FPM|B (FPM F|PM" in text
+    assert "best precedence diagram (optimal policies): (FPMAB FPMB|A (FPMB FPM|B (FPM FP|M" in text

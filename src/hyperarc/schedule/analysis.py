@@ -343,7 +343,8 @@ def _text_lines(doc: dict[str, Any]) -> list[str]:
             f"{name:<11} {s['expected_operations']:>12.3f} {s['improvement']:>10.1%} "
             f"{doc['strategies'][name]['seed_paper_improvement']:>5.0%}"
         )
-    return [*lines, f"best precedence diagram: {best['precedence_tree']}"]
+    # Named apart from the pilot's diagram at the top, which may be another tree.
+    return [*lines, f"best precedence diagram (optimal policies): {best['precedence_tree']}"]
 
 
 def _stats(operations: np.ndarray) -> tuple[StrategyStats, ...]:
