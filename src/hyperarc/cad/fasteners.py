@@ -121,6 +121,12 @@ THREAD_DEPTH = 0.01
 PITCH_RANGE = (0.03, 2.0)
 #: Surface samples per body for the thread test (the engaged stretch is a share of it).
 _HELIX_SAMPLES = 12_000
+#: A screw-on pair (`_screw_on`): a thread-like interference band is at most this fraction of
+#: its radius deep (an ISO thread's depth is about 0.1 of its radius; the overlap a model
+#: draws with the crest of one part in the root of the other is at most that)...
+SCREW_DEPTH = 0.2
+#: ...and the two parts' axes are the same line within this fraction of that radius.
+COAXIAL = 0.05
 
 
 def _fold(text: str) -> str:
@@ -448,9 +454,11 @@ class Recognition:
 
     def comments(self) -> list[str]:
         """Lines for the native file: what was recognised and why."""
-        if not self.fasteners:
+        if not self.fasteners and not self.threads:
             return ["# fasteners: none recognised (by name or shape)"]
         lines = ["# fasteners recognised (part: kind, why):"]
+        if not self.fasteners:
+            lines = ["# fasteners: none recognised (by name or shape); threads:"]
         lines += [f"#   {f.part}: {f.kind}, {f.reason}" for f in self.fasteners]
         for t in self.threads:
             where = t.axis or "an axis no model direction follows"
@@ -472,11 +480,14 @@ def recognise(
     contacts: Sequence[tuple[str, str]],
     directions: DirectionSet,
     model_size: float,
+    overlapping: dict[tuple[str, str], Sequence[str]] | None = None,
 ) -> Recognition:
     """Fasteners among `bodies` and the threads between them (module docstring).
 
     `contacts` are the touching pairs of part names; `directions` the model's (a thread's
-    axis is named by the one parallel to it); `model_size` its diagonal.
+    axis is named by the one parallel to it); `model_size` its diagonal; `overlapping` the
+    pairs whose contact is an overlap, with their free lists: where the overlap blocks the
+    sense a screw-on pair (`_screw_on`) unscrews along, the pair is one.
     """
 
     shapes = {b.name: shape_of(b, seed=k) for k, b in enumerate(bodies)}
@@ -531,6 +542,23 @@ def recognise(
             break
     _pins_and_rivets(by_name, found, shapes, touching, rings_on)
     threads = _threads(by_name, found, shapes, samples, touching, rings_on, directions)
+    threaded = {frozenset((t.turning, t.partner)) for t in threads}
+    screwed = []
+    for (first, second), free in (overlapping or {}).items():
+        if first in found or second in found or frozenset((first, second)) in threaded:
+            continue  # a bolt, nut or washer is recognised as what it is
+        thread = _screw_on(by_name[first], by_name[second], directions)
+        if thread is None or thread.axis is None:
+            continue
+        names = directions.names
+        leaves = thread.axis
+        if first != thread.turning:  # the free list is the first part's
+            leaves = names[directions.opposite[names.index(thread.axis)]]
+        if leaves not in free:
+            # Where the overlap lets it slide out already (a lens pressed in a mouth, a
+            # press fit), nothing needs unscrewing: no thread is made up.
+            screwed.append(thread)
+    threads = (*threads, *screwed)
     ordered = tuple(found[b.name] for b in bodies if b.name in found)
     return Recognition(ordered, threads)
 
@@ -757,6 +785,157 @@ def _threads(
     return tuple(threads)
 
 
+def _round_axis(body: Body) -> np.ndarray | None:
+    """The axis of a body of revolution: the principal axis whose moment of inertia differs
+    from the two others, which agree within `ROUND` (None when no two agree, or all do)."""
+    moments = np.abs(np.asarray(body.mesh.principal_inertia_components, dtype=float))
+    vectors = np.asarray(body.mesh.principal_inertia_vectors, dtype=float)
+    found = []
+    for odd in range(3):
+        a, b = (moments[k] for k in range(3) if k != odd)
+        if max(a, b) > 0 and abs(a - b) <= ROUND * max(a, b):
+            found.append(vectors[odd] / np.linalg.norm(vectors[odd]))
+    return found[0] if len(found) == 1 else None
+
+
+def _axis_point(points: np.ndarray, normals: np.ndarray, axis: np.ndarray) -> np.ndarray | None:
+    """The point nearest, in least squares, to the lines along the faces' `normals` (taken
+    across `axis`) through `points`: on a surface of revolution they all cross its axis."""
+    across = np.eye(3) - np.outer(axis, axis)
+    flat = normals @ across
+    length = np.linalg.norm(flat, axis=1)
+    keep = length > 0.95  # faces along the axis: their normals cross it
+    if keep.sum() < 50:
+        return None
+    n = flat[keep] / length[keep][:, None]
+    projectors = across[None, :, :] - n[:, :, None] * n[:, None, :]
+    matrix = projectors.sum(axis=0) + np.outer(axis, axis)  # pins the point's height
+    vector = np.einsum("kij,kj->i", projectors, points[keep])
+    return np.linalg.solve(matrix, vector)
+
+
+def _screw_on(first: Body, second: Body, directions: DirectionSet) -> Thread | None:
+    """A part screwed on another with no fastener between them (a bulb in its socket, a
+    retaining ring in a housing's mouth), as a `Thread`; None when the pair is none.
+
+    The two are bodies of revolution about one axis (`_round_axis`, `COAXIAL`). Along it, a
+    stretch of the inner part's outward faces reaches past the other's bore by at most
+    `SCREW_DEPTH` of the bore's radius: the threads' interference, the crest of one drawn
+    in the root of the other. Past that band, taken as the thread's play, the inner part can
+    leave along exactly one sense of the axis: the other encloses its end (a cap over a
+    neck, a socket around a base) or holds it against a shoulder. A plain shaft through a
+    bore (a press fit) leaves both ways and is none. The part that turns is the smaller.
+    """
+    axes = [_round_axis(first), _round_axis(second)]
+    if axes[0] is None or axes[1] is None or abs(float(axes[0] @ axes[1])) < PARALLEL:
+        return None
+    axis = axes[0] if first.mesh.is_watertight or not second.mesh.is_watertight else axes[1]
+    axis = axis * (1.0 if float(axis @ axes[0]) > 0 else -1.0)
+    data = []
+    for k, body in enumerate((first, second)):
+        points, faces = sample_surface(body.mesh, _HELIX_SAMPLES, 7 + k)
+        points = np.asarray(points, dtype=float)
+        normals = np.asarray(body.mesh.face_normals, dtype=float)[faces]
+        data.append((points, normals, _axis_point(points, normals, axis)))
+    if data[0][2] is None or data[1][2] is None:
+        return None
+    centre = data[0][2] if first.mesh.is_watertight else data[1][2]
+    offset = (data[0][2] - data[1][2]) @ (np.eye(3) - np.outer(axis, axis))
+    t_all = np.concatenate([(p - centre) @ axis for p, _, _ in data])
+    edges = np.linspace(float(t_all.min()), float(t_all.max()), 101)
+    best = None
+    for inner, outer in ((0, 1), (1, 0)):
+        band = _band(data[inner], data[outer], centre, axis, edges)
+        if band is not None and (best is None or band[0].sum() > best[2][0].sum()):
+            best = (inner, outer, band)
+    if best is None:
+        return None
+    inner, outer, (engaged, bore, depth) = best
+    if float(np.linalg.norm(offset)) > COAXIAL * bore:
+        return None
+    play = 1.1 * depth  # the thread's own interference, with a margin, is no obstacle
+    senses = [
+        s for s in (1, -1) if _leaves(data[inner][0], data[outer][0], centre, axis, edges, s, play)
+    ]
+    if len(senses) != 1:
+        return None
+    bodies = (first, second)
+    low, high = edges[:-1][engaged].min(), edges[1:][engaged].max()
+    helix = None
+    for points, normals, _ in (data[inner], data[outer]):
+        t = (points - centre) @ axis
+        stretch = (t >= low) & (t <= high)
+        helix = helix or helix_of(
+            points[stretch], normals[stretch], centre, axis, (1 + SCREW_DEPTH) * bore + depth
+        )
+    size = [float(np.linalg.norm(b.mesh.extents)) for b in bodies]
+    turning = inner if size[inner] <= size[outer] else outer
+    away = senses[0] * axis * (1.0 if turning == inner else -1.0)
+    how = "in" if turning == inner else "on"
+    why = (
+        f"screwed {how} it: coaxial, the inner part's outer face {depth:.3g} past the "
+        f"other's bore (radius {bore:.3g}) over {high - low:.3g} along the axis, no head, "
+        "nut or washer; past that band it leaves one way only"
+        + (f"; {helix}" if helix is not None else "")
+    )
+    return Thread(
+        bodies[turning].name,
+        bodies[1 - turning].name,
+        _direction_name(away, directions),
+        why,
+        helix,
+    )
+
+
+def _radial(points: np.ndarray, centre: np.ndarray, axis: np.ndarray):
+    rel = points - centre
+    t = rel @ axis
+    across = rel - np.outer(t, axis)
+    return t, np.linalg.norm(across, axis=1), across
+
+
+def _band(inner, outer, centre, axis, edges):
+    """The bins of `edges` (along the axis) where the inner part's outward faces reach past
+    the outer part's inward faces by at most `SCREW_DEPTH` of the latter's radius: a mask,
+    the bore's median radius and the deepest interference; None when there is no such band
+    of two bins or more."""
+    rows = []
+    for (points, normals, _), facing, reduce, start in (
+        (inner, 1.0, np.fmax, -np.inf),  # the inner part's widest outward face per bin
+        (outer, -1.0, np.fmin, np.inf),  # the outer part's narrowest inward face
+    ):
+        t, radius, across = _radial(points, centre, axis)
+        side = np.einsum("ij,ij->i", normals, across) * facing > 0.3 * radius
+        bins = np.clip(np.searchsorted(edges, t[side]) - 1, 0, len(edges) - 2)
+        reach = np.full(len(edges) - 1, start)
+        reduce.at(reach, bins, radius[side])
+        rows.append(reach)
+    crest, bore = rows
+    with np.errstate(invalid="ignore"):
+        engaged = (bore < crest) & (bore >= (1 - SCREW_DEPTH) * crest)
+    if engaged.sum() < 2:
+        return None
+    return engaged, float(np.median(bore[engaged])), float(np.max((crest - bore)[engaged]))
+
+
+def _leaves(inner, outer, centre, axis, edges, sense, play):
+    """Whether the inner body's samples `inner` can leave along `sense` times `axis` past
+    `outer`'s, with `play` of radial interference allowed (the thread's): no bin ahead of
+    any of its material holds material of the other nearer the axis than that, less the
+    play. Radii per bin: the inner's widest, the outer's narrowest."""
+    count = len(edges) - 1
+    widest = np.full(count, -np.inf)
+    narrowest = np.full(count, np.inf)
+    for points, row, reduce in ((inner, widest, np.maximum), (outer, narrowest, np.minimum)):
+        t, radius, _ = _radial(points, centre, axis)
+        bins = np.clip(np.searchsorted(edges, t) - 1, 0, count - 1)
+        reduce.at(row, bins, radius)
+    if sense < 0:
+        widest, narrowest = widest[::-1], narrowest[::-1]
+    behind = np.maximum.accumulate(np.r_[-np.inf, widest[:-1]])
+    return not bool(np.any(narrowest < behind - play))
+
+
 def apply_fasteners(
     document: dict[str, Any], recognition: Recognition, mode: FastenerMode
 ) -> dict[str, Any]:
@@ -768,19 +947,26 @@ def apply_fasteners(
             f"expected one of {', '.join(FASTENER_MODES)}, got {excerpt(mode)}",
             parameter="fasteners",
         )
-    if mode == "off" or not recognition.fasteners:
+    if mode == "off" or not (recognition.fasteners or recognition.threads):
         return document
     out = dict(document)
     attachments = list(out.get("attachments", []))
+    fastened = {f.part for f in recognition.fasteners}
+    # A part screwed on another with no fastener (`_screw_on`) stays a part in every mode:
+    # `attach` drops fasteners, and neither of the pair is one.
+    threads = [
+        t for t in recognition.threads if mode == "keep" or not {t.turning, t.partner} & fastened
+    ]
+    for t in threads:
+        if mode == "attach" and t.axis is not None and _engaged(out, t.turning, t.partner):
+            out = _free_unscrew(out, t.turning, t.partner, t.axis)
+    if mode == "attach":
+        attachments += [_thread_entry(t) for t in threads]
     if mode == "keep":
         for t in recognition.threads:
             if t.axis is not None and (t.helix is not None or _engaged(out, t.turning, t.partner)):
                 out = _free_unscrew(out, t.turning, t.partner, t.axis)
-            entry: dict[str, Any] = {"parts": [t.turning, t.partner], "kind": "thread"}
-            if t.axis is not None:
-                entry["axis"] = t.axis
-            entry["name"] = f"{t.turning} on {t.partner}"
-            attachments.append(entry)
+            attachments.append(_thread_entry(t))
         for f in recognition.fasteners:
             if f.kind == "rivet":
                 held = _touching(out, f.part)
@@ -789,6 +975,14 @@ def apply_fasteners(
         out["attachments"] = attachments
         return out
     return _attach(out, recognition, attachments)
+
+
+def _thread_entry(thread: Thread) -> dict[str, Any]:
+    entry: dict[str, Any] = {"parts": [thread.turning, thread.partner], "kind": "thread"}
+    if thread.axis is not None:
+        entry["axis"] = thread.axis
+    entry["name"] = f"{thread.turning} on {thread.partner}"
+    return entry
 
 
 def _engaged(document: dict[str, Any], turning: str, partner: str) -> bool:
@@ -1196,8 +1390,15 @@ def fasten_import(
     bodies = [b for b in bodies if b.name in kept]
     pairs = [tuple(c["parts"] if isinstance(c, dict) else c) for c in document.get("contacts", [])]
     directions = make_direction_set(document.get("directions") or {}, source=source)
+    overlapping = {
+        (c["parts"][0], c["parts"][1]): tuple(c.get("free") or ())
+        for c in document.get("contacts", [])
+        if isinstance(c, dict) and "depth" in c
+    }
     recognition = (
-        Recognition((), ()) if fasteners == "off" else recognise(bodies, pairs, directions, size)  # type: ignore[arg-type]
+        Recognition((), ())
+        if fasteners == "off"
+        else recognise(bodies, pairs, directions, size, overlapping)  # type: ignore[arg-type]
     )
     out = dict(apply_fasteners(document, recognition, fasteners))
     declared = dict(groups or {})
