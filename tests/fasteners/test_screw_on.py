@@ -79,6 +79,27 @@ def test_a_cap_screwed_on_a_neck_is_a_thread_that_unscrews_up(jar) -> None:
     assert splits and splits <= {("cap", ("+z",)), ("jar", ("-z",))}
 
 
+def test_a_plug_screwed_into_a_blind_socket_turns_out_of_it(tmp_path) -> None:
+    # The inner part turns this time (the smaller): a ridged plug in a socket's blind bore.
+    ridges = [_cylinder(6.3, 8.5 + k, 9.0 + k) for k in range(8)]
+    plug = trimesh.boolean.union([_cylinder(5.7, 8, 18), *ridges], engine="manifold")
+    socket = trimesh.boolean.difference(
+        [_cylinder(12, 0, 18), _cylinder(6.0, 8, 19)], engine="manifold"
+    )
+    folder = tmp_path / "socket"
+    folder.mkdir()
+    plug.export(folder / "plug.stl")
+    socket.export(folder / "socket.stl")
+    model = import_cad(folder, use_cache=False)
+    assert _contact(model.document(), "plug", "socket")["free"] == []
+    done = fasten_cad(str(folder), model)
+    assert done.document["attachments"] == [
+        {"parts": ["plug", "socket"], "kind": "thread", "axis": "+z", "name": "plug on socket"}
+    ]
+    assert "screwed in it" in done.recognition.threads[0].reason
+    assert _contact(done.document, "plug", "socket")["free"] == ["+z"]
+
+
 def test_attach_keeps_both_parts_and_the_thread(jar) -> None:
     folder, model = jar
     keep = fasten_cad(str(folder), model).document

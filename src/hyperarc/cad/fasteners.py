@@ -827,10 +827,17 @@ def _screw_on(first: Body, second: Body, directions: DirectionSet) -> Thread | N
     bore (a press fit) leaves both ways and is none. The part that turns is the smaller.
     """
     axes = [_round_axis(first), _round_axis(second)]
-    if axes[0] is None or axes[1] is None or abs(float(axes[0] @ axes[1])) < PARALLEL:
+    if axes[0] is not None and axes[1] is not None:
+        if abs(float(axes[0] @ axes[1])) < PARALLEL:
+            return None
+        chosen = axes[0] if first.mesh.is_watertight or not second.mesh.is_watertight else axes[1]
+        axis = chosen * (1.0 if float(chosen @ axes[0]) > 0 else -1.0)
+    elif axes[0] is not None or axes[1] is not None:
+        # A body as long as it is wide (length about 1.7 radii) has three equal moments
+        # and no axis of its own: the other's serves, and the normals' lines must cross it.
+        axis = axes[0] if axes[0] is not None else axes[1]
+    else:
         return None
-    axis = axes[0] if first.mesh.is_watertight or not second.mesh.is_watertight else axes[1]
-    axis = axis * (1.0 if float(axis @ axes[0]) > 0 else -1.0)
     data = []
     for k, body in enumerate((first, second)):
         points, faces = sample_surface(body.mesh, _HELIX_SAMPLES, 7 + k)
