@@ -231,6 +231,7 @@ def best_product_plans(
     reversible_only: bool = False,
     progress: Generation | None = None,
     accuracy: float | None = None,
+    time_limit: float | None = None,
 ) -> Selection:
     """`hyperarc best` (and, with `state`, `hyperarc replan`) as one call: read the product,
     then select its `k` cheapest plans under `cost` (`hyperarc.plans.select.plan_best`,
@@ -260,6 +261,9 @@ def best_product_plans(
         Hears the graph's generation, or AO*'s rounds.
     accuracy : float, optional
         The positioning device's accuracy of the entropy cost.
+    time_limit : float, optional
+        Search aostar only: CPU seconds after which AO* returns the cheapest plan it knows
+        and a proven lower bound (`Selection.optimal`, `Selection.gap`).
 
     Returns
     -------
@@ -295,6 +299,7 @@ def best_product_plans(
         reversible_only=reversible_only,
         progress=progress,
         accuracy=accuracy,
+        time_limit=time_limit,
     )
 
 

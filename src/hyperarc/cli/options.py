@@ -132,6 +132,13 @@ OPTIONS: dict[str, Opt] = {
         Path | None, None, "Contact graph (list of part pairs) for a blocking-graph folder."
     ),
     "max_nodes": Opt(int | None, None, "Stop with a message past this many nodes."),
+    "time_limit": Opt(
+        float | None,
+        None,
+        "Search aostar: stop after this many CPU seconds with the cheapest plan found, a "
+        "proven lower bound on the optimum and the gap.",
+        metavar="SECONDS",
+    ),
     "reversible_only": Opt(
         bool,
         False,

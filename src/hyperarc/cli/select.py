@@ -15,7 +15,7 @@ from hyperarc.cli.options import REQUIRED, Opt, Parsed, command
 from hyperarc.terminal import generation_progress
 
 #: What `best` and `replan` both take after their own options.
-SEARCH = "cost k search as_json contacts max_nodes full_names"
+SEARCH = "cost k search as_json contacts max_nodes time_limit full_names"
 STATE = Opt(str, REQUIRED, "Subassemblies on hand, e.g. 'FP,M,A,B' (parts of one joined by +).")
 
 
@@ -43,7 +43,7 @@ def _choose(args: Parsed, **options: Any) -> None:
             args.cost,
             progress=shown.later(generation_progress),
             **reading(args.file, args.contacts, as_json=args.as_json),
-            **args.pick("k search max_nodes accuracy"),
+            **args.pick("k search max_nodes time_limit accuracy"),
             **options,
         )
     print_report(selection, args.as_json, source=str(args.file), full_names=args.full_names)

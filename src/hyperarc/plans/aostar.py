@@ -62,6 +62,7 @@ from __future__ import annotations
 
 import bisect
 import math
+import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -69,7 +70,7 @@ import numpy as np
 
 from hyperarc.andor import Expander, generate
 from hyperarc.andor.generate import CHUNK_NODES, DENSE_INDEX_PARTS, ProgressCallback
-from hyperarc.errors import LimitExceeded
+from hyperarc.errors import LimitExceeded, check_number
 from hyperarc.feasibility.checkers import SplitBatch
 from hyperarc.model.assembly import Assembly, bits
 from hyperarc.model.masks import (
@@ -140,6 +141,11 @@ DESCENT_SPLITS = 16
 DESCENT_GROUP = 8
 #: ... and reports its progress every this many nodes.
 DESCENT_REPORT = 32
+#: The clock `ao_star`'s `time_limit` reads: the process's CPU time, not the wall clock. The
+#: search is one process's own work; on a shared machine its CPU time, unlike the time on
+#: the wall, does not stretch with other people's load, so one budget buys the same
+#: expansions (and the same plan) from run to run. Read when called: tests replace it.
+CLOCK: Callable[[], float] = time.process_time
 
 
 @dataclass(frozen=True)
@@ -165,6 +171,13 @@ class AOStarResult:
         Rounds of the best-first search (0 when the dynamic programme solved it at once).
     solved_by : str, optional
         ``aostar`` or ``dp``.
+    optimal : bool, optional
+        Whether the plan is proved the cheapest (False only when `ao_star`'s `time_limit`
+        stopped the search first: the plan is then the cheapest complete plan it had).
+    lower_bound : float, optional
+        A proven lower bound on every plan's cost: the product's estimate when the search
+        stopped (admissible: every estimate is a lower bound). Left out (NaN), it is the
+        plan's cost when `optimal` (inf without a plan).
 
     Examples
     --------
@@ -174,6 +187,8 @@ class AOStarResult:
     >>> result = ao_star(satellite, resolve_cost("operations", satellite), dp_limit=0)
     >>> result.plan.cost, result.expanded, result.generated, result.hyperarcs, result.solved_by
     (4.0, 6, 11, 8, 'aostar')
+    >>> result.optimal, result.lower_bound, result.gap
+    (True, 4.0, 0.0)
     """
 
     plan: Plan | None
@@ -182,6 +197,25 @@ class AOStarResult:
     hyperarcs: int
     rounds: int
     solved_by: str = "aostar"
+    optimal: bool = True
+    lower_bound: float = math.nan
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.lower_bound) and self.optimal:
+            bound = math.inf if self.plan is None else self.plan.cost
+            object.__setattr__(self, "lower_bound", bound)
+
+    @property
+    def gap(self) -> float:
+        """How far the plan's cost may be above the optimum, as a share of the plan's cost
+        ((cost - lower_bound) / cost, as MIP solvers give it; 0 for a plan proved optimal or
+        costing 0, NaN without a plan)."""
+        if self.plan is None:
+            return math.nan
+        cost = self.plan.cost
+        if self.optimal or cost <= 0:
+            return 0.0
+        return max(0.0, (cost - self.lower_bound) / cost)
 
 
 def _reaches_all(mask: int, neighbours: tuple[int, ...]) -> bool:
@@ -607,11 +641,21 @@ class _Search:
         """Ids of the open nodes found and not expanded."""
         return np.flatnonzero((self.status == OPEN) & ~self.is_expanded)
 
-    def expand(self, ids: list[int], *, defer: bool = False, limit: int | None = None) -> bool:
+    def expand(
+        self,
+        ids: list[int],
+        *,
+        defer: bool = False,
+        limit: int | None = None,
+        spent: Callable[[], bool] | None = None,
+    ) -> bool:
         """Expand the nodes `ids` in chunks, as `generate` does: one call's partial splits
         stay within the expander's memory budget however large the round's batch grows (a
         round's chunk the budget refuses is split in halves). With `limit`, stop after the
-        chunk past which more than `limit` nodes are found (False then)."""
+        chunk past which more than `limit` nodes are found (False then); with `spent`, after
+        the chunk past which it says True (the time limit: a round's batch grows with the
+        graph, and one round may take as long as all before it). The nodes left out stay
+        unexpanded, their estimates lower bounds as before."""
         if defer:
             chunks = self._wave_chunks(np.asarray(ids, dtype=np.int64))
         else:
@@ -633,6 +677,8 @@ class _Search:
                 chunks += [chunk[half:], chunk[:half]]
                 continue
             if limit is not None and len(self.masks) > limit:
+                return False
+            if spent is not None and chunks and spent():
                 return False
         return True
 
@@ -1113,6 +1159,7 @@ def ao_star(
     max_expanded: int | None = None,
     progress: ProgressCallback | None = None,
     dp_limit: int = DP_LIMIT,
+    time_limit: float | None = None,
 ) -> AOStarResult:
     """The cheapest plan of `assembly` under `cost` by AO* (module docstring).
 
@@ -1125,6 +1172,19 @@ def ao_star(
     nodes are found; a complete graph within it is solved by the dynamic programme
     (`AOStarResult.solved_by` "dp"), a larger one leaves the search to go on best-first.
     0: never.
+
+    `time_limit`: seconds of the process's CPU time (`CLOCK`: one budget buys the same
+    search whatever else the machine runs) after which the best-first search stops,
+    checked between rounds and between a round's expander calls. The result's plan is then
+    the cheapest complete plan known: the marked plan, each of its unexpanded tips completed
+    by a greedy descent (`_Greedy`: each node split by its split of least weight plus
+    direction-change charge plus sides' estimates; backing off to the next split below a
+    dead end), and if a tip has none, a greedy descent from the product. Its cost is the sum
+    of the cost's own weights over its operations. `AOStarResult.lower_bound` is the
+    product's estimate at the stop, a proven lower bound (every estimate is admissible),
+    and `optimal` is False unless the plan's cost meets that bound. The descents before the
+    rounds and the completion are not counted against the limit: the completion expands at
+    most one node per operation of the plan not expanded yet. None: no limit.
 
     Parameters
     ----------
@@ -1142,11 +1202,15 @@ def ao_star(
         ``progress(nodes_expanded, nodes_found, hyperarcs)`` after each round.
     dp_limit : int, optional
         The most nodes the dynamic programme takes over at (0: never).
+    time_limit : float, optional
+        Seconds of CPU time after which the search returns the cheapest plan it knows and
+        a proven lower bound (default: none, search to the optimum).
 
     Returns
     -------
     AOStarResult
-        The plan and the search's effort.
+        The plan and the search's effort (`optimal` False and `lower_bound` when the
+        time limit stopped it).
 
     Examples
     --------
@@ -1160,8 +1224,24 @@ def ao_star(
     (4.0, [(1, 5, 2), (3, 6, 4), (4, 10, 6), (6, 11, 8)])
     >>> ao_star(satellite, resolve_cost("operations", satellite)).solved_by  # 5 parts: by DP
     'dp'
+
+    With no time at all, the first round's marked plan completed greedily, and its gap:
+
+    >>> stopped = ao_star(satellite, resolve_cost("freedom", satellite), dp_limit=0,
+    ...                   time_limit=0)
+    >>> stopped.optimal, stopped.plan.cost, stopped.lower_bound, stopped.gap
+    (False, 5.0, 4.0, 0.2)
+
+    (5 is the optimum here, but the search stopped before proving it.)
     """
     from hyperarc.andor.explain import inseparable_pair  # loaded when a search runs
+
+    if time_limit is not None:
+        time_limit = check_number(time_limit, "time_limit", low=0.0)
+    started = CLOCK()
+
+    def spent() -> bool:
+        return time_limit is not None and CLOCK() - started >= time_limit
 
     goal = goal or Goal()
     if dp_limit > 0 and assembly.n_parts <= DP_PARTS:
@@ -1220,11 +1300,15 @@ def ao_star(
     look = not cost.exact_bound or search.hyperarcs <= EXACT_LOOKAHEAD * assembly.n_parts
     tried_dp = dp_limit <= 0
     solved_by = "aostar"
+    stopped = False
     while not search.solved[0, search.none]:
+        if spent():
+            stopped = True
+            break
         if loose and not tried_dp:
             tried_dp = True
             limit = dp_limit if max_expanded is None else min(dp_limit, max_expanded)
-            rounds, complete = _expand_all(search, limit, rounds, report)
+            rounds, complete = _expand_all(search, limit, rounds, report, spent)
             if complete:
                 search.settle_complete()
                 solved_by = "dp"
@@ -1241,17 +1325,144 @@ def ao_star(
             budget = max(LOOKAHEAD, grown) - len(tips)
             tips = list(dict.fromkeys([*tips, *search.lookahead(budget, tips)]))
         rounds += 1
-        search.expand(tips)
+        search.expand(tips, spent=spent if time_limit is not None else None)
         search.revise()
         report()
         loose = loose or risen()
     total = float(search.f[0, search.none])
+    if stopped and math.isfinite(total):
+        plan = _Greedy(search).complete()
+        # A plan costing the bound (within `_tied`) is proved optimal all the same.
+        proved = plan is not None and plan.cost <= float(_tied(np.asarray(total)))
+        return AOStarResult(
+            plan,
+            search.expanded,
+            len(search.masks),
+            search.hyperarcs,
+            rounds,
+            solved_by,
+            optimal=proved,
+            lower_bound=total,
+        )
     plan = None
     if math.isfinite(total):
         plan = Plan(total, search.plan_node(0, search.none), assembly.parts)
     return AOStarResult(
         plan, search.expanded, len(search.masks), search.hyperarcs, rounds, solved_by
     )
+
+
+class _Greedy:
+    """The cheapest complete plan a search stopped by its time limit knows (`ao_star`).
+
+    From the product, expanded nodes follow their marked choice (the revision's cheapest
+    split in the state reached); an unexpanded open node is completed by a greedy descent:
+    expanded apart (the expander alone, one call per node), each of its splits and allowed
+    directions valued as the search values them (weight, direction-change charge, both
+    sides' estimates) and tried cheapest first, then the most balanced, a split whose side
+    leads only to dead ends passed over for the next. The descent is memoised per node and
+    state, so a node shared by several splits is expanded once and a dead end found once.
+    The plan's cost is then its operations' weights and charges, the cost's own figures.
+    """
+
+    def __init__(self, search: _Search):
+        self.search = search
+        self.memo: dict[tuple[int, int], PlanNode | None] = {}
+
+    def complete(self) -> Plan | None:
+        """The marked plan completed; if a tip of it leads only to dead ends, the greedy
+        descent from the product instead (None if that finds no plan either)."""
+        s = self.search
+        root = self.marked(0, s.none)
+        if root is None:
+            root = self.dive(s.masks[0], s.none)
+        return None if root is None else Plan(root.cost, root, s.assembly.parts)
+
+    def marked(self, node: int, e: int) -> PlanNode | None:
+        s = self.search
+        mask = s.masks[node]
+        if s.status[node] == TIP:
+            return PlanNode(mask)
+        if s.status[node] != OPEN:
+            return None
+        if not s.is_expanded[node]:
+            return self.dive(mask, e)
+        if s.choice[node, e] < 0 or not math.isfinite(float(s.f[node, e])):
+            return None
+        row, d, b, m = s._marked_split(node, e)
+        t = d if s.tracks else 0
+        charge = s.change if s.tracks and e != s.none and d != e else 0.0
+        base = self.marked(b, t)
+        moving = None if base is None else self.marked(m, t)
+        if base is None or moving is None:
+            return None
+        _, _, _, dirs, w = s.row(row)
+        return PlanNode(mask, base, moving, d, w, charge, None, dirs)
+
+    def dive(self, mask: int, e: int) -> PlanNode | None:
+        """The greedy plan of the open node `mask` reached in state `e`, or None."""
+        key = (mask, e)
+        if key in self.memo:
+            return self.memo[key]
+        self.memo[key] = None  # a side is smaller than its node: no cycle, but be safe
+        s = self.search
+        n = s.assembly.n_parts
+        try:
+            splits = s.expander(as_masks([mask], n))
+        except LimitExceeded:  # the expander's memory budget: no plan through this node
+            return None
+        if not len(splits):
+            return None
+        k = len(splits)
+        if s.sided:
+            assert isinstance(s.cost, SideWeights)
+            sides = s.cost.side_weights(s.assembly, np.concatenate([splits.base, splits.moving]))
+            weights = s._checked(sides[:k] + sides[k:])
+        else:
+            batch = SplitBatch(splits.parent, splits.base, splits.moving, splits.directions)
+            weights = s._checked(s.cost.split_weights(s.assembly, batch))
+        unique, inverse = unique_masks(np.concatenate([splits.base, splits.moving]))
+        inverse = np.asarray(inverse).reshape(-1)
+        status = s.goal.status(unique)
+        est = s.bounds(unique)
+        est[status == TIP] = 0.0
+        est[status == DEAD] = math.inf
+        dirs = np.asarray(splits.directions, dtype=np.uint64)
+        # value[c, d]: split c along direction d, inf where d is not allowed.
+        value = np.full((k, s.n_dirs), math.inf)
+        for d in range(s.n_dirs):
+            t = d if s.tracks else 0
+            charge = s.change if s.tracks and e != s.none and d != e else 0.0
+            allowed = (dirs >> np.uint64(d)) & np.uint64(1) != 0
+            v = weights + charge + est[inverse[:k], t] + est[inverse[k:], t]
+            value[allowed, d] = v[allowed]
+        balance = np.minimum(popcounts(splits.base), popcounts(splits.moving))
+        flat = value.reshape(-1)
+        order = np.lexsort((-np.repeat(balance, s.n_dirs), flat))
+        order = order[np.isfinite(flat[order])]
+        base_ints, moving_ints = mask_ints(splits.base), mask_ints(splits.moving)
+        result = None
+        for cell in order.tolist():
+            c, d = divmod(cell, s.n_dirs)
+            t = d if s.tracks else 0
+            base = self.side(base_ints[c], int(status[inverse[c]]), t)
+            if base is None:
+                continue
+            moving = self.side(moving_ints[c], int(status[inverse[k + c]]), t)
+            if moving is None:
+                continue
+            charge = s.change if s.tracks and e != s.none and d != e else 0.0
+            result = PlanNode(mask, base, moving, d, float(weights[c]), charge, None, int(dirs[c]))
+            break
+        self.memo[key] = result
+        return result
+
+    def side(self, mask: int, status: int, t: int) -> PlanNode | None:
+        if status == TIP:
+            return PlanNode(mask)
+        if status == DEAD:
+            return None
+        return self.dive(mask, t)
 
 
 def _small_by_dp(
@@ -1278,16 +1489,21 @@ def _small_by_dp(
 
 
 def _expand_all(
-    search: _Search, limit: int, rounds: int, report: Callable[[], None]
+    search: _Search,
+    limit: int,
+    rounds: int,
+    report: Callable[[], None],
+    spent: Callable[[], bool] | None = None,
 ) -> tuple[int, bool]:
     """Expand every open node found, and those they lead to, wave by wave, while at most
-    `limit` nodes are found; the rounds made, and whether no open node is left unexpanded
-    (the explicit graph is then the complete graph reachable from the product)."""
+    `limit` nodes are found (and, with `spent`, until it says the time is up); the rounds
+    made, and whether no open node is left unexpanded (the explicit graph is then the
+    complete graph reachable from the product)."""
     while True:
         todo = search.unexpanded()
         if not len(todo):
             return rounds, True
-        if len(search.masks) > limit:
+        if len(search.masks) > limit or (spent is not None and spent()):
             return rounds, False
         rounds += 1
         try:
@@ -1728,6 +1944,7 @@ def _plan_from(mask: int, chosen: dict[int, tuple[int, int, int, float, float, i
 
 
 __all__ = [
+    "CLOCK",
     "DP_LIMIT",
     "DP_PARTS",
     "EXACT_LOOKAHEAD",

@@ -22,6 +22,7 @@ from hyperarc.errors import (
     ParameterTypeError,
     check_callable,
     check_integer,
+    check_number,
     check_type,
     excerpt,
 )
@@ -108,6 +109,14 @@ class Selection:
         What found the plan (AO* hands a small product with loose bounds to dp).
     searched : bool, optional
         False when no search ran: an inseparable pair of parts proved there is no plan.
+    optimal : bool, optional
+        Whether the cheapest plan is proved optimal (False only when AO*'s `time_limit`
+        stopped the search: the plan is then the cheapest it knew).
+    lower_bound : float or None, optional
+        A proven lower bound on every plan's cost (AO* stopped by its time limit: the
+        product's estimate then); None: the cheapest plan's cost.
+    time_limit : float or None, optional
+        The CPU seconds AO* was given (None: no limit).
 
     Examples
     --------
@@ -143,6 +152,12 @@ class Selection:
     #: False when no search ran: two parts no operation can separate proved there is no
     #: plan before any node was expanded (`hyperarc.andor.explain.inseparable_pair`).
     searched: bool = True
+    #: False when AO*'s time limit stopped the search before it proved its plan optimal.
+    optimal: bool = True
+    #: A proven lower bound on every plan's cost; None: the cheapest plan's own cost.
+    lower_bound: float | None = None
+    #: AO*'s time limit in CPU seconds (None: none).
+    time_limit: float | None = None
 
     def __post_init__(self) -> None:
         if not self.solved_by:
@@ -151,6 +166,25 @@ class Selection:
     @property
     def found(self) -> bool:
         return bool(self.plans)
+
+    @property
+    def bound(self) -> float | None:
+        """The proven lower bound on every plan's cost (the cheapest plan's cost when it is
+        proved optimal; None without a plan and without a bound)."""
+        if self.lower_bound is not None:
+            return self.lower_bound
+        return self.plans[0].cost if self.plans else None
+
+    @property
+    def gap(self) -> float | None:
+        """(cost - lower bound) / cost of the cheapest plan, as MIP solvers give it: 0 when
+        it is proved optimal or costs 0, None without a plan."""
+        if not self.plans:
+            return None
+        cost, bound = self.plans[0].cost, self.bound
+        if self.optimal or bound is None or cost <= 0:
+            return 0.0
+        return max(0.0, (cost - bound) / cost)
 
     def plan_record(self, rank: int) -> dict[str, Any]:
         """The JSON object of plan `rank` (0 = cheapest): rank (from 1), cost, plan (the
@@ -192,6 +226,10 @@ class Selection:
             "expanded": self.expanded,
             "graph_nodes": self.graph_nodes,
             "hyperarcs": self.hyperarcs,
+            "optimal": self.optimal,
+            "lower_bound": self.bound,
+            "gap": self.gap,
+            "time_limit": self.time_limit,
         }
         if self.on_hand:
             document["state"] = [self.assembly.node_name(p) for p in self.on_hand]
@@ -247,10 +285,22 @@ class Selection:
                 f"{r['sequences']:>9}  {names.text(r['plan'])}"
                 for r in records
             ]
+        if not self.optimal:
+            lines.append(self._unproved(records[0]["cost"]))
         for record in records:
             lines += _plan_lines(record, names)
         lines += names.legend()
         return "\n".join(wrapped for line in lines for wrapped in wrap_line(line))
+
+    def _unproved(self, cost: float) -> str:
+        """The line saying the plan is not proved optimal, how far it may be from the
+        optimum, and what stopped the search (the parameter, as the library names it)."""
+        gap = 100.0 * (self.gap or 0.0)
+        return (
+            f"plan cost {cost:.6g}, not proved optimal: the optimum is at least "
+            f"{self.bound:.6g} (gap {gap:.3g} %); AO* stopped at time_limit "
+            f"{self.time_limit:g} s of CPU"
+        )
 
     def _title(self, source: str) -> str:
         if not self.on_hand:
@@ -455,6 +505,7 @@ def select_plans(
     checkers: Sequence[SplitChecker] | None = None,
     reversible_only: bool = False,
     progress: ProgressCallback | None = None,
+    time_limit: float | None = None,
 ) -> Selection:
     """The `k` cheapest plans under `cost` (`search` dp: k-best over the complete graph,
     given first or generated from the assembly given first; aostar: AO*, k = 1 only).
@@ -492,6 +543,10 @@ def select_plans(
     progress : callable, optional
         Hears the graph's generation (dp, no graph given) or AO*'s rounds, called as
         `hyperarc.generate`'s is: ``progress(nodes_expanded, nodes_found, hyperarcs)``.
+    time_limit : float, optional
+        Search aostar only: CPU seconds after which AO* returns the cheapest plan it knows
+        with a proven lower bound (`Selection.optimal`, `lower_bound`, `gap`;
+        `hyperarc.plans.aostar.ao_star`).
 
     Returns
     -------
@@ -540,6 +595,7 @@ def select_plans(
         raise InputError(
             None, None, f"unknown search '{search}' (expected dp or aostar)", parameter="search"
         )
+    _check_time_limit(time_limit, search)
     if k < 1:
         raise InputError(None, None, f"expected a number of plans >= 1, got {k}", parameter="k")
     if search == "aostar" and graph is not None:
@@ -570,7 +626,9 @@ def select_plans(
     if search == "aostar":
         expander = Expander(assembly, extra)
         check_against_splits(_ExpandedSplits(assembly, expander), cost)
-        result = ao_star(assembly, cost, goal, expander=expander, progress=progress)
+        result = ao_star(
+            assembly, cost, goal, expander=expander, progress=progress, time_limit=time_limit
+        )
         plans = () if result.plan is None else (result.plan,)
         reason, stuck = (
             (None, ()) if plans else _why_none(assembly, goal, _expander_splits(expander))
@@ -586,6 +644,9 @@ def select_plans(
             reason=reason,
             stuck=stuck,
             solved_by=result.solved_by,
+            optimal=result.optimal,
+            lower_bound=None if result.optimal else result.lower_bound,
+            time_limit=time_limit,
         )
     if graph is None:
         graph = _dp_graph(assembly, extra, max_nodes, progress)
@@ -606,6 +667,22 @@ def select_plans(
 
 
 SplitsOf = Callable[[int], list[tuple[int, int]]]
+
+
+def _check_time_limit(time_limit: float | None, search: str) -> None:
+    """A time limit is a number of seconds >= 0, for AO* only (dp's dynamic programme has
+    no partial answer to give)."""
+    if time_limit is None:
+        return
+    check_number(time_limit, "time_limit", low=0.0)
+    if search != "aostar":
+        raise InputError(
+            None,
+            None,
+            "a time limit stops AO*'s best-first search; use it with {search} aostar",
+            parameter="time_limit",
+            mentions=("search",),
+        )
 
 
 def _graph_splits(graph: AndOrGraph) -> SplitsOf:
@@ -766,6 +843,7 @@ def replan(
     checkers: Sequence[SplitChecker] | None = None,
     reversible_only: bool = False,
     progress: ProgressCallback | None = None,
+    time_limit: float | None = None,
 ) -> Selection:
     """The cheapest plans finishing the product from the subassemblies on hand
     (`progress` as in `select_plans`).
@@ -795,6 +873,8 @@ def replan(
         Refuse operations that cut a permanent attachment.
     progress : callable, optional
         As in `select_plans`.
+    time_limit : float, optional
+        As in `select_plans` (search aostar).
 
     Returns
     -------
@@ -856,6 +936,7 @@ def replan(
         goal=goal,
         checkers=extra,
         progress=progress,
+        time_limit=time_limit,
     )
     return replace(chosen, on_hand=pieces, loose=loose)
 
@@ -872,6 +953,7 @@ def plan_best(
     reversible_only: bool = False,
     progress: ProgressCallback | None = None,
     accuracy: float | None = None,
+    time_limit: float | None = None,
 ) -> Selection:
     """`hyperarc best` (and, with `state`, `hyperarc replan`) as one call: resolve `cost`
     (a name, ``name:key=value``, a weights file or a `PlanCost`; `accuracy` the positioning
@@ -903,6 +985,9 @@ def plan_best(
         Hears the graph's generation (`hyperarc.generate`).
     accuracy : float, optional
         The positioning device's accuracy of the entropy cost (``entropy:accuracy=``).
+    time_limit : float, optional
+        Search aostar only: CPU seconds after which AO* returns the cheapest plan it knows
+        and a proven lower bound (`select_plans`).
 
     Returns
     -------
@@ -935,6 +1020,7 @@ def plan_best(
         raise InputError(
             None, None, f"unknown search '{search}' (expected dp or aostar)", parameter="search"
         )
+    _check_time_limit(time_limit, search)
     chosen = resolve_cost(cost, assembly, accuracy=accuracy)
     graph = None
     if max_nodes is not None:
@@ -959,6 +1045,7 @@ def plan_best(
         "reversible_only": reversible_only,
         # AO*'s rounds (the graph of dp is generated above, with its own progress).
         "progress": progress if search == "aostar" else None,
+        "time_limit": time_limit,
     }
     if state is None:
         selection = select_plans(assembly, chosen, **options)
@@ -1020,6 +1107,10 @@ BEST_SCHEMA: dict[str, Any] = {
         "expanded",
         "graph_nodes",
         "hyperarcs",
+        "optimal",
+        "lower_bound",
+        "gap",
+        "time_limit",
         "plans",
         "reason",
         "stuck",
@@ -1038,6 +1129,10 @@ BEST_SCHEMA: dict[str, Any] = {
         "expanded": {"type": "integer", "minimum": 0},
         "graph_nodes": _nullable("integer"),
         "hyperarcs": {"type": "integer", "minimum": 0},
+        "optimal": {"type": "boolean"},
+        "lower_bound": _nullable("number"),
+        "gap": _nullable("number"),
+        "time_limit": _nullable("number"),
         "state": {"type": "array", "items": {"type": "string"}},
         "loose": {"type": "array", "items": {"type": "string"}},
         "reason": _nullable("string"),
