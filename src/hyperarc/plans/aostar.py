@@ -1179,7 +1179,7 @@ def ao_star(
     the cheapest complete plan known: the marked plan, each of its unexpanded tips completed
     by a greedy descent (`_Greedy`: each node split by its split of least weight plus
     direction-change charge plus sides' estimates; backing off to the next split below a
-    dead end), and if a tip has none, a greedy descent from the product. Its cost is the sum
+    dead end), or the greedy descent from the product when that costs less. Its cost is the sum
     of the cost's own weights over its operations. `AOStarResult.lower_bound` is the
     product's estimate at the stop, a proven lower bound (every estimate is admissible),
     and `optimal` is False unless the plan's cost meets that bound. The descents before the
@@ -1370,13 +1370,18 @@ class _Greedy:
         self.memo: dict[tuple[int, int], PlanNode | None] = {}
 
     def complete(self) -> Plan | None:
-        """The marked plan completed; if a tip of it leads only to dead ends, the greedy
-        descent from the product instead (None if that finds no plan either)."""
+        """The cheaper of the marked plan completed and the greedy descent from the product
+        (None if neither is a plan). Neither is always the cheaper: on the push device the
+        marked plan completed costs 202.2 under complexity against the descent's 200.25,
+        and 331.8 under freedom against 335.8; the descent shares the completion's
+        expansions (`memo`) and costs at most one expansion per operation."""
         s = self.search
-        root = self.marked(0, s.none)
-        if root is None:
-            root = self.dive(s.masks[0], s.none)
-        return None if root is None else Plan(root.cost, root, s.assembly.parts)
+        found = [self.marked(0, s.none), self.dive(s.masks[0], s.none)]
+        plans = [root for root in found if root is not None]
+        if not plans:
+            return None
+        root = min(plans, key=lambda plan: plan.cost)  # the marked plan first among equals
+        return Plan(root.cost, root, s.assembly.parts)
 
     def marked(self, node: int, e: int) -> PlanNode | None:
         s = self.search
