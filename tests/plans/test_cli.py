@@ -82,6 +82,8 @@ def test_replan_json_from_the_state(tmp_path: Path) -> None:
         (["best", str(SATELLITE), "--search", "aostar", "--k", "2"], "--k: AO*"),
         (["replan", str(SATELLITE), "--state", "FM,P,A,B"], "'FM' is not a feasible"),
         (["replan", str(SATELLITE), "--state", "FP,X"], "'X' names no subassembly"),
+        (["replan", str(SATELLITE), "--state", "F+Q"], "'F+Q' names no subassembly (no part 'Q')"),
+        (["replan", str(SATELLITE), "--state", "F+F"], "(part 'F' named twice)"),
         (["best", "nope.yaml"], "nope.yaml"),
     ],
 )

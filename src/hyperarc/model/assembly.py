@@ -524,6 +524,28 @@ class Assembly:
             raise KeyError(text)
         return self.mask(names)
 
+    def name_problem(self, text: str) -> str:
+        """Why `text` names no subassembly, for an error message: the first name that is no
+        part, a part named twice, or an empty name; "" when every name is a part once.
+
+        Reads both spellings a node or side is written in: parts joined as `node_name` joins
+        them, or by ``+`` in any order (``F+Q`` on the satellite: ``no part 'Q'``).
+        """
+        seen: set[str] = set()
+        for token in text.split("+"):
+            token = token.strip()
+            if not token:
+                return "an empty name"
+            # One-letter parts may be written together (FPM); longer names only whole.
+            names = [token] if token in self.part_index or self._joiner else list(token)
+            for name in names:
+                if name not in self.part_index:
+                    return f"no part {name!r}"
+                if name in seen:
+                    return f"part {name!r} named twice"
+                seen.add(name)
+        return ""
+
     # ---------------------------------------------------------------- relations
     @cached_property
     def contact_neighbours(self) -> tuple[int, ...]:

@@ -597,11 +597,13 @@ def explain_report(
         try:
             mask = assembly.parse_node(node)
         except KeyError:
+            why = assembly.name_problem(node)
             raise InputError(
                 None,
                 None,
-                f"{excerpt(node)} names no subassembly (expected part names of "
-                f"{assembly.name or source} joined as in FPM, or with + when names are longer)",
+                f"{excerpt(node)} names no subassembly ({why + '; ' if why else ''}expected "
+                f"part names of {assembly.name or source} joined as in FPM, or with + when "
+                "names are longer)",
                 parameter="node",
             ) from None
     explanation = explain_node(assembly, mask, max_candidates=DEFAULT_MAX_CANDIDATES)

@@ -814,7 +814,7 @@ def parse_state(assembly: Assembly, state: str | Sequence[str]) -> tuple[int, ..
             raise InputError(
                 None,
                 f"item {place + 1}",
-                f"{excerpt(name)} names no subassembly",
+                _no_subassembly(assembly, name),
                 parameter="state",
             ) from None
         if mask & covered:
@@ -1181,3 +1181,9 @@ BEST_SCHEMA: dict[str, Any] = {
         },
     },
 }
+
+
+def _no_subassembly(assembly: Assembly, name: str) -> str:
+    """``'F+Q' names no subassembly (no part 'Q')``: the error's text, with the reason."""
+    why = assembly.name_problem(name)
+    return f"{excerpt(name)} names no subassembly" + (f" ({why})" if why else "")
