@@ -218,3 +218,30 @@ def test_best_refuses_a_bad_time_limit_in_one_line(capsys) -> None:
         "hyperarc: error: --time-limit: a time limit stops AO*'s best-first search; "
         "use it with --search aostar"
     ]
+
+
+def test_a_stopped_replan_keeps_the_pieces_on_hand(monkeypatch) -> None:
+    """A replan of a 3 x 3 grid from a row on hand, stopped after one round: the plan ends at
+    the piece (never splits it), costs at least dp's optimum, and the bound is below it."""
+    from hyperarc.plans.select import replan
+    from hyperarc.synthetic import grid
+
+    assembly = grid(3, 3)
+    state = "t0_0+t0_1+t0_2,t1_0,t1_1,t1_2,t2_0,t2_1,t2_2"
+    exact = replan(assembly, "complexity", state)
+    monkeypatch.setattr(aostar, "CLOCK", _Ticks())
+    stopped = replan(assembly, "complexity", state, search="aostar", time_limit=0)
+    assert stopped.found and exact.found and not stopped.optimal
+    plan, optimum = stopped.plans[0], exact.plans[0].cost
+    assert plan.n_operations == 6
+    leaves = {node.mask for node in _leaves(plan.root)}
+    assert 0b111 in leaves  # the row on hand, as one tip
+    assert stopped.bound is not None and stopped.bound < optimum <= plan.cost * (1 + 1e-9)
+
+
+def _leaves(node):
+    if node.base is None:
+        yield node
+        return
+    yield from _leaves(node.base)
+    yield from _leaves(node.moving)
